@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.22)
+project(occam VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(OCCAM_WERROR "Treat compiler warnings as errors" OFF)
+option(OCCAM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(OCCAM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(OCCAM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+# Threads must be found before glslang: its exported targets name Threads::Threads.
+find_package(Threads REQUIRED)
+find_package(Vulkan 1.3 REQUIRED)
+find_package(glm CONFIG REQUIRED)
+find_package(Eigen3 3.4 CONFIG REQUIRED)
+find_package(OpenEXR 3 CONFIG REQUIRED)
+find_package(PNG REQUIRED)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+find_package(embree 3 CONFIG REQUIRED)
+find_package(TBB CONFIG REQUIRED)
+find_package(assimp CONFIG REQUIRED)
+find_package(tomlplusplus CONFIG REQUIRED)
+find_package(fmt CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+find_program(SPIRV_VAL spirv-val REQUIRED)
+
+# -Wno-missing-field-initializers: the `VkFoo x{VK_STRUCTURE_TYPE_...}` idiom. -Wno-restrict: g++ 12
+# reports false positives inside std::string at -O3 (GCC bug 105329).
+add_compile_options(-Wall -Wextra -Wshadow -Wno-missing-field-initializers)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
+if(OCCAM_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(OCCAM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(shaders/compile_shaders.cmake)
+
+add_subdirectory(shaders)
+add_subdirectory(core)
+add_subdirectory(cameras)
+
+add_executable(occam core/cli/main.cpp core/cli/render_command.cpp core/cli/cameras_command.cpp
+                     core/cli/run_command.cpp)
+target_link_libraries(occam PRIVATE occam_core CLI11::CLI11)
+add_dependencies(occam occam_shaders)
+
+if(OCCAM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(OCCAM_BUILD_BENCH)
+  find_package(benchmark CONFIG REQUIRED)
+  add_subdirectory(bench)
+endif()

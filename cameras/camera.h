@@ -1,0 +1,86 @@
+#pragma once
+// The camera-model contract. Every impostor, intersection method and experiment reaches a camera
+// through this interface, so it is written for lines (pinhole), curves (SPOC) and polylines
+// (graph camera) alike.
+//
+// Conventions, shared with the GLSL side (shaders/cameras/<name>.glsl):
+// - Image points are continuous pixel coordinates: x right, y down, (0, 0) at the top-left corner
+//   of the image and pixel (i, j) centred at (i + 0.5, j + 0.5).
+// - Depth is the camera's own monotone parameter along each pixel's ray; each model's doc block
+//   says what it is. A pixel's ray is the curve X(depth) = unproject(pixel, depth).
+// - Nothing here returns NaN or Inf: points outside a camera's domain (behind the eye, outside
+//   [near, far], in a hole) give an empty optional.
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "math/vector.h"
+
+namespace occam {
+
+// What a model can promise, so algorithms choose a path instead of hitting "not implemented".
+struct CameraCaps {
+  bool linear_rays = false;            // every pixel ray is one straight segment (pinhole, ortho)
+  bool piecewise_linear_rays = false;  // rays are polylines whose pieces ray() lists (graph)
+  bool projective = false;             // image position is a projective map of the world (DDA works)
+  bool raster_capture = false;         // capture.vert.<name> rasterizes its impostor
+};
+
+template <typename T>
+struct ImagePoint {
+  Vec2<T> pixel;
+  T depth;
+};
+
+// One straight piece of a pixel's ray: X(depth) = origin + depth * per_depth for depth in
+// [depth_begin, depth_end]. A line in depth, not in unit length, so pieces chain by depth.
+template <typename T>
+struct RaySegment {
+  Vec3<T> origin;
+  Vec3<T> per_depth;
+  T depth_begin;
+  T depth_end;
+
+  Vec3<T> at(T depth) const { return origin + depth * per_depth; }
+};
+
+template <typename T>
+struct PixelRay {
+  static constexpr int kMaxSegments = 8;
+  std::array<RaySegment<T>, kMaxSegments> segments{};
+  int segment_count = 0;  // 0 for curved rays: then evaluate unproject(pixel, depth)
+  T depth_begin = 0;      // the ray's whole depth interval
+  T depth_end = 0;
+};
+
+template <typename T>
+class Camera {
+public:
+  virtual ~Camera() = default;
+
+  virtual std::string_view name() const = 0;
+  virtual CameraCaps caps() const = 0;
+  virtual int width() const = 0;
+  virtual int height() const = 0;
+  virtual T near_depth() const = 0;
+  virtual T far_depth() const = 0;
+
+  // World point -> image point and depth; empty outside the camera's domain. Points that project
+  // outside the image rectangle are still returned: intersection clips, not projection.
+  virtual std::optional<ImagePoint<T>> project(const Vec3<T>& world) const = 0;
+  // Image point and depth -> world point; empty where the pair has no preimage.
+  virtual std::optional<Vec3<T>> unproject(const Vec2<T>& pixel, T depth) const = 0;
+  // The pixel's ray with its straight pieces (none for curved rays); segment_count < 0 never.
+  virtual PixelRay<T> ray(const Vec2<T>& pixel) const = 0;
+  // How fast a world ray through `world` with direction `direction` moves in the image, in pixels
+  // per unit of world length (|J d| / |d|). Empty outside the domain. Drives step control.
+  virtual std::optional<T> ray_speed(const Vec3<T>& world, const Vec3<T>& direction) const = 0;
+
+  // The parameters as the GLSL CameraBlock (std140) reads them: always float on the GPU.
+  virtual std::vector<std::byte> pack_std140() const = 0;
+};
+
+}  // namespace occam

@@ -1,0 +1,51 @@
+#pragma once
+// Orthographic camera: parallel rays along the viewing direction, one per pixel, starting on the
+// image plane through `position`.
+//
+// Stored depth: distance along the viewing direction from that plane. It equals distance along
+// the ray (the rays are unit speed in depth), is linear everywhere, and is monotone along rays.
+//
+// Domain: near <= depth <= far; near may be 0, since no divide by depth happens.
+#include <string_view>
+
+#include "cameras/camera.h"
+#include "cameras/view_frame.h"
+#include "params/param.h"
+
+namespace occam {
+
+template <typename T>
+class OrthographicCamera final : public Camera<T> {
+public:
+  static constexpr std::string_view kName = "orthographic";
+  static constexpr std::string_view kSummary = "parallel projection: straight parallel rays, depth along the view axis";
+  static const ParamTable& parameters();
+
+  explicit OrthographicCamera(const ResolvedParams& params);
+
+  std::string_view name() const override { return kName; }
+  CameraCaps caps() const override { return {true, true, true, true}; }
+  int width() const override { return width_; }
+  int height() const override { return height_; }
+  T near_depth() const override { return near_; }
+  T far_depth() const override { return far_; }
+
+  std::optional<ImagePoint<T>> project(const Vec3<T>& world) const override;
+  std::optional<Vec3<T>> unproject(const Vec2<T>& pixel, T depth) const override;
+  PixelRay<T> ray(const Vec2<T>& pixel) const override;
+  std::optional<T> ray_speed(const Vec3<T>& world, const Vec3<T>& direction) const override;
+  std::vector<std::byte> pack_std140() const override;
+
+private:
+  Vec3<T> plane_point(const Vec2<T>& pixel) const;  // the pixel's ray at depth 0
+
+  ViewFrame<T> frame_;
+  T pixels_per_unit_;
+  int width_, height_;
+  T near_, far_;
+};
+
+extern template class OrthographicCamera<float>;
+extern template class OrthographicCamera<double>;
+
+}  // namespace occam

@@ -1,0 +1,113 @@
+#include "cameras/pinhole/pinhole.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "cameras/std140.h"
+
+namespace occam {
+
+template <typename T>
+const ParamTable& PinholeCamera<T>::parameters() {
+  static const ParamTable table = [] {
+    std::vector<ParamSpec> specs = view_frame_specs();
+    specs.push_back({"fov_y_deg", ParamType::kFloat, 45.0, "vertical field of view in degrees (unless fx is set)",
+                     0.0, 180.0, true, true});
+    specs.push_back({"fx", ParamType::kFloat, 0.0, "focal length in pixels along x; 0 derives fx = fy from fov_y_deg",
+                     0.0, 1e12});
+    specs.push_back({"fy", ParamType::kFloat, 0.0, "focal length in pixels along y; 0 takes fx", 0.0, 1e12});
+    specs.push_back({"cx", ParamType::kFloat, -1.0, "principal point x in pixels; negative: image centre", -1.0, 1e9});
+    specs.push_back({"cy", ParamType::kFloat, -1.0, "principal point y in pixels; negative: image centre", -1.0, 1e9});
+    for (ParamSpec& s : image_specs(0.01, 0.0, true)) specs.push_back(std::move(s));
+    return ParamTable(std::move(specs));
+  }();
+  return table;
+}
+
+template <typename T>
+PinholeCamera<T>::PinholeCamera(const ResolvedParams& p)
+    : frame_(ViewFrame<T>::from_params(p)),
+      width_(int(p.get_int("width"))),
+      height_(int(p.get_int("height"))),
+      near_(T(p.get_float("near"))),
+      far_(T(p.get_float("far"))) {
+  if (!(p.get_float("far") > p.get_float("near"))) p.fail("far", "must be greater than near");
+  double fy = p.get_float("fy"), fx = p.get_float("fx");
+  if (fx == 0.0) {
+    fy = 0.5 * height_ / std::tan(0.5 * p.get_float("fov_y_deg") * std::numbers::pi / 180.0);
+    fx = fy;
+  } else if (fy == 0.0) {
+    fy = fx;
+  }
+  fx_ = T(fx);
+  fy_ = T(fy);
+  cx_ = T(p.get_float("cx") < 0.0 ? 0.5 * width_ : p.get_float("cx"));
+  cy_ = T(p.get_float("cy") < 0.0 ? 0.5 * height_ : p.get_float("cy"));
+}
+
+template <typename T>
+std::optional<ImagePoint<T>> PinholeCamera<T>::project(const Vec3<T>& world) const {
+  const Vec3<T> v = frame_.to_view(world);
+  if (!(v.z >= near_ && v.z <= far_)) return std::nullopt;  // also rejects NaN
+  const ImagePoint<T> ip{{fx_ * (v.x / v.z) + cx_, fy_ * (v.y / v.z) + cy_}, v.z};
+  if (!is_finite(ip.pixel)) return std::nullopt;
+  return ip;
+}
+
+template <typename T>
+Vec3<T> PinholeCamera<T>::per_depth(const Vec2<T>& pixel) const {
+  return frame_.direction_to_world({(pixel.x - cx_) / fx_, (pixel.y - cy_) / fy_, T(1)});
+}
+
+template <typename T>
+std::optional<Vec3<T>> PinholeCamera<T>::unproject(const Vec2<T>& pixel, T depth) const {
+  if (!(depth >= near_ && depth <= far_) || !is_finite(pixel)) return std::nullopt;
+  const Vec3<T> p = frame_.eye + depth * per_depth(pixel);
+  if (!is_finite(p)) return std::nullopt;
+  return p;
+}
+
+template <typename T>
+PixelRay<T> PinholeCamera<T>::ray(const Vec2<T>& pixel) const {
+  PixelRay<T> r;
+  r.depth_begin = near_;
+  r.depth_end = far_;
+  if (!is_finite(pixel)) return r;
+  const Vec3<T> d = per_depth(pixel);
+  if (!is_finite(d)) return r;
+  r.segments[0] = {frame_.eye, d, near_, far_};
+  r.segment_count = 1;
+  return r;
+}
+
+template <typename T>
+std::optional<T> PinholeCamera<T>::ray_speed(const Vec3<T>& world, const Vec3<T>& direction) const {
+  const Vec3<T> v = frame_.to_view(world);
+  const T len = glm::length(direction);
+  if (!(v.z >= near_ && v.z <= far_) || !(len > T(0)) || !std::isfinite(len)) return std::nullopt;
+  const Vec3<T> d = frame_.direction_to_view(direction / len);
+  // d/dt of fx * x / z: the quotient rule, analytic.
+  const T du = fx_ * (d.x * v.z - v.x * d.z) / (v.z * v.z);
+  const T dv = fy_ * (d.y * v.z - v.y * d.z) / (v.z * v.z);
+  const T speed = std::sqrt(du * du + dv * dv);
+  if (!std::isfinite(speed)) return std::nullopt;
+  return speed;
+}
+
+template <typename T>
+std::vector<std::byte> PinholeCamera<T>::pack_std140() const {
+  // Layout of CameraBlock in shaders/cameras/pinhole.glsl.
+  return Std140Writer()
+      .vec3_w(frame_.eye, near_)
+      .vec3_w(frame_.right, far_)
+      .vec3_w(frame_.down, 0.0)
+      .vec3_w(frame_.forward, 0.0)
+      .vec4(fx_, fy_, cx_, cy_)
+      .vec4(width_, height_)
+      .take();
+}
+
+template class PinholeCamera<float>;
+template class PinholeCamera<double>;
+
+}  // namespace occam

@@ -1,0 +1,64 @@
+#pragma once
+// Planar pinhole camera (PPC).
+//
+// Rays are straight lines from the eye through each pixel; the image of a world line is a line,
+// so every intersection method works on it, DDA included.
+//
+// Stored depth: z, the distance along the optical axis (the lab PPC's q2), not the distance along
+// the ray. Why z: a plane's z is linear in barycentrics and 1/z is linear in the image, so raster
+// capture interpolates it exactly and DDA marches it perspective-correctly; the SPOC's depth ramp
+// is defined on the same z; and z is monotone along every pixel ray, which the contract needs.
+// Distance along the ray is z times the ray's length per unit z (see RaySegment::per_depth).
+//
+// Domain: points with near <= z <= far. Points behind the eye, or closer than near (w -> 0), have
+// no projection, which keeps the projective divide away from zero.
+#include <string_view>
+
+#include "cameras/camera.h"
+#include "cameras/view_frame.h"
+#include "params/param.h"
+
+namespace occam {
+
+template <typename T>
+class PinholeCamera final : public Camera<T> {
+public:
+  static constexpr std::string_view kName = "pinhole";
+  static constexpr std::string_view kSummary = "planar pinhole: straight rays, depth = z along the optical axis";
+  static const ParamTable& parameters();
+
+  explicit PinholeCamera(const ResolvedParams& params);
+
+  std::string_view name() const override { return kName; }
+  CameraCaps caps() const override { return {true, true, true, true}; }
+  int width() const override { return width_; }
+  int height() const override { return height_; }
+  T near_depth() const override { return near_; }
+  T far_depth() const override { return far_; }
+
+  std::optional<ImagePoint<T>> project(const Vec3<T>& world) const override;
+  std::optional<Vec3<T>> unproject(const Vec2<T>& pixel, T depth) const override;
+  PixelRay<T> ray(const Vec2<T>& pixel) const override;
+  std::optional<T> ray_speed(const Vec3<T>& world, const Vec3<T>& direction) const override;
+  std::vector<std::byte> pack_std140() const override;
+
+  const ViewFrame<T>& frame() const { return frame_; }
+  T fx() const { return fx_; }
+  T fy() const { return fy_; }
+  T cx() const { return cx_; }
+  T cy() const { return cy_; }
+
+private:
+  // World direction of the pixel's ray, scaled to advance one unit of z.
+  Vec3<T> per_depth(const Vec2<T>& pixel) const;
+
+  ViewFrame<T> frame_;
+  T fx_, fy_, cx_, cy_;
+  int width_, height_;
+  T near_, far_;
+};
+
+extern template class PinholeCamera<float>;
+extern template class PinholeCamera<double>;
+
+}  // namespace occam

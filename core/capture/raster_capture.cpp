@@ -1,0 +1,236 @@
+#include "capture/raster_capture.h"
+
+#include <array>
+#include <chrono>
+
+#include <fmt/format.h>
+
+#include "vk/buffer.h"
+#include "vk/check.h"
+#include "vk/compute_kernel.h"
+#include "vk/context.h"
+#include "vk/descriptors.h"
+#include "vk/gpu_timer.h"
+#include "vk/image.h"
+#include "vk/shader_library.h"
+
+namespace occam {
+namespace {
+
+// The impostor's attachments, in fragment-output order.
+constexpr std::array<VkFormat, 4> kColourFormats = {VK_FORMAT_R32_SFLOAT, VK_FORMAT_R32G32B32A32_SFLOAT,
+                                                    VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R32G32_UINT};
+constexpr VkImageUsageFlags kAttachmentUsage =
+    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+
+}  // namespace
+
+struct RasterCapture::Impl {
+  const vk::Context& context;
+  std::string camera_name;
+  uint32_t width, height;
+  std::unique_ptr<vk::BufferDescriptorSet> descriptors;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  std::vector<std::unique_ptr<vk::Image2D>> colour;
+  std::unique_ptr<vk::Image2D> depth;
+  std::unique_ptr<vk::GpuTimer> timer;
+
+  Impl(const vk::Context& c, std::string_view name, int w, int h)
+      : context(c), camera_name(name), width(uint32_t(w)), height(uint32_t(h)) {}
+  void build_pipeline();
+};
+
+void RasterCapture::Impl::build_pipeline() {
+  VkDevice device = context.device();
+  descriptors = std::make_unique<vk::BufferDescriptorSet>(
+      device,
+      std::vector<VkDescriptorType>{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                                    VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+      VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
+  const VkDescriptorSetLayout set_layout = descriptors->layout();
+  VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  layout_info.setLayoutCount = 1;
+  layout_info.pSetLayouts = &set_layout;
+  vk::check(vkCreatePipelineLayout(device, &layout_info, nullptr, &layout), "vkCreatePipelineLayout");
+
+  vk::ShaderModule vert(device, "capture.vert." + camera_name);
+  vk::ShaderModule frag(device, "capture.frag");
+  std::array<VkPipelineShaderStageCreateInfo, 2> stages{};
+  stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT,
+               vert.handle(), "main"};
+  stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT,
+               frag.handle(), "main"};
+
+  VkVertexInputBindingDescription binding{0, sizeof(float) * 3, VK_VERTEX_INPUT_RATE_VERTEX};
+  VkVertexInputAttributeDescription attribute{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0};
+  VkPipelineVertexInputStateCreateInfo vertex_input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+  vertex_input.vertexBindingDescriptionCount = 1;
+  vertex_input.pVertexBindingDescriptions = &binding;
+  vertex_input.vertexAttributeDescriptionCount = 1;
+  vertex_input.pVertexAttributeDescriptions = &attribute;
+  VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+  assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
+  VkRect2D scissor{{0, 0}, {width, height}};
+  VkPipelineViewportStateCreateInfo viewport_state{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+  viewport_state.viewportCount = 1;
+  viewport_state.pViewports = &viewport;
+  viewport_state.scissorCount = 1;
+  viewport_state.pScissors = &scissor;
+  VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+  raster.polygonMode = VK_POLYGON_MODE_FILL;
+  raster.cullMode = VK_CULL_MODE_NONE;  // impostors keep both sides; mesh winding is not reliable
+  raster.lineWidth = 1.0f;
+  VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+  multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+  VkPipelineDepthStencilStateCreateInfo depth_state{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+  depth_state.depthTestEnable = VK_TRUE;
+  depth_state.depthWriteEnable = VK_TRUE;
+  depth_state.depthCompareOp = VK_COMPARE_OP_GREATER;  // reverse-Z: 1 at near
+  std::array<VkPipelineColorBlendAttachmentState, kColourFormats.size()> blend{};
+  for (auto& b : blend) b.colorWriteMask = 0xf;
+  VkPipelineColorBlendStateCreateInfo blend_state{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+  blend_state.attachmentCount = uint32_t(blend.size());
+  blend_state.pAttachments = blend.data();
+  VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+  rendering.colorAttachmentCount = uint32_t(kColourFormats.size());
+  rendering.pColorAttachmentFormats = kColourFormats.data();
+  rendering.depthAttachmentFormat = VK_FORMAT_D32_SFLOAT;
+
+  VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
+  info.stageCount = uint32_t(stages.size());
+  info.pStages = stages.data();
+  info.pVertexInputState = &vertex_input;
+  info.pInputAssemblyState = &assembly;
+  info.pViewportState = &viewport_state;
+  info.pRasterizationState = &raster;
+  info.pMultisampleState = &multisample;
+  info.pDepthStencilState = &depth_state;
+  info.pColorBlendState = &blend_state;
+  info.layout = layout;
+  vk::check(vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline),
+            "vkCreateGraphicsPipelines");
+}
+
+RasterCapture::RasterCapture(const vk::Context& context, std::string_view camera_name, int width, int height)
+    : impl_(std::make_unique<Impl>(context, camera_name, width, height)) {
+  if (width <= 0 || height <= 0 || uint32_t(width) > context.limits().maxImageDimension2D ||
+      uint32_t(height) > context.limits().maxImageDimension2D)
+    throw Error(fmt::format("capture resolution {}x{} is outside the device's 1..{} range", width, height,
+                            context.limits().maxImageDimension2D));
+  {
+    // lavapipe draws into the first small targets of a process several times slower until a
+    // >=1024^2 colour+depth pair has existed (research/toolchain.md, section 3).
+    vk::Image2D warm_colour(context, 1024, 1024, VK_FORMAT_R32G32B32A32_SFLOAT, kAttachmentUsage);
+    vk::Image2D warm_depth(context, 1024, 1024, VK_FORMAT_D32_SFLOAT, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT);
+  }
+  impl_->build_pipeline();
+  for (VkFormat f : kColourFormats)
+    impl_->colour.push_back(std::make_unique<vk::Image2D>(context, impl_->width, impl_->height, f, kAttachmentUsage));
+  impl_->depth = std::make_unique<vk::Image2D>(context, impl_->width, impl_->height, VK_FORMAT_D32_SFLOAT,
+                                               VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT);
+  impl_->timer = std::make_unique<vk::GpuTimer>(context);
+}
+
+RasterCapture::~RasterCapture() {
+  VkDevice device = impl_->context.device();
+  if (impl_->pipeline) vkDestroyPipeline(device, impl_->pipeline, nullptr);
+  if (impl_->layout) vkDestroyPipelineLayout(device, impl_->layout, nullptr);
+}
+
+ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& camera, CaptureTiming* timing) {
+  const auto start = std::chrono::steady_clock::now();
+  Impl& s = *impl_;
+  if (camera.name() != s.camera_name || !camera.caps().raster_capture)
+    throw Error(fmt::format("RasterCapture built for '{}' cannot capture camera '{}'", s.camera_name, camera.name()));
+  if (camera.width() != int(s.width) || camera.height() != int(s.height))
+    throw Error("RasterCapture: camera resolution differs from the pipeline's");
+  const TriangleMesh mesh = scene.merged_mesh();
+  if (mesh.triangles.empty()) throw Error("RasterCapture: the scene has no triangles");
+
+  const vk::Context& ctx = s.context;
+  const std::vector<std::byte> block = camera.pack_std140();
+  vk::Buffer camera_buffer = vk::Buffer::uniform(ctx, block.size());
+  camera_buffer.write(block.data(), block.size());
+  vk::Buffer vertices = vk::Buffer::storage_from(ctx, std::span<const glm::vec3>(mesh.positions));
+  vk::Buffer indices = vk::Buffer::storage_from(ctx, std::span<const glm::uvec3>(mesh.triangles));
+  const std::vector<glm::vec4> normals = mesh.face_normals();
+  vk::Buffer normal_buffer = vk::Buffer::storage_from(ctx, std::span<const glm::vec4>(normals));
+  const std::vector<uint32_t> objects = scene.object_of_triangle();
+  vk::Buffer object_buffer = vk::Buffer::storage_from(ctx, std::span<const uint32_t>(objects));
+  std::vector<glm::vec4> albedo;
+  for (const SceneObject& o : scene.objects) albedo.emplace_back(o.albedo, 1.0f);
+  vk::Buffer albedo_buffer = vk::Buffer::storage_from(ctx, std::span<const glm::vec4>(albedo));
+  const std::array<const vk::Buffer*, 4> bound = {&camera_buffer, &normal_buffer, &object_buffer, &albedo_buffer};
+  s.descriptors->update(bound);
+
+  std::vector<vk::Buffer> readback;
+  for (const auto& image : s.colour)
+    readback.push_back(vk::Buffer::storage(ctx, image->texel_bytes() * s.width * s.height));
+
+  ctx.submit_and_wait([&](VkCommandBuffer cmd) {
+    for (const auto& image : s.colour)
+      vk::transition(cmd, *image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+    vk::transition(cmd, *s.depth, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+    s.timer->record_start(cmd);
+    std::array<VkRenderingAttachmentInfo, kColourFormats.size()> attachments{};
+    for (size_t i = 0; i < attachments.size(); ++i) {
+      attachments[i] = {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+      attachments[i].imageView = s.colour[i]->view();
+      attachments[i].imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+      attachments[i].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+      attachments[i].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    }
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = s.depth->view();
+    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    depth.clearValue.depthStencil = {0.0f, 0};  // reverse-Z: 0 is the far end
+    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    rendering.renderArea = {{0, 0}, {s.width, s.height}};
+    rendering.layerCount = 1;
+    rendering.colorAttachmentCount = uint32_t(attachments.size());
+    rendering.pColorAttachments = attachments.data();
+    rendering.pDepthAttachment = &depth;
+    vkCmdBeginRendering(cmd, &rendering);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, s.pipeline);
+    const VkDescriptorSet set = s.descriptors->set();
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, s.layout, 0, 1, &set, 0, nullptr);
+    const VkBuffer vb = vertices.handle();
+    const VkDeviceSize offset = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+    vkCmdBindIndexBuffer(cmd, indices.handle(), 0, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(cmd, uint32_t(mesh.triangles.size() * 3), 1, 0, 0, 0);
+    vkCmdEndRendering(cmd);
+    s.timer->record_stop(cmd);
+    for (size_t i = 0; i < s.colour.size(); ++i) {
+      vk::transition(cmd, *s.colour[i], VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+      s.colour[i]->record_copy_to(cmd, readback[i]);
+    }
+    vk::record_full_barrier(cmd);
+  });
+
+  ImpostorImage out(int(s.width), int(s.height));
+  const size_t n = out.size();
+  const auto depth = readback[0].as<float>();
+  const auto colour = readback[1].as<glm::vec4>();
+  const auto normal = readback[2].as<glm::vec4>();
+  const auto ids = readback[3].as<glm::uvec2>();
+  for (size_t i = 0; i < n; ++i) {
+    out.object[i] = ids[i].x;
+    if (ids[i].x == ImpostorImage::kEmpty) continue;
+    out.depth[i] = depth[i];
+    out.colour[i] = colour[i];
+    out.normal[i] = normal[i];
+    out.triangle[i] = ids[i].y;
+  }
+  if (timing) {
+    timing->gpu_ms = s.timer->elapsed_ms();
+    timing->wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  }
+  return out;
+}
+
+}  // namespace occam

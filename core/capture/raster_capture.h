@@ -1,0 +1,37 @@
+#pragma once
+// Raster capture on Vulkan: draws the scene through a camera's capture shaders
+// (capture.vert.<camera> + capture.frag) into an ImpostorImage.
+#include <memory>
+#include <string>
+
+#include "cameras/camera.h"
+#include "capture/impostor_image.h"
+#include "scene/scene.h"
+
+namespace occam {
+namespace vk {
+class Context;
+}
+
+struct CaptureTiming {
+  double gpu_ms = 0.0;   // draw only, from timestamp queries
+  double wall_ms = 0.0;  // upload + draw + readback, steady clock
+};
+
+class RasterCapture {
+public:
+  // Builds the pipeline for one camera model and image size.
+  RasterCapture(const vk::Context& context, std::string_view camera_name, int width, int height);
+  ~RasterCapture();
+  RasterCapture(const RasterCapture&) = delete;
+  RasterCapture& operator=(const RasterCapture&) = delete;
+
+  // Throws if the camera is not the one the pipeline was built for or lacks raster capture.
+  ImpostorImage capture(const Scene& scene, const Camera<float>& camera, CaptureTiming* timing = nullptr);
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace occam

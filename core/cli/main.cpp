@@ -1,0 +1,36 @@
+// occam: depth impostors captured by pinhole and non-pinhole cameras.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "cli/commands.h"
+#include "util/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"occam: depth impostors captured by pinhole and non-pinhole cameras"};
+  app.require_subcommand(1);
+  std::vector<std::pair<CLI::App*, std::function<int()>>> commands;
+  auto add = [&](std::function<int()> (*adder)(CLI::App&)) {
+    const size_t before = app.get_subcommands({}).size();
+    auto run = adder(app);
+    commands.emplace_back(app.get_subcommands({})[before], std::move(run));
+  };
+  add(occam::cli::add_render_command);
+  add(occam::cli::add_cameras_command);
+  add(occam::cli::add_run_command);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);  // prints what was wrong and the usage; non-zero except for --help
+  }
+  try {
+    for (auto& [sub, run] : commands)
+      if (sub->parsed()) return run();
+  } catch (const occam::Error& e) {
+    fmt::print(stderr, "occam: error: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "occam: internal error: {}\n", e.what());
+    return 3;
+  }
+  return 1;
+}

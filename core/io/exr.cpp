@@ -1,0 +1,95 @@
+#include "io/exr.h"
+
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
+#include <ImfOutputFile.h>
+#include <ImfStringAttribute.h>
+#include <ImfThreading.h>
+#include <fmt/format.h>
+
+#include "io/atomic_file.h"
+#include "util/error.h"
+
+namespace occam {
+namespace {
+
+void ensure_threads() {
+  static const bool once = [] {
+    Imf::setGlobalThreadCount(2);  // OpenEXR defaults to 0 threads
+    return true;
+  }();
+  (void)once;
+}
+
+}  // namespace
+
+ExrChannel& ExrImage::add_float(const std::string& name) {
+  channels.push_back({name, ExrChannel::Type::kFloat, std::vector<float>(size_t(width) * height, 0.0f), {}});
+  return channels.back();
+}
+
+ExrChannel& ExrImage::add_uint(const std::string& name) {
+  channels.push_back({name, ExrChannel::Type::kUint, {}, std::vector<uint32_t>(size_t(width) * height, 0u)});
+  return channels.back();
+}
+
+const ExrChannel* ExrImage::find(const std::string& name) const {
+  for (const ExrChannel& c : channels)
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+void write_exr(const std::filesystem::path& path, const ExrImage& image) {
+  ensure_threads();
+  if (image.width <= 0 || image.height <= 0) throw Error(SourceLocation{path.string()}, "EXR image has no pixels");
+  Imf::Header header(image.width, image.height);
+  header.compression() = Imf::ZIP_COMPRESSION;
+  for (const auto& [key, value] : image.attributes) header.insert(key, Imf::StringAttribute(value));
+  Imf::FrameBuffer frame;
+  const size_t pixels = size_t(image.width) * image.height;
+  for (const ExrChannel& c : image.channels) {
+    const bool is_float = c.type == ExrChannel::Type::kFloat;
+    if ((is_float ? c.floats.size() : c.uints.size()) != pixels)
+      throw Error(SourceLocation{path.string()}, fmt::format("EXR channel '{}' has the wrong size", c.name));
+    const Imf::PixelType type = is_float ? Imf::FLOAT : Imf::UINT;
+    header.channels().insert(c.name, Imf::Channel(type));
+    char* base = is_float ? (char*)c.floats.data() : (char*)c.uints.data();
+    frame.insert(c.name, Imf::Slice(type, base, 4, 4 * size_t(image.width)));
+  }
+  write_atomically(path, [&](const std::filesystem::path& temp) {
+    Imf::OutputFile file(temp.string().c_str(), header);
+    file.setFrameBuffer(frame);
+    file.writePixels(image.height);
+  });
+}
+
+ExrImage read_exr(const std::filesystem::path& path) {
+  ensure_threads();
+  try {
+    Imf::InputFile file(path.string().c_str());
+    const Imath::Box2i dw = file.header().dataWindow();
+    ExrImage image;
+    image.width = dw.max.x - dw.min.x + 1;
+    image.height = dw.max.y - dw.min.y + 1;
+    for (auto it = file.header().begin(); it != file.header().end(); ++it)
+      if (const auto* s = dynamic_cast<const Imf::StringAttribute*>(&it.attribute()))
+        image.attributes[it.name()] = s->value();
+    Imf::FrameBuffer frame;
+    for (auto it = file.header().channels().begin(); it != file.header().channels().end(); ++it) {
+      const bool is_uint = it.channel().type == Imf::UINT;
+      ExrChannel& c = is_uint ? image.add_uint(it.name()) : image.add_float(it.name());
+      char* base = is_uint ? (char*)c.uints.data() : (char*)c.floats.data();
+      base -= 4 * (size_t(dw.min.x) + size_t(dw.min.y) * image.width);  // data window origin
+      frame.insert(c.name, Imf::Slice(is_uint ? Imf::UINT : Imf::FLOAT, base, 4, 4 * size_t(image.width)));
+    }
+    file.setFrameBuffer(frame);
+    file.readPixels(dw.min.y, dw.max.y);
+    return image;
+  } catch (const std::exception& e) {
+    throw Error(SourceLocation{path.string()}, fmt::format("cannot read EXR: {}", e.what()));
+  }
+}
+
+}  // namespace occam

@@ -1,0 +1,28 @@
+#pragma once
+// Values from text and from TOML, with their locations.
+#include <string>
+
+#include "params/param.h"
+
+namespace toml {
+inline namespace v3 {
+class node;
+class table;
+}  // namespace v3
+}  // namespace toml
+
+namespace occam {
+
+// "true" / "false", an integer, a number, "[x, y, z]", or else the text itself as a string.
+ParamValue parse_value_text(const std::string& text);
+
+// "key=value" from a --set flag; throws an Error naming the flag when there is no '='.
+std::pair<std::string, ParamValue> parse_assignment(const std::string& text, const std::string& flag);
+
+SourceLocation location_of(const toml::node& node, const std::string& file);
+// A TOML value as a ParamValue; arrays of 3 numbers become vec3. Other shapes are errors.
+ParamValue value_from_toml(const toml::node& node, const std::string& file, const std::string& key);
+// Every key of a table, located.
+ParamSet params_from_toml(const toml::table& table, const std::string& file);
+
+}  // namespace occam

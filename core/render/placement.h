@@ -1,0 +1,16 @@
+#pragma once
+// Default placement of an impostor camera: on a given side of the object's bounding sphere,
+// aimed at its centre, with a field of view and depth range that fit the sphere.
+#include <string_view>
+
+#include "math/bounds.h"
+#include "params/param.h"
+
+namespace occam {
+
+// Values the camera's table does not declare are left out, so this works for any camera that
+// has a view frame. `distance` is in bounding radii from the centre.
+ParamSet place_camera(std::string_view camera, const BoundingSphere& sphere, const glm::dvec3& from_direction,
+                      int resolution, double distance = 3.0);
+
+}  // namespace occam

@@ -1,0 +1,120 @@
+#include "render/render_job.h"
+
+#include <chrono>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "cameras/registry.h"
+#include "capture/exact_capture.h"
+#include "capture/raster_capture.h"
+#include "groundtruth/embree_tracer.h"
+#include "io/atomic_file.h"
+#include "io/impostor_io.h"
+#include "io/png.h"
+#include "render/placement.h"
+#include "scene/mesh_import.h"
+#include "util/build_info.h"
+#include "vk/context.h"
+
+namespace occam {
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+RenderResult run_render_job(const vk::Context& context, const RenderJob& job) {
+  Scene scene;
+  scene.objects.push_back({job.mesh, load_mesh(job.mesh), glm::vec3(0.8f, 0.75f, 0.6f)});
+
+  // The user's values win over the placement's.
+  ParamSet params = place_camera(job.camera, scene.bounding_sphere(), job.view_from, job.resolution);
+  for (const auto& [key, value] : job.camera_params.values()) params.set(key, value.value, value.where);
+  const auto camera_f = make_camera<float>(job.camera, params, job.camera_where);
+  const auto camera_d = make_camera<double>(job.camera, params, job.camera_where);
+
+  RenderResult result;
+  result.triangles = scene.triangle_count();
+  result.width = camera_f->width();
+  result.height = camera_f->height();
+  RasterCapture raster(context, job.camera, camera_f->width(), camera_f->height());
+  raster.capture(scene, *camera_f);  // first draw pays lavapipe's shader JIT; time the second
+  CaptureTiming timing;
+  const ImpostorImage rastered = raster.capture(scene, *camera_f, &timing);
+  result.raster_gpu_ms = timing.gpu_ms;
+  result.raster_wall_ms = timing.wall_ms;
+
+  auto t0 = std::chrono::steady_clock::now();
+  const EmbreeTracer tracer(scene);
+  result.embree_build_ms = ms_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  const ImpostorImage exact = exact_capture(scene, tracer, *camera_d);
+  result.exact_ms = ms_since(t0);
+  result.agreement = compare(rastered, exact);
+
+  std::map<std::string, std::string> meta = build_metadata();
+  meta["occam.mesh"] = job.mesh;
+  meta["occam.camera"] = job.camera;
+  for (const auto& [key, value] : params.values()) meta["occam.camera." + key] = to_string(value.value);
+  meta["occam.vulkan_device"] = context.driver_version();
+  const std::filesystem::path out = job.out_dir;
+  result.raster_exr = out / "raster.exr";
+  result.exact_exr = out / "exact.exr";
+  meta["occam.capture"] = "raster";
+  write_impostor_exr(result.raster_exr, rastered, meta);
+  meta["occam.capture"] = "exact (embree)";
+  write_impostor_exr(result.exact_exr, exact, meta);
+  write_impostor_previews(out / "raster", rastered);
+  write_impostor_previews(out / "exact", exact);
+  // Error map: relative depth error on a log scale from 1e-7 to 1e-2.
+  std::vector<float> log_error(exact.size(), std::numeric_limits<float>::quiet_NaN());
+  for (size_t i = 0; i < exact.size(); ++i)
+    if (rastered.covered(i) && exact.covered(i))
+      log_error[i] = std::log10(std::max(1e-7f, result.agreement.relative_error[i]));
+  write_png_false_colour(out / "depth_error.png", exact.width, exact.height, log_error, -7.0f, -2.0f);
+
+  const ImpostorAgreement& a = result.agreement;
+  nlohmann::json metrics = {
+      {"mesh", job.mesh},
+      {"camera", job.camera},
+      {"width", exact.width},
+      {"height", exact.height},
+      {"triangles", result.triangles},
+      {"raster_covered", a.covered},
+      {"exact_covered", a.reference_covered},
+      {"coverage_agreement", a.coverage_agreement},
+      {"same_triangle_fraction", a.both_covered ? double(a.same_triangle) / double(a.both_covered) : 1.0},
+      {"depth_rel_error_same_triangle_median", a.same_triangle_median},
+      {"depth_rel_error_same_triangle_max", a.same_triangle_max},
+      {"depth_rel_error_median", a.both_median},
+      {"depth_rel_error_p99", a.both_p99},
+      {"depth_rel_error_max", a.both_max},
+      {"raster_gpu_ms", result.raster_gpu_ms},
+      {"raster_wall_ms", result.raster_wall_ms},
+      {"embree_build_ms", result.embree_build_ms},
+      {"exact_capture_ms", result.exact_ms},
+      {"vulkan_device", context.device_name()},
+      {"git_revision", git_revision()},
+  };
+  result.metrics_json = out / "metrics.json";
+  write_text_atomically(result.metrics_json, metrics.dump(2) + "\n");
+  return result;
+}
+
+std::string summarize(const RenderResult& r) {
+  const ImpostorAgreement& a = r.agreement;
+  return fmt::format(
+      "{} triangles, {}x{} texels: raster covers {}, Embree covers {}\n"
+      "coverage agreement {:.3f}%; same triangle on {:.2f}% of texels covered by both\n"
+      "relative depth error, same triangle: median {:.2e}, max {:.2e}; all: median {:.2e}, p99 {:.2e}\n"
+      "raster capture {:.2f} ms GPU ({:.1f} ms with upload and readback); Embree BVH {:.1f} ms, exact capture {:.1f} ms",
+      r.triangles, r.width, r.height, a.covered, a.reference_covered,
+      100.0 * a.coverage_agreement, a.both_covered ? 100.0 * double(a.same_triangle) / double(a.both_covered) : 100.0,
+      a.same_triangle_median, a.same_triangle_max, a.both_median, a.both_p99, r.raster_gpu_ms, r.raster_wall_ms,
+      r.embree_build_ms, r.exact_ms);
+}
+
+}  // namespace occam

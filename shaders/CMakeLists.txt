@@ -1,0 +1,21 @@
+# Every camera under shaders/cameras gets one SPIR-V per camera-dependent kernel: adding
+# cameras/<name>.glsl is all this file needs.
+file(GLOB camera_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cameras/*.glsl)
+set(OCCAM_CAMERA_SHADERS "")
+foreach(path ${camera_sources})
+  get_filename_component(camera ${path} NAME_WE)
+  list(APPEND OCCAM_CAMERA_SHADERS ${camera})
+endforeach()
+set(OCCAM_CAMERA_SHADERS ${OCCAM_CAMERA_SHADERS} PARENT_SCOPE)
+
+set(camera_kernels capture.vert ../tests/shaders/camera_contract.comp)
+foreach(camera ${OCCAM_CAMERA_SHADERS})
+  foreach(kernel ${camera_kernels})
+    get_filename_component(kernel_name ${kernel} NAME)
+    occam_add_shader(${kernel} NAME ${kernel_name} CAMERA ${camera})
+  endforeach()
+endforeach()
+occam_add_shader(capture.frag NAME capture.frag)
+
+get_property(spirv_outputs GLOBAL PROPERTY OCCAM_SPIRV_OUTPUTS)
+add_custom_target(occam_shaders ALL DEPENDS ${spirv_outputs})

@@ -1,0 +1,51 @@
+// Orthographic camera: GPU twin of cameras/orthographic/orthographic.cpp.
+#ifndef OCCAM_CAMERA_GLSL
+#define OCCAM_CAMERA_GLSL
+
+layout(std140, set = 0, binding = 0) uniform CameraBlock {
+  vec4 eye_near;   // xyz point on the image plane at the image centre, w near
+  vec4 right_far;  // xyz right axis, w far
+  vec4 down;       // xyz image-down axis
+  vec4 forward;    // xyz viewing direction
+  vec4 scale;      // pixels per world unit, width, height
+} cam;
+
+vec3 cam_to_view(vec3 p) {
+  vec3 d = p - cam.eye_near.xyz;
+  return vec3(dot(d, cam.right_far.xyz), dot(d, cam.down.xyz), dot(d, cam.forward.xyz));
+}
+
+bool cam_in_depth_range(float z) { return z >= cam.eye_near.w && z <= cam.right_far.w; }
+
+float cam_depth(vec3 p) { return cam_to_view(p).z; }
+
+bool cam_project(vec3 p, out vec2 pixel, out float depth) {
+  vec3 v = cam_to_view(p);
+  depth = v.z;
+  pixel = v.xy * cam.scale.x + 0.5 * cam.scale.yz;
+  return cam_in_depth_range(v.z);
+}
+
+bool cam_unproject(vec2 pixel, float depth, out vec3 p) {
+  vec2 xy = (pixel - 0.5 * cam.scale.yz) / cam.scale.x;
+  p = cam.eye_near.xyz + xy.x * cam.right_far.xyz + xy.y * cam.down.xyz + depth * cam.forward.xyz;
+  return cam_in_depth_range(depth);
+}
+
+bool cam_ray_speed(vec3 p, vec3 dir, out float speed) {
+  float len = length(dir);
+  speed = 0.0;
+  if (!cam_in_depth_range(cam_to_view(p).z) || !(len > 0.0)) return false;
+  vec2 d = vec2(dot(dir, cam.right_far.xyz), dot(dir, cam.down.xyz)) / len;
+  speed = cam.scale.x * length(d);
+  return true;
+}
+
+vec4 cam_clip_position(vec3 p) {
+  vec3 v = cam_to_view(p);
+  vec2 ndc = 2.0 * v.xy * cam.scale.x / cam.scale.yz;
+  float n = cam.eye_near.w, f = cam.right_far.w;
+  return vec4(ndc, (f - v.z) / (f - n), 1.0);  // reverse-Z like the pinhole: 1 at near
+}
+
+#endif

@@ -1,0 +1,25 @@
+#version 450
+// Raster capture, fragment stage: writes one impostor texel. Camera-independent: the depth comes
+// interpolated from the vertex stage, the rest from per-triangle buffers.
+#extension GL_GOOGLE_include_directive : require
+#include "common/shading.glsl"
+
+layout(std430, set = 0, binding = 1) readonly buffer FaceNormals { vec4 face_normals[]; };
+layout(std430, set = 0, binding = 2) readonly buffer FaceObjects { uint face_objects[]; };
+layout(std430, set = 0, binding = 3) readonly buffer ObjectAlbedo { vec4 object_albedo[]; };
+
+layout(location = 0) in float v_depth;
+layout(location = 0) out float out_depth;
+layout(location = 1) out vec4 out_colour;
+layout(location = 2) out vec4 out_normal;
+layout(location = 3) out uvec2 out_id;  // object + 1 (0 = empty), triangle within the scene
+
+void main() {
+  uint triangle = uint(gl_PrimitiveID);
+  vec3 n = face_normals[triangle].xyz;
+  uint object = face_objects[triangle];
+  out_depth = v_depth;
+  out_colour = vec4(shade(object_albedo[object].rgb, n), 1.0);
+  out_normal = vec4(n, 0.0);
+  out_id = uvec2(object + 1u, triangle);
+}
