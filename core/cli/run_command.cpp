@@ -29,8 +29,9 @@ void reject_unknown_keys(const toml::table& table, const std::vector<std::string
                          const std::string& section) {
   for (const auto& [key, node] : table) {
     const std::string k(key.str());
+    const toml::source_region& r = key.source();
     if (std::find(allowed.begin(), allowed.end(), k) == allowed.end())
-      throw Error(location_of(node, file), fmt::format("unknown key '{}' in [{}]{}; expected one of: {}", k, section,
+      throw Error(SourceLocation{file, int(r.begin.line), int(r.begin.column)}, fmt::format("unknown key '{}' in [{}]{}; expected one of: {}", k, section,
                                                        did_you_mean(k, allowed), join(allowed, ", ")));
   }
 }
@@ -92,6 +93,8 @@ Descriptor read_descriptor(const std::string& file) {
       find_camera(name, location_of(node, file));
       if (!node.is_table()) throw Error(location_of(node, file), fmt::format("[camera.{}] must be a table", name));
       d.camera_params[name] = params_from_toml(*node.as_table(), file);
+      // Check types, ranges and names now, before any work starts.
+      resolve(find_camera(name).parameters(), d.camera_params[name], "camera '" + name + "'");
     }
   return d;
 }

@@ -32,6 +32,8 @@ EmbreeTracer::EmbreeTracer(const Scene& scene, int threads) : impl_(std::make_un
   rtcSetDeviceErrorFunction(impl_->device, report_embree_error, nullptr);
   impl_->scene = rtcNewScene(impl_->device);
   rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_MEDIUM);
+  // Ground truth must not lose hits to fast-math shortcuts near edges.
+  rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST);
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const TriangleMesh& mesh = scene.objects[i].mesh;
     RTCGeometry geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);

@@ -84,7 +84,8 @@ ParamSet params_from_toml(const toml::table& table, const std::string& file) {
   ParamSet set(location_of(table, file));
   for (const auto& [key, node] : table) {
     const std::string k(key.str());
-    set.set(k, value_from_toml(node, file, k), location_of(node, file));
+    const toml::source_region& r = key.source();  // the key's place, not its value's
+    set.set(k, value_from_toml(node, file, k), SourceLocation{file, int(r.begin.line), int(r.begin.column)});
   }
   return set;
 }

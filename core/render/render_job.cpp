@@ -27,6 +27,7 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 RenderResult run_render_job(const vk::Context& context, const RenderJob& job) {
+  find_camera(job.camera, job.camera_where);  // an unknown name fails before any work
   Scene scene;
   scene.objects.push_back({job.mesh, load_mesh(job.mesh), glm::vec3(0.8f, 0.75f, 0.6f)});
 

@@ -1,0 +1,326 @@
+// The camera contract, run on every registered camera: a camera added to the registry is covered
+// here with no edit. CPU double is the reference; CPU float and the GLSL twin on Vulkan are held to
+// it with stated bounds.
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "cameras/registry.h"
+#include "support/gpu.h"
+#include "vk/buffer.h"
+#include "vk/compute_kernel.h"
+#include "vk/shader_library.h"
+
+namespace occam {
+namespace {
+
+// Bounds the suite asserts (the note on the camera-contract issue quotes them).
+constexpr double kDoubleRoundTrip = 1e-9;   // relative: pixel error / image size, depth error / depth
+constexpr double kFloatRoundTripPx = 5e-3;  // pixels, over depths near..far = 0.5..1000
+constexpr double kFloatRoundTripDepth = 2e-6;
+constexpr double kGpuPx = 5e-3;             // GLSL float against C++ double
+constexpr double kGpuDepth = 2e-6;
+
+// The camera's defaults plus the overrides its table declares.
+ParamSet test_params(const CameraEntry& e, double near_depth = 0.5, double far_depth = 1000.0) {
+  ParamSet p(SourceLocation{"camera_contract_test"});
+  auto put = [&](const char* key, ParamValue v) {
+    if (e.parameters().find(key)) p.set(key, std::move(v));
+  };
+  put("position", glm::dvec3(0.3, -0.2, 5.0));
+  put("look_at", glm::dvec3(0.0, 0.1, 0.0));
+  put("width", int64_t(320));
+  put("height", int64_t(240));
+  put("near", near_depth);
+  put("far", far_depth);
+  return p;
+}
+
+struct Sample {
+  glm::dvec2 pixel;
+  double depth;
+};
+
+std::vector<Sample> samples(const Camera<double>& cam, size_t n, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double lo = std::max(cam.near_depth(), 1e-6), hi = cam.far_depth();
+  std::vector<Sample> out(n);
+  for (Sample& s : out) {
+    s.pixel = {u(rng) * cam.width(), u(rng) * cam.height()};
+    s.depth = lo * std::pow(hi / lo, u(rng));  // log-uniform: every decade gets samples
+  }
+  return out;
+}
+
+class CameraContract : public ::testing::TestWithParam<CameraEntry> {
+protected:
+  void SetUp() override {
+    cam_d = make_camera<double>(GetParam().name, test_params(GetParam()));
+    cam_f = make_camera<float>(GetParam().name, test_params(GetParam()));
+  }
+  std::unique_ptr<Camera<double>> cam_d;
+  std::unique_ptr<Camera<float>> cam_f;
+};
+
+TEST_P(CameraContract, ProjectUnprojectRoundTripInDouble) {
+  double worst_px = 0, worst_depth = 0;
+  for (const Sample& s : samples(*cam_d, 4000, 1)) {
+    const auto x = cam_d->unproject(s.pixel, s.depth);
+    if (!x) continue;  // a hole is a domain edge, not a failure
+    const auto back = cam_d->project(*x);
+    ASSERT_TRUE(back) << "unprojected point left the domain at depth " << s.depth;
+    worst_px = std::max(worst_px, glm::length(back->pixel - s.pixel) / std::max(cam_d->width(), cam_d->height()));
+    worst_depth = std::max(worst_depth, std::abs(back->depth - s.depth) / s.depth);
+  }
+  EXPECT_LT(worst_px, kDoubleRoundTrip);
+  EXPECT_LT(worst_depth, kDoubleRoundTrip);
+}
+
+TEST_P(CameraContract, ProjectUnprojectRoundTripInFloat) {
+  double worst_px = 0, worst_depth = 0;
+  for (const Sample& s : samples(*cam_d, 4000, 2)) {
+    const auto x = cam_f->unproject(glm::vec2(s.pixel), float(s.depth));
+    if (!x) continue;
+    const auto back = cam_f->project(*x);
+    if (!back) continue;  // float rounding may step just outside [near, far]
+    worst_px = std::max(worst_px, double(glm::length(glm::dvec2(back->pixel) - glm::dvec2(glm::vec2(s.pixel)))));
+    worst_depth = std::max(worst_depth, std::abs(double(back->depth) - double(float(s.depth))) / s.depth);
+  }
+  EXPECT_LT(worst_px, kFloatRoundTripPx);
+  EXPECT_LT(worst_depth, kFloatRoundTripDepth);
+}
+
+TEST_P(CameraContract, FloatAgreesWithDouble) {
+  double worst_px = 0, worst_depth = 0;
+  for (const Sample& s : samples(*cam_d, 4000, 3)) {
+    const auto x = cam_d->unproject(s.pixel, s.depth);
+    if (!x) continue;
+    const auto d = cam_d->project(*x);
+    const auto f = cam_f->project(glm::vec3(*x));
+    if (!d || !f) continue;
+    worst_px = std::max(worst_px, glm::length(glm::dvec2(f->pixel) - d->pixel));
+    worst_depth = std::max(worst_depth, std::abs(double(f->depth) - d->depth) / d->depth);
+  }
+  EXPECT_LT(worst_px, kFloatRoundTripPx);
+  EXPECT_LT(worst_depth, kFloatRoundTripDepth);
+}
+
+TEST_P(CameraContract, DepthIsMonotoneAlongEachRay) {
+  for (const Sample& s : samples(*cam_d, 200, 4)) {
+    double previous = -1.0;
+    for (int k = 0; k <= 100; ++k) {
+      // Strictly inside [near, far]: at the ends rounding may step out of the domain.
+      const double t = 0.001 + 0.998 * k / 100.0;
+      const double depth = cam_d->near_depth() * std::pow(cam_d->far_depth() / cam_d->near_depth(), t);
+      const auto x = cam_d->unproject(s.pixel, depth);
+      if (!x) continue;
+      const auto p = cam_d->project(*x);
+      ASSERT_TRUE(p);
+      ASSERT_GT(p->depth, previous) << "depth not increasing at step " << k;
+      EXPECT_LT(glm::length(p->pixel - s.pixel), 1e-6) << "the ray left its pixel";
+      previous = p->depth;
+    }
+  }
+}
+
+TEST_P(CameraContract, StraightPiecesMatchTheCurve) {
+  for (const Sample& s : samples(*cam_d, 500, 5)) {
+    const PixelRay<double> ray = cam_d->ray(s.pixel);
+    ASSERT_GE(ray.segment_count, 0);
+    ASSERT_LE(ray.segment_count, PixelRay<double>::kMaxSegments);
+    if (cam_d->caps().linear_rays) {
+      ASSERT_EQ(ray.segment_count, 1);
+    }
+    for (int k = 0; k < ray.segment_count; ++k) {
+      const RaySegment<double>& seg = ray.segments[k];
+      ASSERT_LE(seg.depth_begin, seg.depth_end);
+      for (double t : {0.0, 0.37, 1.0}) {
+        const double depth = seg.depth_begin + t * (seg.depth_end - seg.depth_begin);
+        const auto x = cam_d->unproject(s.pixel, depth);
+        ASSERT_TRUE(x);
+        EXPECT_LT(glm::length(seg.at(depth) - *x), 1e-9 * std::max(1.0, glm::length(*x)));
+      }
+      if (k > 0) {
+        EXPECT_LT(glm::length(seg.at(seg.depth_begin) - ray.segments[k - 1].at(seg.depth_begin)), 1e-9);
+      }
+    }
+  }
+}
+
+TEST_P(CameraContract, RaySpeedMatchesFiniteDifferences) {
+  std::mt19937 rng(6);
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (const Sample& s : samples(*cam_d, 500, 6)) {
+    if (s.depth > 100.0) continue;  // keep the step well inside the domain
+    const auto x = cam_d->unproject(s.pixel, s.depth);
+    if (!x) continue;
+    const glm::dvec3 dir = glm::normalize(glm::dvec3(n(rng), n(rng), n(rng)));
+    const auto speed = cam_d->ray_speed(*x, dir);
+    ASSERT_TRUE(speed);
+    const double h = 1e-6 * s.depth;
+    const auto a = cam_d->project(*x - h * dir), b = cam_d->project(*x + h * dir);
+    if (!a || !b) continue;
+    const double numeric = glm::length(b->pixel - a->pixel) / (2 * h);
+    EXPECT_NEAR(*speed, numeric, 1e-5 * std::max(1.0, numeric));
+  }
+}
+
+TEST_P(CameraContract, DomainEdgesGiveEmptyResultsNeverNaN) {
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  const glm::dvec2 centre(0.5 * cam_d->width(), 0.5 * cam_d->height());
+  const glm::dvec3 x0 = *cam_d->unproject(centre, cam_d->near_depth());
+  const glm::dvec3 x1 = *cam_d->unproject(centre, cam_d->near_depth() + 1.0);
+  const glm::dvec3 toward = x1 - x0;  // one unit of depth along the centre ray
+  // Behind the eye, at the eye plane (w = 0), and a hair in front of near (w -> 0).
+  EXPECT_FALSE(cam_d->project(x0 - 10.0 * toward));
+  EXPECT_FALSE(cam_d->project(x0 - cam_d->near_depth() * toward));
+  EXPECT_FALSE(cam_d->project(x0 - 1e-9 * toward));
+  // 1e-6 from the eye plane and 1e6 beyond the far plane.
+  EXPECT_FALSE(cam_d->project(x0 - (cam_d->near_depth() - 1e-6) * toward));
+  EXPECT_FALSE(cam_d->project(x0 + 1e6 * toward));
+  EXPECT_FALSE(cam_d->unproject(centre, cam_d->far_depth() * 2));
+  EXPECT_FALSE(cam_d->unproject(centre, -1.0));
+  // Non-finite input.
+  EXPECT_FALSE(cam_d->project({nan, 0, 0}));
+  EXPECT_FALSE(cam_d->project({inf, 0, 0}));
+  EXPECT_FALSE(cam_d->unproject({nan, 1}, 2.0));
+  EXPECT_FALSE(cam_d->unproject(centre, nan));
+  EXPECT_EQ(cam_d->ray({nan, 1}).segment_count, 0);
+  EXPECT_FALSE(cam_d->ray_speed(x1, {0, 0, 0}));
+  EXPECT_FALSE(cam_d->ray_speed(x1, {nan, 0, 0}));
+  EXPECT_FALSE(cam_f->project(glm::vec3(1e38f, 1e38f, -1e38f)));
+  // Grazing: along the pixel's own ray (the image barely moves), and 1e-6 rad off it.
+  for (double angle : {0.0, 1e-6, 1e-3}) {
+    const glm::dvec3 side = glm::normalize(glm::cross(toward, glm::dvec3(0.3, 1, 0.1)));
+    const glm::dvec3 dir = glm::normalize(toward) * std::cos(angle) + side * std::sin(angle);
+    const auto speed = cam_d->ray_speed(x1, dir);
+    ASSERT_TRUE(speed) << angle;
+    EXPECT_TRUE(std::isfinite(*speed));
+    EXPECT_GE(*speed, 0.0);
+    const auto speed_f = cam_f->ray_speed(glm::vec3(x1), glm::vec3(dir));
+    ASSERT_TRUE(speed_f);
+    EXPECT_TRUE(std::isfinite(*speed_f));
+  }
+}
+
+TEST_P(CameraContract, HugeDepthRangeStaysFiniteAndAccurate) {
+  // Depths from 1e-4 to 1e6 in one camera, in double and float.
+  const auto wide_d = make_camera<double>(GetParam().name, test_params(GetParam(), 1e-4, 1e6));
+  const auto wide_f = make_camera<float>(GetParam().name, test_params(GetParam(), 1e-4, 1e6));
+  for (double depth : {1e-4 * (1 + 1e-6), 1e-3, 1.0, 1e3, 1e6 * (1 - 1e-6)}) {
+    for (const glm::dvec2 px : {glm::dvec2(0.5, 0.5), glm::dvec2(160, 120), glm::dvec2(319.5, 239.5)}) {
+      const auto x = wide_d->unproject(px, depth);
+      ASSERT_TRUE(x) << depth;
+      const auto p = wide_d->project(*x);
+      ASSERT_TRUE(p) << depth;
+      EXPECT_LT(std::abs(p->depth - depth) / depth, kDoubleRoundTrip);
+      EXPECT_LT(glm::length(p->pixel - px), kDoubleRoundTrip * 320);
+      const auto xf = wide_f->unproject(glm::vec2(px), float(depth));
+      ASSERT_TRUE(xf) << depth;
+      ASSERT_TRUE(is_finite(*xf));
+      const auto pf = wide_f->project(*xf);
+      if (!pf) continue;  // float may round just past near or far
+      ASSERT_TRUE(is_finite(pf->pixel));
+      // float32 world coordinates carry about 1e-7 of the scene's scale (the eye sits 5 units
+      // out), so near the eye the error is absolute, far away relative.
+      EXPECT_LT(std::abs(double(pf->depth) - depth), 1e-6 * std::max(depth, 5.0)) << depth;
+    }
+  }
+}
+
+TEST_P(CameraContract, Std140BlockIsWholeVec4s) {
+  const auto block = cam_f->pack_std140();
+  EXPECT_GT(block.size(), 0u);
+  EXPECT_EQ(block.size() % 16, 0u);
+}
+
+// The GLSL twin: camera_contract.comp.<camera> runs cam_project, cam_unproject and cam_ray_speed
+// over the same cases on Vulkan.
+class CameraContractGpu : public testing::GpuTest, public ::testing::WithParamInterface<CameraEntry> {};
+
+TEST_P(CameraContractGpu, ShaderAgreesWithCppDouble) {
+  const CameraEntry& entry = GetParam();
+  const std::string kernel_name = "camera_contract.comp." + std::string(entry.name);
+  ASSERT_TRUE(vk::spirv_exists(kernel_name)) << "add shaders/cameras/" << entry.name << ".glsl";
+  const auto cam_d = make_camera<double>(entry.name, test_params(entry));
+  const auto cam_f = make_camera<float>(entry.name, test_params(entry));
+
+  struct Case {
+    glm::vec4 world, pixel_depth, direction;
+  };
+  struct Answer {
+    glm::vec4 projected, unprojected, speed;
+  };
+  std::vector<Case> cases;
+  std::mt19937 rng(7);
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (const Sample& s : samples(*cam_d, 2048, 7)) {
+    const auto x = cam_d->unproject(s.pixel, s.depth);
+    if (!x) continue;
+    const glm::dvec3 dir(n(rng), n(rng), n(rng));
+    cases.push_back({glm::vec4(glm::vec3(*x), 0), glm::vec4(float(s.pixel.x), float(s.pixel.y), float(s.depth), 0),
+                     glm::vec4(glm::vec3(dir), 0)});
+  }
+  // Domain edges: behind the camera and past far must come back empty on the GPU too.
+  const glm::dvec3 x0 = *cam_d->unproject({160, 120}, cam_d->near_depth());
+  const glm::dvec3 ahead = *cam_d->unproject({160, 120}, cam_d->near_depth() + 1) - x0;
+  cases.push_back({glm::vec4(glm::vec3(x0 - 3.0 * ahead), 0), glm::vec4(160, 120, -1, 0), glm::vec4(1, 0, 0, 0)});
+  cases.push_back({glm::vec4(glm::vec3(x0 + 5000.0 * ahead), 0), glm::vec4(160, 120, 5000, 0), glm::vec4(1, 0, 0, 0)});
+
+  const auto block = cam_f->pack_std140();
+  vk::Buffer uniform = vk::Buffer::uniform(context(), block.size());
+  uniform.write(block.data(), block.size());
+  vk::Buffer in = vk::Buffer::storage_from(context(), std::span<const Case>(cases));
+  vk::Buffer out = vk::Buffer::storage(context(), cases.size() * sizeof(Answer));
+  vk::ComputeKernel kernel(context(), kernel_name,
+                           {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                            VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+                           sizeof(uint32_t));
+  const uint32_t count = uint32_t(cases.size());
+  const std::array<const vk::Buffer*, 3> buffers = {&uniform, &in, &out};
+  context().submit_and_wait([&](VkCommandBuffer cmd) { kernel.record(cmd, buffers, (count + 63) / 64, 1, 1, &count); });
+  const auto answers = out.as<Answer>();
+
+  double worst_px = 0, worst_depth = 0, worst_point = 0, worst_speed = 0;
+  size_t domain_disagreements = 0;
+  for (size_t i = 0; i < cases.size(); ++i) {
+    const Case& c = cases[i];
+    const Answer& a = answers[i];
+    const auto p = cam_d->project(glm::dvec3(glm::vec3(c.world)));
+    if (bool(p) != (a.projected.w == 1.0f)) {
+      ++domain_disagreements;
+      continue;
+    }
+    if (p) {
+      worst_px = std::max(worst_px, glm::length(glm::dvec2(a.projected) - p->pixel));
+      worst_depth = std::max(worst_depth, std::abs(a.projected.z - p->depth) / p->depth);
+    }
+    const auto x = cam_d->unproject(glm::dvec2(c.pixel_depth), c.pixel_depth.z);
+    domain_disagreements += bool(x) != (a.unprojected.w == 1.0f);
+    if (x && a.unprojected.w == 1.0f)
+      worst_point = std::max(worst_point, glm::length(glm::dvec3(a.unprojected) - *x) / std::max(1.0, glm::length(*x)));
+    const auto speed = cam_d->ray_speed(glm::dvec3(glm::vec3(c.world)), glm::dvec3(glm::vec3(c.direction)));
+    domain_disagreements += bool(speed) != (a.speed.w == 1.0f);
+    if (speed && a.speed.w == 1.0f) worst_speed = std::max(worst_speed, std::abs(a.speed.x - *speed) / std::max(1.0, *speed));
+  }
+  // The last two cases sit well outside the domain, so domain answers must agree exactly; the
+  // random cases sit inside it.
+  EXPECT_EQ(domain_disagreements, 0u);
+  EXPECT_EQ(answers[cases.size() - 1].projected.w, 0.0f);
+  EXPECT_EQ(answers[cases.size() - 2].projected.w, 0.0f);
+  EXPECT_LT(worst_px, kGpuPx);
+  EXPECT_LT(worst_depth, kGpuDepth);
+  EXPECT_LT(worst_point, kGpuDepth);
+  EXPECT_LT(worst_speed, 1e-4);
+  RecordProperty("worst_px", std::to_string(worst_px));
+}
+
+std::string camera_name(const ::testing::TestParamInfo<CameraEntry>& info) { return std::string(info.param.name); }
+
+INSTANTIATE_TEST_SUITE_P(Registry, CameraContract, ::testing::ValuesIn(camera_registry()), camera_name);
+INSTANTIATE_TEST_SUITE_P(Registry, CameraContractGpu, ::testing::ValuesIn(camera_registry()), camera_name);
+
+}  // namespace
+}  // namespace occam

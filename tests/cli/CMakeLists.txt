@@ -1,0 +1,42 @@
+# Command-line behaviour: bad flags, meshes and descriptors give located messages and a non-zero
+# exit, and leave earlier results alone.
+set(occam_bin $<TARGET_FILE:occam>)
+set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch)
+
+function(occam_cli_test name expect_failure pattern)
+  add_test(NAME cli.${name}
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${occam_bin};${ARGN}" -DEXPECT_FAILURE=${expect_failure}
+                   "-DPATTERN=${pattern}" -DUNTOUCHED=${scratch}/${name}/results/bad/metrics.json
+                   -DUNTOUCHED_DIR=${scratch}/${name}/results/bad -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
+  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 120)
+endfunction()
+
+occam_cli_test(bad_flag ON "--bogus" render --bogus)
+occam_cli_test(no_subcommand ON "subcommand" )
+occam_cli_test(missing_mesh ON "/no/such/mesh.ply: mesh file not found" render --mesh /no/such/mesh.ply
+               --out ${scratch}/missing_mesh/results/bad)
+occam_cli_test(garbage_mesh ON "garbage.ply: cannot read mesh" render
+               --mesh ${CMAKE_SOURCE_DIR}/tests/data/garbage.ply --out ${scratch}/garbage_mesh/results/bad)
+occam_cli_test(unknown_camera ON "--camera: unknown camera 'fisheye'.*expected one of: pinhole, orthographic"
+               render --camera fisheye --out ${scratch}/unknown_camera/results/bad)
+occam_cli_test(set_out_of_range ON "--set fov_y_deg: key 'fov_y_deg' of camera 'pinhole': expected a number in \\(0, 180\\), got 500"
+               render --set fov_y_deg=500 --out ${scratch}/set_out_of_range/results/bad)
+occam_cli_test(set_wrong_type ON "--set width: key 'width'.*expected an integer in \\[1, 16384\\], got \"wide\""
+               render --set width=wide --out ${scratch}/set_wrong_type/results/bad)
+occam_cli_test(set_unknown_key ON "--set fov_y_dg: unknown key 'fov_y_dg'.*did you mean 'fov_y_deg'"
+               render --set fov_y_dg=30 --out ${scratch}/set_unknown_key/results/bad)
+occam_cli_test(resolution_range ON "--resolution" render --resolution 0)
+occam_cli_test(cameras_list OFF "pinhole: .*fov_y_deg.*orthographic: .*view_height" cameras)
+occam_cli_test(cameras_describe OFF "orthographic: parallel projection" cameras describe orthographic)
+occam_cli_test(cameras_describe_unknown ON "unknown camera 'spocc'" cameras describe spocc)
+occam_cli_test(render_wuson OFF "coverage agreement 99\\.[0-9]+%" render --out ${scratch}/render_wuson/out)
+
+# Malformed descriptors: the first line of each names the message expected, as `# expect: <regex>`.
+file(GLOB bad_descriptors CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/descriptors/*.toml)
+foreach(descriptor ${bad_descriptors})
+  get_filename_component(stem ${descriptor} NAME_WE)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${descriptor})
+  file(STRINGS ${descriptor} first_line LIMIT_COUNT 1)
+  string(REGEX REPLACE "^# expect: " "" pattern "${first_line}")
+  occam_cli_test(descriptor_${stem} ON "${pattern}" run ${descriptor} --results ${scratch}/descriptor_${stem}/results)
+endforeach()

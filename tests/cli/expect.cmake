@@ -1,0 +1,27 @@
+# Runs one occam command and checks its exit status and output.
+#   cmake -DCOMMAND="a;b;c" -DEXPECT_FAILURE=ON|OFF -DPATTERN=<regex> [-DUNTOUCHED=<file>] -P expect.cmake
+# With UNTOUCHED, the file must exist before and be byte-identical after: bad input never
+# overwrites earlier results.
+if(UNTOUCHED)
+  file(MAKE_DIRECTORY ${UNTOUCHED_DIR})
+  file(WRITE ${UNTOUCHED} "earlier result\n")
+  file(SHA256 ${UNTOUCHED} before)
+endif()
+execute_process(COMMAND ${COMMAND} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+set(all "${out}${err}")
+if(EXPECT_FAILURE AND status EQUAL 0)
+  message(FATAL_ERROR "expected a non-zero exit, got 0:\n${all}")
+endif()
+if(NOT EXPECT_FAILURE AND NOT status EQUAL 0)
+  message(FATAL_ERROR "expected success, got exit ${status}:\n${all}")
+endif()
+if(NOT all MATCHES "${PATTERN}")
+  message(FATAL_ERROR "output does not match '${PATTERN}':\n${all}")
+endif()
+if(UNTOUCHED)
+  file(SHA256 ${UNTOUCHED} after)
+  if(NOT before STREQUAL after)
+    message(FATAL_ERROR "${UNTOUCHED} was modified")
+  endif()
+endif()
+message(STATUS "ok (exit ${status}): ${all}")

@@ -1,0 +1,84 @@
+// Bad camera parameters get errors that name where the value came from, the key, and what was
+// expected.
+#include <gtest/gtest.h>
+
+#include "cameras/registry.h"
+#include "params/value_parse.h"
+
+namespace occam {
+namespace {
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+ParamSet one(const std::string& key, ParamValue v) {
+  ParamSet p(SourceLocation{"exp.toml", 3});
+  p.set(key, std::move(v), SourceLocation{"exp.toml", 7, 1});
+  return p;
+}
+
+TEST(CameraParams, UnknownCameraListsTheKnownOnes) {
+  const std::string e = error_of([] { make_camera<double>("pinhol", {}, SourceLocation{"exp.toml", 12}); });
+  EXPECT_NE(e.find("exp.toml:12"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown camera 'pinhol'"), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean 'pinhole'"), std::string::npos) << e;
+  EXPECT_NE(e.find("orthographic"), std::string::npos) << e;
+}
+
+TEST(CameraParams, WrongTypeNamesKeyAndExpectation) {
+  const std::string e = error_of([] { make_camera<double>("pinhole", one("fov_y_deg", std::string("wide"))); });
+  EXPECT_NE(e.find("exp.toml:7:1"), std::string::npos) << e;
+  EXPECT_NE(e.find("'fov_y_deg'"), std::string::npos) << e;
+  EXPECT_NE(e.find("expected a number in (0, 180)"), std::string::npos) << e;
+}
+
+TEST(CameraParams, OutOfRangeNamesKeyAndRange) {
+  const std::string e = error_of([] { make_camera<float>("pinhole", one("width", int64_t(0))); });
+  EXPECT_NE(e.find("exp.toml:7"), std::string::npos) << e;
+  EXPECT_NE(e.find("'width'"), std::string::npos) << e;
+  EXPECT_NE(e.find("an integer in [1, 16384]"), std::string::npos) << e;
+}
+
+TEST(CameraParams, NaNIsOutOfRange) {
+  const std::string e = error_of([] { make_camera<double>("pinhole", one("near", std::nan(""))); });
+  EXPECT_NE(e.find("'near'"), std::string::npos) << e;
+}
+
+TEST(CameraParams, UnknownKeySuggestsTheNearestName) {
+  const std::string e = error_of([] { make_camera<double>("pinhole", one("fov_deg", 30.0)); });
+  EXPECT_NE(e.find("unknown key 'fov_deg'"), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean 'fov_y_deg'"), std::string::npos) << e;
+}
+
+TEST(CameraParams, InconsistentValuesAreLocatedAtTheKey) {
+  ParamSet p(SourceLocation{"exp.toml", 3});
+  p.set("near", 10.0, SourceLocation{"exp.toml", 8});
+  p.set("far", 1.0, SourceLocation{"exp.toml", 9});
+  const std::string e = error_of([&] { make_camera<double>("pinhole", p); });
+  EXPECT_NE(e.find("exp.toml:9"), std::string::npos) << e;
+  EXPECT_NE(e.find("greater than near"), std::string::npos) << e;
+  const std::string up = error_of([] { make_camera<double>("pinhole", one("up", glm::dvec3(0, 0, -1))); });
+  EXPECT_NE(up.find("'up'"), std::string::npos) << up;
+}
+
+TEST(CameraParams, IntegersAreAcceptedWhereNumbersAreExpected) {
+  EXPECT_NO_THROW(make_camera<double>("pinhole", one("fov_y_deg", int64_t(60))));
+}
+
+TEST(ValueText, ParsesCommandLineValues) {
+  EXPECT_EQ(std::get<int64_t>(parse_value_text("512")), 512);
+  EXPECT_EQ(std::get<double>(parse_value_text("0.5")), 0.5);
+  EXPECT_EQ(std::get<bool>(parse_value_text("true")), true);
+  EXPECT_EQ(std::get<glm::dvec3>(parse_value_text("[1, 2.5, -3]")), glm::dvec3(1, 2.5, -3));
+  EXPECT_EQ(std::get<std::string>(parse_value_text("bump")), "bump");
+  EXPECT_THROW(parse_assignment("novalue", "--set"), Error);
+}
+
+}  // namespace
+}  // namespace occam
