@@ -1,4 +1,6 @@
 // occam: depth impostors captured by pinhole and non-pinhole cameras.
+#include <cstdio>
+
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -26,9 +28,11 @@ int main(int argc, char** argv) {
     for (auto& [sub, run] : commands)
       if (sub->parsed()) return run();
   } catch (const occam::Error& e) {
+    std::fflush(stdout);  // keep what was said before the error ahead of it
     fmt::print(stderr, "occam: error: {}\n", e.what());
     return 2;
   } catch (const std::exception& e) {
+    std::fflush(stdout);
     fmt::print(stderr, "occam: internal error: {}\n", e.what());
     return 3;
   }

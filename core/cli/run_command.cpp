@@ -132,6 +132,10 @@ std::function<int()> add_run_command(CLI::App& app) {
                             100 * a.coverage_agreement, a.both_covered ? 100.0 * a.same_triangle / a.both_covered : 100.0,
                             a.both_median, a.both_p99, r.raster_gpu_ms, r.exact_ms);
     }
+    report += "\n| camera | raster capture | exact capture | depth error (log10, 1e-7..1e-2) |\n|---|---|---|---|\n";
+    for (const auto& [camera, where] : d.cameras)
+      report += fmt::format("| {0} | ![]({0}/raster.colour.png) | ![]({0}/exact.colour.png) | ![]({0}/depth_error.png) |\n",
+                            camera);
     report += "\nImages: `<camera>/raster.colour.png`, `<camera>/exact.colour.png`, `<camera>/depth_error.png`; "
               "numbers: `<camera>/metrics.json`; all channels: `<camera>/*.exr`.\n";
     write_text_atomically(root / "report.md", report);

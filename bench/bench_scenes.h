@@ -1,0 +1,62 @@
+#pragma once
+// Scenes and ray sets shared by the benchmarks, built once per size and cached.
+#include <map>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "cameras/registry.h"
+#include "groundtruth/embree_tracer.h"
+#include "render/placement.h"
+#include "scene/procedural.h"
+
+namespace occam::bench {
+
+// A bumpy sphere of at least `triangles` triangles with its Embree BVH.
+struct BenchScene {
+  Scene scene;
+  std::unique_ptr<EmbreeTracer> tracer;
+};
+
+inline const BenchScene& bench_scene(size_t triangles) {
+  static std::map<size_t, std::unique_ptr<BenchScene>> cache;
+  auto& slot = cache[triangles];
+  if (!slot) {
+    slot = std::make_unique<BenchScene>();
+    slot->scene.objects.push_back({"bumpy_sphere", make_bumpy_sphere(triangles, 1.0, 0.1)});
+    slot->tracer = std::make_unique<EmbreeTracer>(slot->scene);
+  }
+  return *slot;
+}
+
+// Coherent: one ray per pixel of a pinhole camera framing the object.
+inline std::vector<Ray> camera_rays(const Scene& scene, int resolution) {
+  const auto camera = make_camera<double>("pinhole", place_camera("pinhole", scene.bounding_sphere(), {0.3, 0.4, 1.0},
+                                                                  resolution));
+  std::vector<Ray> rays;
+  rays.reserve(size_t(resolution) * resolution);
+  for (int y = 0; y < resolution; ++y)
+    for (int x = 0; x < resolution; ++x) {
+      const RaySegment<double> s = camera->ray({x + 0.5, y + 0.5}).segments[0];
+      rays.push_back({s.at(s.depth_begin), glm::normalize(s.per_depth)});
+    }
+  return rays;
+}
+
+// Incoherent: origins on a sphere of 3 bounding radii, each aimed at a random point of the box.
+inline std::vector<Ray> aimed_rays(const Scene& scene, size_t count, uint32_t seed = 12111) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const Bounds3 box = scene.bounds();
+  const BoundingSphere sphere = scene.bounding_sphere();
+  std::vector<Ray> rays(count);
+  for (Ray& r : rays) {
+    const double z = 2 * u(rng) - 1, phi = 6.283185307179586 * u(rng);
+    r.origin = sphere.center + 3.0 * sphere.radius *
+                                   glm::dvec3(std::sqrt(1 - z * z) * std::cos(phi), z, std::sqrt(1 - z * z) * std::sin(phi));
+    r.direction = glm::normalize(box.lo + (box.hi - box.lo) * glm::dvec3(u(rng), u(rng), u(rng)) - r.origin);
+  }
+  return rays;
+}
+
+}  // namespace occam::bench
