@@ -31,8 +31,8 @@ inline const BenchScene& bench_scene(size_t triangles) {
 
 // Coherent: one ray per pixel of a pinhole camera framing the object.
 inline std::vector<Ray> camera_rays(const Scene& scene, int resolution) {
-  const auto camera = make_camera<double>("pinhole", place_camera("pinhole", scene.bounding_sphere(), {0.3, 0.4, 1.0},
-                                                                  resolution));
+  const auto camera = make_camera<double>(
+      "pinhole", place_camera("pinhole", scene.bounding_sphere(), {0.3, 0.4, 1.0}, resolution));
   std::vector<Ray> rays;
   rays.reserve(size_t(resolution) * resolution);
   for (int y = 0; y < resolution; ++y)
@@ -53,8 +53,10 @@ inline std::vector<Ray> aimed_rays(const Scene& scene, size_t count, uint32_t se
   for (Ray& r : rays) {
     const double z = 2 * u(rng) - 1, phi = 6.283185307179586 * u(rng);
     r.origin = sphere.center + 3.0 * sphere.radius *
-                                   glm::dvec3(std::sqrt(1 - z * z) * std::cos(phi), z, std::sqrt(1 - z * z) * std::sin(phi));
-    r.direction = glm::normalize(box.lo + (box.hi - box.lo) * glm::dvec3(u(rng), u(rng), u(rng)) - r.origin);
+                                   glm::dvec3(std::sqrt(1 - z * z) * std::cos(phi), z,
+                                              std::sqrt(1 - z * z) * std::sin(phi));
+    r.direction =
+        glm::normalize(box.lo + (box.hi - box.lo) * glm::dvec3(u(rng), u(rng), u(rng)) - r.origin);
   }
   return rays;
 }

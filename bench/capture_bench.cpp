@@ -28,7 +28,8 @@ void BM_RasterCapture(benchmark::State& state, const char* camera_name) {
   }
   const BenchScene& s = bench_scene(size_t(state.range(0)));
   const int res = int(state.range(1));
-  const auto camera = make_camera<float>(camera_name, place_camera(camera_name, s.scene.bounding_sphere(), {0.3, 0.4, 1.0}, res));
+  const auto camera = make_camera<float>(
+      camera_name, place_camera(camera_name, s.scene.bounding_sphere(), {0.3, 0.4, 1.0}, res));
   RasterCapture capture(*context(), camera_name, res, res);
   capture.capture(s.scene, *camera);  // shader JIT
   CaptureTiming timing;
@@ -45,8 +46,10 @@ void BM_RasterCapture(benchmark::State& state, const char* camera_name) {
 void BM_ExactCapture(benchmark::State& state) {
   const BenchScene& s = bench_scene(size_t(state.range(0)));
   const int res = int(state.range(1));
-  const auto camera = make_camera<double>("pinhole", place_camera("pinhole", s.scene.bounding_sphere(), {0.3, 0.4, 1.0}, res));
-  for (auto _ : state) benchmark::DoNotOptimize(exact_capture(s.scene, *s.tracer, *camera).depth.data());
+  const auto camera = make_camera<double>(
+      "pinhole", place_camera("pinhole", s.scene.bounding_sphere(), {0.3, 0.4, 1.0}, res));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(exact_capture(s.scene, *s.tracer, *camera).depth.data());
   state.SetItemsProcessed(int64_t(state.iterations()) * res * res);
 }
 

@@ -32,8 +32,18 @@ void BM_EmbreeIncoherent(benchmark::State& state) {
   trace_all(state, s, aimed_rays(s.scene, kRays));
 }
 
-BENCHMARK(BM_EmbreeCoherent)->ArgName("tris")->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_EmbreeIncoherent)->ArgName("tris")->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_EmbreeCoherent)
+    ->ArgName("tris")
+    ->RangeMultiplier(10)
+    ->Range(1000, 1000000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_EmbreeIncoherent)
+    ->ArgName("tris")
+    ->RangeMultiplier(10)
+    ->Range(1000, 1000000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace occam::bench

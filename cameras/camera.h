@@ -25,8 +25,8 @@ namespace occam {
 struct CameraCaps {
   bool linear_rays = false;            // every pixel ray is one straight segment (pinhole, ortho)
   bool piecewise_linear_rays = false;  // rays are polylines whose pieces ray() lists (graph)
-  bool projective = false;             // image position is a projective map of the world (DDA works)
-  bool raster_capture = false;         // capture.vert.<name> rasterizes its impostor
+  bool projective = false;      // image position is a projective map of the world (DDA works)
+  bool raster_capture = false;  // capture.vert.<name> rasterizes its impostor
 };
 
 template <typename T>
@@ -58,7 +58,7 @@ struct PixelRay {
 
 template <typename T>
 class Camera {
-public:
+ public:
   virtual ~Camera() = default;
 
   virtual std::string_view name() const = 0;

@@ -23,8 +23,12 @@ struct CameraEntry {
 template <template <typename> class Model>
 CameraEntry camera_entry() {
   return {Model<double>::kName, Model<double>::kSummary, &Model<double>::parameters,
-          [](const ResolvedParams& p) -> std::unique_ptr<Camera<double>> { return std::make_unique<Model<double>>(p); },
-          [](const ResolvedParams& p) -> std::unique_ptr<Camera<float>> { return std::make_unique<Model<float>>(p); }};
+          [](const ResolvedParams& p) -> std::unique_ptr<Camera<double>> {
+            return std::make_unique<Model<double>>(p);
+          },
+          [](const ResolvedParams& p) -> std::unique_ptr<Camera<float>> {
+            return std::make_unique<Model<float>>(p);
+          }};
 }
 
 const std::vector<CameraEntry>& camera_registry();
@@ -37,9 +41,12 @@ template <typename T>
 std::unique_ptr<Camera<T>> make_camera(std::string_view name, const ParamSet& params,
                                        const SourceLocation& where = {"camera"}) {
   const CameraEntry& entry = find_camera(name, where);
-  const ResolvedParams resolved = resolve(entry.parameters(), params, "camera '" + std::string(entry.name) + "'");
-  if constexpr (std::is_same_v<T, double>) return entry.make_double(resolved);
-  else return entry.make_float(resolved);
+  const ResolvedParams resolved =
+      resolve(entry.parameters(), params, "camera '" + std::string(entry.name) + "'");
+  if constexpr (std::is_same_v<T, double>)
+    return entry.make_double(resolved);
+  else
+    return entry.make_float(resolved);
 }
 
 }  // namespace occam

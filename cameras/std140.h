@@ -10,9 +10,10 @@
 namespace occam {
 
 class Std140Writer {
-public:
+ public:
   Std140Writer& vec4(double x, double y = 0, double z = 0, double w = 0) {
-    const glm::vec4 v{static_cast<float>(x), static_cast<float>(y), static_cast<float>(z), static_cast<float>(w)};
+    const glm::vec4 v{static_cast<float>(x), static_cast<float>(y), static_cast<float>(z),
+                      static_cast<float>(w)};
     const size_t at = bytes_.size();
     bytes_.resize(at + sizeof v);
     std::memcpy(bytes_.data() + at, &v, sizeof v);
@@ -24,7 +25,7 @@ public:
   }
   std::vector<std::byte> take() { return std::move(bytes_); }
 
-private:
+ private:
   std::vector<std::byte> bytes_;
 };
 

@@ -25,7 +25,9 @@ struct ViewFrame {
   Vec3<T> direction_to_view(const Vec3<T>& d) const {
     return {glm::dot(d, right), glm::dot(d, down), glm::dot(d, forward)};
   }
-  Vec3<T> direction_to_world(const Vec3<T>& v) const { return v.x * right + v.y * down + v.z * forward; }
+  Vec3<T> direction_to_world(const Vec3<T>& v) const {
+    return v.x * right + v.y * down + v.z * forward;
+  }
 
   // Frame from the "position", "look_at" and "up" parameters, built in double then rounded, so
   // float and double cameras describe the same frame. Degenerate choices are located errors.
@@ -53,18 +55,22 @@ struct ViewFrame {
 inline std::vector<ParamSpec> view_frame_specs() {
   return {
       {"position", ParamType::kVec3, glm::dvec3(0, 0, 5), "centre of projection (world)"},
-      {"look_at", ParamType::kVec3, glm::dvec3(0, 0, 0), "point the optical axis passes through (world)"},
+      {"look_at", ParamType::kVec3, glm::dvec3(0, 0, 0),
+       "point the optical axis passes through (world)"},
       {"up", ParamType::kVec3, glm::dvec3(0, 1, 0), "world direction that appears up in the image"},
   };
 }
 
 // Resolution and depth range specs, shared likewise.
-inline std::vector<ParamSpec> image_specs(double default_near, double near_min, bool near_min_open) {
+inline std::vector<ParamSpec> image_specs(double default_near, double near_min,
+                                          bool near_min_open) {
   return {
       {"width", ParamType::kInt, int64_t(256), "image width in pixels", 1, 16384},
       {"height", ParamType::kInt, int64_t(256), "image height in pixels", 1, 16384},
-      {"near", ParamType::kFloat, default_near, "nearest depth stored", near_min, 1e30, near_min_open, true},
-      {"far", ParamType::kFloat, 1000.0, "farthest depth stored; must exceed near", 0.0, 1e30, true, true},
+      {"near", ParamType::kFloat, default_near, "nearest depth stored", near_min, 1e30,
+       near_min_open, true},
+      {"far", ParamType::kFloat, 1000.0, "farthest depth stored; must exceed near", 0.0, 1e30, true,
+       true},
   };
 }
 

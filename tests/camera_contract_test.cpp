@@ -16,10 +16,11 @@ namespace occam {
 namespace {
 
 // Bounds the suite asserts (the note on the camera-contract issue quotes them).
-constexpr double kDoubleRoundTrip = 1e-9;   // relative: pixel error / image size, depth error / depth
+constexpr double kDoubleRoundTrip =
+    1e-9;  // relative: pixel error / image size, depth error / depth
 constexpr double kFloatRoundTripPx = 5e-3;  // pixels, over depths near..far = 0.5..1000
 constexpr double kFloatRoundTripDepth = 2e-6;
-constexpr double kGpuPx = 5e-3;             // GLSL float against C++ double
+constexpr double kGpuPx = 5e-3;  // GLSL float against C++ double
 constexpr double kGpuDepth = 2e-6;
 
 // The camera's defaults plus the overrides its table declares.
@@ -55,7 +56,7 @@ std::vector<Sample> samples(const Camera<double>& cam, size_t n, uint32_t seed) 
 }
 
 class CameraContract : public ::testing::TestWithParam<CameraEntry> {
-protected:
+ protected:
   void SetUp() override {
     cam_d = make_camera<double>(GetParam().name, test_params(GetParam()));
     cam_f = make_camera<float>(GetParam().name, test_params(GetParam()));
@@ -71,7 +72,8 @@ TEST_P(CameraContract, ProjectUnprojectRoundTripInDouble) {
     if (!x) continue;  // a hole is a domain edge, not a failure
     const auto back = cam_d->project(*x);
     ASSERT_TRUE(back) << "unprojected point left the domain at depth " << s.depth;
-    worst_px = std::max(worst_px, glm::length(back->pixel - s.pixel) / std::max(cam_d->width(), cam_d->height()));
+    worst_px = std::max(
+        worst_px, glm::length(back->pixel - s.pixel) / std::max(cam_d->width(), cam_d->height()));
     worst_depth = std::max(worst_depth, std::abs(back->depth - s.depth) / s.depth);
   }
   EXPECT_LT(worst_px, kDoubleRoundTrip);
@@ -85,8 +87,10 @@ TEST_P(CameraContract, ProjectUnprojectRoundTripInFloat) {
     if (!x) continue;
     const auto back = cam_f->project(*x);
     if (!back) continue;  // float rounding may step just outside [near, far]
-    worst_px = std::max(worst_px, double(glm::length(glm::dvec2(back->pixel) - glm::dvec2(glm::vec2(s.pixel)))));
-    worst_depth = std::max(worst_depth, std::abs(double(back->depth) - double(float(s.depth))) / s.depth);
+    worst_px = std::max(
+        worst_px, double(glm::length(glm::dvec2(back->pixel) - glm::dvec2(glm::vec2(s.pixel)))));
+    worst_depth =
+        std::max(worst_depth, std::abs(double(back->depth) - double(float(s.depth))) / s.depth);
   }
   EXPECT_LT(worst_px, kFloatRoundTripPx);
   EXPECT_LT(worst_depth, kFloatRoundTripDepth);
@@ -113,7 +117,8 @@ TEST_P(CameraContract, DepthIsMonotoneAlongEachRay) {
     for (int k = 0; k <= 100; ++k) {
       // Strictly inside [near, far]: at the ends rounding may step out of the domain.
       const double t = 0.001 + 0.998 * k / 100.0;
-      const double depth = cam_d->near_depth() * std::pow(cam_d->far_depth() / cam_d->near_depth(), t);
+      const double depth =
+          cam_d->near_depth() * std::pow(cam_d->far_depth() / cam_d->near_depth(), t);
       const auto x = cam_d->unproject(s.pixel, depth);
       if (!x) continue;
       const auto p = cam_d->project(*x);
@@ -143,7 +148,8 @@ TEST_P(CameraContract, StraightPiecesMatchTheCurve) {
         EXPECT_LT(glm::length(seg.at(depth) - *x), 1e-9 * std::max(1.0, glm::length(*x)));
       }
       if (k > 0) {
-        EXPECT_LT(glm::length(seg.at(seg.depth_begin) - ray.segments[k - 1].at(seg.depth_begin)), 1e-9);
+        EXPECT_LT(glm::length(seg.at(seg.depth_begin) - ray.segments[k - 1].at(seg.depth_begin)),
+                  1e-9);
       }
     }
   }
@@ -168,7 +174,8 @@ TEST_P(CameraContract, RaySpeedMatchesFiniteDifferences) {
 }
 
 TEST_P(CameraContract, DomainEdgesGiveEmptyResultsNeverNaN) {
-  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN(),
+               inf = std::numeric_limits<double>::infinity();
   const glm::dvec2 centre(0.5 * cam_d->width(), 0.5 * cam_d->height());
   const glm::dvec3 x0 = *cam_d->unproject(centre, cam_d->near_depth());
   const glm::dvec3 x1 = *cam_d->unproject(centre, cam_d->near_depth() + 1.0);
@@ -210,7 +217,8 @@ TEST_P(CameraContract, HugeDepthRangeStaysFiniteAndAccurate) {
   const auto wide_d = make_camera<double>(GetParam().name, test_params(GetParam(), 1e-4, 1e6));
   const auto wide_f = make_camera<float>(GetParam().name, test_params(GetParam(), 1e-4, 1e6));
   for (double depth : {1e-4 * (1 + 1e-6), 1e-3, 1.0, 1e3, 1e6 * (1 - 1e-6)}) {
-    for (const glm::dvec2 px : {glm::dvec2(0.5, 0.5), glm::dvec2(160, 120), glm::dvec2(319.5, 239.5)}) {
+    for (const glm::dvec2 px :
+         {glm::dvec2(0.5, 0.5), glm::dvec2(160, 120), glm::dvec2(319.5, 239.5)}) {
       const auto x = wide_d->unproject(px, depth);
       ASSERT_TRUE(x) << depth;
       const auto p = wide_d->project(*x);
@@ -238,7 +246,8 @@ TEST_P(CameraContract, Std140BlockIsWholeVec4s) {
 
 // The GLSL twin: camera_contract.comp.<camera> runs cam_project, cam_unproject and cam_ray_speed
 // over the same cases on Vulkan.
-class CameraContractGpu : public testing::GpuTest, public ::testing::WithParamInterface<CameraEntry> {};
+class CameraContractGpu : public testing::GpuTest,
+                          public ::testing::WithParamInterface<CameraEntry> {};
 
 TEST_P(CameraContractGpu, ShaderAgreesWithCppDouble) {
   const CameraEntry& entry = GetParam();
@@ -260,14 +269,17 @@ TEST_P(CameraContractGpu, ShaderAgreesWithCppDouble) {
     const auto x = cam_d->unproject(s.pixel, s.depth);
     if (!x) continue;
     const glm::dvec3 dir(n(rng), n(rng), n(rng));
-    cases.push_back({glm::vec4(glm::vec3(*x), 0), glm::vec4(float(s.pixel.x), float(s.pixel.y), float(s.depth), 0),
+    cases.push_back({glm::vec4(glm::vec3(*x), 0),
+                     glm::vec4(float(s.pixel.x), float(s.pixel.y), float(s.depth), 0),
                      glm::vec4(glm::vec3(dir), 0)});
   }
   // Domain edges: behind the camera and past far must come back empty on the GPU too.
   const glm::dvec3 x0 = *cam_d->unproject({160, 120}, cam_d->near_depth());
   const glm::dvec3 ahead = *cam_d->unproject({160, 120}, cam_d->near_depth() + 1) - x0;
-  cases.push_back({glm::vec4(glm::vec3(x0 - 3.0 * ahead), 0), glm::vec4(160, 120, -1, 0), glm::vec4(1, 0, 0, 0)});
-  cases.push_back({glm::vec4(glm::vec3(x0 + 5000.0 * ahead), 0), glm::vec4(160, 120, 5000, 0), glm::vec4(1, 0, 0, 0)});
+  cases.push_back({glm::vec4(glm::vec3(x0 - 3.0 * ahead), 0), glm::vec4(160, 120, -1, 0),
+                   glm::vec4(1, 0, 0, 0)});
+  cases.push_back({glm::vec4(glm::vec3(x0 + 5000.0 * ahead), 0), glm::vec4(160, 120, 5000, 0),
+                   glm::vec4(1, 0, 0, 0)});
 
   const auto block = cam_f->pack_std140();
   vk::Buffer uniform = vk::Buffer::uniform(context(), block.size());
@@ -280,7 +292,8 @@ TEST_P(CameraContractGpu, ShaderAgreesWithCppDouble) {
                            sizeof(uint32_t));
   const uint32_t count = uint32_t(cases.size());
   const std::array<const vk::Buffer*, 3> buffers = {&uniform, &in, &out};
-  context().submit_and_wait([&](VkCommandBuffer cmd) { kernel.record(cmd, buffers, (count + 63) / 64, 1, 1, &count); });
+  context().submit_and_wait(
+      [&](VkCommandBuffer cmd) { kernel.record(cmd, buffers, (count + 63) / 64, 1, 1, &count); });
   const auto answers = out.as<Answer>();
 
   double worst_px = 0, worst_depth = 0, worst_point = 0, worst_speed = 0;
@@ -300,10 +313,13 @@ TEST_P(CameraContractGpu, ShaderAgreesWithCppDouble) {
     const auto x = cam_d->unproject(glm::dvec2(c.pixel_depth), c.pixel_depth.z);
     domain_disagreements += bool(x) != (a.unprojected.w == 1.0f);
     if (x && a.unprojected.w == 1.0f)
-      worst_point = std::max(worst_point, glm::length(glm::dvec3(a.unprojected) - *x) / std::max(1.0, glm::length(*x)));
-    const auto speed = cam_d->ray_speed(glm::dvec3(glm::vec3(c.world)), glm::dvec3(glm::vec3(c.direction)));
+      worst_point = std::max(worst_point, glm::length(glm::dvec3(a.unprojected) - *x) /
+                                              std::max(1.0, glm::length(*x)));
+    const auto speed =
+        cam_d->ray_speed(glm::dvec3(glm::vec3(c.world)), glm::dvec3(glm::vec3(c.direction)));
     domain_disagreements += bool(speed) != (a.speed.w == 1.0f);
-    if (speed && a.speed.w == 1.0f) worst_speed = std::max(worst_speed, std::abs(a.speed.x - *speed) / std::max(1.0, *speed));
+    if (speed && a.speed.w == 1.0f)
+      worst_speed = std::max(worst_speed, std::abs(a.speed.x - *speed) / std::max(1.0, *speed));
   }
   // The last two cases sit well outside the domain, so domain answers must agree exactly; the
   // random cases sit inside it.
@@ -317,10 +333,14 @@ TEST_P(CameraContractGpu, ShaderAgreesWithCppDouble) {
   RecordProperty("worst_px", std::to_string(worst_px));
 }
 
-std::string camera_name(const ::testing::TestParamInfo<CameraEntry>& info) { return std::string(info.param.name); }
+std::string camera_name(const ::testing::TestParamInfo<CameraEntry>& info) {
+  return std::string(info.param.name);
+}
 
-INSTANTIATE_TEST_SUITE_P(Registry, CameraContract, ::testing::ValuesIn(camera_registry()), camera_name);
-INSTANTIATE_TEST_SUITE_P(Registry, CameraContractGpu, ::testing::ValuesIn(camera_registry()), camera_name);
+INSTANTIATE_TEST_SUITE_P(Registry, CameraContract, ::testing::ValuesIn(camera_registry()),
+                         camera_name);
+INSTANTIATE_TEST_SUITE_P(Registry, CameraContractGpu, ::testing::ValuesIn(camera_registry()),
+                         camera_name);
 
 }  // namespace
 }  // namespace occam

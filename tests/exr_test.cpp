@@ -15,7 +15,8 @@ namespace occam {
 namespace {
 
 std::filesystem::path temp_path(const std::string& name) {
-  return std::filesystem::temp_directory_path() / ("occam_test_" + std::to_string(::getpid()) + "_" + name);
+  return std::filesystem::temp_directory_path() /
+         ("occam_test_" + std::to_string(::getpid()) + "_" + name);
 }
 
 TEST(Exr, RoundTripIsBitExactWithMetadata) {
@@ -33,7 +34,9 @@ TEST(Exr, RoundTripIsBitExactWithMetadata) {
   image.channels[0].floats[1] = -0.0f;
   auto& ids = image.add_uint("object").uints;
   for (uint32_t& v : ids) v = rng();
-  image.attributes = {{"occam.camera.position", "[1, 2, 3]"}, {"occam.point_id", "3f2a9c"}, {"occam.git_revision", "abc"}};
+  image.attributes = {{"occam.camera.position", "[1, 2, 3]"},
+                      {"occam.point_id", "3f2a9c"},
+                      {"occam.git_revision", "abc"}};
 
   const auto path = temp_path("roundtrip.exr");
   write_exr(path, image);

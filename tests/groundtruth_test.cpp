@@ -20,7 +20,8 @@ std::vector<Ray> aimed_rays(const Scene& scene, size_t count, uint32_t seed) {
   std::vector<Ray> rays(count);
   for (Ray& r : rays) {
     const double z = 2 * u(rng) - 1, phi = 2 * 3.14159265358979 * u(rng);
-    const glm::dvec3 dir(std::sqrt(1 - z * z) * std::cos(phi), z, std::sqrt(1 - z * z) * std::sin(phi));
+    const glm::dvec3 dir(std::sqrt(1 - z * z) * std::cos(phi), z,
+                         std::sqrt(1 - z * z) * std::sin(phi));
     r.origin = sphere.center + 2.5 * sphere.radius * dir;
     const glm::dvec3 target = box.lo + (box.hi - box.lo) * glm::dvec3(u(rng), u(rng), u(rng));
     r.direction = glm::normalize(target - r.origin);

@@ -24,7 +24,9 @@ ParamSet one(const std::string& key, ParamValue v) {
 }
 
 TEST(CameraParams, UnknownCameraListsTheKnownOnes) {
-  const std::string e = error_of([] { make_camera<double>("pinhol", {}, SourceLocation{"exp.toml", 12}); });
+  const std::string e = error_of([] {
+    make_camera<double>("pinhol", {}, SourceLocation{"exp.toml", 12});
+  });
   EXPECT_NE(e.find("exp.toml:12"), std::string::npos) << e;
   EXPECT_NE(e.find("unknown camera 'pinhol'"), std::string::npos) << e;
   EXPECT_NE(e.find("did you mean 'pinhole'"), std::string::npos) << e;
@@ -32,7 +34,8 @@ TEST(CameraParams, UnknownCameraListsTheKnownOnes) {
 }
 
 TEST(CameraParams, WrongTypeNamesKeyAndExpectation) {
-  const std::string e = error_of([] { make_camera<double>("pinhole", one("fov_y_deg", std::string("wide"))); });
+  const std::string e =
+      error_of([] { make_camera<double>("pinhole", one("fov_y_deg", std::string("wide"))); });
   EXPECT_NE(e.find("exp.toml:7:1"), std::string::npos) << e;
   EXPECT_NE(e.find("'fov_y_deg'"), std::string::npos) << e;
   EXPECT_NE(e.find("expected a number in (0, 180)"), std::string::npos) << e;
@@ -63,7 +66,8 @@ TEST(CameraParams, InconsistentValuesAreLocatedAtTheKey) {
   const std::string e = error_of([&] { make_camera<double>("pinhole", p); });
   EXPECT_NE(e.find("exp.toml:9"), std::string::npos) << e;
   EXPECT_NE(e.find("greater than near"), std::string::npos) << e;
-  const std::string up = error_of([] { make_camera<double>("pinhole", one("up", glm::dvec3(0, 0, -1))); });
+  const std::string up =
+      error_of([] { make_camera<double>("pinhole", one("up", glm::dvec3(0, 0, -1))); });
   EXPECT_NE(up.find("'up'"), std::string::npos) << up;
 }
 

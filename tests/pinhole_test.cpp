@@ -1,6 +1,6 @@
 // The pinhole against GLM's own perspective projection.
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <random>
 

@@ -17,7 +17,8 @@ struct RasterCase {
   const char* mesh;
 };
 
-class RasterAgainstExact : public testing::GpuTest, public ::testing::WithParamInterface<RasterCase> {};
+class RasterAgainstExact : public testing::GpuTest,
+                           public ::testing::WithParamInterface<RasterCase> {};
 
 TEST_P(RasterAgainstExact, DepthAgreesPerTexel) {
   const RasterCase c = GetParam();
@@ -51,9 +52,9 @@ INSTANTIATE_TEST_SUITE_P(RealMeshes, RasterAgainstExact,
                                            RasterCase{"pinhole", "assimp:OBJ/spider.obj"},
                                            RasterCase{"orthographic", "assimp:PLY/Wuson.ply"}),
                          [](const auto& param_info) {
-                           return std::string(param_info.param.camera) + "_" + std::to_string(param_info.index);
+                           return std::string(param_info.param.camera) + "_" +
+                                  std::to_string(param_info.index);
                          });
-
 
 }  // namespace
 }  // namespace occam

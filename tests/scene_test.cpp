@@ -21,10 +21,11 @@ TEST_P(MeshFormats, LoadsTriangles) {
   EXPECT_GT(mesh.bounding_sphere().radius, 0.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Assimp, MeshFormats,
-                         ::testing::Values(std::pair{"assimp:PLY/Wuson.ply", size_t(3732)},
-                                           std::pair{"assimp:OBJ/spider.obj", size_t(1368)},
-                                           std::pair{"assimp:glTF2/BoxTextured-glTF/BoxTextured.gltf", size_t(12)}));
+INSTANTIATE_TEST_SUITE_P(
+    Assimp, MeshFormats,
+    ::testing::Values(std::pair{"assimp:PLY/Wuson.ply", size_t(3732)},
+                      std::pair{"assimp:OBJ/spider.obj", size_t(1368)},
+                      std::pair{"assimp:glTF2/BoxTextured-glTF/BoxTextured.gltf", size_t(12)}));
 
 TEST(MeshImport, MissingFileNamesThePath) {
   try {
@@ -38,7 +39,8 @@ TEST(MeshImport, MissingFileNamesThePath) {
 
 TEST(MeshImport, GarbageFileIsAnErrorNotACrash) {
   const auto path = std::filesystem::temp_directory_path() / "occam_garbage_mesh.ply";
-  std::ofstream(path) << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nend_header\n1 2\nnonsense\n";
+  std::ofstream(path)
+      << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nend_header\n1 2\nnonsense\n";
   EXPECT_THROW(load_mesh(path.string()), Error);
   std::filesystem::remove(path);
 }
@@ -53,7 +55,8 @@ TEST(Procedural, ShapesAreClosedAndSized) {
   EXPECT_NEAR(torus.bounds().extent().y, 0.5, 1e-3);
   EXPECT_EQ(make_plane(2.0, 4).triangle_count(), 32u);
   for (const TriangleMesh* m : {&sphere, &torus}) {
-    for (size_t t = 0; t < m->triangle_count(); ++t) ASSERT_GT(glm::length(m->face_normal(t)), 0.5f) << m->name << " " << t;
+    for (size_t t = 0; t < m->triangle_count(); ++t)
+      ASSERT_GT(glm::length(m->face_normal(t)), 0.5f) << m->name << " " << t;
   }
 }
 

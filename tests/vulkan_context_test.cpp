@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 
 #include "support/gpu.h"
+#include "util/error.h"
 #include "vk/buffer.h"
 #include "vk/compute_kernel.h"
-#include "util/error.h"
 #include "vk/gpu_timer.h"
 
 namespace occam {
@@ -46,7 +46,8 @@ TEST_F(GpuTest, OversizedStorageBufferIsAClearError) {
     vk::Buffer::storage(context(), too_big);
     FAIL() << "expected an error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("exceeds the device's limit"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("exceeds the device's limit"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -73,7 +74,8 @@ TEST(VulkanKernels, MissingKernelNameIsAClearError) {
     vk::ComputeKernel kernel(*context, "no_such_kernel", {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});
     FAIL() << "expected an error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("no compiled kernel 'no_such_kernel'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no compiled kernel 'no_such_kernel'"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -10,7 +10,8 @@ template <typename T>
 const ParamTable& OrthographicCamera<T>::parameters() {
   static const ParamTable table = [] {
     std::vector<ParamSpec> specs = view_frame_specs();
-    specs.push_back({"view_height", ParamType::kFloat, 2.0, "world extent of the image height", 0.0, 1e12, true});
+    specs.push_back({"view_height", ParamType::kFloat, 2.0, "world extent of the image height", 0.0,
+                     1e12, true});
     for (ParamSpec& s : image_specs(0.0, 0.0, false)) specs.push_back(std::move(s));
     return ParamTable(std::move(specs));
   }();
@@ -32,7 +33,8 @@ template <typename T>
 std::optional<ImagePoint<T>> OrthographicCamera<T>::project(const Vec3<T>& world) const {
   const Vec3<T> v = frame_.to_view(world);
   if (!(v.z >= near_ && v.z <= far_)) return std::nullopt;
-  const ImagePoint<T> ip{{v.x * pixels_per_unit_ + T(0.5) * width_, v.y * pixels_per_unit_ + T(0.5) * height_}, v.z};
+  const ImagePoint<T> ip{
+      {v.x * pixels_per_unit_ + T(0.5) * width_, v.y * pixels_per_unit_ + T(0.5) * height_}, v.z};
   if (!is_finite(ip.pixel)) return std::nullopt;
   return ip;
 }
@@ -63,7 +65,8 @@ PixelRay<T> OrthographicCamera<T>::ray(const Vec2<T>& pixel) const {
 }
 
 template <typename T>
-std::optional<T> OrthographicCamera<T>::ray_speed(const Vec3<T>& world, const Vec3<T>& direction) const {
+std::optional<T> OrthographicCamera<T>::ray_speed(const Vec3<T>& world,
+                                                  const Vec3<T>& direction) const {
   const T z = frame_.to_view(world).z;
   const T len = glm::length(direction);
   if (!(z >= near_ && z <= far_) || !(len > T(0)) || !std::isfinite(len)) return std::nullopt;

@@ -16,9 +16,10 @@ namespace occam {
 
 template <typename T>
 class OrthographicCamera final : public Camera<T> {
-public:
+ public:
   static constexpr std::string_view kName = "orthographic";
-  static constexpr std::string_view kSummary = "parallel projection: straight parallel rays, depth along the view axis";
+  static constexpr std::string_view kSummary =
+      "parallel projection: straight parallel rays, depth along the view axis";
   static const ParamTable& parameters();
 
   explicit OrthographicCamera(const ResolvedParams& params);
@@ -36,7 +37,7 @@ public:
   std::optional<T> ray_speed(const Vec3<T>& world, const Vec3<T>& direction) const override;
   std::vector<std::byte> pack_std140() const override;
 
-private:
+ private:
   Vec3<T> plane_point(const Vec2<T>& pixel) const;  // the pixel's ray at depth 0
 
   ViewFrame<T> frame_;

@@ -22,9 +22,10 @@ namespace occam {
 
 template <typename T>
 class PinholeCamera final : public Camera<T> {
-public:
+ public:
   static constexpr std::string_view kName = "pinhole";
-  static constexpr std::string_view kSummary = "planar pinhole: straight rays, depth = z along the optical axis";
+  static constexpr std::string_view kSummary =
+      "planar pinhole: straight rays, depth = z along the optical axis";
   static const ParamTable& parameters();
 
   explicit PinholeCamera(const ResolvedParams& params);
@@ -48,7 +49,7 @@ public:
   T cx() const { return cx_; }
   T cy() const { return cy_; }
 
-private:
+ private:
   // World direction of the pixel's ray, scaled to advance one unit of z.
   Vec3<T> per_depth(const Vec2<T>& pixel) const;
 

@@ -10,7 +10,7 @@ namespace occam {
 
 // Straight and piecewise-straight rays are traced exactly, piece by piece. Curved rays are traced
 // as chords between `curve_samples` points of the curve, spaced geometrically in depth.
-ImpostorImage exact_capture(const Scene& scene, const EmbreeTracer& tracer, const Camera<double>& camera,
-                            int curve_samples = 256);
+ImpostorImage exact_capture(const Scene& scene, const EmbreeTracer& tracer,
+                            const Camera<double>& camera, int curve_samples = 256);
 
 }  // namespace occam

@@ -9,7 +9,8 @@ namespace occam {
 
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
-  const size_t k = std::min(v.size() - 1, size_t(std::ceil(q * double(v.size()))) - (q > 0 ? 1 : 0));
+  const size_t k =
+      std::min(v.size() - 1, size_t(std::ceil(q * double(v.size()))) - (q > 0 ? 1 : 0));
   std::nth_element(v.begin(), v.begin() + ptrdiff_t(k), v.end());
   return v[k];
 }
@@ -29,7 +30,8 @@ ImpostorAgreement compare(const ImpostorImage& image, const ImpostorImage& refer
     agree += c == r;
     if (!(c && r)) continue;
     ++a.both_covered;
-    const double err = std::abs(double(image.depth[i]) - reference.depth[i]) / std::max(1e-30, double(reference.depth[i]));
+    const double err = std::abs(double(image.depth[i]) - reference.depth[i]) /
+                       std::max(1e-30, double(reference.depth[i]));
     a.relative_error[i] = float(err);
     both.push_back(err);
     if (image.triangle[i] == reference.triangle[i]) {

@@ -12,8 +12,8 @@ struct ImpostorAgreement {
   size_t covered = 0;            // covered in the image under test
   size_t reference_covered = 0;  // covered in the reference
   size_t both_covered = 0;
-  size_t same_triangle = 0;      // both covered by the same scene triangle
-  double coverage_agreement = 0; // fraction of texels where coverage matches
+  size_t same_triangle = 0;       // both covered by the same scene triangle
+  double coverage_agreement = 0;  // fraction of texels where coverage matches
   // Relative depth error |d - d_ref| / d_ref over texels covered by the same triangle (the
   // interpolation error) and over all texels covered in both (adds silhouette-edge effects).
   double same_triangle_median = 0, same_triangle_max = 0;

@@ -13,16 +13,21 @@ struct ImpostorImage {
 
   int width = 0;
   int height = 0;
-  std::vector<float> depth;         // the camera's depth; 0 where empty
-  std::vector<glm::vec4> colour;    // shaded rgb, alpha 1 where covered
-  std::vector<glm::vec4> normal;    // unit geometric normal (xyz)
-  std::vector<uint32_t> object;     // object index + 1; kEmpty where no surface
-  std::vector<uint32_t> triangle;   // triangle index in the scene's merged mesh
+  std::vector<float> depth;        // the camera's depth; 0 where empty
+  std::vector<glm::vec4> colour;   // shaded rgb, alpha 1 where covered
+  std::vector<glm::vec4> normal;   // unit geometric normal (xyz)
+  std::vector<uint32_t> object;    // object index + 1; kEmpty where no surface
+  std::vector<uint32_t> triangle;  // triangle index in the scene's merged mesh
 
   ImpostorImage() = default;
   ImpostorImage(int w, int h)
-      : width(w), height(h), depth(size_t(w) * h, 0.0f), colour(size_t(w) * h, glm::vec4(0.0f)),
-        normal(size_t(w) * h, glm::vec4(0.0f)), object(size_t(w) * h, kEmpty), triangle(size_t(w) * h, 0u) {}
+      : width(w),
+        height(h),
+        depth(size_t(w) * h, 0.0f),
+        colour(size_t(w) * h, glm::vec4(0.0f)),
+        normal(size_t(w) * h, glm::vec4(0.0f)),
+        object(size_t(w) * h, kEmpty),
+        triangle(size_t(w) * h, 0u) {}
 
   size_t size() const { return depth.size(); }
   bool covered(size_t i) const { return object[i] != kEmpty; }

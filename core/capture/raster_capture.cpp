@@ -18,8 +18,9 @@ namespace occam {
 namespace {
 
 // The impostor's attachments, in fragment-output order.
-constexpr std::array<VkFormat, 4> kColourFormats = {VK_FORMAT_R32_SFLOAT, VK_FORMAT_R32G32B32A32_SFLOAT,
-                                                    VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R32G32_UINT};
+constexpr std::array<VkFormat, 4> kColourFormats = {
+    VK_FORMAT_R32_SFLOAT, VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R32G32B32A32_SFLOAT,
+    VK_FORMAT_R32G32_UINT};
 constexpr VkImageUsageFlags kAttachmentUsage =
     VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
 
@@ -45,52 +46,69 @@ void RasterCapture::Impl::build_pipeline() {
   VkDevice device = context.device();
   descriptors = std::make_unique<vk::BufferDescriptorSet>(
       device,
-      std::vector<VkDescriptorType>{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                                    VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+      std::vector<VkDescriptorType>{
+          VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+          VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
       VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
   const VkDescriptorSetLayout set_layout = descriptors->layout();
   VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   layout_info.setLayoutCount = 1;
   layout_info.pSetLayouts = &set_layout;
-  vk::check(vkCreatePipelineLayout(device, &layout_info, nullptr, &layout), "vkCreatePipelineLayout");
+  vk::check(vkCreatePipelineLayout(device, &layout_info, nullptr, &layout),
+            "vkCreatePipelineLayout");
 
   vk::ShaderModule vert(device, "capture.vert." + camera_name);
   vk::ShaderModule frag(device, "capture.frag");
   std::array<VkPipelineShaderStageCreateInfo, 2> stages{};
-  stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT,
-               vert.handle(), "main"};
-  stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT,
-               frag.handle(), "main"};
+  stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+               nullptr,
+               0,
+               VK_SHADER_STAGE_VERTEX_BIT,
+               vert.handle(),
+               "main"};
+  stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+               nullptr,
+               0,
+               VK_SHADER_STAGE_FRAGMENT_BIT,
+               frag.handle(),
+               "main"};
 
   VkVertexInputBindingDescription binding{0, sizeof(float) * 3, VK_VERTEX_INPUT_RATE_VERTEX};
   VkVertexInputAttributeDescription attribute{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0};
-  VkPipelineVertexInputStateCreateInfo vertex_input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+  VkPipelineVertexInputStateCreateInfo vertex_input{
+      VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
   vertex_input.vertexBindingDescriptionCount = 1;
   vertex_input.pVertexBindingDescriptions = &binding;
   vertex_input.vertexAttributeDescriptionCount = 1;
   vertex_input.pVertexAttributeDescriptions = &attribute;
-  VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+  VkPipelineInputAssemblyStateCreateInfo assembly{
+      VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
   assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
   VkRect2D scissor{{0, 0}, {width, height}};
-  VkPipelineViewportStateCreateInfo viewport_state{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+  VkPipelineViewportStateCreateInfo viewport_state{
+      VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
   viewport_state.viewportCount = 1;
   viewport_state.pViewports = &viewport;
   viewport_state.scissorCount = 1;
   viewport_state.pScissors = &scissor;
-  VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+  VkPipelineRasterizationStateCreateInfo raster{
+      VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
   raster.polygonMode = VK_POLYGON_MODE_FILL;
   raster.cullMode = VK_CULL_MODE_NONE;  // impostors keep both sides; mesh winding is not reliable
   raster.lineWidth = 1.0f;
-  VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+  VkPipelineMultisampleStateCreateInfo multisample{
+      VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
   multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-  VkPipelineDepthStencilStateCreateInfo depth_state{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+  VkPipelineDepthStencilStateCreateInfo depth_state{
+      VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
   depth_state.depthTestEnable = VK_TRUE;
   depth_state.depthWriteEnable = VK_TRUE;
   depth_state.depthCompareOp = VK_COMPARE_OP_GREATER;  // reverse-Z: 1 at near
   std::array<VkPipelineColorBlendAttachmentState, kColourFormats.size()> blend{};
   for (auto& b : blend) b.colorWriteMask = 0xf;
-  VkPipelineColorBlendStateCreateInfo blend_state{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+  VkPipelineColorBlendStateCreateInfo blend_state{
+      VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   blend_state.attachmentCount = uint32_t(blend.size());
   blend_state.pAttachments = blend.data();
   VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
@@ -113,23 +131,27 @@ void RasterCapture::Impl::build_pipeline() {
             "vkCreateGraphicsPipelines");
 }
 
-RasterCapture::RasterCapture(const vk::Context& context, std::string_view camera_name, int width, int height)
+RasterCapture::RasterCapture(const vk::Context& context, std::string_view camera_name, int width,
+                             int height)
     : impl_(std::make_unique<Impl>(context, camera_name, width, height)) {
   if (width <= 0 || height <= 0 || uint32_t(width) > context.limits().maxImageDimension2D ||
       uint32_t(height) > context.limits().maxImageDimension2D)
-    throw Error(fmt::format("capture resolution {}x{} is outside the device's 1..{} range", width, height,
-                            context.limits().maxImageDimension2D));
+    throw Error(fmt::format("capture resolution {}x{} is outside the device's 1..{} range", width,
+                            height, context.limits().maxImageDimension2D));
   {
     // lavapipe draws into the first small targets of a process several times slower until a
     // >=1024^2 colour+depth pair has existed (research/toolchain.md, section 3).
     vk::Image2D warm_colour(context, 1024, 1024, VK_FORMAT_R32G32B32A32_SFLOAT, kAttachmentUsage);
-    vk::Image2D warm_depth(context, 1024, 1024, VK_FORMAT_D32_SFLOAT, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT);
+    vk::Image2D warm_depth(context, 1024, 1024, VK_FORMAT_D32_SFLOAT,
+                           VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT);
   }
   impl_->build_pipeline();
   for (VkFormat f : kColourFormats)
-    impl_->colour.push_back(std::make_unique<vk::Image2D>(context, impl_->width, impl_->height, f, kAttachmentUsage));
-  impl_->depth = std::make_unique<vk::Image2D>(context, impl_->width, impl_->height, VK_FORMAT_D32_SFLOAT,
-                                               VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT);
+    impl_->colour.push_back(
+        std::make_unique<vk::Image2D>(context, impl_->width, impl_->height, f, kAttachmentUsage));
+  impl_->depth =
+      std::make_unique<vk::Image2D>(context, impl_->width, impl_->height, VK_FORMAT_D32_SFLOAT,
+                                    VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT);
   impl_->timer = std::make_unique<vk::GpuTimer>(context);
 }
 
@@ -139,11 +161,13 @@ RasterCapture::~RasterCapture() {
   if (impl_->layout) vkDestroyPipelineLayout(device, impl_->layout, nullptr);
 }
 
-ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& camera, CaptureTiming* timing) {
+ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& camera,
+                                     CaptureTiming* timing) {
   const auto start = std::chrono::steady_clock::now();
   Impl& s = *impl_;
   if (camera.name() != s.camera_name || !camera.caps().raster_capture)
-    throw Error(fmt::format("RasterCapture built for '{}' cannot capture camera '{}'", s.camera_name, camera.name()));
+    throw Error(fmt::format("RasterCapture built for '{}' cannot capture camera '{}'",
+                            s.camera_name, camera.name()));
   if (camera.width() != int(s.width) || camera.height() != int(s.height))
     throw Error("RasterCapture: camera resolution differs from the pipeline's");
   const TriangleMesh mesh = scene.merged_mesh();
@@ -162,7 +186,8 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
   std::vector<glm::vec4> albedo;
   for (const SceneObject& o : scene.objects) albedo.emplace_back(o.albedo, 1.0f);
   vk::Buffer albedo_buffer = vk::Buffer::storage_from(ctx, std::span<const glm::vec4>(albedo));
-  const std::array<const vk::Buffer*, 4> bound = {&camera_buffer, &normal_buffer, &object_buffer, &albedo_buffer};
+  const std::array<const vk::Buffer*, 4> bound = {&camera_buffer, &normal_buffer, &object_buffer,
+                                                  &albedo_buffer};
   s.descriptors->update(bound);
 
   std::vector<vk::Buffer> readback;
@@ -171,8 +196,10 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
 
   ctx.submit_and_wait([&](VkCommandBuffer cmd) {
     for (const auto& image : s.colour)
-      vk::transition(cmd, *image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
-    vk::transition(cmd, *s.depth, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+      vk::transition(cmd, *image, VK_IMAGE_LAYOUT_UNDEFINED,
+                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+    vk::transition(cmd, *s.depth, VK_IMAGE_LAYOUT_UNDEFINED,
+                   VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
     s.timer->record_start(cmd);
     std::array<VkRenderingAttachmentInfo, kColourFormats.size()> attachments{};
     for (size_t i = 0; i < attachments.size(); ++i) {
@@ -206,7 +233,8 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
     vkCmdEndRendering(cmd);
     s.timer->record_stop(cmd);
     for (size_t i = 0; i < s.colour.size(); ++i) {
-      vk::transition(cmd, *s.colour[i], VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+      vk::transition(cmd, *s.colour[i], VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                     VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
       s.colour[i]->record_copy_to(cmd, readback[i]);
     }
     vk::record_full_barrier(cmd);
@@ -228,7 +256,8 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
   }
   if (timing) {
     timing->gpu_ms = s.timer->elapsed_ms();
-    timing->wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    timing->wall_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   }
   return out;
 }

@@ -19,7 +19,7 @@ struct CaptureTiming {
 };
 
 class RasterCapture {
-public:
+ public:
   // Builds the pipeline for one camera model and image size.
   RasterCapture(const vk::Context& context, std::string_view camera_name, int width, int height);
   ~RasterCapture();
@@ -27,9 +27,10 @@ public:
   RasterCapture& operator=(const RasterCapture&) = delete;
 
   // Throws if the camera is not the one the pipeline was built for or lacks raster capture.
-  ImpostorImage capture(const Scene& scene, const Camera<float>& camera, CaptureTiming* timing = nullptr);
+  ImpostorImage capture(const Scene& scene, const Camera<float>& camera,
+                        CaptureTiming* timing = nullptr);
 
-private:
+ private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

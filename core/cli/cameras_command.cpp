@@ -1,5 +1,5 @@
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "cameras/registry.h"
 #include "cli/commands.h"
@@ -10,14 +10,15 @@ namespace {
 void print_camera(const CameraEntry& e) {
   fmt::print("{}: {}\n", e.name, e.summary);
   for (const ParamSpec& s : e.parameters().specs())
-    fmt::print("  {:<12} {:<7} default {:<16} {} ({})\n", s.name, type_name(s.type), to_string(s.default_value), s.doc,
-               s.expected());
+    fmt::print("  {:<12} {:<7} default {:<16} {} ({})\n", s.name, type_name(s.type),
+               to_string(s.default_value), s.doc, s.expected());
 }
 
 }  // namespace
 
 std::function<int()> add_cameras_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("cameras", "List the registered camera models and their parameters");
+  auto* cmd =
+      app.add_subcommand("cameras", "List the registered camera models and their parameters");
   auto* describe = cmd->add_subcommand("describe", "Print one camera model's parameter table");
   auto name = std::make_shared<std::string>();
   describe->add_option("name", *name, "camera model name")->required();

@@ -1,8 +1,8 @@
 // occam: depth impostors captured by pinhole and non-pinhole cameras.
 #include <cstdio>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
 #include "util/error.h"

@@ -7,11 +7,11 @@
 namespace occam {
 
 class BruteForceTracer {
-public:
+ public:
   explicit BruteForceTracer(const Scene& scene) : scene_(scene) {}
   Hit trace(const Ray& ray) const;
 
-private:
+ private:
   const Scene& scene_;
 };
 

@@ -28,7 +28,9 @@ void report_embree_error(void*, RTCError code, const char* message) {
 EmbreeTracer::EmbreeTracer(const Scene& scene, int threads) : impl_(std::make_unique<Impl>()) {
   const std::string config = threads > 0 ? fmt::format("threads={}", threads) : std::string();
   impl_->device = rtcNewDevice(config.empty() ? nullptr : config.c_str());
-  if (!impl_->device) throw Error(fmt::format("cannot create an Embree device (error {})", int(rtcGetDeviceError(nullptr))));
+  if (!impl_->device)
+    throw Error(
+        fmt::format("cannot create an Embree device (error {})", int(rtcGetDeviceError(nullptr))));
   rtcSetDeviceErrorFunction(impl_->device, report_embree_error, nullptr);
   impl_->scene = rtcNewScene(impl_->device);
   rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_MEDIUM);
@@ -37,10 +39,12 @@ EmbreeTracer::EmbreeTracer(const Scene& scene, int threads) : impl_(std::make_un
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const TriangleMesh& mesh = scene.objects[i].mesh;
     RTCGeometry geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                                 3 * sizeof(float), mesh.positions.size()));
-    auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                                   3 * sizeof(unsigned), mesh.triangles.size()));
+    auto* vertices = static_cast<float*>(
+        rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                3 * sizeof(float), mesh.positions.size()));
+    auto* indices = static_cast<unsigned*>(
+        rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                3 * sizeof(unsigned), mesh.triangles.size()));
     for (size_t v = 0; v < mesh.positions.size(); ++v)
       for (int k = 0; k < 3; ++k) vertices[3 * v + k] = mesh.positions[v][k];
     for (size_t t = 0; t < mesh.triangles.size(); ++t)
@@ -68,7 +72,8 @@ Hit EmbreeTracer::trace(const Ray& ray) const {
   rh.ray.dir_y = float(ray.direction.y);
   rh.ray.dir_z = float(ray.direction.z);
   rh.ray.tnear = float(ray.t_min);
-  rh.ray.tfar = std::isfinite(ray.t_max) ? float(ray.t_max) : std::numeric_limits<float>::infinity();
+  rh.ray.tfar =
+      std::isfinite(ray.t_max) ? float(ray.t_max) : std::numeric_limits<float>::infinity();
   rh.ray.mask = 0xffffffffu;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
@@ -87,11 +92,14 @@ Hit EmbreeTracer::trace(const Ray& ray) const {
 
 void EmbreeTracer::trace(std::span<const Ray> rays, std::span<Hit> hits) const {
   if (hits.size() < rays.size()) throw Error("EmbreeTracer::trace: hit span shorter than ray span");
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, rays.size(), 1024), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t i = r.begin(); i != r.end(); ++i) hits[i] = trace(rays[i]);
-  });
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, rays.size(), 1024),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      for (size_t i = r.begin(); i != r.end(); ++i) hits[i] = trace(rays[i]);
+                    });
 }
 
-std::string EmbreeTracer::version() { return RTC_VERSION_STRING; }
+std::string EmbreeTracer::version() {
+  return RTC_VERSION_STRING;
+}
 
 }  // namespace occam

@@ -11,7 +11,7 @@
 namespace occam {
 
 class EmbreeTracer {
-public:
+ public:
   // Builds the BVH once for the scene's objects. `threads` = 0 lets Embree use every core.
   explicit EmbreeTracer(const Scene& scene, int threads = 0);
   ~EmbreeTracer();
@@ -24,7 +24,7 @@ public:
 
   static std::string version();
 
-private:
+ private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -14,7 +14,8 @@ void write_atomically(const std::filesystem::path& path,
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
   // Keep the extension last: some writers (OpenEXR, libpng) do not care, but tools that sniff do.
   std::filesystem::path temp = path;
-  temp.replace_filename(fmt::format(".{}.{}.tmp{}", path.stem().string(), ::getpid(), path.extension().string()));
+  temp.replace_filename(
+      fmt::format(".{}.{}.tmp{}", path.stem().string(), ::getpid(), path.extension().string()));
   try {
     write(temp);
     std::filesystem::rename(temp, path);

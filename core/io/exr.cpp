@@ -26,12 +26,14 @@ void ensure_threads() {
 }  // namespace
 
 ExrChannel& ExrImage::add_float(const std::string& name) {
-  channels.push_back({name, ExrChannel::Type::kFloat, std::vector<float>(size_t(width) * height, 0.0f), {}});
+  channels.push_back(
+      {name, ExrChannel::Type::kFloat, std::vector<float>(size_t(width) * height, 0.0f), {}});
   return channels.back();
 }
 
 ExrChannel& ExrImage::add_uint(const std::string& name) {
-  channels.push_back({name, ExrChannel::Type::kUint, {}, std::vector<uint32_t>(size_t(width) * height, 0u)});
+  channels.push_back(
+      {name, ExrChannel::Type::kUint, {}, std::vector<uint32_t>(size_t(width) * height, 0u)});
   return channels.back();
 }
 
@@ -43,7 +45,8 @@ const ExrChannel* ExrImage::find(const std::string& name) const {
 
 void write_exr(const std::filesystem::path& path, const ExrImage& image) {
   ensure_threads();
-  if (image.width <= 0 || image.height <= 0) throw Error(SourceLocation{path.string()}, "EXR image has no pixels");
+  if (image.width <= 0 || image.height <= 0)
+    throw Error(SourceLocation{path.string()}, "EXR image has no pixels");
   Imf::Header header(image.width, image.height);
   header.compression() = Imf::ZIP_COMPRESSION;
   for (const auto& [key, value] : image.attributes) header.insert(key, Imf::StringAttribute(value));
@@ -52,7 +55,8 @@ void write_exr(const std::filesystem::path& path, const ExrImage& image) {
   for (const ExrChannel& c : image.channels) {
     const bool is_float = c.type == ExrChannel::Type::kFloat;
     if ((is_float ? c.floats.size() : c.uints.size()) != pixels)
-      throw Error(SourceLocation{path.string()}, fmt::format("EXR channel '{}' has the wrong size", c.name));
+      throw Error(SourceLocation{path.string()},
+                  fmt::format("EXR channel '{}' has the wrong size", c.name));
     const Imf::PixelType type = is_float ? Imf::FLOAT : Imf::UINT;
     header.channels().insert(c.name, Imf::Channel(type));
     char* base = is_float ? (char*)c.floats.data() : (char*)c.uints.data();
@@ -82,7 +86,8 @@ ExrImage read_exr(const std::filesystem::path& path) {
       ExrChannel& c = is_uint ? image.add_uint(it.name()) : image.add_float(it.name());
       char* base = is_uint ? (char*)c.uints.data() : (char*)c.floats.data();
       base -= 4 * (size_t(dw.min.x) + size_t(dw.min.y) * image.width);  // data window origin
-      frame.insert(c.name, Imf::Slice(is_uint ? Imf::UINT : Imf::FLOAT, base, 4, 4 * size_t(image.width)));
+      frame.insert(c.name,
+                   Imf::Slice(is_uint ? Imf::UINT : Imf::FLOAT, base, 4, 4 * size_t(image.width)));
     }
     file.setFrameBuffer(frame);
     file.readPixels(dw.min.y, dw.max.y);

@@ -13,8 +13,8 @@ struct ExrChannel {
   enum class Type { kFloat, kUint };
   std::string name;  // "R", "G", "B", "A", "Z", "N.x", "id", "mask", ...
   Type type = Type::kFloat;
-  std::vector<float> floats;   // used when type == kFloat, width * height, row-major from the top
-  std::vector<uint32_t> uints; // used when type == kUint
+  std::vector<float> floats;    // used when type == kFloat, width * height, row-major from the top
+  std::vector<uint32_t> uints;  // used when type == kUint
 };
 
 struct ExrImage {

@@ -31,17 +31,20 @@ void write_impostor_exr(const std::filesystem::path& path, const ImpostorImage& 
   write_exr(path, exr);
 }
 
-ImpostorImage read_impostor_exr(const std::filesystem::path& path, std::map<std::string, std::string>* attributes) {
+ImpostorImage read_impostor_exr(const std::filesystem::path& path,
+                                std::map<std::string, std::string>* attributes) {
   const ExrImage exr = read_exr(path);
   ImpostorImage im(exr.width, exr.height);
   auto floats = [&](const char* name) -> const std::vector<float>& {
     const ExrChannel* c = exr.find(name);
-    if (!c || c->type != ExrChannel::Type::kFloat) throw Error(SourceLocation{path.string()}, std::string("missing float channel ") + name);
+    if (!c || c->type != ExrChannel::Type::kFloat)
+      throw Error(SourceLocation{path.string()}, std::string("missing float channel ") + name);
     return c->floats;
   };
   auto uints = [&](const char* name) -> const std::vector<uint32_t>& {
     const ExrChannel* c = exr.find(name);
-    if (!c || c->type != ExrChannel::Type::kUint) throw Error(SourceLocation{path.string()}, std::string("missing uint channel ") + name);
+    if (!c || c->type != ExrChannel::Type::kUint)
+      throw Error(SourceLocation{path.string()}, std::string("missing uint channel ") + name);
     return c->uints;
   };
   const char* colour_names[] = {"R", "G", "B", "A"};

@@ -9,11 +9,12 @@
 namespace occam {
 
 // Linear RGB -> sRGB 8-bit; values above 1 are clamped (the images here are albedo-shaded).
-void write_png_rgb(const std::filesystem::path& path, int width, int height, std::span<const glm::vec3> rgb);
+void write_png_rgb(const std::filesystem::path& path, int width, int height,
+                   std::span<const glm::vec3> rgb);
 
 // Maps [lo, hi] through a perceptual colour ramp; non-finite values (no sample) show as black.
-void write_png_false_colour(const std::filesystem::path& path, int width, int height, std::span<const float> values,
-                            float lo, float hi);
+void write_png_false_colour(const std::filesystem::path& path, int width, int height,
+                            std::span<const float> values, float lo, float hi);
 
 // The ramp itself, t in [0, 1] -> linear-ish display colour in [0, 1].
 glm::vec3 false_colour(float t);

@@ -11,11 +11,16 @@ namespace occam {
 
 const char* type_name(ParamType t) {
   switch (t) {
-    case ParamType::kBool: return "bool";
-    case ParamType::kInt: return "int";
-    case ParamType::kFloat: return "float";
-    case ParamType::kString: return "string";
-    case ParamType::kVec3: return "vec3";
+    case ParamType::kBool:
+      return "bool";
+    case ParamType::kInt:
+      return "int";
+    case ParamType::kFloat:
+      return "float";
+    case ParamType::kString:
+      return "string";
+    case ParamType::kVec3:
+      return "vec3";
   }
   return "?";
 }
@@ -24,11 +29,16 @@ std::string to_string(const ParamValue& v) {
   return std::visit(
       [](const auto& x) -> std::string {
         using T = std::decay_t<decltype(x)>;
-        if constexpr (std::is_same_v<T, bool>) return x ? "true" : "false";
-        else if constexpr (std::is_same_v<T, int64_t>) return std::to_string(x);
-        else if constexpr (std::is_same_v<T, double>) return fmt::format("{}", x);
-        else if constexpr (std::is_same_v<T, std::string>) return "\"" + x + "\"";
-        else return fmt::format("[{}, {}, {}]", x.x, x.y, x.z);
+        if constexpr (std::is_same_v<T, bool>)
+          return x ? "true" : "false";
+        else if constexpr (std::is_same_v<T, int64_t>)
+          return std::to_string(x);
+        else if constexpr (std::is_same_v<T, double>)
+          return fmt::format("{}", x);
+        else if constexpr (std::is_same_v<T, std::string>)
+          return "\"" + x + "\"";
+        else
+          return fmt::format("[{}, {}, {}]", x.x, x.y, x.z);
       },
       v);
 }
@@ -41,10 +51,14 @@ std::string ParamSpec::expected() const {
                        hi ? fmt::format("{}", max) : "inf", max_open ? ")" : "]");
   };
   switch (type) {
-    case ParamType::kBool: return "true or false";
-    case ParamType::kInt: return "an integer" + range();
-    case ParamType::kFloat: return "a number" + range();
-    case ParamType::kVec3: return "an array of 3 numbers";
+    case ParamType::kBool:
+      return "true or false";
+    case ParamType::kInt:
+      return "an integer" + range();
+    case ParamType::kFloat:
+      return "a number" + range();
+    case ParamType::kVec3:
+      return "an array of 3 numbers";
     case ParamType::kString: {
       if (choices.empty()) return "a string";
       std::string s = "one of";
@@ -109,22 +123,24 @@ ResolvedParams resolve(const ParamTable& table, const ParamSet& given, const std
   for (const auto& [key, located] : given.values()) {
     const ParamSpec* spec = table.find(key);
     if (!spec) {
-      throw Error(located.where, fmt::format("unknown key '{}' for {}{}; expected one of: {}", key, context,
-                                             did_you_mean(key, known), join(known, ", ")));
+      throw Error(located.where, fmt::format("unknown key '{}' for {}{}; expected one of: {}", key,
+                                             context, did_you_mean(key, known), join(known, ", ")));
     }
     std::optional<ParamValue> v = coerce(*spec, located.value);
     if (!v)
-      throw Error(located.where, fmt::format("key '{}' of {}: expected {}, got {}", key, context, spec->expected(),
-                                             to_string(located.value)));
+      throw Error(located.where, fmt::format("key '{}' of {}: expected {}, got {}", key, context,
+                                             spec->expected(), to_string(located.value)));
     bool ok = true;
     if (const auto* d = std::get_if<double>(&*v)) ok = in_range(*spec, *d);
     if (const auto* i = std::get_if<int64_t>(&*v)) ok = in_range(*spec, double(*i));
-    if (const auto* vec = std::get_if<glm::dvec3>(&*v)) ok = std::isfinite(vec->x) && std::isfinite(vec->y) && std::isfinite(vec->z);
+    if (const auto* vec = std::get_if<glm::dvec3>(&*v))
+      ok = std::isfinite(vec->x) && std::isfinite(vec->y) && std::isfinite(vec->z);
     if (const auto* str = std::get_if<std::string>(&*v))
-      ok = spec->choices.empty() || std::find(spec->choices.begin(), spec->choices.end(), *str) != spec->choices.end();
+      ok = spec->choices.empty() ||
+           std::find(spec->choices.begin(), spec->choices.end(), *str) != spec->choices.end();
     if (!ok)
-      throw Error(located.where, fmt::format("key '{}' of {}: expected {}, got {}", key, context, spec->expected(),
-                                             to_string(located.value)));
+      throw Error(located.where, fmt::format("key '{}' of {}: expected {}, got {}", key, context,
+                                             spec->expected(), to_string(located.value)));
     out.values_[key] = {*v, located.where};
     out.given_[key] = true;
   }
@@ -138,17 +154,32 @@ ResolvedParams resolve(const ParamTable& table, const ParamSet& given, const std
 
 const LocatedValue& ResolvedParams::at(const std::string& name) const {
   auto it = values_.find(name);
-  if (it == values_.end()) throw Error(fmt::format("internal: {} has no parameter '{}'", context_, name));
+  if (it == values_.end())
+    throw Error(fmt::format("internal: {} has no parameter '{}'", context_, name));
   return it->second;
 }
 
-bool ResolvedParams::get_bool(const std::string& n) const { return std::get<bool>(at(n).value); }
-int64_t ResolvedParams::get_int(const std::string& n) const { return std::get<int64_t>(at(n).value); }
-double ResolvedParams::get_float(const std::string& n) const { return std::get<double>(at(n).value); }
-const std::string& ResolvedParams::get_string(const std::string& n) const { return std::get<std::string>(at(n).value); }
-glm::dvec3 ResolvedParams::get_vec3(const std::string& n) const { return std::get<glm::dvec3>(at(n).value); }
-const SourceLocation& ResolvedParams::where(const std::string& n) const { return at(n).where; }
-bool ResolvedParams::given(const std::string& n) const { return given_.count(n) && given_.at(n); }
+bool ResolvedParams::get_bool(const std::string& n) const {
+  return std::get<bool>(at(n).value);
+}
+int64_t ResolvedParams::get_int(const std::string& n) const {
+  return std::get<int64_t>(at(n).value);
+}
+double ResolvedParams::get_float(const std::string& n) const {
+  return std::get<double>(at(n).value);
+}
+const std::string& ResolvedParams::get_string(const std::string& n) const {
+  return std::get<std::string>(at(n).value);
+}
+glm::dvec3 ResolvedParams::get_vec3(const std::string& n) const {
+  return std::get<glm::dvec3>(at(n).value);
+}
+const SourceLocation& ResolvedParams::where(const std::string& n) const {
+  return at(n).where;
+}
+bool ResolvedParams::given(const std::string& n) const {
+  return given_.count(n) && given_.at(n);
+}
 
 void ResolvedParams::fail(const std::string& name, const std::string& problem) const {
   throw Error(where(name), fmt::format("key '{}' of {}: {}", name, context_, problem));

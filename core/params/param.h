@@ -35,13 +35,13 @@ struct ParamSpec {
 };
 
 class ParamTable {
-public:
+ public:
   ParamTable() = default;
   explicit ParamTable(std::vector<ParamSpec> specs) : specs_(std::move(specs)) {}
   const std::vector<ParamSpec>& specs() const { return specs_; }
   const ParamSpec* find(const std::string& name) const;
 
-private:
+ private:
   std::vector<ParamSpec> specs_;
 };
 
@@ -52,7 +52,7 @@ struct LocatedValue {
 
 // What a user gave, key by key, each with its location.
 class ParamSet {
-public:
+ public:
   ParamSet() = default;
   explicit ParamSet(SourceLocation origin) : origin_(std::move(origin)) {}
   void set(const std::string& key, ParamValue value, SourceLocation where = {});
@@ -60,14 +60,14 @@ public:
   const SourceLocation& origin() const { return origin_; }  // where the set itself came from
   bool contains(const std::string& key) const { return values_.count(key) != 0; }
 
-private:
+ private:
   SourceLocation origin_;
   std::map<std::string, LocatedValue> values_;
 };
 
 // A complete, checked set of values for one table.
 class ResolvedParams {
-public:
+ public:
   bool get_bool(const std::string& name) const;
   int64_t get_int(const std::string& name) const;
   double get_float(const std::string& name) const;
@@ -82,7 +82,7 @@ public:
   // Throws an Error located at `name` explaining `problem`.
   [[noreturn]] void fail(const std::string& name, const std::string& problem) const;
 
-private:
+ private:
   friend ResolvedParams resolve(const ParamTable&, const ParamSet&, const std::string&);
   const LocatedValue& at(const std::string& name) const;
   std::string context_;

@@ -35,7 +35,8 @@ ParamValue parse_value_text(const std::string& raw) {
     size_t start = 0;
     while (n <= 3) {
       const size_t comma = body.find(',', start);
-      const std::string part = trim(body.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+      const std::string part =
+          trim(body.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
       char* e = nullptr;
       const double x = std::strtod(part.c_str(), &e);
       if (part.empty() || e != part.c_str() + part.size()) return text;  // not numbers: a string
@@ -49,7 +50,8 @@ ParamValue parse_value_text(const std::string& raw) {
   return text;
 }
 
-std::pair<std::string, ParamValue> parse_assignment(const std::string& text, const std::string& flag) {
+std::pair<std::string, ParamValue> parse_assignment(const std::string& text,
+                                                    const std::string& flag) {
   const size_t eq = text.find('=');
   if (eq == std::string::npos || eq == 0)
     throw Error(SourceLocation{flag}, fmt::format("expected key=value, got '{}'", text));
@@ -61,7 +63,8 @@ SourceLocation location_of(const toml::node& node, const std::string& file) {
   return {file, int(r.begin.line), int(r.begin.column)};
 }
 
-ParamValue value_from_toml(const toml::node& node, const std::string& file, const std::string& key) {
+ParamValue value_from_toml(const toml::node& node, const std::string& file,
+                           const std::string& key) {
   if (const auto* b = node.as_boolean()) return b->get();
   if (const auto* i = node.as_integer()) return int64_t(i->get());
   if (const auto* f = node.as_floating_point()) return f->get();
@@ -71,13 +74,17 @@ ParamValue value_from_toml(const toml::node& node, const std::string& file, cons
     bool numeric = true;
     for (size_t k = 0; k < 3; ++k) {
       const toml::node& e = *a->get(k);
-      if (e.is_integer()) v[int(k)] = double(e.as_integer()->get());
-      else if (e.is_floating_point()) v[int(k)] = e.as_floating_point()->get();
-      else numeric = false;
+      if (e.is_integer())
+        v[int(k)] = double(e.as_integer()->get());
+      else if (e.is_floating_point())
+        v[int(k)] = e.as_floating_point()->get();
+      else
+        numeric = false;
     }
     if (numeric) return v;
   }
-  throw Error(location_of(node, file), fmt::format("key '{}': expected a bool, number, string or array of 3 numbers", key));
+  throw Error(location_of(node, file),
+              fmt::format("key '{}': expected a bool, number, string or array of 3 numbers", key));
 }
 
 ParamSet params_from_toml(const toml::table& table, const std::string& file) {
@@ -85,7 +92,8 @@ ParamSet params_from_toml(const toml::table& table, const std::string& file) {
   for (const auto& [key, node] : table) {
     const std::string k(key.str());
     const toml::source_region& r = key.source();  // the key's place, not its value's
-    set.set(k, value_from_toml(node, file, k), SourceLocation{file, int(r.begin.line), int(r.begin.column)});
+    set.set(k, value_from_toml(node, file, k),
+            SourceLocation{file, int(r.begin.line), int(r.begin.column)});
   }
   return set;
 }

@@ -17,7 +17,8 @@ namespace occam {
 ParamValue parse_value_text(const std::string& text);
 
 // "key=value" from a --set flag; throws an Error naming the flag when there is no '='.
-std::pair<std::string, ParamValue> parse_assignment(const std::string& text, const std::string& flag);
+std::pair<std::string, ParamValue> parse_assignment(const std::string& text,
+                                                    const std::string& flag);
 
 SourceLocation location_of(const toml::node& node, const std::string& file);
 // A TOML value as a ParamValue; arrays of 3 numbers become vec3. Other shapes are errors.

@@ -7,8 +7,8 @@
 
 namespace occam {
 
-ParamSet place_camera(std::string_view camera, const BoundingSphere& sphere, const glm::dvec3& from_direction,
-                      int resolution, double distance) {
+ParamSet place_camera(std::string_view camera, const BoundingSphere& sphere,
+                      const glm::dvec3& from_direction, int resolution, double distance) {
   const ParamTable& table = find_camera(camera).parameters();
   const double r = std::max(sphere.radius, 1e-9);
   const glm::dvec3 dir = glm::normalize(from_direction);

@@ -10,7 +10,7 @@ namespace occam {
 
 // Values the camera's table does not declare are left out, so this works for any camera that
 // has a view frame. `distance` is in bounding radii from the centre.
-ParamSet place_camera(std::string_view camera, const BoundingSphere& sphere, const glm::dvec3& from_direction,
-                      int resolution, double distance = 3.0);
+ParamSet place_camera(std::string_view camera, const BoundingSphere& sphere,
+                      const glm::dvec3& from_direction, int resolution, double distance = 3.0);
 
 }  // namespace occam

@@ -32,8 +32,10 @@ RenderResult run_render_job(const vk::Context& context, const RenderJob& job) {
   scene.objects.push_back({job.mesh, load_mesh(job.mesh), glm::vec3(0.8f, 0.75f, 0.6f)});
 
   // The user's values win over the placement's.
-  ParamSet params = place_camera(job.camera, scene.bounding_sphere(), job.view_from, job.resolution);
-  for (const auto& [key, value] : job.camera_params.values()) params.set(key, value.value, value.where);
+  ParamSet params =
+      place_camera(job.camera, scene.bounding_sphere(), job.view_from, job.resolution);
+  for (const auto& [key, value] : job.camera_params.values())
+    params.set(key, value.value, value.where);
   const auto camera_f = make_camera<float>(job.camera, params, job.camera_where);
   const auto camera_d = make_camera<double>(job.camera, params, job.camera_where);
 
@@ -59,7 +61,8 @@ RenderResult run_render_job(const vk::Context& context, const RenderJob& job) {
   std::map<std::string, std::string> meta = build_metadata();
   meta["occam.mesh"] = job.mesh;
   meta["occam.camera"] = job.camera;
-  for (const auto& [key, value] : params.values()) meta["occam.camera." + key] = to_string(value.value);
+  for (const auto& [key, value] : params.values())
+    meta["occam.camera." + key] = to_string(value.value);
   meta["occam.vulkan_device"] = context.driver_version();
   const std::filesystem::path out = job.out_dir;
   result.raster_exr = out / "raster.exr";
@@ -75,7 +78,8 @@ RenderResult run_render_job(const vk::Context& context, const RenderJob& job) {
   for (size_t i = 0; i < exact.size(); ++i)
     if (rastered.covered(i) && exact.covered(i))
       log_error[i] = std::log10(std::max(1e-7f, result.agreement.relative_error[i]));
-  write_png_false_colour(out / "depth_error.png", exact.width, exact.height, log_error, -7.0f, -2.0f);
+  write_png_false_colour(out / "depth_error.png", exact.width, exact.height, log_error, -7.0f,
+                         -2.0f);
 
   const ImpostorAgreement& a = result.agreement;
   nlohmann::json metrics = {
@@ -87,7 +91,8 @@ RenderResult run_render_job(const vk::Context& context, const RenderJob& job) {
       {"raster_covered", a.covered},
       {"exact_covered", a.reference_covered},
       {"coverage_agreement", a.coverage_agreement},
-      {"same_triangle_fraction", a.both_covered ? double(a.same_triangle) / double(a.both_covered) : 1.0},
+      {"same_triangle_fraction",
+       a.both_covered ? double(a.same_triangle) / double(a.both_covered) : 1.0},
       {"depth_rel_error_same_triangle_median", a.same_triangle_median},
       {"depth_rel_error_same_triangle_max", a.same_triangle_max},
       {"depth_rel_error_median", a.both_median},
@@ -110,12 +115,14 @@ std::string summarize(const RenderResult& r) {
   return fmt::format(
       "{} triangles, {}x{} texels: raster covers {}, Embree covers {}\n"
       "coverage agreement {:.3f}%; same triangle on {:.2f}% of texels covered by both\n"
-      "relative depth error, same triangle: median {:.2e}, max {:.2e}; all: median {:.2e}, p99 {:.2e}\n"
-      "raster capture {:.2f} ms GPU ({:.1f} ms with upload and readback); Embree BVH {:.1f} ms, exact capture {:.1f} ms",
-      r.triangles, r.width, r.height, a.covered, a.reference_covered,
-      100.0 * a.coverage_agreement, a.both_covered ? 100.0 * double(a.same_triangle) / double(a.both_covered) : 100.0,
-      a.same_triangle_median, a.same_triangle_max, a.both_median, a.both_p99, r.raster_gpu_ms, r.raster_wall_ms,
-      r.embree_build_ms, r.exact_ms);
+      "relative depth error, same triangle: median {:.2e}, max {:.2e}; all: median {:.2e}, p99 "
+      "{:.2e}\n"
+      "raster capture {:.2f} ms GPU ({:.1f} ms with upload and readback); Embree BVH {:.1f} ms, "
+      "exact capture {:.1f} ms",
+      r.triangles, r.width, r.height, a.covered, a.reference_covered, 100.0 * a.coverage_agreement,
+      a.both_covered ? 100.0 * double(a.same_triangle) / double(a.both_covered) : 100.0,
+      a.same_triangle_median, a.same_triangle_max, a.both_median, a.both_p99, r.raster_gpu_ms,
+      r.raster_wall_ms, r.embree_build_ms, r.exact_ms);
 }
 
 }  // namespace occam

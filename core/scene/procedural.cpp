@@ -19,11 +19,13 @@ TriangleMesh parametric_grid(int nu, int nv, bool wrap_u, bool wrap_v,
   const int cols = wrap_u ? nu : nu + 1;
   const int rows = wrap_v ? nv : nv + 1;
   for (int j = 0; j < rows; ++j)
-    for (int i = 0; i < cols; ++i) mesh.positions.emplace_back(point(double(i) / nu, double(j) / nv));
+    for (int i = 0; i < cols; ++i)
+      mesh.positions.emplace_back(point(double(i) / nu, double(j) / nv));
   auto index = [&](int i, int j) { return uint32_t((j % rows) * cols + (i % cols)); };
   for (int j = 0; j < nv; ++j)
     for (int i = 0; i < nu; ++i) {
-      const uint32_t a = index(i, j), b = index(i + 1, j), c = index(i + 1, j + 1), d = index(i, j + 1);
+      const uint32_t a = index(i, j), b = index(i + 1, j), c = index(i + 1, j + 1),
+                     d = index(i, j + 1);
       mesh.triangles.emplace_back(a, c, b);
       mesh.triangles.emplace_back(a, d, c);
     }
@@ -31,7 +33,8 @@ TriangleMesh parametric_grid(int nu, int nv, bool wrap_u, bool wrap_v,
 }
 
 // Latitude-longitude sphere with fans at the poles, so no triangle is degenerate.
-TriangleMesh radial_sphere(int segments, int rings, const std::function<double(const glm::dvec3&)>& radius) {
+TriangleMesh radial_sphere(int segments, int rings,
+                           const std::function<double(const glm::dvec3&)>& radius) {
   if (segments < 3 || rings < 2) throw Error("sphere needs at least 3 segments and 2 rings");
   TriangleMesh mesh;
   auto add = [&](const glm::dvec3& dir) { mesh.positions.emplace_back(dir * radius(dir)); };
@@ -52,7 +55,8 @@ TriangleMesh radial_sphere(int segments, int rings, const std::function<double(c
       mesh.triangles.emplace_back(ring(j, i), ring(j, i + 1), ring(j + 1, i + 1));
       mesh.triangles.emplace_back(ring(j, i), ring(j + 1, i + 1), ring(j + 1, i));
     }
-  for (int i = 0; i < segments; ++i) mesh.triangles.emplace_back(south, ring(rings - 1, i), ring(rings - 1, i + 1));
+  for (int i = 0; i < segments; ++i)
+    mesh.triangles.emplace_back(south, ring(rings - 1, i), ring(rings - 1, i + 1));
   return mesh;
 }
 
@@ -67,9 +71,11 @@ TriangleMesh make_sphere(double radius, int segments, int rings) {
 TriangleMesh make_box(const glm::dvec3& h) {
   TriangleMesh m;
   m.name = "box";
-  for (int i = 0; i < 8; ++i) m.positions.emplace_back((i & 1 ? h.x : -h.x), (i & 2 ? h.y : -h.y), (i & 4 ? h.z : -h.z));
+  for (int i = 0; i < 8; ++i)
+    m.positions.emplace_back((i & 1 ? h.x : -h.x), (i & 2 ? h.y : -h.y), (i & 4 ? h.z : -h.z));
   // Two outward-facing triangles per face.
-  const uint32_t faces[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
+  const uint32_t faces[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4},
+                                {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
   for (const auto& f : faces) {
     m.triangles.emplace_back(f[0], f[1], f[2]);
     m.triangles.emplace_back(f[0], f[2], f[3]);
@@ -90,9 +96,9 @@ TriangleMesh make_torus(double major, double minor, int segments, int sides) {
 
 TriangleMesh make_plane(double size, int subdivisions) {
   if (subdivisions < 1) throw Error("plane needs at least 1 subdivision");
-  TriangleMesh m = parametric_grid(subdivisions, subdivisions, false, false, [&](double u, double v) {
-    return glm::dvec3((u - 0.5) * size, 0.0, (v - 0.5) * size);
-  });
+  TriangleMesh m = parametric_grid(
+      subdivisions, subdivisions, false, false,
+      [&](double u, double v) { return glm::dvec3((u - 0.5) * size, 0.0, (v - 0.5) * size); });
   m.name = "plane";
   return m;
 }
@@ -102,7 +108,8 @@ TriangleMesh make_bumpy_sphere(size_t min_triangles, double radius, double ampli
   int rings = 2;
   while (size_t(4) * rings * (rings - 1) < min_triangles) ++rings;
   TriangleMesh m = radial_sphere(2 * rings, rings, [&](const glm::dvec3& d) {
-    return radius * (1.0 + amplitude * std::sin(5.0 * d.x) * std::sin(7.0 * d.y) * std::sin(6.0 * d.z));
+    return radius *
+           (1.0 + amplitude * std::sin(5.0 * d.x) * std::sin(7.0 * d.y) * std::sin(6.0 * d.z));
   });
   m.name = "bumpy_sphere";
   return m;

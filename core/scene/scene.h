@@ -18,9 +18,9 @@ enum class ReflectorShape { kSphere, kPlane, kMesh };
 struct Reflector {
   ReflectorShape shape = ReflectorShape::kSphere;
   glm::dvec3 center{0.0};
-  double radius = 1.0;           // sphere
-  glm::dvec3 normal{0, 1, 0};    // plane
-  TriangleMesh mesh;             // mesh reflectors
+  double radius = 1.0;         // sphere
+  glm::dvec3 normal{0, 1, 0};  // plane
+  TriangleMesh mesh;           // mesh reflectors
 };
 
 struct Eye {
@@ -44,7 +44,7 @@ struct Scene {
 };
 
 // Scale, then rotate about an axis, then translate: the order descriptors expect.
-glm::dmat4 make_transform(const glm::dvec3& translate, const glm::dvec3& rotate_axis, double rotate_deg,
-                          double scale);
+glm::dmat4 make_transform(const glm::dvec3& translate, const glm::dvec3& rotate_axis,
+                          double rotate_deg, double scale);
 
 }  // namespace occam

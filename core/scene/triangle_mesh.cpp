@@ -19,7 +19,8 @@ BoundingSphere TriangleMesh::bounding_sphere() const {
   if (positions.empty()) return s;
   // Start from the box centre, then grow to cover stragglers.
   s.center = bounds().center();
-  for (const glm::vec3& p : positions) s.radius = std::max(s.radius, glm::distance(s.center, glm::dvec3(p)));
+  for (const glm::vec3& p : positions)
+    s.radius = std::max(s.radius, glm::distance(s.center, glm::dvec3(p)));
   return s;
 }
 
@@ -51,7 +52,8 @@ void TriangleMesh::validate() const {
   for (size_t t = 0; t < triangles.size(); ++t) {
     const glm::uvec3 tri = triangles[t];
     if (tri.x >= n || tri.y >= n || tri.z >= n)
-      throw Error(fmt::format("mesh '{}': triangle {} indexes a vertex past the {} vertices", name, t, n));
+      throw Error(
+          fmt::format("mesh '{}': triangle {} indexes a vertex past the {} vertices", name, t, n));
   }
 }
 

@@ -26,7 +26,8 @@ std::string git_revision() {
     const std::string dir = OCCAM_SOURCE_DIR;
     std::string sha = run(fmt::format("git -C '{}' rev-parse HEAD 2>/dev/null", dir));
     if (sha.empty()) return std::string("unknown");
-    if (!run(fmt::format("git -C '{}' status --porcelain --untracked-files=no 2>/dev/null", dir)).empty())
+    if (!run(fmt::format("git -C '{}' status --porcelain --untracked-files=no 2>/dev/null", dir))
+             .empty())
       sha += "-dirty";
     return sha;
   }();
@@ -44,7 +45,9 @@ std::string compiler_version() {
 }
 
 std::map<std::string, std::string> build_metadata() {
-  return {{"occam.version", OCCAM_VERSION}, {"occam.git_revision", git_revision()}, {"occam.compiler", compiler_version()}};
+  return {{"occam.version", OCCAM_VERSION},
+          {"occam.git_revision", git_revision()},
+          {"occam.compiler", compiler_version()}};
 }
 
 }  // namespace occam

@@ -34,7 +34,8 @@ std::string did_you_mean(const std::string& word, const std::vector<std::string>
   size_t best_distance = std::max<size_t>(2, word.size() / 3) + 1;
   for (const std::string& c : candidates) {
     // A typo is a small edit; "mesh_file" for "mesh" is an elaboration, so count containment too.
-    const bool contains = c.size() >= 3 && (word.find(c) != std::string::npos || c.find(word) != std::string::npos);
+    const bool contains =
+        c.size() >= 3 && (word.find(c) != std::string::npos || c.find(word) != std::string::npos);
     const size_t d = contains ? 1 : edit_distance(word, c);
     if (d < best_distance) {
       best_distance = d;

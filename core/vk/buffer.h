@@ -12,7 +12,7 @@ namespace occam::vk {
 class Context;
 
 class Buffer {
-public:
+ public:
   Buffer() = default;
   Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usage);
   ~Buffer();
@@ -40,7 +40,7 @@ public:
   }
   void write(const void* src, size_t bytes, size_t offset = 0);
 
-private:
+ private:
   void release();
   VkDevice device_ = VK_NULL_HANDLE;
   VkBuffer buffer_ = VK_NULL_HANDLE;

@@ -10,7 +10,8 @@ namespace occam::vk {
 const char* result_name(VkResult result);
 
 inline void check(VkResult result, const char* what) {
-  if (result != VK_SUCCESS) throw Error(std::string("Vulkan: ") + what + " failed: " + result_name(result));
+  if (result != VK_SUCCESS)
+    throw Error(std::string("Vulkan: ") + what + " failed: " + result_name(result));
 }
 
 }  // namespace occam::vk

@@ -10,7 +10,8 @@ namespace occam::vk {
 ComputeKernel::ComputeKernel(const Context& context, const std::string& spirv_name,
                              std::vector<VkDescriptorType> bindings, uint32_t push_constant_bytes)
     : device_(context.device()), name_(spirv_name), push_bytes_(push_constant_bytes) {
-  descriptors_ = std::make_unique<BufferDescriptorSet>(device_, std::move(bindings), VK_SHADER_STAGE_COMPUTE_BIT);
+  descriptors_ = std::make_unique<BufferDescriptorSet>(device_, std::move(bindings),
+                                                       VK_SHADER_STAGE_COMPUTE_BIT);
   const VkDescriptorSetLayout set_layout = descriptors_->layout();
   VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, push_bytes_};
   VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
@@ -27,7 +28,8 @@ ComputeKernel::ComputeKernel(const Context& context, const std::string& spirv_na
   info.stage.module = module.handle();
   info.stage.pName = "main";
   info.layout = layout_;
-  check(vkCreateComputePipelines(device_, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_), "vkCreateComputePipelines");
+  check(vkCreateComputePipelines(device_, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_),
+        "vkCreateComputePipelines");
 }
 
 ComputeKernel::~ComputeKernel() {
@@ -35,13 +37,14 @@ ComputeKernel::~ComputeKernel() {
   if (layout_) vkDestroyPipelineLayout(device_, layout_, nullptr);
 }
 
-void ComputeKernel::record(VkCommandBuffer cmd, std::span<const Buffer* const> buffers, uint32_t gx, uint32_t gy,
-                           uint32_t gz, const void* push) {
+void ComputeKernel::record(VkCommandBuffer cmd, std::span<const Buffer* const> buffers, uint32_t gx,
+                           uint32_t gy, uint32_t gz, const void* push) {
   descriptors_->update(buffers);
   const VkDescriptorSet set = descriptors_->set();
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &set, 0, nullptr);
-  if (push_bytes_ && push) vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, push_bytes_, push);
+  if (push_bytes_ && push)
+    vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, push_bytes_, push);
   vkCmdDispatch(cmd, gx, gy, gz);
   record_full_barrier(cmd);
 }
@@ -51,7 +54,8 @@ void record_full_barrier(VkCommandBuffer cmd) {
   barrier.srcStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
   barrier.srcAccessMask = VK_ACCESS_2_MEMORY_WRITE_BIT;
   barrier.dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT | VK_PIPELINE_STAGE_2_HOST_BIT;
-  barrier.dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT | VK_ACCESS_2_HOST_READ_BIT;
+  barrier.dstAccessMask =
+      VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT | VK_ACCESS_2_HOST_READ_BIT;
   VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
   dep.memoryBarrierCount = 1;
   dep.pMemoryBarriers = &barrier;

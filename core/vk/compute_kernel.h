@@ -16,21 +16,21 @@ class Context;
 class Buffer;
 
 class ComputeKernel {
-public:
-  ComputeKernel(const Context& context, const std::string& spirv_name, std::vector<VkDescriptorType> bindings,
-                uint32_t push_constant_bytes = 0);
+ public:
+  ComputeKernel(const Context& context, const std::string& spirv_name,
+                std::vector<VkDescriptorType> bindings, uint32_t push_constant_bytes = 0);
   ~ComputeKernel();
   ComputeKernel(const ComputeKernel&) = delete;
   ComputeKernel& operator=(const ComputeKernel&) = delete;
 
   // Binds `buffers`, pushes `push` and records a dispatch, followed by a barrier that makes its
   // writes visible to later commands and to the host.
-  void record(VkCommandBuffer cmd, std::span<const Buffer* const> buffers, uint32_t groups_x, uint32_t groups_y = 1,
-              uint32_t groups_z = 1, const void* push = nullptr);
+  void record(VkCommandBuffer cmd, std::span<const Buffer* const> buffers, uint32_t groups_x,
+              uint32_t groups_y = 1, uint32_t groups_z = 1, const void* push = nullptr);
 
   const std::string& name() const { return name_; }
 
-private:
+ private:
   VkDevice device_;
   std::string name_;
   uint32_t push_bytes_;

@@ -16,13 +16,15 @@ constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
 
 VKAPI_ATTR VkBool32 VKAPI_CALL debug_callback(VkDebugUtilsMessageSeverityFlagBitsEXT,
                                               VkDebugUtilsMessageTypeFlagsEXT,
-                                              const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
+                                              const VkDebugUtilsMessengerCallbackDataEXT* data,
+                                              void* user) {
   static_cast<Context*>(user)->on_message(data && data->pMessage ? data->pMessage : "(no text)");
   return VK_FALSE;
 }
 
 std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
   return s;
 }
 
@@ -51,7 +53,9 @@ Context::Context(const ContextOptions& options) : options_(options) {
   }
 }
 
-Context::~Context() { release(); }
+Context::~Context() {
+  release();
+}
 
 void Context::release() {
   if (device_) {
@@ -87,12 +91,14 @@ void Context::create_instance() {
   vkEnumerateInstanceLayerProperties(&layer_count, nullptr);
   std::vector<VkLayerProperties> layers(layer_count);
   vkEnumerateInstanceLayerProperties(&layer_count, layers.data());
-  const bool have_validation = std::any_of(layers.begin(), layers.end(), [](const VkLayerProperties& l) {
-    return std::strcmp(l.layerName, kValidationLayer) == 0;
-  });
+  const bool have_validation = std::any_of(
+      layers.begin(), layers.end(),
+      [](const VkLayerProperties& l) { return std::strcmp(l.layerName, kValidationLayer) == 0; });
   if (options_.validation && !have_validation)
-    throw Error("Vulkan validation was asked for (OCCAM_VALIDATION) but VK_LAYER_KHRONOS_validation is not installed "
-                "(Debian package vulkan-validationlayers)");
+    throw Error(
+        "Vulkan validation was asked for (OCCAM_VALIDATION) but VK_LAYER_KHRONOS_validation is not "
+        "installed "
+        "(Debian package vulkan-validationlayers)");
   validation_ = options_.validation;
 
   VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
@@ -103,9 +109,10 @@ void Context::create_instance() {
     enabled_layers.push_back(kValidationLayer);
     extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
   }
-  VkDebugUtilsMessengerCreateInfoEXT messenger_info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
-  messenger_info.messageSeverity =
-      VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  VkDebugUtilsMessengerCreateInfoEXT messenger_info{
+      VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+  messenger_info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
+                                   VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
   messenger_info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
                                VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
                                VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
@@ -121,12 +128,14 @@ void Context::create_instance() {
   if (validation_) info.pNext = &messenger_info;  // also catches messages from instance creation
   const VkResult r = vkCreateInstance(&info, nullptr, &instance_);
   if (r == VK_ERROR_INCOMPATIBLE_DRIVER)
-    throw Error("no Vulkan 1.3 driver found: install mesa-vulkan-drivers (lavapipe) or a GPU driver");
+    throw Error(
+        "no Vulkan 1.3 driver found: install mesa-vulkan-drivers (lavapipe) or a GPU driver");
   check(r, "vkCreateInstance");
   if (validation_) {
     auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
         vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
-    check(create ? create(instance_, &messenger_info, nullptr, &messenger_) : VK_ERROR_EXTENSION_NOT_PRESENT,
+    check(create ? create(instance_, &messenger_info, nullptr, &messenger_)
+                 : VK_ERROR_EXTENSION_NOT_PRESENT,
           "vkCreateDebugUtilsMessengerEXT");
   }
 }
@@ -154,7 +163,8 @@ void Context::pick_physical_device(const std::string& wanted) {
   if (index < 0 && !wanted.empty()) {
     std::string list;
     for (const std::string& n : names) list += (list.empty() ? "" : ", ") + ("'" + n + "'");
-    throw Error(fmt::format("no Vulkan device matches '{}' (OCCAM_DEVICE or --device); available: {}", wanted, list));
+    throw Error(fmt::format(
+        "no Vulkan device matches '{}' (OCCAM_DEVICE or --device); available: {}", wanted, list));
   }
   if (index < 0) index = 0;
   physical_ = devices[size_t(index)];
@@ -162,8 +172,9 @@ void Context::pick_physical_device(const std::string& wanted) {
   vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
   device_name_ = properties_.deviceName;
   if (properties_.apiVersion < VK_API_VERSION_1_3)
-    throw Error(fmt::format("Vulkan device '{}' supports only Vulkan {}.{}; occam needs 1.3", device_name_,
-                            VK_API_VERSION_MAJOR(properties_.apiVersion), VK_API_VERSION_MINOR(properties_.apiVersion)));
+    throw Error(fmt::format("Vulkan device '{}' supports only Vulkan {}.{}; occam needs 1.3",
+                            device_name_, VK_API_VERSION_MAJOR(properties_.apiVersion),
+                            VK_API_VERSION_MINOR(properties_.apiVersion)));
 }
 
 void Context::create_device() {
@@ -175,16 +186,20 @@ void Context::create_device() {
   auto it = std::find_if(families.begin(), families.end(), [&](const VkQueueFamilyProperties& f) {
     return (f.queueFlags & needed) == needed && f.timestampValidBits > 0;
   });
-  if (it == families.end()) throw Error(fmt::format("Vulkan device '{}' has no graphics+compute queue with timestamps", device_name_));
+  if (it == families.end())
+    throw Error(fmt::format("Vulkan device '{}' has no graphics+compute queue with timestamps",
+                            device_name_));
   queue_family_ = uint32_t(it - families.begin());
 
   // Ask only for what the device has; a kernel that needs more fails at pipeline creation with a
   // validation message rather than here.
-  VkPhysicalDeviceVulkan13Features supported13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  VkPhysicalDeviceVulkan13Features supported13{
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   VkPhysicalDeviceFeatures2 supported{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &supported13};
   vkGetPhysicalDeviceFeatures2(physical_, &supported);
   if (!supported13.dynamicRendering || !supported13.synchronization2)
-    throw Error(fmt::format("Vulkan device '{}' lacks dynamicRendering or synchronization2", device_name_));
+    throw Error(
+        fmt::format("Vulkan device '{}' lacks dynamicRendering or synchronization2", device_name_));
 
   VkPhysicalDeviceVulkan13Features enable13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   enable13.dynamicRendering = VK_TRUE;
@@ -192,7 +207,8 @@ void Context::create_device() {
   enable13.maintenance4 = supported13.maintenance4;
   VkPhysicalDeviceFeatures2 enable{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &enable13};
   enable.features.shaderFloat64 = supported.features.shaderFloat64;
-  enable.features.geometryShader = supported.features.geometryShader;  // gl_PrimitiveID in fragments
+  enable.features.geometryShader =
+      supported.features.geometryShader;  // gl_PrimitiveID in fragments
   enable.features.tessellationShader = supported.features.tessellationShader;
   enable.features.shaderClipDistance = supported.features.shaderClipDistance;
   enable.features.fragmentStoresAndAtomics = supported.features.fragmentStoresAndAtomics;
@@ -215,9 +231,10 @@ void Context::create_device() {
 }
 
 std::string Context::driver_version() const {
-  return fmt::format("{} (Vulkan {}.{}.{}, driver 0x{:x})", device_name_, VK_API_VERSION_MAJOR(properties_.apiVersion),
-                     VK_API_VERSION_MINOR(properties_.apiVersion), VK_API_VERSION_PATCH(properties_.apiVersion),
-                     properties_.driverVersion);
+  return fmt::format("{} (Vulkan {}.{}.{}, driver 0x{:x})", device_name_,
+                     VK_API_VERSION_MAJOR(properties_.apiVersion),
+                     VK_API_VERSION_MINOR(properties_.apiVersion),
+                     VK_API_VERSION_PATCH(properties_.apiVersion), properties_.driverVersion);
 }
 
 uint32_t Context::memory_type(uint32_t type_bits, VkMemoryPropertyFlags required,
@@ -230,7 +247,9 @@ uint32_t Context::memory_type(uint32_t type_bits, VkMemoryPropertyFlags required
     if ((flags & preferred) == preferred) return i;
     if (fallback < 0) fallback = int(i);
   }
-  if (fallback < 0) throw Error(fmt::format("Vulkan device '{}' has no memory type with flags 0x{:x}", device_name_, required));
+  if (fallback < 0)
+    throw Error(fmt::format("Vulkan device '{}' has no memory type with flags 0x{:x}", device_name_,
+                            required));
   return uint32_t(fallback);
 }
 

@@ -23,7 +23,7 @@ struct ContextOptions {
 };
 
 class Context {
-public:
+ public:
   explicit Context(const ContextOptions& options = ContextOptions::from_environment());
   ~Context();
   Context(const Context&) = delete;
@@ -42,7 +42,8 @@ public:
   size_t message_count() const { return message_count_.load(); }
   std::vector<std::string> messages() const;
 
-  uint32_t memory_type(uint32_t type_bits, VkMemoryPropertyFlags required, VkMemoryPropertyFlags preferred) const;
+  uint32_t memory_type(uint32_t type_bits, VkMemoryPropertyFlags required,
+                       VkMemoryPropertyFlags preferred) const;
 
   // Records into a fresh primary command buffer, submits it, and waits for the GPU.
   void submit_and_wait(const std::function<void(VkCommandBuffer)>& record) const;
@@ -50,7 +51,7 @@ public:
   // Internal: the debug messenger's sink.
   void on_message(const char* text);
 
-private:
+ private:
   void create_instance();
   void pick_physical_device(const std::string& wanted);
   void create_device();

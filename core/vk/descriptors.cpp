@@ -19,7 +19,8 @@ BufferDescriptorSet::BufferDescriptorSet(VkDevice device, std::vector<VkDescript
   VkDescriptorSetLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   layout_info.bindingCount = uint32_t(layout_bindings.size());
   layout_info.pBindings = layout_bindings.data();
-  check(vkCreateDescriptorSetLayout(device_, &layout_info, nullptr, &layout_), "vkCreateDescriptorSetLayout");
+  check(vkCreateDescriptorSetLayout(device_, &layout_info, nullptr, &layout_),
+        "vkCreateDescriptorSetLayout");
   VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pool_info.maxSets = 1;
   pool_info.poolSizeCount = uint32_t(sizes.size());
@@ -39,7 +40,8 @@ BufferDescriptorSet::~BufferDescriptorSet() {
 
 void BufferDescriptorSet::update(std::span<const Buffer* const> buffers) {
   if (buffers.size() != bindings_.size())
-    throw Error(fmt::format("descriptor set has {} bindings but {} buffers were given", bindings_.size(), buffers.size()));
+    throw Error(fmt::format("descriptor set has {} bindings but {} buffers were given",
+                            bindings_.size(), buffers.size()));
   std::vector<VkDescriptorBufferInfo> infos(buffers.size());
   std::vector<VkWriteDescriptorSet> writes(buffers.size());
   for (uint32_t i = 0; i < buffers.size(); ++i) {

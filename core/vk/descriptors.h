@@ -11,8 +11,9 @@ namespace occam::vk {
 class Buffer;
 
 class BufferDescriptorSet {
-public:
-  BufferDescriptorSet(VkDevice device, std::vector<VkDescriptorType> bindings, VkShaderStageFlags stages);
+ public:
+  BufferDescriptorSet(VkDevice device, std::vector<VkDescriptorType> bindings,
+                      VkShaderStageFlags stages);
   ~BufferDescriptorSet();
   BufferDescriptorSet(const BufferDescriptorSet&) = delete;
   BufferDescriptorSet& operator=(const BufferDescriptorSet&) = delete;
@@ -22,7 +23,7 @@ public:
   // Points binding i at buffers[i]. Call only while no submitted work uses the set.
   void update(std::span<const Buffer* const> buffers);
 
-private:
+ private:
   VkDevice device_;
   std::vector<VkDescriptorType> bindings_;
   VkDescriptorSetLayout layout_ = VK_NULL_HANDLE;

@@ -7,7 +7,7 @@ namespace occam::vk {
 class Context;
 
 class GpuTimer {
-public:
+ public:
   explicit GpuTimer(const Context& context);
   ~GpuTimer();
   GpuTimer(const GpuTimer&) = delete;
@@ -18,7 +18,7 @@ public:
   // After the submission completed: milliseconds between start and stop.
   double elapsed_ms() const;
 
-private:
+ private:
   VkDevice device_;
   double period_ns_;
   VkQueryPool pool_ = VK_NULL_HANDLE;

@@ -5,7 +5,8 @@
 
 namespace occam::vk {
 
-Image2D::Image2D(const Context& context, uint32_t width, uint32_t height, VkFormat format, VkImageUsageFlags usage)
+Image2D::Image2D(const Context& context, uint32_t width, uint32_t height, VkFormat format,
+                 VkImageUsageFlags usage)
     : device_(context.device()), format_(format), width_(width), height_(height) {
   const bool depth = format == VK_FORMAT_D32_SFLOAT;
   aspect_ = depth ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT;
@@ -24,7 +25,8 @@ Image2D::Image2D(const Context& context, uint32_t width, uint32_t height, VkForm
   vkGetImageMemoryRequirements(device_, image_, &req);
   VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   alloc.allocationSize = req.size;
-  alloc.memoryTypeIndex = context.memory_type(req.memoryTypeBits, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  alloc.memoryTypeIndex =
+      context.memory_type(req.memoryTypeBits, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
   check(vkAllocateMemory(device_, &alloc, nullptr, &memory_), "vkAllocateMemory (image)");
   check(vkBindImageMemory(device_, image_, memory_, 0), "vkBindImageMemory");
   VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
@@ -43,18 +45,23 @@ Image2D::~Image2D() {
 
 VkDeviceSize Image2D::texel_bytes() const {
   switch (format_) {
-    case VK_FORMAT_R32G32B32A32_SFLOAT: return 16;
-    case VK_FORMAT_R32G32_UINT: return 8;
-    default: return 4;  // R32_SFLOAT, R32_UINT, D32_SFLOAT
+    case VK_FORMAT_R32G32B32A32_SFLOAT:
+      return 16;
+    case VK_FORMAT_R32G32_UINT:
+      return 8;
+    default:
+      return 4;  // R32_SFLOAT, R32_UINT, D32_SFLOAT
   }
 }
 
 void Image2D::record_copy_to(VkCommandBuffer cmd, const Buffer& buffer) const {
-  if (buffer.size() < texel_bytes() * width_ * height_) throw Error("Image2D readback buffer too small");
+  if (buffer.size() < texel_bytes() * width_ * height_)
+    throw Error("Image2D readback buffer too small");
   VkBufferImageCopy region{};
   region.imageSubresource = {aspect_, 0, 0, 1};
   region.imageExtent = {width_, height_, 1};
-  vkCmdCopyImageToBuffer(cmd, image_, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer.handle(), 1, &region);
+  vkCmdCopyImageToBuffer(cmd, image_, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer.handle(), 1,
+                         &region);
 }
 
 void transition(VkCommandBuffer cmd, const Image2D& image, VkImageLayout from, VkImageLayout to) {

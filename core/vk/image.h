@@ -7,8 +7,9 @@
 namespace occam::vk {
 
 class Image2D {
-public:
-  Image2D(const Context& context, uint32_t width, uint32_t height, VkFormat format, VkImageUsageFlags usage);
+ public:
+  Image2D(const Context& context, uint32_t width, uint32_t height, VkFormat format,
+          VkImageUsageFlags usage);
   ~Image2D();
   Image2D(const Image2D&) = delete;
   Image2D& operator=(const Image2D&) = delete;
@@ -24,7 +25,7 @@ public:
   // Records a copy of the whole image, in TRANSFER_SRC_OPTIMAL layout, into `buffer`.
   void record_copy_to(VkCommandBuffer cmd, const Buffer& buffer) const;
 
-private:
+ private:
   VkDevice device_;
   VkImage image_ = VK_NULL_HANDLE;
   VkDeviceMemory memory_ = VK_NULL_HANDLE;

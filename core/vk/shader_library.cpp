@@ -31,7 +31,8 @@ std::vector<uint32_t> load_spirv(const std::string& name) {
   std::vector<uint32_t> words(bytes / 4);
   in.seekg(0);
   in.read(reinterpret_cast<char*>(words.data()), std::streamsize(bytes));
-  if (words[0] != 0x07230203u) throw Error(SourceLocation{path.string()}, "not a SPIR-V file (bad magic number)");
+  if (words[0] != 0x07230203u)
+    throw Error(SourceLocation{path.string()}, "not a SPIR-V file (bad magic number)");
   return words;
 }
 

@@ -17,14 +17,14 @@ std::vector<uint32_t> load_spirv(const std::string& name);
 
 // RAII shader module.
 class ShaderModule {
-public:
+ public:
   ShaderModule(VkDevice device, const std::string& name);
   ~ShaderModule();
   ShaderModule(const ShaderModule&) = delete;
   ShaderModule& operator=(const ShaderModule&) = delete;
   VkShaderModule handle() const { return module_; }
 
-private:
+ private:
   VkDevice device_;
   VkShaderModule module_ = VK_NULL_HANDLE;
 };

@@ -41,8 +41,9 @@ void GpuTest::SetUp() {
 void GpuTest::TearDown() {
   if (!context_) return;
   const auto messages = context_->messages();
-  EXPECT_EQ(context_->message_count(), messages_before_) << "validation messages during the test; the last: "
-                                                         << (messages.empty() ? "" : messages.back());
+  EXPECT_EQ(context_->message_count(), messages_before_)
+      << "validation messages during the test; the last: "
+      << (messages.empty() ? "" : messages.back());
 }
 
 }  // namespace occam::testing

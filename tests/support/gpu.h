@@ -13,12 +13,12 @@ vk::Context* shared_context(std::string* why);
 bool vulkan_required();
 
 class GpuTest : public ::testing::Test {
-protected:
+ protected:
   void SetUp() override;
   void TearDown() override;
   vk::Context& context() { return *context_; }
 
-private:
+ private:
   vk::Context* context_ = nullptr;
   size_t messages_before_ = 0;
 };
