@@ -2,11 +2,11 @@
 // Scenes and ray sets shared by the benchmarks, built once per size and cached.
 #include <map>
 #include <memory>
-#include <random>
 #include <vector>
 
 #include "cameras/registry.h"
 #include "groundtruth/embree_tracer.h"
+#include "groundtruth/ray_sets.h"
 #include "render/placement.h"
 #include "scene/procedural.h"
 
@@ -40,24 +40,6 @@ inline std::vector<Ray> camera_rays(const Scene& scene, int resolution) {
       const RaySegment<double> s = camera->ray({x + 0.5, y + 0.5}).segments[0];
       rays.push_back({s.at(s.depth_begin), glm::normalize(s.per_depth)});
     }
-  return rays;
-}
-
-// Incoherent: origins on a sphere of 3 bounding radii, each aimed at a random point of the box.
-inline std::vector<Ray> aimed_rays(const Scene& scene, size_t count, uint32_t seed = 12111) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  const Bounds3 box = scene.bounds();
-  const BoundingSphere sphere = scene.bounding_sphere();
-  std::vector<Ray> rays(count);
-  for (Ray& r : rays) {
-    const double z = 2 * u(rng) - 1, phi = 6.283185307179586 * u(rng);
-    r.origin = sphere.center + 3.0 * sphere.radius *
-                                   glm::dvec3(std::sqrt(1 - z * z) * std::cos(phi), z,
-                                              std::sqrt(1 - z * z) * std::sin(phi));
-    r.direction =
-        glm::normalize(box.lo + (box.hi - box.lo) * glm::dvec3(u(rng), u(rng), u(rng)) - r.origin);
-  }
   return rays;
 }
 

@@ -29,7 +29,7 @@ void BM_EmbreeCoherent(benchmark::State& state) {
 
 void BM_EmbreeIncoherent(benchmark::State& state) {
   const BenchScene& s = bench_scene(size_t(state.range(0)));
-  trace_all(state, s, aimed_rays(s.scene, kRays));
+  trace_all(state, s, aimed_rays(s.scene, kRays, 12111));
 }
 
 BENCHMARK(BM_EmbreeCoherent)

@@ -5,26 +5,19 @@
 
 #include "groundtruth/brute_force_tracer.h"
 #include "groundtruth/embree_tracer.h"
+#include "groundtruth/ray_sets.h"
 #include "scene/mesh_import.h"
 
 namespace occam {
 namespace {
 
-// Rays from a sphere around the mesh aimed at random points of its box: mostly hits, with
-// silhouette grazes among them, and some misses.
-std::vector<Ray> aimed_rays(const Scene& scene, size_t count, uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  const Bounds3 box = scene.bounds();
-  const BoundingSphere sphere = scene.bounding_sphere();
-  std::vector<Ray> rays(count);
+// Embree traces in float: give both tracers the same float-representable ray, so what is compared
+// is arithmetic, not the rounding of the input (which moves edge grazes across edges of open
+// meshes).
+std::vector<Ray> float_representable(std::vector<Ray> rays) {
   for (Ray& r : rays) {
-    const double z = 2 * u(rng) - 1, phi = 2 * 3.14159265358979 * u(rng);
-    const glm::dvec3 dir(std::sqrt(1 - z * z) * std::cos(phi), z,
-                         std::sqrt(1 - z * z) * std::sin(phi));
-    r.origin = sphere.center + 2.5 * sphere.radius * dir;
-    const glm::dvec3 target = box.lo + (box.hi - box.lo) * glm::dvec3(u(rng), u(rng), u(rng));
-    r.direction = glm::normalize(target - r.origin);
+    r.origin = glm::dvec3(glm::vec3(r.origin));
+    r.direction = glm::dvec3(glm::vec3(r.direction));
   }
   return rays;
 }
@@ -36,7 +29,7 @@ TEST_P(EmbreeAgainstBruteForce, SameHitsAndDistancesOnTenThousandRays) {
   scene.objects.push_back({GetParam(), load_mesh(GetParam())});
   const EmbreeTracer embree(scene);
   const BruteForceTracer brute(scene);
-  const std::vector<Ray> rays = aimed_rays(scene, 10000, 12111);
+  const std::vector<Ray> rays = float_representable(aimed_rays(scene, 10000, 12111, 2.5));
   std::vector<Hit> hits(rays.size());
   embree.trace(rays, hits);
 

@@ -20,19 +20,13 @@ const ParamTable& OrthographicCamera<T>::parameters() {
 
 template <typename T>
 OrthographicCamera<T>::OrthographicCamera(const ResolvedParams& p)
-    : frame_(ViewFrame<T>::from_params(p)),
-      pixels_per_unit_(T(double(p.get_int("height")) / p.get_float("view_height"))),
-      width_(int(p.get_int("width"))),
-      height_(int(p.get_int("height"))),
-      near_(T(p.get_float("near"))),
-      far_(T(p.get_float("far"))) {
-  if (!(p.get_float("far") > p.get_float("near"))) p.fail("far", "must be greater than near");
-}
+    : FrameCamera<T>(p),
+      pixels_per_unit_(T(double(p.get_int("height")) / p.get_float("view_height"))) {}
 
 template <typename T>
 std::optional<ImagePoint<T>> OrthographicCamera<T>::project(const Vec3<T>& world) const {
   const Vec3<T> v = frame_.to_view(world);
-  if (!(v.z >= near_ && v.z <= far_)) return std::nullopt;
+  if (!in_depth_range(v.z)) return std::nullopt;
   const ImagePoint<T> ip{
       {v.x * pixels_per_unit_ + T(0.5) * width_, v.y * pixels_per_unit_ + T(0.5) * height_}, v.z};
   if (!is_finite(ip.pixel)) return std::nullopt;
@@ -47,7 +41,7 @@ Vec3<T> OrthographicCamera<T>::plane_point(const Vec2<T>& pixel) const {
 
 template <typename T>
 std::optional<Vec3<T>> OrthographicCamera<T>::unproject(const Vec2<T>& pixel, T depth) const {
-  if (!(depth >= near_ && depth <= far_) || !is_finite(pixel)) return std::nullopt;
+  if (!in_depth_range(depth) || !is_finite(pixel)) return std::nullopt;
   const Vec3<T> p = plane_point(pixel) + depth * frame_.forward;
   if (!is_finite(p)) return std::nullopt;
   return p;
@@ -69,7 +63,7 @@ std::optional<T> OrthographicCamera<T>::ray_speed(const Vec3<T>& world,
                                                   const Vec3<T>& direction) const {
   const T z = frame_.to_view(world).z;
   const T len = glm::length(direction);
-  if (!(z >= near_ && z <= far_) || !(len > T(0)) || !std::isfinite(len)) return std::nullopt;
+  if (!in_depth_range(z) || !(len > T(0)) || !std::isfinite(len)) return std::nullopt;
   const Vec3<T> d = frame_.direction_to_view(direction / len);
   return pixels_per_unit_ * std::sqrt(d.x * d.x + d.y * d.y);
 }

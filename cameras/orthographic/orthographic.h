@@ -8,14 +8,13 @@
 // Domain: near <= depth <= far; near may be 0, since no divide by depth happens.
 #include <string_view>
 
-#include "cameras/camera.h"
-#include "cameras/view_frame.h"
+#include "cameras/frame_camera.h"
 #include "params/param.h"
 
 namespace occam {
 
 template <typename T>
-class OrthographicCamera final : public Camera<T> {
+class OrthographicCamera final : public FrameCamera<T> {
  public:
   static constexpr std::string_view kName = "orthographic";
   static constexpr std::string_view kSummary =
@@ -26,10 +25,6 @@ class OrthographicCamera final : public Camera<T> {
 
   std::string_view name() const override { return kName; }
   CameraCaps caps() const override { return {true, true, true, true}; }
-  int width() const override { return width_; }
-  int height() const override { return height_; }
-  T near_depth() const override { return near_; }
-  T far_depth() const override { return far_; }
 
   std::optional<ImagePoint<T>> project(const Vec3<T>& world) const override;
   std::optional<Vec3<T>> unproject(const Vec2<T>& pixel, T depth) const override;
@@ -38,12 +33,16 @@ class OrthographicCamera final : public Camera<T> {
   std::vector<std::byte> pack_std140() const override;
 
  private:
+  using FrameCamera<T>::frame_;
+  using FrameCamera<T>::width_;
+  using FrameCamera<T>::height_;
+  using FrameCamera<T>::near_;
+  using FrameCamera<T>::far_;
+  using FrameCamera<T>::in_depth_range;
+
   Vec3<T> plane_point(const Vec2<T>& pixel) const;  // the pixel's ray at depth 0
 
-  ViewFrame<T> frame_;
   T pixels_per_unit_;
-  int width_, height_;
-  T near_, far_;
 };
 
 extern template class OrthographicCamera<float>;

@@ -30,13 +30,7 @@ const ParamTable& PinholeCamera<T>::parameters() {
 }
 
 template <typename T>
-PinholeCamera<T>::PinholeCamera(const ResolvedParams& p)
-    : frame_(ViewFrame<T>::from_params(p)),
-      width_(int(p.get_int("width"))),
-      height_(int(p.get_int("height"))),
-      near_(T(p.get_float("near"))),
-      far_(T(p.get_float("far"))) {
-  if (!(p.get_float("far") > p.get_float("near"))) p.fail("far", "must be greater than near");
+PinholeCamera<T>::PinholeCamera(const ResolvedParams& p) : FrameCamera<T>(p) {
   double fy = p.get_float("fy"), fx = p.get_float("fx");
   if (fx == 0.0) {
     fy = 0.5 * height_ / std::tan(0.5 * p.get_float("fov_y_deg") * std::numbers::pi / 180.0);
@@ -53,7 +47,7 @@ PinholeCamera<T>::PinholeCamera(const ResolvedParams& p)
 template <typename T>
 std::optional<ImagePoint<T>> PinholeCamera<T>::project(const Vec3<T>& world) const {
   const Vec3<T> v = frame_.to_view(world);
-  if (!(v.z >= near_ && v.z <= far_)) return std::nullopt;  // also rejects NaN
+  if (!in_depth_range(v.z)) return std::nullopt;  // also rejects NaN
   const ImagePoint<T> ip{{fx_ * (v.x / v.z) + cx_, fy_ * (v.y / v.z) + cy_}, v.z};
   if (!is_finite(ip.pixel)) return std::nullopt;
   return ip;
@@ -66,7 +60,7 @@ Vec3<T> PinholeCamera<T>::per_depth(const Vec2<T>& pixel) const {
 
 template <typename T>
 std::optional<Vec3<T>> PinholeCamera<T>::unproject(const Vec2<T>& pixel, T depth) const {
-  if (!(depth >= near_ && depth <= far_) || !is_finite(pixel)) return std::nullopt;
+  if (!in_depth_range(depth) || !is_finite(pixel)) return std::nullopt;
   const Vec3<T> p = frame_.eye + depth * per_depth(pixel);
   if (!is_finite(p)) return std::nullopt;
   return p;
@@ -89,7 +83,7 @@ template <typename T>
 std::optional<T> PinholeCamera<T>::ray_speed(const Vec3<T>& world, const Vec3<T>& direction) const {
   const Vec3<T> v = frame_.to_view(world);
   const T len = glm::length(direction);
-  if (!(v.z >= near_ && v.z <= far_) || !(len > T(0)) || !std::isfinite(len)) return std::nullopt;
+  if (!in_depth_range(v.z) || !(len > T(0)) || !std::isfinite(len)) return std::nullopt;
   const Vec3<T> d = frame_.direction_to_view(direction / len);
   // d/dt of fx * x / z: the quotient rule, analytic.
   const T du = fx_ * (d.x * v.z - v.x * d.z) / (v.z * v.z);

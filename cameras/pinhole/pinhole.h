@@ -14,14 +14,13 @@
 // no projection, which keeps the projective divide away from zero.
 #include <string_view>
 
-#include "cameras/camera.h"
-#include "cameras/view_frame.h"
+#include "cameras/frame_camera.h"
 #include "params/param.h"
 
 namespace occam {
 
 template <typename T>
-class PinholeCamera final : public Camera<T> {
+class PinholeCamera final : public FrameCamera<T> {
  public:
   static constexpr std::string_view kName = "pinhole";
   static constexpr std::string_view kSummary =
@@ -32,10 +31,6 @@ class PinholeCamera final : public Camera<T> {
 
   std::string_view name() const override { return kName; }
   CameraCaps caps() const override { return {true, true, true, true}; }
-  int width() const override { return width_; }
-  int height() const override { return height_; }
-  T near_depth() const override { return near_; }
-  T far_depth() const override { return far_; }
 
   std::optional<ImagePoint<T>> project(const Vec3<T>& world) const override;
   std::optional<Vec3<T>> unproject(const Vec2<T>& pixel, T depth) const override;
@@ -43,20 +38,23 @@ class PinholeCamera final : public Camera<T> {
   std::optional<T> ray_speed(const Vec3<T>& world, const Vec3<T>& direction) const override;
   std::vector<std::byte> pack_std140() const override;
 
-  const ViewFrame<T>& frame() const { return frame_; }
   T fx() const { return fx_; }
   T fy() const { return fy_; }
   T cx() const { return cx_; }
   T cy() const { return cy_; }
 
  private:
+  using FrameCamera<T>::frame_;
+  using FrameCamera<T>::width_;
+  using FrameCamera<T>::height_;
+  using FrameCamera<T>::near_;
+  using FrameCamera<T>::far_;
+  using FrameCamera<T>::in_depth_range;
+
   // World direction of the pixel's ray, scaled to advance one unit of z.
   Vec3<T> per_depth(const Vec2<T>& pixel) const;
 
-  ViewFrame<T> frame_;
   T fx_, fy_, cx_, cy_;
-  int width_, height_;
-  T near_, far_;
 };
 
 extern template class PinholeCamera<float>;

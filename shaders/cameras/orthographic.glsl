@@ -10,14 +10,7 @@ layout(std140, set = 0, binding = 0) uniform CameraBlock {
   vec4 scale;      // pixels per world unit, width, height
 } cam;
 
-vec3 cam_to_view(vec3 p) {
-  vec3 d = p - cam.eye_near.xyz;
-  return vec3(dot(d, cam.right_far.xyz), dot(d, cam.down.xyz), dot(d, cam.forward.xyz));
-}
-
-bool cam_in_depth_range(float z) { return z >= cam.eye_near.w && z <= cam.right_far.w; }
-
-float cam_depth(vec3 p) { return cam_to_view(p).z; }
+#include "common/view_frame.glsl"
 
 bool cam_project(vec3 p, out vec2 pixel, out float depth) {
   vec3 v = cam_to_view(p);
@@ -36,7 +29,7 @@ bool cam_ray_speed(vec3 p, vec3 dir, out float speed) {
   float len = length(dir);
   speed = 0.0;
   if (!cam_in_depth_range(cam_to_view(p).z) || !(len > 0.0)) return false;
-  vec2 d = vec2(dot(dir, cam.right_far.xyz), dot(dir, cam.down.xyz)) / len;
+  vec2 d = cam_direction_to_view(dir).xy / len;
   speed = cam.scale.x * length(d);
   return true;
 }

@@ -11,14 +11,7 @@ layout(std140, set = 0, binding = 0) uniform CameraBlock {
   vec4 image;       // width, height
 } cam;
 
-vec3 cam_to_view(vec3 p) {
-  vec3 d = p - cam.eye_near.xyz;
-  return vec3(dot(d, cam.right_far.xyz), dot(d, cam.down.xyz), dot(d, cam.forward.xyz));
-}
-
-bool cam_in_depth_range(float z) { return z >= cam.eye_near.w && z <= cam.right_far.w; }
-
-float cam_depth(vec3 p) { return cam_to_view(p).z; }
+#include "common/view_frame.glsl"
 
 bool cam_project(vec3 p, out vec2 pixel, out float depth) {
   vec3 v = cam_to_view(p);
@@ -40,7 +33,7 @@ bool cam_ray_speed(vec3 p, vec3 dir, out float speed) {
   speed = 0.0;
   float len = length(dir);
   if (!cam_in_depth_range(v.z) || !(len > 0.0)) return false;
-  vec3 d = vec3(dot(dir, cam.right_far.xyz), dot(dir, cam.down.xyz), dot(dir, cam.forward.xyz)) / len;
+  vec3 d = cam_direction_to_view(dir) / len;
   vec2 duv = cam.intrinsics.xy * (d.xy * v.z - v.xy * d.z) / (v.z * v.z);
   speed = length(duv);
   return true;

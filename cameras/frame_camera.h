@@ -1,0 +1,36 @@
+#pragma once
+// Shared state of cameras built on one eye frame and a rectangular image (pinhole, orthographic,
+// and the reference camera of non-pinhole models): the frame, the resolution and the depth range,
+// read from the parameters that view_frame_specs() and image_specs() declare.
+#include "cameras/camera.h"
+#include "cameras/view_frame.h"
+
+namespace occam {
+
+template <typename T>
+class FrameCamera : public Camera<T> {
+ public:
+  int width() const override { return width_; }
+  int height() const override { return height_; }
+  T near_depth() const override { return near_; }
+  T far_depth() const override { return far_; }
+  const ViewFrame<T>& frame() const { return frame_; }
+
+ protected:
+  explicit FrameCamera(const ResolvedParams& p)
+      : frame_(ViewFrame<T>::from_params(p)),
+        width_(int(p.get_int("width"))),
+        height_(int(p.get_int("height"))),
+        near_(T(p.get_float("near"))),
+        far_(T(p.get_float("far"))) {
+    if (!(p.get_float("far") > p.get_float("near"))) p.fail("far", "must be greater than near");
+  }
+
+  bool in_depth_range(T depth) const { return depth >= near_ && depth <= far_; }  // false for NaN
+
+  ViewFrame<T> frame_;
+  int width_, height_;
+  T near_, far_;
+};
+
+}  // namespace occam
