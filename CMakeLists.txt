@@ -44,6 +44,7 @@ endif()
 if(OCCAM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(OCCAM_SANITIZE)
 endif()
 
 include(shaders/compile_shaders.cmake)

@@ -8,6 +8,7 @@
 
 #include "cameras/registry.h"
 #include "support/gpu.h"
+#include "support/report.h"
 #include "vk/buffer.h"
 #include "vk/compute_kernel.h"
 #include "vk/shader_library.h"
@@ -78,6 +79,8 @@ TEST_P(CameraContract, ProjectUnprojectRoundTripInDouble) {
   }
   EXPECT_LT(worst_px, kDoubleRoundTrip);
   EXPECT_LT(worst_depth, kDoubleRoundTrip);
+  RecordProperty("worst_px_relative", testing::sci(worst_px));
+  RecordProperty("worst_depth_relative", testing::sci(worst_depth));
 }
 
 TEST_P(CameraContract, ProjectUnprojectRoundTripInFloat) {
@@ -94,6 +97,8 @@ TEST_P(CameraContract, ProjectUnprojectRoundTripInFloat) {
   }
   EXPECT_LT(worst_px, kFloatRoundTripPx);
   EXPECT_LT(worst_depth, kFloatRoundTripDepth);
+  RecordProperty("worst_px", testing::sci(worst_px));
+  RecordProperty("worst_depth_relative", testing::sci(worst_depth));
 }
 
 TEST_P(CameraContract, FloatAgreesWithDouble) {
@@ -330,7 +335,9 @@ TEST_P(CameraContractGpu, ShaderAgreesWithCppDouble) {
   EXPECT_LT(worst_depth, kGpuDepth);
   EXPECT_LT(worst_point, kGpuDepth);
   EXPECT_LT(worst_speed, 1e-4);
-  RecordProperty("worst_px", std::to_string(worst_px));
+  RecordProperty("worst_px", testing::sci(worst_px));
+  RecordProperty("worst_depth_relative", testing::sci(worst_depth));
+  RecordProperty("worst_speed_relative", testing::sci(worst_speed));
 }
 
 std::string camera_name(const ::testing::TestParamInfo<CameraEntry>& info) {

@@ -7,6 +7,7 @@
 #include "groundtruth/embree_tracer.h"
 #include "groundtruth/ray_sets.h"
 #include "scene/mesh_import.h"
+#include "support/report.h"
 
 namespace occam {
 namespace {
@@ -48,7 +49,7 @@ TEST_P(EmbreeAgainstBruteForce, SameHitsAndDistancesOnTenThousandRays) {
   EXPECT_GT(both, rays.size() / 4) << "too few hits to say anything";
   EXPECT_LT(worst, 1e-4) << "worst relative t error";
   RecordProperty("hits", int(both));
-  RecordProperty("worst_relative_t_error", std::to_string(worst));
+  RecordProperty("worst_relative_t_error", occam::testing::sci(worst));
 }
 
 INSTANTIATE_TEST_SUITE_P(RealMeshes, EmbreeAgainstBruteForce,

@@ -8,6 +8,7 @@
 #include "render/placement.h"
 #include "scene/mesh_import.h"
 #include "support/gpu.h"
+#include "support/report.h"
 
 namespace occam {
 namespace {
@@ -41,6 +42,9 @@ TEST_P(RasterAgainstExact, DepthAgreesPerTexel) {
   // Interpolated float depth against float Embree: a few ulps.
   EXPECT_LT(a.same_triangle_max, 2e-5);
   EXPECT_LT(a.both_p99, 1e-5);
+  RecordProperty("coverage_agreement", testing::sci(a.coverage_agreement));
+  RecordProperty("same_triangle_max", testing::sci(a.same_triangle_max));
+  RecordProperty("both_p99", std::to_string(a.both_p99));
   for (size_t i = 0; i < rastered.size(); ++i)
     if (rastered.covered(i)) {
       ASSERT_TRUE(std::isfinite(rastered.depth[i]));

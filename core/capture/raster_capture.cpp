@@ -145,7 +145,13 @@ RasterCapture::RasterCapture(const vk::Context& context, std::string_view camera
     vk::Image2D warm_depth(context, 1024, 1024, VK_FORMAT_D32_SFLOAT,
                            VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT);
   }
-  impl_->build_pipeline();
+  try {
+    impl_->build_pipeline();
+  } catch (...) {
+    // The destructor does not run for a throwing constructor.
+    if (impl_->layout) vkDestroyPipelineLayout(context.device(), impl_->layout, nullptr);
+    throw;
+  }
   for (VkFormat f : kColourFormats)
     impl_->colour.push_back(
         std::make_unique<vk::Image2D>(context, impl_->width, impl_->height, f, kAttachmentUsage));

@@ -10,6 +10,8 @@ namespace occam::vk {
 ComputeKernel::ComputeKernel(const Context& context, const std::string& spirv_name,
                              std::vector<VkDescriptorType> bindings, uint32_t push_constant_bytes)
     : device_(context.device()), name_(spirv_name), push_bytes_(push_constant_bytes) {
+  ShaderModule module(device_,
+                      spirv_name);  // first: a missing kernel throws before anything is made
   descriptors_ = std::make_unique<BufferDescriptorSet>(device_, std::move(bindings),
                                                        VK_SHADER_STAGE_COMPUTE_BIT);
   const VkDescriptorSetLayout set_layout = descriptors_->layout();
@@ -21,7 +23,6 @@ ComputeKernel::ComputeKernel(const Context& context, const std::string& spirv_na
   layout_info.pPushConstantRanges = &push;
   check(vkCreatePipelineLayout(device_, &layout_info, nullptr, &layout_), "vkCreatePipelineLayout");
 
-  ShaderModule module(device_, spirv_name);
   VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
   info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;

@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <cstring>
 
+#include <dlfcn.h>
+
 #include <fmt/format.h>
 
 #include "vk/check.h"
@@ -131,6 +133,11 @@ void Context::create_instance() {
     throw Error(
         "no Vulkan 1.3 driver found: install mesa-vulkan-drivers (lavapipe) or a GPU driver");
   check(r, "vkCreateInstance");
+#ifdef OCCAM_SANITIZE
+  // Keep lavapipe mapped after vkDestroyInstance so LeakSanitizer can name (and the suppression
+  // file can match) the driver's own allocations.
+  dlopen("libvulkan_lvp.so", RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+#endif
   if (validation_) {
     auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
         vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
