@@ -14,6 +14,12 @@
 #include "vk/shader_library.h"
 
 namespace occam {
+
+// Test names and failure messages show the camera's name, not the entry's bytes.
+void PrintTo(const CameraEntry& entry, std::ostream* os) {
+  *os << entry.name;
+}
+
 namespace {
 
 // Bounds the suite asserts (the note on the camera-contract issue quotes them).

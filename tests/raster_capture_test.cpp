@@ -18,6 +18,10 @@ struct RasterCase {
   const char* mesh;
 };
 
+void PrintTo(const RasterCase& c, std::ostream* os) {
+  *os << c.camera << " on " << c.mesh;
+}
+
 class RasterAgainstExact : public testing::GpuTest,
                            public ::testing::WithParamInterface<RasterCase> {};
 
@@ -44,7 +48,7 @@ TEST_P(RasterAgainstExact, DepthAgreesPerTexel) {
   EXPECT_LT(a.both_p99, 1e-5);
   RecordProperty("coverage_agreement", testing::sci(a.coverage_agreement));
   RecordProperty("same_triangle_max", testing::sci(a.same_triangle_max));
-  RecordProperty("both_p99", std::to_string(a.both_p99));
+  RecordProperty("both_p99", testing::sci(a.both_p99));
   for (size_t i = 0; i < rastered.size(); ++i)
     if (rastered.covered(i)) {
       ASSERT_TRUE(std::isfinite(rastered.depth[i]));
