@@ -25,7 +25,7 @@ namespace occam {
 struct CameraCaps {
   bool linear_rays = false;            // every pixel ray is one straight segment (pinhole, ortho)
   bool piecewise_linear_rays = false;  // rays are polylines whose pieces ray() lists (graph)
-  bool projective = false;      // image position is a projective map of the world (DDA works)
+  bool perspective_dda = false;        // rays image to lines along which 1/depth is affine (DDA)
   bool raster_capture = false;  // capture.vert.<name> rasterizes its impostor
 };
 

@@ -24,7 +24,9 @@ class OrthographicCamera final : public FrameCamera<T> {
   explicit OrthographicCamera(const ResolvedParams& params);
 
   std::string_view name() const override { return kName; }
-  CameraCaps caps() const override { return {true, true, true, true}; }
+  CameraCaps caps() const override {
+    return {.linear_rays = true, .piecewise_linear_rays = true, .perspective_dda = false, .raster_capture = true};
+  }
 
   std::optional<ImagePoint<T>> project(const Vec3<T>& world) const override;
   std::optional<Vec3<T>> unproject(const Vec2<T>& pixel, T depth) const override;

@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "capture/impostor_image.h"
+#include "impostor/impostor_image.h"
 
 namespace occam {
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "cameras/camera.h"
-#include "capture/impostor_image.h"
+#include "impostor/impostor_image.h"
 #include "scene/scene.h"
 
 namespace occam {

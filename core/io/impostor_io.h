@@ -4,7 +4,7 @@
 #include <map>
 #include <string>
 
-#include "capture/impostor_image.h"
+#include "impostor/impostor_image.h"
 
 namespace occam {
 

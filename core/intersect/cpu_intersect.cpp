@@ -1,0 +1,312 @@
+#include "intersect/cpu_intersect.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+namespace occam {
+namespace {
+
+constexpr float kNoSurface = -std::numeric_limits<float>::infinity();
+
+// One look at the impostor from a point of the ray.
+struct Probe {
+  bool in_domain = false;  // the camera projects the point
+  bool in_image = false;
+  float ray_depth = 0;
+  float gap = kNoSurface;  // ray depth - stored depth: < 0 in front of the surface, >= 0 behind
+  uint32_t texel = 0;
+  glm::vec2 pixel{0};
+};
+
+class Search {
+public:
+  Search(const ImpostorTarget& t, const IntersectParams& p, const Ray& r)
+      : target_(t), params_(p), origin_(r.origin), dir_(r.direction),
+        thickness_(p.thickness * float(t.bounds.radius)) {}
+
+  RayOutcome run(Method method);
+
+private:
+  glm::vec3 at(float t) const { return origin_ + t * dir_; }
+  Probe probe(float t) const;
+  bool clip(float& t0, float& t1) const;
+  // Bisects [ta, tb] (gap < 0 at ta, >= 0 at tb); accepts the crossing if the gap at the end is
+  // within the thickness, so a jump behind a silhouette is rejected.
+  bool refine(float ta, float tb, RayOutcome& out);
+  bool crossing(const Probe& a, const Probe& b) const { return a.in_image && b.in_image && a.gap < 0 && b.gap >= 0; }
+  RayOutcome finish(RayOutcome out, bool any_domain, bool rejected) const;
+
+  RayOutcome billboard();
+  RayOutcome linear_binary(float t0, float t1);
+  RayOutcome curve(float t0, float t1);
+  RayOutcome dda(float t0, float t1);
+  RayOutcome hierarchical(float t0, float t1);
+  float step_for_pixels(float t, float pixels, float span) const;
+
+  const ImpostorTarget& target_;
+  const IntersectParams& params_;
+  glm::vec3 origin_, dir_;
+  float thickness_;
+};
+
+Probe Search::probe(float t) const {
+  Probe p;
+  const auto ip = target_.camera.project(at(t));
+  if (!ip) return p;
+  p.in_domain = true;
+  p.ray_depth = ip->depth;
+  p.pixel = ip->pixel;
+  const int x = int(std::floor(ip->pixel.x)), y = int(std::floor(ip->pixel.y));
+  if (x < 0 || y < 0 || x >= target_.image.width || y >= target_.image.height) return p;
+  p.in_image = true;
+  p.texel = uint32_t(y * target_.image.width + x);
+  if (target_.image.covered(p.texel)) p.gap = ip->depth - target_.image.depth[p.texel];
+  return p;
+}
+
+bool Search::clip(float& t0, float& t1) const {
+  const glm::vec3 oc = origin_ - glm::vec3(target_.bounds.center);
+  const float b = glm::dot(oc, dir_);
+  const float c = glm::dot(oc, oc) - float(target_.bounds.radius * target_.bounds.radius);
+  const float disc = b * b - c;
+  if (disc < 0) return false;
+  const float s = std::sqrt(disc);
+  t0 = std::max(-b - s, 1e-5f * float(target_.bounds.radius));
+  t1 = -b + s;
+  return t1 > t0;
+}
+
+bool Search::refine(float ta, float tb, RayOutcome& out) {
+  for (int i = 0; i < params_.refine_steps; ++i) {
+    const float tm = 0.5f * (ta + tb);
+    const Probe m = probe(tm);
+    ++out.steps;
+    if (m.in_image && m.gap >= 0) tb = tm;
+    else ta = tm;
+  }
+  const Probe end = probe(tb);
+  if (!end.in_image || end.gap < 0 || end.gap > thickness_) return false;
+  out.t = tb;
+  out.position = at(tb);
+  out.texel = end.texel;
+  out.reason = EndReason::kHit;
+  return true;
+}
+
+RayOutcome Search::finish(RayOutcome out, bool any_domain, bool rejected) const {
+  if (out.reason == EndReason::kHit || out.reason == EndReason::kOutOfSteps) return out;
+  out.reason = rejected ? EndReason::kRejected : any_domain ? EndReason::kLeftImage : EndReason::kOutsideDomain;
+  return out;
+}
+
+// The t-step that moves the ray's image by about `pixels`, from the camera's analytic speed.
+float Search::step_for_pixels(float t, float pixels, float span) const {
+  const auto speed = target_.camera.ray_speed(at(t), dir_);
+  const float min_step = span * 1e-5f;
+  if (!speed || *speed <= 0) return std::max(min_step, span / float(params_.max_steps));
+  return std::clamp(pixels / *speed, min_step, span);
+}
+
+RayOutcome Search::billboard() {
+  RayOutcome out;
+  out.steps = 1;
+  const float denom = glm::dot(target_.billboard_normal, dir_);
+  const float t = (target_.billboard_offset - glm::dot(target_.billboard_normal, origin_)) / denom;
+  if (!(std::abs(denom) > 1e-8f) || !(t > 0)) {
+    out.reason = EndReason::kMissedBounds;
+    return out;
+  }
+  const Probe p = probe(t);
+  if (!p.in_domain) out.reason = EndReason::kOutsideDomain;
+  else if (!p.in_image || !target_.image.covered(p.texel)) out.reason = EndReason::kLeftImage;
+  else out = {t, at(t), p.texel, EndReason::kHit, 1};
+  return out;
+}
+
+RayOutcome Search::linear_binary(float t0, float t1) {
+  RayOutcome out;
+  // Fixed steps: as many as the chord of the ray's image needs at the stride, within max_steps.
+  const Probe first = probe(t0), last = probe(t1);
+  int n = params_.max_steps;
+  if (first.in_domain && last.in_domain)
+    n = std::clamp(int(std::ceil(glm::length(last.pixel - first.pixel) / params_.stride_px)), 1, params_.max_steps);
+  Probe prev = first;
+  bool any_domain = first.in_domain, rejected = false;
+  for (int i = 1; i <= n; ++i) {
+    const float t = t0 + (t1 - t0) * float(i) / float(n);
+    const Probe cur = probe(t);
+    ++out.steps;
+    any_domain |= cur.in_domain;
+    if (crossing(prev, cur)) {
+      if (refine(t0 + (t1 - t0) * float(i - 1) / float(n), t, out)) return out;
+      rejected = true;
+    }
+    prev = cur;
+  }
+  return finish(out, any_domain, rejected);
+}
+
+RayOutcome Search::curve(float t0, float t1) {
+  RayOutcome out;
+  Probe prev = probe(t0);
+  bool any_domain = prev.in_domain, rejected = false;
+  float t = t0;
+  while (t < t1) {
+    if (int(out.steps) >= params_.max_steps) {
+      out.reason = EndReason::kOutOfSteps;
+      return out;
+    }
+    const float next = std::min(t1, t + step_for_pixels(t, params_.stride_px, t1 - t0));
+    const Probe cur = probe(next);
+    ++out.steps;
+    any_domain |= cur.in_domain;
+    if (crossing(prev, cur)) {
+      if (refine(t, next, out)) return out;
+      rejected = true;
+    }
+    prev = cur;
+    t = next;
+  }
+  return finish(out, any_domain, rejected);
+}
+
+RayOutcome Search::dda(float t0, float t1) {
+  RayOutcome out;
+  // Perspective-correct DDA (McGuire & Mara 2014): the image is a line along which 1/depth and
+  // t/depth are affine, so every texel on it is visited once.
+  const Probe a = probe(t0), b = probe(t1);
+  if (!a.in_domain || !b.in_domain) return finish(out, a.in_domain || b.in_domain, false);
+  const float k0 = 1.0f / a.ray_depth, k1 = 1.0f / b.ray_depth;
+  const float q0 = t0 * k0, q1 = t1 * k1;
+  const glm::vec2 delta = b.pixel - a.pixel;
+  const int n = std::max(1, int(std::ceil(std::max(std::abs(delta.x), std::abs(delta.y)) / params_.stride_px)));
+  for (int i = 0; i <= n; ++i) {
+    if (int(out.steps) >= params_.max_steps) {
+      out.reason = EndReason::kOutOfSteps;
+      return out;
+    }
+    ++out.steps;
+    const float s = float(i) / float(n);
+    const glm::vec2 pixel = a.pixel + s * delta;
+    const int x = int(std::floor(pixel.x)), y = int(std::floor(pixel.y));
+    if (x < 0 || y < 0 || x >= target_.image.width || y >= target_.image.height) continue;
+    const uint32_t texel = uint32_t(y * target_.image.width + x);
+    if (!target_.image.covered(texel)) continue;
+    // The ray's depth interval over this step, half a step either side.
+    const float half = 0.5f / float(n);
+    const float z_lo = 1.0f / glm::mix(k0, k1, std::max(0.0f, s - half));
+    const float z_hi = 1.0f / glm::mix(k0, k1, std::min(1.0f, s + half));
+    const float scene = target_.image.depth[texel];
+    const float ray_min = std::min(z_lo, z_hi), ray_max = std::max(z_lo, z_hi);
+    if (ray_max >= scene && ray_min <= scene + thickness_) {
+      out.t = glm::mix(q0, q1, s) / glm::mix(k0, k1, s);
+      out.position = at(out.t);
+      out.texel = texel;
+      out.reason = EndReason::kHit;
+      return out;
+    }
+  }
+  return finish(out, true, false);
+}
+
+RayOutcome Search::hierarchical(float t0, float t1) {
+  RayOutcome out;
+  const DepthPyramid& pyr = target_.pyramid;
+  const int top = std::min(pyr.level_count() - 1, 6);
+  int level = std::min(3, top);
+  Probe prev = probe(t0);
+  bool any_domain = prev.in_domain, rejected = false;
+  float t = t0;
+  while (t < t1) {
+    if (int(out.steps) >= params_.max_steps) {
+      out.reason = EndReason::kOutOfSteps;
+      return out;
+    }
+    ++out.steps;
+    const float cell = float(1 << level);
+    const float next = std::min(t1, t + step_for_pixels(t, level == 0 ? params_.stride_px : cell, t1 - t0));
+    const Probe cur = probe(next);
+    any_domain |= cur.in_domain;
+    if (level > 0) {
+      if (!prev.in_domain || !cur.in_domain) {  // cannot bound it: look closer
+        level = 0;
+        continue;
+      }
+      // Depth is monotone along rays (the camera contract), so the ends bound it; the image box
+      // of the segment, grown by one texel, bounds where it can look.
+      const float ray_max = std::max(prev.ray_depth, cur.ray_depth);
+      const glm::vec2 lo = glm::min(prev.pixel, cur.pixel) - 1.0f, hi = glm::max(prev.pixel, cur.pixel) + 1.0f;
+      const DepthPyramid::Level& L = pyr.levels[size_t(level)];
+      const int x0 = std::max(0, int(std::floor(lo.x)) >> level), y0 = std::max(0, int(std::floor(lo.y)) >> level);
+      const int x1 = std::min(L.width - 1, int(std::floor(hi.x)) >> level);
+      const int y1 = std::min(L.height - 1, int(std::floor(hi.y)) >> level);
+      float box_min = DepthPyramid::kEmptyMin;
+      for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) box_min = std::min(box_min, pyr.cell(level, x, y).x);
+      if (ray_max < box_min) {  // in front of everything it can see here: skip, and go coarser
+        prev = cur;
+        t = next;
+        level = std::min(level + 1, top);
+      } else {
+        --level;
+      }
+      continue;
+    }
+    if (crossing(prev, cur)) {
+      if (refine(t, next, out)) return out;
+      rejected = true;
+    }
+    prev = cur;
+    t = next;
+    level = std::min(1, top);
+  }
+  return finish(out, any_domain, rejected);
+}
+
+RayOutcome Search::run(Method method) {
+  if (method == Method::kBillboard) return billboard();
+  float t0 = 0, t1 = 0;
+  if (!clip(t0, t1)) return {0, glm::vec3(0), 0, EndReason::kMissedBounds, 0};
+  switch (method) {
+    case Method::kLinearBinary: return linear_binary(t0, t1);
+    case Method::kCurve: return curve(t0, t1);
+    case Method::kDda: return dda(t0, t1);
+    case Method::kHierarchical: return hierarchical(t0, t1);
+    default: throw Error(std::string("intersect_cpu cannot answer method ") + std::string(method_name(method)));
+  }
+}
+
+}  // namespace
+
+RayOutcome intersect_cpu(Method method, const ImpostorTarget& target, const IntersectParams& params, const Ray& ray) {
+  Search search(target, params, ray);
+  return search.run(method);
+}
+
+double intersect_cpu(Method method, const ImpostorTarget& target, const IntersectParams& params,
+                     std::span<const Ray> rays, std::span<RayOutcome> out) {
+  std::string why;
+  if (!method_supports(method, target.camera.caps(), &why))
+    throw Error(std::string(method_name(method)) + " on camera '" + std::string(target.camera.name()) + "': " + why);
+  const auto start = std::chrono::steady_clock::now();
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, rays.size(), 256), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i != r.end(); ++i) out[i] = intersect_cpu(method, target, params, rays[i]);
+  });
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+void set_billboard_plane(ImpostorTarget& target) {
+  const glm::vec2 centre(0.5f * float(target.camera.width()), 0.5f * float(target.camera.height()));
+  const float n = target.camera.near_depth();
+  const auto a = target.camera.unproject(centre, n), b = target.camera.unproject(centre, n + 1.0f);
+  const glm::vec3 axis = a && b ? glm::normalize(*b - *a) : glm::vec3(0, 0, 1);
+  target.billboard_normal = -axis;
+  target.billboard_offset = glm::dot(target.billboard_normal, glm::vec3(target.bounds.center));
+}
+
+}  // namespace occam

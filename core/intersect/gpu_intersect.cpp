@@ -1,0 +1,189 @@
+#include "intersect/gpu_intersect.h"
+
+#include <array>
+#include <chrono>
+#include <cstring>
+#include <functional>
+
+#include "cameras/pinhole/pinhole.h"
+#include "intersect/environment_map.h"
+#include "vk/buffer.h"
+#include "vk/compute_kernel.h"
+#include "vk/context.h"
+#include "vk/gpu_timer.h"
+
+namespace occam {
+namespace {
+
+// std140 SearchBlock of intersect.comp.
+struct SearchBlock {
+  uint32_t method, ray_count, width, height;
+  uint32_t levels, max_steps, refine_steps, pad0;
+  float stride_px, thickness, pad1, pad2;
+  glm::vec4 bounds;
+  glm::vec4 billboard;
+};
+
+std::vector<glm::vec4> pack_rays(std::span<const Ray> rays) {
+  std::vector<glm::vec4> packed(2 * rays.size());
+  for (size_t i = 0; i < rays.size(); ++i) {
+    packed[2 * i] = glm::vec4(glm::vec3(rays[i].origin), 0.0f);
+    packed[2 * i + 1] = glm::vec4(glm::vec3(rays[i].direction), 0.0f);
+  }
+  return packed;
+}
+
+void unpack_outcomes(const vk::Buffer& buffer, std::span<RayOutcome> out) {
+  const auto v = buffer.as<glm::vec4>();
+  for (size_t i = 0; i < out.size(); ++i) {
+    const glm::vec4 a = v[2 * i], b = v[2 * i + 1];
+    uint32_t bits[3];
+    std::memcpy(bits, &b, sizeof bits);
+    out[i] = {a.x, glm::vec3(a.y, a.z, a.w), bits[0], EndReason(bits[1]), bits[2]};
+  }
+}
+
+// Uploads rays, records one dispatch between timestamps, reads outcomes back. `bind` lists the
+// kernel's buffers given the ray and outcome buffers.
+GpuRunTiming dispatch(const vk::Context& ctx, vk::ComputeKernel& kernel, vk::GpuTimer& timer,
+                      const std::function<std::vector<const vk::Buffer*>(const vk::Buffer&, const vk::Buffer&)>& bind,
+                      std::span<const Ray> rays, std::span<RayOutcome> out) {
+  if (out.size() < rays.size()) throw Error("GPU intersection: outcome span shorter than ray span");
+  if (rays.empty()) return {};
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<glm::vec4> packed = pack_rays(rays);
+  const vk::Buffer ray_buffer = vk::Buffer::storage_from(ctx, std::span<const glm::vec4>(packed));
+  const vk::Buffer out_buffer = vk::Buffer::storage(ctx, packed.size() * sizeof(glm::vec4));
+  const std::vector<const vk::Buffer*> bound = bind(ray_buffer, out_buffer);
+  const uint32_t groups = uint32_t((rays.size() + 63) / 64);
+  ctx.submit_and_wait([&](VkCommandBuffer cmd) {
+    timer.record_start(cmd);
+    kernel.record(cmd, bound, groups);
+    timer.record_stop(cmd);
+  });
+  unpack_outcomes(out_buffer, out.first(rays.size()));
+  GpuRunTiming timing;
+  timing.gpu_ms = timer.elapsed_ms();
+  timing.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return timing;
+}
+
+}  // namespace
+
+struct GpuIntersector::Impl {
+  const vk::Context& context;
+  const ImpostorTarget& target;
+  vk::Buffer camera, depth, pyramid, levels, search;
+  vk::ComputeKernel kernel;
+  vk::GpuTimer timer;
+
+  Impl(const vk::Context& c, const ImpostorTarget& t)
+      : context(c),
+        target(t),
+        kernel(c, "intersect.comp." + std::string(t.camera.name()),
+               {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER}),
+        timer(c) {}
+};
+
+GpuIntersector::GpuIntersector(const vk::Context& context, const ImpostorTarget& target)
+    : impl_(std::make_unique<Impl>(context, target)) {
+  Impl& s = *impl_;
+  const std::vector<std::byte> block = target.camera.pack_std140();
+  s.camera = vk::Buffer::uniform(context, block.size());
+  s.camera.write(block.data(), block.size());
+  std::vector<float> depth(target.image.size());
+  for (size_t i = 0; i < depth.size(); ++i) depth[i] = target.image.covered(i) ? target.image.depth[i] : -1.0f;
+  s.depth = vk::Buffer::storage_from(context, std::span<const float>(depth));
+  s.pyramid = vk::Buffer::storage_from(context, std::span<const glm::vec2>(target.pyramid.min_max));
+  std::vector<glm::uvec4> levels;
+  for (const DepthPyramid::Level& l : target.pyramid.levels)
+    levels.emplace_back(uint32_t(l.width), uint32_t(l.height), uint32_t(l.offset), 0u);
+  s.levels = vk::Buffer::storage_from(context, std::span<const glm::uvec4>(levels));
+  s.search = vk::Buffer::uniform(context, sizeof(SearchBlock));
+}
+
+GpuIntersector::~GpuIntersector() = default;
+
+GpuRunTiming GpuIntersector::run(Method method, const IntersectParams& params, std::span<const Ray> rays,
+                                 std::span<RayOutcome> out) {
+  Impl& s = *impl_;
+  std::string why;
+  if (method == Method::kEnvmap) throw Error("envmap runs on GpuEnvironmentMap, not on a depth impostor");
+  if (!method_supports(method, s.target.camera.caps(), &why)) throw Error(std::string(method_name(method)) + ": " + why);
+  SearchBlock block{};
+  block.method = uint32_t(method);
+  block.ray_count = uint32_t(rays.size());
+  block.width = uint32_t(s.target.image.width);
+  block.height = uint32_t(s.target.image.height);
+  block.levels = uint32_t(s.target.pyramid.level_count());
+  block.max_steps = uint32_t(params.max_steps);
+  block.refine_steps = uint32_t(params.refine_steps);
+  block.stride_px = params.stride_px;
+  block.thickness = params.thickness * float(s.target.bounds.radius);
+  block.bounds = glm::vec4(glm::vec3(s.target.bounds.center), float(s.target.bounds.radius));
+  block.billboard = glm::vec4(s.target.billboard_normal, s.target.billboard_offset);
+  s.search.write(&block, sizeof block);
+  return dispatch(
+      s.context, s.kernel, s.timer,
+      [&](const vk::Buffer& in, const vk::Buffer& outcomes) {
+        return std::vector<const vk::Buffer*>{&s.camera, &s.depth, &s.pyramid, &s.levels, &in, &outcomes, &s.search};
+      },
+      rays, out);
+}
+
+struct GpuEnvironmentMap::Impl {
+  const vk::Context& context;
+  vk::Buffer depth, cube;
+  vk::ComputeKernel kernel;
+  vk::GpuTimer timer;
+
+  explicit Impl(const vk::Context& c)
+      : context(c),
+        kernel(c, "envmap.comp",
+               {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER}),
+        timer(c) {}
+};
+
+// std140 Cube block of envmap.comp.
+struct CubeBlock {
+  glm::vec4 centre_resolution;
+  glm::vec4 right[6], down[6], forward[6];
+  glm::uvec4 ray_count;
+};
+
+GpuEnvironmentMap::GpuEnvironmentMap(const vk::Context& context, const EnvironmentMap& map)
+    : impl_(std::make_unique<Impl>(context)) {
+  std::vector<float> depth;
+  CubeBlock block{};
+  block.centre_resolution = glm::vec4(map.centre(), float(map.resolution()));
+  for (int f = 0; f < 6; ++f) {
+    const ImpostorImage& face = map.face(f);
+    for (size_t i = 0; i < face.size(); ++i) depth.push_back(face.covered(i) ? face.depth[i] : -1.0f);
+    const auto& frame = dynamic_cast<const PinholeCamera<float>&>(map.face_camera(f)).frame();
+    block.right[f] = glm::vec4(frame.right, 0);
+    block.down[f] = glm::vec4(frame.down, 0);
+    block.forward[f] = glm::vec4(frame.forward, 0);
+  }
+  impl_->depth = vk::Buffer::storage_from(context, std::span<const float>(depth));
+  impl_->cube = vk::Buffer::uniform(context, sizeof(CubeBlock));
+  impl_->cube.write(&block, sizeof block);
+}
+
+GpuEnvironmentMap::~GpuEnvironmentMap() = default;
+
+GpuRunTiming GpuEnvironmentMap::run(std::span<const Ray> rays, std::span<RayOutcome> out) {
+  Impl& s = *impl_;
+  const glm::uvec4 count(uint32_t(rays.size()), 0, 0, 0);
+  s.cube.write(&count, sizeof count, offsetof(CubeBlock, ray_count));
+  return dispatch(
+      s.context, s.kernel, s.timer,
+      [&](const vk::Buffer& in, const vk::Buffer& outcomes) {
+        return std::vector<const vk::Buffer*>{&s.depth, &in, &outcomes, &s.cube};
+      },
+      rays, out);
+}
+
+}  // namespace occam

@@ -1,0 +1,50 @@
+#pragma once
+// The Vulkan twins of the search methods (intersect.comp.<camera>) and of the environment map
+// (envmap.comp). The impostor is uploaded once; each run uploads rays and reads outcomes back.
+#include <memory>
+#include <span>
+
+#include "groundtruth/ray.h"
+#include "intersect/impostor_target.h"
+#include "intersect/method.h"
+
+namespace occam {
+namespace vk {
+class Context;
+}
+class EnvironmentMap;
+
+struct GpuRunTiming {
+  double gpu_ms = 0;   // the dispatch alone, from timestamp queries
+  double wall_ms = 0;  // upload, dispatch and readback
+};
+
+class GpuIntersector {
+public:
+  GpuIntersector(const vk::Context& context, const ImpostorTarget& target);
+  ~GpuIntersector();
+  GpuIntersector(const GpuIntersector&) = delete;
+  GpuIntersector& operator=(const GpuIntersector&) = delete;
+
+  GpuRunTiming run(Method method, const IntersectParams& params, std::span<const Ray> rays, std::span<RayOutcome> out);
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+class GpuEnvironmentMap {
+public:
+  GpuEnvironmentMap(const vk::Context& context, const EnvironmentMap& map);
+  ~GpuEnvironmentMap();
+  GpuEnvironmentMap(const GpuEnvironmentMap&) = delete;
+  GpuEnvironmentMap& operator=(const GpuEnvironmentMap&) = delete;
+
+  GpuRunTiming run(std::span<const Ray> rays, std::span<RayOutcome> out);
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace occam

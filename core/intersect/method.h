@@ -1,0 +1,55 @@
+#pragma once
+// Intersection methods: how a world ray is answered by an impostor, and why each ray ended.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include <glm/glm.hpp>
+
+#include "cameras/camera.h"
+#include "util/error.h"
+
+namespace occam {
+
+enum class Method : uint32_t { kBillboard, kEnvmap, kLinearBinary, kDda, kCurve, kHierarchical };
+inline constexpr std::array kAllMethods = {Method::kBillboard, Method::kEnvmap, Method::kLinearBinary,
+                                           Method::kDda,       Method::kCurve,  Method::kHierarchical};
+
+std::string_view method_name(Method m);
+// Parses a method name; an unknown one is an error at `where` listing the known names.
+Method parse_method(std::string_view name, const SourceLocation& where);
+// Whether `m` can run on a camera with `caps` (dda needs perspective_dda), and why not.
+bool method_supports(Method m, const CameraCaps& caps, std::string* why = nullptr);
+
+// The knobs every search method shares (McGuire's, made sweepable).
+struct IntersectParams {
+  float stride_px = 1.0f;   // image-space step for curve, dda and the level-0 steps of hierarchical
+  int max_steps = 1024;     // per ray, all levels counted
+  int refine_steps = 8;     // bisection steps after a crossing
+  float thickness = 0.05f;  // accepted depth behind a surface, in bounding radii
+};
+
+// Why a ray's search stopped. The GPU kernels write the same numbers.
+enum class EndReason : uint32_t {
+  kHit = 0,
+  kLeftImage = 1,      // the ray left the image or the impostor's bounds without a hit
+  kOutOfSteps = 2,     // max_steps reached
+  kOutsideDomain = 3,  // never inside the camera's domain (behind the eye, outside [near, far])
+  kRejected = 4,       // its only crossings sat on depth discontinuities (false hits rejected)
+  kMissedBounds = 5,   // the ray does not meet the impostor's bounding sphere
+};
+inline constexpr int kEndReasonCount = 6;
+std::string_view end_reason_name(EndReason r);
+
+struct RayOutcome {
+  float t = 0.0f;         // hit distance along the unit ray direction
+  glm::vec3 position{0};  // the answer's world point (on the ray, except for envmap)
+  uint32_t texel = 0;     // impostor texel of the hit (envmap: face * size^2 + texel)
+  EndReason reason = EndReason::kLeftImage;
+  uint32_t steps = 0;
+
+  bool hit() const { return reason == EndReason::kHit; }
+};
+
+}  // namespace occam

@@ -1,0 +1,279 @@
+// GPU twin of core/intersect/cpu_intersect.cpp: the search methods over one impostor, written
+// against the camera functions of camera.glsl. Keep the two texts in step; the tests hold the
+// answers to each other.
+
+const uint kBillboard = 0u, kLinearBinary = 2u, kDda = 3u, kCurve = 4u, kHierarchical = 5u;
+const uint kHit = 0u, kLeftImage = 1u, kOutOfSteps = 2u, kOutsideDomain = 3u, kRejected = 4u, kMissedBounds = 5u;
+const float kNoSurface = -3.0e38;
+const float kEmptyMin = 3.0e38;
+
+struct Probe {
+  bool in_domain;
+  bool in_image;
+  float ray_depth;
+  float gap;
+  uint texel;
+  vec2 pixel;
+};
+
+struct Outcome {
+  float t;
+  vec3 position;
+  uint texel;
+  uint reason;
+  uint steps;
+};
+
+vec3 g_origin;
+vec3 g_dir;
+
+vec3 ray_at(float t) { return g_origin + t * g_dir; }
+
+Probe probe(float t) {
+  Probe p;
+  p.in_domain = false;
+  p.in_image = false;
+  p.ray_depth = 0.0;
+  p.gap = kNoSurface;
+  p.texel = 0u;
+  vec2 pixel;
+  float depth;
+  if (!cam_project(ray_at(t), pixel, depth)) return p;
+  p.in_domain = true;
+  p.ray_depth = depth;
+  p.pixel = pixel;
+  ivec2 xy = ivec2(floor(pixel));
+  if (xy.x < 0 || xy.y < 0 || xy.x >= int(search.width) || xy.y >= int(search.height)) return p;
+  p.in_image = true;
+  p.texel = uint(xy.y) * search.width + uint(xy.x);
+  float stored = impostor_depth[p.texel];
+  if (stored >= 0.0) p.gap = depth - stored;  // negative: empty
+  return p;
+}
+
+bool crossing(Probe a, Probe b) { return a.in_image && b.in_image && a.gap < 0.0 && b.gap >= 0.0; }
+
+bool refine(float ta, float tb, inout Outcome o) {
+  for (uint i = 0u; i < search.refine_steps; ++i) {
+    float tm = 0.5 * (ta + tb);
+    Probe m = probe(tm);
+    o.steps++;
+    if (m.in_image && m.gap >= 0.0) tb = tm;
+    else ta = tm;
+  }
+  Probe e = probe(tb);
+  if (!e.in_image || e.gap < 0.0 || e.gap > search.thickness) return false;
+  o.t = tb;
+  o.position = ray_at(tb);
+  o.texel = e.texel;
+  o.reason = kHit;
+  return true;
+}
+
+Outcome finish(Outcome o, bool any_domain, bool rejected) {
+  if (o.reason == kHit || o.reason == kOutOfSteps) return o;
+  o.reason = rejected ? kRejected : (any_domain ? kLeftImage : kOutsideDomain);
+  return o;
+}
+
+float step_for_pixels(float t, float pixels, float span) {
+  float speed;
+  float min_step = span * 1e-5;
+  if (!cam_ray_speed(ray_at(t), g_dir, speed) || !(speed > 0.0)) return max(min_step, span / float(search.max_steps));
+  return clamp(pixels / speed, min_step, span);
+}
+
+Outcome new_outcome() {
+  Outcome o;
+  o.t = 0.0;
+  o.position = vec3(0.0);
+  o.texel = 0u;
+  o.reason = kLeftImage;
+  o.steps = 0u;
+  return o;
+}
+
+bool clip_to_bounds(out float t0, out float t1) {
+  vec3 oc = g_origin - search.bounds.xyz;
+  float b = dot(oc, g_dir);
+  float c = dot(oc, oc) - search.bounds.w * search.bounds.w;
+  float disc = b * b - c;
+  t0 = 0.0;
+  t1 = 0.0;
+  if (disc < 0.0) return false;
+  float s = sqrt(disc);
+  t0 = max(-b - s, 1e-5 * search.bounds.w);
+  t1 = -b + s;
+  return t1 > t0;
+}
+
+Outcome billboard() {
+  Outcome o = new_outcome();
+  o.steps = 1u;
+  float denom = dot(search.billboard.xyz, g_dir);
+  float t = (search.billboard.w - dot(search.billboard.xyz, g_origin)) / denom;
+  if (!(abs(denom) > 1e-8) || !(t > 0.0)) {
+    o.reason = kMissedBounds;
+    return o;
+  }
+  Probe p = probe(t);
+  if (!p.in_domain) o.reason = kOutsideDomain;
+  else if (!p.in_image || impostor_depth[p.texel] < 0.0) o.reason = kLeftImage;
+  else {
+    o.t = t;
+    o.position = ray_at(t);
+    o.texel = p.texel;
+    o.reason = kHit;
+  }
+  return o;
+}
+
+Outcome linear_binary(float t0, float t1) {
+  Outcome o = new_outcome();
+  Probe first = probe(t0), last = probe(t1);
+  int n = int(search.max_steps);
+  if (first.in_domain && last.in_domain)
+    n = clamp(int(ceil(length(last.pixel - first.pixel) / search.stride_px)), 1, int(search.max_steps));
+  Probe prev = first;
+  bool any_domain = first.in_domain, rejected = false;
+  for (int i = 1; i <= n; ++i) {
+    float t = t0 + (t1 - t0) * float(i) / float(n);
+    Probe cur = probe(t);
+    o.steps++;
+    any_domain = any_domain || cur.in_domain;
+    if (crossing(prev, cur)) {
+      if (refine(t0 + (t1 - t0) * float(i - 1) / float(n), t, o)) return o;
+      rejected = true;
+    }
+    prev = cur;
+  }
+  return finish(o, any_domain, rejected);
+}
+
+Outcome curve(float t0, float t1) {
+  Outcome o = new_outcome();
+  Probe prev = probe(t0);
+  bool any_domain = prev.in_domain, rejected = false;
+  float t = t0;
+  while (t < t1) {
+    if (o.steps >= search.max_steps) {
+      o.reason = kOutOfSteps;
+      return o;
+    }
+    float next = min(t1, t + step_for_pixels(t, search.stride_px, t1 - t0));
+    Probe cur = probe(next);
+    o.steps++;
+    any_domain = any_domain || cur.in_domain;
+    if (crossing(prev, cur)) {
+      if (refine(t, next, o)) return o;
+      rejected = true;
+    }
+    prev = cur;
+    t = next;
+  }
+  return finish(o, any_domain, rejected);
+}
+
+Outcome dda(float t0, float t1) {
+  Outcome o = new_outcome();
+  Probe a = probe(t0), b = probe(t1);
+  if (!a.in_domain || !b.in_domain) return finish(o, a.in_domain || b.in_domain, false);
+  float k0 = 1.0 / a.ray_depth, k1 = 1.0 / b.ray_depth;
+  float q0 = t0 * k0, q1 = t1 * k1;
+  vec2 delta = b.pixel - a.pixel;
+  int n = max(1, int(ceil(max(abs(delta.x), abs(delta.y)) / search.stride_px)));
+  for (int i = 0; i <= n; ++i) {
+    if (o.steps >= search.max_steps) {
+      o.reason = kOutOfSteps;
+      return o;
+    }
+    o.steps++;
+    float s = float(i) / float(n);
+    ivec2 xy = ivec2(floor(a.pixel + s * delta));
+    if (xy.x < 0 || xy.y < 0 || xy.x >= int(search.width) || xy.y >= int(search.height)) continue;
+    uint texel = uint(xy.y) * search.width + uint(xy.x);
+    float scene = impostor_depth[texel];
+    if (scene < 0.0) continue;
+    float half_step = 0.5 / float(n);
+    float z_lo = 1.0 / mix(k0, k1, max(0.0, s - half_step));
+    float z_hi = 1.0 / mix(k0, k1, min(1.0, s + half_step));
+    if (max(z_lo, z_hi) >= scene && min(z_lo, z_hi) <= scene + search.thickness) {
+      o.t = mix(q0, q1, s) / mix(k0, k1, s);
+      o.position = ray_at(o.t);
+      o.texel = texel;
+      o.reason = kHit;
+      return o;
+    }
+  }
+  return finish(o, true, false);
+}
+
+float pyramid_box_min(int level, vec2 lo, vec2 hi) {
+  uvec4 L = pyramid_levels[level];  // width, height, offset
+  int x0 = max(0, int(floor(lo.x)) >> level), y0 = max(0, int(floor(lo.y)) >> level);
+  int x1 = min(int(L.x) - 1, int(floor(hi.x)) >> level), y1 = min(int(L.y) - 1, int(floor(hi.y)) >> level);
+  float m = kEmptyMin;
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) m = min(m, pyramid[L.z + uint(y) * L.x + uint(x)].x);
+  return m;
+}
+
+Outcome hierarchical(float t0, float t1) {
+  Outcome o = new_outcome();
+  int top = min(int(search.levels) - 1, 6);
+  int level = min(3, top);
+  Probe prev = probe(t0);
+  bool any_domain = prev.in_domain, rejected = false;
+  float t = t0;
+  while (t < t1) {
+    if (o.steps >= search.max_steps) {
+      o.reason = kOutOfSteps;
+      return o;
+    }
+    o.steps++;
+    float cell = float(1 << level);
+    float next = min(t1, t + step_for_pixels(t, level == 0 ? search.stride_px : cell, t1 - t0));
+    Probe cur = probe(next);
+    any_domain = any_domain || cur.in_domain;
+    if (level > 0) {
+      if (!prev.in_domain || !cur.in_domain) {
+        level = 0;
+        continue;
+      }
+      float ray_max = max(prev.ray_depth, cur.ray_depth);
+      vec2 lo = min(prev.pixel, cur.pixel) - 1.0, hi = max(prev.pixel, cur.pixel) + 1.0;
+      if (ray_max < pyramid_box_min(level, lo, hi)) {
+        prev = cur;
+        t = next;
+        level = min(level + 1, top);
+      } else {
+        level--;
+      }
+      continue;
+    }
+    if (crossing(prev, cur)) {
+      if (refine(t, next, o)) return o;
+      rejected = true;
+    }
+    prev = cur;
+    t = next;
+    level = min(1, top);
+  }
+  return finish(o, any_domain, rejected);
+}
+
+Outcome run_search(uint method, vec3 origin, vec3 dir) {
+  g_origin = origin;
+  g_dir = dir;
+  if (method == kBillboard) return billboard();
+  float t0, t1;
+  if (!clip_to_bounds(t0, t1)) {
+    Outcome o = new_outcome();
+    o.reason = kMissedBounds;
+    return o;
+  }
+  if (method == kLinearBinary) return linear_binary(t0, t1);
+  if (method == kCurve) return curve(t0, t1);
+  if (method == kDda) return dda(t0, t1);
+  return hierarchical(t0, t1);
+}
