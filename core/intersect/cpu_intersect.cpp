@@ -204,7 +204,12 @@ RayOutcome Search::dda(float t0, float t1) {
     const float scene = target_.image.depth[texel];
     const float ray_min = std::min(z_lo, z_hi), ray_max = std::max(z_lo, z_hi);
     if (ray_max >= scene && ray_min <= scene + thickness_) {
-      out.t = glm::mix(q0, q1, s) / glm::mix(k0, k1, s);
+      // The step's t interval; bisect it where the ray crosses the surface (a ray nearly along its
+      // own pixel ray images to a single step, and the step alone would place it anywhere on it).
+      const auto t_at = [&](float u) { return glm::mix(q0, q1, u) / glm::mix(k0, k1, u); };
+      const float ta = t_at(std::max(0.0f, s - half)), tb = t_at(std::min(1.0f, s + half));
+      if (probe(ta).gap < 0 && refine(ta, tb, out)) return out;
+      out.t = t_at(s);
       out.position = at(out.t);
       out.texel = texel;
       out.reason = EndReason::kHit;

@@ -14,3 +14,11 @@ ParamSet place_camera(std::string_view camera, const BoundingSphere& sphere,
                       const glm::dvec3& from_direction, int resolution, double distance = 3.0);
 
 }  // namespace occam
+
+namespace occam {
+
+// An impostor camera at `eye` (for instance the reflector's centre) aimed at the sphere's centre,
+// with a field of view and depth range that just fit the sphere.
+ParamSet place_camera_at(std::string_view camera, const glm::dvec3& eye, const BoundingSphere& sphere, int resolution);
+
+}  // namespace occam

@@ -198,6 +198,9 @@ Outcome dda(float t0, float t1) {
     float z_lo = 1.0 / mix(k0, k1, max(0.0, s - half_step));
     float z_hi = 1.0 / mix(k0, k1, min(1.0, s + half_step));
     if (max(z_lo, z_hi) >= scene && min(z_lo, z_hi) <= scene + search.thickness) {
+      float ta = mix(q0, q1, max(0.0, s - half_step)) / mix(k0, k1, max(0.0, s - half_step));
+      float tb = mix(q0, q1, min(1.0, s + half_step)) / mix(k0, k1, min(1.0, s + half_step));
+      if (probe(ta).gap < 0.0 && refine(ta, tb, o)) return o;
       o.t = mix(q0, q1, s) / mix(k0, k1, s);
       o.position = ray_at(o.t);
       o.texel = texel;

@@ -1,0 +1,237 @@
+#include "render/compare_job.h"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "cameras/registry.h"
+#include "capture/exact_capture.h"
+#include "capture/impostor_compare.h"
+#include "capture/raster_capture.h"
+#include "groundtruth/embree_tracer.h"
+#include "impostor/depth_pyramid.h"
+#include "intersect/cpu_intersect.h"
+#include "intersect/environment_map.h"
+#include "intersect/gpu_intersect.h"
+#include "io/atomic_file.h"
+#include "io/exr.h"
+#include "io/png.h"
+#include "render/placement.h"
+#include "scene/mesh_import.h"
+#include "util/build_info.h"
+#include "vk/context.h"
+
+namespace occam {
+namespace {
+
+TwinAgreement twin_agreement(Method m, std::span<const RayOutcome> gpu, std::span<const RayOutcome> cpu) {
+  TwinAgreement a;
+  a.method = std::string(method_name(m));
+  size_t same = 0;
+  std::vector<double> diffs;
+  for (size_t i = 0; i < gpu.size(); ++i) {
+    same += gpu[i].hit() == cpu[i].hit();
+    if (gpu[i].hit() && cpu[i].hit()) diffs.push_back(glm::distance(gpu[i].position, cpu[i].position));
+  }
+  a.hit_agreement = gpu.empty() ? 1.0 : double(same) / double(gpu.size());
+  a.max_position_diff = diffs.empty() ? 0.0 : *std::max_element(diffs.begin(), diffs.end());
+  a.p999_position_diff = quantile(diffs, 0.999);
+  return a;
+}
+
+void write_reflection(const std::filesystem::path& stem, int w, int h, const std::vector<glm::vec3>& image,
+                      const std::vector<float>* error, const std::map<std::string, std::string>& meta) {
+  ExrImage exr;
+  exr.width = w;
+  exr.height = h;
+  exr.attributes = meta;
+  const char* names[] = {"R", "G", "B"};
+  for (int k = 0; k < 3; ++k) {
+    auto& c = exr.add_float(names[k]).floats;
+    for (size_t i = 0; i < image.size(); ++i) c[i] = image[i][k];
+  }
+  std::vector<float> mask(image.size());
+  for (size_t i = 0; i < image.size(); ++i) mask[i] = glm::length(image[i]) > 0 ? 1.0f : 0.0f;
+  exr.add_float("hit").floats = mask;  // add_float may move earlier channels: copy, never hold
+  if (error) exr.add_float("position_error").floats = *error;
+  write_exr(stem.string() + ".exr", exr);
+  write_png_rgb(stem.string() + ".png", w, h, image);
+  if (error) {
+    std::vector<float> e = *error;
+    for (size_t i = 0; i < e.size(); ++i)
+      if (mask[i] == 0.0f) e[i] = std::numeric_limits<float>::quiet_NaN();
+    write_png_false_colour(stem.string() + ".error.png", w, h, e, 0.0f, 0.1f);
+  }
+}
+
+nlohmann::json to_json(const MethodMetrics& m) {
+  nlohmann::json reasons;
+  for (int r = 0; r < kEndReasonCount; ++r) reasons[std::string(end_reason_name(EndReason(r)))] = m.end_reasons[size_t(r)];
+  return {{"method", m.method},          {"timer", m.timer},
+          {"rays", m.rays},              {"truth_hits", m.truth_hits},
+          {"hits", m.hits},              {"coverage", m.coverage},
+          {"band_coverage", m.band_coverage}, {"hidden_coverage", m.hidden_coverage},
+          {"false_hit_rate", m.false_hit_rate}, {"wrong_surface_rate", m.wrong_surface_rate},
+          {"t_error_mean", m.t_error_mean}, {"position_error_mean", m.position_error_mean},
+          {"position_error_p95", m.position_error_p95}, {"angle_error_deg_mean", m.angle_error_deg_mean},
+          {"normal_error_deg_mean", m.normal_error_deg_mean}, {"pixel_error_mean", m.pixel_error_mean},
+          {"pixel_error_p95", m.pixel_error_p95}, {"image_rmse", m.image_rmse},
+          {"image_psnr_db", m.image_psnr_db}, {"steps_mean", m.steps_mean},
+          {"steps_p95", m.steps_p95},    {"steps_max", m.steps_max},
+          {"end_reasons", reasons},      {"time_ms", m.time_ms},
+          {"ns_per_ray", m.ns_per_ray}};
+}
+
+}  // namespace
+
+Scene compare_scene(const CompareJob& job) {
+  Scene scene;
+  TriangleMesh mesh = load_mesh(job.mesh);
+  const BoundingSphere s = mesh.bounding_sphere();
+  mesh.transform(make_transform(-s.center / s.radius, {0, 1, 0}, 0.0, 1.0 / s.radius));
+  scene.objects.push_back({job.mesh, std::move(mesh), glm::vec3(0.8f, 0.75f, 0.6f)});
+  scene.reflectors.push_back(job.reflector);
+  scene.eye = job.eye;
+  // Aim the eye at the specular point: where the reflector's normal bisects the directions to the
+  // eye and to the object's centre (the origin), found by fixed-point iteration.
+  const Reflector& r = job.reflector;
+  const double radius = r.shape == ReflectorShape::kPlane ? 0.0 : r.radius;
+  glm::dvec3 p = r.center - radius * glm::normalize(r.center);
+  for (int i = 0; i < 20 && radius > 0; ++i)
+    p = r.center + radius * glm::normalize(glm::normalize(job.eye.position - p) + glm::normalize(-p));
+  scene.eye.look_at = p;
+  return scene;
+}
+
+CompareResult run_compare_job(const vk::Context& context, const CompareJob& job) {
+  find_camera(job.camera, SourceLocation{"--camera"});
+  const Scene scene = compare_scene(job);
+  const BoundingSphere bounds = scene.bounding_sphere();
+  ParamSet params = place_camera_at(job.camera, scene.reflectors[0].center, bounds, job.impostor_resolution);
+  for (const auto& [key, value] : job.camera_params.values()) params.set(key, value.value, value.where);
+  const auto camera_f = make_camera<float>(job.camera, params);
+  const auto camera_d = make_camera<double>(job.camera, params);
+
+  CompareResult result;
+  const EmbreeTracer tracer(scene);
+  RasterCapture raster(context, job.camera, camera_f->width(), camera_f->height());
+  raster.capture(scene, *camera_f);  // first draw pays the shader JIT
+  CaptureTiming capture_timing;
+  ImpostorImage impostor = raster.capture(scene, *camera_f, &capture_timing);
+  result.capture_gpu_ms = capture_timing.gpu_ms;
+  if (job.exact_impostor) impostor = exact_capture(scene, tracer, *camera_d);
+  const DepthPyramid pyramid(impostor);
+  ImpostorTarget target{impostor, pyramid, *camera_f, bounds};
+  set_billboard_plane(target);
+
+  const SecondaryRays rays = make_secondary_rays(scene.reflectors[0], scene.eye, job.eye_resolution, job.kind);
+  std::vector<Hit> truth(rays.rays.size());
+  tracer.trace(rays.rays, truth);
+  const ReferenceView ref{rays, truth, scene, *camera_f, impostor, bounds.radius};
+  result.rays = rays.rays.size();
+
+  std::unique_ptr<EnvironmentMap> envmap;
+  std::unique_ptr<GpuEnvironmentMap> gpu_envmap;
+  GpuIntersector gpu(context, target);
+  const TexelSource impostor_texels = texel_source(impostor);
+  std::vector<RayOutcome> gpu_out(rays.rays.size()), cpu_out(rays.rays.size());
+  for (Method m : job.methods) {
+    if (!method_supports(m, camera_f->caps())) continue;  // listed in the note of the table
+    TexelSource texels = impostor_texels;
+    GpuRunTiming gpu_timing;
+    double cpu_ms = 0;
+    if (m == Method::kEnvmap) {
+      if (!envmap) {
+        envmap = std::make_unique<EnvironmentMap>(context, scene, scene.reflectors[0].center, job.impostor_resolution / 2,
+                                                  10.0 * (glm::length(scene.reflectors[0].center) + 2.0));
+        gpu_envmap = std::make_unique<GpuEnvironmentMap>(context, *envmap);
+        gpu_envmap->run(rays.rays, gpu_out);  // JIT
+        result.envmap_capture_gpu_ms = envmap->capture_gpu_ms();
+      }
+      const EnvironmentMap& map = *envmap;
+      texels = {[&map](uint32_t t) { return glm::vec3(map.colour(t)); },
+                [&map](uint32_t t) { return glm::vec3(map.normal(t)); }, [&map](uint32_t t) { return map.object(t); }};
+      gpu_timing = gpu_envmap->run(rays.rays, gpu_out);
+      cpu_ms = envmap->lookup(rays.rays, cpu_out);
+    } else {
+      gpu.run(m, job.params, rays.rays, gpu_out);  // JIT
+      gpu_timing = gpu.run(m, job.params, rays.rays, gpu_out);
+      cpu_ms = intersect_cpu(m, target, job.params, rays.rays, cpu_out);
+    }
+    MethodMetrics g = evaluate(ref, std::string(method_name(m)), gpu_out, texels);
+    g.timer = "gpu timestamps";
+    g.time_ms = gpu_timing.gpu_ms;
+    MethodMetrics c = evaluate(ref, std::string(method_name(m)), cpu_out, texels);
+    c.timer = "cpu steady clock";
+    c.time_ms = cpu_ms;
+    for (MethodMetrics* mm : {&g, &c}) mm->ns_per_ray = rays.rays.empty() ? 0 : 1e6 * mm->time_ms / double(rays.rays.size());
+    result.twins.push_back(twin_agreement(m, gpu_out, cpu_out));
+    result.gpu.push_back(std::move(g));
+    result.cpu.push_back(std::move(c));
+  }
+  if (!result.gpu.empty()) {
+    result.truth_hits = result.gpu[0].truth_hits;
+    result.hidden_truth_hits = result.gpu[0].hidden_truth_hits;
+    result.band_truth_hits = result.gpu[0].band_truth_hits;
+  }
+
+  // Outputs.
+  std::map<std::string, std::string> meta = build_metadata();
+  meta["occam.mesh"] = job.mesh;
+  meta["occam.camera"] = job.camera;
+  for (const auto& [key, value] : params.values()) meta["occam.camera." + key] = to_string(value.value);
+  const std::filesystem::path out = job.out_dir;
+  const int w = rays.width, h = rays.height;
+  write_reflection(out / "truth", w, h, truth_image(ref), nullptr, meta);
+  for (const MethodMetrics& g : result.gpu) {
+    meta["occam.method"] = g.method;
+    write_reflection(out / ("reflection_" + g.method), w, h, g.image, &g.position_error, meta);
+  }
+  std::string md = fmt::format(
+      "{} secondary rays from a {} reflector, {} hit the object in the ground truth ({} in the impostor's silhouette "
+      "band, {} hidden from the impostor camera). Impostor: {} {}x{}, {} capture {:.2f} ms GPU.\n\n"
+      "| method | timer | coverage | band | hidden | false hits | wrong surface | pos. err mean | p95 | PSNR dB | "
+      "steps mean | p95 | ns/ray |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+      result.rays, job.reflector.shape == ReflectorShape::kSphere ? "sphere" : job.reflector.shape == ReflectorShape::kPlane ? "plane" : "mesh",
+      result.truth_hits, result.band_truth_hits, result.hidden_truth_hits, job.camera, camera_f->width(),
+      camera_f->height(), job.exact_impostor ? "exact" : "raster", result.capture_gpu_ms);
+  std::string csv =
+      "method,timer,coverage,band_coverage,hidden_coverage,false_hit_rate,wrong_surface_rate,position_error_mean,"
+      "position_error_p95,image_psnr_db,steps_mean,steps_p95,ns_per_ray\n";
+  nlohmann::json all = nlohmann::json::array();
+  for (const auto* list : {&result.gpu, &result.cpu})
+    for (const MethodMetrics& m : *list) {
+      md += fmt::format("| {} | {} | {:.2f}% | {:.2f}% | {:.2f}% | {:.2f}% | {:.2f}% | {:.4f} | {:.4f} | {:.1f} | {:.1f} | {:.0f} | {:.1f} |\n",
+                        m.method, m.timer, 100 * m.coverage, 100 * m.band_coverage, 100 * m.hidden_coverage,
+                        100 * m.false_hit_rate, 100 * m.wrong_surface_rate, m.position_error_mean, m.position_error_p95,
+                        m.image_psnr_db, m.steps_mean, m.steps_p95, m.ns_per_ray);
+      csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", m.method, m.timer, m.coverage, m.band_coverage,
+                         m.hidden_coverage, m.false_hit_rate, m.wrong_surface_rate, m.position_error_mean,
+                         m.position_error_p95, m.image_psnr_db, m.steps_mean, m.steps_p95, m.ns_per_ray);
+      all.push_back(to_json(m));
+    }
+  md += "\n| method | CPU/GPU same hit or miss | max position difference (bounding radii) | p99.9 |\n|---|---|---|---|\n";
+  nlohmann::json twins = nlohmann::json::array();
+  for (const TwinAgreement& t : result.twins) {
+    md += fmt::format("| {} | {:.3f}% | {:.2e} | {:.2e} |\n", t.method, 100 * t.hit_agreement, t.max_position_diff,
+                      t.p999_position_diff);
+    twins.push_back({{"method", t.method}, {"hit_agreement", t.hit_agreement}, {"max_position_diff", t.max_position_diff},
+                     {"p999_position_diff", t.p999_position_diff}});
+  }
+  result.table_md = out / "table.md";
+  result.table_csv = out / "table.csv";
+  result.metrics_json = out / "metrics.json";
+  write_text_atomically(result.table_md, md);
+  write_text_atomically(result.table_csv, csv);
+  const nlohmann::json doc = {{"methods", all},
+                              {"twins", twins},
+                              {"rays", result.rays},
+                              {"truth_hits", result.truth_hits},
+                              {"capture_gpu_ms", result.capture_gpu_ms},
+                              {"envmap_capture_gpu_ms", result.envmap_capture_gpu_ms},
+                              {"vulkan_device", context.device_name()},
+                              {"git_revision", git_revision()}};
+  write_text_atomically(result.metrics_json, doc.dump(2) + "\n");
+  return result;
+}
+
+}  // namespace occam
