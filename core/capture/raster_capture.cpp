@@ -200,6 +200,7 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
   for (const auto& image : s.colour)
     readback.push_back(vk::Buffer::storage(ctx, image->texel_bytes() * s.width * s.height));
 
+  const auto submit = std::chrono::steady_clock::now();
   ctx.submit_and_wait([&](VkCommandBuffer cmd) {
     for (const auto& image : s.colour)
       vk::transition(cmd, *image, VK_IMAGE_LAYOUT_UNDEFINED,
@@ -245,6 +246,7 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
     }
     vk::record_full_barrier(cmd);
   });
+  const double submit_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - submit).count();
 
   ImpostorImage out(int(s.width), int(s.height));
   const size_t n = out.size();
@@ -262,6 +264,7 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
   }
   if (timing) {
     timing->gpu_ms = s.timer->elapsed_ms();
+    timing->submit_ms = submit_ms;
     timing->wall_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   }

@@ -129,7 +129,7 @@ std::function<int()> add_run_command(CLI::App& app) {
         "# {}\n\nMesh `{}`, {}x{} impostors, Vulkan device `{}`. Raster capture on Vulkan against "
         "exact capture "
         "through Embree.\n\n| camera | coverage agreement | same triangle | depth rel. error "
-        "median | p99 | raster GPU ms "
+        "median | p99 | raster capture ms "
         "| exact ms |\n|---|---|---|---|---|---|---|\n",
         d.name, d.mesh, d.resolution, d.resolution, context.device_name());
     for (const auto& [camera, where] : d.cameras) {
@@ -146,7 +146,7 @@ std::function<int()> add_run_command(CLI::App& app) {
       report += fmt::format("| {} | {:.3f}% | {:.2f}% | {:.2e} | {:.2e} | {:.2f} | {:.1f} |\n",
                             camera, 100 * a.coverage_agreement,
                             a.both_covered ? 100.0 * a.same_triangle / a.both_covered : 100.0,
-                            a.both_median, a.both_p99, r.raster_gpu_ms, r.exact_ms);
+                            a.both_median, a.both_p99, r.raster_capture_ms, r.exact_ms);
     }
     report +=
         "\n| camera | raster capture | exact capture | depth error (log10, 1e-7..1e-2) "

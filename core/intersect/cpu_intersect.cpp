@@ -47,6 +47,7 @@ private:
   RayOutcome dda(float t0, float t1);
   RayOutcome hierarchical(float t0, float t1);
   float step_for_pixels(float t, float pixels, float span) const;
+  float box_min_depth(int level, glm::vec2 lo, glm::vec2 hi) const;
 
   const ImpostorTarget& target_;
   const IntersectParams& params_;
@@ -220,6 +221,10 @@ RayOutcome Search::dda(float t0, float t1) {
 }
 
 RayOutcome Search::hierarchical(float t0, float t1) {
+  // Walks exactly the samples `curve` visits, but tests groups of 2^level of them at once against
+  // the min-max pyramid, reading texels only where a group may meet a surface. A group is skipped
+  // when every sample in it lies in front of every surface in the cells around it, so no crossing
+  // curve could see is skipped: it never misses a hit curve finds, and finds it at the same t.
   RayOutcome out;
   const DepthPyramid& pyr = target_.pyramid;
   const int top = std::min(pyr.level_count() - 1, 6);
@@ -233,35 +238,35 @@ RayOutcome Search::hierarchical(float t0, float t1) {
       return out;
     }
     ++out.steps;
-    const float cell = float(1 << level);
-    const float next = std::min(t1, t + step_for_pixels(t, level == 0 ? params_.stride_px : cell, t1 - t0));
-    const Probe cur = probe(next);
-    any_domain |= cur.in_domain;
-    if (level > 0) {
-      if (!prev.in_domain || !cur.in_domain) {  // cannot bound it: look closer
-        level = 0;
-        continue;
+    if (level > 0 && prev.in_domain) {
+      glm::vec2 lo = prev.pixel, hi = prev.pixel;
+      float ray_max = prev.ray_depth, tt = t;
+      bool bounded = true;
+      for (int j = 0; j < (1 << level) && tt < t1; ++j) {
+        tt = std::min(t1, tt + step_for_pixels(tt, params_.stride_px, t1 - t0));
+        const auto ip = target_.camera.project(at(tt));
+        if (!ip) {
+          bounded = false;
+          break;
+        }
+        lo = glm::min(lo, ip->pixel);
+        hi = glm::max(hi, ip->pixel);
+        ray_max = std::max(ray_max, ip->depth);
       }
-      // Depth is monotone along rays (the camera contract), so the ends bound it; the image box
-      // of the segment, grown by one texel, bounds where it can look.
-      const float ray_max = std::max(prev.ray_depth, cur.ray_depth);
-      const glm::vec2 lo = glm::min(prev.pixel, cur.pixel) - 1.0f, hi = glm::max(prev.pixel, cur.pixel) + 1.0f;
-      const DepthPyramid::Level& L = pyr.levels[size_t(level)];
-      const int x0 = std::max(0, int(std::floor(lo.x)) >> level), y0 = std::max(0, int(std::floor(lo.y)) >> level);
-      const int x1 = std::min(L.width - 1, int(std::floor(hi.x)) >> level);
-      const int y1 = std::min(L.height - 1, int(std::floor(hi.y)) >> level);
-      float box_min = DepthPyramid::kEmptyMin;
-      for (int y = y0; y <= y1; ++y)
-        for (int x = x0; x <= x1; ++x) box_min = std::min(box_min, pyr.cell(level, x, y).x);
-      if (ray_max < box_min) {  // in front of everything it can see here: skip, and go coarser
-        prev = cur;
-        t = next;
+      if (bounded && ray_max < box_min_depth(level, lo - 1.0f, hi + 1.0f)) {
+        prev = probe(tt);
+        any_domain = true;
+        t = tt;
         level = std::min(level + 1, top);
       } else {
         --level;
       }
       continue;
     }
+    // Level 0: one step of curve.
+    const float next = std::min(t1, t + step_for_pixels(t, params_.stride_px, t1 - t0));
+    const Probe cur = probe(next);
+    any_domain |= cur.in_domain;
     if (crossing(prev, cur)) {
       if (refine(t, next, out)) return out;
       rejected = true;
@@ -271,6 +276,17 @@ RayOutcome Search::hierarchical(float t0, float t1) {
     level = std::min(1, top);
   }
   return finish(out, any_domain, rejected);
+}
+
+float Search::box_min_depth(int level, glm::vec2 lo, glm::vec2 hi) const {
+  const DepthPyramid::Level& L = target_.pyramid.levels[size_t(level)];
+  const int x0 = std::max(0, int(std::floor(lo.x)) >> level), y0 = std::max(0, int(std::floor(lo.y)) >> level);
+  const int x1 = std::min(L.width - 1, int(std::floor(hi.x)) >> level);
+  const int y1 = std::min(L.height - 1, int(std::floor(hi.y)) >> level);
+  float m = DepthPyramid::kEmptyMin;
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) m = std::min(m, target_.pyramid.cell(level, x, y).x);
+  return m;
 }
 
 RayOutcome Search::run(Method method) {

@@ -41,7 +41,7 @@ EnvironmentMap::EnvironmentMap(const vk::Context& context, const Scene& scene, c
     cameras_[size_t(f)] = make_camera<float>("pinhole", p);
     CaptureTiming timing;
     faces_[size_t(f)] = capture.capture(scene, *cameras_[size_t(f)], &timing);
-    capture_gpu_ms_ += timing.gpu_ms;
+    capture_ms_ += timing.submit_ms;
   }
 }
 

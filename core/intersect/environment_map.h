@@ -35,14 +35,14 @@ public:
   const glm::vec4& colour(uint32_t id) const;
   const glm::vec4& normal(uint32_t id) const;
   uint32_t object(uint32_t id) const;
-  double capture_gpu_ms() const { return capture_gpu_ms_; }
+  double capture_ms() const { return capture_ms_; }
 
 private:
   glm::vec3 centre_;
   int resolution_;
   std::array<ImpostorImage, 6> faces_;
   std::array<std::unique_ptr<Camera<float>>, 6> cameras_;
-  double capture_gpu_ms_ = 0;
+  double capture_ms_ = 0;
 };
 
 // Face order +x, -x, +y, -y, +z, -z: the face whose axis is the direction's largest component.

@@ -56,14 +56,17 @@ GpuRunTiming dispatch(const vk::Context& ctx, vk::ComputeKernel& kernel, vk::Gpu
   const vk::Buffer out_buffer = vk::Buffer::storage(ctx, packed.size() * sizeof(glm::vec4));
   const std::vector<const vk::Buffer*> bound = bind(ray_buffer, out_buffer);
   const uint32_t groups = uint32_t((rays.size() + 63) / 64);
+  const auto submit = std::chrono::steady_clock::now();
   ctx.submit_and_wait([&](VkCommandBuffer cmd) {
     timer.record_start(cmd);
     kernel.record(cmd, bound, groups);
     timer.record_stop(cmd);
   });
+  const double submit_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - submit).count();
   unpack_outcomes(out_buffer, out.first(rays.size()));
   GpuRunTiming timing;
   timing.gpu_ms = timer.elapsed_ms();
+  timing.submit_ms = submit_ms;
   timing.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return timing;
 }

@@ -117,7 +117,7 @@ CompareResult run_compare_job(const vk::Context& context, const CompareJob& job)
   raster.capture(scene, *camera_f);  // first draw pays the shader JIT
   CaptureTiming capture_timing;
   ImpostorImage impostor = raster.capture(scene, *camera_f, &capture_timing);
-  result.capture_gpu_ms = capture_timing.gpu_ms;
+  result.capture_ms = capture_timing.submit_ms;
   if (job.exact_impostor) impostor = exact_capture(scene, tracer, *camera_d);
   const DepthPyramid pyramid(impostor);
   ImpostorTarget target{impostor, pyramid, *camera_f, bounds};
@@ -145,7 +145,7 @@ CompareResult run_compare_job(const vk::Context& context, const CompareJob& job)
                                                   10.0 * (glm::length(scene.reflectors[0].center) + 2.0));
         gpu_envmap = std::make_unique<GpuEnvironmentMap>(context, *envmap);
         gpu_envmap->run(rays.rays, gpu_out);  // JIT
-        result.envmap_capture_gpu_ms = envmap->capture_gpu_ms();
+        result.envmap_capture_ms = envmap->capture_ms();
       }
       const EnvironmentMap& map = *envmap;
       texels = {[&map](uint32_t t) { return glm::vec3(map.colour(t)); },
@@ -158,8 +158,8 @@ CompareResult run_compare_job(const vk::Context& context, const CompareJob& job)
       cpu_ms = intersect_cpu(m, target, job.params, rays.rays, cpu_out);
     }
     MethodMetrics g = evaluate(ref, std::string(method_name(m)), gpu_out, texels);
-    g.timer = "gpu timestamps";
-    g.time_ms = gpu_timing.gpu_ms;
+    g.timer = "vulkan submit-to-fence";
+    g.time_ms = gpu_timing.submit_ms;
     MethodMetrics c = evaluate(ref, std::string(method_name(m)), cpu_out, texels);
     c.timer = "cpu steady clock";
     c.time_ms = cpu_ms;
@@ -188,12 +188,12 @@ CompareResult run_compare_job(const vk::Context& context, const CompareJob& job)
   }
   std::string md = fmt::format(
       "{} secondary rays from a {} reflector, {} hit the object in the ground truth ({} in the impostor's silhouette "
-      "band, {} hidden from the impostor camera). Impostor: {} {}x{}, {} capture {:.2f} ms GPU.\n\n"
+      "band, {} hidden from the impostor camera). Impostor: {} {}x{}, {} capture {:.2f} ms (submit to fence).\n\n"
       "| method | timer | coverage | band | hidden | false hits | wrong surface | pos. err mean | p95 | PSNR dB | "
       "steps mean | p95 | ns/ray |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
       result.rays, job.reflector.shape == ReflectorShape::kSphere ? "sphere" : job.reflector.shape == ReflectorShape::kPlane ? "plane" : "mesh",
       result.truth_hits, result.band_truth_hits, result.hidden_truth_hits, job.camera, camera_f->width(),
-      camera_f->height(), job.exact_impostor ? "exact" : "raster", result.capture_gpu_ms);
+      camera_f->height(), job.exact_impostor ? "exact" : "raster", result.capture_ms);
   std::string csv =
       "method,timer,coverage,band_coverage,hidden_coverage,false_hit_rate,wrong_surface_rate,position_error_mean,"
       "position_error_p95,image_psnr_db,steps_mean,steps_p95,ns_per_ray\n";
@@ -226,8 +226,8 @@ CompareResult run_compare_job(const vk::Context& context, const CompareJob& job)
                               {"twins", twins},
                               {"rays", result.rays},
                               {"truth_hits", result.truth_hits},
-                              {"capture_gpu_ms", result.capture_gpu_ms},
-                              {"envmap_capture_gpu_ms", result.envmap_capture_gpu_ms},
+                              {"capture_ms", result.capture_ms},
+                              {"envmap_capture_ms", result.envmap_capture_ms},
                               {"vulkan_device", context.device_name()},
                               {"git_revision", git_revision()}};
   write_text_atomically(result.metrics_json, doc.dump(2) + "\n");

@@ -43,7 +43,7 @@ struct TwinAgreement {
 struct CompareResult {
   std::vector<MethodMetrics> gpu, cpu;
   std::vector<TwinAgreement> twins;
-  double capture_gpu_ms = 0, envmap_capture_gpu_ms = 0;
+  double capture_ms = 0, envmap_capture_ms = 0;
   size_t rays = 0, truth_hits = 0, hidden_truth_hits = 0, band_truth_hits = 0;
   std::filesystem::path table_md, table_csv, metrics_json;
 };

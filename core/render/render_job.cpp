@@ -47,7 +47,7 @@ RenderResult run_render_job(const vk::Context& context, const RenderJob& job) {
   raster.capture(scene, *camera_f);  // first draw pays lavapipe's shader JIT; time the second
   CaptureTiming timing;
   const ImpostorImage rastered = raster.capture(scene, *camera_f, &timing);
-  result.raster_gpu_ms = timing.gpu_ms;
+  result.raster_capture_ms = timing.submit_ms;
   result.raster_wall_ms = timing.wall_ms;
 
   auto t0 = std::chrono::steady_clock::now();
@@ -98,7 +98,7 @@ RenderResult run_render_job(const vk::Context& context, const RenderJob& job) {
       {"depth_rel_error_median", a.both_median},
       {"depth_rel_error_p99", a.both_p99},
       {"depth_rel_error_max", a.both_max},
-      {"raster_gpu_ms", result.raster_gpu_ms},
+      {"raster_capture_ms", result.raster_capture_ms},
       {"raster_wall_ms", result.raster_wall_ms},
       {"embree_build_ms", result.embree_build_ms},
       {"exact_capture_ms", result.exact_ms},
@@ -117,11 +117,11 @@ std::string summarize(const RenderResult& r) {
       "coverage agreement {:.3f}%; same triangle on {:.2f}% of texels covered by both\n"
       "relative depth error, same triangle: median {:.2e}, max {:.2e}; all: median {:.2e}, p99 "
       "{:.2e}\n"
-      "raster capture {:.2f} ms GPU ({:.1f} ms with upload and readback); Embree BVH {:.1f} ms, "
+      "raster capture {:.2f} ms (submit to fence; {:.1f} ms with upload and readback); Embree BVH {:.1f} ms, "
       "exact capture {:.1f} ms",
       r.triangles, r.width, r.height, a.covered, a.reference_covered, 100.0 * a.coverage_agreement,
       a.both_covered ? 100.0 * double(a.same_triangle) / double(a.both_covered) : 100.0,
-      a.same_triangle_median, a.same_triangle_max, a.both_median, a.both_p99, r.raster_gpu_ms,
+      a.same_triangle_median, a.same_triangle_max, a.both_median, a.both_p99, r.raster_capture_ms,
       r.raster_wall_ms, r.embree_build_ms, r.exact_ms);
 }
 

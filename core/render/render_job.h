@@ -26,7 +26,7 @@ struct RenderResult {
   ImpostorAgreement agreement;
   size_t triangles = 0;
   int width = 0, height = 0;
-  double raster_gpu_ms = 0, raster_wall_ms = 0, exact_ms = 0, embree_build_ms = 0;
+  double raster_capture_ms = 0, raster_wall_ms = 0, exact_ms = 0, embree_build_ms = 0;
   std::filesystem::path raster_exr, exact_exr, metrics_json;
 };
 

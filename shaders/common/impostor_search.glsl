@@ -221,6 +221,7 @@ float pyramid_box_min(int level, vec2 lo, vec2 hi) {
   return m;
 }
 
+// Walks curve's samples, testing groups of 2^level against the pyramid (see cpu_intersect.cpp).
 Outcome hierarchical(float t0, float t1) {
   Outcome o = new_outcome();
   int top = min(int(search.levels) - 1, 6);
@@ -234,26 +235,35 @@ Outcome hierarchical(float t0, float t1) {
       return o;
     }
     o.steps++;
-    float cell = float(1 << level);
-    float next = min(t1, t + step_for_pixels(t, level == 0 ? search.stride_px : cell, t1 - t0));
-    Probe cur = probe(next);
-    any_domain = any_domain || cur.in_domain;
-    if (level > 0) {
-      if (!prev.in_domain || !cur.in_domain) {
-        level = 0;
-        continue;
+    if (level > 0 && prev.in_domain) {
+      vec2 lo = prev.pixel, hi = prev.pixel;
+      float ray_max = prev.ray_depth, tt = t;
+      bool bounded = true;
+      for (int j = 0; j < (1 << level) && tt < t1; ++j) {
+        tt = min(t1, tt + step_for_pixels(tt, search.stride_px, t1 - t0));
+        vec2 pixel;
+        float depth;
+        if (!cam_project(ray_at(tt), pixel, depth)) {
+          bounded = false;
+          break;
+        }
+        lo = min(lo, pixel);
+        hi = max(hi, pixel);
+        ray_max = max(ray_max, depth);
       }
-      float ray_max = max(prev.ray_depth, cur.ray_depth);
-      vec2 lo = min(prev.pixel, cur.pixel) - 1.0, hi = max(prev.pixel, cur.pixel) + 1.0;
-      if (ray_max < pyramid_box_min(level, lo, hi)) {
-        prev = cur;
-        t = next;
+      if (bounded && ray_max < pyramid_box_min(level, lo - 1.0, hi + 1.0)) {
+        prev = probe(tt);
+        any_domain = true;
+        t = tt;
         level = min(level + 1, top);
       } else {
         level--;
       }
       continue;
     }
+    float next = min(t1, t + step_for_pixels(t, search.stride_px, t1 - t0));
+    Probe cur = probe(next);
+    any_domain = any_domain || cur.in_domain;
     if (crossing(prev, cur)) {
       if (refine(t, next, o)) return o;
       rejected = true;
