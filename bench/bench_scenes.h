@@ -9,8 +9,21 @@
 #include "groundtruth/ray_sets.h"
 #include "render/placement.h"
 #include "scene/procedural.h"
+#include "vk/context.h"
 
 namespace occam::bench {
+
+// The process's Vulkan context, or nullptr where there is none (benchmarks then skip).
+inline vk::Context* bench_context() {
+  static std::unique_ptr<vk::Context> c = [] {
+    try {
+      return std::make_unique<vk::Context>();
+    } catch (const std::exception&) {
+      return std::unique_ptr<vk::Context>();
+    }
+  }();
+  return c.get();
+}
 
 // A bumpy sphere of at least `triangles` triangles with its Embree BVH.
 struct BenchScene {

@@ -10,19 +10,8 @@
 namespace occam::bench {
 namespace {
 
-vk::Context* context() {
-  static std::unique_ptr<vk::Context> c = [] {
-    try {
-      return std::make_unique<vk::Context>();
-    } catch (const std::exception&) {
-      return std::unique_ptr<vk::Context>();
-    }
-  }();
-  return c.get();
-}
-
 void BM_RasterCapture(benchmark::State& state, const char* camera_name) {
-  if (!context()) {
+  if (!bench_context()) {
     state.SkipWithError("no Vulkan device");
     return;
   }
@@ -30,7 +19,7 @@ void BM_RasterCapture(benchmark::State& state, const char* camera_name) {
   const int res = int(state.range(1));
   const auto camera = make_camera<float>(
       camera_name, place_camera(camera_name, s.scene.bounding_sphere(), {0.3, 0.4, 1.0}, res));
-  RasterCapture capture(*context(), camera_name, res, res);
+  RasterCapture capture(*bench_context(), camera_name, res, res);
   capture.capture(s.scene, *camera);  // shader JIT
   CaptureTiming timing;
   for (auto _ : state) {
@@ -40,7 +29,7 @@ void BM_RasterCapture(benchmark::State& state, const char* camera_name) {
   state.counters["wall_ms"] = timing.wall_ms;
   state.counters["triangles"] = double(s.scene.triangle_count());
   state.SetItemsProcessed(int64_t(state.iterations()) * res * res);
-  state.SetLabel(context()->device_name());
+  state.SetLabel(bench_context()->device_name());
 }
 
 void BM_ExactCapture(benchmark::State& state) {

@@ -2,8 +2,8 @@
 // Exact capture: each texel's ray (Camera::ray) is traced through Embree against the real
 // meshes. This is the reference impostor the raster capture is measured against.
 #include "cameras/camera.h"
-#include "impostor/impostor_image.h"
 #include "groundtruth/embree_tracer.h"
+#include "impostor/impostor_image.h"
 #include "scene/scene.h"
 
 namespace occam {

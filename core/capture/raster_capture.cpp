@@ -246,7 +246,8 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
     }
     vk::record_full_barrier(cmd);
   });
-  const double submit_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - submit).count();
+  const double submit_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - submit).count();
 
   ImpostorImage out(int(s.width), int(s.height));
   const size_t n = out.size();

@@ -1,5 +1,5 @@
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
 #include "params/value_parse.h"
@@ -10,13 +10,15 @@
 namespace occam::cli {
 
 std::function<int()> add_compare_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("compare", "Answer a reflector's rays with every intersection method and compare");
+  auto* cmd = app.add_subcommand(
+      "compare", "Answer a reflector's rays with every intersection method and compare");
   auto job = std::make_shared<CompareJob>();
   auto methods = std::make_shared<std::vector<std::string>>();
   auto sets = std::make_shared<std::vector<std::string>>();
   auto reflector = std::make_shared<std::string>("sphere");
   auto centre = std::make_shared<std::vector<double>>(std::vector<double>{2.2, 0.0, 0.0});
-  cmd->add_option("--mesh", job->mesh, "mesh (scaled to bounding radius 1 at the origin)")->capture_default_str();
+  cmd->add_option("--mesh", job->mesh, "mesh (scaled to bounding radius 1 at the origin)")
+      ->capture_default_str();
   cmd->add_option("--camera", job->camera, "impostor camera model")->capture_default_str();
   cmd->add_option("--resolution", job->impostor_resolution, "impostor width and height")
       ->check(CLI::Range(8, 8192))
@@ -27,18 +29,31 @@ std::function<int()> add_compare_command(CLI::App& app) {
   cmd->add_option("--reflector", *reflector, "sphere, plane or torus")
       ->check(CLI::IsMember({"sphere", "plane", "torus"}))
       ->capture_default_str();
-  cmd->add_option("--reflector-centre", *centre, "reflector centre (bounding radii from the object)")->expected(3);
-  cmd->add_option("--reflector-radius", job->reflector.radius, "reflector radius")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--reflector-centre", *centre,
+                  "reflector centre (bounding radii from the object)")
+      ->expected(3);
+  cmd->add_option("--reflector-radius", job->reflector.radius, "reflector radius")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   auto eye = std::make_shared<std::vector<double>>();
-  cmd->add_option("--eye", *eye, "eye position (default: beside the object, facing the reflector)")->expected(3);
-  cmd->add_option("--eye-fov", job->eye.fov_y_deg, "eye field of view, degrees")->check(CLI::Range(1.0, 170.0))->capture_default_str();
+  cmd->add_option("--eye", *eye, "eye position (default: beside the object, facing the reflector)")
+      ->expected(3);
+  cmd->add_option("--eye-fov", job->eye.fov_y_deg, "eye field of view, degrees")
+      ->check(CLI::Range(1.0, 170.0))
+      ->capture_default_str();
   cmd->add_option("--methods", *methods, "methods to run (default: all)");
-  cmd->add_option("--stride", job->params.stride_px, "image-space step in pixels")->check(CLI::Range(0.05, 64.0))->capture_default_str();
-  cmd->add_option("--thickness", job->params.thickness, "accepted depth behind a surface, bounding radii")
+  cmd->add_option("--stride", job->params.stride_px, "image-space step in pixels")
+      ->check(CLI::Range(0.05, 64.0))
+      ->capture_default_str();
+  cmd->add_option("--thickness", job->params.thickness,
+                  "accepted depth behind a surface, bounding radii")
       ->check(CLI::Range(0.0, 10.0))
       ->capture_default_str();
-  cmd->add_option("--max-steps", job->params.max_steps, "steps per ray")->check(CLI::Range(1, 1 << 20))->capture_default_str();
-  cmd->add_flag("--exact-impostor", job->exact_impostor, "answer from the Embree-captured impostor");
+  cmd->add_option("--max-steps", job->params.max_steps, "steps per ray")
+      ->check(CLI::Range(1, 1 << 20))
+      ->capture_default_str();
+  cmd->add_flag("--exact-impostor", job->exact_impostor,
+                "answer from the Embree-captured impostor");
   cmd->add_option("--set", *sets, "impostor camera parameter override, key=value (repeatable)");
   cmd->add_option("--out", job->out_dir, "output folder")->capture_default_str();
   return [=]() {
@@ -48,7 +63,8 @@ std::function<int()> add_compare_command(CLI::App& app) {
     }
     if (!methods->empty()) {
       job->methods.clear();
-      for (const std::string& m : *methods) job->methods.push_back(parse_method(m, SourceLocation{"--methods"}));
+      for (const std::string& m : *methods)
+        job->methods.push_back(parse_method(m, SourceLocation{"--methods"}));
     }
     job->reflector.center = {(*centre)[0], (*centre)[1], (*centre)[2]};
     if (!eye->empty()) job->eye.position = {(*eye)[0], (*eye)[1], (*eye)[2]};
@@ -61,15 +77,19 @@ std::function<int()> add_compare_command(CLI::App& app) {
       job->reflector.mesh.transform(make_transform(job->reflector.center, {1, 0, 0}, 60.0, 1.0));
     }
     const vk::Context context;
-    fmt::print("occam compare: {} reflected in a {}, impostor {} {}x{}, on {}\n", job->mesh, *reflector, job->camera,
-               job->impostor_resolution, job->impostor_resolution, context.device_name());
+    fmt::print("occam compare: {} reflected in a {}, impostor {} {}x{}, on {}\n", job->mesh,
+               *reflector, job->camera, job->impostor_resolution, job->impostor_resolution,
+               context.device_name());
     const CompareResult r = run_compare_job(context, *job);
-    fmt::print("{} rays, {} hit the object in the ground truth ({} hidden from the impostor camera)\n", r.rays,
-               r.truth_hits, r.hidden_truth_hits);
+    fmt::print(
+        "{} rays, {} hit the object in the ground truth ({} hidden from the impostor camera)\n",
+        r.rays, r.truth_hits, r.hidden_truth_hits);
     for (const MethodMetrics& m : r.gpu)
-      fmt::print("  {:<14} coverage {:6.2f}%  band {:6.2f}%  false hits {:5.2f}%  position error {:.4f}  {:.1f} ns/ray (GPU)\n",
-                 m.method, 100 * m.coverage, 100 * m.band_coverage, 100 * m.false_hit_rate, m.position_error_mean,
-                 m.ns_per_ray);
+      fmt::print(
+          "  {:<14} coverage {:6.2f}%  band {:6.2f}%  false hits {:5.2f}%  position error {:.4f}  "
+          "{:.1f} ns/ray (GPU)\n",
+          m.method, 100 * m.coverage, 100 * m.band_coverage, 100 * m.false_hit_rate,
+          m.position_error_mean, m.ns_per_ray);
     fmt::print("table: {}\n", r.table_md.string());
     return context.message_count() == 0 ? 0 : 4;
   };

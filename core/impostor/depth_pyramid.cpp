@@ -18,7 +18,8 @@ DepthPyramid::DepthPyramid(const ImpostorImage& image) {
         glm::vec2 m(kEmptyMin, kEmptyMax);
         for (int dy = 0; dy < 2; ++dy)
           for (int dx = 0; dx < 2; ++dx) {
-            const int bx = std::min(2 * x + dx, below.width - 1), by = std::min(2 * y + dy, below.height - 1);
+            const int bx = std::min(2 * x + dx, below.width - 1),
+                      by = std::min(2 * y + dy, below.height - 1);
             const glm::vec2 c = min_max[below.offset + size_t(by) * below.width + bx];
             m = {std::min(m.x, c.x), std::max(m.y, c.y)};
           }

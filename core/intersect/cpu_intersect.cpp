@@ -24,21 +24,26 @@ struct Probe {
 };
 
 class Search {
-public:
+ public:
   Search(const ImpostorTarget& t, const IntersectParams& p, const Ray& r)
-      : target_(t), params_(p), origin_(r.origin), dir_(r.direction),
+      : target_(t),
+        params_(p),
+        origin_(r.origin),
+        dir_(r.direction),
         thickness_(p.thickness * float(t.bounds.radius)) {}
 
   RayOutcome run(Method method);
 
-private:
+ private:
   glm::vec3 at(float t) const { return origin_ + t * dir_; }
   Probe probe(float t) const;
   bool clip(float& t0, float& t1) const;
   // Bisects [ta, tb] (gap < 0 at ta, >= 0 at tb); accepts the crossing if the gap at the end is
   // within the thickness, so a jump behind a silhouette is rejected.
   bool refine(float ta, float tb, RayOutcome& out);
-  bool crossing(const Probe& a, const Probe& b) const { return a.in_image && b.in_image && a.gap < 0 && b.gap >= 0; }
+  bool crossing(const Probe& a, const Probe& b) const {
+    return a.in_image && b.in_image && a.gap < 0 && b.gap >= 0;
+  }
   RayOutcome finish(RayOutcome out, bool any_domain, bool rejected) const;
 
   RayOutcome billboard();
@@ -87,8 +92,10 @@ bool Search::refine(float ta, float tb, RayOutcome& out) {
     const float tm = 0.5f * (ta + tb);
     const Probe m = probe(tm);
     ++out.steps;
-    if (m.in_image && m.gap >= 0) tb = tm;
-    else ta = tm;
+    if (m.in_image && m.gap >= 0)
+      tb = tm;
+    else
+      ta = tm;
   }
   const Probe end = probe(tb);
   if (!end.in_image || end.gap < 0 || end.gap > thickness_) return false;
@@ -101,7 +108,9 @@ bool Search::refine(float ta, float tb, RayOutcome& out) {
 
 RayOutcome Search::finish(RayOutcome out, bool any_domain, bool rejected) const {
   if (out.reason == EndReason::kHit || out.reason == EndReason::kOutOfSteps) return out;
-  out.reason = rejected ? EndReason::kRejected : any_domain ? EndReason::kLeftImage : EndReason::kOutsideDomain;
+  out.reason = rejected     ? EndReason::kRejected
+               : any_domain ? EndReason::kLeftImage
+                            : EndReason::kOutsideDomain;
   return out;
 }
 
@@ -123,9 +132,12 @@ RayOutcome Search::billboard() {
     return out;
   }
   const Probe p = probe(t);
-  if (!p.in_domain) out.reason = EndReason::kOutsideDomain;
-  else if (!p.in_image || !target_.image.covered(p.texel)) out.reason = EndReason::kLeftImage;
-  else out = {t, at(t), p.texel, EndReason::kHit, 1};
+  if (!p.in_domain)
+    out.reason = EndReason::kOutsideDomain;
+  else if (!p.in_image || !target_.image.covered(p.texel))
+    out.reason = EndReason::kLeftImage;
+  else
+    out = {t, at(t), p.texel, EndReason::kHit, 1};
   return out;
 }
 
@@ -135,7 +147,8 @@ RayOutcome Search::linear_binary(float t0, float t1) {
   const Probe first = probe(t0), last = probe(t1);
   int n = params_.max_steps;
   if (first.in_domain && last.in_domain)
-    n = std::clamp(int(std::ceil(glm::length(last.pixel - first.pixel) / params_.stride_px)), 1, params_.max_steps);
+    n = std::clamp(int(std::ceil(glm::length(last.pixel - first.pixel) / params_.stride_px)), 1,
+                   params_.max_steps);
   Probe prev = first;
   bool any_domain = first.in_domain, rejected = false;
   for (int i = 1; i <= n; ++i) {
@@ -185,7 +198,8 @@ RayOutcome Search::dda(float t0, float t1) {
   const float k0 = 1.0f / a.ray_depth, k1 = 1.0f / b.ray_depth;
   const float q0 = t0 * k0, q1 = t1 * k1;
   const glm::vec2 delta = b.pixel - a.pixel;
-  const int n = std::max(1, int(std::ceil(std::max(std::abs(delta.x), std::abs(delta.y)) / params_.stride_px)));
+  const int n = std::max(
+      1, int(std::ceil(std::max(std::abs(delta.x), std::abs(delta.y)) / params_.stride_px)));
   for (int i = 0; i <= n; ++i) {
     if (int(out.steps) >= params_.max_steps) {
       out.reason = EndReason::kOutOfSteps;
@@ -280,7 +294,8 @@ RayOutcome Search::hierarchical(float t0, float t1) {
 
 float Search::box_min_depth(int level, glm::vec2 lo, glm::vec2 hi) const {
   const DepthPyramid::Level& L = target_.pyramid.levels[size_t(level)];
-  const int x0 = std::max(0, int(std::floor(lo.x)) >> level), y0 = std::max(0, int(std::floor(lo.y)) >> level);
+  const int x0 = std::max(0, int(std::floor(lo.x)) >> level),
+            y0 = std::max(0, int(std::floor(lo.y)) >> level);
   const int x1 = std::min(L.width - 1, int(std::floor(hi.x)) >> level);
   const int y1 = std::min(L.height - 1, int(std::floor(hi.y)) >> level);
   float m = DepthPyramid::kEmptyMin;
@@ -294,17 +309,24 @@ RayOutcome Search::run(Method method) {
   float t0 = 0, t1 = 0;
   if (!clip(t0, t1)) return {0, glm::vec3(0), 0, EndReason::kMissedBounds, 0};
   switch (method) {
-    case Method::kLinearBinary: return linear_binary(t0, t1);
-    case Method::kCurve: return curve(t0, t1);
-    case Method::kDda: return dda(t0, t1);
-    case Method::kHierarchical: return hierarchical(t0, t1);
-    default: throw Error(std::string("intersect_cpu cannot answer method ") + std::string(method_name(method)));
+    case Method::kLinearBinary:
+      return linear_binary(t0, t1);
+    case Method::kCurve:
+      return curve(t0, t1);
+    case Method::kDda:
+      return dda(t0, t1);
+    case Method::kHierarchical:
+      return hierarchical(t0, t1);
+    default:
+      throw Error(std::string("intersect_cpu cannot answer method ") +
+                  std::string(method_name(method)));
   }
 }
 
 }  // namespace
 
-RayOutcome intersect_cpu(Method method, const ImpostorTarget& target, const IntersectParams& params, const Ray& ray) {
+RayOutcome intersect_cpu(Method method, const ImpostorTarget& target, const IntersectParams& params,
+                         const Ray& ray) {
   Search search(target, params, ray);
   return search.run(method);
 }
@@ -313,12 +335,16 @@ double intersect_cpu(Method method, const ImpostorTarget& target, const Intersec
                      std::span<const Ray> rays, std::span<RayOutcome> out) {
   std::string why;
   if (!method_supports(method, target.camera.caps(), &why))
-    throw Error(std::string(method_name(method)) + " on camera '" + std::string(target.camera.name()) + "': " + why);
+    throw Error(std::string(method_name(method)) + " on camera '" +
+                std::string(target.camera.name()) + "': " + why);
   const auto start = std::chrono::steady_clock::now();
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, rays.size(), 256), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t i = r.begin(); i != r.end(); ++i) out[i] = intersect_cpu(method, target, params, rays[i]);
-  });
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, rays.size(), 256),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      for (size_t i = r.begin(); i != r.end(); ++i)
+                        out[i] = intersect_cpu(method, target, params, rays[i]);
+                    });
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
 }
 
 void set_billboard_plane(ImpostorTarget& target) {

@@ -10,7 +10,8 @@
 namespace occam {
 
 // One ray (unit direction). Method::kEnvmap is answered by EnvironmentMap, not here.
-RayOutcome intersect_cpu(Method method, const ImpostorTarget& target, const IntersectParams& params, const Ray& ray);
+RayOutcome intersect_cpu(Method method, const ImpostorTarget& target, const IntersectParams& params,
+                         const Ray& ray);
 
 // All rays over all cores; returns the wall-clock milliseconds the batch took.
 double intersect_cpu(Method method, const ImpostorTarget& target, const IntersectParams& params,

@@ -18,14 +18,17 @@ int cube_face(const glm::vec3& d) {
 }
 
 glm::dvec3 cube_face_axis(int face) {
-  static const glm::dvec3 axes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  static const glm::dvec3 axes[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                     {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
   return axes[face];
 }
 
-glm::dvec3 cube_face_up(int face) { return face == 2 || face == 3 ? glm::dvec3(0, 0, 1) : glm::dvec3(0, 1, 0); }
+glm::dvec3 cube_face_up(int face) {
+  return face == 2 || face == 3 ? glm::dvec3(0, 0, 1) : glm::dvec3(0, 1, 0);
+}
 
-EnvironmentMap::EnvironmentMap(const vk::Context& context, const Scene& scene, const glm::dvec3& centre,
-                               int resolution, double far_depth)
+EnvironmentMap::EnvironmentMap(const vk::Context& context, const Scene& scene,
+                               const glm::dvec3& centre, int resolution, double far_depth)
     : centre_(centre), resolution_(resolution) {
   RasterCapture capture(context, "pinhole", resolution, resolution);
   for (int f = 0; f < 6; ++f) {
@@ -52,12 +55,14 @@ RayOutcome EnvironmentMap::lookup(const Ray& ray) const {
   const int f = cube_face(d);
   const Camera<float>& cam = *cameras_[size_t(f)];
   // A point along the direction from the centre, one unit past near so it is in the domain.
-  const auto ip = cam.project(centre_ + (cam.near_depth() + 1.0f) * d / glm::dot(d, glm::vec3(cube_face_axis(f))));
+  const auto ip = cam.project(centre_ + (cam.near_depth() + 1.0f) * d /
+                                            glm::dot(d, glm::vec3(cube_face_axis(f))));
   if (!ip) {
     out.reason = EndReason::kOutsideDomain;
     return out;
   }
-  const int x = std::clamp(int(ip->pixel.x), 0, resolution_ - 1), y = std::clamp(int(ip->pixel.y), 0, resolution_ - 1);
+  const int x = std::clamp(int(ip->pixel.x), 0, resolution_ - 1),
+            y = std::clamp(int(ip->pixel.y), 0, resolution_ - 1);
   const uint32_t texel = uint32_t(y * resolution_ + x);
   const ImpostorImage& face = faces_[size_t(f)];
   if (!face.covered(texel)) {
@@ -75,10 +80,12 @@ RayOutcome EnvironmentMap::lookup(const Ray& ray) const {
 
 double EnvironmentMap::lookup(std::span<const Ray> rays, std::span<RayOutcome> out) const {
   const auto start = std::chrono::steady_clock::now();
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, rays.size(), 1024), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t i = r.begin(); i != r.end(); ++i) out[i] = lookup(rays[i]);
-  });
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, rays.size(), 1024),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      for (size_t i = r.begin(); i != r.end(); ++i) out[i] = lookup(rays[i]);
+                    });
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
 }
 
 const glm::vec4& EnvironmentMap::colour(uint32_t id) const {

@@ -19,10 +19,10 @@ class Context;
 }
 
 class EnvironmentMap {
-public:
+ public:
   // Captures the six faces on Vulkan at `resolution` squared each.
-  EnvironmentMap(const vk::Context& context, const Scene& scene, const glm::dvec3& centre, int resolution,
-                 double far_depth);
+  EnvironmentMap(const vk::Context& context, const Scene& scene, const glm::dvec3& centre,
+                 int resolution, double far_depth);
 
   RayOutcome lookup(const Ray& ray) const;
   double lookup(std::span<const Ray> rays, std::span<RayOutcome> out) const;  // CPU ms
@@ -37,7 +37,7 @@ public:
   uint32_t object(uint32_t id) const;
   double capture_ms() const { return capture_ms_; }
 
-private:
+ private:
   glm::vec3 centre_;
   int resolution_;
   std::array<ImpostorImage, 6> faces_;

@@ -45,9 +45,10 @@ void unpack_outcomes(const vk::Buffer& buffer, std::span<RayOutcome> out) {
 
 // Uploads rays, records one dispatch between timestamps, reads outcomes back. `bind` lists the
 // kernel's buffers given the ray and outcome buffers.
-GpuRunTiming dispatch(const vk::Context& ctx, vk::ComputeKernel& kernel, vk::GpuTimer& timer,
-                      const std::function<std::vector<const vk::Buffer*>(const vk::Buffer&, const vk::Buffer&)>& bind,
-                      std::span<const Ray> rays, std::span<RayOutcome> out) {
+GpuRunTiming dispatch(
+    const vk::Context& ctx, vk::ComputeKernel& kernel, vk::GpuTimer& timer,
+    const std::function<std::vector<const vk::Buffer*>(const vk::Buffer&, const vk::Buffer&)>& bind,
+    std::span<const Ray> rays, std::span<RayOutcome> out) {
   if (out.size() < rays.size()) throw Error("GPU intersection: outcome span shorter than ray span");
   if (rays.empty()) return {};
   const auto start = std::chrono::steady_clock::now();
@@ -62,12 +63,14 @@ GpuRunTiming dispatch(const vk::Context& ctx, vk::ComputeKernel& kernel, vk::Gpu
     kernel.record(cmd, bound, groups);
     timer.record_stop(cmd);
   });
-  const double submit_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - submit).count();
+  const double submit_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - submit).count();
   unpack_outcomes(out_buffer, out.first(rays.size()));
   GpuRunTiming timing;
   timing.gpu_ms = timer.elapsed_ms();
   timing.submit_ms = submit_ms;
-  timing.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  timing.wall_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return timing;
 }
 
@@ -84,8 +87,9 @@ struct GpuIntersector::Impl {
       : context(c),
         target(t),
         kernel(c, "intersect.comp." + std::string(t.camera.name()),
-               {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+               {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                 VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER}),
         timer(c) {}
 };
@@ -97,7 +101,8 @@ GpuIntersector::GpuIntersector(const vk::Context& context, const ImpostorTarget&
   s.camera = vk::Buffer::uniform(context, block.size());
   s.camera.write(block.data(), block.size());
   std::vector<float> depth(target.image.size());
-  for (size_t i = 0; i < depth.size(); ++i) depth[i] = target.image.covered(i) ? target.image.depth[i] : -1.0f;
+  for (size_t i = 0; i < depth.size(); ++i)
+    depth[i] = target.image.covered(i) ? target.image.depth[i] : -1.0f;
   s.depth = vk::Buffer::storage_from(context, std::span<const float>(depth));
   s.pyramid = vk::Buffer::storage_from(context, std::span<const glm::vec2>(target.pyramid.min_max));
   std::vector<glm::uvec4> levels;
@@ -109,12 +114,14 @@ GpuIntersector::GpuIntersector(const vk::Context& context, const ImpostorTarget&
 
 GpuIntersector::~GpuIntersector() = default;
 
-GpuRunTiming GpuIntersector::run(Method method, const IntersectParams& params, std::span<const Ray> rays,
-                                 std::span<RayOutcome> out) {
+GpuRunTiming GpuIntersector::run(Method method, const IntersectParams& params,
+                                 std::span<const Ray> rays, std::span<RayOutcome> out) {
   Impl& s = *impl_;
   std::string why;
-  if (method == Method::kEnvmap) throw Error("envmap runs on GpuEnvironmentMap, not on a depth impostor");
-  if (!method_supports(method, s.target.camera.caps(), &why)) throw Error(std::string(method_name(method)) + ": " + why);
+  if (method == Method::kEnvmap)
+    throw Error("envmap runs on GpuEnvironmentMap, not on a depth impostor");
+  if (!method_supports(method, s.target.camera.caps(), &why))
+    throw Error(std::string(method_name(method)) + ": " + why);
   SearchBlock block{};
   block.method = uint32_t(method);
   block.ray_count = uint32_t(rays.size());
@@ -131,7 +138,8 @@ GpuRunTiming GpuIntersector::run(Method method, const IntersectParams& params, s
   return dispatch(
       s.context, s.kernel, s.timer,
       [&](const vk::Buffer& in, const vk::Buffer& outcomes) {
-        return std::vector<const vk::Buffer*>{&s.camera, &s.depth, &s.pyramid, &s.levels, &in, &outcomes, &s.search};
+        return std::vector<const vk::Buffer*>{&s.camera, &s.depth,  &s.pyramid, &s.levels,
+                                              &in,       &outcomes, &s.search};
       },
       rays, out);
 }
@@ -145,8 +153,8 @@ struct GpuEnvironmentMap::Impl {
   explicit Impl(const vk::Context& c)
       : context(c),
         kernel(c, "envmap.comp",
-               {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER}),
+               {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER}),
         timer(c) {}
 };
 
@@ -164,7 +172,8 @@ GpuEnvironmentMap::GpuEnvironmentMap(const vk::Context& context, const Environme
   block.centre_resolution = glm::vec4(map.centre(), float(map.resolution()));
   for (int f = 0; f < 6; ++f) {
     const ImpostorImage& face = map.face(f);
-    for (size_t i = 0; i < face.size(); ++i) depth.push_back(face.covered(i) ? face.depth[i] : -1.0f);
+    for (size_t i = 0; i < face.size(); ++i)
+      depth.push_back(face.covered(i) ? face.depth[i] : -1.0f);
     const auto& frame = dynamic_cast<const PinholeCamera<float>&>(map.face_camera(f)).frame();
     block.right[f] = glm::vec4(frame.right, 0);
     block.down[f] = glm::vec4(frame.down, 0);

@@ -15,27 +15,29 @@ class Context;
 class EnvironmentMap;
 
 struct GpuRunTiming {
-  double gpu_ms = 0;     // timestamp queries around the dispatch (lavapipe's do not bracket compute work)
+  double gpu_ms =
+      0;  // timestamp queries around the dispatch (lavapipe's do not bracket compute work)
   double submit_ms = 0;  // steady clock around submit and fence wait of the dispatch alone
   double wall_ms = 0;    // upload, dispatch and readback
 };
 
 class GpuIntersector {
-public:
+ public:
   GpuIntersector(const vk::Context& context, const ImpostorTarget& target);
   ~GpuIntersector();
   GpuIntersector(const GpuIntersector&) = delete;
   GpuIntersector& operator=(const GpuIntersector&) = delete;
 
-  GpuRunTiming run(Method method, const IntersectParams& params, std::span<const Ray> rays, std::span<RayOutcome> out);
+  GpuRunTiming run(Method method, const IntersectParams& params, std::span<const Ray> rays,
+                   std::span<RayOutcome> out);
 
-private:
+ private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 
 class GpuEnvironmentMap {
-public:
+ public:
   GpuEnvironmentMap(const vk::Context& context, const EnvironmentMap& map);
   ~GpuEnvironmentMap();
   GpuEnvironmentMap(const GpuEnvironmentMap&) = delete;
@@ -43,7 +45,7 @@ public:
 
   GpuRunTiming run(std::span<const Ray> rays, std::span<RayOutcome> out);
 
-private:
+ private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

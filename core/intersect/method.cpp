@@ -8,12 +8,18 @@ namespace occam {
 
 std::string_view method_name(Method m) {
   switch (m) {
-    case Method::kBillboard: return "billboard";
-    case Method::kEnvmap: return "envmap";
-    case Method::kLinearBinary: return "linear_binary";
-    case Method::kDda: return "dda";
-    case Method::kCurve: return "curve";
-    case Method::kHierarchical: return "hierarchical";
+    case Method::kBillboard:
+      return "billboard";
+    case Method::kEnvmap:
+      return "envmap";
+    case Method::kLinearBinary:
+      return "linear_binary";
+    case Method::kDda:
+      return "dda";
+    case Method::kCurve:
+      return "curve";
+    case Method::kHierarchical:
+      return "hierarchical";
   }
   return "?";
 }
@@ -30,7 +36,10 @@ Method parse_method(std::string_view name, const SourceLocation& where) {
 
 bool method_supports(Method m, const CameraCaps& caps, std::string* why) {
   if (m == Method::kDda && !caps.perspective_dda) {
-    if (why) *why = "dda needs a camera whose rays image to lines with 1/depth affine (perspective_dda), like the pinhole";
+    if (why)
+      *why =
+          "dda needs a camera whose rays image to lines with 1/depth affine (perspective_dda), "
+          "like the pinhole";
     return false;
   }
   return true;
@@ -38,12 +47,18 @@ bool method_supports(Method m, const CameraCaps& caps, std::string* why) {
 
 std::string_view end_reason_name(EndReason r) {
   switch (r) {
-    case EndReason::kHit: return "hit";
-    case EndReason::kLeftImage: return "left_image";
-    case EndReason::kOutOfSteps: return "out_of_steps";
-    case EndReason::kOutsideDomain: return "outside_domain";
-    case EndReason::kRejected: return "rejected";
-    case EndReason::kMissedBounds: return "missed_bounds";
+    case EndReason::kHit:
+      return "hit";
+    case EndReason::kLeftImage:
+      return "left_image";
+    case EndReason::kOutOfSteps:
+      return "out_of_steps";
+    case EndReason::kOutsideDomain:
+      return "outside_domain";
+    case EndReason::kRejected:
+      return "rejected";
+    case EndReason::kMissedBounds:
+      return "missed_bounds";
   }
   return "?";
 }

@@ -13,8 +13,9 @@
 namespace occam {
 
 enum class Method : uint32_t { kBillboard, kEnvmap, kLinearBinary, kDda, kCurve, kHierarchical };
-inline constexpr std::array kAllMethods = {Method::kBillboard, Method::kEnvmap, Method::kLinearBinary,
-                                           Method::kDda,       Method::kCurve,  Method::kHierarchical};
+inline constexpr std::array kAllMethods = {Method::kBillboard,    Method::kEnvmap,
+                                           Method::kLinearBinary, Method::kDda,
+                                           Method::kCurve,        Method::kHierarchical};
 
 std::string_view method_name(Method m);
 // Parses a method name; an unknown one is an error at `where` listing the known names.

@@ -27,7 +27,8 @@ std::vector<uint8_t> silhouette_band(const ImpostorImage& im, int k) {
       for (int dy = -k; dy <= k && !band[size_t(y) * im.width + x]; ++dy)
         for (int dx = -k; dx <= k; ++dx) {
           const int nx = x + dx, ny = y + dy;
-          const bool nc = nx >= 0 && ny >= 0 && nx < im.width && ny < im.height && im.covered(size_t(ny) * im.width + nx);
+          const bool nc = nx >= 0 && ny >= 0 && nx < im.width && ny < im.height &&
+                          im.covered(size_t(ny) * im.width + nx);
           if (nc != c) {
             band[size_t(y) * im.width + x] = 1;
             break;
@@ -48,12 +49,14 @@ TexelSource texel_source(const ImpostorImage& image) {
 std::vector<glm::vec3> truth_image(const ReferenceView& ref) {
   std::vector<glm::vec3> img(size_t(ref.rays.width) * ref.rays.height, glm::vec3(0.0f));
   for (size_t i = 0; i < ref.rays.rays.size(); ++i)
-    if (ref.truth[i].hit()) img[ref.rays.pixel[i]] = shade(ref.scene.objects[ref.truth[i].object].albedo, ref.truth[i].normal);
+    if (ref.truth[i].hit())
+      img[ref.rays.pixel[i]] =
+          shade(ref.scene.objects[ref.truth[i].object].albedo, ref.truth[i].normal);
   return img;
 }
 
-MethodMetrics evaluate(const ReferenceView& ref, const std::string& method, std::span<const RayOutcome> outcomes,
-                       const TexelSource& texels) {
+MethodMetrics evaluate(const ReferenceView& ref, const std::string& method,
+                       std::span<const RayOutcome> outcomes, const TexelSource& texels) {
   MethodMetrics m;
   m.method = method;
   m.rays = outcomes.size();
@@ -106,7 +109,8 @@ MethodMetrics evaluate(const ReferenceView& ref, const std::string& method, std:
     wrong += err > kWrongSurface || texels.object(o.texel) != gt.object + 1;
     t_sum += std::abs(double(glm::distance(glm::vec3(ray.origin), o.position)) - gt.t) / r;
     angle_sum += angle_deg(glm::dvec3(o.position) - ray.origin, glm::dvec3(x_gt) - ray.origin);
-    normal_sum += std::min(angle_deg(texels.normal(o.texel), gt.normal), angle_deg(-texels.normal(o.texel), gt.normal));
+    normal_sum += std::min(angle_deg(texels.normal(o.texel), gt.normal),
+                           angle_deg(-texels.normal(o.texel), gt.normal));
     const auto pa = ref.impostor_camera.project(o.position), pb = ref.impostor_camera.project(x_gt);
     if (pa && pb) pixel_errors.push_back(glm::distance(pa->pixel, pb->pixel));
   }

@@ -31,7 +31,7 @@ struct ReferenceView {
   const Camera<float>& impostor_camera;
   const ImpostorImage& impostor;  // silhouettes and visibility are judged in this image
   double bounding_radius;
-  int band_px = 2;                // the silhouette band's half width
+  int band_px = 2;  // the silhouette band's half width
 };
 
 struct MethodMetrics {
@@ -52,8 +52,8 @@ struct MethodMetrics {
   std::vector<float> position_error;   // per eye pixel, bounding radii; 0 where not both hit
 };
 
-MethodMetrics evaluate(const ReferenceView& ref, const std::string& method, std::span<const RayOutcome> outcomes,
-                       const TexelSource& texels);
+MethodMetrics evaluate(const ReferenceView& ref, const std::string& method,
+                       std::span<const RayOutcome> outcomes, const TexelSource& texels);
 
 // The ground-truth reflection image at eye resolution.
 std::vector<glm::vec3> truth_image(const ReferenceView& ref);

@@ -33,16 +33,18 @@ std::optional<SurfaceHit> hit_plane(const Reflector& r, const glm::dvec3& o, con
   if (t <= 0) return std::nullopt;
   const glm::dvec3 offset = o + t * d - r.center;
   const glm::dvec3 in_plane = offset - glm::dot(offset, n) * n;
-  const glm::dvec3 u = glm::normalize(glm::abs(n.y) < 0.9 ? glm::cross(n, glm::dvec3(0, 1, 0)) : glm::cross(n, glm::dvec3(1, 0, 0)));
+  const glm::dvec3 u = glm::normalize(glm::abs(n.y) < 0.9 ? glm::cross(n, glm::dvec3(0, 1, 0))
+                                                          : glm::cross(n, glm::dvec3(1, 0, 0)));
   const glm::dvec3 v = glm::cross(n, u);
-  if (std::abs(glm::dot(in_plane, u)) > r.radius || std::abs(glm::dot(in_plane, v)) > r.radius) return std::nullopt;
+  if (std::abs(glm::dot(in_plane, u)) > r.radius || std::abs(glm::dot(in_plane, v)) > r.radius)
+    return std::nullopt;
   return SurfaceHit{t, denom < 0 ? n : -n};
 }
 
 }  // namespace
 
-SecondaryRays make_secondary_rays(const Reflector& reflector, const Eye& eye, int resolution, SecondaryKind kind,
-                                  double eta) {
+SecondaryRays make_secondary_rays(const Reflector& reflector, const Eye& eye, int resolution,
+                                  SecondaryKind kind, double eta) {
   ParamSet p(SourceLocation{"eye"});
   p.set("position", eye.position);
   p.set("look_at", eye.look_at);
@@ -65,20 +67,24 @@ SecondaryRays make_secondary_rays(const Reflector& reflector, const Eye& eye, in
       const RaySegment<double> seg = camera->ray({x + 0.5, y + 0.5}).segments[0];
       const glm::dvec3 o = seg.at(0.0), d = glm::normalize(seg.per_depth);
       std::optional<SurfaceHit> hit;
-      if (reflector.shape == ReflectorShape::kSphere) hit = hit_sphere(reflector, o, d);
-      else if (reflector.shape == ReflectorShape::kPlane) hit = hit_plane(reflector, o, d);
+      if (reflector.shape == ReflectorShape::kSphere)
+        hit = hit_sphere(reflector, o, d);
+      else if (reflector.shape == ReflectorShape::kPlane)
+        hit = hit_plane(reflector, o, d);
       else if (const Hit h = mesh_tracer->trace(Ray{o, d}); h.hit()) {
         const glm::dvec3 n(h.normal);
         hit = SurfaceHit{h.t, glm::dot(n, d) < 0 ? n : -n};  // face the eye
       }
       if (!hit) continue;
       const glm::dvec3 point = o + hit->t * d;
-      glm::dvec3 dir = kind == SecondaryKind::kReflect ? glm::reflect(d, hit->normal) : glm::refract(d, hit->normal, eta);
+      glm::dvec3 dir = kind == SecondaryKind::kReflect ? glm::reflect(d, hit->normal)
+                                                       : glm::refract(d, hit->normal, eta);
       if (glm::length(dir) == 0.0) continue;  // no transmitted ray
       dir = glm::normalize(dir);
       // Start a hair off the surface, on the side the ray leaves to.
       const double side = glm::dot(dir, hit->normal) >= 0 ? 1.0 : -1.0;
-      out.rays.push_back({point + side * 1e-5 * std::max(1.0, glm::length(point)) * hit->normal, dir});
+      out.rays.push_back(
+          {point + side * 1e-5 * std::max(1.0, glm::length(point)) * hit->normal, dir});
       out.pixel.push_back(uint32_t(y * resolution + x));
       out.surface_point.emplace_back(point);
       out.surface_normal.emplace_back(hit->normal);

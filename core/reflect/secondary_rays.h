@@ -13,17 +13,17 @@ namespace occam {
 enum class SecondaryKind { kReflect, kRefract };
 
 struct SecondaryRays {
-  int width = 0, height = 0;            // the eye image
-  std::vector<Ray> rays;                // unit directions
-  std::vector<uint32_t> pixel;          // eye pixel of each ray
-  std::vector<glm::vec3> surface_point; // on the reflector
+  int width = 0, height = 0;             // the eye image
+  std::vector<Ray> rays;                 // unit directions
+  std::vector<uint32_t> pixel;           // eye pixel of each ray
+  std::vector<glm::vec3> surface_point;  // on the reflector
   std::vector<glm::vec3> surface_normal;
 };
 
 // One ray per eye pixel that sees `reflector` (the first reflector hit along the eye ray).
 // kRefract bends the ray into the surface with relative index `eta` (n_outside / n_inside);
 // total internal reflection cannot happen on entry.
-SecondaryRays make_secondary_rays(const Reflector& reflector, const Eye& eye, int resolution, SecondaryKind kind,
-                                  double eta = 1.0 / 1.5);
+SecondaryRays make_secondary_rays(const Reflector& reflector, const Eye& eye, int resolution,
+                                  SecondaryKind kind, double eta = 1.0 / 1.5);
 
 }  // namespace occam

@@ -23,14 +23,16 @@
 namespace occam {
 namespace {
 
-TwinAgreement twin_agreement(Method m, std::span<const RayOutcome> gpu, std::span<const RayOutcome> cpu) {
+TwinAgreement twin_agreement(Method m, std::span<const RayOutcome> gpu,
+                             std::span<const RayOutcome> cpu) {
   TwinAgreement a;
   a.method = std::string(method_name(m));
   size_t same = 0;
   std::vector<double> diffs;
   for (size_t i = 0; i < gpu.size(); ++i) {
     same += gpu[i].hit() == cpu[i].hit();
-    if (gpu[i].hit() && cpu[i].hit()) diffs.push_back(glm::distance(gpu[i].position, cpu[i].position));
+    if (gpu[i].hit() && cpu[i].hit())
+      diffs.push_back(glm::distance(gpu[i].position, cpu[i].position));
   }
   a.hit_agreement = gpu.empty() ? 1.0 : double(same) / double(gpu.size());
   a.max_position_diff = diffs.empty() ? 0.0 : *std::max_element(diffs.begin(), diffs.end());
@@ -38,8 +40,9 @@ TwinAgreement twin_agreement(Method m, std::span<const RayOutcome> gpu, std::spa
   return a;
 }
 
-void write_reflection(const std::filesystem::path& stem, int w, int h, const std::vector<glm::vec3>& image,
-                      const std::vector<float>* error, const std::map<std::string, std::string>& meta) {
+void write_reflection(const std::filesystem::path& stem, int w, int h,
+                      const std::vector<glm::vec3>& image, const std::vector<float>* error,
+                      const std::map<std::string, std::string>& meta) {
   ExrImage exr;
   exr.width = w;
   exr.height = h;
@@ -65,19 +68,32 @@ void write_reflection(const std::filesystem::path& stem, int w, int h, const std
 
 nlohmann::json to_json(const MethodMetrics& m) {
   nlohmann::json reasons;
-  for (int r = 0; r < kEndReasonCount; ++r) reasons[std::string(end_reason_name(EndReason(r)))] = m.end_reasons[size_t(r)];
-  return {{"method", m.method},          {"timer", m.timer},
-          {"rays", m.rays},              {"truth_hits", m.truth_hits},
-          {"hits", m.hits},              {"coverage", m.coverage},
-          {"band_coverage", m.band_coverage}, {"hidden_coverage", m.hidden_coverage},
-          {"false_hit_rate", m.false_hit_rate}, {"wrong_surface_rate", m.wrong_surface_rate},
-          {"t_error_mean", m.t_error_mean}, {"position_error_mean", m.position_error_mean},
-          {"position_error_p95", m.position_error_p95}, {"angle_error_deg_mean", m.angle_error_deg_mean},
-          {"normal_error_deg_mean", m.normal_error_deg_mean}, {"pixel_error_mean", m.pixel_error_mean},
-          {"pixel_error_p95", m.pixel_error_p95}, {"image_rmse", m.image_rmse},
-          {"image_psnr_db", m.image_psnr_db}, {"steps_mean", m.steps_mean},
-          {"steps_p95", m.steps_p95},    {"steps_max", m.steps_max},
-          {"end_reasons", reasons},      {"time_ms", m.time_ms},
+  for (int r = 0; r < kEndReasonCount; ++r)
+    reasons[std::string(end_reason_name(EndReason(r)))] = m.end_reasons[size_t(r)];
+  return {{"method", m.method},
+          {"timer", m.timer},
+          {"rays", m.rays},
+          {"truth_hits", m.truth_hits},
+          {"hits", m.hits},
+          {"coverage", m.coverage},
+          {"band_coverage", m.band_coverage},
+          {"hidden_coverage", m.hidden_coverage},
+          {"false_hit_rate", m.false_hit_rate},
+          {"wrong_surface_rate", m.wrong_surface_rate},
+          {"t_error_mean", m.t_error_mean},
+          {"position_error_mean", m.position_error_mean},
+          {"position_error_p95", m.position_error_p95},
+          {"angle_error_deg_mean", m.angle_error_deg_mean},
+          {"normal_error_deg_mean", m.normal_error_deg_mean},
+          {"pixel_error_mean", m.pixel_error_mean},
+          {"pixel_error_p95", m.pixel_error_p95},
+          {"image_rmse", m.image_rmse},
+          {"image_psnr_db", m.image_psnr_db},
+          {"steps_mean", m.steps_mean},
+          {"steps_p95", m.steps_p95},
+          {"steps_max", m.steps_max},
+          {"end_reasons", reasons},
+          {"time_ms", m.time_ms},
           {"ns_per_ray", m.ns_per_ray}};
 }
 
@@ -97,7 +113,8 @@ Scene compare_scene(const CompareJob& job) {
   const double radius = r.shape == ReflectorShape::kPlane ? 0.0 : r.radius;
   glm::dvec3 p = r.center - radius * glm::normalize(r.center);
   for (int i = 0; i < 20 && radius > 0; ++i)
-    p = r.center + radius * glm::normalize(glm::normalize(job.eye.position - p) + glm::normalize(-p));
+    p = r.center +
+        radius * glm::normalize(glm::normalize(job.eye.position - p) + glm::normalize(-p));
   scene.eye.look_at = p;
   return scene;
 }
@@ -106,8 +123,10 @@ CompareResult run_compare_job(const vk::Context& context, const CompareJob& job)
   find_camera(job.camera, SourceLocation{"--camera"});
   const Scene scene = compare_scene(job);
   const BoundingSphere bounds = scene.bounding_sphere();
-  ParamSet params = place_camera_at(job.camera, scene.reflectors[0].center, bounds, job.impostor_resolution);
-  for (const auto& [key, value] : job.camera_params.values()) params.set(key, value.value, value.where);
+  ParamSet params =
+      place_camera_at(job.camera, scene.reflectors[0].center, bounds, job.impostor_resolution);
+  for (const auto& [key, value] : job.camera_params.values())
+    params.set(key, value.value, value.where);
   const auto camera_f = make_camera<float>(job.camera, params);
   const auto camera_d = make_camera<double>(job.camera, params);
 
@@ -123,7 +142,8 @@ CompareResult run_compare_job(const vk::Context& context, const CompareJob& job)
   ImpostorTarget target{impostor, pyramid, *camera_f, bounds};
   set_billboard_plane(target);
 
-  const SecondaryRays rays = make_secondary_rays(scene.reflectors[0], scene.eye, job.eye_resolution, job.kind);
+  const SecondaryRays rays =
+      make_secondary_rays(scene.reflectors[0], scene.eye, job.eye_resolution, job.kind);
   std::vector<Hit> truth(rays.rays.size());
   tracer.trace(rays.rays, truth);
   const ReferenceView ref{rays, truth, scene, *camera_f, impostor, bounds.radius};
@@ -141,15 +161,17 @@ CompareResult run_compare_job(const vk::Context& context, const CompareJob& job)
     double cpu_ms = 0;
     if (m == Method::kEnvmap) {
       if (!envmap) {
-        envmap = std::make_unique<EnvironmentMap>(context, scene, scene.reflectors[0].center, job.impostor_resolution / 2,
-                                                  10.0 * (glm::length(scene.reflectors[0].center) + 2.0));
+        envmap = std::make_unique<EnvironmentMap>(
+            context, scene, scene.reflectors[0].center, job.impostor_resolution / 2,
+            10.0 * (glm::length(scene.reflectors[0].center) + 2.0));
         gpu_envmap = std::make_unique<GpuEnvironmentMap>(context, *envmap);
         gpu_envmap->run(rays.rays, gpu_out);  // JIT
         result.envmap_capture_ms = envmap->capture_ms();
       }
       const EnvironmentMap& map = *envmap;
       texels = {[&map](uint32_t t) { return glm::vec3(map.colour(t)); },
-                [&map](uint32_t t) { return glm::vec3(map.normal(t)); }, [&map](uint32_t t) { return map.object(t); }};
+                [&map](uint32_t t) { return glm::vec3(map.normal(t)); },
+                [&map](uint32_t t) { return map.object(t); }};
       gpu_timing = gpu_envmap->run(rays.rays, gpu_out);
       cpu_ms = envmap->lookup(rays.rays, cpu_out);
     } else {
@@ -163,7 +185,8 @@ CompareResult run_compare_job(const vk::Context& context, const CompareJob& job)
     MethodMetrics c = evaluate(ref, std::string(method_name(m)), cpu_out, texels);
     c.timer = "cpu steady clock";
     c.time_ms = cpu_ms;
-    for (MethodMetrics* mm : {&g, &c}) mm->ns_per_ray = rays.rays.empty() ? 0 : 1e6 * mm->time_ms / double(rays.rays.size());
+    for (MethodMetrics* mm : {&g, &c})
+      mm->ns_per_ray = rays.rays.empty() ? 0 : 1e6 * mm->time_ms / double(rays.rays.size());
     result.twins.push_back(twin_agreement(m, gpu_out, cpu_out));
     result.gpu.push_back(std::move(g));
     result.cpu.push_back(std::move(c));
@@ -178,7 +201,8 @@ CompareResult run_compare_job(const vk::Context& context, const CompareJob& job)
   std::map<std::string, std::string> meta = build_metadata();
   meta["occam.mesh"] = job.mesh;
   meta["occam.camera"] = job.camera;
-  for (const auto& [key, value] : params.values()) meta["occam.camera." + key] = to_string(value.value);
+  for (const auto& [key, value] : params.values())
+    meta["occam.camera." + key] = to_string(value.value);
   const std::filesystem::path out = job.out_dir;
   const int w = rays.width, h = rays.height;
   write_reflection(out / "truth", w, h, truth_image(ref), nullptr, meta);
@@ -187,34 +211,49 @@ CompareResult run_compare_job(const vk::Context& context, const CompareJob& job)
     write_reflection(out / ("reflection_" + g.method), w, h, g.image, &g.position_error, meta);
   }
   std::string md = fmt::format(
-      "{} secondary rays from a {} reflector, {} hit the object in the ground truth ({} in the impostor's silhouette "
-      "band, {} hidden from the impostor camera). Impostor: {} {}x{}, {} capture {:.2f} ms (submit to fence).\n\n"
-      "| method | timer | coverage | band | hidden | false hits | wrong surface | pos. err mean | p95 | PSNR dB | "
+      "{} secondary rays from a {} reflector, {} hit the object in the ground truth ({} in the "
+      "impostor's silhouette "
+      "band, {} hidden from the impostor camera). Impostor: {} {}x{}, {} capture {:.2f} ms (submit "
+      "to fence).\n\n"
+      "| method | timer | coverage | band | hidden | false hits | wrong surface | pos. err mean | "
+      "p95 | PSNR dB | "
       "steps mean | p95 | ns/ray |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
-      result.rays, job.reflector.shape == ReflectorShape::kSphere ? "sphere" : job.reflector.shape == ReflectorShape::kPlane ? "plane" : "mesh",
-      result.truth_hits, result.band_truth_hits, result.hidden_truth_hits, job.camera, camera_f->width(),
-      camera_f->height(), job.exact_impostor ? "exact" : "raster", result.capture_ms);
+      result.rays,
+      job.reflector.shape == ReflectorShape::kSphere  ? "sphere"
+      : job.reflector.shape == ReflectorShape::kPlane ? "plane"
+                                                      : "mesh",
+      result.truth_hits, result.band_truth_hits, result.hidden_truth_hits, job.camera,
+      camera_f->width(), camera_f->height(), job.exact_impostor ? "exact" : "raster",
+      result.capture_ms);
   std::string csv =
-      "method,timer,coverage,band_coverage,hidden_coverage,false_hit_rate,wrong_surface_rate,position_error_mean,"
+      "method,timer,coverage,band_coverage,hidden_coverage,false_hit_rate,wrong_surface_rate,"
+      "position_error_mean,"
       "position_error_p95,image_psnr_db,steps_mean,steps_p95,ns_per_ray\n";
   nlohmann::json all = nlohmann::json::array();
   for (const auto* list : {&result.gpu, &result.cpu})
     for (const MethodMetrics& m : *list) {
-      md += fmt::format("| {} | {} | {:.2f}% | {:.2f}% | {:.2f}% | {:.2f}% | {:.2f}% | {:.4f} | {:.4f} | {:.1f} | {:.1f} | {:.0f} | {:.1f} |\n",
-                        m.method, m.timer, 100 * m.coverage, 100 * m.band_coverage, 100 * m.hidden_coverage,
-                        100 * m.false_hit_rate, 100 * m.wrong_surface_rate, m.position_error_mean, m.position_error_p95,
-                        m.image_psnr_db, m.steps_mean, m.steps_p95, m.ns_per_ray);
-      csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", m.method, m.timer, m.coverage, m.band_coverage,
-                         m.hidden_coverage, m.false_hit_rate, m.wrong_surface_rate, m.position_error_mean,
-                         m.position_error_p95, m.image_psnr_db, m.steps_mean, m.steps_p95, m.ns_per_ray);
+      md += fmt::format(
+          "| {} | {} | {:.2f}% | {:.2f}% | {:.2f}% | {:.2f}% | {:.2f}% | {:.4f} | {:.4f} | {:.1f} "
+          "| {:.1f} | {:.0f} | {:.1f} |\n",
+          m.method, m.timer, 100 * m.coverage, 100 * m.band_coverage, 100 * m.hidden_coverage,
+          100 * m.false_hit_rate, 100 * m.wrong_surface_rate, m.position_error_mean,
+          m.position_error_p95, m.image_psnr_db, m.steps_mean, m.steps_p95, m.ns_per_ray);
+      csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", m.method, m.timer, m.coverage,
+                         m.band_coverage, m.hidden_coverage, m.false_hit_rate, m.wrong_surface_rate,
+                         m.position_error_mean, m.position_error_p95, m.image_psnr_db, m.steps_mean,
+                         m.steps_p95, m.ns_per_ray);
       all.push_back(to_json(m));
     }
-  md += "\n| method | CPU/GPU same hit or miss | max position difference (bounding radii) | p99.9 |\n|---|---|---|---|\n";
+  md +=
+      "\n| method | CPU/GPU same hit or miss | max position difference (bounding radii) | p99.9 "
+      "|\n|---|---|---|---|\n";
   nlohmann::json twins = nlohmann::json::array();
   for (const TwinAgreement& t : result.twins) {
-    md += fmt::format("| {} | {:.3f}% | {:.2e} | {:.2e} |\n", t.method, 100 * t.hit_agreement, t.max_position_diff,
-                      t.p999_position_diff);
-    twins.push_back({{"method", t.method}, {"hit_agreement", t.hit_agreement}, {"max_position_diff", t.max_position_diff},
+    md += fmt::format("| {} | {:.3f}% | {:.2e} | {:.2e} |\n", t.method, 100 * t.hit_agreement,
+                      t.max_position_diff, t.p999_position_diff);
+    twins.push_back({{"method", t.method},
+                     {"hit_agreement", t.hit_agreement},
+                     {"max_position_diff", t.max_position_diff},
                      {"p999_position_diff", t.p999_position_diff}});
   }
   result.table_md = out / "table.md";

@@ -27,7 +27,8 @@ struct CompareJob {
   ParamSet camera_params;  // overrides of the placement at the reflector's centre
   int impostor_resolution = 256;
   int eye_resolution = 256;
-  bool exact_impostor = false;  // answer from the Embree-captured impostor instead of the raster one
+  bool exact_impostor =
+      false;  // answer from the Embree-captured impostor instead of the raster one
   std::vector<Method> methods{kAllMethods.begin(), kAllMethods.end()};
   IntersectParams params;
   std::filesystem::path out_dir = "results/compare";
@@ -35,8 +36,8 @@ struct CompareJob {
 
 struct TwinAgreement {
   std::string method;
-  double hit_agreement = 0;       // fraction of rays with the same hit or miss on CPU and GPU
-  double max_position_diff = 0;   // over rays both hit, bounding radii
+  double hit_agreement = 0;      // fraction of rays with the same hit or miss on CPU and GPU
+  double max_position_diff = 0;  // over rays both hit, bounding radii
   double p999_position_diff = 0;
 };
 

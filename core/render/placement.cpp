@@ -36,12 +36,14 @@ ParamSet place_camera(std::string_view camera, const BoundingSphere& sphere,
 
 namespace occam {
 
-ParamSet place_camera_at(std::string_view camera, const glm::dvec3& eye, const BoundingSphere& sphere, int resolution) {
+ParamSet place_camera_at(std::string_view camera, const glm::dvec3& eye,
+                         const BoundingSphere& sphere, int resolution) {
   const glm::dvec3 offset = eye - sphere.center;
   const double distance = glm::length(offset) / std::max(sphere.radius, 1e-12);
   if (distance <= 1.05)
-    throw Error(fmt::format("the impostor camera at [{}, {}, {}] is inside the object's bounding sphere (radius {})",
-                            eye.x, eye.y, eye.z, sphere.radius));
+    throw Error(fmt::format(
+        "the impostor camera at [{}, {}, {}] is inside the object's bounding sphere (radius {})",
+        eye.x, eye.y, eye.z, sphere.radius));
   return place_camera(camera, sphere, offset, resolution, distance);
 }
 

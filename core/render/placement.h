@@ -19,6 +19,7 @@ namespace occam {
 
 // An impostor camera at `eye` (for instance the reflector's centre) aimed at the sphere's centre,
 // with a field of view and depth range that just fit the sphere.
-ParamSet place_camera_at(std::string_view camera, const glm::dvec3& eye, const BoundingSphere& sphere, int resolution);
+ParamSet place_camera_at(std::string_view camera, const glm::dvec3& eye,
+                         const BoundingSphere& sphere, int resolution);
 
 }  // namespace occam

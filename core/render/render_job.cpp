@@ -117,7 +117,8 @@ std::string summarize(const RenderResult& r) {
       "coverage agreement {:.3f}%; same triangle on {:.2f}% of texels covered by both\n"
       "relative depth error, same triangle: median {:.2e}, max {:.2e}; all: median {:.2e}, p99 "
       "{:.2e}\n"
-      "raster capture {:.2f} ms (submit to fence; {:.1f} ms with upload and readback); Embree BVH {:.1f} ms, "
+      "raster capture {:.2f} ms (submit to fence; {:.1f} ms with upload and readback); Embree BVH "
+      "{:.1f} ms, "
       "exact capture {:.1f} ms",
       r.triangles, r.width, r.height, a.covered, a.reference_covered, 100.0 * a.coverage_agreement,
       a.both_covered ? 100.0 * double(a.same_triangle) / double(a.both_covered) : 100.0,

@@ -1,0 +1,229 @@
+// The intersection methods' analytic checks, and the CPU reference against its Vulkan twin.
+#include <filesystem>
+#include <random>
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "cameras/pinhole/pinhole.h"
+#include "cameras/registry.h"
+#include "capture/exact_capture.h"
+#include "groundtruth/embree_tracer.h"
+#include "intersect/cpu_intersect.h"
+#include "intersect/environment_map.h"
+#include "render/compare_job.h"
+#include "render/placement.h"
+#include "scene/procedural.h"
+#include "support/gpu.h"
+#include "support/report.h"
+
+namespace occam {
+namespace {
+
+// A scene of one mesh, its exact impostor from `eye`, and what the search methods read.
+struct Fixture {
+  Scene scene;
+  std::unique_ptr<EmbreeTracer> tracer;
+  std::unique_ptr<Camera<float>> camera_f;
+  std::unique_ptr<Camera<double>> camera_d;
+  ImpostorImage image;
+  DepthPyramid pyramid;
+  std::unique_ptr<ImpostorTarget> target;
+
+  Fixture(TriangleMesh mesh, const glm::dvec3& eye, int resolution) {
+    scene.objects.push_back({"object", std::move(mesh)});
+    tracer = std::make_unique<EmbreeTracer>(scene);
+    const ParamSet p = place_camera_at("pinhole", eye, scene.bounding_sphere(), resolution);
+    camera_f = make_camera<float>("pinhole", p);
+    camera_d = make_camera<double>("pinhole", p);
+    image = exact_capture(scene, *tracer, *camera_d);
+    pyramid = DepthPyramid(image);
+    target = std::make_unique<ImpostorTarget>(
+        ImpostorTarget{image, pyramid, *camera_f, scene.bounding_sphere()});
+    set_billboard_plane(*target);
+  }
+};
+
+constexpr Method kSearchMethods[] = {Method::kLinearBinary, Method::kDda, Method::kCurve,
+                                     Method::kHierarchical};
+
+TEST(Intersect, RaysFromTheImpostorCentreFindWhatTheImpostorHolds) {
+  // A convex object seen from the impostor's own centre of projection: every ray through a texel
+  // centre must hit, within one texel footprint of the true point.
+  Fixture f(make_sphere(1.0, 96, 48), {0.3, 0.2, 3.0}, 128);
+  const auto& pin = dynamic_cast<const PinholeCamera<double>&>(*f.camera_d);
+  std::vector<Ray> rays;
+  std::vector<size_t> texels;
+  for (size_t t = 0; t < f.image.size(); ++t) {
+    if (!f.image.covered(t)) continue;
+    const glm::dvec2 pixel(double(t % 128) + 0.5, double(t / 128) + 0.5);
+    rays.push_back({pin.frame().eye, glm::normalize(f.camera_d->ray(pixel).segments[0].per_depth)});
+    texels.push_back(t);
+  }
+  ASSERT_GT(rays.size(), 2000u);
+  IntersectParams params;
+  params.refine_steps = 16;
+  for (Method m : kSearchMethods) {
+    std::vector<RayOutcome> out(rays.size());
+    intersect_cpu(m, *f.target, params, rays, out);
+    size_t hits = 0;
+    double worst_in_footprints = 0;
+    for (size_t i = 0; i < rays.size(); ++i) {
+      const Hit truth = f.tracer->trace(rays[i]);
+      ASSERT_TRUE(truth.hit());
+      if (!out[i].hit()) continue;
+      ++hits;
+      const glm::dvec3 x = rays[i].origin + truth.t * rays[i].direction;
+      const double depth = pin.frame().to_view(x).z;
+      const double footprint = depth / pin.fx();  // one texel's width at that depth
+      worst_in_footprints =
+          std::max(worst_in_footprints, glm::distance(glm::dvec3(out[i].position), x) / footprint);
+    }
+    EXPECT_EQ(hits, rays.size()) << method_name(m);
+    EXPECT_LE(worst_in_footprints, 1.0) << method_name(m);
+    RecordProperty(std::string(method_name(m)) + "_worst_footprints",
+                   testing::sci(worst_in_footprints));
+  }
+}
+
+TEST(Intersect, BillboardReproducesTheRayQuadIntersection) {
+  // A planar textured object lying in the billboard's own plane: the billboard is then exact.
+  TriangleMesh quad = make_plane(1.6, 8);
+  quad.transform(make_transform({0, 0, 0}, {1, 0, 0}, 90.0, 1.0));  // y-up plane to facing +z
+  Fixture f(std::move(quad), {0.0, 0.0, 3.0}, 128);
+  std::mt19937 rng(12111);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  size_t hits = 0, truth_hits = 0;
+  double worst = 0;
+  for (int i = 0; i < 5000; ++i) {
+    const glm::dvec3 origin(2.0 * u(rng), 2.0 * u(rng), 2.5 + u(rng));
+    const glm::dvec3 target(0.75 * u(rng), 0.75 * u(rng), 0.0);
+    const Ray ray{origin, glm::normalize(target - origin)};
+    const Hit truth = f.tracer->trace(ray);
+    const RayOutcome o = intersect_cpu(Method::kBillboard, *f.target, {}, ray);
+    truth_hits += truth.hit();
+    if (!truth.hit() || !o.hit()) continue;
+    ++hits;
+    // The seed's ray-quad answer: the ray's point in the plane z = 0.
+    const glm::dvec3 analytic = origin + (-origin.z / ray.direction.z) * ray.direction;
+    worst = std::max(worst, glm::distance(glm::dvec3(o.position), analytic));
+  }
+  EXPECT_EQ(truth_hits, 5000u);
+  EXPECT_EQ(hits, truth_hits);
+  EXPECT_LT(worst, 1e-5);
+}
+
+TEST(Intersect, DdaIsDeclaredForPerspectiveCamerasOnly) {
+  std::string why;
+  EXPECT_TRUE(method_supports(Method::kDda, make_camera<float>("pinhole", {})->caps()));
+  EXPECT_FALSE(method_supports(Method::kDda, make_camera<float>("orthographic", {})->caps(), &why));
+  EXPECT_NE(why.find("perspective_dda"), std::string::npos);
+  EXPECT_THROW(parse_method("lienar_binary", SourceLocation{"test"}), Error);
+}
+
+TEST(Intersect, EndReasonsSayWhyARayStopped) {
+  Fixture f(make_sphere(1.0, 32, 16), {0.0, 0.0, 3.0}, 64);
+  const Ray away{{0, 0, 2}, {0, 0, 1}};      // leaves the bounds without meeting them again
+  const Ray aside{{5, 5, 5}, {1, 0, 0}};     // never meets the bounding sphere
+  const Ray through{{0, 0, 2}, {0, 0, -1}};  // hits
+  for (Method m : kSearchMethods) {
+    EXPECT_EQ(intersect_cpu(m, *f.target, {}, aside).reason, EndReason::kMissedBounds)
+        << method_name(m);
+    EXPECT_NE(intersect_cpu(m, *f.target, {}, away).reason, EndReason::kHit) << method_name(m);
+    EXPECT_EQ(intersect_cpu(m, *f.target, {}, through).reason, EndReason::kHit) << method_name(m);
+    if (m == Method::kLinearBinary) continue;  // its step count is fixed up front, never exhausted
+    IntersectParams starved;
+    starved.max_steps = 1;
+    const Ray across{{-3.0, 0.2, 0.0}, {1, 0, 0}};  // its image crosses the impostor: many steps
+    EXPECT_EQ(intersect_cpu(m, *f.target, starved, across).reason, EndReason::kOutOfSteps)
+        << method_name(m);
+  }
+}
+
+TEST(Intersect, HierarchicalNeverMissesAHitCurveFinds) {
+  Scene scene;
+  CompareJob job;
+  job.eye_resolution = 96;
+  scene = compare_scene(job);
+  Fixture f(scene.objects[0].mesh, job.reflector.center, 256);
+  const SecondaryRays rays =
+      make_secondary_rays(job.reflector, scene.eye, 96, SecondaryKind::kReflect);
+  std::vector<RayOutcome> curve(rays.rays.size()), hier(rays.rays.size());
+  intersect_cpu(Method::kCurve, *f.target, {}, rays.rays, curve);
+  intersect_cpu(Method::kHierarchical, *f.target, {}, rays.rays, hier);
+  size_t curve_hits = 0, hier_steps = 0, curve_steps = 0;
+  for (size_t i = 0; i < curve.size(); ++i) {
+    curve_hits += curve[i].hit();
+    curve_steps += curve[i].steps;
+    hier_steps += hier[i].steps;
+    if (curve[i].hit()) {
+      ASSERT_TRUE(hier[i].hit()) << "ray " << i;
+      EXPECT_EQ(hier[i].t, curve[i].t) << "ray " << i;
+    }
+  }
+  EXPECT_GT(curve_hits, 200u);
+  EXPECT_LT(hier_steps, curve_steps) << "the pyramid should save texel reads";
+}
+
+class IntersectGpu : public testing::GpuTest {};
+
+TEST_F(IntersectGpu, EnvmapParallaxErrorGrowsAsTheObjectComesNear) {
+  // Rays start 0.3 off the cube map's centre, as from a reflector's surface; the error is the
+  // angle between the looked-up point and the true one, seen from the ray's origin.
+  std::vector<double> errors;
+  for (double distance : {1.5, 3.0, 6.0}) {
+    Scene scene;
+    TriangleMesh ball = make_sphere(0.5, 48, 24);
+    ball.transform(make_transform({distance, 0, 0}, {0, 1, 0}, 0.0, 1.0));
+    scene.objects.push_back({"ball", std::move(ball)});
+    const EmbreeTracer tracer(scene);
+    const EnvironmentMap map(context(), scene, {0, 0, 0}, 128, 100.0);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-0.45, 0.45);
+    double sum = 0;
+    int n = 0;
+    for (int i = 0; i < 2000; ++i) {
+      const glm::dvec3 origin(0, 0.3, 0);
+      const Ray ray{origin, glm::normalize(glm::dvec3(distance, u(rng), u(rng)) - origin)};
+      const Hit truth = tracer.trace(ray);
+      const RayOutcome o = map.lookup(ray);
+      if (!truth.hit() || !o.hit()) continue;
+      sum += std::acos(std::clamp(
+          glm::dot(glm::normalize(glm::dvec3(o.position) - origin), ray.direction), -1.0, 1.0));
+      ++n;
+    }
+    ASSERT_GT(n, 500);
+    errors.push_back(sum / n);
+  }
+  EXPECT_GT(errors[0], errors[1]);
+  EXPECT_GT(errors[1], errors[2]);
+  EXPECT_GT(errors[0], 2.0 * errors[2]);
+  RecordProperty(
+      "angle_error_rad_at_1_5_3_6",
+      testing::sci(errors[0]) + " " + testing::sci(errors[1]) + " " + testing::sci(errors[2]));
+}
+
+TEST_F(IntersectGpu, CpuAndVulkanTwinsAgree) {
+  CompareJob job;
+  job.eye_resolution = 128;
+  job.out_dir =
+      std::filesystem::temp_directory_path() / ("occam_twins_" + std::to_string(::getpid()));
+  const CompareResult r = run_compare_job(context(), job);
+  std::filesystem::remove_all(job.out_dir);
+  ASSERT_EQ(r.twins.size(), kAllMethods.size());
+  for (const TwinAgreement& t : r.twins) {
+    EXPECT_GE(t.hit_agreement, 0.999) << t.method;
+    EXPECT_LT(t.p999_position_diff, 1e-3) << t.method;  // bounding radii
+    RecordProperty(t.method + "_max_position_diff", testing::sci(t.max_position_diff));
+  }
+  // The pinhole impostor misses part of what the reflector sees around the silhouette.
+  for (const MethodMetrics& m : r.gpu)
+    if (m.method == "curve") {
+      EXPECT_LT(m.coverage, 1.0);
+      EXPECT_GT(m.coverage, 0.9);
+      EXPECT_LT(m.band_coverage, m.coverage);
+    }
+}
+
+}  // namespace
+}  // namespace occam
