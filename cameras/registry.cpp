@@ -4,6 +4,7 @@
 
 #include "cameras/orthographic/orthographic.h"
 #include "cameras/pinhole/pinhole.h"
+#include "cameras/spoc/spoc.h"
 #include "util/suggest.h"
 
 namespace occam {
@@ -12,6 +13,7 @@ const std::vector<CameraEntry>& camera_registry() {
   static const std::vector<CameraEntry> cameras = {
       camera_entry<PinholeCamera>(),
       camera_entry<OrthographicCamera>(),
+      camera_entry<SpocCamera>(),
   };
   return cameras;
 }

@@ -12,19 +12,12 @@ layout(std140, set = 0, binding = 0) uniform CameraBlock {
 } cam;
 
 #include "common/view_frame.glsl"
+#include "common/pinhole_math.glsl"
 
-bool cam_project(vec3 p, out vec2 pixel, out float depth) {
-  vec3 v = cam_to_view(p);
-  depth = v.z;
-  pixel = vec2(0.0);
-  if (!cam_in_depth_range(v.z)) return false;
-  pixel = cam.intrinsics.xy * (v.xy / v.z) + cam.intrinsics.zw;
-  return !any(isinf(pixel)) && !any(isnan(pixel));
-}
+bool cam_project(vec3 p, out vec2 pixel, out float depth) { return ppc_project(p, pixel, depth); }
 
 bool cam_unproject(vec2 pixel, float depth, out vec3 p) {
-  vec2 xy = (pixel - cam.intrinsics.zw) / cam.intrinsics.xy;
-  p = cam.eye_near.xyz + depth * (xy.x * cam.right_far.xyz + xy.y * cam.down.xyz + cam.forward.xyz);
+  p = ppc_unproject(pixel, depth);
   return cam_in_depth_range(depth);
 }
 
@@ -33,14 +26,12 @@ bool cam_ray_speed(vec3 p, vec3 dir, out float speed) {
   speed = 0.0;
   float len = length(dir);
   if (!cam_in_depth_range(v.z) || !(len > 0.0)) return false;
-  vec3 d = cam_direction_to_view(dir) / len;
-  vec2 duv = cam.intrinsics.xy * (d.xy * v.z - v.xy * d.z) / (v.z * v.z);
-  speed = length(duv);
+  speed = length(ppc_image_velocity(v, cam_direction_to_view(dir) / len));
   return true;
 }
 
-// Homogeneous clip position for raster capture. Linear in p, so the fixed-function clipper
-// handles triangles that cross the near plane. Reverse-Z depth: 1 at near, 0 at far.
+// Linear in p (not via the pixel), so the fixed-function clipper handles triangles that cross
+// the near plane.
 vec4 cam_clip_position(vec3 p) {
   vec3 v = cam_to_view(p);
   vec2 ndc_times_z = (2.0 * (cam.intrinsics.xy * v.xy + cam.intrinsics.zw * v.z) / cam.image.xy) - v.z;

@@ -1,0 +1,81 @@
+#pragma once
+// Single-pole occlusion camera (SPOC): a reference pinhole whose image is radially distorted
+// around a pole, by an amount that depends on depth, so that samples just behind an occluder's
+// silhouette move out into view.
+//
+// The form is a reconstruction (research notes section 1.2 and section 9), not the published
+// formula, which could not be read. It preserves what the sources state: the distortion is radial
+// in the image and centred on the occluder; it depends on depth, so rays are 3-D curves; forward
+// projection is closed-form and fast; the ray-plane undistortion is closed-form (a quadratic).
+//
+//   (u, v, z) = PPC(P), r = |(u, v) - pole|, e = ((u, v) - pole) / r
+//   g(z) = clamp((z - z_s) / (z_e - z_s), 0, 1)            the depth ramp
+//   f(r) = max(0, 1 - r/R)  (linear)  or  4 (r/R)(1 - r/R) for r < R  (bump)
+//   r' = r + D g(z) f(r),  image point = pole + r' e
+//
+// Stored depth: the reference pinhole's z, as for the pinhole; it is monotone along every ray.
+// Rays are straight PPC rays where g is constant (in front of z_s and behind z_e) and bend
+// within the ramp; ray() lists no straight pieces.
+//
+// Units carry across scenes: ramp depths are bounding radii from the pole's depth (negative: in
+// front of the pole), displacement D and falloff R are in units of the bounding sphere's image
+// radius r_b. Domain edges: the linear profile with outward D has a hole (no preimage for
+// r' < D g) and the pole itself has no direction (empty); inward linear D sends the core
+// r < |D g| / (1 + |D g| / R) through the pole, and those points have no projection. The bump has
+// neither, and is fold-free while |D| < R/4; the linear profile while D < R. Folding combinations
+// are rejected at construction.
+#include <string_view>
+
+#include "cameras/frame_camera.h"
+#include "cameras/pinhole/pinhole.h"
+
+namespace occam {
+
+template <typename T>
+class SpocCamera final : public FrameCamera<T> {
+public:
+  static constexpr std::string_view kName = "spoc";
+  static constexpr std::string_view kSummary = "single-pole occlusion camera: depth-dependent radial distortion of a pinhole";
+  static const ParamTable& parameters();
+
+  explicit SpocCamera(const ResolvedParams& params);
+
+  std::string_view name() const override { return kName; }
+  CameraCaps caps() const override {
+    return {.linear_rays = false, .piecewise_linear_rays = false, .perspective_dda = false, .raster_capture = true};
+  }
+
+  std::optional<ImagePoint<T>> project(const Vec3<T>& world) const override;
+  std::optional<Vec3<T>> unproject(const Vec2<T>& pixel, T depth) const override;
+  PixelRay<T> ray(const Vec2<T>& pixel) const override;
+  std::optional<T> ray_speed(const Vec3<T>& world, const Vec3<T>& direction) const override;
+  std::vector<std::byte> pack_std140() const override;
+
+  const PinholeCamera<T>& reference() const { return reference_; }
+  Vec2<T> pole_pixel() const { return pole_; }
+  T displacement_px() const { return displacement_; }
+  T falloff_px() const { return falloff_; }
+  T ramp(T z) const;  // g(z)
+  // The radial map r -> r' at depth z, and its inverse (empty where r' has no preimage).
+  T distort(T r, T z) const;
+  std::optional<T> undistort(T r_prime, T z) const;
+
+private:
+  using FrameCamera<T>::in_depth_range;
+
+  T falloff(T r) const;             // f(r)
+  T falloff_derivative(T r) const;  // f'(r)
+
+  PinholeCamera<T> reference_;
+  Vec2<T> pole_;        // pole pixel in the reference image
+  T pole_depth_;        // z0
+  T ramp_start_, ramp_end_;  // z_s, z_e (absolute depths)
+  T displacement_;      // D in pixels
+  T falloff_;           // R in pixels
+  bool bump_;
+};
+
+extern template class SpocCamera<float>;
+extern template class SpocCamera<double>;
+
+}  // namespace occam
