@@ -7,6 +7,8 @@
 layout(std430, set = 0, binding = 1) readonly buffer FaceNormals { vec4 face_normals[]; };
 layout(std430, set = 0, binding = 2) readonly buffer FaceObjects { uint face_objects[]; };
 layout(std430, set = 0, binding = 3) readonly buffer ObjectAlbedo { vec4 object_albedo[]; };
+// The scene triangle each drawn triangle came from (drawn meshes may be subdivided).
+layout(std430, set = 0, binding = 4) readonly buffer FaceParents { uint face_parent[]; };
 
 layout(location = 0) in float v_depth;
 layout(location = 0) out float out_depth;
@@ -21,5 +23,5 @@ void main() {
   out_depth = v_depth;
   out_colour = vec4(shade(object_albedo[object].rgb, n), 1.0);
   out_normal = vec4(n, 0.0);
-  out_id = uvec2(object + 1u, triangle);
+  out_id = uvec2(object + 1u, face_parent[triangle]);
 }

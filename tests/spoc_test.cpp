@@ -30,6 +30,7 @@ ParamSet model_params(const std::string& profile = "linear") {
   p.set("displacement", (profile == "bump" ? 20.0 : 40.0) / rb);  // the bump folds from R/4 = 30 px
   p.set("falloff_radius", 120.0 / rb);
   p.set("profile", profile);
+  p.set("widen_fov", false);  // the model keeps its 60 degrees
   return p;
 }
 

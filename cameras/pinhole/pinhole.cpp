@@ -30,7 +30,7 @@ const ParamTable& PinholeCamera<T>::parameters() {
 }
 
 template <typename T>
-PinholeCamera<T>::PinholeCamera(const ResolvedParams& p) : FrameCamera<T>(p) {
+PinholeCamera<T>::PinholeCamera(const ResolvedParams& p, double focal_scale) : FrameCamera<T>(p) {
   double fy = p.get_float("fy"), fx = p.get_float("fx");
   if (fx == 0.0) {
     fy = 0.5 * height_ / std::tan(0.5 * p.get_float("fov_y_deg") * std::numbers::pi / 180.0);
@@ -38,6 +38,9 @@ PinholeCamera<T>::PinholeCamera(const ResolvedParams& p) : FrameCamera<T>(p) {
   } else if (fy == 0.0) {
     fy = fx;
   }
+  // Cameras built on a reference pinhole may widen its field of view.
+  fx *= focal_scale;
+  fy *= focal_scale;
   fx_ = T(fx);
   fy_ = T(fy);
   cx_ = T(p.get_float("cx") < 0.0 ? 0.5 * width_ : p.get_float("cx"));

@@ -27,7 +27,7 @@ class PinholeCamera final : public FrameCamera<T> {
       "planar pinhole: straight rays, depth = z along the optical axis";
   static const ParamTable& parameters();
 
-  explicit PinholeCamera(const ResolvedParams& params);
+  explicit PinholeCamera(const ResolvedParams& params, double focal_scale = 1.0);
 
   std::string_view name() const override { return kName; }
   CameraCaps caps() const override {

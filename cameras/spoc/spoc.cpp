@@ -28,15 +28,31 @@ const ParamTable& SpocCamera<T>::parameters() {
                       "radial falloff: linear 1 - r/R (hole at the pole) or bump 4(r/R)(1 - r/R) (no hole)"};
     profile.choices = {"linear", "bump"};
     specs.push_back(profile);
+    specs.push_back({"widen_fov", ParamType::kBool, true,
+                     "widen the field of view so outward-displaced samples of the bounding sphere stay in the image"});
     return ParamTable(std::move(specs));
   }();
   return table;
 }
 
+namespace {
+
+// How much wider the field of view must be for the displaced silhouette of the bounding sphere
+// to fit where the undisplaced one did: 1 + D f(r_b), in units of r_b (so independent of scale).
+double fov_widening(const ResolvedParams& p) {
+  if (!p.get_bool("widen_fov")) return 1.0;
+  const double d = p.get_float("displacement"), x = 1.0 / p.get_float("falloff_radius");
+  const double f = x >= 1.0 ? 0.0 : p.get_string("profile") == "bump" ? 4.0 * x * (1.0 - x) : 1.0 - x;
+  return 1.0 + std::max(0.0, d * f);
+}
+
+}  // namespace
+
 template <typename T>
-SpocCamera<T>::SpocCamera(const ResolvedParams& p) : FrameCamera<T>(p), reference_(p) {
+SpocCamera<T>::SpocCamera(const ResolvedParams& p)
+    : FrameCamera<T>(p), reference_(p, 1.0 / fov_widening(p)), fov_scale_(T(fov_widening(p))) {
   const glm::dvec3 pole = p.get_vec3("pole");
-  const PinholeCamera<double> ref_d(p);
+  const PinholeCamera<double> ref_d(p, 1.0 / fov_widening(p));
   const auto pole_image = ref_d.project(pole);
   if (!pole_image) p.fail("pole", "must lie in front of the camera, between near and far");
   const double rb_world = p.get_float("bounding_radius");

@@ -54,6 +54,9 @@ public:
   const PinholeCamera<T>& reference() const { return reference_; }
   Vec2<T> pole_pixel() const { return pole_; }
   T displacement_px() const { return displacement_; }
+  // The field of view's widening (1 when widen_fov is off) and the linear resolution it costs.
+  T fov_scale() const { return fov_scale_; }
+  T resolution_lost() const { return T(1) - T(1) / fov_scale_; }
   T falloff_px() const { return falloff_; }
   T ramp(T z) const;  // g(z)
   // The radial map r -> r' at depth z, and its inverse (empty where r' has no preimage).
@@ -67,6 +70,7 @@ private:
   T falloff_derivative(T r) const;  // f'(r)
 
   PinholeCamera<T> reference_;
+  T fov_scale_;
   Vec2<T> pole_;        // pole pixel in the reference image
   T pole_depth_;        // z0
   T ramp_start_, ramp_end_;  // z_s, z_e (absolute depths)

@@ -1,6 +1,7 @@
 #include "capture/exact_capture.h"
 
 #include <cmath>
+#include <vector>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -10,29 +11,44 @@
 namespace occam {
 namespace {
 
-// The straight pieces to trace for one pixel: the camera's own, or chords of its curve.
-PixelRay<double> traceable_pieces(const Camera<double>& camera, const glm::dvec2& pixel,
-                                  int samples) {
-  PixelRay<double> ray = camera.ray(pixel);
-  if (ray.segment_count > 0) return ray;
-  PixelRay<double> chords = ray;
-  chords.segment_count = 0;
+// The straight pieces to trace for one pixel: the camera's own, or chords of its curve. A curve
+// is sampled at `samples` depths (geometric spacing) and consecutive samples are merged into one
+// chord while they stay within `tolerance` (relative to depth) of it, so straight stretches of a
+// curved ray cost one Embree ray.
+std::vector<RaySegment<double>> traceable_pieces(const Camera<double>& camera, const glm::dvec2& pixel, int samples,
+                                                 double tolerance = 1e-7) {
+  const PixelRay<double> ray = camera.ray(pixel);
+  if (ray.segment_count > 0) return {ray.segments.begin(), ray.segments.begin() + ray.segment_count};
   const double d0 = std::max(ray.depth_begin, 1e-9), d1 = ray.depth_end;
-  const int per_segment = std::max(1, samples / PixelRay<double>::kMaxSegments);
-  std::optional<glm::dvec3> prev = camera.unproject(pixel, d0);
-  double prev_depth = d0;
-  for (int k = 1; k <= per_segment * PixelRay<double>::kMaxSegments && prev; ++k) {
-    const double depth =
-        d0 * std::pow(d1 / d0, double(k) / (per_segment * PixelRay<double>::kMaxSegments));
-    std::optional<glm::dvec3> next = camera.unproject(pixel, depth);
-    if (!next) break;
-    if (k % per_segment == 0) {  // one chord per group, so at most kMaxSegments
-      const glm::dvec3 per_depth = (*next - *prev) / (depth - prev_depth);
-      chords.segments[chords.segment_count++] = {*prev - prev_depth * per_depth, per_depth,
-                                                 prev_depth, depth};
-      prev = next;
-      prev_depth = depth;
+  std::vector<double> depth;
+  std::vector<glm::dvec3> point;
+  for (int k = 0; k <= samples; ++k) {
+    const double d = d0 * std::pow(d1 / d0, double(k) / samples);
+    const std::optional<glm::dvec3> x = camera.unproject(pixel, d);
+    if (!x) {
+      if (!point.empty()) break;  // the curve left the domain: trace what came before
+      continue;                   // not yet in it (a hole at small depths)
     }
+    depth.push_back(d);
+    point.push_back(*x);
+  }
+  std::vector<RaySegment<double>> chords;
+  size_t start = 0;
+  while (start + 1 < point.size()) {
+    size_t end = start + 1;
+    while (end + 1 < point.size()) {  // extend while every inner sample stays on the chord
+      const glm::dvec3 a = point[start], b = point[end + 1];
+      bool straight = true;
+      for (size_t k = start + 1; k <= end && straight; ++k) {
+        const double u = (depth[k] - depth[start]) / (depth[end + 1] - depth[start]);
+        straight = glm::distance(point[k], glm::mix(a, b, u)) <= tolerance * depth[k];
+      }
+      if (!straight) break;
+      ++end;
+    }
+    const glm::dvec3 per_depth = (point[end] - point[start]) / (depth[end] - depth[start]);
+    chords.push_back({point[start] - depth[start] * per_depth, per_depth, depth[start], depth[end]});
+    start = end;
   }
   return chords;
 }
@@ -52,9 +68,7 @@ ImpostorImage exact_capture(const Scene& scene, const EmbreeTracer& tracer,
         for (int y = rows.begin(); y != rows.end(); ++y)
           for (int x = 0; x < out.width; ++x) {
             const glm::dvec2 pixel(x + 0.5, y + 0.5);
-            const PixelRay<double> pieces = traceable_pieces(camera, pixel, curve_samples);
-            for (int s = 0; s < pieces.segment_count; ++s) {
-              const RaySegment<double>& seg = pieces.segments[s];
+            for (const RaySegment<double>& seg : traceable_pieces(camera, pixel, curve_samples)) {
               // t is in units of depth because the direction advances one unit of depth.
               const Ray ray{seg.at(seg.depth_begin), seg.per_depth, 0.0,
                             seg.depth_end - seg.depth_begin};

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "capture/adaptive_subdivision.h"
 #include "vk/buffer.h"
 #include "vk/check.h"
 #include "vk/compute_kernel.h"
@@ -48,7 +49,8 @@ void RasterCapture::Impl::build_pipeline() {
       device,
       std::vector<VkDescriptorType>{
           VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-          VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+          VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+          VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
       VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
   const VkDescriptorSetLayout set_layout = descriptors->layout();
   VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
@@ -176,8 +178,29 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
                             s.camera_name, camera.name()));
   if (camera.width() != int(s.width) || camera.height() != int(s.height))
     throw Error("RasterCapture: camera resolution differs from the pipeline's");
-  const TriangleMesh mesh = scene.merged_mesh();
+  TriangleMesh mesh = scene.merged_mesh();
   if (mesh.triangles.empty()) throw Error("RasterCapture: the scene has no triangles");
+  std::vector<uint32_t> objects = scene.object_of_triangle();
+  std::vector<uint32_t> parents(mesh.triangles.size());
+  for (uint32_t t = 0; t < parents.size(); ++t) parents[t] = t;
+  SubdivisionResult subdivided;
+  double subdivide_ms = 0;
+  if (!camera.caps().linear_rays) {
+    const auto t0 = std::chrono::steady_clock::now();
+    // Edges shorter than a tenth of a texel at the scene's scale are not split: only the
+    // projection's singularities (a SPOC's pole) need that, and there splitting cannot converge.
+    SubdivisionOptions options;
+    options.min_edge = float(0.1 * scene.bounding_sphere().radius / std::max(s.width, s.height));
+    subdivided = subdivide_for_camera(mesh, camera, options);
+    subdivide_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    mesh = std::move(subdivided.mesh);
+    for (uint32_t& p : subdivided.parent) p = parents[p];
+    parents = std::move(subdivided.parent);
+    std::vector<uint32_t> drawn_objects(parents.size());
+    for (size_t t = 0; t < parents.size(); ++t) drawn_objects[t] = objects[parents[t]];
+    objects = std::move(drawn_objects);
+  }
+  if (mesh.triangles.empty()) throw Error("RasterCapture: no triangle of the scene projects into the camera's domain");
 
   const vk::Context& ctx = s.context;
   const std::vector<std::byte> block = camera.pack_std140();
@@ -187,13 +210,13 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
   vk::Buffer indices = vk::Buffer::storage_from(ctx, std::span<const glm::uvec3>(mesh.triangles));
   const std::vector<glm::vec4> normals = mesh.face_normals();
   vk::Buffer normal_buffer = vk::Buffer::storage_from(ctx, std::span<const glm::vec4>(normals));
-  const std::vector<uint32_t> objects = scene.object_of_triangle();
   vk::Buffer object_buffer = vk::Buffer::storage_from(ctx, std::span<const uint32_t>(objects));
+  vk::Buffer parent_buffer = vk::Buffer::storage_from(ctx, std::span<const uint32_t>(parents));
   std::vector<glm::vec4> albedo;
   for (const SceneObject& o : scene.objects) albedo.emplace_back(o.albedo, 1.0f);
   vk::Buffer albedo_buffer = vk::Buffer::storage_from(ctx, std::span<const glm::vec4>(albedo));
-  const std::array<const vk::Buffer*, 4> bound = {&camera_buffer, &normal_buffer, &object_buffer,
-                                                  &albedo_buffer};
+  const std::array<const vk::Buffer*, 5> bound = {&camera_buffer, &normal_buffer, &object_buffer, &albedo_buffer,
+                                                  &parent_buffer};
   s.descriptors->update(bound);
 
   std::vector<vk::Buffer> readback;
@@ -266,6 +289,10 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
   if (timing) {
     timing->gpu_ms = s.timer->elapsed_ms();
     timing->submit_ms = submit_ms;
+    timing->subdivide_ms = subdivide_ms;
+    timing->triangles_drawn = mesh.triangles.size();
+    timing->triangles_dropped = subdivided.dropped;
+    timing->max_edge_error_px = subdivided.max_error_px;
     timing->wall_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   }

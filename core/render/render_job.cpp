@@ -49,6 +49,9 @@ RenderResult run_render_job(const vk::Context& context, const RenderJob& job) {
   const ImpostorImage rastered = raster.capture(scene, *camera_f, &timing);
   result.raster_capture_ms = timing.submit_ms;
   result.raster_wall_ms = timing.wall_ms;
+  result.triangles_drawn = timing.triangles_drawn;
+  result.triangles_dropped = timing.triangles_dropped;
+  result.subdivide_ms = timing.subdivide_ms;
 
   auto t0 = std::chrono::steady_clock::now();
   const EmbreeTracer tracer(scene);
@@ -100,6 +103,9 @@ RenderResult run_render_job(const vk::Context& context, const RenderJob& job) {
       {"depth_rel_error_max", a.both_max},
       {"raster_capture_ms", result.raster_capture_ms},
       {"raster_wall_ms", result.raster_wall_ms},
+      {"subdivide_ms", result.subdivide_ms},
+      {"triangles_drawn", result.triangles_drawn},
+      {"triangles_dropped", result.triangles_dropped},
       {"embree_build_ms", result.embree_build_ms},
       {"exact_capture_ms", result.exact_ms},
       {"vulkan_device", context.device_name()},
@@ -119,11 +125,11 @@ std::string summarize(const RenderResult& r) {
       "{:.2e}\n"
       "raster capture {:.2f} ms (submit to fence; {:.1f} ms with upload and readback); Embree BVH "
       "{:.1f} ms, "
-      "exact capture {:.1f} ms",
+      "exact capture {:.1f} ms\n{} triangles drawn ({} dropped at projection singularities), subdivision {:.1f} ms",
       r.triangles, r.width, r.height, a.covered, a.reference_covered, 100.0 * a.coverage_agreement,
       a.both_covered ? 100.0 * double(a.same_triangle) / double(a.both_covered) : 100.0,
       a.same_triangle_median, a.same_triangle_max, a.both_median, a.both_p99, r.raster_capture_ms,
-      r.raster_wall_ms, r.embree_build_ms, r.exact_ms);
+      r.raster_wall_ms, r.embree_build_ms, r.exact_ms, r.triangles_drawn, r.triangles_dropped, r.subdivide_ms);
 }
 
 }  // namespace occam
