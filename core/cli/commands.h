@@ -13,5 +13,6 @@ std::function<int()> add_render_command(CLI::App& app);
 std::function<int()> add_cameras_command(CLI::App& app);
 std::function<int()> add_run_command(CLI::App& app);
 std::function<int()> add_compare_command(CLI::App& app);
+std::function<int()> add_report_command(CLI::App& app);
 
 }  // namespace occam::cli

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   add(occam::cli::add_cameras_command);
   add(occam::cli::add_run_command);
   add(occam::cli::add_compare_command);
+  add(occam::cli::add_report_command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -28,8 +28,10 @@ struct ReferenceView {
   const SecondaryRays& rays;
   const std::vector<Hit>& truth;  // Embree, per ray, against the impostored objects only
   const Scene& scene;
+  // Silhouette band, visibility and pixel error are judged in a pinhole image from the impostor's
+  // centre: the impostor itself for a pinhole, the reference pinhole for a SPOC.
   const Camera<float>& impostor_camera;
-  const ImpostorImage& impostor;  // silhouettes and visibility are judged in this image
+  const ImpostorImage& impostor;
   double bounding_radius;
   int band_px = 2;  // the silhouette band's half width
 };

@@ -1,0 +1,163 @@
+#include "experiment/plan.h"
+
+#include <cstdlib>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "cameras/registry.h"
+#include "experiment/schema.h"
+
+namespace occam {
+namespace {
+
+std::string canonical_of(const std::map<std::string, ParamValue>& params, const std::string& prefix = "") {
+  std::string s = "{";
+  for (const auto& [k, v] : params) {
+    if (!prefix.empty() && k.rfind(prefix, 0) != 0) continue;
+    if (s.size() > 1) s += ",";
+    s += "\"" + k + "\":" + value_json(v);
+  }
+  return s + "}";
+}
+
+double memory_budget_mib() {
+  const char* v = std::getenv("OCCAM_MEMORY_BUDGET_MIB");
+  return v ? std::atof(v) : 1024.0;
+}
+
+}  // namespace
+
+std::string hash_hex(const std::string& text) {
+  uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return fmt::format("{:016x}", h);
+}
+
+std::string value_json(const ParamValue& v) {
+  return std::visit(
+      [](const auto& x) -> std::string {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<T, bool>) return x ? "true" : "false";
+        else if constexpr (std::is_same_v<T, int64_t>) return std::to_string(x);
+        else if constexpr (std::is_same_v<T, double>) return fmt::format("{}", x);
+        else if constexpr (std::is_same_v<T, std::string>) {
+          std::string out = "\"";
+          for (char c : x) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+          return out + "\"";
+        } else return fmt::format("[{},{},{}]", x.x, x.y, x.z);
+      },
+      v);
+}
+
+const ParamValue& Point::at(const std::string& key) const {
+  auto it = params.find(key);
+  if (it == params.end()) throw Error(fmt::format("internal: point {} has no '{}'", id, key));
+  return it->second;
+}
+
+double Point::number(const std::string& key) const {
+  const ParamValue& v = at(key);
+  if (const auto* i = std::get_if<int64_t>(&v)) return double(*i);
+  return std::get<double>(v);
+}
+
+Plan make_plan(const Descriptor& d) {
+  // Start every point from the schema's defaults, then the descriptor's base values.
+  std::map<std::string, LocatedValue> base;
+  for (const SchemaSection& s : experiment_schema())
+    for (const ParamSpec& p : s.table.specs()) base[s.name + "." + p.name] = {p.default_value, {d.file}};
+  for (const auto& [k, v] : d.base) base[k] = v;
+
+  std::vector<std::map<std::string, LocatedValue>> expanded = {base};
+  for (const SweepAxis& axis : d.axes) {
+    std::vector<std::map<std::string, LocatedValue>> next;
+    for (const auto& p : expanded)
+      for (const auto& values : axis.values) {
+        auto q = p;
+        for (size_t k = 0; k < axis.keys.size(); ++k) q[axis.keys[k]] = values[k];
+        next.push_back(std::move(q));
+      }
+    expanded = std::move(next);
+  }
+
+  Plan plan;
+  std::set<std::string> seen, scenes, truths, captures, envmaps;
+  for (const auto& located : expanded) {
+    const std::string camera = std::get<std::string>(located.at("impostor.camera").value);
+    find_camera(camera, located.at("impostor.camera").where);
+    const std::string method = std::get<std::string>(located.at("intersect.method").value);
+    // Camera keys apply only to points of that camera: a pinhole point is not multiplied by SPOC axes.
+    Point p;
+    for (const auto& [k, v] : located) {
+      const std::string section = k.substr(0, k.find('.'));
+      const bool camera_key = !find_section(section);
+      if (camera_key && section != camera) continue;
+      if (k == "experiment.name" || k == "experiment.description") continue;
+      if (method == "envmap" && (k == "impostor.capture" || camera_key)) continue;  // envmap captures its own cube
+      p.params[k] = v.value;
+    }
+    if (method == "envmap") p.params["impostor.camera"] = std::string("cube");  // its own six faces
+    const int64_t res = std::get<int64_t>(p.params.at("impostor.resolution"));
+    const double mib = double(res) * double(res) * 64.0 / (1 << 20);
+    if (mib > memory_budget_mib())
+      throw Error(located.at("impostor.resolution").where,
+                  fmt::format("key 'impostor.resolution' = {}: one impostor needs about {:.0f} MiB of image memory, over "
+                              "the {:.0f} MiB budget (OCCAM_MEMORY_BUDGET_MIB); expected a smaller resolution",
+                              res, mib, memory_budget_mib()));
+    p.canonical = canonical_of(p.params);
+    p.id = hash_hex(p.canonical);
+    if (!seen.insert(p.id).second) continue;  // the same point reached through an axis that does not apply
+    p.scene_key = hash_hex(canonical_of(p.params, "scene."));
+    const bool truth = std::get<bool>(p.params.at("outputs.ground_truth"));
+    p.truth_key = truth ? p.scene_key : "";
+    if (method == "envmap") {
+      p.envmap_key = hash_hex(p.scene_key + "/envmap/" + std::to_string(res));
+    } else {
+      std::map<std::string, ParamValue> capture;
+      for (const auto& [k, v] : p.params)
+        if (k.rfind("impostor.", 0) == 0 || k.rfind(camera + ".", 0) == 0) capture[k] = v;
+      p.capture_key = hash_hex(p.scene_key + canonical_of(capture));
+    }
+    scenes.insert(p.scene_key);
+    if (!p.truth_key.empty()) truths.insert(p.truth_key);
+    if (!p.capture_key.empty()) captures.insert(p.capture_key);
+    if (!p.envmap_key.empty()) envmaps.insert(p.envmap_key);
+    plan.points.push_back(std::move(p));
+  }
+  plan.stages.scenes = scenes.size();
+  plan.stages.ground_truths = truths.size();
+  plan.stages.captures = captures.size();
+  plan.stages.envmap_captures = envmaps.size();
+  plan.stages.intersections = plan.points.size();
+  for (const std::string& key : truths)
+    for (const Point& p : plan.points)
+      if (p.truth_key == key) {
+        plan.stages.refractions += p.text("scene.rays") == "refract";
+        break;
+      }
+  return plan;
+}
+
+std::string describe(const Plan& plan, const Descriptor& d) {
+  std::string s = fmt::format("experiment '{}': {} point(s) from {} sweep axis group(s)\n", d.name, plan.points.size(),
+                              d.axes.size());
+  const StageCounts& c = plan.stages;
+  s += fmt::format("stages: scene load {}, ground truth {}, refraction {}, capture {}, envmap capture {}, intersection {}, "
+                   "metrics {}, outputs {}\n",
+                   c.scenes, c.ground_truths, c.refractions, c.captures, c.envmap_captures, c.intersections,
+                   plan.points.size(), plan.points.size());
+  for (const Point& p : plan.points) {
+    std::string varying;
+    for (const SweepAxis& a : d.axes)
+      for (const std::string& k : a.keys)
+        if (p.params.count(k)) varying += fmt::format(" {}={}", k, value_json(p.params.at(k)));
+    s += fmt::format("  {} {} {}{}\n", p.id, p.text("impostor.camera"), p.text("intersect.method"), varying);
+  }
+  return s;
+}
+
+}  // namespace occam

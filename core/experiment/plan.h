@@ -1,0 +1,41 @@
+#pragma once
+// The plan: the sweep expanded into points, each with only the stages its outputs need. Points
+// are named by a hash of their canonical parameters, never by position, so nothing is renumbered.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "experiment/descriptor.h"
+
+namespace occam {
+
+struct Point {
+  std::string id;         // 16 hex digits of the canonical parameters' hash
+  std::string canonical;  // canonical JSON of params (sorted keys)
+  std::map<std::string, ParamValue> params;  // schema defaults + base + axis values; camera keys of its camera only
+  // Stage keys: points that share a key share that stage's output.
+  std::string scene_key, truth_key, capture_key, envmap_key;
+
+  const ParamValue& at(const std::string& key) const;
+  std::string text(const std::string& key) const { return std::get<std::string>(at(key)); }
+  int64_t integer(const std::string& key) const { return std::get<int64_t>(at(key)); }
+  double number(const std::string& key) const;
+  bool flag(const std::string& key) const { return std::get<bool>(at(key)); }
+};
+
+struct StageCounts {
+  size_t scenes = 0, ground_truths = 0, refractions = 0, captures = 0, envmap_captures = 0, intersections = 0;
+};
+
+struct Plan {
+  std::vector<Point> points;
+  StageCounts stages;  // how many times each stage runs for the whole plan
+};
+
+Plan make_plan(const Descriptor& d);
+std::string describe(const Plan& plan, const Descriptor& d);  // what --dry-run prints
+
+std::string hash_hex(const std::string& text);  // FNV-1a, 64 bit
+std::string value_json(const ParamValue& v);     // a ParamValue as JSON text
+
+}  // namespace occam

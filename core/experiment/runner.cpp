@@ -1,0 +1,237 @@
+#include "experiment/runner.h"
+
+#include <chrono>
+#include <fstream>
+#include <map>
+#include <memory>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <sys/utsname.h>
+#include <unistd.h>
+
+#include "experiment/result_table.h"
+#include "experiment/stages.h"
+#include "io/atomic_file.h"
+#include "io/exr.h"
+#include "io/png.h"
+#include "metrics/metrics_json.h"
+#include "util/build_info.h"
+#include "vk/context.h"
+
+namespace occam {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+bool finished(const std::filesystem::path& dir, const std::string& version) {
+  std::ifstream in(dir / "metrics.json");
+  if (!in) return false;
+  try {
+    return nlohmann::json::parse(in).value("code_version", "") == version;
+  } catch (const std::exception&) {
+    return false;  // a torn or foreign file: compute again
+  }
+}
+
+std::string machine() {
+  utsname u{};
+  if (uname(&u) != 0) return "unknown";
+  return fmt::format("{} {} {} ({} cores)", u.sysname, u.release, u.machine, sysconf(_SC_NPROCESSORS_ONLN));
+}
+
+void write_images(const std::filesystem::path& dir, const SecondaryRays& rays, const MethodMetrics& m,
+                  const ReferenceView& ref, const std::map<std::string, std::string>& meta) {
+  const int w = rays.width, h = rays.height;
+  const std::vector<glm::vec3> truth = truth_image(ref);
+  for (const auto& [name, image] : {std::pair{"reflection", &m.image}, std::pair{"truth", &truth}}) {
+    ExrImage exr;
+    exr.width = w;
+    exr.height = h;
+    exr.attributes = meta;
+    for (int k = 0; k < 3; ++k) {
+      std::vector<float> c(image->size());
+      for (size_t i = 0; i < c.size(); ++i) c[i] = (*image)[i][k];
+      exr.add_float(std::string(1, "RGB"[k])).floats = std::move(c);
+    }
+    if (image == &m.image) exr.add_float("position_error").floats = m.position_error;
+    write_exr(dir / (std::string(name) + ".exr"), exr);
+    write_png_rgb(dir / (std::string(name) + ".png"), w, h, *image);
+  }
+  std::vector<float> error(m.position_error.size(), std::numeric_limits<float>::quiet_NaN());
+  for (size_t i = 0; i < error.size(); ++i)
+    if (glm::length(m.image[i]) > 0 || glm::length(truth[i]) > 0) error[i] = m.position_error[i];
+  write_png_false_colour(dir / "error.png", w, h, error, 0.0f, 0.05f);
+}
+
+// One run's stage caches, keyed as in the plan.
+struct Caches {
+  std::map<std::string, std::unique_ptr<SceneStage>> scenes;
+  std::map<std::string, std::unique_ptr<TruthStage>> truths;
+  std::map<std::string, std::unique_ptr<CaptureStage>> captures;
+  std::map<std::string, std::unique_ptr<EnvmapStage>> envmaps;
+};
+
+nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& caches, StageCounts& ran,
+                             const std::filesystem::path& dir) {
+  auto& scene = caches.scenes[p.scene_key];
+  if (!scene) {
+    scene = build_scene_stage(p);
+    ++ran.scenes;
+  }
+  auto& truth = caches.truths[p.scene_key + (p.truth_key.empty() ? "/rays" : "/truth")];
+  if (!truth) {
+    truth = build_truth_stage(*scene, p);
+    ran.ground_truths += !p.truth_key.empty();
+    ran.refractions += p.text("scene.rays") == "refract";
+  }
+  CaptureStage* capture = nullptr;
+  EnvmapStage* envmap = nullptr;
+  if (!p.capture_key.empty()) {
+    auto& c = caches.captures[p.capture_key];
+    if (!c) {
+      c = build_capture_stage(ctx, *scene, p);
+      ++ran.captures;
+    }
+    capture = c.get();
+  } else {
+    auto& e = caches.envmaps[p.envmap_key];
+    if (!e) {
+      e = build_envmap_stage(ctx, *scene, p);
+      ++ran.envmap_captures;
+    }
+    envmap = e.get();
+  }
+  const MethodRun run = run_method(p, *truth, capture, envmap);
+  ++ran.intersections;
+
+  nlohmann::json out = {{"point", p.id}, {"code_version", code_version()}};
+  const Camera<float>& camera = capture ? (capture->visibility_camera ? *capture->visibility_camera : *capture->camera_f)
+                                        : envmap->map->face_camera(0);
+  const ImpostorImage& image =
+      capture ? (capture->visibility_camera ? capture->visibility_image : capture->image) : envmap->map->face(0);
+  TexelSource texels = texel_source(capture ? capture->image : image);
+  if (envmap) {
+    const EnvironmentMap& map = *envmap->map;
+    texels = {[&map](uint32_t t) { return glm::vec3(map.colour(t)); }, [&map](uint32_t t) { return glm::vec3(map.normal(t)); },
+              [&map](uint32_t t) { return map.object(t); }};
+  }
+  if (!truth->truth.empty()) {
+    const ReferenceView ref{truth->rays, truth->truth, scene->scene, camera, image, scene->bounds.radius};
+    MethodMetrics m = evaluate(ref, p.text("intersect.method"), run.outcomes, texels);
+    m.time_ms = run.time_ms;
+    m.timer = run.timer;
+    m.ns_per_ray = run.outcomes.empty() ? 0 : 1e6 * run.time_ms / double(run.outcomes.size());
+    out["metrics"] = to_json(m);
+    if (p.flag("outputs.images")) {
+      std::map<std::string, std::string> meta = build_metadata();
+      meta["occam.point_id"] = p.id;
+      meta["occam.params"] = p.canonical;
+      write_images(dir, truth->rays, m, ref, meta);
+    }
+  } else {
+    size_t hits = 0;
+    for (const RayOutcome& o : run.outcomes) hits += o.hit();
+    out["metrics"] = {{"rays", run.outcomes.size()}, {"hits", hits}, {"time_ms", run.time_ms}, {"timer", run.timer}};
+  }
+  if (capture) {
+    nlohmann::json c = {{"capture_ms", capture->timing.submit_ms},     {"subdivide_ms", capture->timing.subdivide_ms},
+                        {"triangles_drawn", capture->timing.triangles_drawn},
+                        {"triangles_dropped", capture->timing.triangles_dropped},
+                        {"resolution_lost", capture->resolution_lost}};
+    if (capture->raster_vs_exact) {
+      c["raster_coverage_agreement"] = capture->raster_vs_exact->coverage_agreement;
+      c["raster_depth_error_median"] = capture->raster_vs_exact->both_median;
+      c["raster_depth_error_p99"] = capture->raster_vs_exact->both_p99;
+    }
+    if (capture->silhouettes) {
+      size_t useful = 0;
+      std::vector<uint8_t> touched(capture->image.size(), 0);
+      for (const RayOutcome& o : run.outcomes)
+        if (o.hit() && o.texel < touched.size()) touched[o.texel] = 1;
+      for (size_t t = 0; t < touched.size(); ++t) useful += touched[t] && capture->silhouettes->mask[t];
+      c["silhouette_samples"] = capture->silhouettes->count;
+      c["silhouette_samples_useful"] = useful;
+      c["silhouette_samples_per_1k_texels"] = 1000.0 * double(capture->silhouettes->count) / double(capture->image.size());
+    }
+    out["capture"] = c;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string code_version() { return std::string(OCCAM_VERSION) + "+" + git_revision(); }
+
+RunSummary run_experiment(const Descriptor& d, const Plan& plan, const RunOptions& options) {
+  RunSummary summary;
+  summary.points = plan.points.size();
+  summary.dir = options.results_root / d.name;
+  std::filesystem::create_directories(summary.dir);
+  const std::string version = code_version();
+  const bool terminal = isatty(STDOUT_FILENO);
+  std::unique_ptr<vk::Context> context;
+  Caches caches;
+  const auto start = Clock::now();
+  size_t done = 0;
+  for (const Point& p : plan.points) {
+    ++done;
+    const std::filesystem::path dir = summary.dir / p.id;
+    if (!options.force && finished(dir, version)) {
+      ++summary.skipped;
+      continue;
+    }
+    if (!context) context = std::make_unique<vk::Context>();
+    const auto t0 = Clock::now();
+    nlohmann::json params = nlohmann::json::parse(p.canonical);
+    write_text_atomically(dir / "params.json", params.dump(2) + "\n");
+    try {
+      const nlohmann::json result = compute_point(*context, p, caches, summary.ran, dir);
+      std::error_code ignored;
+      std::filesystem::remove(dir / "error.json", ignored);
+      write_text_atomically(dir / "metrics.json", result.dump(2) + "\n");
+      ++summary.computed;
+    } catch (const std::exception& e) {
+      ++summary.failed;
+      write_text_atomically(dir / "error.json", nlohmann::json{{"point", p.id}, {"error", e.what()}}.dump(2) + "\n");
+      fmt::print(stderr, "{}point {} failed: {}\n", terminal ? "\n" : "", p.id, e.what());
+      if (options.fail_fast) throw;
+    }
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+    const double eta = elapsed / double(summary.computed + summary.failed) * double(plan.points.size() - done);
+    const std::string line = fmt::format("[{}/{}] {} {} {} ({:.1f} s, ETA {:.0f} s)", done, plan.points.size(), p.id,
+                                         p.text("impostor.camera"), p.text("intersect.method"),
+                                         std::chrono::duration<double>(Clock::now() - t0).count(), eta);
+    if (terminal) fmt::print("\r{:<100}", line);
+    else fmt::print("{}\n", line);
+    std::fflush(stdout);
+  }
+  if (terminal) fmt::print("\n");
+
+  write_result_tables(summary.dir, plan);
+  const nlohmann::json manifest = {
+      {"experiment", d.name},
+      {"descriptor_file", d.file},
+      {"descriptor", d.text},
+      {"code_version", version},
+      {"git_revision", git_revision()},
+      {"compiler", compiler_version()},
+      {"vulkan_device", context ? context->driver_version() : "not used (every point was already finished)"},
+      {"libraries", {{"embree", EmbreeTracer::version()}}},
+      {"machine", machine()},
+      {"points", summary.points},
+      {"computed", summary.computed},
+      {"skipped", summary.skipped},
+      {"failed", summary.failed},
+      {"stage_runs",
+       {{"scene", summary.ran.scenes},
+        {"ground_truth", summary.ran.ground_truths},
+        {"refraction", summary.ran.refractions},
+        {"capture", summary.ran.captures},
+        {"envmap_capture", summary.ran.envmap_captures},
+        {"intersection", summary.ran.intersections}}}};
+  write_text_atomically(summary.dir / "manifest.json", manifest.dump(2) + "\n");
+  return summary;
+}
+
+}  // namespace occam

@@ -1,0 +1,31 @@
+#pragma once
+// Runs a plan: computes the points that are missing, each stage once per key, and writes the
+// store: results/<experiment>/{manifest.json, results.csv, results.jsonl, <point-id>/...}.
+// A rerun skips finished points of the same code version; a failed point is recorded and the
+// sweep goes on.
+#include <filesystem>
+#include <string>
+
+#include "experiment/descriptor.h"
+#include "experiment/plan.h"
+
+namespace occam {
+
+struct RunOptions {
+  std::filesystem::path results_root = "results";
+  bool force = false;      // recompute finished points
+  bool fail_fast = false;  // stop at the first failed point
+};
+
+struct RunSummary {
+  size_t points = 0, computed = 0, skipped = 0, failed = 0;
+  StageCounts ran;  // stages this run executed
+  std::filesystem::path dir;
+};
+
+RunSummary run_experiment(const Descriptor& descriptor, const Plan& plan, const RunOptions& options);
+
+// "<occam version>+<git revision>": a point computed by other code is recomputed.
+std::string code_version();
+
+}  // namespace occam

@@ -1,0 +1,20 @@
+#pragma once
+// The keys an experiment descriptor may hold, section by section, with their types, defaults and
+// ranges. Camera parameters are not listed here: "<camera>.<key>" is checked by that camera's
+// own table.
+#include <string>
+#include <vector>
+
+#include "params/param.h"
+
+namespace occam {
+
+struct SchemaSection {
+  std::string name;  // "scene", "impostor", ...
+  ParamTable table;
+};
+
+const std::vector<SchemaSection>& experiment_schema();
+const SchemaSection* find_section(const std::string& name);
+
+}  // namespace occam

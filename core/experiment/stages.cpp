@@ -1,0 +1,186 @@
+#include "experiment/stages.h"
+
+#include <fmt/format.h>
+
+#include "cameras/registry.h"
+#include "cameras/spoc/spoc.h"
+#include "capture/exact_capture.h"
+#include "intersect/cpu_intersect.h"
+#include "render/placement.h"
+#include "scene/mesh_import.h"
+#include "scene/procedural.h"
+
+namespace occam {
+namespace {
+
+TriangleMesh procedural_object(const std::string& name, const SourceLocation& where) {
+  if (name == "sphere") return make_sphere(1.0, 96, 48);
+  if (name == "bumpy_sphere") return make_bumpy_sphere(20000, 0.9, 0.1);
+  if (name == "torus") {  // axis along x: the impostor camera on +x looks through the hole
+    TriangleMesh t = make_torus(0.7, 0.3, 128, 48);
+    t.transform(make_transform({0, 0, 0}, {0, 0, 1}, 90.0, 1.0));
+    return t;
+  }
+  if (name == "two_spheres") {  // the front one (toward +x) hides part of the back one
+    TriangleMesh back = make_sphere(0.6, 96, 48), front = make_sphere(0.45, 96, 48);
+    back.transform(make_transform({-0.35, 0, 0}, {0, 1, 0}, 0, 1));
+    front.transform(make_transform({0.4, 0.15, 0.05}, {0, 1, 0}, 0, 1));
+    TriangleMesh both = merge({back, front});
+    both.name = "two_spheres";
+    return both;
+  }
+  throw Error(where, fmt::format("unknown procedural object '{}'; expected one of: sphere, bumpy_sphere, torus, "
+                                 "two_spheres",
+                                 name));
+}
+
+}  // namespace
+
+std::unique_ptr<SceneStage> build_scene_stage(const Point& p) {
+  auto s = std::make_unique<SceneStage>();
+  const std::string object = p.text("scene.object");
+  TriangleMesh mesh;
+  if (object.rfind("procedural:", 0) == 0) {
+    mesh = procedural_object(object.substr(11), SourceLocation{"scene.object"});
+  } else {
+    mesh = load_mesh(object);
+    const BoundingSphere b = mesh.bounding_sphere();
+    mesh.transform(make_transform(-b.center / b.radius, {0, 1, 0}, 0.0, 1.0 / b.radius));
+  }
+  s->scene.objects.push_back({object, std::move(mesh), glm::vec3(0.8f, 0.75f, 0.6f)});
+  Reflector r;
+  r.center = std::get<glm::dvec3>(p.at("scene.reflector_center"));
+  r.radius = p.number("scene.reflector_radius");
+  const std::string shape = p.text("scene.reflector");
+  if (shape == "plane") {
+    r.shape = ReflectorShape::kPlane;
+    r.normal = glm::normalize(-r.center);
+  } else if (shape == "torus") {
+    r.shape = ReflectorShape::kMesh;
+    r.mesh = make_torus(r.radius, 0.35 * r.radius, 96, 32);
+    r.mesh.transform(make_transform(r.center, {1, 0, 0}, 60.0, 1.0));
+  }
+  s->scene.reflectors.push_back(r);
+  s->scene.eye.position = std::get<glm::dvec3>(p.at("scene.eye"));
+  s->scene.eye.fov_y_deg = p.number("scene.eye_fov_y_deg");
+  // Aim at the specular point: where the reflector's normal bisects the directions to the eye
+  // and to the object's centre (the origin); fixed-point iteration.
+  const double radius = r.shape == ReflectorShape::kPlane ? 0.0 : r.radius;
+  glm::dvec3 at = r.center - radius * glm::normalize(r.center);
+  for (int i = 0; i < 20 && radius > 0; ++i)
+    at = r.center + radius * glm::normalize(glm::normalize(s->scene.eye.position - at) + glm::normalize(-at));
+  s->scene.eye.look_at = at;
+  s->bounds = s->scene.bounding_sphere();
+  s->tracer = std::make_unique<EmbreeTracer>(s->scene);
+  return s;
+}
+
+std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& p) {
+  auto t = std::make_unique<TruthStage>();
+  const SecondaryKind kind = p.text("scene.rays") == "refract" ? SecondaryKind::kRefract : SecondaryKind::kReflect;
+  t->rays = make_secondary_rays(s.scene.reflectors[0], s.scene.eye, int(p.integer("scene.eye_resolution")), kind,
+                                p.number("scene.eta"));
+  if (p.flag("outputs.ground_truth")) {
+    t->truth.resize(t->rays.rays.size());
+    s.tracer->trace(t->rays.rays, t->truth);
+  }
+  return t;
+}
+
+std::unique_ptr<CaptureStage> build_capture_stage(const vk::Context& context, const SceneStage& s, const Point& p) {
+  auto c = std::make_unique<CaptureStage>();
+  const std::string camera = p.text("impostor.camera");
+  const int res = int(p.integer("impostor.resolution"));
+  ParamSet params = place_camera_at(camera, s.scene.reflectors[0].center, s.bounds, res);
+  const std::string prefix = camera + ".";
+  for (const auto& [k, v] : p.params)
+    if (k.rfind(prefix, 0) == 0) params.set(k.substr(prefix.size()), v, SourceLocation{k});
+  c->camera_f = make_camera<float>(camera, params);
+  c->camera_d = make_camera<double>(camera, params);
+  if (p.text("impostor.capture") == "exact") {
+    c->image = exact_capture(s.scene, *s.tracer, *c->camera_d);
+  } else {
+    RasterCapture raster(context, camera, c->camera_f->width(), c->camera_f->height());
+    raster.capture(s.scene, *c->camera_f);  // the first draw pays the shader JIT
+    c->image = raster.capture(s.scene, *c->camera_f, &c->timing);
+    c->raster_vs_exact = compare(c->image, exact_capture(s.scene, *s.tracer, *c->camera_d));
+  }
+  c->pyramid = DepthPyramid(c->image);
+  c->target = std::make_unique<ImpostorTarget>(ImpostorTarget{c->image, c->pyramid, *c->camera_f, s.bounds});
+  set_billboard_plane(*c->target);
+  c->gpu = std::make_unique<GpuIntersector>(context, *c->target);
+  if (const auto* spoc = dynamic_cast<const SpocCamera<float>*>(c->camera_f.get())) {
+    c->resolution_lost = spoc->resolution_lost();
+    // The reference pinhole with the same centre: which SPOC samples can it not see?
+    const ImpostorImage reference = exact_capture(
+        s.scene, *s.tracer, dynamic_cast<const SpocCamera<double>&>(*c->camera_d).reference());
+    c->visibility_camera = std::make_unique<PinholeCamera<float>>(spoc->reference());
+    c->visibility_image = reference;
+    SilhouetteSamples sil;
+    sil.mask.assign(c->image.size(), 0);
+    const auto& ref_cam = dynamic_cast<const SpocCamera<double>&>(*c->camera_d).reference();
+    for (size_t t = 0; t < c->image.size(); ++t) {
+      if (!c->image.covered(t)) continue;
+      const glm::dvec2 pixel(double(t % size_t(res)) + 0.5, double(t / size_t(res)) + 0.5);
+      const auto x = c->camera_d->unproject(pixel, c->image.depth[t]);
+      if (!x) continue;
+      const auto q = ref_cam.project(*x);
+      bool hidden = true;
+      if (q) {
+        const int u = int(q->pixel.x), v = int(q->pixel.y);
+        if (u >= 0 && v >= 0 && u < reference.width && v < reference.height) {
+          const size_t r = size_t(v) * reference.width + u;
+          hidden = !reference.covered(r) || reference.depth[r] < q->depth - 0.01 * s.bounds.radius;
+        }
+      }
+      sil.mask[t] = hidden;
+      sil.count += hidden;
+    }
+    c->silhouettes = std::move(sil);
+  }
+  return c;
+}
+
+std::unique_ptr<EnvmapStage> build_envmap_stage(const vk::Context& context, const SceneStage& s, const Point& p) {
+  auto e = std::make_unique<EnvmapStage>();
+  const glm::dvec3 centre = s.scene.reflectors[0].center;
+  e->map = std::make_unique<EnvironmentMap>(context, s.scene, centre, int(p.integer("impostor.resolution")) / 2,
+                                            10.0 * (glm::length(centre) + 2.0));
+  e->gpu = std::make_unique<GpuEnvironmentMap>(context, *e->map);
+  return e;
+}
+
+MethodRun run_method(const Point& p, const TruthStage& t, CaptureStage* capture, EnvmapStage* envmap) {
+  MethodRun run;
+  const std::span<const Ray> rays = t.rays.rays;
+  run.outcomes.resize(rays.size());
+  const Method method = parse_method(p.text("intersect.method"), SourceLocation{"intersect.method"});
+  const bool gpu = p.text("intersect.device") == "vulkan";
+  IntersectParams params;
+  params.stride_px = float(p.number("intersect.stride_px"));
+  params.thickness = float(p.number("intersect.thickness"));
+  params.max_steps = int(p.integer("intersect.max_steps"));
+  params.refine_steps = int(p.integer("intersect.refine_steps"));
+  if (method == Method::kEnvmap) {
+    if (gpu) {
+      envmap->gpu->run(rays, run.outcomes);  // JIT
+      run.time_ms = envmap->gpu->run(rays, run.outcomes).submit_ms;
+    } else {
+      run.time_ms = envmap->map->lookup(rays, run.outcomes);
+    }
+  } else {
+    std::string why;
+    if (!method_supports(method, capture->camera_f->caps(), &why))
+      throw Error(SourceLocation{"intersect.method"}, why);
+    if (gpu) {
+      capture->gpu->run(method, params, rays, run.outcomes);  // JIT
+      run.time_ms = capture->gpu->run(method, params, rays, run.outcomes).submit_ms;
+    } else {
+      run.time_ms = intersect_cpu(method, *capture->target, params, rays, run.outcomes);
+    }
+  }
+  run.timer = gpu ? "vulkan submit-to-fence" : "cpu steady clock";
+  return run;
+}
+
+}  // namespace occam

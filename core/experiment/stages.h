@@ -1,0 +1,78 @@
+#pragma once
+// The stages of one experiment point. Each is a function of its inputs, so points that share a
+// stage key share its output (see Plan).
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "capture/impostor_compare.h"
+#include "capture/raster_capture.h"
+#include "experiment/plan.h"
+#include "groundtruth/embree_tracer.h"
+#include "impostor/depth_pyramid.h"
+#include "intersect/environment_map.h"
+#include "intersect/gpu_intersect.h"
+#include "intersect/impostor_target.h"
+#include "metrics/reflection_metrics.h"
+#include "reflect/secondary_rays.h"
+
+namespace occam {
+namespace vk {
+class Context;
+}
+
+struct SceneStage {
+  Scene scene;
+  std::unique_ptr<EmbreeTracer> tracer;
+  BoundingSphere bounds;
+};
+
+struct TruthStage {
+  SecondaryRays rays;
+  std::vector<Hit> truth;  // empty when outputs.ground_truth is off
+};
+
+// SPOC-style cameras: texels whose sample the reference pinhole with the same centre cannot see.
+struct SilhouetteSamples {
+  size_t count = 0;   // per impostor
+  size_t useful = 0;  // of those, texels an accepted hit used (set per point)
+  std::vector<uint8_t> mask;
+};
+
+struct CaptureStage {
+  std::unique_ptr<Camera<float>> camera_f;
+  std::unique_ptr<Camera<double>> camera_d;
+  ImpostorImage image;
+  DepthPyramid pyramid;
+  std::unique_ptr<ImpostorTarget> target;
+  CaptureTiming timing;
+  std::unique_ptr<GpuIntersector> gpu;
+  std::optional<SilhouetteSamples> silhouettes;
+  // The pinhole from the same centre that visibility is judged by (SPOC: its reference).
+  std::unique_ptr<Camera<float>> visibility_camera;
+  ImpostorImage visibility_image;
+  std::optional<ImpostorAgreement> raster_vs_exact;  // raster captures: measured against Embree
+  double resolution_lost = 0;                        // linear resolution given up to a wider field of view
+};
+
+struct EnvmapStage {
+  std::unique_ptr<EnvironmentMap> map;
+  std::unique_ptr<GpuEnvironmentMap> gpu;
+};
+
+// procedural:<sphere|torus|two_spheres|bumpy_sphere> are built at bounding radius about 1 at the
+// origin; meshes are scaled there.
+std::unique_ptr<SceneStage> build_scene_stage(const Point& p);
+std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& p);
+std::unique_ptr<CaptureStage> build_capture_stage(const vk::Context& context, const SceneStage& s, const Point& p);
+std::unique_ptr<EnvmapStage> build_envmap_stage(const vk::Context& context, const SceneStage& s, const Point& p);
+
+struct MethodRun {
+  std::vector<RayOutcome> outcomes;
+  double time_ms = 0;
+  std::string timer;
+};
+
+MethodRun run_method(const Point& p, const TruthStage& rays, CaptureStage* capture, EnvmapStage* envmap);
+
+}  // namespace occam
