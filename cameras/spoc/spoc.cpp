@@ -11,25 +11,31 @@ template <typename T>
 const ParamTable& SpocCamera<T>::parameters() {
   static const ParamTable table = [] {
     std::vector<ParamSpec> specs = PinholeCamera<double>::parameters().specs();
-    specs.push_back({"pole", ParamType::kVec3, glm::dvec3(0, 0, 0), "the pole: the occluder's centre (world)"});
-    specs.push_back({"bounding_radius", ParamType::kFloat, 1.0,
-                     "radius of the impostored object's bounding sphere (world): the unit of ramp depths", 0.0, 1e12,
-                     true});
+    specs.push_back(
+        {"pole", ParamType::kVec3, glm::dvec3(0, 0, 0), "the pole: the occluder's centre (world)"});
+    specs.push_back(
+        {"bounding_radius", ParamType::kFloat, 1.0,
+         "radius of the impostored object's bounding sphere (world): the unit of ramp depths", 0.0,
+         1e12, true});
     specs.push_back({"ramp_start", ParamType::kFloat, -0.75,
-                     "depth where distortion starts, in bounding radii from the pole's depth (negative: in front)", -100.0,
-                     100.0});
-    specs.push_back({"ramp_end", ParamType::kFloat, -0.25, "depth of full distortion, likewise; must exceed ramp_start",
+                     "depth where distortion starts, in bounding radii from the pole's depth "
+                     "(negative: in front)",
                      -100.0, 100.0});
+    specs.push_back({"ramp_end", ParamType::kFloat, -0.25,
+                     "depth of full distortion, likewise; must exceed ramp_start", -100.0, 100.0});
     specs.push_back({"displacement", ParamType::kFloat, 0.25,
-                     "peak radial displacement in bounding-sphere image radii (negative: inward)", -10.0, 10.0});
-    specs.push_back({"falloff_radius", ParamType::kFloat, 3.0, "falloff radius R in bounding-sphere image radii", 0.0,
-                     1000.0, true});
-    ParamSpec profile{"profile", ParamType::kString, std::string("linear"),
-                      "radial falloff: linear 1 - r/R (hole at the pole) or bump 4(r/R)(1 - r/R) (no hole)"};
+                     "peak radial displacement in bounding-sphere image radii (negative: inward)",
+                     -10.0, 10.0});
+    specs.push_back({"falloff_radius", ParamType::kFloat, 3.0,
+                     "falloff radius R in bounding-sphere image radii", 0.0, 1000.0, true});
+    ParamSpec profile{
+        "profile", ParamType::kString, std::string("linear"),
+        "radial falloff: linear 1 - r/R (hole at the pole) or bump 4(r/R)(1 - r/R) (no hole)"};
     profile.choices = {"linear", "bump"};
     specs.push_back(profile);
     specs.push_back({"widen_fov", ParamType::kBool, true,
-                     "widen the field of view so outward-displaced samples of the bounding sphere stay in the image"});
+                     "widen the field of view so outward-displaced samples of the bounding sphere "
+                     "stay in the image"});
     return ParamTable(std::move(specs));
   }();
   return table;
@@ -42,7 +48,9 @@ namespace {
 double fov_widening(const ResolvedParams& p) {
   if (!p.get_bool("widen_fov")) return 1.0;
   const double d = p.get_float("displacement"), x = 1.0 / p.get_float("falloff_radius");
-  const double f = x >= 1.0 ? 0.0 : p.get_string("profile") == "bump" ? 4.0 * x * (1.0 - x) : 1.0 - x;
+  const double f = x >= 1.0                            ? 0.0
+                   : p.get_string("profile") == "bump" ? 4.0 * x * (1.0 - x)
+                                                       : 1.0 - x;
   return 1.0 + std::max(0.0, d * f);
 }
 
@@ -57,15 +65,20 @@ SpocCamera<T>::SpocCamera(const ResolvedParams& p)
   if (!pole_image) p.fail("pole", "must lie in front of the camera, between near and far");
   const double rb_world = p.get_float("bounding_radius");
   const double z0 = pole_image->depth;
-  if (z0 <= rb_world) p.fail("bounding_radius", "the bounding sphere around the pole must not contain the camera");
+  if (z0 <= rb_world)
+    p.fail("bounding_radius", "the bounding sphere around the pole must not contain the camera");
   const double rb_px = ref_d.fy() * rb_world / std::sqrt(z0 * z0 - rb_world * rb_world);
   const double d = p.get_float("displacement"), r = p.get_float("falloff_radius");
   bump_ = p.get_string("profile") == "bump";
-  if (!(p.get_float("ramp_end") > p.get_float("ramp_start"))) p.fail("ramp_end", "must be greater than ramp_start");
+  if (!(p.get_float("ramp_end") > p.get_float("ramp_start")))
+    p.fail("ramp_end", "must be greater than ramp_start");
   // dr'/dr = 1 + D g f'(r) must stay positive (research notes section 1.2).
   if (bump_ && std::abs(d) >= r / 4)
-    p.fail("displacement", "the bump profile folds the image unless |displacement| < falloff_radius / 4");
-  if (!bump_ && d >= r) p.fail("displacement", "the linear profile folds the image unless displacement < falloff_radius");
+    p.fail("displacement",
+           "the bump profile folds the image unless |displacement| < falloff_radius / 4");
+  if (!bump_ && d >= r)
+    p.fail("displacement",
+           "the linear profile folds the image unless displacement < falloff_radius");
   pole_ = Vec2<T>(pole_image->pixel);
   pole_depth_ = T(z0);
   ramp_start_ = T(z0 + p.get_float("ramp_start") * rb_world);
@@ -166,19 +179,22 @@ std::optional<T> SpocCamera<T>::ray_speed(const Vec3<T>& world, const Vec3<T>& d
                    reference_.fy() * (dv.y * v.z - v.y * dv.z) / (v.z * v.z)};
   const T dz = dv.z;
   const T g = ramp(p->depth);
-  const T dg = (p->depth > ramp_start_ && p->depth < ramp_end_) ? T(1) / (ramp_end_ - ramp_start_) : T(0);
+  const T dg =
+      (p->depth > ramp_start_ && p->depth < ramp_end_) ? T(1) / (ramp_end_ - ramp_start_) : T(0);
   const Vec2<T> q = p->pixel - pole_;
   const T r = glm::length(q);
   Vec2<T> velocity;
   if (!(r > T(0))) {
     if (displacement_ * g != T(0) && !bump_) return std::nullopt;
-    velocity = (T(1) + displacement_ * g * falloff_derivative(T(0))) * dp;  // the map is a scaling there
+    velocity =
+        (T(1) + displacement_ * g * falloff_derivative(T(0))) * dp;  // the map is a scaling there
   } else {
     const Vec2<T> e = q / r;
     const T dr = glm::dot(e, dp);
     const T rp = distort(r, p->depth);
     if (rp < T(0)) return std::nullopt;
-    const T drp = dr * (T(1) + displacement_ * g * falloff_derivative(r)) + displacement_ * falloff(r) * dg * dz;
+    const T drp = dr * (T(1) + displacement_ * g * falloff_derivative(r)) +
+                  displacement_ * falloff(r) * dg * dz;
     velocity = drp * e + rp * (dp - e * dr) / r;
   }
   const T speed = glm::length(velocity);

@@ -33,16 +33,20 @@ namespace occam {
 
 template <typename T>
 class SpocCamera final : public FrameCamera<T> {
-public:
+ public:
   static constexpr std::string_view kName = "spoc";
-  static constexpr std::string_view kSummary = "single-pole occlusion camera: depth-dependent radial distortion of a pinhole";
+  static constexpr std::string_view kSummary =
+      "single-pole occlusion camera: depth-dependent radial distortion of a pinhole";
   static const ParamTable& parameters();
 
   explicit SpocCamera(const ResolvedParams& params);
 
   std::string_view name() const override { return kName; }
   CameraCaps caps() const override {
-    return {.linear_rays = false, .piecewise_linear_rays = false, .perspective_dda = false, .raster_capture = true};
+    return {.linear_rays = false,
+            .piecewise_linear_rays = false,
+            .perspective_dda = false,
+            .raster_capture = true};
   }
 
   std::optional<ImagePoint<T>> project(const Vec3<T>& world) const override;
@@ -63,7 +67,7 @@ public:
   T distort(T r, T z) const;
   std::optional<T> undistort(T r_prime, T z) const;
 
-private:
+ private:
   using FrameCamera<T>::in_depth_range;
 
   T falloff(T r) const;             // f(r)
@@ -71,11 +75,11 @@ private:
 
   PinholeCamera<T> reference_;
   T fov_scale_;
-  Vec2<T> pole_;        // pole pixel in the reference image
-  T pole_depth_;        // z0
+  Vec2<T> pole_;             // pole pixel in the reference image
+  T pole_depth_;             // z0
   T ramp_start_, ramp_end_;  // z_s, z_e (absolute depths)
-  T displacement_;      // D in pixels
-  T falloff_;           // R in pixels
+  T displacement_;           // D in pixels
+  T falloff_;                // R in pixels
   bool bump_;
 };
 

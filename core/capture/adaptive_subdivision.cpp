@@ -16,8 +16,9 @@ struct EdgeVerdict {
 };
 
 class Subdivider {
-public:
-  Subdivider(const TriangleMesh& mesh, const Camera<float>& camera, const SubdivisionOptions& options)
+ public:
+  Subdivider(const TriangleMesh& mesh, const Camera<float>& camera,
+             const SubdivisionOptions& options)
       : camera_(camera), options_(options) {
     out_.mesh.name = mesh.name + " (subdivided)";
     out_.mesh.positions = mesh.positions;
@@ -37,7 +38,7 @@ public:
     return std::move(out_);
   }
 
-private:
+ private:
   EdgeVerdict judge(uint32_t a, uint32_t b) {
     const glm::vec3 pa = out_.mesh.positions[a], pb = out_.mesh.positions[b];
     const float length = glm::distance(pa, pb);
@@ -48,7 +49,8 @@ private:
     // fraction of a pixel: an edge that is sub-pixel locally yet far off linear straddles a
     // discontinuity of the projection (a SPOC's pole or hole), and splitting cannot fix it.
     const auto speed = length > 0 ? camera_.ray_speed(0.5f * (pa + pb), pb - pa) : std::nullopt;
-    const bool long_enough = length > options_.min_edge && (!speed || *speed * length > options_.min_edge_px);
+    const bool long_enough =
+        length > options_.min_edge && (!speed || *speed * length > options_.min_edge_px);
     if (!qa || !qb || !qm) return {long_enough, !long_enough, 0.0f};
     const float error = glm::distance(qm->pixel, 0.5f * (qa->pixel + qb->pixel));
     const bool over = error > options_.max_error_px;
@@ -66,7 +68,8 @@ private:
     return it->second;
   }
 
-  void process(const glm::uvec3& tri, uint32_t parent, std::vector<std::pair<glm::uvec3, uint32_t>>& stack) {
+  void process(const glm::uvec3& tri, uint32_t parent,
+               std::vector<std::pair<glm::uvec3, uint32_t>>& stack) {
     float worst = 0;
     bool bad = false;
     for (int e = 0; e < 3; ++e) {
@@ -86,9 +89,10 @@ private:
       return;
     }
     if (out_.mesh.triangles.size() >= options_.max_triangles)
-      throw Error(fmt::format("adaptive subdivision for camera '{}' passed {} triangles; raise max_error_px or "
-                              "lower the resolution",
-                              camera_.name(), options_.max_triangles));
+      throw Error(fmt::format(
+          "adaptive subdivision for camera '{}' passed {} triangles; raise max_error_px or "
+          "lower the resolution",
+          camera_.name(), options_.max_triangles));
     out_.mesh.triangles.push_back(tri);
     out_.parent.push_back(parent);
     out_.max_error_px = std::max(out_.max_error_px, worst);

@@ -15,10 +15,12 @@ namespace {
 // is sampled at `samples` depths (geometric spacing) and consecutive samples are merged into one
 // chord while they stay within `tolerance` (relative to depth) of it, so straight stretches of a
 // curved ray cost one Embree ray.
-std::vector<RaySegment<double>> traceable_pieces(const Camera<double>& camera, const glm::dvec2& pixel, int samples,
+std::vector<RaySegment<double>> traceable_pieces(const Camera<double>& camera,
+                                                 const glm::dvec2& pixel, int samples,
                                                  double tolerance = 1e-7) {
   const PixelRay<double> ray = camera.ray(pixel);
-  if (ray.segment_count > 0) return {ray.segments.begin(), ray.segments.begin() + ray.segment_count};
+  if (ray.segment_count > 0)
+    return {ray.segments.begin(), ray.segments.begin() + ray.segment_count};
   const double d0 = std::max(ray.depth_begin, 1e-9), d1 = ray.depth_end;
   std::vector<double> depth;
   std::vector<glm::dvec3> point;
@@ -47,7 +49,8 @@ std::vector<RaySegment<double>> traceable_pieces(const Camera<double>& camera, c
       ++end;
     }
     const glm::dvec3 per_depth = (point[end] - point[start]) / (depth[end] - depth[start]);
-    chords.push_back({point[start] - depth[start] * per_depth, per_depth, depth[start], depth[end]});
+    chords.push_back(
+        {point[start] - depth[start] * per_depth, per_depth, depth[start], depth[end]});
     start = end;
   }
   return chords;

@@ -192,7 +192,8 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
     SubdivisionOptions options;
     options.min_edge = float(0.1 * scene.bounding_sphere().radius / std::max(s.width, s.height));
     subdivided = subdivide_for_camera(mesh, camera, options);
-    subdivide_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    subdivide_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     mesh = std::move(subdivided.mesh);
     for (uint32_t& p : subdivided.parent) p = parents[p];
     parents = std::move(subdivided.parent);
@@ -200,7 +201,8 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
     for (size_t t = 0; t < parents.size(); ++t) drawn_objects[t] = objects[parents[t]];
     objects = std::move(drawn_objects);
   }
-  if (mesh.triangles.empty()) throw Error("RasterCapture: no triangle of the scene projects into the camera's domain");
+  if (mesh.triangles.empty())
+    throw Error("RasterCapture: no triangle of the scene projects into the camera's domain");
 
   const vk::Context& ctx = s.context;
   const std::vector<std::byte> block = camera.pack_std140();
@@ -215,8 +217,8 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
   std::vector<glm::vec4> albedo;
   for (const SceneObject& o : scene.objects) albedo.emplace_back(o.albedo, 1.0f);
   vk::Buffer albedo_buffer = vk::Buffer::storage_from(ctx, std::span<const glm::vec4>(albedo));
-  const std::array<const vk::Buffer*, 5> bound = {&camera_buffer, &normal_buffer, &object_buffer, &albedo_buffer,
-                                                  &parent_buffer};
+  const std::array<const vk::Buffer*, 5> bound = {&camera_buffer, &normal_buffer, &object_buffer,
+                                                  &albedo_buffer, &parent_buffer};
   s.descriptors->update(bound);
 
   std::vector<vk::Buffer> readback;

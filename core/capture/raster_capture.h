@@ -18,10 +18,10 @@ struct CaptureTiming {
   double submit_ms =
       0.0;               // steady clock around submit and fence wait: draw and copy to host memory
   double wall_ms = 0.0;  // upload + draw + readback, steady clock
-  double subdivide_ms = 0.0;       // adaptive subdivision for non-linear cameras (inside wall_ms)
+  double subdivide_ms = 0.0;  // adaptive subdivision for non-linear cameras (inside wall_ms)
   size_t triangles_drawn = 0;
-  size_t triangles_dropped = 0;     // see SubdivisionResult::dropped
-  float max_edge_error_px = 0.0f;   // of the drawn triangles' edge midpoints
+  size_t triangles_dropped = 0;    // see SubdivisionResult::dropped
+  float max_edge_error_px = 0.0f;  // of the drawn triangles' edge midpoints
 };
 
 class RasterCapture {

@@ -1,6 +1,6 @@
 // `occam run <descriptor.toml>` and `occam report <results folder>`.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
 #include "experiment/descriptor.h"
@@ -12,14 +12,16 @@
 namespace occam::cli {
 
 std::function<int()> add_run_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("run", "Run an experiment descriptor's sweep and write its report");
+  auto* cmd =
+      app.add_subcommand("run", "Run an experiment descriptor's sweep and write its report");
   auto file = std::make_shared<std::string>();
   auto options = std::make_shared<RunOptions>();
   auto sets = std::make_shared<std::vector<std::string>>();
   auto dry_run = std::make_shared<bool>(false);
   cmd->add_option("descriptor", *file, "experiment descriptor (.toml)")->required();
   cmd->add_option("--results", options->results_root, "results root folder")->capture_default_str();
-  cmd->add_option("--set", *sets, "override a value, section.key=value (repeatable; replaces a swept axis)");
+  cmd->add_option("--set", *sets,
+                  "override a value, section.key=value (repeatable; replaces a swept axis)");
   cmd->add_flag("--dry-run", *dry_run, "print the points and the stages that would run, and stop");
   cmd->add_flag("--force", options->force, "recompute points that are already finished");
   cmd->add_flag("--fail-fast", options->fail_fast, "stop at the first failed point");
@@ -36,8 +38,10 @@ std::function<int()> add_run_command(CLI::App& app) {
     }
     fmt::print("occam run: {} ({} points)\n", d.name, plan.points.size());
     const RunSummary s = run_experiment(d, plan, *options);
-    fmt::print("{} computed, {} already finished, {} failed; stages: {} captures, {} ground truths, {} intersections\n",
-               s.computed, s.skipped, s.failed, s.ran.captures, s.ran.ground_truths, s.ran.intersections);
+    fmt::print(
+        "{} computed, {} already finished, {} failed; stages: {} captures, {} ground truths, {} "
+        "intersections\n",
+        s.computed, s.skipped, s.failed, s.ran.captures, s.ran.ground_truths, s.ran.intersections);
     const auto report = write_report(s.dir);
     fmt::print("report: {}\n", report.string());
     return s.failed == 0 ? 0 : 5;

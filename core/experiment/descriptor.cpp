@@ -30,38 +30,50 @@ std::vector<std::string> section_names() {
 }
 
 // A sweep axis's values: an array, or an inclusive linear or logarithmic range.
-std::vector<LocatedValue> axis_values(const std::string& key, const toml::node& node, const std::string& file) {
+std::vector<LocatedValue> axis_values(const std::string& key, const toml::node& node,
+                                      const std::string& file) {
   const SourceLocation where = location_of(node, file);
   std::vector<LocatedValue> values;
   if (const toml::array* a = node.as_array()) {
-    for (const toml::node& v : *a) values.push_back({value_from_toml(v, file, key), location_of(v, file)});
+    for (const toml::node& v : *a)
+      values.push_back({value_from_toml(v, file, key), location_of(v, file)});
   } else if (const toml::table* t = node.as_table()) {
     const bool log = t->contains("log");
     const toml::array* r = (*t)[log ? "log" : "range"].as_array();
     if (t->size() != 1 || !r || r->size() != 3)
-      throw Error(where, fmt::format("sweep '{}': expected an array of values, {{ range = [start, stop, step] }} or "
-                                     "{{ log = [start, stop, count] }}",
-                                     key));
+      throw Error(
+          where,
+          fmt::format(
+              "sweep '{}': expected an array of values, {{ range = [start, stop, step] }} or "
+              "{{ log = [start, stop, count] }}",
+              key));
     double x[3];
     for (size_t i = 0; i < 3; ++i) {
       const auto v = r->get(i)->value<double>();
-      if (!v || !std::isfinite(*v)) throw Error(where, fmt::format("sweep '{}': range bounds must be finite numbers", key));
+      if (!v || !std::isfinite(*v))
+        throw Error(where, fmt::format("sweep '{}': range bounds must be finite numbers", key));
       x[i] = *v;
     }
-    const bool integers = r->get(0)->is_integer() && r->get(1)->is_integer() && (log || r->get(2)->is_integer());
+    const bool integers =
+        r->get(0)->is_integer() && r->get(1)->is_integer() && (log || r->get(2)->is_integer());
     if (log) {
       const int n = int(x[2]);
       if (!(x[0] > 0 && x[1] > 0) || n < 1 || double(n) != x[2])
-        throw Error(where, fmt::format("sweep '{}': log = [start, stop, count] needs positive bounds and a whole count >= 1", key));
+        throw Error(where, fmt::format("sweep '{}': log = [start, stop, count] needs positive "
+                                       "bounds and a whole count >= 1",
+                                       key));
       for (int i = 0; i < n; ++i) {
         const double v = n == 1 ? x[0] : x[0] * std::pow(x[1] / x[0], double(i) / (n - 1));
         values.push_back({integers ? ParamValue(int64_t(std::llround(v))) : ParamValue(v), where});
       }
     } else {
       if (!(x[2] != 0) || (x[1] - x[0]) / x[2] < 0 || (x[1] - x[0]) / x[2] > 1e5)
-        throw Error(where, fmt::format("sweep '{}': range = [start, stop, step] needs a step of the sign of stop - start "
-                                       "and at most 100000 values",
-                                       key));
+        throw Error(
+            where,
+            fmt::format(
+                "sweep '{}': range = [start, stop, step] needs a step of the sign of stop - start "
+                "and at most 100000 values",
+                key));
       const int n = int(std::floor((x[1] - x[0]) / x[2] + 1e-9)) + 1;
       for (int i = 0; i < n; ++i) {
         const double v = x[0] + i * x[2];
@@ -69,9 +81,11 @@ std::vector<LocatedValue> axis_values(const std::string& key, const toml::node& 
       }
     }
   } else {
-    throw Error(where, fmt::format("sweep '{}': expected an array of values or a range table", key));
+    throw Error(where,
+                fmt::format("sweep '{}': expected an array of values or a range table", key));
   }
-  if (values.empty()) throw Error(where, fmt::format("sweep '{}' is empty: give at least one value", key));
+  if (values.empty())
+    throw Error(where, fmt::format("sweep '{}' is empty: give at least one value", key));
   for (LocatedValue& v : values) v.value = check_key(key, v.value, v.where);
   return values;
 }
@@ -81,7 +95,9 @@ std::vector<LocatedValue> axis_values(const std::string& key, const toml::node& 
 ParamValue check_key(const std::string& key, const ParamValue& value, const SourceLocation& where) {
   const size_t dot = key.find('.');
   if (dot == std::string::npos || dot == 0 || dot + 1 == key.size())
-    throw Error(where, fmt::format("key '{}': expected section.key (for example impostor.resolution)", key));
+    throw Error(
+        where,
+        fmt::format("key '{}': expected section.key (for example impostor.resolution)", key));
   const std::string section = key.substr(0, dot), name = key.substr(dot + 1);
   ParamSet one(where);
   one.set(name, value, where);
@@ -94,10 +110,11 @@ ParamValue check_key(const std::string& key, const ParamValue& value, const Sour
   if (std::find(cameras.begin(), cameras.end(), section) == cameras.end()) {
     std::vector<std::string> sections = section_names();
     sections.insert(sections.end(), cameras.begin(), cameras.end());
-    throw Error(where, fmt::format("key '{}': unknown section '{}'{}; expected one of: {}", key, section,
-                                   did_you_mean(section, sections), join(sections, ", ")));
+    throw Error(where, fmt::format("key '{}': unknown section '{}'{}; expected one of: {}", key,
+                                   section, did_you_mean(section, sections), join(sections, ", ")));
   }
-  const ResolvedParams r = resolve(find_camera(section, where).parameters(), one, "camera '" + section + "'");
+  const ResolvedParams r =
+      resolve(find_camera(section, where).parameters(), one, "camera '" + section + "'");
   return r.values().at(name).value;
 }
 
@@ -121,8 +138,8 @@ Descriptor read_descriptor(const std::string& file) {
     const std::string section(key.str());
     const SourceLocation where = key_location(key, file);
     if (std::find(sections.begin(), sections.end(), section) == sections.end())
-      throw Error(where, fmt::format("unknown section [{}]{}; expected one of: {}", section, did_you_mean(section, sections),
-                                     join(sections, ", ")));
+      throw Error(where, fmt::format("unknown section [{}]{}; expected one of: {}", section,
+                                     did_you_mean(section, sections), join(sections, ", ")));
     const toml::table* table = node.as_table();
     if (!table) throw Error(where, fmt::format("[{}] must be a table", section));
     if (section == "sweep") {
@@ -130,10 +147,13 @@ Descriptor read_descriptor(const std::string& file) {
         const std::string k(axis_key.str());
         if (k == "zip") {
           const toml::array* groups = axis_node.as_array();
-          if (!groups) throw Error(key_location(axis_key, file), "sweep.zip must be an array of tables ([[sweep.zip]])");
+          if (!groups)
+            throw Error(key_location(axis_key, file),
+                        "sweep.zip must be an array of tables ([[sweep.zip]])");
           for (const toml::node& g : *groups) {
             const toml::table* group = g.as_table();
-            if (!group || group->empty()) throw Error(location_of(g, file), "a [[sweep.zip]] group needs at least one axis");
+            if (!group || group->empty())
+              throw Error(location_of(g, file), "a [[sweep.zip]] group needs at least one axis");
             SweepAxis axis;
             axis.where = location_of(g, file);
             for (const auto& [zk, zv] : *group) {
@@ -141,8 +161,9 @@ Descriptor read_descriptor(const std::string& file) {
               const std::vector<LocatedValue> values = axis_values(axis.keys.back(), zv, file);
               if (axis.values.empty()) axis.values.resize(values.size());
               if (values.size() != axis.values.size())
-                throw Error(key_location(zk, file), fmt::format("zipped axis '{}' has {} values; the group's first has {}",
-                                                                 axis.keys.back(), values.size(), axis.values.size()));
+                throw Error(key_location(zk, file),
+                            fmt::format("zipped axis '{}' has {} values; the group's first has {}",
+                                        axis.keys.back(), values.size(), axis.values.size()));
               for (size_t i = 0; i < values.size(); ++i) axis.values[i].push_back(values[i]);
             }
             d.axes.push_back(std::move(axis));
@@ -162,7 +183,8 @@ Descriptor read_descriptor(const std::string& file) {
         const std::string cam(cam_key.str());
         find_camera(cam, key_location(cam_key, file));
         const toml::table* params = cam_node.as_table();
-        if (!params) throw Error(key_location(cam_key, file), fmt::format("[camera.{}] must be a table", cam));
+        if (!params)
+          throw Error(key_location(cam_key, file), fmt::format("[camera.{}] must be a table", cam));
         for (const auto& [pk, pv] : *params) {
           const std::string k = cam + "." + std::string(pk.str());
           const SourceLocation at = key_location(pk, file);
@@ -179,17 +201,21 @@ Descriptor read_descriptor(const std::string& file) {
   }
   const auto name = d.base.find("experiment.name");
   if (name == d.base.end())
-    throw Error(SourceLocation{file, 1}, "[experiment] needs key 'name' (a plain folder name for results/<name>/)");
+    throw Error(SourceLocation{file, 1},
+                "[experiment] needs key 'name' (a plain folder name for results/<name>/)");
   d.name = std::get<std::string>(name->second.value);
-  if (d.name.empty() || d.name.find_first_of("/\\") != std::string::npos || d.name == "." || d.name == "..")
+  if (d.name.empty() || d.name.find_first_of("/\\") != std::string::npos || d.name == "." ||
+      d.name == "..")
     throw Error(name->second.where, "key 'experiment.name': expected a plain folder name");
   for (const SweepAxis& a : d.axes)
     for (const std::string& k : a.keys)
-      if (k.rfind("experiment.", 0) == 0) throw Error(a.where, fmt::format("'{}' cannot be swept", k));
+      if (k.rfind("experiment.", 0) == 0)
+        throw Error(a.where, fmt::format("'{}' cannot be swept", k));
   return d;
 }
 
-void apply_override(Descriptor& d, const std::string& key, const ParamValue& value, const SourceLocation& where) {
+void apply_override(Descriptor& d, const std::string& key, const ParamValue& value,
+                    const SourceLocation& where) {
   const ParamValue checked = check_key(key, value, where);
   for (auto it = d.axes.begin(); it != d.axes.end(); ++it)
     if (it->keys.size() == 1 && it->keys[0] == key) {

@@ -4,7 +4,8 @@
 //   [experiment] name, seed, description     [scene] object, reflector, eye, rays, ...
 //   [impostor] camera, resolution, capture   [intersect] method, device, stride_px, ...
 //   [outputs] images, ground_truth           [camera.<name>] that camera's parameters
-//   [sweep]  "section.key" = [values] | { range = [start, stop, step] } | { log = [start, stop, n] }
+//   [sweep]  "section.key" = [values] | { range = [start, stop, step] } | { log = [start, stop, n]
+//   }
 //   [[sweep.zip]]  axes that vary together (equal lengths)
 #include <map>
 #include <string>
@@ -15,7 +16,7 @@
 namespace occam {
 
 struct SweepAxis {
-  std::vector<std::string> keys;                 // one key, or several for a zip group
+  std::vector<std::string> keys;                  // one key, or several for a zip group
   std::vector<std::vector<LocatedValue>> values;  // values[i][k]: the i-th value of keys[k]
   SourceLocation where;
 };
@@ -35,6 +36,7 @@ Descriptor read_descriptor(const std::string& file);
 ParamValue check_key(const std::string& key, const ParamValue& value, const SourceLocation& where);
 
 // --set key=value: replaces a base value, or a whole sweep axis if the key is swept.
-void apply_override(Descriptor& d, const std::string& key, const ParamValue& value, const SourceLocation& where);
+void apply_override(Descriptor& d, const std::string& key, const ParamValue& value,
+                    const SourceLocation& where);
 
 }  // namespace occam

@@ -7,11 +7,13 @@
 
 #include "cameras/registry.h"
 #include "experiment/schema.h"
+#include "experiment/stages.h"
 
 namespace occam {
 namespace {
 
-std::string canonical_of(const std::map<std::string, ParamValue>& params, const std::string& prefix = "") {
+std::string canonical_of(const std::map<std::string, ParamValue>& params,
+                         const std::string& prefix = "") {
   std::string s = "{";
   for (const auto& [k, v] : params) {
     if (!prefix.empty() && k.rfind(prefix, 0) != 0) continue;
@@ -41,14 +43,19 @@ std::string value_json(const ParamValue& v) {
   return std::visit(
       [](const auto& x) -> std::string {
         using T = std::decay_t<decltype(x)>;
-        if constexpr (std::is_same_v<T, bool>) return x ? "true" : "false";
-        else if constexpr (std::is_same_v<T, int64_t>) return std::to_string(x);
-        else if constexpr (std::is_same_v<T, double>) return fmt::format("{}", x);
+        if constexpr (std::is_same_v<T, bool>)
+          return x ? "true" : "false";
+        else if constexpr (std::is_same_v<T, int64_t>)
+          return std::to_string(x);
+        else if constexpr (std::is_same_v<T, double>)
+          return fmt::format("{}", x);
         else if constexpr (std::is_same_v<T, std::string>) {
           std::string out = "\"";
-          for (char c : x) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+          for (char c : x)
+            out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
           return out + "\"";
-        } else return fmt::format("[{},{},{}]", x.x, x.y, x.z);
+        } else
+          return fmt::format("[{},{},{}]", x.x, x.y, x.z);
       },
       v);
 }
@@ -69,7 +76,8 @@ Plan make_plan(const Descriptor& d) {
   // Start every point from the schema's defaults, then the descriptor's base values.
   std::map<std::string, LocatedValue> base;
   for (const SchemaSection& s : experiment_schema())
-    for (const ParamSpec& p : s.table.specs()) base[s.name + "." + p.name] = {p.default_value, {d.file}};
+    for (const ParamSpec& p : s.table.specs())
+      base[s.name + "." + p.name] = {p.default_value, {d.file}};
   for (const auto& [k, v] : d.base) base[k] = v;
 
   std::vector<std::map<std::string, LocatedValue>> expanded = {base};
@@ -90,27 +98,43 @@ Plan make_plan(const Descriptor& d) {
     const std::string camera = std::get<std::string>(located.at("impostor.camera").value);
     find_camera(camera, located.at("impostor.camera").where);
     const std::string method = std::get<std::string>(located.at("intersect.method").value);
-    // Camera keys apply only to points of that camera: a pinhole point is not multiplied by SPOC axes.
+    check_object(std::get<std::string>(located.at("scene.object").value),
+                 located.at("scene.object").where);
+    {
+      // The camera's own checks (combinations, folds) before any work, at the keys' places.
+      ParamSet camera_params(located.at("impostor.camera").where);
+      for (const auto& [k, v] : located)
+        if (k.rfind(camera + ".", 0) == 0)
+          camera_params.set(k.substr(camera.size() + 1), v.value, v.where);
+      make_camera<double>(camera, camera_params, located.at("impostor.camera").where);
+    }
+    // Camera keys apply only to points of that camera: a pinhole point is not multiplied by SPOC
+    // axes.
     Point p;
     for (const auto& [k, v] : located) {
       const std::string section = k.substr(0, k.find('.'));
       const bool camera_key = !find_section(section);
       if (camera_key && section != camera) continue;
       if (k == "experiment.name" || k == "experiment.description") continue;
-      if (method == "envmap" && (k == "impostor.capture" || camera_key)) continue;  // envmap captures its own cube
+      if (method == "envmap" && (k == "impostor.capture" || camera_key))
+        continue;  // envmap captures its own cube
       p.params[k] = v.value;
     }
     if (method == "envmap") p.params["impostor.camera"] = std::string("cube");  // its own six faces
     const int64_t res = std::get<int64_t>(p.params.at("impostor.resolution"));
     const double mib = double(res) * double(res) * 64.0 / (1 << 20);
     if (mib > memory_budget_mib())
-      throw Error(located.at("impostor.resolution").where,
-                  fmt::format("key 'impostor.resolution' = {}: one impostor needs about {:.0f} MiB of image memory, over "
-                              "the {:.0f} MiB budget (OCCAM_MEMORY_BUDGET_MIB); expected a smaller resolution",
-                              res, mib, memory_budget_mib()));
+      throw Error(
+          located.at("impostor.resolution").where,
+          fmt::format(
+              "key 'impostor.resolution' = {}: one impostor needs about {:.0f} MiB of image "
+              "memory, over "
+              "the {:.0f} MiB budget (OCCAM_MEMORY_BUDGET_MIB); expected a smaller resolution",
+              res, mib, memory_budget_mib()));
     p.canonical = canonical_of(p.params);
     p.id = hash_hex(p.canonical);
-    if (!seen.insert(p.id).second) continue;  // the same point reached through an axis that does not apply
+    if (!seen.insert(p.id).second)
+      continue;  // the same point reached through an axis that does not apply
     p.scene_key = hash_hex(canonical_of(p.params, "scene."));
     const bool truth = std::get<bool>(p.params.at("outputs.ground_truth"));
     p.truth_key = truth ? p.scene_key : "";
@@ -143,19 +167,22 @@ Plan make_plan(const Descriptor& d) {
 }
 
 std::string describe(const Plan& plan, const Descriptor& d) {
-  std::string s = fmt::format("experiment '{}': {} point(s) from {} sweep axis group(s)\n", d.name, plan.points.size(),
-                              d.axes.size());
+  std::string s = fmt::format("experiment '{}': {} point(s) from {} sweep axis group(s)\n", d.name,
+                              plan.points.size(), d.axes.size());
   const StageCounts& c = plan.stages;
-  s += fmt::format("stages: scene load {}, ground truth {}, refraction {}, capture {}, envmap capture {}, intersection {}, "
-                   "metrics {}, outputs {}\n",
-                   c.scenes, c.ground_truths, c.refractions, c.captures, c.envmap_captures, c.intersections,
-                   plan.points.size(), plan.points.size());
+  s += fmt::format(
+      "stages: scene load {}, ground truth {}, refraction {}, capture {}, envmap capture {}, "
+      "intersection {}, "
+      "metrics {}, outputs {}\n",
+      c.scenes, c.ground_truths, c.refractions, c.captures, c.envmap_captures, c.intersections,
+      plan.points.size(), plan.points.size());
   for (const Point& p : plan.points) {
     std::string varying;
     for (const SweepAxis& a : d.axes)
       for (const std::string& k : a.keys)
         if (p.params.count(k)) varying += fmt::format(" {}={}", k, value_json(p.params.at(k)));
-    s += fmt::format("  {} {} {}{}\n", p.id, p.text("impostor.camera"), p.text("intersect.method"), varying);
+    s += fmt::format("  {} {} {}{}\n", p.id, p.text("impostor.camera"), p.text("intersect.method"),
+                     varying);
   }
   return s;
 }

@@ -12,7 +12,8 @@ namespace occam {
 struct Point {
   std::string id;         // 16 hex digits of the canonical parameters' hash
   std::string canonical;  // canonical JSON of params (sorted keys)
-  std::map<std::string, ParamValue> params;  // schema defaults + base + axis values; camera keys of its camera only
+  std::map<std::string, ParamValue>
+      params;  // schema defaults + base + axis values; camera keys of its camera only
   // Stage keys: points that share a key share that stage's output.
   std::string scene_key, truth_key, capture_key, envmap_key;
 
@@ -24,7 +25,8 @@ struct Point {
 };
 
 struct StageCounts {
-  size_t scenes = 0, ground_truths = 0, refractions = 0, captures = 0, envmap_captures = 0, intersections = 0;
+  size_t scenes = 0, ground_truths = 0, refractions = 0, captures = 0, envmap_captures = 0,
+         intersections = 0;
 };
 
 struct Plan {
@@ -36,6 +38,6 @@ Plan make_plan(const Descriptor& d);
 std::string describe(const Plan& plan, const Descriptor& d);  // what --dry-run prints
 
 std::string hash_hex(const std::string& text);  // FNV-1a, 64 bit
-std::string value_json(const ParamValue& v);     // a ParamValue as JSON text
+std::string value_json(const ParamValue& v);    // a ParamValue as JSON text
 
 }  // namespace occam

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <sstream>
 #include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -39,7 +39,9 @@ std::string percent(const nlohmann::json& row, const std::string& key) {
 
 std::filesystem::path write_report(const std::filesystem::path& dir) {
   std::ifstream in(dir / "results.jsonl");
-  if (!in) throw Error(SourceLocation{(dir / "results.jsonl").string()}, "no results here: run the experiment first");
+  if (!in)
+    throw Error(SourceLocation{(dir / "results.jsonl").string()},
+                "no results here: run the experiment first");
   std::vector<nlohmann::json> rows;
   for (std::string line; std::getline(in, line);)
     if (!line.empty()) rows.push_back(nlohmann::json::parse(line));
@@ -56,8 +58,8 @@ std::filesystem::path write_report(const std::filesystem::path& dir) {
   for (const auto& [key, values] : seen_values)
     if (values.size() > 1) varying.insert(key);
 
-  const std::string plot_command = fmt::format("'{}' '{}/experiments/plot_results.py' '{}' 2>&1", python(),
-                                               OCCAM_SOURCE_DIR, dir.string());
+  const std::string plot_command = fmt::format("'{}' '{}/experiments/plot_results.py' '{}' 2>&1",
+                                               python(), OCCAM_SOURCE_DIR, dir.string());
   const int plot_status = std::system(plot_command.c_str());
 
   std::string md = fmt::format("# {}\n\n", manifest.value("experiment", dir.filename().string()));
@@ -68,8 +70,9 @@ std::filesystem::path write_report(const std::filesystem::path& dir) {
     for (auto it = manifest["stage_runs"].begin(); it != manifest["stage_runs"].end(); ++it)
       md += fmt::format(" {} {},", it.key(), it->get<size_t>());
     md.back() = '.';
-    md += fmt::format(" Points: {} computed, {} already finished, {} failed.\n\n", manifest.value("computed", 0),
-                      manifest.value("skipped", 0), manifest.value("failed", 0));
+    md += fmt::format(" Points: {} computed, {} already finished, {} failed.\n\n",
+                      manifest.value("computed", 0), manifest.value("skipped", 0),
+                      manifest.value("failed", 0));
   }
   md += "## Error against run time\n\n![error against run time](error_vs_time.png)\n\n";
   for (const std::string& key : varying) {
@@ -78,11 +81,14 @@ std::filesystem::path write_report(const std::filesystem::path& dir) {
     std::replace(file.begin(), file.end() - 4, '.', '_');
     if (std::filesystem::exists(dir / file)) md += fmt::format("![{}]({})\n", key.substr(6), file);
   }
-  if (plot_status != 0) md += "\n(plots: experiments/plot_results.py failed; is python3-matplotlib installed?)\n";
+  if (plot_status != 0)
+    md += "\n(plots: experiments/plot_results.py failed; is python3-matplotlib installed?)\n";
 
   md += "\n## Results\n\n| point | status |";
   for (const std::string& key : varying) md += " " + key.substr(6) + " |";
-  md += " coverage | band | hidden | false hits | wrong surface | pos. err | PSNR dB | steps | ns/ray | silhouette samples (useful) |\n|";
+  md +=
+      " coverage | band | hidden | false hits | wrong surface | pos. err | PSNR dB | steps | "
+      "ns/ray | silhouette samples (useful) |\n|";
   for (size_t i = 0; i < 12 + varying.size(); ++i) md += "---|";
   md += "\n";
   for (const auto& row : rows) {
@@ -92,28 +98,38 @@ std::filesystem::path write_report(const std::filesystem::path& dir) {
                                 ? fmt::format("{} ({})", cell(row, "capture.silhouette_samples"),
                                               cell(row, "capture.silhouette_samples_useful"))
                                 : "";
-    md += fmt::format(" {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", percent(row, "metrics.coverage"),
-                      percent(row, "metrics.band_coverage"), percent(row, "metrics.hidden_coverage"),
-                      percent(row, "metrics.false_hit_rate"), percent(row, "metrics.wrong_surface_rate"),
-                      cell(row, "metrics.position_error_mean"), cell(row, "metrics.image_psnr_db", "{:.1f}"),
-                      cell(row, "metrics.steps_mean", "{:.1f}"), cell(row, "metrics.ns_per_ray", "{:.1f}"), sil);
+    md += fmt::format(
+        " {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", percent(row, "metrics.coverage"),
+        percent(row, "metrics.band_coverage"), percent(row, "metrics.hidden_coverage"),
+        percent(row, "metrics.false_hit_rate"), percent(row, "metrics.wrong_surface_rate"),
+        cell(row, "metrics.position_error_mean"), cell(row, "metrics.image_psnr_db", "{:.1f}"),
+        cell(row, "metrics.steps_mean", "{:.1f}"), cell(row, "metrics.ns_per_ray", "{:.1f}"), sil);
   }
-  md += "\nColumns: coverage of the ground-truth hits, overall, in the impostor's silhouette band and among points "
-        "hidden from the impostor camera; false hits among the method's hits; wrong surface among rays both hit; "
-        "position error in bounding radii; steps per ray. All numbers: `results.csv`, `results.jsonl`.\n";
+  md +=
+      "\nColumns: coverage of the ground-truth hits, overall, in the impostor's silhouette band "
+      "and among points "
+      "hidden from the impostor camera; false hits among the method's hits; wrong surface among "
+      "rays both hit; "
+      "position error in bounding radii; steps per ray. All numbers: `results.csv`, "
+      "`results.jsonl`.\n";
 
-  md += "\n## Images (reflection, ground truth, position error)\n\n| point | reflection | truth | error |\n|---|---|---|---|\n";
+  md +=
+      "\n## Images (reflection, ground truth, position error)\n\n| point | reflection | truth | "
+      "error |\n|---|---|---|---|\n";
   size_t shown = 0;
   for (const auto& row : rows) {
     const std::string id = cell(row, "point");
     if (!std::filesystem::exists(dir / id / "reflection.png") || ++shown > 16) continue;
-    md += fmt::format("| {0} | ![]({0}/reflection.png) | ![]({0}/truth.png) | ![]({0}/error.png) |\n", id);
+    md += fmt::format(
+        "| {0} | ![]({0}/reflection.png) | ![]({0}/truth.png) | ![]({0}/error.png) |\n", id);
   }
   write_text_atomically(dir / "report.md", md);
 
   // The same content as a page: the table and images as HTML, without a Markdown dependency.
-  std::string html = "<!doctype html><meta charset=utf-8><title>occam report</title><style>body{font-family:sans-serif}"
-                     "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px}</style>\n";
+  std::string html =
+      "<!doctype html><meta charset=utf-8><title>occam "
+      "report</title><style>body{font-family:sans-serif}"
+      "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px}</style>\n";
   bool in_table = false;
   std::istringstream lines(md);
   for (std::string line; std::getline(lines, line);) {
@@ -125,7 +141,8 @@ std::filesystem::path write_report(const std::filesystem::path& dir) {
       size_t start = 2;
       for (size_t bar; (bar = line.find(" |", start)) != std::string::npos; start = bar + 3) {
         std::string c = line.substr(start, bar - start);
-        if (c.rfind("![](", 0) == 0) c = "<img src=\"" + c.substr(4, c.size() - 5) + "\" width=160>";
+        if (c.rfind("![](", 0) == 0)
+          c = "<img src=\"" + c.substr(4, c.size() - 5) + "\" width=160>";
         html += "<td>" + c + "</td>";
       }
       html += "</tr>\n";
@@ -133,10 +150,15 @@ std::filesystem::path write_report(const std::filesystem::path& dir) {
     }
     if (in_table) html += "</table>\n";
     in_table = false;
-    if (line.rfind("# ", 0) == 0) html += "<h1>" + line.substr(2) + "</h1>\n";
-    else if (line.rfind("## ", 0) == 0) html += "<h2>" + line.substr(3) + "</h2>\n";
-    else if (line.rfind("![", 0) == 0) html += "<img src=\"" + line.substr(line.find('(') + 1, line.find(')') - line.find('(') - 1) + "\">\n";
-    else if (!line.empty()) html += "<p>" + line + "</p>\n";
+    if (line.rfind("# ", 0) == 0)
+      html += "<h1>" + line.substr(2) + "</h1>\n";
+    else if (line.rfind("## ", 0) == 0)
+      html += "<h2>" + line.substr(3) + "</h2>\n";
+    else if (line.rfind("![", 0) == 0)
+      html += "<img src=\"" + line.substr(line.find('(') + 1, line.find(')') - line.find('(') - 1) +
+              "\">\n";
+    else if (!line.empty())
+      html += "<p>" + line + "</p>\n";
   }
   if (in_table) html += "</table>\n";
   write_text_atomically(dir / "report.html", html);

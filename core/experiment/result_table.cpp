@@ -36,16 +36,18 @@ std::string csv_cell(const nlohmann::json& v) {
 void flatten(const nlohmann::json& j, const std::string& prefix, nlohmann::json& row) {
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string key = prefix.empty() ? it.key() : prefix + "." + it.key();
-    if (it->is_object()) flatten(*it, key, row);
-    else row[key] = *it;
+    if (it->is_object())
+      flatten(*it, key, row);
+    else
+      row[key] = *it;
   }
 }
 
 }  // namespace
 
 const std::vector<std::string>& timing_columns() {
-  static const std::vector<std::string> columns = {"metrics.time_ms", "metrics.ns_per_ray", "capture.capture_ms",
-                                                   "capture.subdivide_ms"};
+  static const std::vector<std::string> columns = {"metrics.time_ms", "metrics.ns_per_ray",
+                                                   "capture.capture_ms", "capture.subdivide_ms"};
   return columns;
 }
 
@@ -83,7 +85,8 @@ void write_result_tables(const std::filesystem::path& dir, const Plan& plan) {
   csv += "\n";
   for (const nlohmann::json& row : rows) {
     for (size_t c = 0; c < columns.size(); ++c)
-      csv += (c ? "," : "") + csv_cell(row.contains(columns[c]) ? row[columns[c]] : nlohmann::json());
+      csv +=
+          (c ? "," : "") + csv_cell(row.contains(columns[c]) ? row[columns[c]] : nlohmann::json());
     csv += "\n";
     jsonl += row.dump() + "\n";
   }

@@ -6,9 +6,9 @@
 #include <memory>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <sys/utsname.h>
 #include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include "experiment/result_table.h"
 #include "experiment/stages.h"
@@ -37,14 +37,17 @@ bool finished(const std::filesystem::path& dir, const std::string& version) {
 std::string machine() {
   utsname u{};
   if (uname(&u) != 0) return "unknown";
-  return fmt::format("{} {} {} ({} cores)", u.sysname, u.release, u.machine, sysconf(_SC_NPROCESSORS_ONLN));
+  return fmt::format("{} {} {} ({} cores)", u.sysname, u.release, u.machine,
+                     sysconf(_SC_NPROCESSORS_ONLN));
 }
 
-void write_images(const std::filesystem::path& dir, const SecondaryRays& rays, const MethodMetrics& m,
-                  const ReferenceView& ref, const std::map<std::string, std::string>& meta) {
+void write_images(const std::filesystem::path& dir, const SecondaryRays& rays,
+                  const MethodMetrics& m, const ReferenceView& ref,
+                  const std::map<std::string, std::string>& meta) {
   const int w = rays.width, h = rays.height;
   const std::vector<glm::vec3> truth = truth_image(ref);
-  for (const auto& [name, image] : {std::pair{"reflection", &m.image}, std::pair{"truth", &truth}}) {
+  for (const auto& [name, image] :
+       {std::pair{"reflection", &m.image}, std::pair{"truth", &truth}}) {
     ExrImage exr;
     exr.width = w;
     exr.height = h;
@@ -72,8 +75,8 @@ struct Caches {
   std::map<std::string, std::unique_ptr<EnvmapStage>> envmaps;
 };
 
-nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& caches, StageCounts& ran,
-                             const std::filesystem::path& dir) {
+nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& caches,
+                             StageCounts& ran, const std::filesystem::path& dir) {
   auto& scene = caches.scenes[p.scene_key];
   if (!scene) {
     scene = build_scene_stage(p);
@@ -106,18 +109,22 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
   ++ran.intersections;
 
   nlohmann::json out = {{"point", p.id}, {"code_version", code_version()}};
-  const Camera<float>& camera = capture ? (capture->visibility_camera ? *capture->visibility_camera : *capture->camera_f)
-                                        : envmap->map->face_camera(0);
+  const Camera<float>& camera =
+      capture ? (capture->visibility_camera ? *capture->visibility_camera : *capture->camera_f)
+              : envmap->map->face_camera(0);
   const ImpostorImage& image =
-      capture ? (capture->visibility_camera ? capture->visibility_image : capture->image) : envmap->map->face(0);
+      capture ? (capture->visibility_camera ? capture->visibility_image : capture->image)
+              : envmap->map->face(0);
   TexelSource texels = texel_source(capture ? capture->image : image);
   if (envmap) {
     const EnvironmentMap& map = *envmap->map;
-    texels = {[&map](uint32_t t) { return glm::vec3(map.colour(t)); }, [&map](uint32_t t) { return glm::vec3(map.normal(t)); },
+    texels = {[&map](uint32_t t) { return glm::vec3(map.colour(t)); },
+              [&map](uint32_t t) { return glm::vec3(map.normal(t)); },
               [&map](uint32_t t) { return map.object(t); }};
   }
   if (!truth->truth.empty()) {
-    const ReferenceView ref{truth->rays, truth->truth, scene->scene, camera, image, scene->bounds.radius};
+    const ReferenceView ref{truth->rays, truth->truth, scene->scene,
+                            camera,      image,        scene->bounds.radius};
     MethodMetrics m = evaluate(ref, p.text("intersect.method"), run.outcomes, texels);
     m.time_ms = run.time_ms;
     m.timer = run.timer;
@@ -132,10 +139,14 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
   } else {
     size_t hits = 0;
     for (const RayOutcome& o : run.outcomes) hits += o.hit();
-    out["metrics"] = {{"rays", run.outcomes.size()}, {"hits", hits}, {"time_ms", run.time_ms}, {"timer", run.timer}};
+    out["metrics"] = {{"rays", run.outcomes.size()},
+                      {"hits", hits},
+                      {"time_ms", run.time_ms},
+                      {"timer", run.timer}};
   }
   if (capture) {
-    nlohmann::json c = {{"capture_ms", capture->timing.submit_ms},     {"subdivide_ms", capture->timing.subdivide_ms},
+    nlohmann::json c = {{"capture_ms", capture->timing.submit_ms},
+                        {"subdivide_ms", capture->timing.subdivide_ms},
                         {"triangles_drawn", capture->timing.triangles_drawn},
                         {"triangles_dropped", capture->timing.triangles_dropped},
                         {"resolution_lost", capture->resolution_lost}};
@@ -149,10 +160,12 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
       std::vector<uint8_t> touched(capture->image.size(), 0);
       for (const RayOutcome& o : run.outcomes)
         if (o.hit() && o.texel < touched.size()) touched[o.texel] = 1;
-      for (size_t t = 0; t < touched.size(); ++t) useful += touched[t] && capture->silhouettes->mask[t];
+      for (size_t t = 0; t < touched.size(); ++t)
+        useful += touched[t] && capture->silhouettes->mask[t];
       c["silhouette_samples"] = capture->silhouettes->count;
       c["silhouette_samples_useful"] = useful;
-      c["silhouette_samples_per_1k_texels"] = 1000.0 * double(capture->silhouettes->count) / double(capture->image.size());
+      c["silhouette_samples_per_1k_texels"] =
+          1000.0 * double(capture->silhouettes->count) / double(capture->image.size());
     }
     out["capture"] = c;
   }
@@ -161,7 +174,9 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
 
 }  // namespace
 
-std::string code_version() { return std::string(OCCAM_VERSION) + "+" + git_revision(); }
+std::string code_version() {
+  return std::string(OCCAM_VERSION) + "+" + git_revision();
+}
 
 RunSummary run_experiment(const Descriptor& d, const Plan& plan, const RunOptions& options) {
   RunSummary summary;
@@ -193,17 +208,22 @@ RunSummary run_experiment(const Descriptor& d, const Plan& plan, const RunOption
       ++summary.computed;
     } catch (const std::exception& e) {
       ++summary.failed;
-      write_text_atomically(dir / "error.json", nlohmann::json{{"point", p.id}, {"error", e.what()}}.dump(2) + "\n");
+      write_text_atomically(dir / "error.json",
+                            nlohmann::json{{"point", p.id}, {"error", e.what()}}.dump(2) + "\n");
       fmt::print(stderr, "{}point {} failed: {}\n", terminal ? "\n" : "", p.id, e.what());
       if (options.fail_fast) throw;
     }
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-    const double eta = elapsed / double(summary.computed + summary.failed) * double(plan.points.size() - done);
-    const std::string line = fmt::format("[{}/{}] {} {} {} ({:.1f} s, ETA {:.0f} s)", done, plan.points.size(), p.id,
-                                         p.text("impostor.camera"), p.text("intersect.method"),
-                                         std::chrono::duration<double>(Clock::now() - t0).count(), eta);
-    if (terminal) fmt::print("\r{:<100}", line);
-    else fmt::print("{}\n", line);
+    const double eta =
+        elapsed / double(summary.computed + summary.failed) * double(plan.points.size() - done);
+    const std::string line =
+        fmt::format("[{}/{}] {} {} {} ({:.1f} s, ETA {:.0f} s)", done, plan.points.size(), p.id,
+                    p.text("impostor.camera"), p.text("intersect.method"),
+                    std::chrono::duration<double>(Clock::now() - t0).count(), eta);
+    if (terminal)
+      fmt::print("\r{:<100}", line);
+    else
+      fmt::print("{}\n", line);
     std::fflush(stdout);
   }
   if (terminal) fmt::print("\n");
@@ -216,7 +236,8 @@ RunSummary run_experiment(const Descriptor& d, const Plan& plan, const RunOption
       {"code_version", version},
       {"git_revision", git_revision()},
       {"compiler", compiler_version()},
-      {"vulkan_device", context ? context->driver_version() : "not used (every point was already finished)"},
+      {"vulkan_device",
+       context ? context->driver_version() : "not used (every point was already finished)"},
       {"libraries", {{"embree", EmbreeTracer::version()}}},
       {"machine", machine()},
       {"points", summary.points},

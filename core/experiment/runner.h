@@ -23,7 +23,8 @@ struct RunSummary {
   std::filesystem::path dir;
 };
 
-RunSummary run_experiment(const Descriptor& descriptor, const Plan& plan, const RunOptions& options);
+RunSummary run_experiment(const Descriptor& descriptor, const Plan& plan,
+                          const RunOptions& options);
 
 // "<occam version>+<git revision>": a point computed by other code is recomputed.
 std::string code_version();

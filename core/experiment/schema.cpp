@@ -5,7 +5,8 @@
 namespace occam {
 namespace {
 
-ParamSpec choice(const char* name, const char* def, std::vector<std::string> choices, const char* doc) {
+ParamSpec choice(const char* name, const char* def, std::vector<std::string> choices,
+                 const char* doc) {
   ParamSpec s{name, ParamType::kString, std::string(def), doc};
   s.choices = std::move(choices);
   return s;
@@ -25,41 +26,52 @@ const std::vector<SchemaSection>& experiment_schema() {
        ParamTable({
            {"name", ParamType::kString, std::string(), "results go to results/<name>/"},
            {"seed", ParamType::kInt, int64_t(12111), "seed for anything random", 0, 4294967295.0},
-           {"description", ParamType::kString, std::string(), "the question the experiment answers"},
+           {"description", ParamType::kString, std::string(),
+            "the question the experiment answers"},
        })},
       {"scene",
        ParamTable({
            {"object", ParamType::kString, std::string("assimp:PLY/Wuson.ply"),
-            "mesh file, assimp:<path>, or procedural:<sphere|torus|two_spheres|bumpy_sphere>; scaled to "
+            "mesh file, assimp:<path>, or procedural:<sphere|torus|two_spheres|bumpy_sphere>; "
+            "scaled to "
             "bounding radius 1 at the origin"},
            choice("reflector", "sphere", {"sphere", "plane", "torus"}, "reflector shape"),
-           {"reflector_center", ParamType::kVec3, glm::dvec3(2.2, 0, 0), "reflector centre, bounding radii"},
-           {"reflector_radius", ParamType::kFloat, 0.8, "reflector radius (plane: half side)", 0.0, 1e6, true},
-           {"eye", ParamType::kVec3, glm::dvec3(0.8, 1.5, 2.0), "eye position; it looks at the specular point"},
-           {"eye_fov_y_deg", ParamType::kFloat, 12.0, "eye field of view, degrees", 0.0, 179.0, true},
+           {"reflector_center", ParamType::kVec3, glm::dvec3(2.2, 0, 0),
+            "reflector centre, bounding radii"},
+           {"reflector_radius", ParamType::kFloat, 0.8, "reflector radius (plane: half side)", 0.0,
+            1e6, true},
+           {"eye", ParamType::kVec3, glm::dvec3(0.8, 1.5, 2.0),
+            "eye position; it looks at the specular point"},
+           {"eye_fov_y_deg", ParamType::kFloat, 12.0, "eye field of view, degrees", 0.0, 179.0,
+            true},
            {"eye_resolution", ParamType::kInt, int64_t(256), "eye image width and height", 8, 4096},
            choice("rays", "reflect", {"reflect", "refract"}, "secondary ray type"),
-           {"eta", ParamType::kFloat, 1.0 / 1.5, "relative index of refraction for refract rays", 0.0, 10.0, true},
+           {"eta", ParamType::kFloat, 1.0 / 1.5, "relative index of refraction for refract rays",
+            0.0, 10.0, true},
        })},
       {"impostor",
        ParamTable({
-           {"camera", ParamType::kString, std::string("pinhole"), "camera model (see occam cameras)"},
+           {"camera", ParamType::kString, std::string("pinhole"),
+            "camera model (see occam cameras)"},
            {"resolution", ParamType::kInt, int64_t(256), "impostor width and height", 8, 8192},
-           choice("capture", "raster", {"raster", "exact"}, "raster on Vulkan, or exact through Embree"),
+           choice("capture", "raster", {"raster", "exact"},
+                  "raster on Vulkan, or exact through Embree"),
        })},
       {"intersect",
        ParamTable({
            choice("method", "curve", method_names(), "intersection method"),
            choice("device", "vulkan", {"vulkan", "cpu"}, "where the method runs"),
            {"stride_px", ParamType::kFloat, 1.0, "image-space step, pixels", 0.05, 64.0},
-           {"thickness", ParamType::kFloat, 0.05, "accepted depth behind a surface, bounding radii", 0.0, 10.0},
+           {"thickness", ParamType::kFloat, 0.05, "accepted depth behind a surface, bounding radii",
+            0.0, 10.0},
            {"max_steps", ParamType::kInt, int64_t(1024), "steps per ray", 1, 1 << 20},
            {"refine_steps", ParamType::kInt, int64_t(8), "bisection steps after a crossing", 0, 64},
        })},
       {"outputs",
        ParamTable({
            {"images", ParamType::kBool, true, "write EXR and PNG reflection images per point"},
-           {"ground_truth", ParamType::kBool, true, "trace Embree ground truth (needed by every error metric)"},
+           {"ground_truth", ParamType::kBool, true,
+            "trace Embree ground truth (needed by every error metric)"},
        })},
   };
   return schema;

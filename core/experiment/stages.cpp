@@ -29,12 +29,30 @@ TriangleMesh procedural_object(const std::string& name, const SourceLocation& wh
     both.name = "two_spheres";
     return both;
   }
-  throw Error(where, fmt::format("unknown procedural object '{}'; expected one of: sphere, bumpy_sphere, torus, "
-                                 "two_spheres",
-                                 name));
+  throw Error(
+      where,
+      fmt::format("unknown procedural object '{}'; expected one of: sphere, bumpy_sphere, torus, "
+                  "two_spheres",
+                  name));
 }
 
 }  // namespace
+
+void check_object(const std::string& object, const SourceLocation& where) {
+  if (object.rfind("procedural:", 0) == 0) {
+    const std::string name = object.substr(11);
+    if (name != "sphere" && name != "bumpy_sphere" && name != "torus" && name != "two_spheres")
+      procedural_object(name, where);
+    return;
+  }
+  std::error_code ec;
+  const auto path = resolve_mesh_path(object);
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw Error(where, fmt::format("key 'scene.object': {}: mesh file not found (expected an OBJ, "
+                                   "PLY, glTF or other assimp "
+                                   "format, or procedural:<name>)",
+                                   path.string()));
+}
 
 std::unique_ptr<SceneStage> build_scene_stage(const Point& p) {
   auto s = std::make_unique<SceneStage>();
@@ -68,7 +86,8 @@ std::unique_ptr<SceneStage> build_scene_stage(const Point& p) {
   const double radius = r.shape == ReflectorShape::kPlane ? 0.0 : r.radius;
   glm::dvec3 at = r.center - radius * glm::normalize(r.center);
   for (int i = 0; i < 20 && radius > 0; ++i)
-    at = r.center + radius * glm::normalize(glm::normalize(s->scene.eye.position - at) + glm::normalize(-at));
+    at = r.center +
+         radius * glm::normalize(glm::normalize(s->scene.eye.position - at) + glm::normalize(-at));
   s->scene.eye.look_at = at;
   s->bounds = s->scene.bounding_sphere();
   s->tracer = std::make_unique<EmbreeTracer>(s->scene);
@@ -77,9 +96,11 @@ std::unique_ptr<SceneStage> build_scene_stage(const Point& p) {
 
 std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& p) {
   auto t = std::make_unique<TruthStage>();
-  const SecondaryKind kind = p.text("scene.rays") == "refract" ? SecondaryKind::kRefract : SecondaryKind::kReflect;
-  t->rays = make_secondary_rays(s.scene.reflectors[0], s.scene.eye, int(p.integer("scene.eye_resolution")), kind,
-                                p.number("scene.eta"));
+  const SecondaryKind kind =
+      p.text("scene.rays") == "refract" ? SecondaryKind::kRefract : SecondaryKind::kReflect;
+  t->rays =
+      make_secondary_rays(s.scene.reflectors[0], s.scene.eye,
+                          int(p.integer("scene.eye_resolution")), kind, p.number("scene.eta"));
   if (p.flag("outputs.ground_truth")) {
     t->truth.resize(t->rays.rays.size());
     s.tracer->trace(t->rays.rays, t->truth);
@@ -87,7 +108,8 @@ std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& 
   return t;
 }
 
-std::unique_ptr<CaptureStage> build_capture_stage(const vk::Context& context, const SceneStage& s, const Point& p) {
+std::unique_ptr<CaptureStage> build_capture_stage(const vk::Context& context, const SceneStage& s,
+                                                  const Point& p) {
   auto c = std::make_unique<CaptureStage>();
   const std::string camera = p.text("impostor.camera");
   const int res = int(p.integer("impostor.resolution"));
@@ -106,7 +128,8 @@ std::unique_ptr<CaptureStage> build_capture_stage(const vk::Context& context, co
     c->raster_vs_exact = compare(c->image, exact_capture(s.scene, *s.tracer, *c->camera_d));
   }
   c->pyramid = DepthPyramid(c->image);
-  c->target = std::make_unique<ImpostorTarget>(ImpostorTarget{c->image, c->pyramid, *c->camera_f, s.bounds});
+  c->target = std::make_unique<ImpostorTarget>(
+      ImpostorTarget{c->image, c->pyramid, *c->camera_f, s.bounds});
   set_billboard_plane(*c->target);
   c->gpu = std::make_unique<GpuIntersector>(context, *c->target);
   if (const auto* spoc = dynamic_cast<const SpocCamera<float>*>(c->camera_f.get())) {
@@ -141,20 +164,24 @@ std::unique_ptr<CaptureStage> build_capture_stage(const vk::Context& context, co
   return c;
 }
 
-std::unique_ptr<EnvmapStage> build_envmap_stage(const vk::Context& context, const SceneStage& s, const Point& p) {
+std::unique_ptr<EnvmapStage> build_envmap_stage(const vk::Context& context, const SceneStage& s,
+                                                const Point& p) {
   auto e = std::make_unique<EnvmapStage>();
   const glm::dvec3 centre = s.scene.reflectors[0].center;
-  e->map = std::make_unique<EnvironmentMap>(context, s.scene, centre, int(p.integer("impostor.resolution")) / 2,
+  e->map = std::make_unique<EnvironmentMap>(context, s.scene, centre,
+                                            int(p.integer("impostor.resolution")) / 2,
                                             10.0 * (glm::length(centre) + 2.0));
   e->gpu = std::make_unique<GpuEnvironmentMap>(context, *e->map);
   return e;
 }
 
-MethodRun run_method(const Point& p, const TruthStage& t, CaptureStage* capture, EnvmapStage* envmap) {
+MethodRun run_method(const Point& p, const TruthStage& t, CaptureStage* capture,
+                     EnvmapStage* envmap) {
   MethodRun run;
   const std::span<const Ray> rays = t.rays.rays;
   run.outcomes.resize(rays.size());
-  const Method method = parse_method(p.text("intersect.method"), SourceLocation{"intersect.method"});
+  const Method method =
+      parse_method(p.text("intersect.method"), SourceLocation{"intersect.method"});
   const bool gpu = p.text("intersect.device") == "vulkan";
   IntersectParams params;
   params.stride_px = float(p.number("intersect.stride_px"));

@@ -52,7 +52,7 @@ struct CaptureStage {
   std::unique_ptr<Camera<float>> visibility_camera;
   ImpostorImage visibility_image;
   std::optional<ImpostorAgreement> raster_vs_exact;  // raster captures: measured against Embree
-  double resolution_lost = 0;                        // linear resolution given up to a wider field of view
+  double resolution_lost = 0;  // linear resolution given up to a wider field of view
 };
 
 struct EnvmapStage {
@@ -63,9 +63,13 @@ struct EnvmapStage {
 // procedural:<sphere|torus|two_spheres|bumpy_sphere> are built at bounding radius about 1 at the
 // origin; meshes are scaled there.
 std::unique_ptr<SceneStage> build_scene_stage(const Point& p);
+// Fails, located at `where`, for a missing mesh file or an unknown procedural name.
+void check_object(const std::string& object, const SourceLocation& where);
 std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& p);
-std::unique_ptr<CaptureStage> build_capture_stage(const vk::Context& context, const SceneStage& s, const Point& p);
-std::unique_ptr<EnvmapStage> build_envmap_stage(const vk::Context& context, const SceneStage& s, const Point& p);
+std::unique_ptr<CaptureStage> build_capture_stage(const vk::Context& context, const SceneStage& s,
+                                                  const Point& p);
+std::unique_ptr<EnvmapStage> build_envmap_stage(const vk::Context& context, const SceneStage& s,
+                                                const Point& p);
 
 struct MethodRun {
   std::vector<RayOutcome> outcomes;
@@ -73,6 +77,7 @@ struct MethodRun {
   std::string timer;
 };
 
-MethodRun run_method(const Point& p, const TruthStage& rays, CaptureStage* capture, EnvmapStage* envmap);
+MethodRun run_method(const Point& p, const TruthStage& rays, CaptureStage* capture,
+                     EnvmapStage* envmap);
 
 }  // namespace occam

@@ -125,11 +125,13 @@ std::string summarize(const RenderResult& r) {
       "{:.2e}\n"
       "raster capture {:.2f} ms (submit to fence; {:.1f} ms with upload and readback); Embree BVH "
       "{:.1f} ms, "
-      "exact capture {:.1f} ms\n{} triangles drawn ({} dropped at projection singularities), subdivision {:.1f} ms",
+      "exact capture {:.1f} ms\n{} triangles drawn ({} dropped at projection singularities), "
+      "subdivision {:.1f} ms",
       r.triangles, r.width, r.height, a.covered, a.reference_covered, 100.0 * a.coverage_agreement,
       a.both_covered ? 100.0 * double(a.same_triangle) / double(a.both_covered) : 100.0,
       a.same_triangle_median, a.same_triangle_max, a.both_median, a.both_p99, r.raster_capture_ms,
-      r.raster_wall_ms, r.embree_build_ms, r.exact_ms, r.triangles_drawn, r.triangles_dropped, r.subdivide_ms);
+      r.raster_wall_ms, r.embree_build_ms, r.exact_ms, r.triangles_drawn, r.triangles_dropped,
+      r.subdivide_ms);
 }
 
 }  // namespace occam

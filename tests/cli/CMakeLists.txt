@@ -40,3 +40,11 @@ foreach(descriptor ${bad_descriptors})
   string(REGEX REPLACE "^# expect: " "" pattern "${first_line}")
   occam_cli_test(descriptor_${stem} ON "${pattern}" run ${descriptor} --results ${scratch}/descriptor_${stem}/results)
 endforeach()
+
+# kill -9 in the middle of a sweep, rerun: the same table, and only the unfinished points computed.
+add_test(NAME cli.resume_after_kill
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume_after_kill.sh ${occam_bin} ${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml
+                 ${scratch}/resume)
+set_tests_properties(cli.resume_after_kill PROPERTIES TIMEOUT 300)
+add_test(NAME cli.quickstart_dry_run COMMAND ${occam_bin} run ${CMAKE_SOURCE_DIR}/experiments/quickstart.toml --dry-run)
+set_tests_properties(cli.quickstart_dry_run PROPERTIES PASS_REGULAR_EXPRESSION "capture 2, envmap capture 1")

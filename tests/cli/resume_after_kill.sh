@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# Kill a sweep with SIGKILL in the middle, rerun it, and compare its results.csv with an
+# uninterrupted run's in every column that does not measure time. Also checks that the rerun
+# computed only the points the killed run had not finished.
+set -euo pipefail
+occam="$1"
+descriptor="$2"
+scratch="$3"
+rm -rf "$scratch"
+mkdir -p "$scratch"
+"$occam" run "$descriptor" --results "$scratch/whole" >/dev/null
+
+"$occam" run "$descriptor" --results "$scratch/killed" >/dev/null 2>&1 &
+pid=$!
+dir="$scratch/killed/sweep_stride"
+for _ in $(seq 1 600); do
+  done_points=$(find "$dir" -name metrics.json 2>/dev/null | wc -l)
+  [ "$done_points" -ge 4 ] && break
+  sleep 0.05
+done
+kill -9 "$pid" 2>/dev/null || true
+wait "$pid" 2>/dev/null || true
+finished=$(find "$dir" -name metrics.json | wc -l)
+echo "killed after $finished of 16 points"
+[ "$finished" -ge 1 ] && [ "$finished" -lt 16 ] || { echo "the kill did not land mid-sweep ($finished)"; exit 1; }
+# No half-written files: every metrics.json parses.
+for f in $(find "$dir" -name metrics.json); do /usr/bin/python3 -c "import json,sys; json.load(open(sys.argv[1]))" "$f"; done
+
+"$occam" run "$descriptor" --results "$scratch/killed" >/dev/null
+/usr/bin/python3 - "$dir/manifest.json" "$finished" <<'PY'
+import json, sys
+m = json.load(open(sys.argv[1])); finished = int(sys.argv[2])
+assert m["skipped"] == finished and m["computed"] == 16 - finished, m
+print(f"rerun computed {m['computed']}, skipped {m['skipped']}")
+PY
+/usr/bin/python3 - "$scratch/whole/sweep_stride/results.csv" "$dir/results.csv" <<'PY'
+import csv, sys
+timing = {"metrics.time_ms", "metrics.ns_per_ray", "capture.capture_ms", "capture.subdivide_ms"}
+def load(path):
+    rows = list(csv.DictReader(open(path)))
+    return [{k: v for k, v in r.items() if k not in timing} for r in rows]
+a, b = load(sys.argv[1]), load(sys.argv[2])
+assert len(a) == len(b) == 16, (len(a), len(b))
+for x, y in zip(a, b):
+    assert x == y, {k: (x[k], y.get(k)) for k in x if x[k] != y.get(k)}
+print("results.csv equal in its deterministic columns")
+PY
