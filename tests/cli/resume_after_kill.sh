@@ -8,25 +8,31 @@ descriptor="$2"
 scratch="$3"
 rm -rf "$scratch"
 mkdir -p "$scratch"
-"$occam" run "$descriptor" --results "$scratch/whole" >/dev/null
+heavier=(--set scene.eye_resolution=192)  # long enough per point for the kill to land mid-sweep
+"$occam" run "$descriptor" --results "$scratch/whole" "${heavier[@]}" >/dev/null
 
-"$occam" run "$descriptor" --results "$scratch/killed" >/dev/null 2>&1 &
-pid=$!
 dir="$scratch/killed/sweep_stride"
-for _ in $(seq 1 600); do
-  done_points=$(find "$dir" -name metrics.json 2>/dev/null | wc -l)
-  [ "$done_points" -ge 4 ] && break
-  sleep 0.05
+finished=0
+for attempt in 1 2 3; do
+  rm -rf "$scratch/killed"
+  "$occam" run "$descriptor" --results "$scratch/killed" "${heavier[@]}" >/dev/null 2>&1 &
+  pid=$!
+  for _ in $(seq 1 2000); do
+    done_points=$( (find "$dir" -name metrics.json 2>/dev/null || true) | wc -l)
+    [ "$done_points" -ge 3 ] && break
+    sleep 0.01
+  done
+  kill -9 "$pid" 2>/dev/null || true
+  wait "$pid" 2>/dev/null || true
+  finished=$( (find "$dir" -name metrics.json 2>/dev/null || true) | wc -l)
+  [ "$finished" -ge 1 ] && [ "$finished" -lt 16 ] && break
 done
-kill -9 "$pid" 2>/dev/null || true
-wait "$pid" 2>/dev/null || true
-finished=$(find "$dir" -name metrics.json | wc -l)
 echo "killed after $finished of 16 points"
 [ "$finished" -ge 1 ] && [ "$finished" -lt 16 ] || { echo "the kill did not land mid-sweep ($finished)"; exit 1; }
 # No half-written files: every metrics.json parses.
 for f in $(find "$dir" -name metrics.json); do /usr/bin/python3 -c "import json,sys; json.load(open(sys.argv[1]))" "$f"; done
 
-"$occam" run "$descriptor" --results "$scratch/killed" >/dev/null
+"$occam" run "$descriptor" --results "$scratch/killed" "${heavier[@]}" >/dev/null
 /usr/bin/python3 - "$dir/manifest.json" "$finished" <<'PY'
 import json, sys
 m = json.load(open(sys.argv[1])); finished = int(sys.argv[2])
