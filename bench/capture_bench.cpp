@@ -10,22 +10,30 @@
 namespace occam::bench {
 namespace {
 
-void BM_RasterCapture(benchmark::State& state, const char* camera_name) {
+// `profile` is the SPOC's falloff (ignored by other cameras).
+void BM_RasterCapture(benchmark::State& state, const char* camera_name, const char* profile) {
   if (!bench_context()) {
     state.SkipWithError("no Vulkan device");
     return;
   }
   const BenchScene& s = bench_scene(size_t(state.range(0)));
   const int res = int(state.range(1));
-  const auto camera = make_camera<float>(
-      camera_name, place_camera(camera_name, s.scene.bounding_sphere(), {0.3, 0.4, 1.0}, res));
+  ParamSet params = place_camera(camera_name, s.scene.bounding_sphere(), {0.3, 0.4, 1.0}, res);
+  if (std::string(camera_name) == "spoc") {
+    params.set("profile", std::string(profile));
+    params.set("displacement", 0.3);
+    params.set("ramp_start", 0.0);  // the ramp across the object's front: the costly case
+    params.set("ramp_end", 0.5);
+  }
+  const auto camera = make_camera<float>(camera_name, params);
   RasterCapture capture(*bench_context(), camera_name, res, res);
   capture.capture(s.scene, *camera);  // shader JIT
   CaptureTiming timing;
   for (auto _ : state) {
     capture.capture(s.scene, *camera, &timing);
-    state.SetIterationTime(timing.gpu_ms * 1e-3);
+    state.SetIterationTime(timing.wall_ms * 1e-3);  // subdivision, upload, draw and readback
   }
+  state.counters["triangles_drawn"] = double(timing.triangles_drawn);
   state.counters["wall_ms"] = timing.wall_ms;
   state.counters["triangles"] = double(s.scene.triangle_count());
   state.SetItemsProcessed(int64_t(state.iterations()) * res * res);
@@ -48,7 +56,17 @@ void capture_args(benchmark::internal::Benchmark* b) {
   b->ArgNames({"tris", "res"})->Unit(benchmark::kMillisecond);
 }
 
-BENCHMARK_CAPTURE(BM_RasterCapture, pinhole, "pinhole")->Apply(capture_args)->UseManualTime();
+BENCHMARK_CAPTURE(BM_RasterCapture, pinhole, "pinhole", "")->Apply(capture_args)->UseManualTime();
+BENCHMARK_CAPTURE(BM_RasterCapture, spoc_bump, "spoc", "bump")
+    ->Apply(capture_args)
+    ->UseManualTime();
+// The linear profile's hole needs deep subdivision (see the SPOC note): a smaller grid.
+BENCHMARK_CAPTURE(BM_RasterCapture, spoc_linear, "spoc", "linear")
+    ->Args({10000, 256})
+    ->Args({100000, 256})
+    ->ArgNames({"tris", "res"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime();
 BENCHMARK(BM_ExactCapture)->Apply(capture_args)->UseRealTime();
 
 }  // namespace

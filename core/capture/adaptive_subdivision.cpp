@@ -51,6 +51,9 @@ class Subdivider {
     const auto speed = length > 0 ? camera_.ray_speed(0.5f * (pa + pb), pb - pa) : std::nullopt;
     const bool long_enough =
         length > options_.min_edge && (!speed || *speed * length > options_.min_edge_px);
+    // Wholly outside the domain: nothing to refine, the triangle is left out. Across its edge:
+    // refine to localize the boundary.
+    if (!qa && !qb && !qm) return {false, true, 0.0f};
     if (!qa || !qb || !qm) return {long_enough, !long_enough, 0.0f};
     const float error = glm::distance(qm->pixel, 0.5f * (qa->pixel + qb->pixel));
     const bool over = error > options_.max_error_px;

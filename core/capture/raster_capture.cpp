@@ -187,10 +187,10 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
   double subdivide_ms = 0;
   if (!camera.caps().linear_rays) {
     const auto t0 = std::chrono::steady_clock::now();
-    // Edges shorter than a tenth of a texel at the scene's scale are not split: only the
+    // Edges shorter than about a texel at the scene's scale are not split: only the
     // projection's singularities (a SPOC's pole) need that, and there splitting cannot converge.
     SubdivisionOptions options;
-    options.min_edge = float(0.1 * scene.bounding_sphere().radius / std::max(s.width, s.height));
+    options.min_edge = float(scene.bounding_sphere().radius / std::max(s.width, s.height));
     subdivided = subdivide_for_camera(mesh, camera, options);
     subdivide_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -88,8 +88,9 @@ std::filesystem::path write_report(const std::filesystem::path& dir) {
   for (const std::string& key : varying) md += " " + key.substr(6) + " |";
   md +=
       " coverage | band | hidden | false hits | wrong surface | pos. err | PSNR dB | steps | "
-      "ns/ray | silhouette samples (useful) |\n|";
-  for (size_t i = 0; i < 12 + varying.size(); ++i) md += "---|";
+      "ns/ray | silhouette samples (useful) | resolution lost | raster vs exact: coverage, depth "
+      "p99 |\n|";
+  for (size_t i = 0; i < 14 + varying.size(); ++i) md += "---|";
   md += "\n";
   for (const auto& row : rows) {
     md += fmt::format("| {} | {} |", cell(row, "point"), cell(row, "status"));
@@ -98,12 +99,19 @@ std::filesystem::path write_report(const std::filesystem::path& dir) {
                                 ? fmt::format("{} ({})", cell(row, "capture.silhouette_samples"),
                                               cell(row, "capture.silhouette_samples_useful"))
                                 : "";
+    const std::string raster =
+        row.contains("capture.raster_coverage_agreement")
+            ? fmt::format("{}, {}", percent(row, "capture.raster_coverage_agreement"),
+                          cell(row, "capture.raster_depth_error_p99", "{:.1e}"))
+            : "";
     md += fmt::format(
-        " {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", percent(row, "metrics.coverage"),
-        percent(row, "metrics.band_coverage"), percent(row, "metrics.hidden_coverage"),
-        percent(row, "metrics.false_hit_rate"), percent(row, "metrics.wrong_surface_rate"),
-        cell(row, "metrics.position_error_mean"), cell(row, "metrics.image_psnr_db", "{:.1f}"),
-        cell(row, "metrics.steps_mean", "{:.1f}"), cell(row, "metrics.ns_per_ray", "{:.1f}"), sil);
+        " {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+        percent(row, "metrics.coverage"), percent(row, "metrics.band_coverage"),
+        percent(row, "metrics.hidden_coverage"), percent(row, "metrics.false_hit_rate"),
+        percent(row, "metrics.wrong_surface_rate"), cell(row, "metrics.position_error_mean"),
+        cell(row, "metrics.image_psnr_db", "{:.1f}"), cell(row, "metrics.steps_mean", "{:.1f}"),
+        cell(row, "metrics.ns_per_ray", "{:.1f}"), sil, percent(row, "capture.resolution_lost"),
+        raster);
   }
   md +=
       "\nColumns: coverage of the ground-truth hits, overall, in the impostor's silhouette band "
