@@ -30,12 +30,14 @@ struct Fixture {
   DepthPyramid pyramid;
   std::unique_ptr<ImpostorTarget> target;
 
-  Fixture(TriangleMesh mesh, const glm::dvec3& eye, int resolution) {
+  Fixture(TriangleMesh mesh, const glm::dvec3& eye, int resolution,
+          const std::string& camera = "pinhole", const ParamSet& overrides = {}) {
     scene.objects.push_back({"object", std::move(mesh)});
     tracer = std::make_unique<EmbreeTracer>(scene);
-    const ParamSet p = place_camera_at("pinhole", eye, scene.bounding_sphere(), resolution);
-    camera_f = make_camera<float>("pinhole", p);
-    camera_d = make_camera<double>("pinhole", p);
+    ParamSet p = place_camera_at(camera, eye, scene.bounding_sphere(), resolution);
+    for (const auto& [k, v] : overrides.values()) p.set(k, v.value, v.where);
+    camera_f = make_camera<float>(camera, p);
+    camera_d = make_camera<double>(camera, p);
     image = exact_capture(scene, *tracer, *camera_d);
     pyramid = DepthPyramid(image);
     target = std::make_unique<ImpostorTarget>(
@@ -140,12 +142,21 @@ TEST(Intersect, EndReasonsSayWhyARayStopped) {
   }
 }
 
-TEST(Intersect, HierarchicalNeverMissesAHitCurveFinds) {
-  Scene scene;
+// Bounding each group of curve's samples by the pyramid never skips a crossing curve would see,
+// on straight rays (pinhole) and curved ones (SPOC, ramp across the object).
+class HierarchicalAgainstCurve : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(HierarchicalAgainstCurve, NeverMissesAHitCurveFinds) {
   CompareJob job;
-  job.eye_resolution = 96;
-  scene = compare_scene(job);
-  Fixture f(scene.objects[0].mesh, job.reflector.center, 256);
+  const Scene scene = compare_scene(job);
+  ParamSet spoc(SourceLocation{"test"});
+  if (GetParam() == "spoc") {
+    spoc.set("profile", std::string("bump"));
+    spoc.set("displacement", 0.5);
+    spoc.set("ramp_start", -0.3);
+    spoc.set("ramp_end", 0.3);
+  }
+  Fixture f(scene.objects[0].mesh, job.reflector.center, 256, GetParam(), spoc);
   const SecondaryRays rays =
       make_secondary_rays(job.reflector, scene.eye, 96, SecondaryKind::kReflect);
   std::vector<RayOutcome> curve(rays.rays.size()), hier(rays.rays.size());
@@ -164,6 +175,8 @@ TEST(Intersect, HierarchicalNeverMissesAHitCurveFinds) {
   EXPECT_GT(curve_hits, 200u);
   EXPECT_LT(hier_steps, curve_steps) << "the pyramid should save texel reads";
 }
+
+INSTANTIATE_TEST_SUITE_P(Cameras, HierarchicalAgainstCurve, ::testing::Values("pinhole", "spoc"));
 
 class IntersectGpu : public testing::GpuTest {};
 

@@ -3,7 +3,8 @@
 //
 //   [experiment] name, seed, description     [scene] object, reflector, eye, rays, ...
 //   [impostor] camera, resolution, capture   [intersect] method, device, stride_px, ...
-//   [outputs] images, ground_truth           [camera.<name>] that camera's parameters
+//   [metrics] ground_truth, band_px          [outputs] images
+//   [camera.<name>] that camera's parameters
 //   [sweep]  "section.key" = [values] | { range = [start, stop, step] } | { log = [start, stop, n]
 //   }
 //   [[sweep.zip]]  axes that vary together (equal lengths)

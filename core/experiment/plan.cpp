@@ -136,7 +136,7 @@ Plan make_plan(const Descriptor& d) {
     if (!seen.insert(p.id).second)
       continue;  // the same point reached through an axis that does not apply
     p.scene_key = hash_hex(canonical_of(p.params, "scene."));
-    const bool truth = std::get<bool>(p.params.at("outputs.ground_truth"));
+    const bool truth = std::get<bool>(p.params.at("metrics.ground_truth"));
     p.truth_key = truth ? p.scene_key : "";
     if (method == "envmap") {
       p.envmap_key = hash_hex(p.scene_key + "/envmap/" + std::to_string(res));

@@ -5,9 +5,12 @@
 #include <map>
 #include <memory>
 
+#include <OpenEXR/OpenEXRConfig.h>
+#include <assimp/version.h>
 #include <fmt/format.h>
 #include <sys/utsname.h>
 #include <unistd.h>
+#include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
 #include "experiment/result_table.h"
@@ -23,6 +26,17 @@ namespace occam {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+nlohmann::json library_versions() {
+  return {{"embree", EmbreeTracer::version()},
+          {"openexr", OPENEXR_VERSION_STRING},
+          {"assimp",
+           fmt::format("{}.{}.{}", aiGetVersionMajor(), aiGetVersionMinor(), aiGetVersionPatch())},
+          {"glm", std::to_string(GLM_VERSION)},
+          {"fmt", std::to_string(FMT_VERSION)},
+          {"nlohmann_json", fmt::format("{}.{}.{}", NLOHMANN_JSON_VERSION_MAJOR,
+                                        NLOHMANN_JSON_VERSION_MINOR, NLOHMANN_JSON_VERSION_PATCH)}};
+}
 
 bool finished(const std::filesystem::path& dir, const std::string& version) {
   std::ifstream in(dir / "metrics.json");
@@ -123,8 +137,13 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
               [&map](uint32_t t) { return map.object(t); }};
   }
   if (!truth->truth.empty()) {
-    const ReferenceView ref{truth->rays, truth->truth, scene->scene,
-                            camera,      image,        scene->bounds.radius};
+    const ReferenceView ref{truth->rays,
+                            truth->truth,
+                            scene->scene,
+                            camera,
+                            image,
+                            scene->bounds.radius,
+                            int(p.integer("metrics.band_px"))};
     MethodMetrics m = evaluate(ref, p.text("intersect.method"), run.outcomes, texels);
     m.time_ms = run.time_ms;
     m.timer = run.timer;
@@ -238,7 +257,7 @@ RunSummary run_experiment(const Descriptor& d, const Plan& plan, const RunOption
       {"compiler", compiler_version()},
       {"vulkan_device",
        context ? context->driver_version() : "not used (every point was already finished)"},
-      {"libraries", {{"embree", EmbreeTracer::version()}}},
+      {"libraries", library_versions()},
       {"machine", machine()},
       {"points", summary.points},
       {"computed", summary.computed},

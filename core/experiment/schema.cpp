@@ -67,11 +67,15 @@ const std::vector<SchemaSection>& experiment_schema() {
            {"max_steps", ParamType::kInt, int64_t(1024), "steps per ray", 1, 1 << 20},
            {"refine_steps", ParamType::kInt, int64_t(8), "bisection steps after a crossing", 0, 64},
        })},
+      {"metrics", ParamTable({
+                      {"ground_truth", ParamType::kBool, true,
+                       "trace Embree ground truth; without it only hits and time are recorded"},
+                      {"band_px", ParamType::kInt, int64_t(2),
+                       "half width of the silhouette band, impostor texels", 0, 64},
+                  })},
       {"outputs",
        ParamTable({
            {"images", ParamType::kBool, true, "write EXR and PNG reflection images per point"},
-           {"ground_truth", ParamType::kBool, true,
-            "trace Embree ground truth (needed by every error metric)"},
        })},
   };
   return schema;

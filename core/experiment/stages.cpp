@@ -101,7 +101,7 @@ std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& 
   t->rays =
       make_secondary_rays(s.scene.reflectors[0], s.scene.eye,
                           int(p.integer("scene.eye_resolution")), kind, p.number("scene.eta"));
-  if (p.flag("outputs.ground_truth")) {
+  if (p.flag("metrics.ground_truth")) {
     t->truth.resize(t->rays.rays.size());
     s.tracer->trace(t->rays.rays, t->truth);
   }

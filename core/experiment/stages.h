@@ -29,7 +29,7 @@ struct SceneStage {
 
 struct TruthStage {
   SecondaryRays rays;
-  std::vector<Hit> truth;  // empty when outputs.ground_truth is off
+  std::vector<Hit> truth;  // empty when metrics.ground_truth is off
 };
 
 // SPOC-style cameras: texels whose sample the reference pinhole with the same centre cannot see.
