@@ -40,24 +40,7 @@ std::string hash_hex(const std::string& text) {
 }
 
 std::string value_json(const ParamValue& v) {
-  return std::visit(
-      [](const auto& x) -> std::string {
-        using T = std::decay_t<decltype(x)>;
-        if constexpr (std::is_same_v<T, bool>)
-          return x ? "true" : "false";
-        else if constexpr (std::is_same_v<T, int64_t>)
-          return std::to_string(x);
-        else if constexpr (std::is_same_v<T, double>)
-          return fmt::format("{}", x);
-        else if constexpr (std::is_same_v<T, std::string>) {
-          std::string out = "\"";
-          for (char c : x)
-            out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
-          return out + "\"";
-        } else
-          return fmt::format("[{},{},{}]", x.x, x.y, x.z);
-      },
-      v);
+  return to_string(v);
 }
 
 const ParamValue& Point::at(const std::string& key) const {

@@ -35,10 +35,13 @@ std::string to_string(const ParamValue& v) {
           return std::to_string(x);
         else if constexpr (std::is_same_v<T, double>)
           return fmt::format("{}", x);
-        else if constexpr (std::is_same_v<T, std::string>)
-          return "\"" + x + "\"";
-        else
-          return fmt::format("[{}, {}, {}]", x.x, x.y, x.z);
+        else if constexpr (std::is_same_v<T, std::string>) {
+          std::string out = "\"";
+          for (char c : x)
+            out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+          return out + "\"";
+        } else
+          return fmt::format("[{},{},{}]", x.x, x.y, x.z);
       },
       v);
 }

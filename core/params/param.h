@@ -19,6 +19,7 @@ enum class ParamType { kBool, kInt, kFloat, kString, kVec3 };
 const char* type_name(ParamType type);
 
 using ParamValue = std::variant<bool, int64_t, double, std::string, glm::dvec3>;
+// As JSON text: strings quoted and escaped, vec3 as [x,y,z]. Messages and result files share it.
 std::string to_string(const ParamValue& value);
 
 struct ParamSpec {
