@@ -46,6 +46,19 @@ class Search {
   }
   RayOutcome finish(RayOutcome out, bool any_domain, bool rejected) const;
 
+  // The state of a march along the ray, and one step of it: probe `to`, and on a crossing from
+  // `from` refine it. True when a hit was accepted (then `out` holds it).
+  struct March {
+    Probe prev;
+    bool any_domain = false, rejected = false;
+  };
+  March start(float t0) const {
+    March m{probe(t0)};
+    m.any_domain = m.prev.in_domain;
+    return m;
+  }
+  bool advance(March& m, float from, float to, RayOutcome& out);
+
   RayOutcome billboard();
   RayOutcome linear_binary(float t0, float t1);
   RayOutcome curve(float t0, float t1);
@@ -114,6 +127,17 @@ RayOutcome Search::finish(RayOutcome out, bool any_domain, bool rejected) const 
   return out;
 }
 
+bool Search::advance(March& m, float from, float to, RayOutcome& out) {
+  const Probe cur = probe(to);
+  m.any_domain |= cur.in_domain;
+  if (crossing(m.prev, cur)) {
+    if (refine(from, to, out)) return true;
+    m.rejected = true;
+  }
+  m.prev = cur;
+  return false;
+}
+
 // The t-step that moves the ray's image by about `pixels`, from the camera's analytic speed.
 float Search::step_for_pixels(float t, float pixels, float span) const {
   const auto speed = target_.camera.ray_speed(at(t), dir_);
@@ -149,44 +173,31 @@ RayOutcome Search::linear_binary(float t0, float t1) {
   if (first.in_domain && last.in_domain)
     n = std::clamp(int(std::ceil(glm::length(last.pixel - first.pixel) / params_.stride_px)), 1,
                    params_.max_steps);
-  Probe prev = first;
-  bool any_domain = first.in_domain, rejected = false;
+  March m{first};
+  m.any_domain = first.in_domain;
   for (int i = 1; i <= n; ++i) {
-    const float t = t0 + (t1 - t0) * float(i) / float(n);
-    const Probe cur = probe(t);
     ++out.steps;
-    any_domain |= cur.in_domain;
-    if (crossing(prev, cur)) {
-      if (refine(t0 + (t1 - t0) * float(i - 1) / float(n), t, out)) return out;
-      rejected = true;
-    }
-    prev = cur;
+    if (advance(m, t0 + (t1 - t0) * float(i - 1) / float(n), t0 + (t1 - t0) * float(i) / float(n),
+                out))
+      return out;
   }
-  return finish(out, any_domain, rejected);
+  return finish(out, m.any_domain, m.rejected);
 }
 
 RayOutcome Search::curve(float t0, float t1) {
   RayOutcome out;
-  Probe prev = probe(t0);
-  bool any_domain = prev.in_domain, rejected = false;
-  float t = t0;
-  while (t < t1) {
+  March m = start(t0);
+  for (float t = t0; t < t1;) {
     if (int(out.steps) >= params_.max_steps) {
       out.reason = EndReason::kOutOfSteps;
       return out;
     }
-    const float next = std::min(t1, t + step_for_pixels(t, params_.stride_px, t1 - t0));
-    const Probe cur = probe(next);
     ++out.steps;
-    any_domain |= cur.in_domain;
-    if (crossing(prev, cur)) {
-      if (refine(t, next, out)) return out;
-      rejected = true;
-    }
-    prev = cur;
+    const float next = std::min(t1, t + step_for_pixels(t, params_.stride_px, t1 - t0));
+    if (advance(m, t, next, out)) return out;
     t = next;
   }
-  return finish(out, any_domain, rejected);
+  return finish(out, m.any_domain, m.rejected);
 }
 
 RayOutcome Search::dda(float t0, float t1) {
@@ -243,8 +254,7 @@ RayOutcome Search::hierarchical(float t0, float t1) {
   const DepthPyramid& pyr = target_.pyramid;
   const int top = std::min(pyr.level_count() - 1, 6);
   int level = std::min(3, top);
-  Probe prev = probe(t0);
-  bool any_domain = prev.in_domain, rejected = false;
+  March m = start(t0);
   float t = t0;
   while (t < t1) {
     if (int(out.steps) >= params_.max_steps) {
@@ -252,9 +262,9 @@ RayOutcome Search::hierarchical(float t0, float t1) {
       return out;
     }
     ++out.steps;
-    if (level > 0 && prev.in_domain) {
-      glm::vec2 lo = prev.pixel, hi = prev.pixel;
-      float ray_max = prev.ray_depth, tt = t;
+    if (level > 0 && m.prev.in_domain) {
+      glm::vec2 lo = m.prev.pixel, hi = m.prev.pixel;
+      float ray_max = m.prev.ray_depth, tt = t;
       bool bounded = true;
       for (int j = 0; j < (1 << level) && tt < t1; ++j) {
         tt = std::min(t1, tt + step_for_pixels(tt, params_.stride_px, t1 - t0));
@@ -268,8 +278,8 @@ RayOutcome Search::hierarchical(float t0, float t1) {
         ray_max = std::max(ray_max, ip->depth);
       }
       if (bounded && ray_max < box_min_depth(level, lo - 1.0f, hi + 1.0f)) {
-        prev = probe(tt);
-        any_domain = true;
+        m.prev = probe(tt);
+        m.any_domain = true;
         t = tt;
         level = std::min(level + 1, top);
       } else {
@@ -279,17 +289,11 @@ RayOutcome Search::hierarchical(float t0, float t1) {
     }
     // Level 0: one step of curve.
     const float next = std::min(t1, t + step_for_pixels(t, params_.stride_px, t1 - t0));
-    const Probe cur = probe(next);
-    any_domain |= cur.in_domain;
-    if (crossing(prev, cur)) {
-      if (refine(t, next, out)) return out;
-      rejected = true;
-    }
-    prev = cur;
+    if (advance(m, t, next, out)) return out;
     t = next;
     level = std::min(1, top);
   }
-  return finish(out, any_domain, rejected);
+  return finish(out, m.any_domain, m.rejected);
 }
 
 float Search::box_min_depth(int level, glm::vec2 lo, glm::vec2 hi) const {

@@ -76,6 +76,18 @@ Outcome finish(Outcome o, bool any_domain, bool rejected) {
   return o;
 }
 
+// One step of a march: probe `to`, refine a crossing from `from`. True when a hit was accepted.
+bool advance(inout Probe prev, inout bool any_domain, inout bool rejected, float from, float to, inout Outcome o) {
+  Probe cur = probe(to);
+  any_domain = any_domain || cur.in_domain;
+  if (crossing(prev, cur)) {
+    if (refine(from, to, o)) return true;
+    rejected = true;
+  }
+  prev = cur;
+  return false;
+}
+
 float step_for_pixels(float t, float pixels, float span) {
   float speed;
   float min_step = span * 1e-5;
@@ -137,15 +149,9 @@ Outcome linear_binary(float t0, float t1) {
   Probe prev = first;
   bool any_domain = first.in_domain, rejected = false;
   for (int i = 1; i <= n; ++i) {
-    float t = t0 + (t1 - t0) * float(i) / float(n);
-    Probe cur = probe(t);
     o.steps++;
-    any_domain = any_domain || cur.in_domain;
-    if (crossing(prev, cur)) {
-      if (refine(t0 + (t1 - t0) * float(i - 1) / float(n), t, o)) return o;
-      rejected = true;
-    }
-    prev = cur;
+    if (advance(prev, any_domain, rejected, t0 + (t1 - t0) * float(i - 1) / float(n), t0 + (t1 - t0) * float(i) / float(n), o))
+      return o;
   }
   return finish(o, any_domain, rejected);
 }
@@ -160,15 +166,9 @@ Outcome curve(float t0, float t1) {
       o.reason = kOutOfSteps;
       return o;
     }
-    float next = min(t1, t + step_for_pixels(t, search.stride_px, t1 - t0));
-    Probe cur = probe(next);
     o.steps++;
-    any_domain = any_domain || cur.in_domain;
-    if (crossing(prev, cur)) {
-      if (refine(t, next, o)) return o;
-      rejected = true;
-    }
-    prev = cur;
+    float next = min(t1, t + step_for_pixels(t, search.stride_px, t1 - t0));
+    if (advance(prev, any_domain, rejected, t, next, o)) return o;
     t = next;
   }
   return finish(o, any_domain, rejected);
@@ -262,13 +262,7 @@ Outcome hierarchical(float t0, float t1) {
       continue;
     }
     float next = min(t1, t + step_for_pixels(t, search.stride_px, t1 - t0));
-    Probe cur = probe(next);
-    any_domain = any_domain || cur.in_domain;
-    if (crossing(prev, cur)) {
-      if (refine(t, next, o)) return o;
-      rejected = true;
-    }
-    prev = cur;
+    if (advance(prev, any_domain, rejected, t, next, o)) return o;
     t = next;
     level = min(1, top);
   }
