@@ -3,8 +3,8 @@
 
 #include "cli/commands.h"
 #include "params/value_parse.h"
+#include "reflect/reflector_setup.h"
 #include "render/compare_job.h"
-#include "scene/procedural.h"
 #include "vk/context.h"
 
 namespace occam::cli {
@@ -68,14 +68,7 @@ std::function<int()> add_compare_command(CLI::App& app) {
     }
     job->reflector.center = {(*centre)[0], (*centre)[1], (*centre)[2]};
     if (!eye->empty()) job->eye.position = {(*eye)[0], (*eye)[1], (*eye)[2]};
-    if (*reflector == "plane") {
-      job->reflector.shape = ReflectorShape::kPlane;
-      job->reflector.normal = glm::normalize(-job->reflector.center);
-    } else if (*reflector == "torus") {
-      job->reflector.shape = ReflectorShape::kMesh;
-      job->reflector.mesh = make_torus(job->reflector.radius, 0.35 * job->reflector.radius, 96, 32);
-      job->reflector.mesh.transform(make_transform(job->reflector.center, {1, 0, 0}, 60.0, 1.0));
-    }
+    job->reflector = make_reflector(*reflector, job->reflector.center, job->reflector.radius);
     const vk::Context context;
     fmt::print("occam compare: {} reflected in a {}, impostor {} {}x{}, on {}\n", job->mesh,
                *reflector, job->camera, job->impostor_resolution, job->impostor_resolution,

@@ -129,13 +129,7 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
   const ImpostorImage& image =
       capture ? (capture->visibility_camera ? capture->visibility_image : capture->image)
               : envmap->map->face(0);
-  TexelSource texels = texel_source(capture ? capture->image : image);
-  if (envmap) {
-    const EnvironmentMap& map = *envmap->map;
-    texels = {[&map](uint32_t t) { return glm::vec3(map.colour(t)); },
-              [&map](uint32_t t) { return glm::vec3(map.normal(t)); },
-              [&map](uint32_t t) { return map.object(t); }};
-  }
+  const TexelSource texels = capture ? texel_source(capture->image) : texel_source(*envmap->map);
   if (!truth->truth.empty()) {
     const ReferenceView ref{truth->rays,
                             truth->truth,

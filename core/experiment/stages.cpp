@@ -6,6 +6,7 @@
 #include "cameras/spoc/spoc.h"
 #include "capture/exact_capture.h"
 #include "intersect/cpu_intersect.h"
+#include "reflect/reflector_setup.h"
 #include "render/placement.h"
 #include "scene/mesh_import.h"
 #include "scene/procedural.h"
@@ -62,33 +63,16 @@ std::unique_ptr<SceneStage> build_scene_stage(const Point& p) {
     mesh = procedural_object(object.substr(11), SourceLocation{"scene.object"});
   } else {
     mesh = load_mesh(object);
-    const BoundingSphere b = mesh.bounding_sphere();
-    mesh.transform(make_transform(-b.center / b.radius, {0, 1, 0}, 0.0, 1.0 / b.radius));
+    mesh.normalize_to_unit_sphere();
   }
   s->scene.objects.push_back({object, std::move(mesh), glm::vec3(0.8f, 0.75f, 0.6f)});
-  Reflector r;
-  r.center = std::get<glm::dvec3>(p.at("scene.reflector_center"));
-  r.radius = p.number("scene.reflector_radius");
-  const std::string shape = p.text("scene.reflector");
-  if (shape == "plane") {
-    r.shape = ReflectorShape::kPlane;
-    r.normal = glm::normalize(-r.center);
-  } else if (shape == "torus") {
-    r.shape = ReflectorShape::kMesh;
-    r.mesh = make_torus(r.radius, 0.35 * r.radius, 96, 32);
-    r.mesh.transform(make_transform(r.center, {1, 0, 0}, 60.0, 1.0));
-  }
-  s->scene.reflectors.push_back(r);
+  s->scene.reflectors.push_back(make_reflector(p.text("scene.reflector"),
+                                               std::get<glm::dvec3>(p.at("scene.reflector_center")),
+                                               p.number("scene.reflector_radius")));
   s->scene.eye.position = std::get<glm::dvec3>(p.at("scene.eye"));
   s->scene.eye.fov_y_deg = p.number("scene.eye_fov_y_deg");
-  // Aim at the specular point: where the reflector's normal bisects the directions to the eye
-  // and to the object's centre (the origin); fixed-point iteration.
-  const double radius = r.shape == ReflectorShape::kPlane ? 0.0 : r.radius;
-  glm::dvec3 at = r.center - radius * glm::normalize(r.center);
-  for (int i = 0; i < 20 && radius > 0; ++i)
-    at = r.center +
-         radius * glm::normalize(glm::normalize(s->scene.eye.position - at) + glm::normalize(-at));
-  s->scene.eye.look_at = at;
+  s->scene.eye.look_at =
+      specular_point(s->scene.reflectors[0], s->scene.eye.position, glm::dvec3(0.0));
   s->bounds = s->scene.bounding_sphere();
   s->tracer = std::make_unique<EmbreeTracer>(s->scene);
   return s;
@@ -167,10 +151,7 @@ std::unique_ptr<CaptureStage> build_capture_stage(const vk::Context& context, co
 std::unique_ptr<EnvmapStage> build_envmap_stage(const vk::Context& context, const SceneStage& s,
                                                 const Point& p) {
   auto e = std::make_unique<EnvmapStage>();
-  const glm::dvec3 centre = s.scene.reflectors[0].center;
-  e->map = std::make_unique<EnvironmentMap>(context, s.scene, centre,
-                                            int(p.integer("impostor.resolution")) / 2,
-                                            10.0 * (glm::length(centre) + 2.0));
+  e->map = reflector_environment_map(context, s.scene, int(p.integer("impostor.resolution")));
   e->gpu = std::make_unique<GpuEnvironmentMap>(context, *e->map);
   return e;
 }

@@ -48,6 +48,14 @@ EnvironmentMap::EnvironmentMap(const vk::Context& context, const Scene& scene,
   }
 }
 
+std::unique_ptr<EnvironmentMap> reflector_environment_map(const vk::Context& context,
+                                                          const Scene& scene,
+                                                          int impostor_resolution) {
+  const glm::dvec3 centre = scene.reflectors.at(0).center;
+  return std::make_unique<EnvironmentMap>(context, scene, centre, impostor_resolution / 2,
+                                          10.0 * (glm::length(centre) + 2.0));
+}
+
 RayOutcome EnvironmentMap::lookup(const Ray& ray) const {
   RayOutcome out;
   out.steps = 1;

@@ -45,6 +45,13 @@ class EnvironmentMap {
   double capture_ms_ = 0;
 };
 
+// The baseline as the experiments use it: centred on the scene's first reflector, faces at half
+// the depth impostor's resolution (six faces hold 1.5x its texels), depths out to well past the
+// scene.
+std::unique_ptr<EnvironmentMap> reflector_environment_map(const vk::Context& context,
+                                                          const Scene& scene,
+                                                          int impostor_resolution);
+
 // Face order +x, -x, +y, -y, +z, -z: the face whose axis is the direction's largest component.
 int cube_face(const glm::vec3& direction);
 glm::dvec3 cube_face_axis(int face);

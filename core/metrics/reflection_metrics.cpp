@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "capture/impostor_compare.h"
+#include "intersect/environment_map.h"
 #include "scene/shading.h"
 
 namespace occam {
@@ -44,6 +45,12 @@ TexelSource texel_source(const ImpostorImage& image) {
   return {[&image](uint32_t t) { return glm::vec3(image.colour[t]); },
           [&image](uint32_t t) { return glm::vec3(image.normal[t]); },
           [&image](uint32_t t) { return image.object[t]; }};
+}
+
+TexelSource texel_source(const EnvironmentMap& map) {
+  return {[&map](uint32_t t) { return glm::vec3(map.colour(t)); },
+          [&map](uint32_t t) { return glm::vec3(map.normal(t)); },
+          [&map](uint32_t t) { return map.object(t); }};
 }
 
 std::vector<glm::vec3> truth_image(const ReferenceView& ref) {

@@ -16,6 +16,8 @@
 
 namespace occam {
 
+class EnvironmentMap;
+
 // Reads what an outcome's texel holds (impostor texel, or envmap face texel).
 struct TexelSource {
   std::function<glm::vec3(uint32_t)> colour;
@@ -23,6 +25,8 @@ struct TexelSource {
   std::function<uint32_t(uint32_t)> object;  // object index + 1
 };
 TexelSource texel_source(const ImpostorImage& image);
+TexelSource texel_source(
+    const EnvironmentMap& map);  // texel ids as EnvironmentMap::lookup writes them
 
 struct ReferenceView {
   const SecondaryRays& rays;

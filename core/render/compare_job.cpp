@@ -16,6 +16,7 @@
 #include "io/exr.h"
 #include "io/png.h"
 #include "metrics/metrics_json.h"
+#include "reflect/reflector_setup.h"
 #include "render/placement.h"
 #include "scene/mesh_import.h"
 #include "util/build_info.h"
@@ -72,20 +73,11 @@ void write_reflection(const std::filesystem::path& stem, int w, int h,
 Scene compare_scene(const CompareJob& job) {
   Scene scene;
   TriangleMesh mesh = load_mesh(job.mesh);
-  const BoundingSphere s = mesh.bounding_sphere();
-  mesh.transform(make_transform(-s.center / s.radius, {0, 1, 0}, 0.0, 1.0 / s.radius));
+  mesh.normalize_to_unit_sphere();
   scene.objects.push_back({job.mesh, std::move(mesh), glm::vec3(0.8f, 0.75f, 0.6f)});
   scene.reflectors.push_back(job.reflector);
   scene.eye = job.eye;
-  // Aim the eye at the specular point: where the reflector's normal bisects the directions to the
-  // eye and to the object's centre (the origin), found by fixed-point iteration.
-  const Reflector& r = job.reflector;
-  const double radius = r.shape == ReflectorShape::kPlane ? 0.0 : r.radius;
-  glm::dvec3 p = r.center - radius * glm::normalize(r.center);
-  for (int i = 0; i < 20 && radius > 0; ++i)
-    p = r.center +
-        radius * glm::normalize(glm::normalize(job.eye.position - p) + glm::normalize(-p));
-  scene.eye.look_at = p;
+  scene.eye.look_at = specular_point(job.reflector, job.eye.position, glm::dvec3(0.0));
   return scene;
 }
 
@@ -131,17 +123,12 @@ CompareResult run_compare_job(const vk::Context& context, const CompareJob& job)
     double cpu_ms = 0;
     if (m == Method::kEnvmap) {
       if (!envmap) {
-        envmap = std::make_unique<EnvironmentMap>(
-            context, scene, scene.reflectors[0].center, job.impostor_resolution / 2,
-            10.0 * (glm::length(scene.reflectors[0].center) + 2.0));
+        envmap = reflector_environment_map(context, scene, job.impostor_resolution);
         gpu_envmap = std::make_unique<GpuEnvironmentMap>(context, *envmap);
         gpu_envmap->run(rays.rays, gpu_out);  // JIT
         result.envmap_capture_ms = envmap->capture_ms();
       }
-      const EnvironmentMap& map = *envmap;
-      texels = {[&map](uint32_t t) { return glm::vec3(map.colour(t)); },
-                [&map](uint32_t t) { return glm::vec3(map.normal(t)); },
-                [&map](uint32_t t) { return map.object(t); }};
+      texels = texel_source(*envmap);
       gpu_timing = gpu_envmap->run(rays.rays, gpu_out);
       cpu_ms = envmap->lookup(rays.rays, cpu_out);
     } else {

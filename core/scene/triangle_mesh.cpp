@@ -42,6 +42,12 @@ void TriangleMesh::transform(const glm::dmat4& m) {
   for (glm::vec3& p : positions) p = glm::vec3(m * glm::dvec4(glm::dvec3(p), 1.0));
 }
 
+void TriangleMesh::normalize_to_unit_sphere() {
+  const BoundingSphere s = bounding_sphere();
+  if (s.radius <= 0.0) return;
+  for (glm::vec3& p : positions) p = glm::vec3((glm::dvec3(p) - s.center) / s.radius);
+}
+
 void TriangleMesh::validate() const {
   for (size_t i = 0; i < positions.size(); ++i) {
     const glm::vec3& p = positions[i];

@@ -25,6 +25,8 @@ struct TriangleMesh {
   std::vector<glm::vec4> face_normals() const;  // xyz normal, w unused: the std430 layout
 
   void transform(const glm::dmat4& matrix);
+  // Scales and moves the mesh so its bounding sphere is the unit sphere at the origin.
+  void normalize_to_unit_sphere();
   // Throws occam::Error when an index is out of range or a position is not finite.
   void validate() const;
 };
