@@ -126,7 +126,9 @@ Plan make_plan(const Descriptor& d) {
     } else {
       std::map<std::string, ParamValue> capture;
       for (const auto& [k, v] : p.params)
-        if (k.rfind("impostor.", 0) == 0 || k.rfind(camera + ".", 0) == 0) capture[k] = v;
+        if (k.rfind("impostor.", 0) == 0 || k.rfind(camera + ".", 0) == 0 ||
+            k == "metrics.capture_error")
+          capture[k] = v;
       p.capture_key = hash_hex(p.scene_key + canonical_of(capture));
     }
     scenes.insert(p.scene_key);

@@ -72,6 +72,8 @@ const std::vector<SchemaSection>& experiment_schema() {
                        "trace Embree ground truth; without it only hits and time are recorded"},
                       {"band_px", ParamType::kInt, int64_t(2),
                        "half width of the silhouette band, impostor texels", 0, 64},
+                      {"capture_error", ParamType::kBool, true,
+                       "also capture exactly through Embree to measure the raster capture's error"},
                   })},
       {"outputs",
        ParamTable({

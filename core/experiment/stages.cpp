@@ -109,7 +109,8 @@ std::unique_ptr<CaptureStage> build_capture_stage(const vk::Context& context, co
     RasterCapture raster(context, camera, c->camera_f->width(), c->camera_f->height());
     raster.capture(s.scene, *c->camera_f);  // the first draw pays the shader JIT
     c->image = raster.capture(s.scene, *c->camera_f, &c->timing);
-    c->raster_vs_exact = compare(c->image, exact_capture(s.scene, *s.tracer, *c->camera_d));
+    if (p.flag("metrics.capture_error"))  // an exact capture costs seconds for curved rays
+      c->raster_vs_exact = compare(c->image, exact_capture(s.scene, *s.tracer, *c->camera_d));
   }
   c->pyramid = DepthPyramid(c->image);
   c->target = std::make_unique<ImpostorTarget>(
