@@ -26,7 +26,7 @@ struct CameraCaps {
   bool linear_rays = false;            // every pixel ray is one straight segment (pinhole, ortho)
   bool piecewise_linear_rays = false;  // rays are polylines whose pieces ray() lists (graph)
   bool perspective_dda = false;        // rays image to lines along which 1/depth is affine (DDA)
-  bool raster_capture = false;  // capture.vert.<name> rasterizes its impostor
+  bool raster_capture = false;         // capture.vert.<name> rasterizes its impostor
 };
 
 template <typename T>
@@ -78,6 +78,10 @@ class Camera {
   // How fast a world ray through `world` with direction `direction` moves in the image, in pixels
   // per unit of world length (|J d| / |d|). Empty outside the domain. Drives step control.
   virtual std::optional<T> ray_speed(const Vec3<T>& world, const Vec3<T>& direction) const = 0;
+
+  // Draws a raster capture takes: one per frustum for cameras built of several projective
+  // pieces (capture.vert.<name> reads gl_InstanceIndex as the piece), else one.
+  virtual int capture_passes() const { return 1; }
 
   // The parameters as the GLSL CameraBlock (std140) reads them: always float on the GPU.
   virtual std::vector<std::byte> pack_std140() const = 0;

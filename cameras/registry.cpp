@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "cameras/graph/graph.h"
 #include "cameras/orthographic/orthographic.h"
 #include "cameras/pinhole/pinhole.h"
 #include "cameras/spoc/spoc.h"
@@ -14,6 +15,7 @@ const std::vector<CameraEntry>& camera_registry() {
       camera_entry<PinholeCamera>(),
       camera_entry<OrthographicCamera>(),
       camera_entry<SpocCamera>(),
+      camera_entry<GraphCamera>(),
   };
   return cameras;
 }

@@ -1,7 +1,10 @@
 #version 450
-// Raster capture, fragment stage: writes one impostor texel. Camera-independent: the depth comes
-// interpolated from the vertex stage, the rest from per-triangle buffers.
+// Raster capture, fragment stage: writes one impostor texel. The depth comes interpolated from the
+// vertex stage, or, for cameras drawn piece by piece, from the camera at the interpolated point
+// (exact: the piece's projection is linear in homogeneous world coordinates); the rest comes
+// from per-triangle buffers.
 #extension GL_GOOGLE_include_directive : require
+#include "camera.glsl"
 #include "common/shading.glsl"
 
 layout(std430, set = 0, binding = 1) readonly buffer FaceNormals { vec4 face_normals[]; };
@@ -11,6 +14,10 @@ layout(std430, set = 0, binding = 3) readonly buffer ObjectAlbedo { vec4 object_
 layout(std430, set = 0, binding = 4) readonly buffer FaceParents { uint face_parent[]; };
 
 layout(location = 0) in float v_depth;
+#ifdef CAM_CAPTURE_PIECES
+layout(location = 1) in vec3 v_world;
+layout(location = 2) flat in int v_piece;
+#endif
 layout(location = 0) out float out_depth;
 layout(location = 1) out vec4 out_colour;
 layout(location = 2) out vec4 out_normal;
@@ -21,6 +28,12 @@ void main() {
   vec3 n = face_normals[triangle].xyz;
   uint object = face_objects[triangle];
   out_depth = v_depth;
+#ifdef CAM_CAPTURE_PIECES
+  if (!cam_piece_depth(v_world, v_piece, out_depth)) discard;
+  // Reverse-Z as the other cameras' clip positions give it, so depth tests order all pieces.
+  float near = cam.eye_near.w, far = cam.right_far.w;
+  gl_FragDepth = near * (far - out_depth) / ((far - near) * out_depth);
+#endif
   out_colour = vec4(shade(object_albedo[object].rgb, n), 1.0);
   out_normal = vec4(n, 0.0);
   out_id = uvec2(object + 1u, face_parent[triangle]);

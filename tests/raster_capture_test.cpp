@@ -58,7 +58,9 @@ TEST_P(RasterAgainstExact, DepthAgreesPerTexel) {
 INSTANTIATE_TEST_SUITE_P(RealMeshes, RasterAgainstExact,
                          ::testing::Values(RasterCase{"pinhole", "assimp:PLY/Wuson.ply"},
                                            RasterCase{"pinhole", "assimp:OBJ/spider.obj"},
-                                           RasterCase{"orthographic", "assimp:PLY/Wuson.ply"}),
+                                           RasterCase{"orthographic", "assimp:PLY/Wuson.ply"},
+                                           RasterCase{"graph", "assimp:PLY/Wuson.ply"},
+                                           RasterCase{"graph", "assimp:OBJ/spider.obj"}),
                          [](const auto& param_info) {
                            return std::string(param_info.param.camera) + "_" +
                                   std::to_string(param_info.index);

@@ -60,7 +60,7 @@ void RasterCapture::Impl::build_pipeline() {
             "vkCreatePipelineLayout");
 
   vk::ShaderModule vert(device, "capture.vert." + camera_name);
-  vk::ShaderModule frag(device, "capture.frag");
+  vk::ShaderModule frag(device, "capture.frag." + camera_name);
   std::array<VkPipelineShaderStageCreateInfo, 2> stages{};
   stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
                nullptr,
@@ -185,7 +185,7 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
   for (uint32_t t = 0; t < parents.size(); ++t) parents[t] = t;
   SubdivisionResult subdivided;
   double subdivide_ms = 0;
-  if (!camera.caps().linear_rays) {
+  if (!camera.caps().piecewise_linear_rays) {
     const auto t0 = std::chrono::steady_clock::now();
     // Edges shorter than about a texel at the scene's scale are not split: only the
     // projection's singularities (a SPOC's pole) need that, and there splitting cannot converge.
@@ -261,7 +261,8 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
     const VkDeviceSize offset = 0;
     vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
     vkCmdBindIndexBuffer(cmd, indices.handle(), 0, VK_INDEX_TYPE_UINT32);
-    vkCmdDrawIndexed(cmd, uint32_t(mesh.triangles.size() * 3), 1, 0, 0, 0);
+    vkCmdDrawIndexed(cmd, uint32_t(mesh.triangles.size() * 3), uint32_t(camera.capture_passes()), 0,
+                     0, 0);
     vkCmdEndRendering(cmd);
     s.timer->record_stop(cmd);
     for (size_t i = 0; i < s.colour.size(); ++i) {

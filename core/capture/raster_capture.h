@@ -33,7 +33,7 @@ class RasterCapture {
   RasterCapture& operator=(const RasterCapture&) = delete;
 
   // Throws if the camera is not the one the pipeline was built for or lacks raster capture.
-  // Cameras without linear rays get their triangles subdivided first, so that linear
+  // Cameras with curved rays get their triangles subdivided first, so that linear
   // rasterization between projected vertices stays within 0.5 px.
   ImpostorImage capture(const Scene& scene, const Camera<float>& camera,
                         CaptureTiming* timing = nullptr);

@@ -27,7 +27,8 @@ ParamSet place_camera(std::string_view camera, const BoundingSphere& sphere,
   // 5% margin around the sphere's silhouette.
   put("fov_y_deg", 2.0 * std::asin(std::min(1.0, 1.05 / distance)) * 180.0 / std::numbers::pi);
   put("view_height", 2.1 * r);
-  put("pole", sphere.center);  // non-pinhole models centred on the object
+  put("pole", sphere.center);    // non-pinhole models centred on the object
+  put("anchor", sphere.center);  // and those whose parameters live in the object's frame
   put("bounding_radius", r);
   put("near", std::max(1e-3 * r, (distance - 1.05) * r));
   put("far", (distance + 1.05) * r);

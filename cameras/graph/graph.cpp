@@ -1,0 +1,161 @@
+#include "cameras/graph/graph.h"
+
+#include <algorithm>
+
+#include "cameras/graph/frustum_graph.h"
+#include "cameras/std140.h"
+
+namespace occam {
+
+namespace {
+
+// The default graph: the image split down the middle, each half bent behind a plane near the
+// anchor toward an eye further back on the split plane, and the halves merged again beyond.
+constexpr const char* kDefaultOps =
+    "split root normal=[1, 0, 0] -> right left\n"
+    "bend right point=[0, 0, -0.3] normal=[0, 0, 1] eye=[0, 0, -6] -> right_behind\n"
+    "bend left point=[0, 0, 0.2] normal=[0, 0, 1] eye=[0, 0, -7] -> left_behind\n"
+    "merge right_behind left_behind point=[0, 0, 0.8] normal=[0, 0, 1] eye=[0, 0, -2] -> beyond";
+
+AnchorFrame anchor_frame(const PinholeCamera<double>& root, const ResolvedParams& p) {
+  AnchorFrame f;
+  f.origin = p.get_vec3("anchor");
+  f.x = root.frame().right;
+  f.y = -root.frame().down;
+  f.z = root.frame().forward;
+  f.unit = p.get_float("bounding_radius");
+  return f;
+}
+
+}  // namespace
+
+template <typename T>
+const ParamTable& GraphCamera<T>::parameters() {
+  static const ParamTable table = [] {
+    std::vector<ParamSpec> specs = PinholeCamera<double>::parameters().specs();
+    specs.push_back({"anchor", ParamType::kVec3, glm::dvec3(0, 0, 0),
+                     "origin of the frame operations are written in (world): the object's centre"});
+    specs.push_back({"bounding_radius", ParamType::kFloat, 1.0,
+                     "unit length of that frame (world): the object's bounding radius", 0.0, 1e12,
+                     true});
+    specs.push_back({"ops", ParamType::kString, std::string(kDefaultOps),
+                     "operations, one per line or ';'-separated: 'split NODE normal=[..] -> A B', "
+                     "'bend NODE point=[..] normal=[..] eye=[..] -> NEW', 'merge A B point=[..] "
+                     "normal=[..] eye=[..] -> NEW'; in the anchor frame (x right, y up, z "
+                     "forward); A takes the side the split normal points to; a bend or merge "
+                     "normal points the way the rays go; the root is 'root'"});
+    return ParamTable(std::move(specs));
+  }();
+  return table;
+}
+
+template <typename T>
+GraphCamera<T>::GraphCamera(const ResolvedParams& p) : FrameCamera<T>(p), root_(p) {
+  const PinholeCamera<double> root(p);
+  try {
+    const FrustumGraph graph(root, parse_graph_ops(p.get_string("ops")), anchor_frame(root, p));
+    frusta_ = graph.frusta.cast<T>();
+  } catch (const Error& e) {
+    p.fail("ops", e.what());
+  }
+}
+
+template <typename T>
+bool GraphCamera<T>::in_image(const Vec2<T>& pixel) const {
+  const T g = frusta_.guard_px;
+  return pixel.x >= -g && pixel.y >= -g && pixel.x <= T(this->width_) + g &&
+         pixel.y <= T(this->height_) + g;  // false for NaN
+}
+
+template <typename T>
+std::optional<ImagePoint<T>> GraphCamera<T>::project(const Vec3<T>& world) const {
+  if (!is_finite(world)) return std::nullopt;
+  const int i = locate_piece(frusta_, world);
+  if (i < 0) return std::nullopt;
+  const GraphPiece<T>& piece = frusta_.pieces[size_t(i)];
+  const auto depth = piece_depth(frusta_, piece, world);
+  if (!depth || !this->in_depth_range(*depth)) return std::nullopt;
+  const Vec3<T> h = homogeneous_image(piece, world);
+  const ImagePoint<T> ip{{h.x / h.z, h.y / h.z}, *depth};
+  if (!is_finite(ip.pixel)) return std::nullopt;
+  return ip;
+}
+
+template <typename T>
+PixelRay<T> GraphCamera<T>::ray(const Vec2<T>& pixel) const {
+  if (!in_image(pixel)) {
+    PixelRay<T> none;
+    none.depth_begin = this->near_;
+    none.depth_end = this->far_;
+    return none;
+  }
+  return walk_graph_ray(frusta_, root_.ray(pixel).segments[0]);
+}
+
+template <typename T>
+std::optional<Vec3<T>> GraphCamera<T>::unproject(const Vec2<T>& pixel, T depth) const {
+  if (!this->in_depth_range(depth)) return std::nullopt;
+  const PixelRay<T> r = ray(pixel);
+  for (int k = 0; k < r.segment_count; ++k) {
+    const RaySegment<T>& s = r.segments[size_t(k)];
+    if (depth > s.depth_end && k + 1 < r.segment_count) continue;
+    const Vec3<T> x = s.at(depth);
+    if (!is_finite(x)) return std::nullopt;
+    return x;
+  }
+  return std::nullopt;
+}
+
+template <typename T>
+std::optional<T> GraphCamera<T>::ray_speed(const Vec3<T>& world, const Vec3<T>& direction) const {
+  const T len = glm::length(direction);
+  if (!is_finite(world) || !(len > T(0)) || !std::isfinite(len)) return std::nullopt;
+  const int i = locate_piece(frusta_, world);
+  if (i < 0) return std::nullopt;
+  const GraphPiece<T>& piece = frusta_.pieces[size_t(i)];
+  const auto depth = piece_depth(frusta_, piece, world);
+  if (!depth || !this->in_depth_range(*depth)) return std::nullopt;
+  const Vec3<T> h = homogeneous_image(piece, world);
+  const Vec3<T> d = direction / len;
+  const Vec3<T> dh{glm::dot(Vec3<T>(piece.rows[0]), d), glm::dot(Vec3<T>(piece.rows[1]), d),
+                   glm::dot(Vec3<T>(piece.rows[2]), d)};
+  // The quotient rule on u = h.x / h.z, v = h.y / h.z: one projective map per frustum.
+  const Vec2<T> velocity{(dh.x * h.z - h.x * dh.z) / (h.z * h.z),
+                         (dh.y * h.z - h.y * dh.z) / (h.z * h.z)};
+  const T speed = glm::length(velocity);
+  if (!std::isfinite(speed)) return std::nullopt;
+  return speed;
+}
+
+template <typename T>
+std::vector<std::byte> GraphCamera<T>::pack_std140() const {
+  // Layout of CameraBlock in shaders/cameras/graph.glsl: the root pinhole's block, the counts,
+  // then fixed-size node and piece tables.
+  std::vector<std::byte> block = root_.pack_std140();
+  Std140Writer w;
+  w.vec4(double(frusta_.nodes.size()), double(frusta_.pieces.size()), frusta_.guard_px);
+  for (size_t i = 0; i < size_t(FrustumGraph::kMaxNodes); ++i) {
+    const GraphNode<T> n = i < frusta_.nodes.size() ? frusta_.nodes[i] : GraphNode<T>{};
+    w.vec3_w(n.eye, double(int(n.exit)));
+    w.vec4(n.entry.x, n.entry.y, n.entry.z, n.entry.w);
+    w.vec4(n.exit_plane.x, n.exit_plane.y, n.exit_plane.z, n.exit_plane.w);
+    w.vec4(n.child[0], n.child[1], n.has_entry ? 1.0 : 0.0);
+  }
+  for (size_t i = 0; i < size_t(FrustumGraph::kMaxPieces); ++i) {
+    const GraphPiece<T> p = i < frusta_.pieces.size() ? frusta_.pieces[i] : GraphPiece<T>{};
+    for (const Vec4<T>& r : p.rows) w.vec4(r.x, r.y, r.z, r.w);
+    w.vec4(p.clip_count, p.chain_count, p.node);
+    for (const Vec4<T>& c : p.clips) w.vec4(c.x, c.y, c.z, c.w);
+    std::array<double, 8> chain{};
+    for (int k = 0; k < p.chain_count; ++k) chain[size_t(k)] = p.chain[size_t(k)];
+    w.vec4(chain[0], chain[1], chain[2], chain[3]).vec4(chain[4], chain[5], chain[6], chain[7]);
+  }
+  const std::vector<std::byte> tables = w.take();
+  block.insert(block.end(), tables.begin(), tables.end());
+  return block;
+}
+
+template class GraphCamera<float>;
+template class GraphCamera<double>;
+
+}  // namespace occam

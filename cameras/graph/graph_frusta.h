@@ -1,0 +1,189 @@
+#pragma once
+// The frusta of a graph camera as its queries read them, in float or double: the nodes of the
+// graph (an eye each, an entry plane for bend and merge nodes, and how each one ends) and the
+// pieces (one frustum per root-to-node path: a projective matrix to the root image and the planes
+// that bound it). frustum_graph.cpp builds and validates them; this file answers queries.
+//
+// Planes are vec4 forms (n, w): a point x is on the inside when dot(n, x) + w >= 0.
+#include <array>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "cameras/camera.h"
+
+namespace occam {
+
+enum class GraphExit { kNone = 0, kContinue = 1, kSplit = 2 };  // kContinue: a bend or a merge
+
+template <typename T>
+struct GraphNode {
+  Vec3<T> eye{0};
+  bool has_entry = false;
+  Vec4<T> entry{0};  // bend and merge nodes begin beyond this plane
+  GraphExit exit = GraphExit::kNone;
+  std::array<int, 2> child = {-1, -1};
+  Vec4<T> exit_plane{0};  // kContinue: the child's entry; kSplit: through the eye, child 0 inside
+};
+
+template <typename T>
+struct GraphPiece {
+  static constexpr int kMaxClips = 8, kMaxChain = 7;
+  int node = 0;
+  std::array<Vec4<T>, 3> rows{};  // world point -> (u w, v w, w) of the root image
+  int clip_count = 0;
+  std::array<Vec4<T>, kMaxClips> clips{};  // root near, entries, split sides, the exit
+  int chain_count = 0;
+  std::array<int, kMaxChain> chain{};  // the path's nodes with an entry, deepest first
+};
+
+template <typename T>
+struct GraphFrusta {
+  Vec3<T> root_eye{0}, root_forward{0, 0, 1};
+  T near = 0, far = 0;
+  int width = 0, height = 0;
+  T guard_px = 1;  // frusta cover the image and this band around it
+  std::vector<GraphNode<T>> nodes;
+  std::vector<GraphPiece<T>> pieces;
+
+  template <typename U>
+  GraphFrusta<U> cast() const;
+};
+
+template <typename T>
+T plane_value(const Vec4<T>& plane, const Vec3<T>& x) {
+  return glm::dot(Vec3<T>(plane), x) + plane.w;
+}
+
+template <typename T>
+Vec3<T> homogeneous_image(const GraphPiece<T>& piece, const Vec3<T>& x) {
+  return {plane_value(piece.rows[0], x), plane_value(piece.rows[1], x),
+          plane_value(piece.rows[2], x)};
+}
+
+// Rounding tolerance of inside tests, in world units, at a point `distance` from the root eye.
+template <typename T>
+T inside_tolerance(T distance) {
+  return T(32) * std::numeric_limits<T>::epsilon() * (distance + T(1));
+}
+
+template <typename T>
+bool piece_contains(const GraphFrusta<T>& g, const GraphPiece<T>& piece, const Vec3<T>& x) {
+  const Vec3<T> h = homogeneous_image(piece, x);
+  if (!(h.z > T(0))) return false;
+  const T u = h.x / h.z, v = h.y / h.z;
+  const T band = g.guard_px + T(32) * std::numeric_limits<T>::epsilon() * T(g.width + g.height);
+  if (!(u >= -band && v >= -band && u <= T(g.width) + band && v <= T(g.height) + band))
+    return false;
+  const T tol = inside_tolerance(glm::length(x - g.root_eye));
+  for (int i = 0; i < piece.clip_count; ++i)
+    if (!(plane_value(piece.clips[i], x) >= -tol)) return false;
+  return true;
+}
+
+// The first piece holding x (pieces are ordered parents first, so points on a bend plane go to
+// the frustum in front of it; both give the same image there); -1 outside every frustum.
+template <typename T>
+int locate_piece(const GraphFrusta<T>& g, const Vec3<T>& x) {
+  for (size_t i = 0; i < g.pieces.size(); ++i)
+    if (piece_contains(g, g.pieces[i], x)) return int(i);
+  return -1;
+}
+
+// Depth of x in a piece: the polyline's length back to the root, where the root leg counts z.
+template <typename T>
+std::optional<T> piece_depth(const GraphFrusta<T>& g, const GraphPiece<T>& piece, Vec3<T> x) {
+  T depth = 0;
+  for (int i = 0; i < piece.chain_count; ++i) {
+    const GraphNode<T>& n = g.nodes[size_t(piece.chain[i])];
+    const Vec3<T> normal(n.entry);
+    const T along = glm::dot(normal, x - n.eye);
+    if (!(along > T(0))) return std::nullopt;
+    const Vec3<T> q = n.eye + (x - n.eye) * (-plane_value(n.entry, n.eye) / along);
+    depth += glm::length(x - q);
+    x = q;
+  }
+  depth += glm::dot(g.root_forward, x - g.root_eye);
+  if (!std::isfinite(depth)) return std::nullopt;
+  return depth;
+}
+
+// The pixel's polyline, starting from the root pinhole's straight ray (`root`). Follows `path`
+// (root first) when given and stops in its last node; otherwise picks split sides by direction.
+template <typename T>
+PixelRay<T> walk_graph_ray(const GraphFrusta<T>& g, const RaySegment<T>& root,
+                           const std::vector<int>* path = nullptr) {
+  PixelRay<T> ray;
+  ray.depth_begin = g.near;
+  ray.depth_end = g.far;
+  Vec3<T> origin = root.origin, per_depth = root.per_depth;
+  T begin = g.near;
+  int node = 0;
+  size_t step = 0;
+  const auto finish = [&](T end) {
+    ray.segments[size_t(ray.segment_count++)] = {origin, per_depth, begin, end};
+  };
+  while (true) {
+    const GraphNode<T>& n = g.nodes[size_t(node)];
+    const bool stop_here = path && step + 1 >= path->size();
+    if (n.exit == GraphExit::kSplit && !stop_here) {
+      int side = glm::dot(Vec3<T>(n.exit_plane), per_depth) >= T(0) ? 0 : 1;
+      if (path) side = (*path)[step + 1] == n.child[0] ? 0 : 1;
+      node = n.child[size_t(side)];
+      ++step;
+      continue;
+    }
+    if (n.exit == GraphExit::kContinue && !stop_here &&
+        ray.segment_count + 1 < PixelRay<T>::kMaxSegments) {
+      const T rate = glm::dot(Vec3<T>(n.exit_plane), per_depth);
+      const T cross = -plane_value(n.exit_plane, origin) / rate;
+      if (rate > T(0) && std::isfinite(cross) && cross < g.far) {
+        cross > begin ? finish(cross) : void();
+        const Vec3<T> q = origin + cross * per_depth;
+        const GraphNode<T>& child = g.nodes[size_t(n.child[0])];
+        const Vec3<T> d = q - child.eye;
+        const T len = glm::length(d);
+        if (len > T(0) && std::isfinite(len)) {
+          per_depth = d / len;
+          origin = q - cross * per_depth;
+          begin = std::max(begin, cross);
+          node = n.child[0];
+          ++step;
+          continue;
+        }
+      }
+    }
+    finish(g.far);
+    return ray;
+  }
+}
+
+template <typename T>
+template <typename U>
+GraphFrusta<U> GraphFrusta<T>::cast() const {
+  GraphFrusta<U> out;
+  out.root_eye = Vec3<U>(root_eye);
+  out.root_forward = Vec3<U>(root_forward);
+  out.near = U(near);
+  out.far = U(far);
+  out.width = width;
+  out.height = height;
+  out.guard_px = U(guard_px);
+  for (const GraphNode<T>& n : nodes)
+    out.nodes.push_back(
+        {Vec3<U>(n.eye), n.has_entry, Vec4<U>(n.entry), n.exit, n.child, Vec4<U>(n.exit_plane)});
+  for (const GraphPiece<T>& p : pieces) {
+    GraphPiece<U> q;
+    q.node = p.node;
+    for (int i = 0; i < 3; ++i) q.rows[size_t(i)] = Vec4<U>(p.rows[size_t(i)]);
+    q.clip_count = p.clip_count;
+    for (int i = 0; i < p.clip_count; ++i) q.clips[size_t(i)] = Vec4<U>(p.clips[size_t(i)]);
+    q.chain_count = p.chain_count;
+    q.chain = p.chain;
+    out.pieces.push_back(q);
+  }
+  return out;
+}
+
+}  // namespace occam

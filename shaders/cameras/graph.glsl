@@ -1,0 +1,167 @@
+// Graph camera: GPU twin of cameras/graph (graph.h has the model, graph_frusta.h the queries).
+#ifndef OCCAM_CAMERA_GLSL
+#define OCCAM_CAMERA_GLSL
+
+#define GRAPH_MAX_NODES 16
+#define GRAPH_MAX_PIECES 16
+#define GRAPH_MAX_CLIPS 8
+
+struct GraphNodeBlock {
+  vec4 eye_exit;    // xyz eye, w exit (0 none, 1 continue into child 0, 2 split)
+  vec4 entry;       // bend and merge nodes begin where dot(n, x) + w >= 0
+  vec4 exit_plane;  // continue: the child's entry; split: child 0 where it is >= 0
+  vec4 links;       // child 0, child 1, has entry
+};
+
+struct GraphPieceBlock {
+  vec4 rows[3];  // world -> (u w, v w, w) of the root image
+  vec4 counts;   // clip count, chain count, node
+  vec4 clips[GRAPH_MAX_CLIPS];
+  vec4 chain[2];  // nodes with an entry along the path, deepest first
+};
+
+layout(std140, set = 0, binding = 0) uniform CameraBlock {
+  vec4 eye_near;  // the root pinhole, as in pinhole.glsl
+  vec4 right_far;
+  vec4 down;
+  vec4 forward;
+  vec4 intrinsics;
+  vec4 image;
+  vec4 counts;  // nodes, pieces, guard band in pixels
+  GraphNodeBlock nodes[GRAPH_MAX_NODES];
+  GraphPieceBlock pieces[GRAPH_MAX_PIECES];
+} cam;
+
+// Raster capture draws every frustum as its own instance: its matrix places the vertex, its
+// planes clip, and the fragment stage computes the polyline depth (so common/view_frame.glsl
+// leaves cam_depth to this file).
+#define CAM_CAPTURE_PIECES 1
+
+#include "common/view_frame.glsl"
+#include "common/pinhole_math.glsl"
+
+const float kGraphEpsilon = 1.1920929e-7;
+
+float graph_plane(vec4 plane, vec3 x) { return dot(plane.xyz, x) + plane.w; }
+
+vec3 graph_image_h(int i, vec3 x) {
+  return vec3(graph_plane(cam.pieces[i].rows[0], x), graph_plane(cam.pieces[i].rows[1], x),
+              graph_plane(cam.pieces[i].rows[2], x));
+}
+
+bool graph_in_image(vec2 pixel, float band) {
+  return pixel.x >= -band && pixel.y >= -band && pixel.x <= cam.image.x + band &&
+         pixel.y <= cam.image.y + band;  // false for NaN
+}
+
+bool graph_contains(int i, vec3 x) {
+  vec3 h = graph_image_h(i, x);
+  if (!(h.z > 0.0)) return false;
+  if (!graph_in_image(h.xy / h.z, cam.counts.z + 32.0 * kGraphEpsilon * (cam.image.x + cam.image.y)))
+    return false;
+  float tol = 32.0 * kGraphEpsilon * (length(x - cam.eye_near.xyz) + 1.0);
+  int n = int(cam.pieces[i].counts.x);
+  for (int k = 0; k < n; ++k)
+    if (!(graph_plane(cam.pieces[i].clips[k], x) >= -tol)) return false;
+  return true;
+}
+
+int graph_locate(vec3 x) {
+  int n = int(cam.counts.y);
+  for (int i = 0; i < n; ++i)
+    if (graph_contains(i, x)) return i;
+  return -1;
+}
+
+// The polyline's length back to the root (the root leg in z).
+bool graph_depth(int i, vec3 x, out float depth) {
+  depth = 0.0;
+  int n = int(cam.pieces[i].counts.y);
+  for (int k = 0; k < n; ++k) {
+    int j = int(cam.pieces[i].chain[k / 4][k % 4]);
+    vec3 e = cam.nodes[j].eye_exit.xyz;
+    vec4 entry = cam.nodes[j].entry;
+    float along = dot(entry.xyz, x - e);
+    if (!(along > 0.0)) return false;
+    vec3 q = e + (x - e) * (-graph_plane(entry, e) / along);
+    depth += length(x - q);
+    x = q;
+  }
+  depth += dot(cam.forward.xyz, x - cam.eye_near.xyz);
+  return cam_in_depth_range(depth);
+}
+
+bool cam_project(vec3 p, out vec2 pixel, out float depth) {
+  pixel = vec2(0.0);
+  depth = 0.0;
+  int i = graph_locate(p);
+  if (i < 0 || !graph_depth(i, p, depth)) return false;
+  vec3 h = graph_image_h(i, p);
+  pixel = h.xy / h.z;
+  return true;
+}
+
+bool cam_unproject(vec2 pixel, float depth, out vec3 p) {
+  p = vec3(0.0);
+  if (!cam_in_depth_range(depth) || !graph_in_image(pixel, cam.counts.z)) return false;
+  vec3 origin = cam.eye_near.xyz;
+  vec3 per_depth = ppc_unproject(pixel, 1.0) - origin;
+  int node = 0;
+  for (int step = 0; step < 2 * GRAPH_MAX_NODES; ++step) {
+    int exit = int(cam.nodes[node].eye_exit.w);
+    vec4 plane = cam.nodes[node].exit_plane;
+    vec4 links = cam.nodes[node].links;
+    if (exit == 2) {
+      node = int(dot(plane.xyz, per_depth) >= 0.0 ? links.x : links.y);
+      continue;
+    }
+    if (exit != 1) break;
+    float rate = dot(plane.xyz, per_depth);
+    float cross = -graph_plane(plane, origin) / rate;
+    if (!(rate > 0.0) || !(cross < cam.right_far.w) || depth <= cross) break;
+    vec3 q = origin + cross * per_depth;
+    vec3 d = q - cam.nodes[int(links.x)].eye_exit.xyz;
+    float len = length(d);
+    if (!(len > 0.0)) break;
+    per_depth = d / len;
+    origin = q - cross * per_depth;
+    node = int(links.x);
+  }
+  p = origin + depth * per_depth;
+  return true;
+}
+
+bool cam_ray_speed(vec3 p, vec3 dir, out float speed) {
+  speed = 0.0;
+  float len = length(dir);
+  int i = graph_locate(p);
+  float depth;
+  if (i < 0 || !(len > 0.0) || !graph_depth(i, p, depth)) return false;
+  vec3 h = graph_image_h(i, p);
+  vec3 d = dir / len;
+  vec3 dh = vec3(dot(cam.pieces[i].rows[0].xyz, d), dot(cam.pieces[i].rows[1].xyz, d),
+                 dot(cam.pieces[i].rows[2].xyz, d));
+  speed = length((dh.xy * h.z - h.xy * dh.z) / (h.z * h.z));
+  return true;
+}
+
+float cam_depth(vec3 p) {
+  vec2 pixel;
+  float depth;
+  return cam_project(p, pixel, depth) ? depth : cam.right_far.w;
+}
+
+vec4 cam_piece_clip_position(vec3 p, int piece) {
+  vec3 h = graph_image_h(piece, p);
+  return vec4(2.0 * h.xy / cam.image.xy - h.z, 0.5 * h.z, h.z);
+}
+
+float cam_piece_clip_distance(vec3 p, int piece, int k) {
+  return k < int(cam.pieces[piece].counts.x) ? graph_plane(cam.pieces[piece].clips[k], p) : 1.0;
+}
+
+bool cam_piece_depth(vec3 p, int piece, out float depth) { return graph_depth(piece, p, depth); }
+
+vec4 cam_clip_position(vec3 p) { return cam_piece_clip_position(p, 0); }
+
+#endif
