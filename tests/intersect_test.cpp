@@ -143,7 +143,8 @@ TEST(Intersect, EndReasonsSayWhyARayStopped) {
 }
 
 // Bounding each group of curve's samples by the pyramid never skips a crossing curve would see,
-// on straight rays (pinhole) and curved ones (SPOC, ramp across the object).
+// on straight rays (pinhole), curved ones (SPOC, ramp across the object) and polylines (the
+// graph camera's default graph, bent and merged across the object).
 class HierarchicalAgainstCurve : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(HierarchicalAgainstCurve, NeverMissesAHitCurveFinds) {
@@ -176,7 +177,8 @@ TEST_P(HierarchicalAgainstCurve, NeverMissesAHitCurveFinds) {
   EXPECT_LT(hier_steps, curve_steps) << "the pyramid should save texel reads";
 }
 
-INSTANTIATE_TEST_SUITE_P(Cameras, HierarchicalAgainstCurve, ::testing::Values("pinhole", "spoc"));
+INSTANTIATE_TEST_SUITE_P(Cameras, HierarchicalAgainstCurve,
+                         ::testing::Values("pinhole", "spoc", "graph"));
 
 class IntersectGpu : public testing::GpuTest {};
 
@@ -214,6 +216,28 @@ TEST_F(IntersectGpu, EnvmapParallaxErrorGrowsAsTheObjectComesNear) {
   RecordProperty(
       "angle_error_rad_at_1_5_3_6",
       testing::sci(errors[0]) + " " + testing::sci(errors[1]) + " " + testing::sci(errors[2]));
+}
+
+// The methods that run on every camera, and the graph camera's twins on them.
+TEST_F(IntersectGpu, CpuAndVulkanTwinsAgreeOnTheGraphCamera) {
+  CompareJob job;
+  job.eye_resolution = 96;
+  job.camera = "graph";
+  job.methods = {Method::kBillboard, Method::kLinearBinary, Method::kCurve, Method::kHierarchical};
+  job.out_dir =
+      std::filesystem::temp_directory_path() / ("occam_graph_twins_" + std::to_string(::getpid()));
+  const CompareResult r = run_compare_job(context(), job);
+  std::filesystem::remove_all(job.out_dir);
+  ASSERT_EQ(r.twins.size(), job.methods.size());
+  for (const TwinAgreement& t : r.twins) {
+    EXPECT_GE(t.hit_agreement, 0.999) << t.method;
+    EXPECT_LT(t.p999_position_diff, 1e-3) << t.method;
+    RecordProperty(t.method + "_max_position_diff", testing::sci(t.max_position_diff));
+  }
+  for (const MethodMetrics& m : r.gpu)
+    if (m.method == "curve") {
+      EXPECT_GT(m.coverage, 0.9);
+    }
 }
 
 TEST_F(IntersectGpu, CpuAndVulkanTwinsAgree) {

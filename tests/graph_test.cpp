@@ -1,0 +1,282 @@
+// The graph camera beyond the shared contract: its construction against an independent model,
+// the plane crossings (continuity, points on planes, rays nearly parallel to a bend plane), the
+// bad graphs it must refuse, and its capture against Embree.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "cameras/graph/graph.h"
+#include "cameras/pinhole/pinhole.h"
+#include "cameras/registry.h"
+#include "capture/exact_capture.h"
+#include "capture/impostor_compare.h"
+#include "capture/raster_capture.h"
+#include "render/placement.h"
+#include "scene/procedural.h"
+#include "support/gpu.h"
+#include "support/report.h"
+
+namespace occam {
+namespace {
+
+// The research model's set-up (models/graphcam_recon.py), turned to face its bend plane: a root
+// eye at (0, 0, 10) looking down -z, a bend plane z = 2 and a child eye at (2, 0, 12).
+ParamSet model_params(const std::string& ops, double far = 100.0) {
+  ParamSet p(SourceLocation{"graph_test"});
+  p.set("position", glm::dvec3(0, 0, 10));
+  p.set("look_at", glm::dvec3(0, 0, 0));
+  p.set("fov_y_deg", 40.0);
+  p.set("width", int64_t(200));
+  p.set("height", int64_t(200));
+  p.set("near", 0.5);
+  p.set("far", far);
+  p.set("ops", ops);
+  return p;
+}
+// In the anchor frame (origin at the world origin, z forward = world -z, y up).
+const std::string kModelBend =
+    "bend root point=[0, 0, -2] normal=[0, 0, 1] eye=[2, 0, -12] -> child";
+
+template <typename T>
+std::unique_ptr<GraphCamera<T>> graph(const ParamSet& p) {
+  auto cam = make_camera<T>("graph", p);
+  return std::unique_ptr<GraphCamera<T>>(dynamic_cast<GraphCamera<T>*>(cam.release()));
+}
+
+double line_deviation(const std::vector<glm::dvec2>& pts) {
+  const glm::dvec2 a = pts.front(), b = pts.back(), d = glm::normalize(b - a);
+  double worst = 0;
+  for (const auto& p : pts)
+    worst = std::max(worst, std::abs(d.x * (p.y - a.y) - d.y * (p.x - a.x)));
+  return worst;
+}
+
+TEST(GraphCamera, WithoutOperationsIsThePinhole) {
+  ParamSet p = model_params("");
+  const auto g = graph<double>(p);
+  const PinholeCamera<double> pin(resolve(GraphCamera<double>::parameters(), p, "graph"));
+  for (const glm::dvec3 x :
+       {glm::dvec3(0.3, -0.2, 1.0), glm::dvec3(-2, 1, -5), glm::dvec3(0, 0, 9)}) {
+    const auto a = g->project(x), b = pin.project(x);
+    ASSERT_TRUE(a && b);
+    EXPECT_LT(glm::length(a->pixel - b->pixel), 1e-10);
+    EXPECT_NEAR(a->depth, b->depth, 1e-12 * b->depth);
+  }
+}
+
+TEST(GraphCamera, BendMatchesTheIndependentModel) {
+  const auto g = graph<double>(model_params(kModelBend));
+  ParamSet root_params = model_params("");
+  const PinholeCamera<double> root(
+      resolve(GraphCamera<double>::parameters(), root_params, "graph"));
+  const glm::dvec3 c1(2, 0, 12);
+  // Beyond the plane: centrally projected from the child eye onto z = 2, then by the root.
+  const auto model = [&](const glm::dvec3& p) {
+    const glm::dvec3 q = c1 + (p - c1) * ((2.0 - c1.z) / (p.z - c1.z));
+    return root.project(q)->pixel;
+  };
+  std::vector<glm::dvec2> inside, crossing;
+  for (int k = 0; k <= 20; ++k) {
+    const double s = k / 20.0;
+    const glm::dvec3 p = glm::mix(glm::dvec3(0.5, 0.4, 0.0), glm::dvec3(-0.8, -0.6, -3.0), s);
+    const auto ip = g->project(p);
+    ASSERT_TRUE(ip) << s;
+    EXPECT_LT(glm::length(ip->pixel - model(p)), 1e-9) << s;
+    inside.push_back(ip->pixel);
+  }
+  EXPECT_LT(line_deviation(inside), 1e-9) << "a segment inside one frustum images to a line";
+  std::vector<glm::dvec2> before, after;
+  for (int k = 0; k <= 40; ++k) {
+    const glm::dvec3 p = glm::mix(glm::dvec3(-1.0, 0.5, 5.0), glm::dvec3(1.0, 0.5, -3.0), k / 40.0);
+    const auto ip = g->project(p);
+    ASSERT_TRUE(ip);
+    (p.z >= 2.0 ? before : after).push_back(ip->pixel);
+    crossing.push_back(ip->pixel);
+  }
+  EXPECT_LT(line_deviation(before), 1e-9);
+  EXPECT_LT(line_deviation(after), 1e-9);
+  EXPECT_GT(line_deviation(crossing), 0.5) << "a segment crossing the plane images to a polyline";
+  RecordProperty("crossing_deviation_px", testing::sci(line_deviation(crossing)));
+}
+
+TEST(GraphCamera, ImageAndDepthAreContinuousAcrossEveryPlane) {
+  const auto g = graph<double>(model_params(kModelBend));
+  for (double x : {-1.0, 0.0, 0.7}) {
+    const glm::dvec3 on(x, 0.3, 2.0);
+    const glm::dvec3 n(0, 0, -1);  // the way rays go
+    const auto mid = g->project(on);
+    ASSERT_TRUE(mid) << "a point exactly on the plane has an image";
+    for (double eps : {1e-6, 1e-9, 1e-12}) {
+      const auto a = g->project(on - eps * n), b = g->project(on + eps * n);
+      ASSERT_TRUE(a && b);
+      EXPECT_NE(g->frustum_of(on - eps * n), g->frustum_of(on + eps * n));
+      EXPECT_LT(glm::length(a->pixel - b->pixel), 1e3 * eps + 1e-9);
+      EXPECT_LT(std::abs(a->depth - b->depth), 10 * eps + 1e-12);
+    }
+    // On the plane the point goes to the frustum in front of it, and its ray returns there.
+    EXPECT_EQ(g->frustum_of(on), 0);
+    const auto back = g->unproject(mid->pixel, mid->depth);
+    ASSERT_TRUE(back);
+    EXPECT_LT(glm::length(*back - on), 1e-12 * 10);
+  }
+}
+
+TEST(GraphCamera, DefaultGraphReachesEveryFrustumAndPointsOnItsPlanesProject) {
+  ParamSet p(SourceLocation{"graph_test"});
+  p.set("position", glm::dvec3(0.3, -0.2, 5.0));
+  p.set("look_at", glm::dvec3(0.0, 0.1, 0.0));
+  const auto g = graph<double>(p);
+  const auto& frusta = g->frusta();
+  ASSERT_EQ(frusta.pieces.size(), 6u);  // right, left, both bent, the merge through each
+  std::vector<int> hits(frusta.pieces.size(), 0);
+  for (int i = 0; i < 64; ++i)
+    for (double depth : {3.0, 5.0, 5.5, 7.0, 20.0}) {
+      const glm::dvec2 px((i + 0.5) * g->width() / 64.0, 0.37 * g->height());
+      const auto x = g->unproject(px, depth);
+      ASSERT_TRUE(x);
+      ++hits[size_t(g->frustum_of(*x))];
+      // Every crossing vertex of the polyline lies on a plane and projects back to the pixel.
+      const PixelRay<double> r = g->ray(px);
+      for (int k = 1; k < r.segment_count; ++k) {
+        const double d = r.segments[size_t(k)].depth_begin;
+        const auto ip = g->project(r.segments[size_t(k)].at(d));
+        ASSERT_TRUE(ip);
+        EXPECT_LT(glm::length(ip->pixel - px), 1e-9);
+        EXPECT_NEAR(ip->depth, d, 1e-9 * d);
+      }
+    }
+  for (size_t i = 0; i < hits.size(); ++i) EXPECT_GT(hits[i], 0) << i;
+  // The split plane itself: its pixels are deterministic (side 0) and round-trip.
+  const glm::dvec2 on_split(0.5 * g->width(), 0.5 * g->height());
+  for (double depth : {3.0, 6.0}) {
+    const auto x = g->unproject(on_split, depth);
+    ASSERT_TRUE(x);
+    const auto ip = g->project(*x);
+    ASSERT_TRUE(ip);
+    EXPECT_LT(glm::length(ip->pixel - on_split), 1e-6);
+  }
+}
+
+TEST(GraphCamera, RaysNearlyParallelToABendPlaneStayFiniteAndRoundTrip) {
+  // The plane tilts until the rays of the image's left edge (guard band included, 20.2 degrees
+  // off the axis) meet it at 0.1 degrees.
+  for (double tilt_deg : {60.0, 69.0, 69.7}) {
+    const double t = tilt_deg * 3.14159265358979 / 180.0;
+    const std::string ops =
+        fmt::format("bend root point=[0, 0, -3] normal=[{}, 0, {}] eye=[0, 0, -12] -> child",
+                    std::sin(t), std::cos(t));
+    const auto g = graph<double>(model_params(ops, 1e5));
+    const auto gf = graph<float>(model_params(ops, 1e5));
+    double worst = 0, worst_f = 0;
+    for (int i = 0; i <= 40; ++i)
+      for (double depth : {5.0, 9.0, 15.0, 60.0}) {
+        const glm::dvec2 px(i * 5.0, 100.0);
+        const auto x = g->unproject(px, depth);
+        ASSERT_TRUE(x);
+        const auto ip = g->project(*x);
+        ASSERT_TRUE(ip) << tilt_deg << " " << i << " " << depth;
+        worst = std::max(worst, glm::length(ip->pixel - px));
+        const auto xf = gf->unproject(glm::vec2(px), float(depth));
+        ASSERT_TRUE(xf && is_finite(*xf));
+        const auto pf = gf->project(*xf);
+        if (pf) worst_f = std::max(worst_f, double(glm::length(glm::dvec2(pf->pixel) - px)));
+        const auto speed = g->ray_speed(*x, glm::dvec3(std::cos(t), 0, std::sin(t)));
+        ASSERT_TRUE(speed && std::isfinite(*speed));
+      }
+    EXPECT_LT(worst, 1e-7) << tilt_deg;
+    EXPECT_LT(worst_f, 0.05) << tilt_deg;
+    RecordProperty(fmt::format("float_round_trip_px_at_{}", tilt_deg), testing::sci(worst_f));
+  }
+  // Exactly parallel to the image's edge rays: refused.
+  const double t = 70.0 * 3.14159265358979 / 180.0 + 0.05;
+  EXPECT_THROW(
+      graph<double>(model_params(
+          fmt::format("bend root point=[0, 0, -3] normal=[{}, 0, {}] eye=[0, 0, -12] -> child",
+                      std::sin(t), std::cos(t)),
+          1e5)),
+      Error);
+}
+
+void expect_refused(const std::string& ops, const std::string& says) {
+  try {
+    graph<double>(model_params(ops));
+    ADD_FAILURE() << "accepted: " << ops;
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(says), std::string::npos) << what;
+    EXPECT_NE(what.find("key 'ops'"), std::string::npos) << what;
+    EXPECT_NE(what.find("graph_test"), std::string::npos) << what;
+  }
+}
+
+TEST(GraphCamera, RefusesBadGraphsWithTheReason) {
+  // A bend plane behind the eye, and one only some rays reach.
+  expect_refused("bend root point=[0, 0, -12] normal=[0, 0, 1] eye=[0, 0, -20] -> c",
+                 "does not cut its frustum");
+  expect_refused("bend root point=[0, 0, 0] normal=[1, 0, 0] eye=[-5, 0, 0] -> c",
+                 "does not cut its frustum");
+  // The new eye beyond its plane.
+  expect_refused("bend root point=[0, 0, 0] normal=[0, 0, 1] eye=[0, 0, 3] -> c",
+                 "the new eye must lie before its plane");
+  // Merging nodes that are not the two branches of one split.
+  expect_refused(
+      "split root normal=[1, 0, 0] -> a b\n"
+      "split a normal=[0, 1, 0] -> a1 a2\n"
+      "merge a1 b point=[0, 0, 2] normal=[0, 0, 1] eye=[0, 0, -5] -> m",
+      "are not siblings");
+  // Both halves bent toward eyes off the split plane: their frusta cross.
+  expect_refused(
+      "split root normal=[1, 0, 0] -> right left\n"
+      "bend right point=[0, 0, -1] normal=[0, 0, 1] eye=[3, 0, -6] -> r2\n"
+      "bend left point=[0, 0, -1] normal=[0, 0, 1] eye=[-3, 0, -6] -> l2",
+      "overlap");
+  // And the plain mistakes.
+  expect_refused("bend nowhere point=[0, 0, 0] normal=[0, 0, 1] eye=[0, 0, -5] -> c",
+                 "unknown node 'nowhere'");
+  expect_refused("twist root -> c", "unknown operation 'twist'");
+  expect_refused("bend root point=[0, 0] normal=[0, 0, 1] eye=[0, 0, -5] -> c", "expects 3");
+  expect_refused("split root normal=[0, 0, 1] -> a b", "does not divide");
+}
+
+TEST(GraphCamera, SiblingsMergeAndStayFreeOfOverlap) {
+  const auto g =
+      graph<double>(model_params("split root normal=[1, 0, 0] -> a b\n"
+                                 "merge a b point=[0, 0, 2] normal=[0, 0, 1] eye=[0, 0, -5] -> m"));
+  EXPECT_EQ(g->frusta().pieces.size(), 4u);
+}
+
+class GraphCapture : public testing::GpuTest {};
+
+TEST_F(GraphCapture, RasterMatchesEmbreeInEveryFrustum) {
+  Scene scene;
+  scene.objects.push_back({"ball", make_sphere(1.0, 96, 48)});
+  ParamSet p = place_camera("graph", scene.bounding_sphere(), {0.2, 0.3, 1.0}, 256);
+  // Both halves bent at the front of the sphere, and merged inside it.
+  p.set("ops", std::string("split root normal=[1, 0, 0] -> right left\n"
+                           "bend right point=[0, 0, -0.95] normal=[0, 0, 1] eye=[0, 0, -6] -> r2\n"
+                           "bend left point=[0, 0, -0.8] normal=[0, 0, 1] eye=[0, 0, -7] -> l2\n"
+                           "merge r2 l2 point=[0, 0, 0] normal=[0, 0, 1] eye=[0, 0, -4] -> m"));
+  const auto cam_f = make_camera<float>("graph", p);
+  const auto cam_d = make_camera<double>("graph", p);
+  const auto& g = dynamic_cast<const GraphCamera<double>&>(*cam_d);
+  RasterCapture raster(context(), "graph", 256, 256);
+  const ImpostorImage rastered = raster.capture(scene, *cam_f);
+  const EmbreeTracer tracer(scene);
+  const ImpostorImage exact = exact_capture(scene, tracer, *cam_d);
+  const ImpostorAgreement a = compare(rastered, exact);
+  EXPECT_GT(a.coverage_agreement, 0.999);
+  EXPECT_LT(a.same_triangle_max, 2e-5);
+  std::vector<int> texels(g.frusta().pieces.size(), 0);
+  for (size_t t = 0; t < rastered.size(); ++t) {
+    if (!rastered.covered(t)) continue;
+    const glm::dvec2 px(double(t % 256) + 0.5, double(t / 256) + 0.5);
+    ++texels[size_t(g.frustum_of(*g.unproject(px, rastered.depth[t])))];
+  }
+  // Pieces in order: right, r2, m through r2, left, l2, m through l2. The merged frusta start
+  // inside the sphere and see nothing of it; the bent ones see its cap.
+  ASSERT_EQ(texels.size(), 6u);
+  for (size_t piece : {0, 1, 3, 4}) EXPECT_GT(texels[piece], 100) << piece;
+  RecordProperty("coverage_agreement", testing::sci(a.coverage_agreement));
+}
+
+}  // namespace
+}  // namespace occam
