@@ -10,8 +10,10 @@
 namespace occam::bench {
 namespace {
 
-// `profile` is the SPOC's falloff (ignored by other cameras).
-void BM_RasterCapture(benchmark::State& state, const char* camera_name, const char* profile) {
+// `profile` is the SPOC's falloff and `draws` how a graph camera's frusta are drawn (each
+// ignored by the other cameras).
+void BM_RasterCapture(benchmark::State& state, const char* camera_name, const char* profile,
+                      PieceDraws draws) {
   if (!bench_context()) {
     state.SkipWithError("no Vulkan device");
     return;
@@ -27,15 +29,16 @@ void BM_RasterCapture(benchmark::State& state, const char* camera_name, const ch
   }
   const auto camera = make_camera<float>(camera_name, params);
   RasterCapture capture(*bench_context(), camera_name, res, res);
-  capture.capture(s.scene, *camera);  // shader JIT
+  capture.capture(s.scene, *camera, nullptr, draws);  // shader JIT
   CaptureTiming timing;
   for (auto _ : state) {
-    capture.capture(s.scene, *camera, &timing);
+    capture.capture(s.scene, *camera, &timing, draws);
     state.SetIterationTime(timing.wall_ms * 1e-3);  // subdivision, upload, draw and readback
   }
   state.counters["triangles_drawn"] = double(timing.triangles_drawn);
   state.counters["wall_ms"] = timing.wall_ms;
   state.counters["triangles"] = double(s.scene.triangle_count());
+  state.counters["pieces"] = double(camera->capture_passes());
   state.SetItemsProcessed(int64_t(state.iterations()) * res * res);
   state.SetLabel(bench_context()->device_name());
 }
@@ -56,12 +59,31 @@ void capture_args(benchmark::internal::Benchmark* b) {
   b->ArgNames({"tris", "res"})->Unit(benchmark::kMillisecond);
 }
 
-BENCHMARK_CAPTURE(BM_RasterCapture, pinhole, "pinhole", "")->Apply(capture_args)->UseManualTime();
-BENCHMARK_CAPTURE(BM_RasterCapture, spoc_bump, "spoc", "bump")
+constexpr PieceDraws kInstanced = PieceDraws::kInstanced;  // the same as culled for one piece
+BENCHMARK_CAPTURE(BM_RasterCapture, pinhole, "pinhole", "", kInstanced)
     ->Apply(capture_args)
     ->UseManualTime();
+BENCHMARK_CAPTURE(BM_RasterCapture, spoc_bump, "spoc", "bump", kInstanced)
+    ->Apply(capture_args)
+    ->UseManualTime();
+// The default graph (six frusta) drawn both ways: one instanced draw, or a draw per frustum of
+// the triangles its planes keep.
+void graph_args(benchmark::internal::Benchmark* b) {
+  for (int64_t tris : {10000, 100000, 1000000})
+    for (int64_t res : {256, 1024}) b->Args({tris, res});
+  b->ArgNames({"tris", "res"})->Unit(benchmark::kMillisecond);
+}
+BENCHMARK_CAPTURE(BM_RasterCapture, graph_instanced, "graph", "", kInstanced)
+    ->Apply(graph_args)
+    ->UseManualTime();
+BENCHMARK_CAPTURE(BM_RasterCapture, graph_per_frustum, "graph", "", PieceDraws::kCulledPerPiece)
+    ->Apply(graph_args)
+    ->UseManualTime();
+BENCHMARK_CAPTURE(BM_RasterCapture, pinhole_for_graph, "pinhole", "", kInstanced)
+    ->Apply(graph_args)
+    ->UseManualTime();
 // The linear profile's hole needs deep subdivision (see the SPOC note): a smaller grid.
-BENCHMARK_CAPTURE(BM_RasterCapture, spoc_linear, "spoc", "linear")
+BENCHMARK_CAPTURE(BM_RasterCapture, spoc_linear, "spoc", "linear", kInstanced)
     ->Args({10000, 256})
     ->Args({100000, 256})
     ->ArgNames({"tris", "res"})

@@ -82,6 +82,9 @@ class Camera {
   // Draws a raster capture takes: one per frustum for cameras built of several projective
   // pieces (capture.vert.<name> reads gl_InstanceIndex as the piece), else one.
   virtual int capture_passes() const { return 1; }
+  // Half-spaces dot(n, x) + w >= 0 that bound capture piece `piece`, so a capture may skip the
+  // triangles wholly outside it; empty when there is nothing to cull by.
+  virtual std::vector<Vec4<T>> capture_piece_bounds(int /*piece*/) const { return {}; }
 
   // The parameters as the GLSL CameraBlock (std140) reads them: always float on the GPU.
   virtual std::vector<std::byte> pack_std140() const = 0;

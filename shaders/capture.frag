@@ -13,6 +13,8 @@ layout(std430, set = 0, binding = 3) readonly buffer ObjectAlbedo { vec4 object_
 // The scene triangle each drawn triangle came from (drawn meshes may be subdivided).
 layout(std430, set = 0, binding = 4) readonly buffer FaceParents { uint face_parent[]; };
 
+layout(push_constant) uniform Push { uint first_triangle; } push;  // of this draw
+
 layout(location = 0) in float v_depth;
 #ifdef CAM_CAPTURE_PIECES
 layout(location = 1) in vec3 v_world;
@@ -24,7 +26,7 @@ layout(location = 2) out vec4 out_normal;
 layout(location = 3) out uvec2 out_id;  // object + 1 (0 = empty), triangle within the scene
 
 void main() {
-  uint triangle = uint(gl_PrimitiveID);
+  uint triangle = push.first_triangle + uint(gl_PrimitiveID);
   vec3 n = face_normals[triangle].xyz;
   uint object = face_objects[triangle];
   out_depth = v_depth;

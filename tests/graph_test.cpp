@@ -260,6 +260,15 @@ TEST_F(GraphCapture, RasterMatchesEmbreeInEveryFrustum) {
   const auto& g = dynamic_cast<const GraphCamera<double>&>(*cam_d);
   RasterCapture raster(context(), "graph", 256, 256);
   const ImpostorImage rastered = raster.capture(scene, *cam_f);
+  // One instanced draw of every triangle through every frustum gives the same image as the
+  // default draw per frustum of its own triangles.
+  const ImpostorImage per_frustum = raster.capture(scene, *cam_f, nullptr, PieceDraws::kInstanced);
+  size_t differ = 0;
+  for (size_t t = 0; t < rastered.size(); ++t)
+    differ += rastered.object[t] != per_frustum.object[t] ||
+              (rastered.covered(t) && (rastered.depth[t] != per_frustum.depth[t] ||
+                                       rastered.triangle[t] != per_frustum.triangle[t]));
+  EXPECT_EQ(differ, 0u);
   const EmbreeTracer tracer(scene);
   const ImpostorImage exact = exact_capture(scene, tracer, *cam_d);
   const ImpostorAgreement a = compare(rastered, exact);

@@ -276,12 +276,7 @@ struct Builder {
 
   // Every half-space bounding a piece, the image rectangle's included, within a box past far.
   std::vector<Plane> bounds_of(const GraphPiece<double>& p) const {
-    std::vector<Plane> b(p.clips.begin(), p.clips.begin() + p.clip_count);
-    const double gp = out.frusta.guard_px, w = out.frusta.width, h = out.frusta.height;
-    b.push_back(p.rows[0] + gp * p.rows[2]);
-    b.push_back((w + gp) * p.rows[2] - p.rows[0]);
-    b.push_back(p.rows[1] + gp * p.rows[2]);
-    b.push_back((h + gp) * p.rows[2] - p.rows[1]);
+    std::vector<Plane> b = piece_bounds(out.frusta, p);
     const glm::dvec3 c0 = out.frusta.root_eye;
     const double box = box_size();
     for (int axis = 0; axis < 3; ++axis) {

@@ -47,6 +47,9 @@ class GraphCamera final : public FrameCamera<T> {
             .raster_capture = true};
   }
   int capture_passes() const override { return int(frusta_.pieces.size()); }
+  std::vector<Vec4<T>> capture_piece_bounds(int piece) const override {
+    return piece_bounds(frusta_, frusta_.pieces[size_t(piece)]);
+  }
 
   std::optional<ImagePoint<T>> project(const Vec3<T>& world) const override;
   std::optional<Vec3<T>> unproject(const Vec2<T>& pixel, T depth) const override;

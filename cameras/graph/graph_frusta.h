@@ -82,6 +82,19 @@ bool piece_contains(const GraphFrusta<T>& g, const GraphPiece<T>& piece, const V
   return true;
 }
 
+// Every half-space bounding a piece: its clip planes, w > 0 and the guarded image rectangle.
+template <typename T>
+std::vector<Vec4<T>> piece_bounds(const GraphFrusta<T>& g, const GraphPiece<T>& p) {
+  std::vector<Vec4<T>> b(p.clips.begin(), p.clips.begin() + p.clip_count);
+  const T band = g.guard_px, w = T(g.width), h = T(g.height);
+  b.push_back(p.rows[2]);
+  b.push_back(p.rows[0] + band * p.rows[2]);
+  b.push_back((w + band) * p.rows[2] - p.rows[0]);
+  b.push_back(p.rows[1] + band * p.rows[2]);
+  b.push_back((h + band) * p.rows[2] - p.rows[1]);
+  return b;
+}
+
 // The first piece holding x (pieces are ordered parents first, so points on a bend plane go to
 // the frustum in front of it; both give the same image there); -1 outside every frustum.
 template <typename T>

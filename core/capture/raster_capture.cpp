@@ -1,5 +1,6 @@
 #include "capture/raster_capture.h"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 
@@ -24,6 +25,45 @@ constexpr std::array<VkFormat, 4> kColourFormats = {
     VK_FORMAT_R32G32_UINT};
 constexpr VkImageUsageFlags kAttachmentUsage =
     VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+
+// One draw: `count` indices from `first`, through capture piece `piece` (the instance) or, with
+// `instances` > 1, through pieces 0..instances-1.
+struct PieceDraw {
+  uint32_t first = 0, count = 0, piece = 0, instances = 1;
+};
+
+// Regroups the triangles piece by piece, keeping only those not wholly outside one of the
+// piece's bounding planes; per-triangle data follows its triangle.
+std::vector<PieceDraw> cull_per_piece(const Camera<float>& camera, TriangleMesh& mesh,
+                                      std::vector<uint32_t>& objects,
+                                      std::vector<uint32_t>& parents) {
+  std::vector<glm::uvec3> triangles;
+  std::vector<uint32_t> kept_objects, kept_parents;
+  std::vector<PieceDraw> draws;
+  for (int piece = 0; piece < camera.capture_passes(); ++piece) {
+    const std::vector<glm::vec4> planes = camera.capture_piece_bounds(piece);
+    PieceDraw d{uint32_t(triangles.size() * 3), 0, uint32_t(piece), 1};
+    for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+      const glm::uvec3 tri = mesh.triangles[t];
+      const auto outside = [&](const glm::vec4& pl) {
+        const auto below = [&](uint32_t v) {
+          return glm::dot(glm::vec3(pl), mesh.positions[v]) + pl.w < 0.0f;
+        };
+        return below(tri.x) && below(tri.y) && below(tri.z);
+      };
+      if (std::any_of(planes.begin(), planes.end(), outside)) continue;
+      triangles.push_back(tri);
+      kept_objects.push_back(objects[t]);
+      kept_parents.push_back(parents[t]);
+    }
+    d.count = uint32_t(triangles.size() * 3) - d.first;
+    if (d.count > 0) draws.push_back(d);
+  }
+  mesh.triangles = std::move(triangles);
+  objects = std::move(kept_objects);
+  parents = std::move(kept_parents);
+  return draws;
+}
 
 }  // namespace
 
@@ -56,6 +96,10 @@ void RasterCapture::Impl::build_pipeline() {
   VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   layout_info.setLayoutCount = 1;
   layout_info.pSetLayouts = &set_layout;
+  // The first triangle of a draw: gl_PrimitiveID restarts at every draw.
+  const VkPushConstantRange push{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(uint32_t)};
+  layout_info.pushConstantRangeCount = 1;
+  layout_info.pPushConstantRanges = &push;
   vk::check(vkCreatePipelineLayout(device, &layout_info, nullptr, &layout),
             "vkCreatePipelineLayout");
 
@@ -170,7 +214,7 @@ RasterCapture::~RasterCapture() {
 }
 
 ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& camera,
-                                     CaptureTiming* timing) {
+                                     CaptureTiming* timing, PieceDraws piece_draws) {
   const auto start = std::chrono::steady_clock::now();
   Impl& s = *impl_;
   if (camera.name() != s.camera_name || !camera.caps().raster_capture)
@@ -201,6 +245,10 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
     for (size_t t = 0; t < parents.size(); ++t) drawn_objects[t] = objects[parents[t]];
     objects = std::move(drawn_objects);
   }
+  std::vector<PieceDraw> draws = {
+      {0, uint32_t(mesh.triangles.size() * 3), 0, uint32_t(camera.capture_passes())}};
+  if (piece_draws == PieceDraws::kCulledPerPiece && camera.capture_passes() > 1)
+    draws = cull_per_piece(camera, mesh, objects, parents);
   if (mesh.triangles.empty())
     throw Error("RasterCapture: no triangle of the scene projects into the camera's domain");
 
@@ -261,8 +309,12 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
     const VkDeviceSize offset = 0;
     vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
     vkCmdBindIndexBuffer(cmd, indices.handle(), 0, VK_INDEX_TYPE_UINT32);
-    vkCmdDrawIndexed(cmd, uint32_t(mesh.triangles.size() * 3), uint32_t(camera.capture_passes()), 0,
-                     0, 0);
+    for (const PieceDraw& d : draws) {
+      const uint32_t first_triangle = d.first / 3;
+      vkCmdPushConstants(cmd, s.layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof first_triangle,
+                         &first_triangle);
+      vkCmdDrawIndexed(cmd, d.count, d.instances, d.first, 0, d.piece);
+    }
     vkCmdEndRendering(cmd);
     s.timer->record_stop(cmd);
     for (size_t i = 0; i < s.colour.size(); ++i) {

@@ -24,6 +24,13 @@ struct CaptureTiming {
   float max_edge_error_px = 0.0f;  // of the drawn triangles' edge midpoints
 };
 
+// How a camera of several projective pieces (a graph camera's frusta) is drawn: one instanced
+// draw of every triangle through every piece, or one draw per piece of only the triangles its
+// planes do not cull. Both write the same image. capture_bench measured the culled draws faster
+// at every size tried (3.6x at 1M triangles and 256^2 on lavapipe, 1.1x when fill-bound at
+// 1024^2), so they are the default.
+enum class PieceDraws { kInstanced, kCulledPerPiece };
+
 class RasterCapture {
  public:
   // Builds the pipeline for one camera model and image size.
@@ -36,7 +43,8 @@ class RasterCapture {
   // Cameras with curved rays get their triangles subdivided first, so that linear
   // rasterization between projected vertices stays within 0.5 px.
   ImpostorImage capture(const Scene& scene, const Camera<float>& camera,
-                        CaptureTiming* timing = nullptr);
+                        CaptureTiming* timing = nullptr,
+                        PieceDraws piece_draws = PieceDraws::kCulledPerPiece);
 
  private:
   struct Impl;
