@@ -25,8 +25,10 @@ namespace occam {
 struct CameraCaps {
   bool linear_rays = false;            // every pixel ray is one straight segment (pinhole, ortho)
   bool piecewise_linear_rays = false;  // rays are polylines whose pieces ray() lists (graph)
-  bool perspective_dda = false;        // rays image to lines along which 1/depth is affine (DDA)
-  bool raster_capture = false;         // capture.vert.<name> rasterizes its impostor
+  bool perspective_dda = false;  // world lines image to lines, piece by piece, along which 1/w is
+                                 // affine (see projective_spans): DDA works
+  bool depth_is_w = false;       // the stored depth is that w (pinhole), so DDA needs no projection
+  bool raster_capture = false;   // capture.vert.<name> rasterizes its impostor
 };
 
 template <typename T>
@@ -54,6 +56,22 @@ struct PixelRay {
   int segment_count = 0;  // 0 for curved rays: then evaluate unproject(pixel, depth)
   T depth_begin = 0;      // the ray's whole depth interval
   T depth_end = 0;
+};
+
+// A stretch t in [t_begin, t_end] of a world ray inside one projective piece of a camera.
+template <typename T>
+struct ProjectiveSpan {
+  T t_begin = 0, t_end = 0;
+  int piece = 0;
+};
+
+// A point under one piece's projective map: its pixel, the divisor w (1/w and t/w are affine in
+// the image along a world line) and the camera's depth there.
+template <typename T>
+struct ProjectivePoint {
+  Vec2<T> pixel;
+  T w;
+  T depth;
 };
 
 template <typename T>
@@ -85,6 +103,22 @@ class Camera {
   // Half-spaces dot(n, x) + w >= 0 that bound capture piece `piece`, so a capture may skip the
   // triangles wholly outside it; empty when there is nothing to cull by.
   virtual std::vector<Vec4<T>> capture_piece_bounds(int /*piece*/) const { return {}; }
+
+  // For perspective_dda cameras: the stretches of origin + t dir, t in [t0, t1], in order, each
+  // inside one projective piece (at most out.size()); returns how many. One piece by default.
+  static constexpr int kMaxProjectiveSpans = 16;
+  virtual int projective_spans(const Vec3<T>& /*origin*/, const Vec3<T>& /*dir*/, T t0, T t1,
+                               std::array<ProjectiveSpan<T>, kMaxProjectiveSpans>& out) const {
+    out[0] = {t0, t1, 0};
+    return 1;
+  }
+  // The point under piece `piece`'s map; by default the projection, with w = depth.
+  virtual std::optional<ProjectivePoint<T>> project_in_piece(const Vec3<T>& world,
+                                                             int /*piece*/) const {
+    const auto p = project(world);
+    if (!p) return std::nullopt;
+    return ProjectivePoint<T>{p->pixel, p->depth, p->depth};
+  }
 
   // The parameters as the GLSL CameraBlock (std140) reads them: always float on the GPU.
   virtual std::vector<std::byte> pack_std140() const = 0;

@@ -1,4 +1,5 @@
 // The intersection methods' analytic checks, and the CPU reference against its Vulkan twin.
+#include <algorithm>
 #include <filesystem>
 #include <random>
 
@@ -180,6 +181,52 @@ TEST_P(HierarchicalAgainstCurve, NeverMissesAHitCurveFinds) {
 INSTANTIATE_TEST_SUITE_P(Cameras, HierarchicalAgainstCurve,
                          ::testing::Values("pinhole", "spoc", "graph"));
 
+// dda runs frustum by frustum on the graph camera (each stretch of a ray inside one frustum is a
+// line in the image) and must answer what curve answers, as it does on the pinhole.
+class DdaAgainstCurve : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(DdaAgainstCurve, AnswersWhatCurveAnswers) {
+  CompareJob job;
+  const Scene scene = compare_scene(job);
+  Fixture f(scene.objects[0].mesh, job.reflector.center, 256, GetParam());
+  ASSERT_TRUE(method_supports(Method::kDda, f.camera_f->caps()));
+  const SecondaryRays rays =
+      make_secondary_rays(job.reflector, scene.eye, 96, SecondaryKind::kReflect);
+  std::vector<RayOutcome> curve(rays.rays.size()), dda(rays.rays.size());
+  intersect_cpu(Method::kCurve, *f.target, {}, rays.rays, curve);
+  intersect_cpu(Method::kDda, *f.target, {}, rays.rays, dda);
+  size_t both = 0, either = 0, multi_span = 0, only_dda = 0, only_curve = 0;
+  std::vector<double> diffs;
+  for (size_t i = 0; i < rays.rays.size(); ++i) {
+    either += curve[i].hit() || dda[i].hit();
+    only_dda += dda[i].hit() && !curve[i].hit();
+    only_curve += curve[i].hit() && !dda[i].hit();
+    if (curve[i].hit() && dda[i].hit()) {
+      ++both;
+      diffs.push_back(glm::length(curve[i].position - dda[i].position));
+      std::array<ProjectiveSpan<float>, Camera<float>::kMaxProjectiveSpans> spans;
+      const Ray& r = rays.rays[i];
+      multi_span += f.camera_f->projective_spans(glm::vec3(r.origin), glm::vec3(r.direction), 0.0f,
+                                                 10.0f, spans) > 1;
+    }
+  }
+  ASSERT_GT(either, 200u);
+  // The methods part at silhouettes, where one steps into a texel the other bisects past: 96.9%
+  // agree on the pinhole and 97.1% on the graph camera.
+  EXPECT_GT(double(both) / double(either), 0.96);
+  if (GetParam() == "graph") {
+    EXPECT_GT(multi_span, 20u) << "rays should cross from frustum to frustum";
+  }
+  RecordProperty("only_dda", std::to_string(only_dda));
+  RecordProperty("only_curve", std::to_string(only_curve));
+  std::sort(diffs.begin(), diffs.end());
+  EXPECT_LT(diffs[diffs.size() / 2], 0.01);  // bounding radii
+  RecordProperty("hit_agreement", testing::sci(double(both) / double(either)));
+  RecordProperty("median_position_diff", testing::sci(diffs[diffs.size() / 2]));
+}
+
+INSTANTIATE_TEST_SUITE_P(Cameras, DdaAgainstCurve, ::testing::Values("pinhole", "graph"));
+
 class IntersectGpu : public testing::GpuTest {};
 
 TEST_F(IntersectGpu, EnvmapParallaxErrorGrowsAsTheObjectComesNear) {
@@ -218,12 +265,13 @@ TEST_F(IntersectGpu, EnvmapParallaxErrorGrowsAsTheObjectComesNear) {
       testing::sci(errors[0]) + " " + testing::sci(errors[1]) + " " + testing::sci(errors[2]));
 }
 
-// The methods that run on every camera, and the graph camera's twins on them.
+// The graph camera's twins, on every method but envmap (which has no impostor camera).
 TEST_F(IntersectGpu, CpuAndVulkanTwinsAgreeOnTheGraphCamera) {
   CompareJob job;
   job.eye_resolution = 96;
   job.camera = "graph";
-  job.methods = {Method::kBillboard, Method::kLinearBinary, Method::kCurve, Method::kHierarchical};
+  job.methods = {Method::kBillboard, Method::kLinearBinary, Method::kDda, Method::kCurve,
+                 Method::kHierarchical};
   job.out_dir =
       std::filesystem::temp_directory_path() / ("occam_graph_twins_" + std::to_string(::getpid()));
   const CompareResult r = run_compare_job(context(), job);

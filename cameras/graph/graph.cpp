@@ -128,6 +128,33 @@ std::optional<T> GraphCamera<T>::ray_speed(const Vec3<T>& world, const Vec3<T>& 
 }
 
 template <typename T>
+int GraphCamera<T>::projective_spans(
+    const Vec3<T>& origin, const Vec3<T>& dir, T t0, T t1,
+    std::array<ProjectiveSpan<T>, Camera<T>::kMaxProjectiveSpans>& out) const {
+  // Frusta are convex and disjoint, so the ray meets each in at most one interval.
+  int n = 0;
+  for (size_t i = 0; i < frusta_.pieces.size() && n < int(out.size()); ++i) {
+    const ProjectiveSpan<T> span = clip_to_piece(frusta_, int(i), origin, dir, t0, t1);
+    if (span.t_end > span.t_begin) out[size_t(n++)] = span;
+  }
+  std::sort(out.begin(), out.begin() + n,
+            [](const auto& a, const auto& b) { return a.t_begin < b.t_begin; });
+  return n;
+}
+
+template <typename T>
+std::optional<ProjectivePoint<T>> GraphCamera<T>::project_in_piece(const Vec3<T>& world,
+                                                                   int piece) const {
+  const GraphPiece<T>& p = frusta_.pieces[size_t(piece)];
+  const Vec3<T> h = homogeneous_image(p, world);
+  const auto depth = piece_depth(frusta_, p, world);
+  if (!(h.z > T(0)) || !depth) return std::nullopt;
+  const ProjectivePoint<T> q{{h.x / h.z, h.y / h.z}, h.z, *depth};
+  if (!is_finite(q.pixel)) return std::nullopt;
+  return q;
+}
+
+template <typename T>
 std::vector<std::byte> GraphCamera<T>::pack_std140() const {
   // Layout of CameraBlock in shaders/cameras/graph.glsl: the root pinhole's block, the counts,
   // then fixed-size node and piece tables.

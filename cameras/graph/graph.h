@@ -43,7 +43,8 @@ class GraphCamera final : public FrameCamera<T> {
   CameraCaps caps() const override {
     return {.linear_rays = false,
             .piecewise_linear_rays = true,
-            .perspective_dda = false,
+            .perspective_dda = true,
+            .depth_is_w = false,
             .raster_capture = true};
   }
   int capture_passes() const override { return int(frusta_.pieces.size()); }
@@ -56,6 +57,11 @@ class GraphCamera final : public FrameCamera<T> {
   PixelRay<T> ray(const Vec2<T>& pixel) const override;
   std::optional<T> ray_speed(const Vec3<T>& world, const Vec3<T>& direction) const override;
   std::vector<std::byte> pack_std140() const override;
+  int projective_spans(
+      const Vec3<T>& origin, const Vec3<T>& dir, T t0, T t1,
+      std::array<ProjectiveSpan<T>, Camera<T>::kMaxProjectiveSpans>& out) const override;
+  std::optional<ProjectivePoint<T>> project_in_piece(const Vec3<T>& world,
+                                                     int piece) const override;
 
   const PinholeCamera<T>& reference() const { return root_; }
   const GraphFrusta<T>& frusta() const { return frusta_; }

@@ -5,6 +5,7 @@
 // that bound it). frustum_graph.cpp builds and validates them; this file answers queries.
 //
 // Planes are vec4 forms (n, w): a point x is on the inside when dot(n, x) + w >= 0.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -93,6 +94,27 @@ std::vector<Vec4<T>> piece_bounds(const GraphFrusta<T>& g, const GraphPiece<T>& 
   b.push_back(p.rows[1] + band * p.rows[2]);
   b.push_back((h + band) * p.rows[2] - p.rows[1]);
   return b;
+}
+
+// The interval of t in [t0, t1] for which origin + t dir lies in the piece (Cyrus-Beck
+// against its bounding planes); empty when t_end <= t_begin.
+template <typename T>
+ProjectiveSpan<T> clip_to_piece(const GraphFrusta<T>& g, int piece, const Vec3<T>& origin,
+                                const Vec3<T>& dir, T t0, T t1) {
+  ProjectiveSpan<T> span{t0, t1, piece};
+  for (const Vec4<T>& plane : piece_bounds(g, g.pieces[size_t(piece)])) {
+    const T at0 = plane_value(plane, origin), rate = glm::dot(Vec3<T>(plane), dir);
+    if (rate == T(0)) {
+      if (at0 < T(0)) span.t_end = span.t_begin;
+      continue;
+    }
+    const T cross = -at0 / rate;
+    if (rate > T(0))
+      span.t_begin = std::max(span.t_begin, cross);
+    else
+      span.t_end = std::min(span.t_end, cross);
+  }
+  return span;
 }
 
 // The first piece holding x (pieces are ordered parents first, so points on a bend plane go to

@@ -31,7 +31,11 @@ class PinholeCamera final : public FrameCamera<T> {
 
   std::string_view name() const override { return kName; }
   CameraCaps caps() const override {
-    return {.linear_rays = true, .piecewise_linear_rays = true, .perspective_dda = true, .raster_capture = true};
+    return {.linear_rays = true,
+            .piecewise_linear_rays = true,
+            .perspective_dda = true,
+            .depth_is_w = true,
+            .raster_capture = true};
   }
 
   std::optional<ImagePoint<T>> project(const Vec3<T>& world) const override;

@@ -1,6 +1,7 @@
 #include "intersect/cpu_intersect.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -63,6 +64,8 @@ class Search {
   RayOutcome linear_binary(float t0, float t1);
   RayOutcome curve(float t0, float t1);
   RayOutcome dda(float t0, float t1);
+  // One span of dda; true when the search ends in it (a hit, or out of steps).
+  bool dda_span(const ProjectiveSpan<float>& span, RayOutcome& out, bool& any_domain);
   RayOutcome hierarchical(float t0, float t1);
   float step_for_pixels(float t, float pixels, float span) const;
   float box_min_depth(int level, glm::vec2 lo, glm::vec2 hi) const;
@@ -201,48 +204,73 @@ RayOutcome Search::curve(float t0, float t1) {
 }
 
 RayOutcome Search::dda(float t0, float t1) {
+  // Perspective-correct DDA (McGuire & Mara 2014) on each stretch of the ray inside one
+  // projective piece of the camera (one for a pinhole, one per frustum crossed for a graph
+  // camera): there the image is a line along which 1/w and t/w are affine, so every texel on it
+  // is visited once.
   RayOutcome out;
-  // Perspective-correct DDA (McGuire & Mara 2014): the image is a line along which 1/depth and
-  // t/depth are affine, so every texel on it is visited once.
-  const Probe a = probe(t0), b = probe(t1);
-  if (!a.in_domain || !b.in_domain) return finish(out, a.in_domain || b.in_domain, false);
-  const float k0 = 1.0f / a.ray_depth, k1 = 1.0f / b.ray_depth;
+  std::array<ProjectiveSpan<float>, Camera<float>::kMaxProjectiveSpans> spans;
+  const int count = target_.camera.projective_spans(origin_, dir_, t0, t1, spans);
+  bool any_domain = false;
+  for (int i = 0; i < count; ++i)
+    if (dda_span(spans[size_t(i)], out, any_domain)) return out;
+  return finish(out, any_domain, false);
+}
+
+bool Search::dda_span(const ProjectiveSpan<float>& span, RayOutcome& out, bool& any_domain) {
+  const Camera<float>& camera = target_.camera;
+  const float t0 = span.t_begin, t1 = span.t_end;
+  const auto a = camera.project_in_piece(at(t0), span.piece);
+  const auto b = camera.project_in_piece(at(t1), span.piece);
+  if (!a || !b) {
+    any_domain |= a || b;
+    return false;
+  }
+  any_domain = true;
+  const float k0 = 1.0f / a->w, k1 = 1.0f / b->w;
   const float q0 = t0 * k0, q1 = t1 * k1;
-  const glm::vec2 delta = b.pixel - a.pixel;
+  const auto t_at = [&](float u) { return glm::mix(q0, q1, u) / glm::mix(k0, k1, u); };
+  // The ray's depth a fraction u along the span's image.
+  const bool depth_is_w = camera.caps().depth_is_w;
+  const auto depth_at = [&](float u) {
+    if (depth_is_w) return 1.0f / glm::mix(k0, k1, u);
+    const auto p = camera.project_in_piece(at(t_at(u)), span.piece);
+    return p ? p->depth : kNoSurface;
+  };
+  const glm::vec2 delta = b->pixel - a->pixel;
   const int n = std::max(
       1, int(std::ceil(std::max(std::abs(delta.x), std::abs(delta.y)) / params_.stride_px)));
   for (int i = 0; i <= n; ++i) {
     if (int(out.steps) >= params_.max_steps) {
       out.reason = EndReason::kOutOfSteps;
-      return out;
+      return true;
     }
     ++out.steps;
     const float s = float(i) / float(n);
-    const glm::vec2 pixel = a.pixel + s * delta;
+    const glm::vec2 pixel = a->pixel + s * delta;
     const int x = int(std::floor(pixel.x)), y = int(std::floor(pixel.y));
     if (x < 0 || y < 0 || x >= target_.image.width || y >= target_.image.height) continue;
     const uint32_t texel = uint32_t(y * target_.image.width + x);
     if (!target_.image.covered(texel)) continue;
     // The ray's depth interval over this step, half a step either side.
     const float half = 0.5f / float(n);
-    const float z_lo = 1.0f / glm::mix(k0, k1, std::max(0.0f, s - half));
-    const float z_hi = 1.0f / glm::mix(k0, k1, std::min(1.0f, s + half));
+    const float u_lo = std::max(0.0f, s - half), u_hi = std::min(1.0f, s + half);
+    const float z_lo = depth_at(u_lo), z_hi = depth_at(u_hi);
     const float scene = target_.image.depth[texel];
     const float ray_min = std::min(z_lo, z_hi), ray_max = std::max(z_lo, z_hi);
     if (ray_max >= scene && ray_min <= scene + thickness_) {
       // The step's t interval; bisect it where the ray crosses the surface (a ray nearly along its
       // own pixel ray images to a single step, and the step alone would place it anywhere on it).
-      const auto t_at = [&](float u) { return glm::mix(q0, q1, u) / glm::mix(k0, k1, u); };
-      const float ta = t_at(std::max(0.0f, s - half)), tb = t_at(std::min(1.0f, s + half));
-      if (probe(ta).gap < 0 && refine(ta, tb, out)) return out;
+      const float ta = t_at(u_lo), tb = t_at(u_hi);
+      if (probe(ta).gap < 0 && refine(ta, tb, out)) return true;
       out.t = t_at(s);
       out.position = at(out.t);
       out.texel = texel;
       out.reason = EndReason::kHit;
-      return out;
+      return true;
     }
   }
-  return finish(out, true, false);
+  return false;
 }
 
 RayOutcome Search::hierarchical(float t0, float t1) {

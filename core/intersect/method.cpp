@@ -38,8 +38,8 @@ bool method_supports(Method m, const CameraCaps& caps, std::string* why) {
   if (m == Method::kDda && !caps.perspective_dda) {
     if (why)
       *why =
-          "dda needs a camera whose rays image to lines with 1/depth affine (perspective_dda), "
-          "like the pinhole";
+          "dda needs a camera under which world lines image to lines, piece by piece, with "
+          "1/w affine along them (perspective_dda), like the pinhole or the graph camera";
     return false;
   }
   return true;

@@ -73,7 +73,7 @@ int graph_locate(vec3 x) {
   return -1;
 }
 
-// The polyline's length back to the root (the root leg in z).
+// The polyline's length back to the root (the root leg in z); false where the chain breaks.
 bool graph_depth(int i, vec3 x, out float depth) {
   depth = 0.0;
   int n = int(cam.pieces[i].counts.y);
@@ -88,14 +88,14 @@ bool graph_depth(int i, vec3 x, out float depth) {
     x = q;
   }
   depth += dot(cam.forward.xyz, x - cam.eye_near.xyz);
-  return cam_in_depth_range(depth);
+  return true;
 }
 
 bool cam_project(vec3 p, out vec2 pixel, out float depth) {
   pixel = vec2(0.0);
   depth = 0.0;
   int i = graph_locate(p);
-  if (i < 0 || !graph_depth(i, p, depth)) return false;
+  if (i < 0 || !graph_depth(i, p, depth) || !cam_in_depth_range(depth)) return false;
   vec3 h = graph_image_h(i, p);
   pixel = h.xy / h.z;
   return true;
@@ -136,7 +136,8 @@ bool cam_ray_speed(vec3 p, vec3 dir, out float speed) {
   float len = length(dir);
   int i = graph_locate(p);
   float depth;
-  if (i < 0 || !(len > 0.0) || !graph_depth(i, p, depth)) return false;
+  if (i < 0 || !(len > 0.0) || !graph_depth(i, p, depth) || !cam_in_depth_range(depth))
+    return false;
   vec3 h = graph_image_h(i, p);
   vec3 d = dir / len;
   vec3 dh = vec3(dot(cam.pieces[i].rows[0].xyz, d), dot(cam.pieces[i].rows[1].xyz, d),
@@ -160,8 +161,63 @@ float cam_piece_clip_distance(vec3 p, int piece, int k) {
   return k < int(cam.pieces[piece].counts.x) ? graph_plane(cam.pieces[piece].clips[k], p) : 1.0;
 }
 
-bool cam_piece_depth(vec3 p, int piece, out float depth) { return graph_depth(piece, p, depth); }
+bool cam_piece_depth(vec3 p, int piece, out float depth) {
+  return graph_depth(piece, p, depth) && cam_in_depth_range(depth);
+}
 
 vec4 cam_clip_position(vec3 p) { return cam_piece_clip_position(p, 0); }
+
+// Perspective DDA runs frustum by frustum (see Camera::projective_spans).
+#define CAM_PROJECTIVE_PIECES 1
+#define CAM_MAX_SPANS GRAPH_MAX_PIECES
+
+// Half-space k of a piece's bounds: its clips, then w > 0 and the guarded image rectangle.
+vec4 graph_bound(int i, int k) {
+  int clips = int(cam.pieces[i].counts.x);
+  if (k < clips) return cam.pieces[i].clips[k];
+  vec4 r0 = cam.pieces[i].rows[0], r1 = cam.pieces[i].rows[1], r2 = cam.pieces[i].rows[2];
+  float band = cam.counts.z;
+  k -= clips;
+  if (k == 0) return r2;
+  if (k == 1) return r0 + band * r2;
+  if (k == 2) return (cam.image.x + band) * r2 - r0;
+  if (k == 3) return r1 + band * r2;
+  return (cam.image.y + band) * r2 - r1;
+}
+
+int cam_projective_spans(vec3 origin, vec3 dir, float t0, float t1, out vec3 spans[CAM_MAX_SPANS]) {
+  int count = 0;
+  for (int i = 0; i < int(cam.counts.y); ++i) {
+    vec2 span = vec2(t0, t1);
+    for (int k = 0; k < int(cam.pieces[i].counts.x) + 5; ++k) {
+      vec4 plane = graph_bound(i, k);
+      float at0 = graph_plane(plane, origin), rate = dot(plane.xyz, dir);
+      if (rate == 0.0) {
+        if (at0 < 0.0) span.y = span.x;
+        continue;
+      }
+      float cross = -at0 / rate;
+      if (rate > 0.0)
+        span.x = max(span.x, cross);
+      else
+        span.y = min(span.y, cross);
+    }
+    if (!(span.y > span.x)) continue;
+    // Insertion by start: frusta are disjoint, so spans never overlap.
+    int j = count++;
+    for (; j > 0 && spans[j - 1].x > span.x; --j) spans[j] = spans[j - 1];
+    spans[j] = vec3(span, float(i));
+  }
+  return count;
+}
+
+bool cam_project_in_piece(vec3 x, int piece, out vec2 pixel, out float w, out float depth) {
+  vec3 h = graph_image_h(piece, x);
+  pixel = vec2(0.0);
+  w = h.z;
+  if (!(h.z > 0.0) || !graph_depth(piece, x, depth)) return false;
+  pixel = h.xy / h.z;
+  return true;
+}
 
 #endif

@@ -174,41 +174,90 @@ Outcome curve(float t0, float t1) {
   return finish(o, any_domain, rejected);
 }
 
-Outcome dda(float t0, float t1) {
-  Outcome o = new_outcome();
-  Probe a = probe(t0), b = probe(t1);
-  if (!a.in_domain || !b.in_domain) return finish(o, a.in_domain || b.in_domain, false);
-  float k0 = 1.0 / a.ray_depth, k1 = 1.0 / b.ray_depth;
+#ifndef CAM_PROJECTIVE_PIECES
+// Cameras of one projective piece whose depth is its divisor w (the pinhole).
+#define CAM_MAX_SPANS 1
+int cam_projective_spans(vec3 origin, vec3 dir, float t0, float t1, out vec3 spans[CAM_MAX_SPANS]) {
+  spans[0] = vec3(t0, t1, 0.0);
+  return 1;
+}
+
+bool cam_project_in_piece(vec3 x, int piece, out vec2 pixel, out float w, out float depth) {
+  bool ok = cam_project(x, pixel, depth);
+  w = depth;
+  return ok;
+}
+#endif
+
+// The ray's depth a fraction u along a dda span's image.
+float dda_depth_at(float u, float k0, float k1, float q0, float q1, int piece) {
+#ifdef CAM_PROJECTIVE_PIECES
+  vec2 pixel;
+  float w, depth;
+  if (!cam_project_in_piece(ray_at(mix(q0, q1, u) / mix(k0, k1, u)), piece, pixel, w, depth))
+    return kNoSurface;
+  return depth;
+#else
+  return 1.0 / mix(k0, k1, u);
+#endif
+}
+
+// One stretch of the ray inside one projective piece; true when the search ends in it.
+bool dda_span(vec3 span, inout Outcome o, inout bool any_domain) {
+  float t0 = span.x, t1 = span.y;
+  int piece = int(span.z);
+  vec2 pa, pb;
+  float wa, wb, da, db;
+  bool ok_a = cam_project_in_piece(ray_at(t0), piece, pa, wa, da);
+  bool ok_b = cam_project_in_piece(ray_at(t1), piece, pb, wb, db);
+  if (!ok_a || !ok_b) {
+    any_domain = any_domain || ok_a || ok_b;
+    return false;
+  }
+  any_domain = true;
+  float k0 = 1.0 / wa, k1 = 1.0 / wb;
   float q0 = t0 * k0, q1 = t1 * k1;
-  vec2 delta = b.pixel - a.pixel;
+  vec2 delta = pb - pa;
   int n = max(1, int(ceil(max(abs(delta.x), abs(delta.y)) / search.stride_px)));
   for (int i = 0; i <= n; ++i) {
     if (o.steps >= search.max_steps) {
       o.reason = kOutOfSteps;
-      return o;
+      return true;
     }
     o.steps++;
     float s = float(i) / float(n);
-    ivec2 xy = ivec2(floor(a.pixel + s * delta));
+    ivec2 xy = ivec2(floor(pa + s * delta));
     if (xy.x < 0 || xy.y < 0 || xy.x >= int(search.width) || xy.y >= int(search.height)) continue;
     uint texel = uint(xy.y) * search.width + uint(xy.x);
     float scene = impostor_depth[texel];
     if (scene < 0.0) continue;
     float half_step = 0.5 / float(n);
-    float z_lo = 1.0 / mix(k0, k1, max(0.0, s - half_step));
-    float z_hi = 1.0 / mix(k0, k1, min(1.0, s + half_step));
+    float u_lo = max(0.0, s - half_step), u_hi = min(1.0, s + half_step);
+    float z_lo = dda_depth_at(u_lo, k0, k1, q0, q1, piece);
+    float z_hi = dda_depth_at(u_hi, k0, k1, q0, q1, piece);
     if (max(z_lo, z_hi) >= scene && min(z_lo, z_hi) <= scene + search.thickness) {
-      float ta = mix(q0, q1, max(0.0, s - half_step)) / mix(k0, k1, max(0.0, s - half_step));
-      float tb = mix(q0, q1, min(1.0, s + half_step)) / mix(k0, k1, min(1.0, s + half_step));
-      if (probe(ta).gap < 0.0 && refine(ta, tb, o)) return o;
+      float ta = mix(q0, q1, u_lo) / mix(k0, k1, u_lo);
+      float tb = mix(q0, q1, u_hi) / mix(k0, k1, u_hi);
+      if (probe(ta).gap < 0.0 && refine(ta, tb, o)) return true;
       o.t = mix(q0, q1, s) / mix(k0, k1, s);
       o.position = ray_at(o.t);
       o.texel = texel;
       o.reason = kHit;
-      return o;
+      return true;
     }
   }
-  return finish(o, true, false);
+  return false;
+}
+
+// Perspective-correct DDA on each stretch of the ray inside one projective piece.
+Outcome dda(float t0, float t1) {
+  Outcome o = new_outcome();
+  vec3 spans[CAM_MAX_SPANS];
+  int count = cam_projective_spans(g_origin, g_dir, t0, t1, spans);
+  bool any_domain = false;
+  for (int i = 0; i < count; ++i)
+    if (dda_span(spans[i], o, any_domain)) return o;
+  return finish(o, any_domain, false);
 }
 
 float pyramid_box_min(int level, vec2 lo, vec2 hi) {
