@@ -63,6 +63,23 @@ TEST(GraphCamera, WithoutOperationsIsThePinhole) {
   }
 }
 
+TEST(GraphCamera, ABendTowardTheRootEyeChangesNothing) {
+  // Rays continue from the plane away from the same eye: straight on, as the pinhole's.
+  const auto g = graph<double>(
+      model_params("bend root point=[0, 0, -2] normal=[0, 0.3, 1] eye=[0, 0, -10] -> same"));
+  const auto pin = graph<double>(model_params(""));
+  ASSERT_EQ(g->frusta().pieces.size(), 2u);
+  for (const glm::dvec3 x :
+       {glm::dvec3(0.3, -0.2, 1.0), glm::dvec3(-2, 1, -5), glm::dvec3(0, 0, -30)}) {
+    const auto a = g->project(x), b = pin->project(x);
+    ASSERT_TRUE(a && b);
+    EXPECT_EQ(g->frustum_of(x), 1);
+    EXPECT_LT(glm::length(a->pixel - b->pixel), 1e-9);
+    // Depth: z up to the plane, then length, which differs from z by the ray's obliquity.
+    EXPECT_GE(a->depth, b->depth - 1e-9);
+  }
+}
+
 TEST(GraphCamera, BendMatchesTheIndependentModel) {
   const auto g = graph<double>(model_params(kModelBend));
   ParamSet root_params = model_params("");
@@ -223,7 +240,8 @@ TEST(GraphCamera, RefusesBadGraphsWithTheReason) {
       "split a normal=[0, 1, 0] -> a1 a2\n"
       "merge a1 b point=[0, 0, 2] normal=[0, 0, 1] eye=[0, 0, -5] -> m",
       "are not siblings");
-  // Both halves bent toward eyes off the split plane: their frusta cross.
+  // Both halves bent toward eyes off the split plane: their frusta cross. (Order does not
+  // matter: the finished graph is checked.)
   expect_refused(
       "split root normal=[1, 0, 0] -> right left\n"
       "bend right point=[0, 0, -1] normal=[0, 0, 1] eye=[3, 0, -6] -> r2\n"

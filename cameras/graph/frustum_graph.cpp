@@ -354,11 +354,12 @@ FrustumGraph::FrustumGraph(const PinholeCamera<double>& root, const std::vector<
     try {
       b.apply(ops[i]);
       b.rebuild_pieces();
-      b.check_overlaps();
     } catch (const Error& e) {
       throw Error(fmt::format("operation {} ('{}'): {}", i + 1, ops[i].text, e.what()));
     }
   }
+  // On the finished graph: a frustum may cross one that a later operation bends away.
+  b.check_overlaps();
 }
 
 std::string FrustumGraph::piece_name(size_t piece) const {

@@ -26,11 +26,12 @@
 #include "cameras/frame_camera.h"
 #include "cameras/graph/graph_frusta.h"
 #include "cameras/pinhole/pinhole.h"
+#include "cameras/reference_pinhole.h"
 
 namespace occam {
 
 template <typename T>
-class GraphCamera final : public FrameCamera<T> {
+class GraphCamera final : public FrameCamera<T>, public HasReferencePinhole<T> {
  public:
   static constexpr std::string_view kName = "graph";
   static constexpr std::string_view kSummary =
@@ -63,7 +64,7 @@ class GraphCamera final : public FrameCamera<T> {
   std::optional<ProjectivePoint<T>> project_in_piece(const Vec3<T>& world,
                                                      int piece) const override;
 
-  const PinholeCamera<T>& reference() const { return root_; }
+  const PinholeCamera<T>& reference() const override { return root_; }
   const GraphFrusta<T>& frusta() const { return frusta_; }
   // The frustum holding a point (-1: none), for tests and reports.
   int frustum_of(const Vec3<T>& world) const { return locate_piece(frusta_, world); }

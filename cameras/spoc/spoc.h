@@ -28,11 +28,12 @@
 
 #include "cameras/frame_camera.h"
 #include "cameras/pinhole/pinhole.h"
+#include "cameras/reference_pinhole.h"
 
 namespace occam {
 
 template <typename T>
-class SpocCamera final : public FrameCamera<T> {
+class SpocCamera final : public FrameCamera<T>, public HasReferencePinhole<T> {
  public:
   static constexpr std::string_view kName = "spoc";
   static constexpr std::string_view kSummary =
@@ -55,12 +56,12 @@ class SpocCamera final : public FrameCamera<T> {
   std::optional<T> ray_speed(const Vec3<T>& world, const Vec3<T>& direction) const override;
   std::vector<std::byte> pack_std140() const override;
 
-  const PinholeCamera<T>& reference() const { return reference_; }
+  const PinholeCamera<T>& reference() const override { return reference_; }
   Vec2<T> pole_pixel() const { return pole_; }
   T displacement_px() const { return displacement_; }
   // The field of view's widening (1 when widen_fov is off) and the linear resolution it costs.
   T fov_scale() const { return fov_scale_; }
-  T resolution_lost() const { return T(1) - T(1) / fov_scale_; }
+  T resolution_lost() const override { return T(1) - T(1) / fov_scale_; }
   T falloff_px() const { return falloff_; }
   T ramp(T z) const;  // g(z)
   // The radial map r -> r' at depth z, and its inverse (empty where r' has no preimage).

@@ -1,6 +1,7 @@
 #include "experiment/plan.h"
 
 #include <cstdlib>
+#include <map>
 #include <set>
 
 #include <fmt/format.h>
@@ -8,6 +9,7 @@
 #include "cameras/registry.h"
 #include "experiment/schema.h"
 #include "experiment/stages.h"
+#include "render/placement.h"
 
 namespace occam {
 namespace {
@@ -77,6 +79,7 @@ Plan make_plan(const Descriptor& d) {
 
   Plan plan;
   std::set<std::string> seen, scenes, truths, captures, envmaps;
+  std::map<std::string, BoundingSphere> object_bounds;
   for (const auto& located : expanded) {
     const std::string camera = std::get<std::string>(located.at("impostor.camera").value);
     find_camera(camera, located.at("impostor.camera").where);
@@ -84,8 +87,17 @@ Plan make_plan(const Descriptor& d) {
     check_object(std::get<std::string>(located.at("scene.object").value),
                  located.at("scene.object").where);
     {
-      // The camera's own checks (combinations, folds) before any work, at the keys' places.
-      ParamSet camera_params(located.at("impostor.camera").where);
+      // The camera's own checks (combinations, folds, a graph's planes) before any work, at the
+      // keys' places, on the camera as the run will place it in the scene.
+      const std::string object = std::get<std::string>(located.at("scene.object").value);
+      if (!object_bounds.count(object)) {
+        Scene scene;  // bounded as the scene stage bounds it
+        scene.objects.push_back({object, load_object(object, located.at("scene.object").where)});
+        object_bounds[object] = scene.bounding_sphere();
+      }
+      ParamSet camera_params = place_camera_at(
+          camera, std::get<glm::dvec3>(located.at("scene.reflector_center").value),
+          object_bounds[object], int(std::get<int64_t>(located.at("impostor.resolution").value)));
       for (const auto& [k, v] : located)
         if (k.rfind(camera + ".", 0) == 0)
           camera_params.set(k.substr(camera.size() + 1), v.value, v.where);

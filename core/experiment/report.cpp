@@ -88,9 +88,9 @@ std::filesystem::path write_report(const std::filesystem::path& dir) {
   for (const std::string& key : varying) md += " " + key.substr(6) + " |";
   md +=
       " coverage | band | hidden | false hits | wrong surface | pos. err | PSNR dB | steps | "
-      "ns/ray | silhouette samples (useful) | resolution lost | raster vs exact: coverage, depth "
-      "p99 |\n|";
-  for (size_t i = 0; i < 14 + varying.size(); ++i) md += "---|";
+      "ns/ray | capture ms | silhouette samples (useful) | resolution lost | raster vs exact: "
+      "coverage, depth p99 |\n|";
+  for (size_t i = 0; i < 15 + varying.size(); ++i) md += "---|";
   md += "\n";
   for (const auto& row : rows) {
     md += fmt::format("| {} | {} |", cell(row, "point"), cell(row, "status"));
@@ -105,20 +105,22 @@ std::filesystem::path write_report(const std::filesystem::path& dir) {
                           cell(row, "capture.raster_depth_error_p99", "{:.1e}"))
             : "";
     md += fmt::format(
-        " {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+        " {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
         percent(row, "metrics.coverage"), percent(row, "metrics.band_coverage"),
         percent(row, "metrics.hidden_coverage"), percent(row, "metrics.false_hit_rate"),
         percent(row, "metrics.wrong_surface_rate"), cell(row, "metrics.position_error_mean"),
         cell(row, "metrics.image_psnr_db", "{:.1f}"), cell(row, "metrics.steps_mean", "{:.1f}"),
-        cell(row, "metrics.ns_per_ray", "{:.1f}"), sil, percent(row, "capture.resolution_lost"),
-        raster);
+        cell(row, "metrics.ns_per_ray", "{:.1f}"), cell(row, "capture.capture_wall_ms", "{:.1f}"),
+        sil, percent(row, "capture.resolution_lost"), raster);
   }
   md +=
       "\nColumns: coverage of the ground-truth hits, overall, in the impostor's silhouette band "
       "and among points "
       "hidden from the impostor camera; false hits among the method's hits; wrong surface among "
       "rays both hit; "
-      "position error in bounding radii; steps per ray. All numbers: `results.csv`, "
+      "position error in bounding radii; steps per ray; capture ms: the impostor's raster "
+      "capture, wall time with upload, culling or subdivision and readback. All numbers: "
+      "`results.csv`, "
       "`results.jsonl`.\n";
 
   md +=

@@ -159,6 +159,7 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
   }
   if (capture) {
     nlohmann::json c = {{"capture_ms", capture->timing.submit_ms},
+                        {"capture_wall_ms", capture->timing.wall_ms},  // with culling, subdivision
                         {"subdivide_ms", capture->timing.subdivide_ms},
                         {"triangles_drawn", capture->timing.triangles_drawn},
                         {"triangles_dropped", capture->timing.triangles_dropped},

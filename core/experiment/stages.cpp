@@ -2,8 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "cameras/reference_pinhole.h"
 #include "cameras/registry.h"
-#include "cameras/spoc/spoc.h"
 #include "capture/exact_capture.h"
 #include "intersect/cpu_intersect.h"
 #include "reflect/reflector_setup.h"
@@ -55,16 +55,17 @@ void check_object(const std::string& object, const SourceLocation& where) {
                                    path.string()));
 }
 
+TriangleMesh load_object(const std::string& object, const SourceLocation& where) {
+  if (object.rfind("procedural:", 0) == 0) return procedural_object(object.substr(11), where);
+  TriangleMesh mesh = load_mesh(object);
+  mesh.normalize_to_unit_sphere();
+  return mesh;
+}
+
 std::unique_ptr<SceneStage> build_scene_stage(const Point& p) {
   auto s = std::make_unique<SceneStage>();
   const std::string object = p.text("scene.object");
-  TriangleMesh mesh;
-  if (object.rfind("procedural:", 0) == 0) {
-    mesh = procedural_object(object.substr(11), SourceLocation{"scene.object"});
-  } else {
-    mesh = load_mesh(object);
-    mesh.normalize_to_unit_sphere();
-  }
+  TriangleMesh mesh = load_object(object, SourceLocation{"scene.object"});
   s->scene.objects.push_back({object, std::move(mesh), glm::vec3(0.8f, 0.75f, 0.6f)});
   s->scene.reflectors.push_back(make_reflector(p.text("scene.reflector"),
                                                std::get<glm::dvec3>(p.at("scene.reflector_center")),
@@ -117,16 +118,17 @@ std::unique_ptr<CaptureStage> build_capture_stage(const vk::Context& context, co
       ImpostorTarget{c->image, c->pyramid, *c->camera_f, s.bounds});
   set_billboard_plane(*c->target);
   c->gpu = std::make_unique<GpuIntersector>(context, *c->target);
-  if (const auto* spoc = dynamic_cast<const SpocCamera<float>*>(c->camera_f.get())) {
-    c->resolution_lost = spoc->resolution_lost();
-    // The reference pinhole with the same centre: which SPOC samples can it not see?
-    const ImpostorImage reference = exact_capture(
-        s.scene, *s.tracer, dynamic_cast<const SpocCamera<double>&>(*c->camera_d).reference());
-    c->visibility_camera = std::make_unique<PinholeCamera<float>>(spoc->reference());
+  const auto* with_ref_f = dynamic_cast<const HasReferencePinhole<float>*>(c->camera_f.get());
+  const auto* with_ref_d = dynamic_cast<const HasReferencePinhole<double>*>(c->camera_d.get());
+  if (with_ref_f && with_ref_d) {
+    c->resolution_lost = with_ref_f->resolution_lost();
+    // The reference pinhole with the same centre: which samples can it not see?
+    const PinholeCamera<double>& ref_cam = with_ref_d->reference();
+    const ImpostorImage reference = exact_capture(s.scene, *s.tracer, ref_cam);
+    c->visibility_camera = std::make_unique<PinholeCamera<float>>(with_ref_f->reference());
     c->visibility_image = reference;
     SilhouetteSamples sil;
     sil.mask.assign(c->image.size(), 0);
-    const auto& ref_cam = dynamic_cast<const SpocCamera<double>&>(*c->camera_d).reference();
     for (size_t t = 0; t < c->image.size(); ++t) {
       if (!c->image.covered(t)) continue;
       const glm::dvec2 pixel(double(t % size_t(res)) + 0.5, double(t / size_t(res)) + 0.5);

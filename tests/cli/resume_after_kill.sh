@@ -41,7 +41,8 @@ print(f"rerun computed {m['computed']}, skipped {m['skipped']}")
 PY
 /usr/bin/python3 - "$scratch/whole/sweep_stride/results.csv" "$dir/results.csv" <<'PY'
 import csv, sys
-timing = {"metrics.time_ms", "metrics.ns_per_ray", "capture.capture_ms", "capture.subdivide_ms"}
+timing = {"metrics.time_ms", "metrics.ns_per_ray", "capture.capture_ms", "capture.capture_wall_ms",
+          "capture.subdivide_ms"}
 def load(path):
     rows = list(csv.DictReader(open(path)))
     return [{k: v for k, v in r.items() if k not in timing} for r in rows]
