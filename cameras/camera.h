@@ -120,6 +120,10 @@ class Camera {
     return ProjectivePoint<T>{p->pixel, p->depth, p->depth};
   }
 
+  // Specialization constants 0, 1, ... for this camera's kernels, such as the sizes of its tables
+  // so loops run to known bounds; without them the GLSL defaults (its largest sizes) hold.
+  virtual std::vector<uint32_t> shader_constants() const { return {}; }
+
   // The parameters as the GLSL CameraBlock (std140) reads them: always float on the GPU.
   virtual std::vector<std::byte> pack_std140() const = 0;
 };

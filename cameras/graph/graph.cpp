@@ -128,6 +128,17 @@ std::optional<T> GraphCamera<T>::ray_speed(const Vec3<T>& world, const Vec3<T>& 
 }
 
 template <typename T>
+std::vector<uint32_t> GraphCamera<T>::shader_constants() const {
+  // graph.glsl's loop bounds: frusta, and the most clip planes and chain nodes of any of them.
+  uint32_t clips = 0, chain = 0;
+  for (const GraphPiece<T>& p : frusta_.pieces) {
+    clips = std::max(clips, uint32_t(p.clip_count));
+    chain = std::max(chain, uint32_t(p.chain_count));
+  }
+  return {uint32_t(frusta_.pieces.size()), clips, chain};
+}
+
+template <typename T>
 int GraphCamera<T>::projective_spans(
     const Vec3<T>& origin, const Vec3<T>& dir, T t0, T t1,
     std::array<ProjectiveSpan<T>, Camera<T>::kMaxProjectiveSpans>& out) const {

@@ -58,6 +58,7 @@ class GraphCamera final : public FrameCamera<T>, public HasReferencePinhole<T> {
   PixelRay<T> ray(const Vec2<T>& pixel) const override;
   std::optional<T> ray_speed(const Vec3<T>& world, const Vec3<T>& direction) const override;
   std::vector<std::byte> pack_std140() const override;
+  std::vector<uint32_t> shader_constants() const override;
   int projective_spans(
       const Vec3<T>& origin, const Vec3<T>& dir, T t0, T t1,
       std::array<ProjectiveSpan<T>, Camera<T>::kMaxProjectiveSpans>& out) const override;

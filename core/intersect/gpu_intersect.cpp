@@ -90,7 +90,8 @@ struct GpuIntersector::Impl {
                {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                 VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                 VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER}),
+                VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
+               0, t.camera.shader_constants()),
         timer(c) {}
 };
 

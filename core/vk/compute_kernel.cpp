@@ -8,7 +8,8 @@
 namespace occam::vk {
 
 ComputeKernel::ComputeKernel(const Context& context, const std::string& spirv_name,
-                             std::vector<VkDescriptorType> bindings, uint32_t push_constant_bytes)
+                             std::vector<VkDescriptorType> bindings, uint32_t push_constant_bytes,
+                             const std::vector<uint32_t>& constants)
     : device_(context.device()), name_(spirv_name), push_bytes_(push_constant_bytes) {
   ShaderModule module(device_,
                       spirv_name);  // first: a missing kernel throws before anything is made
@@ -28,6 +29,12 @@ ComputeKernel::ComputeKernel(const Context& context, const std::string& spirv_na
   info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
   info.stage.module = module.handle();
   info.stage.pName = "main";
+  std::vector<VkSpecializationMapEntry> entries;
+  for (uint32_t i = 0; i < constants.size(); ++i)
+    entries.push_back({i, uint32_t(i * sizeof(uint32_t)), sizeof(uint32_t)});
+  const VkSpecializationInfo specialization{uint32_t(entries.size()), entries.data(),
+                                            constants.size() * sizeof(uint32_t), constants.data()};
+  if (!constants.empty()) info.stage.pSpecializationInfo = &specialization;
   info.layout = layout_;
   check(vkCreateComputePipelines(device_, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_),
         "vkCreateComputePipelines");

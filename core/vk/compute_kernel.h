@@ -17,8 +17,11 @@ class Buffer;
 
 class ComputeKernel {
  public:
+  // `constants` become the kernel's specialization constants 0, 1, ... (32-bit each); unset
+  // ones keep the defaults the shader declares.
   ComputeKernel(const Context& context, const std::string& spirv_name,
-                std::vector<VkDescriptorType> bindings, uint32_t push_constant_bytes = 0);
+                std::vector<VkDescriptorType> bindings, uint32_t push_constant_bytes = 0,
+                const std::vector<uint32_t>& constants = {});
   ~ComputeKernel();
   ComputeKernel(const ComputeKernel&) = delete;
   ComputeKernel& operator=(const ComputeKernel&) = delete;

@@ -5,6 +5,16 @@
 #define GRAPH_MAX_NODES 16
 #define GRAPH_MAX_PIECES 16
 #define GRAPH_MAX_CLIPS 8
+#define GRAPH_MAX_CHAIN 7
+
+// The sizes this camera's tables use (GraphCamera::shader_constants): loops run to these known
+// bounds, which the compiler unrolls, and without early exits. On lavapipe that halves the cost
+// of a projection through one or two frusta against loops bounded by values read from the block
+// with early exits, and doubles it through six (every frustum is tested). Unused clip slots are
+// zero planes, which every point passes, so each piece may loop over the largest clip count.
+layout(constant_id = 0) const int kGraphPieces = GRAPH_MAX_PIECES;
+layout(constant_id = 1) const int kGraphClips = GRAPH_MAX_CLIPS;
+layout(constant_id = 2) const int kGraphChain = GRAPH_MAX_CHAIN;
 
 struct GraphNodeBlock {
   vec4 eye_exit;    // xyz eye, w exit (0 none, 1 continue into child 0, 2 split)
@@ -56,28 +66,27 @@ bool graph_in_image(vec2 pixel, float band) {
 
 bool graph_contains(int i, vec3 x) {
   vec3 h = graph_image_h(i, x);
-  if (!(h.z > 0.0)) return false;
-  if (!graph_in_image(h.xy / h.z, cam.counts.z + 32.0 * kGraphEpsilon * (cam.image.x + cam.image.y)))
-    return false;
   float tol = 32.0 * kGraphEpsilon * (length(x - cam.eye_near.xyz) + 1.0);
-  int n = int(cam.pieces[i].counts.x);
-  for (int k = 0; k < n; ++k)
-    if (!(graph_plane(cam.pieces[i].clips[k], x) >= -tol)) return false;
-  return true;
+  bool inside = h.z > 0.0 &&
+      graph_in_image(h.xy / h.z, cam.counts.z + 32.0 * kGraphEpsilon * (cam.image.x + cam.image.y));
+  for (int k = 0; k < kGraphClips; ++k)
+    inside = inside && graph_plane(cam.pieces[i].clips[k], x) >= -tol;
+  return inside;
 }
 
 int graph_locate(vec3 x) {
-  int n = int(cam.counts.y);
-  for (int i = 0; i < n; ++i)
-    if (graph_contains(i, x)) return i;
-  return -1;
+  int found = -1;
+  for (int i = 0; i < kGraphPieces; ++i)
+    if (found < 0 && graph_contains(i, x)) found = i;
+  return found;
 }
 
 // The polyline's length back to the root (the root leg in z); false where the chain breaks.
 bool graph_depth(int i, vec3 x, out float depth) {
   depth = 0.0;
   int n = int(cam.pieces[i].counts.y);
-  for (int k = 0; k < n; ++k) {
+  for (int k = 0; k < kGraphChain; ++k) {
+    if (k >= n) break;
     int j = int(cam.pieces[i].chain[k / 4][k % 4]);
     vec3 e = cam.nodes[j].eye_exit.xyz;
     vec4 entry = cam.nodes[j].entry;
