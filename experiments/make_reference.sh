@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Regenerates results/reference/: each standard experiment's report, table and plots, and the
-# benchmarks' JSON (medians of 3 repetitions). Takes about 10 minutes on 2 cores.
+# benchmarks' JSON (medians of 3 repetitions). Takes about 15 minutes on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake --preset release >/dev/null
 cmake --build --preset release
 out=results/reference
 mkdir -p "$out"
-for name in quickstart methods resolution spoc_occluder spoc_torus spoc_geometry spoc_params; do
+for name in quickstart methods resolution spoc_occluder spoc_torus spoc_geometry spoc_params \
+  graph_occluder graph_torus; do
   build/release/occam run "experiments/$name.toml" --results results --force
   mkdir -p "$out/$name"
   cp "results/$name/report.md" "results/$name/results.csv" "$out/$name/"
@@ -16,7 +17,7 @@ done
 bench=(--benchmark_repetitions=3 --benchmark_report_aggregates_only=true --benchmark_out_format=json)
 build/release/bench/embree_bench "${bench[@]}" --benchmark_out="$out/embree_bench.json"
 build/release/bench/intersect_bench "${bench[@]}" --benchmark_out="$out/intersect_bench.json" \
-  --benchmark_filter='(EmbreeSameRays|Vulkan/hierarchical|Vulkan/curve|Cpu/curve)/tris:(10000|1000000)/res:(256|1024)'
+  --benchmark_filter='(EmbreeSameRays|Vulkan/(hierarchical|curve|dda|graph_curve|graph_dda|graph_bend_curve|graph_bend_dda)|Cpu/(curve|graph_curve|graph_bend_curve))/tris:(10000|1000000)/res:(256|1024)'
 build/release/bench/capture_bench "${bench[@]}" --benchmark_out="$out/capture_bench.json" \
-  --benchmark_filter='RasterCapture/(pinhole|spoc_bump)/tris:(10000|100000)/res:(256|512)|RasterCapture/spoc_linear'
+  --benchmark_filter='RasterCapture/(pinhole|spoc_bump)/tris:(10000|100000)/res:(256|512)|RasterCapture/spoc_linear|RasterCapture/(graph_instanced|graph_per_frustum|pinhole_for_graph)/'
 echo "reference results: $out"
