@@ -68,15 +68,23 @@ bool GraphCamera<T>::in_image(const Vec2<T>& pixel) const {
 }
 
 template <typename T>
-std::optional<ImagePoint<T>> GraphCamera<T>::project(const Vec3<T>& world) const {
+std::optional<std::pair<const GraphPiece<T>*, T>> GraphCamera<T>::locate(
+    const Vec3<T>& world) const {
   if (!is_finite(world)) return std::nullopt;
   const int i = locate_piece(frusta_, world);
   if (i < 0) return std::nullopt;
   const GraphPiece<T>& piece = frusta_.pieces[size_t(i)];
   const auto depth = piece_depth(frusta_, piece, world);
   if (!depth || !this->in_depth_range(*depth)) return std::nullopt;
-  const Vec3<T> h = homogeneous_image(piece, world);
-  const ImagePoint<T> ip{{h.x / h.z, h.y / h.z}, *depth};
+  return std::pair{&piece, *depth};
+}
+
+template <typename T>
+std::optional<ImagePoint<T>> GraphCamera<T>::project(const Vec3<T>& world) const {
+  const auto at = locate(world);
+  if (!at) return std::nullopt;
+  const Vec3<T> h = homogeneous_image(*at->first, world);
+  const ImagePoint<T> ip{{h.x / h.z, h.y / h.z}, at->second};
   if (!is_finite(ip.pixel)) return std::nullopt;
   return ip;
 }
@@ -109,12 +117,9 @@ std::optional<Vec3<T>> GraphCamera<T>::unproject(const Vec2<T>& pixel, T depth) 
 template <typename T>
 std::optional<T> GraphCamera<T>::ray_speed(const Vec3<T>& world, const Vec3<T>& direction) const {
   const T len = glm::length(direction);
-  if (!is_finite(world) || !(len > T(0)) || !std::isfinite(len)) return std::nullopt;
-  const int i = locate_piece(frusta_, world);
-  if (i < 0) return std::nullopt;
-  const GraphPiece<T>& piece = frusta_.pieces[size_t(i)];
-  const auto depth = piece_depth(frusta_, piece, world);
-  if (!depth || !this->in_depth_range(*depth)) return std::nullopt;
+  const auto at = locate(world);
+  if (!at || !(len > T(0)) || !std::isfinite(len)) return std::nullopt;
+  const GraphPiece<T>& piece = *at->first;
   const Vec3<T> h = homogeneous_image(piece, world);
   const Vec3<T> d = direction / len;
   const Vec3<T> dh{glm::dot(Vec3<T>(piece.rows[0]), d), glm::dot(Vec3<T>(piece.rows[1]), d),

@@ -22,6 +22,7 @@
 // Operations (graph_ops.h) place points in the anchor frame: origin `anchor`, axes right, up and
 // forward of the root camera, unit `bounding_radius`.
 #include <string_view>
+#include <utility>
 
 #include "cameras/frame_camera.h"
 #include "cameras/graph/graph_frusta.h"
@@ -72,6 +73,8 @@ class GraphCamera final : public FrameCamera<T>, public HasReferencePinhole<T> {
 
  private:
   bool in_image(const Vec2<T>& pixel) const;
+  // The frustum holding `world` and the depth there; empty outside the domain.
+  std::optional<std::pair<const GraphPiece<T>*, T>> locate(const Vec3<T>& world) const;
 
   PinholeCamera<T> root_;
   GraphFrusta<T> frusta_;

@@ -26,7 +26,10 @@ std::string git_revision() {
     const std::string dir = OCCAM_SOURCE_DIR;
     std::string sha = run(fmt::format("git -C '{}' rev-parse HEAD 2>/dev/null", dir));
     if (sha.empty()) return std::string("unknown");
-    if (!run(fmt::format("git -C '{}' status --porcelain --untracked-files=no 2>/dev/null", dir))
+    // Run output under results/ (results/reference is tracked) is not code.
+    if (!run(fmt::format("git -C '{}' status --porcelain --untracked-files=no -- . "
+                         "':(exclude)results' 2>/dev/null",
+                         dir))
              .empty())
       sha += "-dirty";
     return sha;
