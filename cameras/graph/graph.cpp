@@ -12,9 +12,9 @@ namespace {
 // The default graph: the image split down the middle, each half bent behind a plane near the
 // anchor toward an eye further back on the split plane, and the halves merged again beyond.
 constexpr const char* kDefaultOps =
-    "split root normal=[1, 0, 0] -> right left\n"
-    "bend right point=[0, 0, -0.3] normal=[0, 0, 1] eye=[0, 0, -6] -> right_behind\n"
-    "bend left point=[0, 0, 0.2] normal=[0, 0, 1] eye=[0, 0, -7] -> left_behind\n"
+    "split root normal=[1, 0, 0] -> right left; "
+    "bend right point=[0, 0, -0.3] normal=[0, 0, 1] eye=[0, 0, -6] -> right_behind; "
+    "bend left point=[0, 0, 0.2] normal=[0, 0, 1] eye=[0, 0, -7] -> left_behind; "
     "merge right_behind left_behind point=[0, 0, 0.8] normal=[0, 0, 1] eye=[0, 0, -2] -> beyond";
 
 AnchorFrame anchor_frame(const PinholeCamera<double>& root, const ResolvedParams& p) {
