@@ -31,12 +31,7 @@ struct GraphPieceBlock {
 };
 
 layout(std140, set = 0, binding = 0) uniform CameraBlock {
-  vec4 eye_near;  // the root pinhole, as in pinhole.glsl
-  vec4 right_far;
-  vec4 down;
-  vec4 forward;
-  vec4 intrinsics;
-  vec4 image;
+#include "common/pinhole_block.glsl"  // the root pinhole
   vec4 counts;  // nodes, pieces, guard band in pixels
   GraphNodeBlock nodes[GRAPH_MAX_NODES];
   GraphPieceBlock pieces[GRAPH_MAX_PIECES];

@@ -3,12 +3,7 @@
 #define OCCAM_CAMERA_GLSL
 
 layout(std140, set = 0, binding = 0) uniform CameraBlock {
-  vec4 eye_near;    // xyz eye, w near
-  vec4 right_far;   // xyz right axis, w far
-  vec4 down;        // xyz image-down axis
-  vec4 forward;     // xyz optical axis
-  vec4 intrinsics;  // fx, fy, cx, cy in pixels
-  vec4 image;       // width, height
+#include "common/pinhole_block.glsl"
 } cam;
 
 #include "common/view_frame.glsl"

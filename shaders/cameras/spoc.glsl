@@ -3,12 +3,7 @@
 #define OCCAM_CAMERA_GLSL
 
 layout(std140, set = 0, binding = 0) uniform CameraBlock {
-  vec4 eye_near;    // the reference pinhole, as in pinhole.glsl
-  vec4 right_far;
-  vec4 down;
-  vec4 forward;
-  vec4 intrinsics;
-  vec4 image;
+#include "common/pinhole_block.glsl"  // the reference pinhole
   vec4 pole;        // pole pixel xy, displacement D (px), falloff radius R (px)
   vec4 ramp;        // z_s, z_e, profile (0 linear, 1 bump), pole depth
 } cam;
