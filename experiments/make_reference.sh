@@ -8,7 +8,7 @@ cmake --build --preset release
 out=results/reference
 mkdir -p "$out"
 for name in quickstart methods resolution spoc_occluder spoc_torus spoc_geometry spoc_params \
-  graph_occluder graph_torus; do
+  graph_occluder graph_torus graph_room; do
   build/release/occam run "experiments/$name.toml" --results results --force
   mkdir -p "$out/$name"
   cp "results/$name/report.md" "results/$name/results.csv" "$out/$name/"

@@ -50,6 +50,16 @@ TEST(Procedural, ShapesAreClosedAndSized) {
   EXPECT_NEAR(sphere.bounding_sphere().radius, 2.0, 1e-5);
   EXPECT_EQ(sphere.triangle_count(), size_t(2 * 32 * 15));
   EXPECT_EQ(make_box({1, 2, 3}).triangle_count(), 12u);
+  const TriangleMesh grid = make_box({1, 2, 3}, 4);
+  EXPECT_EQ(grid.triangle_count(), 6u * 2 * 16);
+  // The same box: every vertex on its surface, every face normal pointing out.
+  const std::vector<glm::vec4> normals = grid.face_normals();
+  for (size_t t = 0; t < grid.triangles.size(); ++t) {
+    const glm::vec3 c = (grid.positions[grid.triangles[t].x] + grid.positions[grid.triangles[t].y] +
+                         grid.positions[grid.triangles[t].z]) /
+                        3.0f;
+    EXPECT_GT(glm::dot(glm::vec3(normals[t]), c), 0.0f) << t;
+  }
   const TriangleMesh torus = make_torus(1.0, 0.25, 48, 16);
   EXPECT_NEAR(torus.bounds().extent().x, 2.5, 1e-3);
   EXPECT_NEAR(torus.bounds().extent().y, 0.5, 1e-3);

@@ -1,5 +1,7 @@
 #include "experiment/stages.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "cameras/reference_pinhole.h"
@@ -10,9 +12,13 @@
 #include "render/placement.h"
 #include "scene/mesh_import.h"
 #include "scene/procedural.h"
+#include "util/suggest.h"
 
 namespace occam {
 namespace {
+
+const std::vector<std::string> kProceduralObjects = {"sphere", "bumpy_sphere", "torus",
+                                                     "two_spheres", "pillar_room"};
 
 TriangleMesh procedural_object(const std::string& name, const SourceLocation& where) {
   if (name == "sphere") return make_sphere(1.0, 96, 48);
@@ -30,11 +36,16 @@ TriangleMesh procedural_object(const std::string& name, const SourceLocation& wh
     both.name = "two_spheres";
     return both;
   }
-  throw Error(
-      where,
-      fmt::format("unknown procedural object '{}'; expected one of: sphere, bumpy_sphere, torus, "
-                  "two_spheres",
-                  name));
+  if (name == "pillar_room") {  // a wall across -x with a square pillar in front of it (+x)
+    TriangleMesh wall = make_box({0.04, 0.6, 0.6}, 24), pillar = make_box({0.12, 0.6, 0.12}, 24);
+    wall.transform(make_transform({-0.5, 0, 0}, {0, 1, 0}, 0, 1));
+    pillar.transform(make_transform({0.3, 0, 0}, {0, 1, 0}, 0, 1));
+    TriangleMesh room = merge({wall, pillar});
+    room.name = "pillar_room";
+    return room;
+  }
+  throw Error(where, fmt::format("unknown procedural object '{}'; expected one of: {}", name,
+                                 join(kProceduralObjects, ", ")));
 }
 
 }  // namespace
@@ -42,7 +53,8 @@ TriangleMesh procedural_object(const std::string& name, const SourceLocation& wh
 void check_object(const std::string& object, const SourceLocation& where) {
   if (object.rfind("procedural:", 0) == 0) {
     const std::string name = object.substr(11);
-    if (name != "sphere" && name != "bumpy_sphere" && name != "torus" && name != "two_spheres")
+    if (std::find(kProceduralObjects.begin(), kProceduralObjects.end(), name) ==
+        kProceduralObjects.end())
       procedural_object(name, where);
     return;
   }

@@ -60,7 +60,7 @@ struct EnvmapStage {
   std::unique_ptr<GpuEnvironmentMap> gpu;
 };
 
-// procedural:<sphere|torus|two_spheres|bumpy_sphere> are built at bounding radius about 1 at the
+// procedural:<sphere|torus|two_spheres|pillar_room|bumpy_sphere> are built at bounding radius about 1 at the
 // origin; meshes are scaled there.
 std::unique_ptr<SceneStage> build_scene_stage(const Point& p);
 // Fails, located at `where`, for a missing mesh file or an unknown procedural name.

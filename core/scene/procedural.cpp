@@ -68,18 +68,42 @@ TriangleMesh make_sphere(double radius, int segments, int rings) {
   return m;
 }
 
-TriangleMesh make_box(const glm::dvec3& h) {
-  TriangleMesh m;
-  m.name = "box";
-  for (int i = 0; i < 8; ++i)
-    m.positions.emplace_back((i & 1 ? h.x : -h.x), (i & 2 ? h.y : -h.y), (i & 4 ? h.z : -h.z));
-  // Two outward-facing triangles per face.
-  const uint32_t faces[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4},
-                                {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
-  for (const auto& f : faces) {
-    m.triangles.emplace_back(f[0], f[1], f[2]);
-    m.triangles.emplace_back(f[0], f[2], f[3]);
+TriangleMesh make_box(const glm::dvec3& h, int subdivisions) {
+  if (subdivisions < 1) throw Error("box needs at least 1 subdivision");
+  if (subdivisions == 1) {  // eight shared corners
+    TriangleMesh m;
+    m.name = "box";
+    for (int i = 0; i < 8; ++i)
+      m.positions.emplace_back((i & 1 ? h.x : -h.x), (i & 2 ? h.y : -h.y), (i & 4 ? h.z : -h.z));
+    // Two outward-facing triangles per face.
+    const uint32_t faces[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4},
+                                  {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
+    for (const auto& f : faces) {
+      m.triangles.emplace_back(f[0], f[1], f[2]);
+      m.triangles.emplace_back(f[0], f[2], f[3]);
+    }
+    return m;
   }
+  // Each face a grid, wound outward: u along the next axis, v along the one after, and the two
+  // faces of an axis mirrored.
+  std::vector<TriangleMesh> faces;
+  for (int axis = 0; axis < 3; ++axis)
+    for (const double side : {-1.0, 1.0}) {
+      const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+      TriangleMesh face =
+          parametric_grid(subdivisions, subdivisions, false, false, [&](double u, double v) {
+            glm::dvec3 p;
+            p[axis] = side * h[axis];
+            p[a] = (2.0 * u - 1.0) * h[a];
+            p[b] = (2.0 * v - 1.0) * h[b];
+            return p;
+          });
+      if (side > 0)
+        for (glm::uvec3& t : face.triangles) std::swap(t.y, t.z);
+      faces.push_back(std::move(face));
+    }
+  TriangleMesh m = merge(faces);
+  m.name = "box";
   return m;
 }
 

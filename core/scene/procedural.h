@@ -8,7 +8,8 @@
 namespace occam {
 
 TriangleMesh make_sphere(double radius, int segments, int rings);
-TriangleMesh make_box(const glm::dvec3& half_extent);
+// Each face split into subdivisions^2 quads (1: twelve triangles on eight shared corners).
+TriangleMesh make_box(const glm::dvec3& half_extent, int subdivisions = 1);
 TriangleMesh make_torus(double major_radius, double minor_radius, int segments, int sides);
 // A square in the y = 0 plane facing +y, split into subdivisions^2 quads.
 TriangleMesh make_plane(double size, int subdivisions);
