@@ -172,9 +172,10 @@ PixelRay<T> walk_graph_ray(const GraphFrusta<T>& g, const RaySegment<T>& root,
     if (n.exit == GraphExit::kContinue && !stop_here &&
         ray.segment_count + 1 < PixelRay<T>::kMaxSegments) {
       const T rate = glm::dot(Vec3<T>(n.exit_plane), per_depth);
-      const T cross = -plane_value(n.exit_plane, origin) / rate;
+      // Validation makes every ray cross beyond its entry; rounding may not, so never step back.
+      const T cross = std::max(begin, -plane_value(n.exit_plane, origin) / rate);
       if (rate > T(0) && std::isfinite(cross) && cross < g.far) {
-        cross > begin ? finish(cross) : void();
+        if (cross > begin) finish(cross);
         const Vec3<T> q = origin + cross * per_depth;
         const GraphNode<T>& child = g.nodes[size_t(n.child[0])];
         const Vec3<T> d = q - child.eye;
@@ -182,7 +183,7 @@ PixelRay<T> walk_graph_ray(const GraphFrusta<T>& g, const RaySegment<T>& root,
         if (len > T(0) && std::isfinite(len)) {
           per_depth = d / len;
           origin = q - cross * per_depth;
-          begin = std::max(begin, cross);
+          begin = cross;
           node = n.child[0];
           ++step;
           continue;
