@@ -37,6 +37,7 @@ void BM_RasterCapture(benchmark::State& state, const char* camera_name, const ch
   }
   state.counters["triangles_drawn"] = double(timing.triangles_drawn);
   state.counters["wall_ms"] = timing.wall_ms;
+  state.counters["subdivide_ms"] = timing.subdivide_ms;
   state.counters["triangles"] = double(s.scene.triangle_count());
   state.counters["pieces"] = double(camera->capture_passes());
   state.SetItemsProcessed(int64_t(state.iterations()) * res * res);

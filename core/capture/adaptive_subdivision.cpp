@@ -75,17 +75,27 @@ class Subdivider {
                std::vector<std::pair<glm::uvec3, uint32_t>>& stack) {
     float worst = 0;
     bool bad = false;
+    // Split the longest of the edges that need it: halving the same short edge again and again
+    // grows slivers whose long edges then all need splitting.
+    int split = -1;
+    float split_length = 0;
     for (int e = 0; e < 3; ++e) {
-      const uint32_t a = tri[e], b = tri[(e + 1) % 3], c = tri[(e + 2) % 3];
+      const uint32_t a = tri[e], b = tri[(e + 1) % 3];
       const EdgeVerdict v = judge(a, b);
-      if (v.split) {
-        const uint32_t m = midpoint(a, b);
-        stack.push_back({glm::uvec3(a, m, c), parent});
-        stack.push_back({glm::uvec3(m, b, c), parent});
-        return;
+      const float length = glm::distance(out_.mesh.positions[a], out_.mesh.positions[b]);
+      if (v.split && length > split_length) {
+        split = e;
+        split_length = length;
       }
       bad |= v.bad;
       worst = std::max(worst, v.error);
+    }
+    if (split >= 0) {
+      const uint32_t a = tri[split], b = tri[(split + 1) % 3], c = tri[(split + 2) % 3];
+      const uint32_t m = midpoint(a, b);
+      stack.push_back({glm::uvec3(a, m, c), parent});
+      stack.push_back({glm::uvec3(m, b, c), parent});
+      return;
     }
     if (bad || !projected_[tri.x] || !projected_[tri.y] || !projected_[tri.z]) {
       ++out_.dropped;
