@@ -27,8 +27,8 @@ struct CaptureTiming {
 // How a camera of several projective pieces (a graph camera's frusta) is drawn: one instanced
 // draw of every triangle through every piece, or one draw per piece of only the triangles its
 // planes do not cull. Both write the same image. capture_bench measured the culled draws faster
-// at every size tried (3.6x at 1M triangles and 256^2 on lavapipe, 1.1x when fill-bound at
-// 1024^2), so they are the default.
+// at every size tried on lavapipe (1.5x to 5.9x, 10k to 1M triangles, 256^2 and 1024^2), so they
+// are the default.
 enum class PieceDraws { kInstanced, kCulledPerPiece };
 
 class RasterCapture {
