@@ -276,7 +276,8 @@ struct Builder {
 
   // Every half-space bounding a piece, the image rectangle's included, within a box past far.
   std::vector<Plane> bounds_of(const GraphPiece<double>& p) const {
-    std::vector<Plane> b = piece_bounds(out.frusta, p);
+    const PieceBounds<double> bounds = piece_bounds(out.frusta, p);
+    std::vector<Plane> b(bounds.begin(), bounds.end());
     const glm::dvec3 c0 = out.frusta.root_eye;
     const double box = box_size();
     for (int axis = 0; axis < 3; ++axis) {

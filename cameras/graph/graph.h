@@ -51,7 +51,8 @@ class GraphCamera final : public FrameCamera<T>, public HasReferencePinhole<T> {
   }
   int capture_passes() const override { return int(frusta_.pieces.size()); }
   std::vector<Vec4<T>> capture_piece_bounds(int piece) const override {
-    return piece_bounds(frusta_, frusta_.pieces[size_t(piece)]);
+    const PieceBounds<T> b = piece_bounds(frusta_, frusta_.pieces[size_t(piece)]);
+    return {b.begin(), b.end()};
   }
 
   std::optional<ImagePoint<T>> project(const Vec3<T>& world) const override;

@@ -69,30 +69,39 @@ T inside_tolerance(T distance) {
   return T(32) * std::numeric_limits<T>::epsilon() * (distance + T(1));
 }
 
+// `tol` is inside_tolerance at x, which the caller computes once for all pieces.
 template <typename T>
-bool piece_contains(const GraphFrusta<T>& g, const GraphPiece<T>& piece, const Vec3<T>& x) {
+bool piece_contains(const GraphFrusta<T>& g, const GraphPiece<T>& piece, const Vec3<T>& x, T tol) {
   const Vec3<T> h = homogeneous_image(piece, x);
   if (!(h.z > T(0))) return false;
   const T u = h.x / h.z, v = h.y / h.z;
   const T band = g.guard_px + T(32) * std::numeric_limits<T>::epsilon() * T(g.width + g.height);
   if (!(u >= -band && v >= -band && u <= T(g.width) + band && v <= T(g.height) + band))
     return false;
-  const T tol = inside_tolerance(glm::length(x - g.root_eye));
   for (int i = 0; i < piece.clip_count; ++i)
     if (!(plane_value(piece.clips[i], x) >= -tol)) return false;
   return true;
 }
 
 // Every half-space bounding a piece: its clip planes, w > 0 and the guarded image rectangle.
+// Fixed capacity, so per-ray callers allocate nothing.
 template <typename T>
-std::vector<Vec4<T>> piece_bounds(const GraphFrusta<T>& g, const GraphPiece<T>& p) {
-  std::vector<Vec4<T>> b(p.clips.begin(), p.clips.begin() + p.clip_count);
+struct PieceBounds {
+  std::array<Vec4<T>, GraphPiece<T>::kMaxClips + 5> planes{};
+  int count = 0;
+  const Vec4<T>* begin() const { return planes.data(); }
+  const Vec4<T>* end() const { return planes.data() + count; }
+};
+
+template <typename T>
+PieceBounds<T> piece_bounds(const GraphFrusta<T>& g, const GraphPiece<T>& p) {
+  PieceBounds<T> b;
+  for (int i = 0; i < p.clip_count; ++i) b.planes[size_t(b.count++)] = p.clips[size_t(i)];
   const T band = g.guard_px, w = T(g.width), h = T(g.height);
-  b.push_back(p.rows[2]);
-  b.push_back(p.rows[0] + band * p.rows[2]);
-  b.push_back((w + band) * p.rows[2] - p.rows[0]);
-  b.push_back(p.rows[1] + band * p.rows[2]);
-  b.push_back((h + band) * p.rows[2] - p.rows[1]);
+  for (const Vec4<T>& plane :
+       {p.rows[2], p.rows[0] + band * p.rows[2], (w + band) * p.rows[2] - p.rows[0],
+        p.rows[1] + band * p.rows[2], (h + band) * p.rows[2] - p.rows[1]})
+    b.planes[size_t(b.count++)] = plane;
   return b;
 }
 
@@ -121,8 +130,9 @@ ProjectiveSpan<T> clip_to_piece(const GraphFrusta<T>& g, int piece, const Vec3<T
 // the frustum in front of it; both give the same image there); -1 outside every frustum.
 template <typename T>
 int locate_piece(const GraphFrusta<T>& g, const Vec3<T>& x) {
+  const T tol = inside_tolerance(glm::length(x - g.root_eye));
   for (size_t i = 0; i < g.pieces.size(); ++i)
-    if (piece_contains(g, g.pieces[i], x)) return int(i);
+    if (piece_contains(g, g.pieces[i], x, tol)) return int(i);
   return -1;
 }
 

@@ -2,21 +2,16 @@
 
 #include <cctype>
 #include <map>
-#include <sstream>
 
 #include <fmt/format.h>
 
+#include "math/vector.h"
+#include "params/value_parse.h"
 #include "util/error.h"
 #include "util/suggest.h"
 
 namespace occam {
 namespace {
-
-std::string trim(const std::string& s) {
-  const size_t a = s.find_first_not_of(" \t\r\n");
-  if (a == std::string::npos) return "";
-  return s.substr(a, s.find_last_not_of(" \t\r\n") - a + 1);
-}
 
 bool is_name(const std::string& s) {
   if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
@@ -25,29 +20,13 @@ bool is_name(const std::string& s) {
   return true;
 }
 
-// "[x, y, z]" -> vector; throws a message on anything else.
+// "[x, y, z]" -> vector, read as parameter values are; throws a message on anything else.
 glm::dvec3 parse_vec3(const std::string& key, const std::string& value) {
-  std::string inner = trim(value);
-  if (inner.size() < 2 || inner.front() != '[' || inner.back() != ']')
-    throw Error(fmt::format("{}= expects [x, y, z], got '{}'", key, value));
-  inner = inner.substr(1, inner.size() - 2);
-  glm::dvec3 v;
-  std::istringstream in(inner);
-  for (int i = 0; i < 3; ++i) {
-    std::string part;
-    if (!std::getline(in, part, ',')) throw Error(fmt::format("{}= expects 3 numbers", key));
-    try {
-      size_t used = 0;
-      v[i] = std::stod(trim(part), &used);
-      if (used != trim(part).size()) throw std::invalid_argument(part);
-    } catch (const std::exception&) {
-      throw Error(fmt::format("{}= expects numbers, got '{}'", key, trim(part)));
-    }
-    if (!std::isfinite(v[i])) throw Error(fmt::format("{}= must be finite", key));
-  }
-  std::string rest;
-  if (std::getline(in, rest)) throw Error(fmt::format("{}= expects exactly 3 numbers", key));
-  return v;
+  const ParamValue parsed = parse_value_text(value);
+  const auto* v = std::get_if<glm::dvec3>(&parsed);
+  if (!v) throw Error(fmt::format("{}= expects 3 numbers [x, y, z], got '{}'", key, value));
+  if (!is_finite(*v)) throw Error(fmt::format("{}= must be finite", key));
+  return *v;
 }
 
 // Splits "a b key=[1, 2, 3] c" into words, keeping bracketed values whole.

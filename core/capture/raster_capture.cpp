@@ -1,6 +1,5 @@
 #include "capture/raster_capture.h"
 
-#include <algorithm>
 #include <array>
 #include <chrono>
 
@@ -40,18 +39,19 @@ std::vector<PieceDraw> cull_per_piece(const Camera<float>& camera, TriangleMesh&
   std::vector<glm::uvec3> triangles;
   std::vector<uint32_t> kept_objects, kept_parents;
   std::vector<PieceDraw> draws;
+  std::vector<uint32_t> below(mesh.positions.size());  // per vertex: the planes it is outside
   for (int piece = 0; piece < camera.capture_passes(); ++piece) {
     const std::vector<glm::vec4> planes = camera.capture_piece_bounds(piece);
+    for (size_t v = 0; v < mesh.positions.size(); ++v) {
+      below[v] = 0;
+      for (size_t k = 0; k < planes.size() && k < 32; ++k)
+        if (glm::dot(glm::vec3(planes[k]), mesh.positions[v]) + planes[k].w < 0.0f)
+          below[v] |= 1u << k;
+    }
     PieceDraw d{uint32_t(triangles.size() * 3), 0, uint32_t(piece), 1};
     for (size_t t = 0; t < mesh.triangles.size(); ++t) {
       const glm::uvec3 tri = mesh.triangles[t];
-      const auto outside = [&](const glm::vec4& pl) {
-        const auto below = [&](uint32_t v) {
-          return glm::dot(glm::vec3(pl), mesh.positions[v]) + pl.w < 0.0f;
-        };
-        return below(tri.x) && below(tri.y) && below(tri.z);
-      };
-      if (std::any_of(planes.begin(), planes.end(), outside)) continue;
+      if (below[tri.x] & below[tri.y] & below[tri.z]) continue;  // all outside one plane
       triangles.push_back(tri);
       kept_objects.push_back(objects[t]);
       kept_parents.push_back(parents[t]);

@@ -6,17 +6,9 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include "util/suggest.h"
+
 namespace occam {
-namespace {
-
-std::string trim(const std::string& s) {
-  const size_t b = s.find_first_not_of(" \t");
-  const size_t e = s.find_last_not_of(" \t");
-  return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
-}
-
-}  // namespace
-
 ParamValue parse_value_text(const std::string& raw) {
   const std::string text = trim(raw);
   if (text == "true") return true;

@@ -1,11 +1,14 @@
 #pragma once
-// Small helpers for error messages: "did you mean 'fov_y_deg'?" and list joining.
+// Small text helpers for messages and parsing: "did you mean 'fov_y_deg'?", list joining,
+// trimming.
 #include <string>
 #include <vector>
 
 namespace occam {
 
 std::string join(const std::vector<std::string>& items, const std::string& separator);
+// Without leading and trailing spaces, tabs and line breaks.
+std::string trim(const std::string& text);
 // " (did you mean 'x'?)" for the closest candidate within a small edit distance, else "".
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates);
 

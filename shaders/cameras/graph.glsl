@@ -59,9 +59,8 @@ bool graph_in_image(vec2 pixel, float band) {
          pixel.y <= cam.image.y + band;  // false for NaN
 }
 
-bool graph_contains(int i, vec3 x) {
+bool graph_contains(int i, vec3 x, float tol) {
   vec3 h = graph_image_h(i, x);
-  float tol = 32.0 * kGraphEpsilon * (length(x - cam.eye_near.xyz) + 1.0);
   bool inside = h.z > 0.0 &&
       graph_in_image(h.xy / h.z, cam.counts.z + 32.0 * kGraphEpsilon * (cam.image.x + cam.image.y));
   for (int k = 0; k < kGraphClips; ++k)
@@ -70,9 +69,10 @@ bool graph_contains(int i, vec3 x) {
 }
 
 int graph_locate(vec3 x) {
+  float tol = 32.0 * kGraphEpsilon * (length(x - cam.eye_near.xyz) + 1.0);
   int found = -1;
   for (int i = 0; i < kGraphPieces; ++i)
-    if (found < 0 && graph_contains(i, x)) found = i;
+    if (found < 0 && graph_contains(i, x, tol)) found = i;
   return found;
 }
 
