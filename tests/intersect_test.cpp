@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <random>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -86,6 +87,39 @@ TEST(Intersect, RaysFromTheImpostorCentreFindWhatTheImpostorHolds) {
     EXPECT_LE(worst_in_footprints, 1.0) << method_name(m);
     RecordProperty(std::string(method_name(m)) + "_worst_footprints",
                    testing::sci(worst_in_footprints));
+  }
+}
+
+// The search clips rays to the object's bounding sphere only to save steps: starting the march
+// there must find what a march from well outside it finds. Every mesh touches its bounding sphere
+// at its extreme vertex; the sphere and the cube's corners touch it over much of their surface.
+TEST(Intersect, StartingAtTheBoundingSphereLosesNoHit) {
+  for (const char* object : {"procedural:sphere", "procedural:cube", "assimp:PLY/Wuson.ply"}) {
+    CompareJob job;
+    job.mesh = object;
+    const Scene scene = compare_scene(job);
+    Fixture f(scene.objects[0].mesh, job.reflector.center, 256);
+    ImpostorTarget padded = *f.target;
+    padded.bounds.radius *= 1.3;  // as if two specks stood outside the object
+    const SecondaryRays rays =
+        make_secondary_rays(job.reflector, scene.eye, 96, SecondaryKind::kReflect);
+    // curve and hierarchical step by the ray's image speed, so the start alone differs (dda and
+    // linear_binary divide the clipped span, which the padding lengthens).
+    for (Method m : {Method::kCurve, Method::kHierarchical}) {
+      std::vector<RayOutcome> tight(rays.rays.size()), loose(rays.rays.size());
+      intersect_cpu(m, *f.target, {}, rays.rays, tight);
+      intersect_cpu(m, padded, {}, rays.rays, loose);
+      const auto hits = [](const std::vector<RayOutcome>& v) {
+        return double(
+            std::count_if(v.begin(), v.end(), [](const RayOutcome& o) { return o.hit(); }));
+      };
+      ASSERT_GT(hits(loose), 500.0) << method_name(m) << " on " << object;
+      // Before the march accepted a start behind the surface, 20% were lost on the sphere; a
+      // march's samples fall elsewhere from another start, which moves 0.9% on Wuson.
+      EXPECT_GE(hits(tight), 0.99 * hits(loose)) << method_name(m) << " on " << object;
+      RecordProperty(std::string(method_name(m)) + "_" + object,
+                     fmt::format("{} of {}", hits(tight), hits(loose)));
+    }
   }
 }
 
@@ -286,6 +320,39 @@ TEST_F(IntersectGpu, CpuAndVulkanTwinsAgreeOnTheGraphCamera) {
     if (m.method == "curve") {
       EXPECT_GT(m.coverage, 0.9);
     }
+}
+
+// On an object that touches its bounding sphere (a sphere, a cube's corners) the march starts on
+// the surface, where a texel's one depth can lie in front of the entry point: the marching
+// methods must still find what dda finds, on the CPU and on Vulkan.
+TEST_F(IntersectGpu, MarchesFindSurfacesOnTheBoundingSphere) {
+  const std::pair<const char*, int> cases[] = {{"procedural:sphere", 128},
+                                               {"procedural:sphere", 256},
+                                               {"procedural:sphere", 512},
+                                               {"procedural:cube", 256}};
+  for (const auto& [mesh, resolution] : cases) {
+    CompareJob job;
+    job.mesh = mesh;
+    job.impostor_resolution = resolution;
+    job.eye_resolution = 96;
+    job.methods = {Method::kDda, Method::kLinearBinary, Method::kCurve, Method::kHierarchical};
+    job.out_dir = std::filesystem::temp_directory_path() /
+                  ("occam_bounding_sphere_" + std::to_string(::getpid()));
+    const CompareResult r = run_compare_job(context(), job);
+    std::filesystem::remove_all(job.out_dir);
+    ASSERT_GT(r.truth_hits, 500u) << mesh;
+    for (const auto* device : {&r.gpu, &r.cpu}) {
+      ASSERT_EQ(device->size(), 4u);
+      const double dda = device->front().coverage;
+      EXPECT_GT(dda, 0.9) << mesh << " " << resolution;
+      for (const MethodMetrics& m : *device) {
+        EXPECT_GE(m.coverage, dda - 0.005) << m.method << " on " << mesh << " at " << resolution;
+        RecordProperty(std::string(mesh).substr(std::string(mesh).find(':') + 1) + "_" +
+                           std::to_string(resolution) + "_" + m.method,
+                       testing::sci(m.coverage));
+      }
+    }
+  }
 }
 
 TEST_F(IntersectGpu, CpuAndVulkanTwinsAgree) {

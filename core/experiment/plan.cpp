@@ -10,6 +10,7 @@
 #include "experiment/schema.h"
 #include "experiment/stages.h"
 #include "render/placement.h"
+#include "scene/object_source.h"
 
 namespace occam {
 namespace {

@@ -33,7 +33,7 @@ const std::vector<SchemaSection>& experiment_schema() {
        ParamTable({
            {"object", ParamType::kString, std::string("assimp:PLY/Wuson.ply"),
             "mesh file, assimp:<path>, or "
-            "procedural:<sphere|torus|two_spheres|pillar_room|bumpy_sphere>; "
+            "procedural:<sphere|cube|torus|two_spheres|pillar_room|bumpy_sphere>; "
             "scaled to "
             "bounding radius 1 at the origin"},
            choice("reflector", "sphere", {"sphere", "plane", "torus"}, "reflector shape"),

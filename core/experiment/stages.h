@@ -60,13 +60,8 @@ struct EnvmapStage {
   std::unique_ptr<GpuEnvironmentMap> gpu;
 };
 
-// procedural:<sphere|torus|two_spheres|pillar_room|bumpy_sphere> are built at bounding radius about 1 at the
-// origin; meshes are scaled there.
+// The object (scene/object_source.h), the reflector and the eye aimed at its specular point.
 std::unique_ptr<SceneStage> build_scene_stage(const Point& p);
-// Fails, located at `where`, for a missing mesh file or an unknown procedural name.
-void check_object(const std::string& object, const SourceLocation& where);
-// The object as the scene stage builds it: procedural, or a mesh scaled to the unit sphere.
-TriangleMesh load_object(const std::string& object, const SourceLocation& where);
 std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& p);
 std::unique_ptr<CaptureStage> build_capture_stage(const vk::Context& context, const SceneStage& s,
                                                   const Point& p);

@@ -53,9 +53,20 @@ class Search {
     Probe prev;
     bool any_domain = false, rejected = false;
   };
-  March start(float t0) const {
+  // The march's first probe, at the bounding sphere's entry. Nothing lies outside that sphere,
+  // so a ray that enters it already behind its texel's stored depth, within the thickness, met
+  // the surface at the entry: a texel holds one depth for its centre, and on a surface sloping
+  // within the texel the entry point can lie behind it. Marching on would never see a crossing.
+  March start(float t0, RayOutcome& out) const {
     March m{probe(t0)};
     m.any_domain = m.prev.in_domain;
+    if (m.prev.in_image && m.prev.gap >= 0 && m.prev.gap <= thickness_) {
+      out.t = t0;
+      out.position = at(t0);
+      out.texel = m.prev.texel;
+      out.reason = EndReason::kHit;
+      out.steps = 1;
+    }
     return m;
   }
   bool advance(March& m, float from, float to, RayOutcome& out);
@@ -171,13 +182,13 @@ RayOutcome Search::billboard() {
 RayOutcome Search::linear_binary(float t0, float t1) {
   RayOutcome out;
   // Fixed steps: as many as the chord of the ray's image needs at the stride, within max_steps.
-  const Probe first = probe(t0), last = probe(t1);
+  March m = start(t0, out);
+  if (out.hit()) return out;
+  const Probe last = probe(t1);
   int n = params_.max_steps;
-  if (first.in_domain && last.in_domain)
-    n = std::clamp(int(std::ceil(glm::length(last.pixel - first.pixel) / params_.stride_px)), 1,
+  if (m.prev.in_domain && last.in_domain)
+    n = std::clamp(int(std::ceil(glm::length(last.pixel - m.prev.pixel) / params_.stride_px)), 1,
                    params_.max_steps);
-  March m{first};
-  m.any_domain = first.in_domain;
   for (int i = 1; i <= n; ++i) {
     ++out.steps;
     if (advance(m, t0 + (t1 - t0) * float(i - 1) / float(n), t0 + (t1 - t0) * float(i) / float(n),
@@ -189,7 +200,8 @@ RayOutcome Search::linear_binary(float t0, float t1) {
 
 RayOutcome Search::curve(float t0, float t1) {
   RayOutcome out;
-  March m = start(t0);
+  March m = start(t0, out);
+  if (out.hit()) return out;
   for (float t = t0; t < t1;) {
     if (int(out.steps) >= params_.max_steps) {
       out.reason = EndReason::kOutOfSteps;
@@ -219,14 +231,23 @@ RayOutcome Search::dda(float t0, float t1) {
 
 bool Search::dda_span(const ProjectiveSpan<float>& span, RayOutcome& out, bool& any_domain) {
   const Camera<float>& camera = target_.camera;
-  const float t0 = span.t_begin, t1 = span.t_end;
-  const auto a = camera.project_in_piece(at(t0), span.piece);
-  const auto b = camera.project_in_piece(at(t1), span.piece);
-  if (!a || !b) {
-    any_domain |= a || b;
-    return false;
-  }
+  float t0 = span.t_begin, t1 = span.t_end;
+  auto a = camera.project_in_piece(at(t0), span.piece);
+  auto b = camera.project_in_piece(at(t1), span.piece);
+  if (!a && !b) return false;
   any_domain = true;
+  // One end outside the domain (before near, past far): walk that end in to the domain's edge,
+  // which a line crosses once, so the rest of the span is still searched.
+  if (!a || !b) {
+    float in = a ? t0 : t1, outside = a ? t1 : t0;
+    for (int i = 0; i < 32; ++i) {
+      const float mid = 0.5f * (in + outside);
+      (camera.project_in_piece(at(mid), span.piece) ? in : outside) = mid;
+    }
+    (a ? t1 : t0) = in;
+    (a ? b : a) = camera.project_in_piece(at(in), span.piece);
+    if (!a || !b) return false;
+  }
   const float k0 = 1.0f / a->w, k1 = 1.0f / b->w;
   const float q0 = t0 * k0, q1 = t1 * k1;
   const auto t_at = [&](float u) { return glm::mix(q0, q1, u) / glm::mix(k0, k1, u); };
@@ -282,7 +303,8 @@ RayOutcome Search::hierarchical(float t0, float t1) {
   const DepthPyramid& pyr = target_.pyramid;
   const int top = std::min(pyr.level_count() - 1, 6);
   int level = std::min(3, top);
-  March m = start(t0);
+  March m = start(t0, out);
+  if (out.hit()) return out;
   float t = t0;
   while (t < t1) {
     if (int(out.steps) >= params_.max_steps) {

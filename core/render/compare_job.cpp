@@ -18,7 +18,7 @@
 #include "metrics/metrics_json.h"
 #include "reflect/reflector_setup.h"
 #include "render/placement.h"
-#include "scene/mesh_import.h"
+#include "scene/object_source.h"
 #include "util/build_info.h"
 #include "vk/context.h"
 
@@ -72,8 +72,7 @@ void write_reflection(const std::filesystem::path& stem, int w, int h,
 
 Scene compare_scene(const CompareJob& job) {
   Scene scene;
-  TriangleMesh mesh = load_mesh(job.mesh);
-  mesh.normalize_to_unit_sphere();
+  TriangleMesh mesh = load_object(job.mesh, SourceLocation{"--mesh"});
   scene.objects.push_back({job.mesh, std::move(mesh), glm::vec3(0.8f, 0.75f, 0.6f)});
   scene.reflectors.push_back(job.reflector);
   scene.eye = job.eye;

@@ -88,6 +88,18 @@ bool advance(inout Probe prev, inout bool any_domain, inout bool rejected, float
   return false;
 }
 
+// The first probe of a march, at the bounding sphere's entry: a ray that enters already behind
+// its texel's stored depth, within the thickness, met the surface there (see cpu_intersect.cpp).
+bool enters_through_surface(Probe first, float t0, inout Outcome o) {
+  if (!first.in_image || first.gap < 0.0 || first.gap > search.thickness) return false;
+  o.t = t0;
+  o.position = ray_at(t0);
+  o.texel = first.texel;
+  o.reason = kHit;
+  o.steps = 1u;
+  return true;
+}
+
 float step_for_pixels(float t, float pixels, float span) {
   float speed;
   float min_step = span * 1e-5;
@@ -143,6 +155,7 @@ Outcome billboard() {
 Outcome linear_binary(float t0, float t1) {
   Outcome o = new_outcome();
   Probe first = probe(t0), last = probe(t1);
+  if (enters_through_surface(first, t0, o)) return o;
   int n = int(search.max_steps);
   if (first.in_domain && last.in_domain)
     n = clamp(int(ceil(length(last.pixel - first.pixel) / search.stride_px)), 1, int(search.max_steps));
@@ -159,6 +172,7 @@ Outcome linear_binary(float t0, float t1) {
 Outcome curve(float t0, float t1) {
   Outcome o = new_outcome();
   Probe prev = probe(t0);
+  if (enters_through_surface(prev, t0, o)) return o;
   bool any_domain = prev.in_domain, rejected = false;
   float t = t0;
   while (t < t1) {
@@ -210,11 +224,27 @@ bool dda_span(vec3 span, inout Outcome o, inout bool any_domain) {
   float wa, wb, da, db;
   bool ok_a = cam_project_in_piece(ray_at(t0), piece, pa, wa, da);
   bool ok_b = cam_project_in_piece(ray_at(t1), piece, pb, wb, db);
-  if (!ok_a || !ok_b) {
-    any_domain = any_domain || ok_a || ok_b;
-    return false;
-  }
+  if (!ok_a && !ok_b) return false;
   any_domain = true;
+  // One end outside the domain: walk it in to the domain's edge (see cpu_intersect.cpp).
+  if (!ok_a || !ok_b) {
+    float t_in = ok_a ? t0 : t1, t_out = ok_a ? t1 : t0;
+    vec2 pm;
+    float wm, dm;
+    for (int i = 0; i < 32; ++i) {
+      float mid = 0.5 * (t_in + t_out);
+      if (cam_project_in_piece(ray_at(mid), piece, pm, wm, dm)) t_in = mid;
+      else t_out = mid;
+    }
+    if (ok_a) {
+      t1 = t_in;
+      ok_b = cam_project_in_piece(ray_at(t1), piece, pb, wb, db);
+    } else {
+      t0 = t_in;
+      ok_a = cam_project_in_piece(ray_at(t0), piece, pa, wa, da);
+    }
+    if (!ok_a || !ok_b) return false;
+  }
   float k0 = 1.0 / wa, k1 = 1.0 / wb;
   float q0 = t0 * k0, q1 = t1 * k1;
   vec2 delta = pb - pa;
@@ -276,6 +306,7 @@ Outcome hierarchical(float t0, float t1) {
   int top = min(int(search.levels) - 1, 6);
   int level = min(3, top);
   Probe prev = probe(t0);
+  if (enters_through_surface(prev, t0, o)) return o;
   bool any_domain = prev.in_domain, rejected = false;
   float t = t0;
   while (t < t1) {
