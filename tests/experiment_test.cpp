@@ -2,6 +2,7 @@
 // and the run writes what the manifest says.
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -61,6 +62,95 @@ TEST(Plan, PointIdsDependOnParametersNotOrder) {
   for (const Point& p : a.points) ids_a.insert(p.id);
   for (const Point& p : b.points) ids_b.insert(p.id);
   EXPECT_EQ(ids_a, ids_b);
+}
+
+const std::string kZip = std::string(OCCAM_TEST_DATA) + "/zip_sweep.toml";
+
+TEST(Plan, SetOnAZippedKeyHoldsForEveryPointAndTheGroupGoesOn) {
+  Descriptor d = read_descriptor(kZip);
+  ASSERT_EQ(make_plan(d).points.size(), 6u);
+  apply_override(d, "impostor.resolution", int64_t(96), {"--set impostor.resolution"});
+  const Plan plan = make_plan(d);
+  ASSERT_EQ(plan.points.size(), 6u);  // 2 cameras x 3 strides: the group still varies the stride
+  std::set<double> strides;
+  for (const Point& p : plan.points) {
+    EXPECT_EQ(p.integer("impostor.resolution"), 96);
+    strides.insert(p.number("intersect.stride_px"));
+  }
+  EXPECT_EQ(strides, (std::set<double>{0.5, 1.0, 2.0}));
+  apply_override(d, "intersect.stride_px", 1.5, {"--set intersect.stride_px"});
+  EXPECT_EQ(make_plan(d).points.size(), 2u);  // the group is gone
+}
+
+TEST(Plan, AKeySweptTwiceIsAnErrorAtTheSecondAxis) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("occam_twice_" + std::to_string(::getpid()) + ".toml");
+  std::ifstream in(kZip);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  text.insert(text.find("[[sweep.zip]]"), "\"intersect.stride_px\" = [4.0]\n\n");
+  std::ofstream(path) << text;
+  try {
+    read_descriptor(path.string());
+    ADD_FAILURE() << "a key swept as a plain axis and in a zip was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("sweep key 'intersect.stride_px' is also swept"),
+              std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(Plan, ACameraAxisNoPointUsesIsAnError) {
+  Descriptor d = read_descriptor(kSweep);
+  apply_override(d, "impostor.camera", std::string("pinhole"), {"--set impostor.camera"});
+  try {
+    make_plan(d);  // the spoc.displacement axis now varies nothing
+    ADD_FAILURE() << "a sweep over a SPOC key with no SPOC point was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("sweep_stride.toml:21"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no point uses that camera"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(Plan, ASweepOverTheLimitIsRefusedBeforeAnyPointIsBuilt) {
+  Descriptor d = read_descriptor(kSweep);
+  for (const char* key : {"intersect.max_steps", "intersect.refine_steps"}) {
+    SweepAxis axis;
+    axis.keys = {key};
+    axis.where = {"test", 1};
+    for (int64_t v = 1; v <= 60; ++v) axis.values.push_back({{v, {"test"}}});
+    d.axes.push_back(axis);
+  }
+  // 2 x 8 x 1 x 60 x 60 = 57600 points: allowed; one more axis of 2 makes 115200.
+  EXPECT_EQ(make_plan(d).points.size(), 2u * 8u * 60u * 60u);
+  SweepAxis seeds;
+  seeds.keys = {"metrics.band_px"};
+  seeds.where = {"test", 2};
+  seeds.values = {{{int64_t(1), {"test"}}}, {{int64_t(2), {"test"}}}};
+  d.axes.push_back(seeds);
+  try {
+    make_plan(d);
+    ADD_FAILURE() << "a plan of 115200 points was built";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("115200 points, over the limit of 100000"), std::string::npos) << what;
+    EXPECT_NE(what.find("intersect.max_steps (60 values)"), std::string::npos) << what;
+  }
+}
+
+TEST(Descriptor, ExperimentNamesStayInsideTheResultsRoot) {
+  for (const std::string& bad :
+       std::vector<std::string>{"../sibling", "", ".", "..", "/abs/path", "a/b", "a\\b",
+                                std::string(200, 'x'), "tab\there"}) {
+    Descriptor d = read_descriptor(kSweep);
+    EXPECT_THROW(apply_override(d, "experiment.name", bad, {"--set experiment.name"}), Error)
+        << "accepted '" << bad << "'";
+    EXPECT_EQ(d.name, "sweep_stride");
+  }
+  Descriptor d = read_descriptor(kSweep);
+  apply_override(d, "experiment.name", std::string("sweep.v2-b_3"), {"--set experiment.name"});
+  EXPECT_EQ(d.name, "sweep.v2-b_3");
 }
 
 class Experiment : public testing::GpuTest {};

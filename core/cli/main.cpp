@@ -1,5 +1,6 @@
 // occam: depth impostors captured by pinhole and non-pinhole cameras.
 #include <cstdio>
+#include <filesystem>
 
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
@@ -32,6 +33,13 @@ int main(int argc, char** argv) {
   } catch (const occam::Error& e) {
     std::fflush(stdout);  // keep what was said before the error ahead of it
     fmt::print(stderr, "occam: error: {}\n", e.what());
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A results root that is a file, a folder without write permission, a name too long: the
+    // user's to fix, so name the path.
+    std::fflush(stdout);
+    fmt::print(stderr, "occam: error: {}: {} (expected a folder occam can create and write)\n",
+               e.path1().string(), e.code().message());
     return 2;
   } catch (const std::exception& e) {
     std::fflush(stdout);

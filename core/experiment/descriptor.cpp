@@ -1,6 +1,7 @@
 #include "experiment/descriptor.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -203,27 +204,56 @@ Descriptor read_descriptor(const std::string& file) {
   if (name == d.base.end())
     throw Error(SourceLocation{file, 1},
                 "[experiment] needs key 'name' (a plain folder name for results/<name>/)");
-  d.name = std::get<std::string>(name->second.value);
-  if (d.name.empty() || d.name.find_first_of("/\\") != std::string::npos || d.name == "." ||
-      d.name == "..")
-    throw Error(name->second.where, "key 'experiment.name': expected a plain folder name");
+  d.name = checked_experiment_name(std::get<std::string>(name->second.value), name->second.where);
+  std::map<std::string, SourceLocation> swept;
   for (const SweepAxis& a : d.axes)
-    for (const std::string& k : a.keys)
+    for (const std::string& k : a.keys) {
       if (k.rfind("experiment.", 0) == 0)
         throw Error(a.where, fmt::format("'{}' cannot be swept", k));
+      // Two axes over one key: the later would silently replace the earlier's values.
+      if (const auto [it, fresh] = swept.emplace(k, a.where); !fresh)
+        throw Error(a.where, fmt::format("sweep key '{}' is also swept at {}; sweep each key once "
+                                         "(as a plain axis or inside one [[sweep.zip]] group)",
+                                         k, it->second.str()));
+    }
   return d;
+}
+
+std::string checked_experiment_name(const std::string& name, const SourceLocation& where) {
+  // Results go to <root>/<name>: anything but a plain folder name could leave the root or land
+  // on the root's own files.
+  constexpr size_t kMaxLength = 128;
+  const bool plain =
+      !name.empty() && name.size() <= kMaxLength &&
+      name.find_first_not_of('.') != std::string::npos &&
+      std::all_of(name.begin(), name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+      });
+  if (!plain)
+    throw Error(where, fmt::format("key 'experiment.name' = {}: expected a plain folder name of "
+                                   "letters, digits, '_', '-' and '.' (not only dots), at most {} "
+                                   "characters",
+                                   quoted(name), kMaxLength));
+  return name;
 }
 
 void apply_override(Descriptor& d, const std::string& key, const ParamValue& value,
                     const SourceLocation& where) {
   const ParamValue checked = check_key(key, value, where);
-  for (auto it = d.axes.begin(); it != d.axes.end(); ++it)
-    if (it->keys.size() == 1 && it->keys[0] == key) {
-      d.axes.erase(it);
-      break;
-    }
+  if (key == "experiment.name")
+    d.name = checked_experiment_name(std::get<std::string>(checked), where);
+  // The key leaves its axis: a plain axis goes, a [[sweep.zip]] group goes on with its other
+  // keys, so the override holds for every point as it says.
+  for (auto it = d.axes.begin(); it != d.axes.end(); ++it) {
+    const auto k = std::find(it->keys.begin(), it->keys.end(), key);
+    if (k == it->keys.end()) continue;
+    const auto index = k - it->keys.begin();
+    it->keys.erase(k);
+    for (std::vector<LocatedValue>& values : it->values) values.erase(values.begin() + index);
+    if (it->keys.empty()) d.axes.erase(it);
+    break;
+  }
   d.base[key] = {checked, where};
-  if (key == "experiment.name") d.name = std::get<std::string>(checked);
 }
 
 }  // namespace occam

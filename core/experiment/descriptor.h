@@ -36,7 +36,11 @@ Descriptor read_descriptor(const std::string& file);
 // the declared type. Errors are located at `where`.
 ParamValue check_key(const std::string& key, const ParamValue& value, const SourceLocation& where);
 
-// --set key=value: replaces a base value, or a whole sweep axis if the key is swept.
+// The name if it is a plain folder name (results go to <root>/<name>), else an Error at `where`.
+std::string checked_experiment_name(const std::string& name, const SourceLocation& where);
+
+// --set key=value: replaces a base value, or the key's sweep axis if it is swept (inside a
+// [[sweep.zip]] group, the group goes on with its other keys).
 void apply_override(Descriptor& d, const std::string& key, const ParamValue& value,
                     const SourceLocation& where);
 

@@ -11,6 +11,7 @@
 #include "experiment/stages.h"
 #include "render/placement.h"
 #include "scene/object_source.h"
+#include "util/suggest.h"
 
 namespace occam {
 namespace {
@@ -29,6 +30,39 @@ std::string canonical_of(const std::map<std::string, ParamValue>& params,
 double memory_budget_mib() {
   const char* v = std::getenv("OCCAM_MEMORY_BUDGET_MIB");
   return v ? std::atof(v) : 1024.0;
+}
+
+// The sweep's size before any point is built: a product of axes that runs to millions would
+// exhaust memory in planning alone.
+void check_point_count(const Descriptor& d) {
+  double count = 1;
+  std::string axes;
+  for (const SweepAxis& a : d.axes) {
+    count *= double(a.values.size());
+    axes += fmt::format("{}{} ({} values)", axes.empty() ? "" : " x ", join(a.keys, " + "),
+                        a.values.size());
+  }
+  if (count > double(kMaxPlanPoints))
+    throw Error(d.axes.front().where,
+                fmt::format("the sweep makes {:.0f} points, over the limit of {}: {}; expected "
+                            "fewer values per axis, or several experiments",
+                            count, kMaxPlanPoints, axes));
+}
+
+// A swept camera key varies only points of that camera; with none, the axis does nothing.
+void check_camera_axes_apply(const Descriptor& d, const Plan& plan) {
+  std::set<std::string> cameras;
+  for (const Point& p : plan.points) cameras.insert(p.text("impostor.camera"));
+  for (const SweepAxis& a : d.axes)
+    for (const std::string& k : a.keys) {
+      const std::string section = k.substr(0, k.find('.'));
+      if (find_section(section) || cameras.count(section)) continue;
+      throw Error(a.where,
+                  fmt::format("sweep key '{}' varies camera '{}', but no point uses that camera "
+                              "(the points' cameras: {}); add '{}' to impostor.camera, or drop "
+                              "the axis",
+                              k, section, join({cameras.begin(), cameras.end()}, ", "), section));
+    }
 }
 
 }  // namespace
@@ -66,6 +100,7 @@ Plan make_plan(const Descriptor& d) {
       base[s.name + "." + p.name] = {p.default_value, {d.file}};
   for (const auto& [k, v] : d.base) base[k] = v;
 
+  check_point_count(d);
   std::vector<std::map<std::string, LocatedValue>> expanded = {base};
   for (const SweepAxis& axis : d.axes) {
     std::vector<std::map<std::string, LocatedValue>> next;
@@ -150,6 +185,7 @@ Plan make_plan(const Descriptor& d) {
     if (!p.envmap_key.empty()) envmaps.insert(p.envmap_key);
     plan.points.push_back(std::move(p));
   }
+  check_camera_axes_apply(d, plan);
   plan.stages.scenes = scenes.size();
   plan.stages.ground_truths = truths.size();
   plan.stages.captures = captures.size();

@@ -34,6 +34,9 @@ struct Plan {
   StageCounts stages;  // how many times each stage runs for the whole plan
 };
 
+// The most points one plan may hold (planning holds every point in memory).
+inline constexpr size_t kMaxPlanPoints = 100000;
+
 Plan make_plan(const Descriptor& d);
 std::string describe(const Plan& plan, const Descriptor& d);  // what --dry-run prints
 

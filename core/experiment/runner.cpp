@@ -195,7 +195,7 @@ std::string code_version() {
 RunSummary run_experiment(const Descriptor& d, const Plan& plan, const RunOptions& options) {
   RunSummary summary;
   summary.points = plan.points.size();
-  summary.dir = options.results_root / d.name;
+  summary.dir = options.results_root / checked_experiment_name(d.name, SourceLocation{d.file});
   std::filesystem::create_directories(summary.dir);
   const std::string version = code_version();
   const bool terminal = isatty(STDOUT_FILENO);

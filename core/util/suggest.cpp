@@ -1,5 +1,7 @@
 #include "util/suggest.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 
 namespace occam {
@@ -14,6 +16,26 @@ std::string trim(const std::string& text) {
   const size_t b = text.find_first_not_of(" \t\r\n");
   if (b == std::string::npos) return "";
   return text.substr(b, text.find_last_not_of(" \t\r\n") - b + 1);
+}
+
+std::string quoted(const std::string& text, size_t max_chars) {
+  std::string out = "\"";
+  for (size_t i = 0; i < text.size() && i < max_chars; ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c == '\t')
+      out += "\\t";
+    else if (c == '\n')
+      out += "\\n";
+    else if (c == '"' || c == '\\')
+      out += std::string("\\") + char(c);
+    else if (c < 0x20 || c == 0x7f)
+      out += fmt::format("\\x{:02x}", c);
+    else
+      out += char(c);
+  }
+  out += "\"";
+  if (text.size() > max_chars) out += fmt::format("... ({} characters)", text.size());
+  return out;
 }
 
 namespace {

@@ -9,6 +9,9 @@ namespace occam {
 std::string join(const std::vector<std::string>& items, const std::string& separator);
 // Without leading and trailing spaces, tabs and line breaks.
 std::string trim(const std::string& text);
+// The text in double quotes for a message: control characters escaped (\t, \n, \xNN) and
+// anything past `max_chars` cut with "..." and the full length, so one line stays one line.
+std::string quoted(const std::string& text, size_t max_chars = 80);
 // " (did you mean 'x'?)" for the closest candidate within a small edit distance, else "".
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates);
 

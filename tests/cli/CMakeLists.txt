@@ -17,8 +17,8 @@ occam_cli_test(missing_mesh ON "/no/such/mesh.ply: mesh file not found" render -
                --out ${scratch}/missing_mesh/results/bad)
 occam_cli_test(garbage_mesh ON "garbage.ply: cannot read mesh" render
                --mesh ${CMAKE_SOURCE_DIR}/tests/data/garbage.ply --out ${scratch}/garbage_mesh/results/bad)
-occam_cli_test(unknown_camera ON "--camera: unknown camera 'fisheye'.*expected one of: pinhole, orthographic"
-               render --camera fisheye --out ${scratch}/unknown_camera/results/bad)
+occam_cli_test(unknown_camera ON "--camera: unknown camera 'no_such_camera'.*expected one of: pinhole, orthographic"
+               render --camera no_such_camera --out ${scratch}/unknown_camera/results/bad)
 occam_cli_test(set_out_of_range ON "--set fov_y_deg: key 'fov_y_deg' of camera 'pinhole': expected a number in \\(0, 180\\), got 500"
                render --set fov_y_deg=500 --out ${scratch}/set_out_of_range/results/bad)
 occam_cli_test(set_wrong_type ON "--set width: key 'width'.*expected an integer in \\[1, 16384\\], got \"wide\""
@@ -30,6 +30,23 @@ occam_cli_test(cameras_list OFF "pinhole: .*fov_y_deg.*orthographic: .*view_heig
 occam_cli_test(cameras_describe OFF "orthographic: parallel projection" cameras describe orthographic)
 occam_cli_test(cameras_describe_unknown ON "unknown camera 'spocc'" cameras describe spocc)
 occam_cli_test(render_wuson OFF "coverage agreement 99\\.[0-9]+%" render --out ${scratch}/render_wuson/out)
+
+# --set experiment.name must not lead out of the results root (here onto results/bad beside it).
+occam_cli_test(set_name_escapes ON "--set experiment.name: key 'experiment.name' = \"\\.\\./bad\": expected a plain folder name"
+               run ${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml --set experiment.name=../bad
+               --results ${scratch}/set_name_escapes/results/sub)
+occam_cli_test(set_name_empty ON "--set experiment.name: key 'experiment.name' = \"\": expected a plain folder name"
+               run ${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml --set experiment.name=
+               --results ${scratch}/set_name_empty/results)
+occam_cli_test(set_name_absolute ON "expected a plain folder name"
+               run ${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml --set experiment.name=${scratch}/set_name_absolute/results/bad
+               --results ${scratch}/set_name_absolute/results/sub)
+
+# A results root that is a file is the user's mistake, named with its path (exit 2, not 3).
+file(MAKE_DIRECTORY ${scratch}/results_root_is_file)
+file(WRITE ${scratch}/results_root_is_file/root "a file, not a folder\n")
+occam_cli_test(results_root_is_file ON "occam: error: .*results_root_is_file/root.*: Not a directory"
+               run ${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml --results ${scratch}/results_root_is_file/root)
 
 # Malformed descriptors: the first line of each names the message expected, as `# expect: <regex>`.
 file(GLOB bad_descriptors CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/descriptors/*.toml)
