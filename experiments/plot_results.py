@@ -5,6 +5,7 @@ and one plot per swept parameter. Reads <results>/results.jsonl, writes PNGs bes
 Usage: plot_results.py results/<experiment>
 """
 import json
+from math import nan
 import os
 import sys
 
@@ -29,7 +30,8 @@ def pareto(points):
 
 def main(folder):
     rows = [json.loads(line) for line in open(os.path.join(folder, "results.jsonl")) if line.strip()]
-    rows = [r for r in rows if r.get("status") == "ok" and "metrics.coverage" in r]
+    # Points with no ground-truth hits have no coverage (null): nothing to plot for them.
+    rows = [r for r in rows if r.get("status") == "ok" and r.get("metrics.coverage") is not None]
     if not rows:
         print("plot_results: no finished points with ground truth; no plots")
         return
@@ -66,7 +68,8 @@ def main(folder):
     for key in sorted(params):
         fig, ax = plt.subplots(figsize=(6, 4))
         for g in groups:
-            pts = sorted((r[key], r["metrics.coverage"], r.get("metrics.band_coverage", 0.0)) for r in rows
+            band = lambda r: nan if r.get("metrics.band_coverage") is None else r["metrics.band_coverage"]
+            pts = sorted((r[key], r["metrics.coverage"], band(r)) for r in rows
                          if label(r) == g and key in r)
             if not pts:
                 continue

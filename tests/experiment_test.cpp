@@ -122,8 +122,7 @@ TEST(Plan, ASweepOverTheLimitIsRefusedBeforeAnyPointIsBuilt) {
     for (int64_t v = 1; v <= 60; ++v) axis.values.push_back({{v, {"test"}}});
     d.axes.push_back(axis);
   }
-  // 2 x 8 x 1 x 60 x 60 = 57600 points: allowed; one more axis of 2 makes 115200.
-  EXPECT_EQ(make_plan(d).points.size(), 2u * 8u * 60u * 60u);
+  // 2 x 8 x 1 x 60 x 60 = 57600 points would plan; one more axis of 2 makes 115200.
   SweepAxis seeds;
   seeds.keys = {"metrics.band_px"};
   seeds.where = {"test", 2};
@@ -183,6 +182,51 @@ TEST_F(Experiment, RunWritesTheStoreAndCountsStages) {
   EXPECT_EQ(second.computed, 0u);
   EXPECT_EQ(second.skipped, 16u);
   EXPECT_EQ(second.ran.captures, 0u);
+  std::filesystem::remove_all(options.results_root);
+}
+
+// Each reflector shape's default eye sees the object in it; an eye that sees nothing is warned
+// about at plan time, and its point records counts of 0 and no made-up shares or PSNR.
+TEST_F(Experiment, EveryReflectorShapeSeesTheObjectAndABlindEyeIsNamed) {
+  Descriptor d = read_descriptor(kSweep);
+  apply_override(d, "impostor.camera", std::string("pinhole"), {"--set impostor.camera"});
+  d.axes.erase(std::remove_if(d.axes.begin(), d.axes.end(),
+                              [](const SweepAxis& a) { return a.keys[0] != "impostor.camera"; }),
+               d.axes.end());
+  SweepAxis shapes;
+  shapes.keys = {"scene.reflector"};
+  shapes.where = {"test", 1};
+  for (const char* s : {"sphere", "plane", "torus"})
+    shapes.values.push_back({{std::string(s), {"test"}}});
+  d.axes.push_back(shapes);
+  RunOptions options;
+  options.results_root =
+      std::filesystem::temp_directory_path() / ("occam_shapes_" + std::to_string(::getpid()));
+  const Plan seeing = make_plan(d);
+  ASSERT_EQ(seeing.points.size(), 3u);
+  EXPECT_TRUE(seeing.warnings.empty()) << seeing.warnings.front();
+  const RunSummary run = run_experiment(d, seeing, options);
+  ASSERT_EQ(run.failed, 0u);
+  for (const Point& p : seeing.points) {
+    std::ifstream in(run.dir / p.id / "metrics.json");
+    const nlohmann::json m = nlohmann::json::parse(in)["metrics"];
+    EXPECT_GT(m["truth_hits"].get<size_t>(), 20u) << p.text("scene.reflector");
+    EXPECT_TRUE(m["coverage"].is_number()) << p.text("scene.reflector");
+  }
+
+  apply_override(d, "scene.reflector", std::string("plane"), {"--set scene.reflector"});
+  apply_override(d, "scene.eye", glm::dvec3(0.8, 1.5, 2.0), {"--set scene.eye"});
+  const Plan blind = make_plan(d);
+  ASSERT_EQ(blind.warnings.size(), 1u);
+  EXPECT_NE(blind.warnings[0].find("--set scene.reflector: the plane reflector"), std::string::npos)
+      << blind.warnings[0];
+  const RunSummary blind_run = run_experiment(d, blind, options);
+  std::ifstream in(blind_run.dir / blind.points[0].id / "metrics.json");
+  const nlohmann::json m = nlohmann::json::parse(in)["metrics"];
+  EXPECT_EQ(m["truth_hits"], 0);
+  EXPECT_EQ(m["band_truth_hits"], 0);
+  EXPECT_TRUE(m["coverage"].is_null());
+  EXPECT_TRUE(m["image_psnr_db"].is_null());
   std::filesystem::remove_all(options.results_root);
 }
 

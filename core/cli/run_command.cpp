@@ -32,6 +32,7 @@ std::function<int()> add_run_command(CLI::App& app) {
       apply_override(d, key, value, SourceLocation{"--set " + key});
     }
     const Plan plan = make_plan(d);  // every error in the descriptor surfaces before any work
+    for (const std::string& w : plan.warnings) fmt::print(stderr, "occam: warning: {}\n", w);
     if (*dry_run) {
       fmt::print("{}", describe(plan, d));
       return 0;

@@ -9,6 +9,7 @@
 #include "cameras/registry.h"
 #include "experiment/schema.h"
 #include "experiment/stages.h"
+#include "reflect/reflector_setup.h"
 #include "render/placement.h"
 #include "scene/object_source.h"
 #include "util/suggest.h"
@@ -115,8 +116,20 @@ Plan make_plan(const Descriptor& d) {
 
   Plan plan;
   std::set<std::string> seen, scenes, truths, captures, envmaps;
-  std::map<std::string, BoundingSphere> object_bounds;
-  for (const auto& located : expanded) {
+  // Each object once: its bounds for placement, a tracer for the plan's view checks.
+  struct ObjectInfo {
+    BoundingSphere bounds;
+    std::unique_ptr<EmbreeTracer> tracer;
+  };
+  std::map<std::string, ObjectInfo> objects;
+  bool eye_given = d.base.count("scene.eye") > 0;
+  for (const SweepAxis& a : d.axes)
+    eye_given |= std::find(a.keys.begin(), a.keys.end(), "scene.eye") != a.keys.end();
+  for (auto& located : expanded) {
+    if (!eye_given) {
+      const LocatedValue& reflector = located.at("scene.reflector");
+      located["scene.eye"] = {default_eye(std::get<std::string>(reflector.value)), reflector.where};
+    }
     const std::string camera = std::get<std::string>(located.at("impostor.camera").value);
     find_camera(camera, located.at("impostor.camera").where);
     const std::string method = std::get<std::string>(located.at("intersect.method").value);
@@ -126,14 +139,14 @@ Plan make_plan(const Descriptor& d) {
       // The camera's own checks (combinations, folds, a graph's planes) before any work, at the
       // keys' places, on the camera as the run will place it in the scene.
       const std::string object = std::get<std::string>(located.at("scene.object").value);
-      if (!object_bounds.count(object)) {
+      if (!objects.count(object)) {
         Scene scene;  // bounded as the scene stage bounds it
         scene.objects.push_back({object, load_object(object, located.at("scene.object").where)});
-        object_bounds[object] = scene.bounding_sphere();
+        objects[object] = {scene.bounding_sphere(), std::make_unique<EmbreeTracer>(scene)};
       }
       ParamSet camera_params = place_camera_at(
           camera, std::get<glm::dvec3>(located.at("scene.reflector_center").value),
-          object_bounds[object], int(std::get<int64_t>(located.at("impostor.resolution").value)));
+          objects[object].bounds, int(std::get<int64_t>(located.at("impostor.resolution").value)));
       for (const auto& [k, v] : located)
         if (k.rfind(camera + ".", 0) == 0)
           camera_params.set(k.substr(camera.size() + 1), v.value, v.where);
@@ -179,7 +192,15 @@ Plan make_plan(const Descriptor& d) {
           capture[k] = v;
       p.capture_key = hash_hex(p.scene_key + canonical_of(capture));
     }
-    scenes.insert(p.scene_key);
+    if (scenes.insert(p.scene_key).second &&
+        share_of_rays_hitting(p, *objects.at(p.text("scene.object")).tracer) == 0.0)
+      plan.warnings.push_back(fmt::format(
+          "{}: the {} reflector at {} shows the eye at {} nothing of the object: none of its "
+          "reflected rays meets the object, so points {} and the others of this scene get no "
+          "ground-truth hits (expected scene.eye or scene.reflector_center placed so the object "
+          "appears in the reflector)",
+          located.at("scene.reflector").where.str(), p.text("scene.reflector"),
+          value_json(p.at("scene.reflector_center")), value_json(p.at("scene.eye")), p.id));
     if (!p.truth_key.empty()) truths.insert(p.truth_key);
     if (!p.capture_key.empty()) captures.insert(p.capture_key);
     if (!p.envmap_key.empty()) envmaps.insert(p.envmap_key);

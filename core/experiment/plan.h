@@ -32,6 +32,7 @@ struct StageCounts {
 struct Plan {
   std::vector<Point> points;
   StageCounts stages;  // how many times each stage runs for the whole plan
+  std::vector<std::string> warnings;  // located: settings that run but cannot measure anything
 };
 
 // The most points one plan may hold (planning holds every point in memory).

@@ -31,6 +31,7 @@ std::string cell(const nlohmann::json& row, const std::string& key, const char* 
 }
 
 std::string percent(const nlohmann::json& row, const std::string& key) {
+  if (row.contains(key) && row[key].is_null()) return "n/a";  // a share of nothing
   if (!row.contains(key) || !row[key].is_number()) return "";
   return fmt::format("{:.2f}%", 100.0 * row[key].get<double>());
 }
@@ -93,7 +94,10 @@ std::filesystem::path write_report(const std::filesystem::path& dir) {
   for (size_t i = 0; i < 15 + varying.size(); ++i) md += "---|";
   md += "\n";
   for (const auto& row : rows) {
-    md += fmt::format("| {} | {} |", cell(row, "point"), cell(row, "status"));
+    // A point whose reflector shows the eye nothing of the object measured nothing: say so.
+    const bool no_truth = row.contains("metrics.truth_hits") && row["metrics.truth_hits"] == 0;
+    md += fmt::format("| {} | {} |", cell(row, "point"),
+                      no_truth ? "ok, no ground-truth hits" : cell(row, "status"));
     for (const std::string& key : varying) md += " " + cell(row, key, "{:.4g}") + " |";
     const std::string sil = row.contains("capture.silhouette_samples")
                                 ? fmt::format("{} ({})", cell(row, "capture.silhouette_samples"),
@@ -109,9 +113,10 @@ std::filesystem::path write_report(const std::filesystem::path& dir) {
         percent(row, "metrics.coverage"), percent(row, "metrics.band_coverage"),
         percent(row, "metrics.hidden_coverage"), percent(row, "metrics.false_hit_rate"),
         percent(row, "metrics.wrong_surface_rate"), cell(row, "metrics.position_error_mean"),
-        cell(row, "metrics.image_psnr_db", "{:.1f}"), cell(row, "metrics.steps_mean", "{:.1f}"),
-        cell(row, "metrics.ns_per_ray", "{:.1f}"), cell(row, "capture.capture_wall_ms", "{:.1f}"),
-        sil, percent(row, "capture.resolution_lost"), raster);
+        no_truth ? "n/a" : cell(row, "metrics.image_psnr_db", "{:.1f}"),
+        cell(row, "metrics.steps_mean", "{:.1f}"), cell(row, "metrics.ns_per_ray", "{:.1f}"),
+        cell(row, "capture.capture_wall_ms", "{:.1f}"), sil,
+        percent(row, "capture.resolution_lost"), raster);
   }
   md +=
       "\nColumns: coverage of the ground-truth hits, overall, in the impostor's silhouette band "

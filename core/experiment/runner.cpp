@@ -130,7 +130,7 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
       capture ? (capture->visibility_camera ? capture->visibility_image : capture->image)
               : envmap->map->face(0);
   const TexelSource texels = capture ? texel_source(capture->image) : texel_source(*envmap->map);
-  if (!truth->truth.empty()) {
+  if (p.flag("metrics.ground_truth")) {  // also with no secondary rays: counts of 0, shares n/a
     const ReferenceView ref{truth->rays,
                             truth->truth,
                             scene->scene,

@@ -42,7 +42,8 @@ const std::vector<SchemaSection>& experiment_schema() {
            {"reflector_radius", ParamType::kFloat, 0.8, "reflector radius (plane: half side)", 0.0,
             1e6, true},
            {"eye", ParamType::kVec3, glm::dvec3(0.8, 1.5, 2.0),
-            "eye position; it looks at the specular point"},
+            "eye position; it looks at the specular point (default: one per reflector shape that "
+            "sees the object in it; this one for the sphere)"},
            {"eye_fov_y_deg", ParamType::kFloat, 12.0, "eye field of view, degrees", 0.0, 179.0,
             true},
            {"eye_resolution", ParamType::kInt, int64_t(256), "eye image width and height", 8, 4096},

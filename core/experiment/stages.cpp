@@ -19,25 +19,45 @@ std::unique_ptr<SceneStage> build_scene_stage(const Point& p) {
   const std::string object = p.text("scene.object");
   TriangleMesh mesh = load_object(object, SourceLocation{"scene.object"});
   s->scene.objects.push_back({object, std::move(mesh), glm::vec3(0.8f, 0.75f, 0.6f)});
-  s->scene.reflectors.push_back(make_reflector(p.text("scene.reflector"),
-                                               std::get<glm::dvec3>(p.at("scene.reflector_center")),
-                                               p.number("scene.reflector_radius")));
-  s->scene.eye.position = std::get<glm::dvec3>(p.at("scene.eye"));
-  s->scene.eye.fov_y_deg = p.number("scene.eye_fov_y_deg");
-  s->scene.eye.look_at =
-      specular_point(s->scene.reflectors[0], s->scene.eye.position, glm::dvec3(0.0));
+  place_reflector_and_eye(p, s->scene);
   s->bounds = s->scene.bounding_sphere();
   s->tracer = std::make_unique<EmbreeTracer>(s->scene);
   return s;
 }
 
-std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& p) {
-  auto t = std::make_unique<TruthStage>();
+namespace {
+
+SecondaryRays point_secondary_rays(const Point& p, const Scene& scene, int resolution) {
   const SecondaryKind kind =
       p.text("scene.rays") == "refract" ? SecondaryKind::kRefract : SecondaryKind::kReflect;
-  t->rays =
-      make_secondary_rays(s.scene.reflectors[0], s.scene.eye,
-                          int(p.integer("scene.eye_resolution")), kind, p.number("scene.eta"));
+  return make_secondary_rays(scene.reflectors[0], scene.eye, resolution, kind,
+                             p.number("scene.eta"));
+}
+
+}  // namespace
+
+void place_reflector_and_eye(const Point& p, Scene& scene) {
+  scene.reflectors = {make_reflector(p.text("scene.reflector"),
+                                     std::get<glm::dvec3>(p.at("scene.reflector_center")),
+                                     p.number("scene.reflector_radius"))};
+  scene.eye.position = std::get<glm::dvec3>(p.at("scene.eye"));
+  scene.eye.fov_y_deg = p.number("scene.eye_fov_y_deg");
+  scene.eye.look_at = specular_point(scene.reflectors[0], scene.eye.position, glm::dvec3(0.0));
+}
+
+double share_of_rays_hitting(const Point& p, const EmbreeTracer& object) {
+  Scene scene;
+  place_reflector_and_eye(p, scene);
+  const SecondaryRays rays = point_secondary_rays(p, scene, 32);
+  std::vector<Hit> hits(rays.rays.size());
+  object.trace(rays.rays, hits);
+  const auto hit = std::count_if(hits.begin(), hits.end(), [](const Hit& h) { return h.hit(); });
+  return double(hit) / double(32 * 32);
+}
+
+std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& p) {
+  auto t = std::make_unique<TruthStage>();
+  t->rays = point_secondary_rays(p, s.scene, int(p.integer("scene.eye_resolution")));
   if (p.flag("metrics.ground_truth")) {
     t->truth.resize(t->rays.rays.size());
     s.tracer->trace(t->rays.rays, t->truth);

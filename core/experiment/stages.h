@@ -62,6 +62,11 @@ struct EnvmapStage {
 
 // The object (scene/object_source.h), the reflector and the eye aimed at its specular point.
 std::unique_ptr<SceneStage> build_scene_stage(const Point& p);
+// The point's reflector, and its eye aimed at the specular point, into `scene`.
+void place_reflector_and_eye(const Point& p, Scene& scene);
+// The share of a 32x32 sample of the eye's secondary rays that hit the object (traced by
+// `object`): 0 means the reflector shows the eye nothing of it.
+double share_of_rays_hitting(const Point& p, const EmbreeTracer& object);
 std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& p);
 std::unique_ptr<CaptureStage> build_capture_stage(const vk::Context& context, const SceneStage& s,
                                                   const Point& p);

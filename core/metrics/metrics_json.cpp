@@ -6,16 +6,23 @@ nlohmann::json to_json(const MethodMetrics& m) {
   nlohmann::json reasons;
   for (int r = 0; r < kEndReasonCount; ++r)
     reasons[std::string(end_reason_name(EndReason(r)))] = m.end_reasons[size_t(r)];
+  // A share over nothing is not a number: null (n/a in tables), never 0% and never NaN.
+  const auto share = [](double value, size_t denominator) {
+    return denominator ? nlohmann::json(value) : nlohmann::json();
+  };
   return {{"method", m.method},
           {"timer", m.timer},
           {"rays", m.rays},
           {"truth_hits", m.truth_hits},
+          {"band_truth_hits", m.band_truth_hits},
+          {"hidden_truth_hits", m.hidden_truth_hits},
           {"hits", m.hits},
-          {"coverage", m.coverage},
-          {"band_coverage", m.band_coverage},
-          {"hidden_coverage", m.hidden_coverage},
-          {"false_hit_rate", m.false_hit_rate},
-          {"wrong_surface_rate", m.wrong_surface_rate},
+          {"both_hit", m.both_hit},
+          {"coverage", share(m.coverage, m.truth_hits)},
+          {"band_coverage", share(m.band_coverage, m.band_truth_hits)},
+          {"hidden_coverage", share(m.hidden_coverage, m.hidden_truth_hits)},
+          {"false_hit_rate", share(m.false_hit_rate, m.hits)},
+          {"wrong_surface_rate", share(m.wrong_surface_rate, m.both_hit)},
           {"t_error_mean", m.t_error_mean},
           {"position_error_mean", m.position_error_mean},
           {"position_error_p95", m.position_error_p95},
@@ -24,7 +31,8 @@ nlohmann::json to_json(const MethodMetrics& m) {
           {"pixel_error_mean", m.pixel_error_mean},
           {"pixel_error_p95", m.pixel_error_p95},
           {"image_rmse", m.image_rmse},
-          {"image_psnr_db", m.image_psnr_db},
+          // With nothing to reflect, both images are black: a PSNR would be made up.
+          {"image_psnr_db", share(m.image_psnr_db, m.truth_hits)},
           {"steps_mean", m.steps_mean},
           {"steps_p95", m.steps_p95},
           {"steps_max", m.steps_max},

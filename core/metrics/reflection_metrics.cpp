@@ -127,6 +127,7 @@ MethodMetrics evaluate(const ReferenceView& ref, const std::string& method,
   m.hidden_coverage = ratio(hidden_covered, m.hidden_truth_hits);
   m.false_hit_rate = ratio(false_hits, m.hits);
   m.wrong_surface_rate = ratio(wrong, both);
+  m.both_hit = both;
   if (both) {
     m.t_error_mean = t_sum / double(both);
     m.angle_error_deg_mean = angle_sum / double(both);

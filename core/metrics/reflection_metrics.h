@@ -44,6 +44,7 @@ struct MethodMetrics {
   std::string method;
   size_t rays = 0, truth_hits = 0, hits = 0;
   size_t band_truth_hits = 0, hidden_truth_hits = 0;
+  size_t both_hit = 0;  // rays the truth and the method both hit: coverage's numerator
   double coverage = 0, band_coverage = 0, hidden_coverage = 0;
   double false_hit_rate = 0, wrong_surface_rate = 0;
   double t_error_mean = 0, position_error_mean = 0, position_error_p95 = 0;  // in bounding radii

@@ -10,8 +10,13 @@ namespace occam {
 // "sphere", "plane" (a square of half side `radius` facing the origin) or "torus" (a mesh).
 Reflector make_reflector(std::string_view shape, const glm::dvec3& center, double radius);
 
+// An eye that sees the object (radius 1 at the origin) in the default reflector of each shape
+// (centre (2.2, 0, 0), radius 0.8): the scene's eye when the descriptor gives none.
+glm::dvec3 default_eye(std::string_view shape);
+
 // The specular point: the reflector point whose normal bisects the directions to the eye and to
-// `object_centre`, found by fixed-point iteration. A plane's centre for planes.
+// `object_centre`: for a sphere by fixed-point iteration; for a plane in closed form through the
+// object's mirror image; for a mesh the best face centre.
 glm::dvec3 specular_point(const Reflector& reflector, const glm::dvec3& eye,
                           const glm::dvec3& object_centre);
 
