@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -93,6 +94,14 @@ std::vector<LocatedValue> axis_values(const std::string& key, const toml::node& 
 
 }  // namespace
 
+std::string canonical_key(const std::string& key) {
+  // [camera.spoc] pole = ... in a descriptor is the key spoc.pole; accept it spelled that way.
+  constexpr std::string_view kCamera = "camera.";
+  if (key.rfind(kCamera, 0) == 0 && key.find('.', kCamera.size()) != std::string::npos)
+    return key.substr(kCamera.size());
+  return key;
+}
+
 ParamValue check_key(const std::string& key, const ParamValue& value, const SourceLocation& where) {
   const size_t dot = key.find('.');
   if (dot == std::string::npos || dot == 0 || dot + 1 == key.size())
@@ -122,6 +131,10 @@ ParamValue check_key(const std::string& key, const ParamValue& value, const Sour
 Descriptor read_descriptor(const std::string& file) {
   Descriptor d;
   d.file = file;
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw Error(SourceLocation{file},
+                "is a folder; expected an experiment descriptor (.toml file)");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw Error(SourceLocation{file}, "cannot read the descriptor (missing file?)");
   std::stringstream buffer;
@@ -158,7 +171,7 @@ Descriptor read_descriptor(const std::string& file) {
             SweepAxis axis;
             axis.where = location_of(g, file);
             for (const auto& [zk, zv] : *group) {
-              axis.keys.emplace_back(zk.str());
+              axis.keys.push_back(canonical_key(std::string(zk.str())));
               const std::vector<LocatedValue> values = axis_values(axis.keys.back(), zv, file);
               if (axis.values.empty()) axis.values.resize(values.size());
               if (values.size() != axis.values.size())
@@ -172,9 +185,10 @@ Descriptor read_descriptor(const std::string& file) {
           continue;
         }
         SweepAxis axis;
-        axis.keys = {k};
+        axis.keys = {canonical_key(k)};
         axis.where = key_location(axis_key, file);
-        for (LocatedValue& v : axis_values(k, axis_node, file)) axis.values.push_back({v});
+        for (LocatedValue& v : axis_values(axis.keys[0], axis_node, file))
+          axis.values.push_back({v});
         d.axes.push_back(std::move(axis));
       }
       continue;
@@ -237,8 +251,9 @@ std::string checked_experiment_name(const std::string& name, const SourceLocatio
   return name;
 }
 
-void apply_override(Descriptor& d, const std::string& key, const ParamValue& value,
+void apply_override(Descriptor& d, const std::string& given_key, const ParamValue& value,
                     const SourceLocation& where) {
+  const std::string key = canonical_key(given_key);
   const ParamValue checked = check_key(key, value, where);
   if (key == "experiment.name")
     d.name = checked_experiment_name(std::get<std::string>(checked), where);

@@ -32,6 +32,10 @@ struct Descriptor {
 
 Descriptor read_descriptor(const std::string& file);
 
+// "camera.<name>.<key>" (the descriptor's [camera.<name>] table spelled as one key) as
+// "<name>.<key>"; any other key as it is.
+std::string canonical_key(const std::string& key);
+
 // Checks one key and value against the schema or the camera's table; returns the value coerced to
 // the declared type. Errors are located at `where`.
 ParamValue check_key(const std::string& key, const ParamValue& value, const SourceLocation& where);

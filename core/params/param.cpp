@@ -108,6 +108,16 @@ std::optional<ParamValue> coerce(const ParamSpec& spec, const ParamValue& v) {
   return std::nullopt;
 }
 
+// A value as a message shows it: strings quoted and cut, 256.0 given for an integer as "256.0 (a
+// number with a decimal point, ...)" so it is not mistaken for the integer 256.
+std::string value_for_message(const ParamSpec& spec, const ParamValue& v) {
+  if (const auto* text = std::get_if<std::string>(&v)) return quoted(*text);
+  if (const auto* d = std::get_if<double>(&v);
+      d && spec.type == ParamType::kInt && std::isfinite(*d) && std::floor(*d) == *d)
+    return fmt::format("{:.1f} (a number with a decimal point, not an integer)", *d);
+  return to_string(v);
+}
+
 bool in_range(const ParamSpec& s, double x) {
   if (!std::isfinite(x)) return false;
   const bool lo_ok = s.min_open ? x > s.min : x >= s.min;
@@ -131,8 +141,9 @@ ResolvedParams resolve(const ParamTable& table, const ParamSet& given, const std
     }
     std::optional<ParamValue> v = coerce(*spec, located.value);
     if (!v)
-      throw Error(located.where, fmt::format("key '{}' of {}: expected {}, got {}", key, context,
-                                             spec->expected(), to_string(located.value)));
+      throw Error(located.where,
+                  fmt::format("key '{}' of {}: expected {}, got {}", key, context, spec->expected(),
+                              value_for_message(*spec, located.value)));
     bool ok = true;
     if (const auto* d = std::get_if<double>(&*v)) ok = in_range(*spec, *d);
     if (const auto* i = std::get_if<int64_t>(&*v)) ok = in_range(*spec, double(*i));
@@ -142,8 +153,9 @@ ResolvedParams resolve(const ParamTable& table, const ParamSet& given, const std
       ok = spec->choices.empty() ||
            std::find(spec->choices.begin(), spec->choices.end(), *str) != spec->choices.end();
     if (!ok)
-      throw Error(located.where, fmt::format("key '{}' of {}: expected {}, got {}", key, context,
-                                             spec->expected(), to_string(located.value)));
+      throw Error(located.where,
+                  fmt::format("key '{}' of {}: expected {}, got {}", key, context, spec->expected(),
+                              value_for_message(*spec, located.value)));
     out.values_[key] = {*v, located.where};
     out.given_[key] = true;
   }

@@ -16,6 +16,14 @@ ParamValue parse_value_text(const std::string& raw) {
   int64_t i = 0;
   auto [iend, iec] = std::from_chars(text.data(), text.data() + text.size(), i);
   if (iec == std::errc() && iend == text.data() + text.size() && !text.empty()) return i;
+  // TOML's other integer forms, so --set reads 0x100 as the descriptor would (strtod would make
+  // it the float 256.0).
+  for (const auto& [prefix, base] : {std::pair{"0x", 16}, std::pair{"0o", 8}, std::pair{"0b", 2}})
+    if (text.size() > 2 && text.compare(0, 2, prefix) == 0) {
+      auto [end, ec] = std::from_chars(text.data() + 2, text.data() + text.size(), i, base);
+      if (ec == std::errc() && end == text.data() + text.size()) return i;
+      return text;
+    }
   // strtod, unlike from_chars, reads "nan" and "inf" too: those must reach range checks.
   char* end = nullptr;
   const double d = std::strtod(text.c_str(), &end);

@@ -14,7 +14,8 @@ ParamSet place_camera(std::string_view camera, const BoundingSphere& sphere,
   const ParamTable& table = find_camera(camera).parameters();
   const double r = std::max(sphere.radius, 1e-9);
   const glm::dvec3 dir = glm::normalize(from_direction);
-  ParamSet p(SourceLocation{"placement"});
+  // Values it sets are not the user's: say where they came from.
+  ParamSet p(SourceLocation{"camera placement (fitted to the object's bounding sphere)"});
   auto put = [&](const char* key, ParamValue v) {
     if (table.find(key)) p.set(key, std::move(v));
   };

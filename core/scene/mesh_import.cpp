@@ -34,9 +34,16 @@ TriangleMesh load_mesh(const std::string& name) {
                          aiProcess_PreTransformVertices | aiProcess_SortByPType |
                          aiProcess_FindInvalidData | aiProcess_ValidateDataStructure;
   const aiScene* scene = importer.ReadFile(path.string(), flags);
-  if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
+  if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
+    const std::string why = importer.GetErrorString();
+    // Points and lines are dropped above, so a point cloud reaches validation with empty meshes.
+    const bool no_faces = why.find("no faces") != std::string::npos;
     throw Error(SourceLocation{path.string()},
-                fmt::format("cannot read mesh: {}", importer.GetErrorString()));
+                no_faces ? "cannot read mesh: it holds points or lines but no triangles (expected "
+                           "a triangle mesh; assimp: " +
+                               why + ")"
+                         : fmt::format("cannot read mesh: {}", why));
+  }
 
   TriangleMesh mesh;
   mesh.name = path.filename().string();

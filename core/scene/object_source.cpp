@@ -66,15 +66,19 @@ void check_object(const std::string& object, const SourceLocation& where) {
   if (!std::filesystem::is_regular_file(path, ec))
     throw Error(where, fmt::format("key 'scene.object': {}: mesh file not found (expected an OBJ, "
                                    "PLY, glTF or other assimp format, or procedural:<name>)",
-                                   path.string()));
+                                   quoted(path.string())));
 }
 
 TriangleMesh load_object(const std::string& object, const SourceLocation& where) {
   if (object.rfind(kProcedural, 0) == 0)
     return procedural_object(object.substr(kProcedural.size()), where);
-  TriangleMesh mesh = load_mesh(object);
-  mesh.normalize_to_unit_sphere();
-  return mesh;
+  try {
+    TriangleMesh mesh = load_mesh(object);
+    mesh.normalize_to_unit_sphere();
+    return mesh;
+  } catch (const Error& e) {
+    throw Error(where, fmt::format("key 'scene.object': {}", e.what()));  // the file's own error
+  }
 }
 
 }  // namespace occam

@@ -48,6 +48,17 @@ file(WRITE ${scratch}/results_root_is_file/root "a file, not a folder\n")
 occam_cli_test(results_root_is_file ON "occam: error: .*results_root_is_file/root.*: Not a directory"
                run ${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml --results ${scratch}/results_root_is_file/root)
 
+occam_cli_test(descriptor_is_folder ON "tests/descriptors/?: is a folder; expected an experiment descriptor"
+               run ${CMAKE_SOURCE_DIR}/tests/descriptors --results ${scratch}/descriptor_is_folder/results)
+occam_cli_test(point_cloud_mesh ON "--set scene.object: key 'scene.object': .*point_cloud.ply: cannot read mesh: it holds points or lines but no triangles"
+               run ${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml --set scene.object=${CMAKE_SOURCE_DIR}/tests/data/point_cloud.ply
+               --results ${scratch}/point_cloud_mesh/results)
+# [camera.spoc] spelled as one --set key reaches the SPOC's table; a TOML hex integer is an integer.
+occam_cli_test(set_camera_table_key ON "--set camera.spoc.displacement: key 'displacement' of camera 'spoc': expected a number in \\[-10, 10\\], got 70"
+               run ${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml --set camera.spoc.displacement=70 --dry-run)
+occam_cli_test(set_hex_integer ON "key 'resolution' of \\[impostor\\]: expected an integer in \\[8, 8192\\], got 4\n"
+               run ${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml --set impostor.resolution=0x4 --dry-run)
+
 # Malformed descriptors: the first line of each names the message expected, as `# expect: <regex>`.
 file(GLOB bad_descriptors CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/descriptors/*.toml)
 foreach(descriptor ${bad_descriptors})
