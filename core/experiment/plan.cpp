@@ -9,6 +9,7 @@
 #include "cameras/registry.h"
 #include "experiment/schema.h"
 #include "experiment/stages.h"
+#include "intersect/method.h"
 #include "reflect/reflector_setup.h"
 #include "render/placement.h"
 #include "scene/object_source.h"
@@ -31,6 +32,36 @@ std::string canonical_of(const std::map<std::string, ParamValue>& params,
 double memory_budget_mib() {
   const char* v = std::getenv("OCCAM_MEMORY_BUDGET_MIB");
   return v ? std::atof(v) : 1024.0;
+}
+
+// What would otherwise fail after the captures: a method the camera cannot run, and a camera
+// (as placed, with the user's parameters) whose image holds no vertex of the object.
+void check_method_and_view(const std::map<std::string, LocatedValue>& located,
+                           const Camera<double>& camera, const std::vector<glm::dvec3>& vertices) {
+  const LocatedValue& method_value = located.at("intersect.method");
+  const Method method = parse_method(std::get<std::string>(method_value.value), method_value.where);
+  if (method == Method::kEnvmap) return;  // its own cube map, not this camera
+  std::string why;
+  if (!method_supports(method, camera.caps(), &why))
+    throw Error(method_value.where,
+                fmt::format("key 'intersect.method' = \"{}\" cannot run on camera '{}': {}; "
+                            "expected another method (see occam cameras describe {})",
+                            method_name(method), camera.name(), why, camera.name()));
+  for (const glm::dvec3& v : vertices)
+    if (const auto p = camera.project(v); p && p->pixel.x >= 0 && p->pixel.y >= 0 &&
+                                          p->pixel.x < camera.width() &&
+                                          p->pixel.y < camera.height())
+      return;
+  std::string given;
+  const std::string prefix = std::string(camera.name()) + ".";
+  for (const auto& [k, v] : located)
+    if (k.rfind(prefix, 0) == 0)
+      given += fmt::format(" {}={} ({})", k, value_json(v.value), v.where.str());
+  throw Error(located.at("impostor.camera").where,
+              fmt::format("camera '{}' as placed shows none of the object's vertices in its image "
+                          "(its domain or view leaves the object out); expected parameters that "
+                          "keep the object in view{}{}",
+                          camera.name(), given.empty() ? "" : "; the point sets:", given));
 }
 
 // The sweep's size before any point is built: a product of axes that runs to millions would
@@ -120,6 +151,7 @@ Plan make_plan(const Descriptor& d) {
   struct ObjectInfo {
     BoundingSphere bounds;
     std::unique_ptr<EmbreeTracer> tracer;
+    std::vector<glm::dvec3> vertices;  // up to 4096 of them, to test what a camera sees
   };
   std::map<std::string, ObjectInfo> objects;
   bool eye_given = d.base.count("scene.eye") > 0;
@@ -142,7 +174,13 @@ Plan make_plan(const Descriptor& d) {
       if (!objects.count(object)) {
         Scene scene;  // bounded as the scene stage bounds it
         scene.objects.push_back({object, load_object(object, located.at("scene.object").where)});
-        objects[object] = {scene.bounding_sphere(), std::make_unique<EmbreeTracer>(scene)};
+        const TriangleMesh& mesh = scene.objects[0].mesh;
+        std::vector<glm::dvec3> sample;
+        const size_t stride = std::max<size_t>(1, mesh.positions.size() / 4096);
+        for (size_t i = 0; i < mesh.positions.size(); i += stride)
+          sample.emplace_back(mesh.positions[i]);
+        objects[object] = {scene.bounding_sphere(), std::make_unique<EmbreeTracer>(scene),
+                           std::move(sample)};
       }
       ParamSet camera_params = place_camera_at(
           camera, std::get<glm::dvec3>(located.at("scene.reflector_center").value),
@@ -150,7 +188,9 @@ Plan make_plan(const Descriptor& d) {
       for (const auto& [k, v] : located)
         if (k.rfind(camera + ".", 0) == 0)
           camera_params.set(k.substr(camera.size() + 1), v.value, v.where);
-      make_camera<double>(camera, camera_params, located.at("impostor.camera").where);
+      const auto placed =
+          make_camera<double>(camera, camera_params, located.at("impostor.camera").where);
+      check_method_and_view(located, *placed, objects[object].vertices);
     }
     // Camera keys apply only to points of that camera: a pinhole point is not multiplied by SPOC
     // axes.
