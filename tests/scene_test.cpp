@@ -1,6 +1,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "scene/mesh_import.h"
@@ -43,6 +44,64 @@ TEST(MeshImport, GarbageFileIsAnErrorNotACrash) {
       << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nend_header\n1 2\nnonsense\n";
   EXPECT_THROW(load_mesh(path.string()), Error);
   std::filesystem::remove(path);
+}
+
+// A sphere written as COLLADA: its vertices near the file's origin, placed by the node's
+// translation.
+std::filesystem::path write_collada_sphere(const TriangleMesh& sphere, const glm::dvec3& offset,
+                                           const glm::dvec3& stored_at, const std::string& stem) {
+  std::string coords, indices;
+  for (const glm::vec3& p : sphere.positions)
+    coords += fmt::format("{} {} {} ", double(p.x) + stored_at.x, double(p.y) + stored_at.y,
+                          double(p.z) + stored_at.z);
+  for (const glm::uvec3& t : sphere.triangles) indices += fmt::format("{} {} {} ", t.x, t.y, t.z);
+  const auto path = std::filesystem::temp_directory_path() / (stem + ".dae");
+  std::ofstream(path) << fmt::format(
+      R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+<asset><unit name="meter" meter="1"/><up_axis>Y_UP</up_axis></asset>
+<library_geometries><geometry id="g"><mesh>
+<source id="p"><float_array id="pa" count="{0}">{1}</float_array>
+<technique_common><accessor source="#pa" count="{2}" stride="3"><param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/></accessor></technique_common></source>
+<vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
+<triangles count="{3}"><input semantic="VERTEX" source="#v" offset="0"/><p>{4}</p></triangles>
+</mesh></geometry></library_geometries>
+<library_visual_scenes><visual_scene id="s"><node id="n"><translate>{5} {6} {7}</translate><instance_geometry url="#g"/></node></visual_scene></library_visual_scenes>
+<scene><instance_visual_scene url="#s"/></scene>
+</COLLADA>
+)",
+      3 * sphere.positions.size(), coords, sphere.positions.size(), sphere.triangles.size(),
+      indices, offset.x, offset.y, offset.z);
+  return path;
+}
+
+TEST(MeshImport, FarFromTheOriginNormalizesInDoubleAndWarnsOfStoredRounding) {
+  const TriangleMesh sphere = make_sphere(1.0, 24, 12);
+  // Placed 1e6 out by its node: float32 arithmetic would round it to 1/16, in double it is exact.
+  const auto placed =
+      write_collada_sphere(sphere, glm::dvec3(1e6), glm::dvec3(0), "occam_far_node");
+  std::vector<std::string> warnings;
+  const TriangleMesh m = load_mesh(placed.string(), {.normalize_to_unit_sphere = true}, &warnings);
+  ASSERT_EQ(m.positions.size(), sphere.positions.size());
+  TriangleMesh expected = sphere;
+  expected.normalize_to_unit_sphere();
+  double worst = 0;  // assimp may reorder vertices: the nearest expected one
+  for (const glm::vec3& p : m.positions) {
+    double nearest = 1e9;
+    for (const glm::vec3& q : expected.positions)
+      nearest = std::min(nearest, double(glm::distance(p, q)));
+    worst = std::max(worst, nearest);
+  }
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_TRUE(warnings.empty()) << warnings.front();
+  // Stored 1e6 out in the file itself: float32 storage has rounded it already; say so.
+  const auto stored =
+      write_collada_sphere(sphere, glm::dvec3(0), glm::dvec3(1e6), "occam_far_stored");
+  load_mesh(stored.string(), {.normalize_to_unit_sphere = true}, &warnings);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("rounded to 0.031 bounding radii"), std::string::npos) << warnings[0];
+  std::filesystem::remove(placed);
+  std::filesystem::remove(stored);
 }
 
 TEST(Procedural, ShapesAreClosedAndSized) {

@@ -173,7 +173,8 @@ Plan make_plan(const Descriptor& d) {
       const std::string object = std::get<std::string>(located.at("scene.object").value);
       if (!objects.count(object)) {
         Scene scene;  // bounded as the scene stage bounds it
-        scene.objects.push_back({object, load_object(object, located.at("scene.object").where)});
+        scene.objects.push_back(
+            {object, load_object(object, located.at("scene.object").where, &plan.warnings)});
         const TriangleMesh& mesh = scene.objects[0].mesh;
         std::vector<glm::dvec3> sample;
         const size_t stride = std::max<size_t>(1, mesh.positions.size() / 4096);

@@ -1,6 +1,9 @@
 #include "scene/mesh_import.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
+#include <functional>
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -19,7 +22,8 @@ std::filesystem::path resolve_mesh_path(const std::string& name) {
          name.substr(kPrefix.size());
 }
 
-TriangleMesh load_mesh(const std::string& name) {
+TriangleMesh load_mesh(const std::string& name, const MeshLoadOptions& options,
+                       std::vector<std::string>* warnings) {
   const std::filesystem::path path = resolve_mesh_path(name);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
@@ -31,8 +35,8 @@ TriangleMesh load_mesh(const std::string& name) {
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
                               aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                         aiProcess_PreTransformVertices | aiProcess_SortByPType |
-                         aiProcess_FindInvalidData | aiProcess_ValidateDataStructure;
+                         aiProcess_SortByPType | aiProcess_FindInvalidData |
+                         aiProcess_ValidateDataStructure;
   const aiScene* scene = importer.ReadFile(path.string(), flags);
   if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
     const std::string why = importer.GetErrorString();
@@ -45,21 +49,61 @@ TriangleMesh load_mesh(const std::string& name) {
                          : fmt::format("cannot read mesh: {}", why));
   }
 
+  // Node transforms are applied here in double, not by assimp in float: a model placed 1e6
+  // units out by its node would otherwise be rounded to 1/16 unit before it is normalized.
+  std::vector<glm::dvec3> positions;
   TriangleMesh mesh;
   mesh.name = path.filename().string();
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-    const aiMesh* am = scene->mMeshes[m];
-    const auto base = static_cast<uint32_t>(mesh.positions.size());
-    for (unsigned v = 0; v < am->mNumVertices; ++v)
-      mesh.positions.emplace_back(am->mVertices[v].x, am->mVertices[v].y, am->mVertices[v].z);
-    for (unsigned f = 0; f < am->mNumFaces; ++f) {
-      const aiFace& face = am->mFaces[f];
-      if (face.mNumIndices != 3) continue;  // points and lines left after triangulation
-      mesh.triangles.emplace_back(base + face.mIndices[0], base + face.mIndices[1],
-                                  base + face.mIndices[2]);
+  float largest_stored = 0;  // the largest coordinate as the file stores it (float32)
+  const std::function<void(const aiNode*, const glm::dmat4&)> visit = [&](const aiNode* node,
+                                                                          const glm::dmat4&
+                                                                              parent) {
+    const aiMatrix4x4& t = node->mTransformation;  // row-major
+    glm::dmat4 local(1.0);
+    for (int row = 0; row < 4; ++row)
+      for (int col = 0; col < 4; ++col) local[col][row] = double(t[row][col]);
+    const glm::dmat4 world = parent * local;
+    for (unsigned k = 0; k < node->mNumMeshes; ++k) {
+      const aiMesh* am = scene->mMeshes[node->mMeshes[k]];
+      const auto base = static_cast<uint32_t>(positions.size());
+      for (unsigned v = 0; v < am->mNumVertices; ++v) {
+        const aiVector3D& p = am->mVertices[v];
+        largest_stored = std::max({largest_stored, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+        positions.emplace_back(world * glm::dvec4(p.x, p.y, p.z, 1.0));
+      }
+      for (unsigned f = 0; f < am->mNumFaces; ++f) {
+        const aiFace& face = am->mFaces[f];
+        if (face.mNumIndices != 3) continue;  // points and lines left after triangulation
+        mesh.triangles.emplace_back(base + face.mIndices[0], base + face.mIndices[1],
+                                    base + face.mIndices[2]);
+      }
     }
-  }
+    for (unsigned c = 0; c < node->mNumChildren; ++c) visit(node->mChildren[c], world);
+  };
+  visit(scene->mRootNode, glm::dmat4(1.0));
   if (mesh.triangles.empty()) throw Error(SourceLocation{path.string()}, "mesh has no triangles");
+
+  Bounds3 box;
+  for (const glm::dvec3& p : positions) box.extend(p);
+  glm::dvec3 centre(0.0);
+  double scale = 1.0;
+  if (options.normalize_to_unit_sphere) {
+    centre = box.center();
+    double radius = 0;
+    for (const glm::dvec3& p : positions) radius = std::max(radius, glm::distance(p, centre));
+    if (radius > 0) scale = 1.0 / radius;
+    // What float32 storage in the file already cost, as a share of the object's size.
+    const double ulp = double(std::nextafter(largest_stored, INFINITY) - largest_stored);
+    const double rounding = 0.5 * ulp * scale;
+    if (warnings && radius > 0 && rounding > 1e-6)
+      warnings->push_back(fmt::format(
+          "{}: vertices are stored {:.3g} bounding radii from the file's origin; read as float32 "
+          "they are rounded to {:.2g} bounding radii, which the ground truth and the impostor "
+          "both see (expected a model stored near its own origin: re-export it centred)",
+          path.string(), double(largest_stored) * scale, rounding));
+  }
+  mesh.positions.reserve(positions.size());
+  for (const glm::dvec3& p : positions) mesh.positions.emplace_back((p - centre) * scale);
   mesh.validate();
   return mesh;
 }

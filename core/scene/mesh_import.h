@@ -2,6 +2,7 @@
 // Mesh files through assimp (OBJ, PLY, glTF and the other formats it reads).
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "scene/triangle_mesh.h"
 
@@ -10,8 +11,15 @@ namespace occam {
 // Resolves "assimp:<path>" to Debian's assimp-testmodels folder; any other name is a file path.
 std::filesystem::path resolve_mesh_path(const std::string& name);
 
-// Loads every mesh of the file into one world-space triangle mesh (node transforms applied).
-// Throws occam::Error naming the file for a missing, unreadable, malformed or empty file.
-TriangleMesh load_mesh(const std::string& name);
+struct MeshLoadOptions {
+  // Scale and move to the unit sphere at the origin, in double before the float conversion.
+  bool normalize_to_unit_sphere = false;
+};
+
+// Loads every mesh of the file into one world-space triangle mesh (node transforms applied in
+// double). Throws occam::Error naming the file for a missing, unreadable, malformed or empty
+// file; what loads but loses precision is added to `warnings` when given.
+TriangleMesh load_mesh(const std::string& name, const MeshLoadOptions& options = {},
+                       std::vector<std::string>* warnings = nullptr);
 
 }  // namespace occam

@@ -69,13 +69,12 @@ void check_object(const std::string& object, const SourceLocation& where) {
                                    quoted(path.string())));
 }
 
-TriangleMesh load_object(const std::string& object, const SourceLocation& where) {
+TriangleMesh load_object(const std::string& object, const SourceLocation& where,
+                         std::vector<std::string>* warnings) {
   if (object.rfind(kProcedural, 0) == 0)
     return procedural_object(object.substr(kProcedural.size()), where);
   try {
-    TriangleMesh mesh = load_mesh(object);
-    mesh.normalize_to_unit_sphere();
-    return mesh;
+    return load_mesh(object, {.normalize_to_unit_sphere = true}, warnings);
   } catch (const Error& e) {
     throw Error(where, fmt::format("key 'scene.object': {}", e.what()));  // the file's own error
   }

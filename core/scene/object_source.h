@@ -17,7 +17,9 @@ const std::vector<std::string>& procedural_object_names();
 // loading anything.
 void check_object(const std::string& object, const SourceLocation& where);
 
-// The object at bounding radius 1 about the origin: procedural, or a mesh file scaled there.
-TriangleMesh load_object(const std::string& object, const SourceLocation& where);
+// The object at bounding radius 1 about the origin: procedural, or a mesh file scaled there (in
+// double). What loads but loses precision is added to `warnings` when given.
+TriangleMesh load_object(const std::string& object, const SourceLocation& where,
+                         std::vector<std::string>* warnings = nullptr);
 
 }  // namespace occam
