@@ -1,5 +1,6 @@
 #include "capture/adaptive_subdivision.h"
 
+#include <algorithm>
 #include <unordered_map>
 
 #include <fmt/format.h>
@@ -8,6 +9,10 @@
 
 namespace occam {
 namespace {
+
+// Twice the area over the longest edge squared below which a triangle counts as flat: a few
+// float ulps, reached only by triangles that subdivision has halved some twenty times.
+constexpr float kFlat = 1e-6f;
 
 struct EdgeVerdict {
   bool split = false;
@@ -41,23 +46,48 @@ class Subdivider {
  private:
   EdgeVerdict judge(uint32_t a, uint32_t b) {
     const glm::vec3 pa = out_.mesh.positions[a], pb = out_.mesh.positions[b];
-    const float length = glm::distance(pa, pb);
+    const glm::vec3 pm = 0.5f * (pa + pb);
     const auto& qa = projected_[a];
     const auto& qb = projected_[b];
-    const auto qm = camera_.project(0.5f * (pa + pb));
-    // Worth splitting while the edge is longer than min_edge and, to first order, longer than a
-    // fraction of a pixel: an edge that is sub-pixel locally yet far off linear straddles a
-    // discontinuity of the projection (a SPOC's pole or hole), and splitting cannot fix it.
-    const auto speed = length > 0 ? camera_.ray_speed(0.5f * (pa + pb), pb - pa) : std::nullopt;
+    const auto qm = camera_.project(pm);
+    // Wholly outside the domain: nothing to refine, the triangle is left out.
+    if (!qa && !qb && !qm) return {false, true, 0.0f};
+    float error = 0;
+    if (qa && qb && qm) {
+      // Where the rasterizer draws the edge's world midpoint: it interpolates 1/w affinely in
+      // the image, with w the depth (subdivided cameras' clip positions carry w = depth), which
+      // puts the midpoint at the w-weighted mean. A straight image foreshortened by perspective
+      // is then no error.
+      const glm::vec2 drawn =
+          (qa->depth * qa->pixel + qb->depth * qb->pixel) / (qa->depth + qb->depth);
+      error = glm::distance(qm->pixel, drawn);
+      if (error <= options_.max_error_px) return {false, false, error};
+    }
+    // Worth splitting while the edge is, to first order, longer than a fraction of a pixel: an
+    // edge that is sub-pixel locally yet far off linear straddles a discontinuity of the
+    // projection (a SPOC's pole or hole), and splitting cannot fix it. The speed is taken where
+    // the edge is in the domain, so an edge across the domain's boundary is refined to that
+    // fraction of a pixel too, not to min_edge.
+    const float length = glm::distance(pa, pb);
+    std::optional<float> speed;
+    if (length > 0)
+      for (const glm::vec3& x : {pm, pa, pb})
+        if (!speed) speed = camera_.ray_speed(x, pb - pa);
     const bool long_enough =
         length > options_.min_edge && (!speed || *speed * length > options_.min_edge_px);
-    // Wholly outside the domain: nothing to refine, the triangle is left out. Across its edge:
-    // refine to localize the boundary.
-    if (!qa && !qb && !qm) return {false, true, 0.0f};
-    if (!qa || !qb || !qm) return {long_enough, !long_enough, 0.0f};
-    const float error = glm::distance(qm->pixel, 0.5f * (qa->pixel + qb->pixel));
-    const bool over = error > options_.max_error_px;
-    return {over && long_enough, over && !long_enough, error};
+    // Over the bound, or across the domain's edge (refined to localize the boundary).
+    return {long_enough, !long_enough, error};
+  }
+
+  // A triangle flat to float precision covers no texel, and splitting it only copies its
+  // vertices (midpoints are shared by index, not by position), so the copies would multiply
+  // without end: it is drawn as it is.
+  bool flat(const glm::uvec3& tri) const {
+    const glm::vec3 p0 = out_.mesh.positions[tri.x], p1 = out_.mesh.positions[tri.y],
+                    p2 = out_.mesh.positions[tri.z];
+    const float longest =
+        std::max({glm::distance(p0, p1), glm::distance(p1, p2), glm::distance(p2, p0)});
+    return glm::length(glm::cross(p1 - p0, p2 - p0)) <= kFlat * longest * longest;
   }
 
   uint32_t midpoint(uint32_t a, uint32_t b) {
@@ -90,7 +120,8 @@ class Subdivider {
       bad |= v.bad;
       worst = std::max(worst, v.error);
     }
-    if (split >= 0) {
+    const bool is_flat = flat(tri);
+    if (split >= 0 && !is_flat) {
       const uint32_t a = tri[split], b = tri[(split + 1) % 3], c = tri[(split + 2) % 3];
       const uint32_t m = midpoint(a, b);
       stack.push_back({glm::uvec3(a, m, c), parent});
@@ -108,7 +139,7 @@ class Subdivider {
           camera_.name(), options_.max_triangles));
     out_.mesh.triangles.push_back(tri);
     out_.parent.push_back(parent);
-    out_.max_error_px = std::max(out_.max_error_px, worst);
+    if (!is_flat) out_.max_error_px = std::max(out_.max_error_px, worst);
   }
 
   const Camera<float>& camera_;
