@@ -29,6 +29,10 @@ struct CameraCaps {
                                  // affine (see projective_spans): DDA works
   bool depth_is_w = false;       // the stored depth is that w (pinhole), so DDA needs no projection
   bool raster_capture = false;   // capture.vert.<name> rasterizes its impostor
+  // World segments image to straight segments (within each capture piece), so raster capture
+  // draws triangles as they are; without it capture subdivides them first. A ray-shape flag does
+  // not say this: a fisheye has straight rays, yet curved images of straight edges.
+  bool lines_image_to_lines = false;
 };
 
 template <typename T>

@@ -1,8 +1,9 @@
 #version 450
-// Raster capture, fragment stage: writes one impostor texel. The depth comes interpolated from the
-// vertex stage, or, for cameras drawn piece by piece, from the camera at the interpolated point
-// (exact: the piece's projection is linear in homogeneous world coordinates); the rest comes
-// from per-triangle buffers.
+// Raster capture, fragment stage: writes one impostor texel. The depth is the camera's at the
+// interpolated world point (perspective-correct, so on the triangle): exact where lines image to
+// lines, and for subdivided cameras the depth of a surface point that images within the
+// subdivision's bound of the texel, whatever the camera's depth is (view z, distance, ...). The
+// rest comes from per-triangle buffers.
 #extension GL_GOOGLE_include_directive : require
 #include "camera.glsl"
 #include "common/shading.glsl"
@@ -15,9 +16,8 @@ layout(std430, set = 0, binding = 4) readonly buffer FaceParents { uint face_par
 
 layout(push_constant) uniform Push { uint first_triangle; } push;  // of this draw
 
-layout(location = 0) in float v_depth;
-#ifdef CAM_CAPTURE_PIECES
 layout(location = 1) in vec3 v_world;
+#ifdef CAM_CAPTURE_PIECES
 layout(location = 2) flat in int v_piece;
 #endif
 layout(location = 0) out float out_depth;
@@ -29,8 +29,9 @@ void main() {
   uint triangle = push.first_triangle + uint(gl_PrimitiveID);
   vec3 n = face_normals[triangle].xyz;
   uint object = face_objects[triangle];
-  out_depth = v_depth;
-#ifdef CAM_CAPTURE_PIECES
+#ifndef CAM_CAPTURE_PIECES
+  out_depth = cam_depth(v_world);
+#else
   if (!cam_piece_depth(v_world, v_piece, out_depth)) discard;
   // Reverse-Z as the other cameras' clip positions give it, so depth tests order all pieces.
   float near = cam.eye_near.w, far = cam.right_far.w;

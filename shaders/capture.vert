@@ -1,15 +1,15 @@
 #version 450
-// Raster capture, vertex stage: the camera's own projection places each vertex. Cameras made of
+// Raster capture, vertex stage: the camera's own projection places each vertex, and the world
+// point travels to the fragment stage, which asks the camera for its depth. Cameras made of
 // several projective pieces (CAM_CAPTURE_PIECES) draw one instance per piece, clipped by its
 // planes.
 #extension GL_GOOGLE_include_directive : require
 #include "camera.glsl"
 
 layout(location = 0) in vec3 position;
-layout(location = 0) out float v_depth;
+layout(location = 1) out vec3 v_world;
 
 #ifdef CAM_CAPTURE_PIECES
-layout(location = 1) out vec3 v_world;
 layout(location = 2) flat out int v_piece;
 out gl_PerVertex {
   vec4 gl_Position;
@@ -19,14 +19,13 @@ out gl_PerVertex {
 void main() {
   v_piece = gl_InstanceIndex;
   v_world = position;
-  v_depth = 0.0;
   gl_Position = cam_piece_clip_position(position, v_piece);
   for (int k = 0; k < GRAPH_MAX_CLIPS; ++k)
     gl_ClipDistance[k] = cam_piece_clip_distance(position, v_piece, k);
 }
 #else
 void main() {
-  v_depth = cam_depth(position);
+  v_world = position;
   gl_Position = cam_clip_position(position);
 }
 #endif

@@ -13,13 +13,36 @@
 namespace occam {
 namespace {
 
+// Bounds for cameras that raster capture subdivides. Measured for the SPOC's defaults at 256^2:
+// coverage 99.93% (Wuson) and 99.84% (spider), same triangle 95.5% and 92.9%, same-triangle
+// relative depth error at most 1.4e-2 and 6.6e-3, p99 over both 4.0e-3 and 2.4e-2 (the spider's
+// thin legs: a texel beside a leg may see the leg or the ground behind it).
+constexpr double kSubdividedCoverage = 0.998;
+constexpr double kSubdividedSameTriangle = 0.9;
+constexpr double kSubdividedSameTriangleMax = 5e-2;
+constexpr double kSubdividedDepthP99 = 5e-2;
+
 struct RasterCase {
-  const char* camera;
-  const char* mesh;
+  std::string camera;
+  std::string mesh;
 };
 
 void PrintTo(const RasterCase& c, std::ostream* os) {
   *os << c.camera << " on " << c.mesh;
+}
+
+// Every registered camera that declares raster capture, on two real meshes: a new camera is held
+// to the exact capture with no edit here.
+std::vector<RasterCase> raster_cases() {
+  std::vector<RasterCase> cases;
+  const BoundingSphere unit{{0, 0, 0}, 1.0};
+  for (const CameraEntry& e : camera_registry())
+    if (make_camera<float>(e.name, place_camera(e.name, unit, {0.3, 0.35, 1.0}, 256))
+            ->caps()
+            .raster_capture)
+      for (const char* mesh : {"assimp:PLY/Wuson.ply", "assimp:OBJ/spider.obj"})
+        cases.push_back({std::string(e.name), mesh});
+  return cases;
 }
 
 class RasterAgainstExact : public testing::GpuTest,
@@ -39,31 +62,36 @@ TEST_P(RasterAgainstExact, DepthAgreesPerTexel) {
   const ImpostorAgreement a = compare(rastered, exact);
 
   ASSERT_GT(a.reference_covered, 2000u) << "the mesh should fill part of the image";
-  // Both sample at texel centres; they may differ only where an edge passes within rounding of a
-  // centre.
-  EXPECT_GT(a.coverage_agreement, 0.999);
-  EXPECT_GT(double(a.same_triangle) / a.both_covered, 0.995);
-  // Interpolated float depth against float Embree: a few ulps.
-  EXPECT_LT(a.same_triangle_max, 2e-5);
-  EXPECT_LT(a.both_p99, 1e-5);
   RecordProperty("coverage_agreement", testing::sci(a.coverage_agreement));
+  RecordProperty("same_triangle", testing::sci(double(a.same_triangle) / a.both_covered));
   RecordProperty("same_triangle_max", testing::sci(a.same_triangle_max));
   RecordProperty("both_p99", testing::sci(a.both_p99));
+  if (camera_f->caps().lines_image_to_lines) {
+    // Both sample at texel centres; they may differ only where an edge passes within rounding of
+    // a centre.
+    EXPECT_GT(a.coverage_agreement, 0.999);
+    EXPECT_GT(double(a.same_triangle) / a.both_covered, 0.995);
+    // Interpolated float depth against float Embree: a few ulps.
+    EXPECT_LT(a.same_triangle_max, 2e-5);
+    EXPECT_LT(a.both_p99, 1e-5);
+  } else {
+    // Subdivided: edges are drawn within the subdivision's bound (0.5 px at edge midpoints, under
+    // 1 px inside), so texels near silhouettes and triangle edges may differ; the depth is that
+    // of a surface point imaging within that bound of the texel.
+    EXPECT_GT(a.coverage_agreement, kSubdividedCoverage);
+    EXPECT_GT(double(a.same_triangle) / a.both_covered, kSubdividedSameTriangle);
+    EXPECT_LT(a.same_triangle_max, kSubdividedSameTriangleMax);
+    EXPECT_LT(a.both_p99, kSubdividedDepthP99);
+  }
   for (size_t i = 0; i < rastered.size(); ++i)
     if (rastered.covered(i)) {
       ASSERT_TRUE(std::isfinite(rastered.depth[i]));
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(RealMeshes, RasterAgainstExact,
-                         ::testing::Values(RasterCase{"pinhole", "assimp:PLY/Wuson.ply"},
-                                           RasterCase{"pinhole", "assimp:OBJ/spider.obj"},
-                                           RasterCase{"orthographic", "assimp:PLY/Wuson.ply"},
-                                           RasterCase{"graph", "assimp:PLY/Wuson.ply"},
-                                           RasterCase{"graph", "assimp:OBJ/spider.obj"}),
+INSTANTIATE_TEST_SUITE_P(Registry, RasterAgainstExact, ::testing::ValuesIn(raster_cases()),
                          [](const auto& param_info) {
-                           return std::string(param_info.param.camera) + "_" +
-                                  std::to_string(param_info.index);
+                           return param_info.param.camera + "_" + std::to_string(param_info.index);
                          });
 
 }  // namespace

@@ -47,7 +47,8 @@ class GraphCamera final : public FrameCamera<T>, public HasReferencePinhole<T> {
             .piecewise_linear_rays = true,
             .perspective_dda = true,
             .depth_is_w = false,
-            .raster_capture = true};
+            .raster_capture = true,
+            .lines_image_to_lines = true};
   }
   int capture_passes() const override { return int(frusta_.pieces.size()); }
   std::vector<Vec4<T>> capture_piece_bounds(int piece) const override {

@@ -25,7 +25,11 @@ class OrthographicCamera final : public FrameCamera<T> {
 
   std::string_view name() const override { return kName; }
   CameraCaps caps() const override {
-    return {.linear_rays = true, .piecewise_linear_rays = true, .perspective_dda = false, .raster_capture = true};
+    return {.linear_rays = true,
+            .piecewise_linear_rays = true,
+            .perspective_dda = false,
+            .raster_capture = true,
+            .lines_image_to_lines = true};
   }
 
   std::optional<ImagePoint<T>> project(const Vec3<T>& world) const override;

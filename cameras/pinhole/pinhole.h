@@ -35,7 +35,8 @@ class PinholeCamera final : public FrameCamera<T> {
             .piecewise_linear_rays = true,
             .perspective_dda = true,
             .depth_is_w = true,
-            .raster_capture = true};
+            .raster_capture = true,
+            .lines_image_to_lines = true};
   }
 
   std::optional<ImagePoint<T>> project(const Vec3<T>& world) const override;

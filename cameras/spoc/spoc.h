@@ -47,7 +47,8 @@ class SpocCamera final : public FrameCamera<T>, public HasReferencePinhole<T> {
     return {.linear_rays = false,
             .piecewise_linear_rays = false,
             .perspective_dda = false,
-            .raster_capture = true};
+            .raster_capture = true,
+            .lines_image_to_lines = false};
   }
 
   std::optional<ImagePoint<T>> project(const Vec3<T>& world) const override;

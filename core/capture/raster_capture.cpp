@@ -214,7 +214,8 @@ RasterCapture::~RasterCapture() {
 }
 
 ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& camera,
-                                     CaptureTiming* timing, PieceDraws piece_draws) {
+                                     CaptureTiming* timing, PieceDraws piece_draws,
+                                     float max_error_px) {
   const auto start = std::chrono::steady_clock::now();
   Impl& s = *impl_;
   if (camera.name() != s.camera_name || !camera.caps().raster_capture)
@@ -229,11 +230,12 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
   for (uint32_t t = 0; t < parents.size(); ++t) parents[t] = t;
   SubdivisionResult subdivided;
   double subdivide_ms = 0;
-  if (!camera.caps().piecewise_linear_rays) {
+  if (!camera.caps().lines_image_to_lines) {
     const auto t0 = std::chrono::steady_clock::now();
     // Edges shorter than about a texel at the scene's scale are not split: only the
     // projection's singularities (a SPOC's pole) need that, and there splitting cannot converge.
     SubdivisionOptions options;
+    options.max_error_px = max_error_px;
     options.min_edge = float(scene.bounding_sphere().radius / std::max(s.width, s.height));
     subdivided = subdivide_for_camera(mesh, camera, options);
     subdivide_ms =

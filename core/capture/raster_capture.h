@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cameras/camera.h"
+#include "capture/adaptive_subdivision.h"
 #include "impostor/impostor_image.h"
 #include "scene/scene.h"
 
@@ -40,11 +41,13 @@ class RasterCapture {
   RasterCapture& operator=(const RasterCapture&) = delete;
 
   // Throws if the camera is not the one the pipeline was built for or lacks raster capture.
-  // Cameras with curved rays get their triangles subdivided first, so that linear
-  // rasterization between projected vertices stays within 0.5 px.
+  // Cameras whose images of lines are not lines (no CameraCaps::lines_image_to_lines) get their
+  // triangles subdivided first, so that linear rasterization between projected vertices stays
+  // within max_error_px of the true image.
   ImpostorImage capture(const Scene& scene, const Camera<float>& camera,
                         CaptureTiming* timing = nullptr,
-                        PieceDraws piece_draws = PieceDraws::kCulledPerPiece);
+                        PieceDraws piece_draws = PieceDraws::kCulledPerPiece,
+                        float max_error_px = SubdivisionOptions{}.max_error_px);
 
  private:
   struct Impl;

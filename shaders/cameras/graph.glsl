@@ -38,8 +38,7 @@ layout(std140, set = 0, binding = 0) uniform CameraBlock {
 } cam;
 
 // Raster capture draws every frustum as its own instance: its matrix places the vertex, its
-// planes clip, and the fragment stage computes the polyline depth (so common/view_frame.glsl
-// leaves cam_depth to this file).
+// planes clip, and the fragment stage computes the polyline depth.
 #define CAM_CAPTURE_PIECES 1
 
 #include "common/view_frame.glsl"

@@ -12,6 +12,9 @@ layout(std140, set = 0, binding = 0) uniform CameraBlock {
 
 #include "common/view_frame.glsl"
 
+// The stored depth: distance from the image plane along the view axis.
+float cam_depth(vec3 p) { return cam_to_view(p).z; }
+
 bool cam_project(vec3 p, out vec2 pixel, out float depth) {
   vec3 v = cam_to_view(p);
   depth = v.z;

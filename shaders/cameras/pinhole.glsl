@@ -9,6 +9,9 @@ layout(std140, set = 0, binding = 0) uniform CameraBlock {
 #include "common/view_frame.glsl"
 #include "common/pinhole_math.glsl"
 
+// The stored depth: view-space z.
+float cam_depth(vec3 p) { return cam_to_view(p).z; }
+
 bool cam_project(vec3 p, out vec2 pixel, out float depth) { return ppc_project(p, pixel, depth); }
 
 bool cam_unproject(vec2 pixel, float depth, out vec3 p) {

@@ -11,6 +11,9 @@ layout(std140, set = 0, binding = 0) uniform CameraBlock {
 #include "common/view_frame.glsl"
 #include "common/pinhole_math.glsl"
 
+// The stored depth: the reference pinhole's z.
+float cam_depth(vec3 p) { return cam_to_view(p).z; }
+
 float spoc_ramp(float z) { return clamp((z - cam.ramp.x) / (cam.ramp.y - cam.ramp.x), 0.0, 1.0); }
 bool spoc_bump() { return cam.ramp.z > 0.5; }
 

@@ -6,7 +6,3 @@ vec3 cam_to_view(vec3 p) { return cam_direction_to_view(p - cam.eye_near.xyz); }
 
 bool cam_in_depth_range(float z) { return z >= cam.eye_near.w && z <= cam.right_far.w; }
 
-#ifndef CAM_CAPTURE_PIECES
-// Depth along the view axis, which the pinhole, orthographic and SPOC cameras store.
-float cam_depth(vec3 p) { return cam_to_view(p).z; }
-#endif
