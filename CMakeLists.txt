@@ -57,7 +57,7 @@ add_executable(occam core/cli/main.cpp core/cli/render_command.cpp core/cli/came
                      core/cli/run_command.cpp core/cli/compare_command.cpp)
 target_link_libraries(occam PRIVATE occam_core CLI11::CLI11)
 add_dependencies(occam occam_shaders)
-add_subdirectory(tools)
+add_subdirectory(experiments)
 
 if(OCCAM_BUILD_TESTS)
   enable_testing()

@@ -7,4 +7,4 @@
 set -e
 cd "$(dirname "$0")/.."
 cmake --build build/release --target model_walk >/dev/null
-exec build/release/tools/model_walk "${1:-/usr/share/assimp/models}" "${2:-}"
+exec build/release/experiments/model_walk "${1:-/usr/share/assimp/models}" "${2:-}"

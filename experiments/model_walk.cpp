@@ -93,9 +93,8 @@ int walk(const std::filesystem::path& root, const std::string& only) {
   for (const auto& path : files) {
     Scene scene;
     try {
-      TriangleMesh mesh = load_mesh(path.string());
+      TriangleMesh mesh = load_mesh(path.string(), {.normalize_to_unit_sphere = true});
       if (mesh.triangle_count() > kMaxTriangles) continue;
-      mesh.normalize_to_unit_sphere();
       scene.objects.push_back({path.string(), std::move(mesh)});
     } catch (const std::exception&) {
       continue;  // not a mesh assimp reads, or an intentionally broken file

@@ -1,4 +1,4 @@
-# Programs that walk data sets and print counts; not part of the test suite.
+# Programs that walk data sets and print counts (experiments/*.sh run them); not tests.
 add_executable(model_walk model_walk.cpp)
 target_link_libraries(model_walk PRIVATE occam_core)
 add_dependencies(model_walk occam_shaders)
