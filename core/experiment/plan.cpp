@@ -57,6 +57,24 @@ double Point::number(const std::string& key) const {
   return std::get<double>(v);
 }
 
+StageCounts count_stages(const std::vector<Point>& points) {
+  std::set<std::string> scenes, truths, captures, envmaps;
+  StageCounts c;
+  for (const Point& p : points) {
+    scenes.insert(p.scene_key);
+    if (!p.truth_key.empty() && truths.insert(p.truth_key).second)
+      c.refractions += p.text("scene.rays") == "refract";
+    if (!p.capture_key.empty()) captures.insert(p.capture_key);
+    if (!p.envmap_key.empty()) envmaps.insert(p.envmap_key);
+  }
+  c.scenes = scenes.size();
+  c.ground_truths = truths.size();
+  c.captures = captures.size();
+  c.envmap_captures = envmaps.size();
+  c.intersections = points.size();
+  return c;
+}
+
 Plan make_plan(const Descriptor& d) {
   // Start every point from the schema's defaults, then the descriptor's base values.
   std::map<std::string, LocatedValue> base;
@@ -78,7 +96,7 @@ Plan make_plan(const Descriptor& d) {
   }
 
   Plan plan;
-  std::set<std::string> seen, scenes, truths, captures, envmaps;
+  std::set<std::string> seen;
   std::map<std::string, BoundingSphere> object_bounds;
   for (const auto& located : expanded) {
     const std::string camera = std::get<std::string>(located.at("impostor.camera").value);
@@ -143,23 +161,9 @@ Plan make_plan(const Descriptor& d) {
           capture[k] = v;
       p.capture_key = hash_hex(p.scene_key + canonical_of(capture));
     }
-    scenes.insert(p.scene_key);
-    if (!p.truth_key.empty()) truths.insert(p.truth_key);
-    if (!p.capture_key.empty()) captures.insert(p.capture_key);
-    if (!p.envmap_key.empty()) envmaps.insert(p.envmap_key);
     plan.points.push_back(std::move(p));
   }
-  plan.stages.scenes = scenes.size();
-  plan.stages.ground_truths = truths.size();
-  plan.stages.captures = captures.size();
-  plan.stages.envmap_captures = envmaps.size();
-  plan.stages.intersections = plan.points.size();
-  for (const std::string& key : truths)
-    for (const Point& p : plan.points)
-      if (p.truth_key == key) {
-        plan.stages.refractions += p.text("scene.rays") == "refract";
-        break;
-      }
+  plan.stages = count_stages(plan.points);
   return plan;
 }
 

@@ -35,6 +35,7 @@ struct Plan {
 };
 
 Plan make_plan(const Descriptor& d);
+StageCounts count_stages(const std::vector<Point>& points);   // each stage once per distinct key
 std::string describe(const Plan& plan, const Descriptor& d);  // what --dry-run prints
 
 std::string hash_hex(const std::string& text);  // FNV-1a, 64 bit

@@ -13,7 +13,10 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
+#include "experiment/plan_file.h"
+#include "experiment/point_state.h"
 #include "experiment/result_table.h"
+#include "experiment/shard.h"
 #include "experiment/stages.h"
 #include "io/atomic_file.h"
 #include "io/exr.h"
@@ -36,16 +39,6 @@ nlohmann::json library_versions() {
           {"fmt", std::to_string(FMT_VERSION)},
           {"nlohmann_json", fmt::format("{}.{}.{}", NLOHMANN_JSON_VERSION_MAJOR,
                                         NLOHMANN_JSON_VERSION_MINOR, NLOHMANN_JSON_VERSION_PATCH)}};
-}
-
-bool finished(const std::filesystem::path& dir, const std::string& version) {
-  std::ifstream in(dir / "metrics.json");
-  if (!in) return false;
-  try {
-    return nlohmann::json::parse(in).value("code_version", "") == version;
-  } catch (const std::exception&) {
-    return false;  // a torn or foreign file: compute again
-  }
 }
 
 std::string machine() {
@@ -192,11 +185,13 @@ std::string code_version() {
   return std::string(OCCAM_VERSION) + "+" + git_revision();
 }
 
-RunSummary run_experiment(const Descriptor& d, const Plan& plan, const RunOptions& options) {
+RunSummary run_experiment(const Descriptor& d, const Plan& whole, const RunOptions& options) {
+  const Plan plan = options.shard ? shard_plan(whole, *options.shard) : whole;
   RunSummary summary;
   summary.points = plan.points.size();
   summary.dir = options.results_root / d.name;
   std::filesystem::create_directories(summary.dir);
+  write_plan_file(summary.dir, whole);  // what status, merge and a resubmission compare against
   const std::string version = code_version();
   const bool terminal = isatty(STDOUT_FILENO);
   std::unique_ptr<vk::Context> context;
@@ -206,7 +201,7 @@ RunSummary run_experiment(const Descriptor& d, const Plan& plan, const RunOption
   for (const Point& p : plan.points) {
     ++done;
     const std::filesystem::path dir = summary.dir / p.id;
-    if (!options.force && finished(dir, version)) {
+    if (!options.force && point_finished(dir, version)) {
       ++summary.skipped;
       continue;
     }
@@ -242,7 +237,7 @@ RunSummary run_experiment(const Descriptor& d, const Plan& plan, const RunOption
   }
   if (terminal) fmt::print("\n");
 
-  write_result_tables(summary.dir, plan);
+  if (!options.shard) write_result_tables(summary.dir, plan);  // shards leave them to merge
   const nlohmann::json manifest = {
       {"experiment", d.name},
       {"descriptor_file", d.file},
@@ -265,7 +260,7 @@ RunSummary run_experiment(const Descriptor& d, const Plan& plan, const RunOption
         {"capture", summary.ran.captures},
         {"envmap_capture", summary.ran.envmap_captures},
         {"intersection", summary.ran.intersections}}}};
-  write_text_atomically(summary.dir / "manifest.json", manifest.dump(2) + "\n");
+  write_text_atomically(summary.dir / manifest_path(options.shard), manifest.dump(2) + "\n");
   return summary;
 }
 

@@ -4,10 +4,12 @@
 // A rerun skips finished points of the same code version; a failed point is recorded and the
 // sweep goes on.
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "experiment/descriptor.h"
 #include "experiment/plan.h"
+#include "experiment/shard.h"
 
 namespace occam {
 
@@ -15,6 +17,8 @@ struct RunOptions {
   std::filesystem::path results_root = "results";
   bool force = false;      // recompute finished points
   bool fail_fast = false;  // stop at the first failed point
+  // Run only this shard's points; its manifest goes to shards/, the tables to `occam merge`.
+  std::optional<Shard> shard;
 };
 
 struct RunSummary {

@@ -13,9 +13,12 @@ void write_atomically(const std::filesystem::path& path,
                       const std::function<void(const std::filesystem::path&)>& write) {
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
   // Keep the extension last: some writers (OpenEXR, libpng) do not care, but tools that sniff do.
+  // Host and pid: shards on several nodes of a shared file system may write the same file.
+  char host[256] = "";
+  ::gethostname(host, sizeof host - 1);
   std::filesystem::path temp = path;
-  temp.replace_filename(
-      fmt::format(".{}.{}.tmp{}", path.stem().string(), ::getpid(), path.extension().string()));
+  temp.replace_filename(fmt::format(".{}.{}.{}.tmp{}", path.stem().string(), host, ::getpid(),
+                                    path.extension().string()));
   try {
     write(temp);
     std::filesystem::rename(temp, path);
