@@ -2,6 +2,10 @@
 // The occam subcommands. Each registers its flags on the CLI11 app and returns the callback
 // that runs it; main() maps exceptions to a message and a non-zero exit.
 #include <functional>
+#include <string>
+#include <vector>
+
+#include "experiment/descriptor.h"
 
 namespace CLI {
 class App;
@@ -14,5 +18,11 @@ std::function<int()> add_cameras_command(CLI::App& app);
 std::function<int()> add_run_command(CLI::App& app);
 std::function<int()> add_compare_command(CLI::App& app);
 std::function<int()> add_report_command(CLI::App& app);
+std::function<int()> add_submit_command(CLI::App& app);
+std::function<int()> add_status_command(CLI::App& app);
+std::function<int()> add_merge_command(CLI::App& app);
+
+// A descriptor with its --set overrides applied, as `run` and `submit` read it.
+Descriptor read_descriptor_with_sets(const std::string& file, const std::vector<std::string>& sets);
 
 }  // namespace occam::cli

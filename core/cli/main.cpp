@@ -21,6 +21,9 @@ int main(int argc, char** argv) {
   add(occam::cli::add_run_command);
   add(occam::cli::add_compare_command);
   add(occam::cli::add_report_command);
+  add(occam::cli::add_submit_command);
+  add(occam::cli::add_status_command);
+  add(occam::cli::add_merge_command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -18,6 +18,7 @@ std::function<int()> add_run_command(CLI::App& app) {
   auto options = std::make_shared<RunOptions>();
   auto sets = std::make_shared<std::vector<std::string>>();
   auto dry_run = std::make_shared<bool>(false);
+  auto shard = std::make_shared<std::string>();
   cmd->add_option("descriptor", *file, "experiment descriptor (.toml)")->required();
   cmd->add_option("--results", options->results_root, "results root folder")->capture_default_str();
   cmd->add_option("--set", *sets,
@@ -25,15 +26,16 @@ std::function<int()> add_run_command(CLI::App& app) {
   cmd->add_flag("--dry-run", *dry_run, "print the points and the stages that would run, and stop");
   cmd->add_flag("--force", options->force, "recompute points that are already finished");
   cmd->add_flag("--fail-fast", options->fail_fast, "stop at the first failed point");
+  cmd->add_option("--shard", *shard,
+                  "run only shard I of N (0 <= I < N), as a cluster's array task does; "
+                  "`occam merge` then writes the tables");
   return [=]() {
-    Descriptor d = read_descriptor(*file);
-    for (const std::string& s : *sets) {
-      auto [key, value] = parse_assignment(s, "--set");
-      apply_override(d, key, value, SourceLocation{"--set " + key});
-    }
+    const Descriptor d = read_descriptor_with_sets(*file, *sets);
     const Plan plan = make_plan(d);  // every error in the descriptor surfaces before any work
+    if (!shard->empty()) options->shard = parse_shard(*shard, "--shard");
     if (*dry_run) {
-      fmt::print("{}", describe(plan, d));
+      fmt::print("{}", describe(options->shard ? shard_plan(plan, *options->shard) : plan, d));
+      if (options->shard) fmt::print("{}", describe_shards(plan, options->shard->count));
       return 0;
     }
     fmt::print("occam run: {} ({} points)\n", d.name, plan.points.size());
@@ -42,6 +44,11 @@ std::function<int()> add_run_command(CLI::App& app) {
         "{} computed, {} already finished, {} failed; stages: {} captures, {} ground truths, {} "
         "intersections\n",
         s.computed, s.skipped, s.failed, s.ran.captures, s.ran.ground_truths, s.ran.intersections);
+    if (options->shard) {  // concurrent shards would race on the tables and report
+      fmt::print("shard {}: `occam merge {}` writes the tables and report\n",
+                 to_string(*options->shard), s.dir.string());
+      return s.failed == 0 ? 0 : 5;
+    }
     const auto report = write_report(s.dir);
     fmt::print("report: {}\n", report.string());
     return s.failed == 0 ? 0 : 5;

@@ -48,3 +48,13 @@ add_test(NAME cli.resume_after_kill
 set_tests_properties(cli.resume_after_kill PROPERTIES TIMEOUT 300)
 add_test(NAME cli.quickstart_dry_run COMMAND ${occam_bin} run ${CMAKE_SOURCE_DIR}/experiments/quickstart.toml --dry-run)
 set_tests_properties(cli.quickstart_dry_run PROPERTIES PASS_REGULAR_EXPRESSION "capture 2, envmap capture 1")
+
+# Two `run --shard` processes at once into one folder, then `occam merge`: the whole run's table.
+add_test(NAME cli.shards_concurrent
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shards_concurrent.sh ${occam_bin} ${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml
+                 ${scratch}/shards)
+set_tests_properties(cli.shards_concurrent PROPERTIES TIMEOUT 300)
+occam_cli_test(bad_shard ON "--shard: expected I/N with 0 <= I < N \\(shard I of N\\), got \"2/2\""
+               run ${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml --shard 2/2 --results ${scratch}/bad_shard/results)
+occam_cli_test(status_not_results ON "no plan here" status ${CMAKE_SOURCE_DIR}/tests)
+occam_cli_test(submit_needs_slurm ON "--slurm is required" submit ${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml)

@@ -39,16 +39,4 @@ m = json.load(open(sys.argv[1])); finished = int(sys.argv[2])
 assert m["skipped"] == finished and m["computed"] == 16 - finished, m
 print(f"rerun computed {m['computed']}, skipped {m['skipped']}")
 PY
-/usr/bin/python3 - "$scratch/whole/sweep_stride/results.csv" "$dir/results.csv" <<'PY'
-import csv, sys
-timing = {"metrics.time_ms", "metrics.ns_per_ray", "capture.capture_ms", "capture.capture_wall_ms",
-          "capture.subdivide_ms"}
-def load(path):
-    rows = list(csv.DictReader(open(path)))
-    return [{k: v for k, v in r.items() if k not in timing} for r in rows]
-a, b = load(sys.argv[1]), load(sys.argv[2])
-assert len(a) == len(b) == 16, (len(a), len(b))
-for x, y in zip(a, b):
-    assert x == y, {k: (x[k], y.get(k)) for k in x if x[k] != y.get(k)}
-print("results.csv equal in its deterministic columns")
-PY
+/usr/bin/python3 "$(dirname "$0")/same_results.py" "$scratch/whole/sweep_stride/results.csv" "$dir/results.csv" 16

@@ -1,0 +1,243 @@
+// `occam submit`, `occam status` and `occam merge`: a sweep as SLURM job arrays over the store.
+// Submission returns at once (nothing has to stay alive); status and merge read the results
+// folder, so they work from any node and after any number of resubmissions.
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+#include <CLI/CLI.hpp>
+
+#include "cli/commands.h"
+#include "cluster/slurm.h"
+#include "experiment/merge.h"
+#include "experiment/plan_file.h"
+#include "experiment/point_state.h"
+#include "experiment/report.h"
+#include "experiment/shard.h"
+#include "io/atomic_file.h"
+#include "params/value_parse.h"
+#include "util/error.h"
+
+namespace occam::cli {
+namespace {
+
+// results/<experiment> however it was typed ("dir/", "./dir").
+std::filesystem::path results_folder(const std::string& text) {
+  std::filesystem::path dir = std::filesystem::absolute(text).lexically_normal();
+  if (dir.filename().empty()) dir = dir.parent_path();
+  if (!std::filesystem::is_directory(dir))
+    throw Error(SourceLocation{text}, "no such results folder");
+  return dir;
+}
+
+// slurm/submit-<n>.sbatch with the first unused n: an earlier submission's script stays.
+std::filesystem::path next_script_path(const std::filesystem::path& dir) {
+  for (int n = 1;; ++n) {
+    const auto path = dir / "slurm" / fmt::format("submit-{:03}.sbatch", n);
+    if (!std::filesystem::exists(path)) return path;
+  }
+}
+
+void print_ids(const char* what, const std::vector<std::string>& ids) {
+  if (ids.empty()) return;
+  const size_t shown = std::min<size_t>(ids.size(), 20);
+  std::string list;
+  for (size_t i = 0; i < shown; ++i) list += " " + ids[i];
+  fmt::print("{} ({}):{}{}\n", what, ids.size(), list, shown < ids.size() ? " ..." : "");
+}
+
+}  // namespace
+
+Descriptor read_descriptor_with_sets(const std::string& file,
+                                     const std::vector<std::string>& sets) {
+  Descriptor d = read_descriptor(file);
+  for (const std::string& s : sets) {
+    auto [key, value] = parse_assignment(s, "--set");
+    apply_override(d, key, value, SourceLocation{"--set " + key});
+  }
+  return d;
+}
+
+std::function<int()> add_submit_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "submit", "Submit the unfinished points of a sweep as job arrays, print their ids, return");
+  struct Flags {
+    std::string file, results_root = "results";
+    std::vector<std::string> sets;
+    bool slurm = false, dry_run = false;
+    size_t shards = 0;
+    SbatchOptions sbatch;
+  };
+  auto f = std::make_shared<Flags>();
+  cmd->add_option("descriptor", f->file, "experiment descriptor (.toml)")->required();
+  cmd->add_flag("--slurm", f->slurm, "submit to SLURM (the scheduler occam knows)")->required();
+  cmd->add_option("--results", f->results_root, "results root folder")->capture_default_str();
+  cmd->add_option("--set", f->sets, "override a value, section.key=value (as for run)");
+  cmd->add_option("--shards", f->shards,
+                  "array tasks in all (default: one per capture, so no capture runs twice)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--dry-run", f->dry_run,
+                "print the script and the sbatch commands, submit nothing");
+  cmd->add_option("--partition", f->sbatch.partition, "sbatch --partition");
+  cmd->add_option("--time", f->sbatch.time, "sbatch --time, per task");
+  cmd->add_option("--mem", f->sbatch.mem, "sbatch --mem, per task");
+  cmd->add_option("--cpus-per-task", f->sbatch.cpus_per_task, "sbatch --cpus-per-task")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--gres", f->sbatch.gres, "sbatch --gres, e.g. gpu:1");
+  cmd->add_option("--throttle", f->sbatch.throttle, "at most K tasks of an array at once (%K)")
+      ->check(CLI::PositiveNumber);
+  return [=]() {
+    const Descriptor d = read_descriptor_with_sets(f->file, f->sets);
+    const Plan plan = make_plan(d);  // every error in the descriptor surfaces before any work
+    const std::filesystem::path root = std::filesystem::absolute(f->results_root);
+    Submission s;
+    s.experiment = d.name;
+    s.results_dir = root / d.name;
+    s.workdir = std::filesystem::current_path();
+    s.shards = f->shards ? f->shards : std::max<size_t>(1, capture_group_count(plan));
+    s.options = f->sbatch;
+    s.run_command = {std::filesystem::read_symlink("/proc/self/exe").string(), "run",
+                     std::filesystem::absolute(f->file).string(), "--results", root.string()};
+    for (const std::string& set : f->sets)
+      s.run_command.insert(s.run_command.end(), {"--set", set});
+
+    // Only shards with a point to compute; a task skips its finished points by hash.
+    const std::vector<PointStatus> status = store_status(s.results_dir, plan);
+    const std::vector<size_t> shard_of = assign_shards(plan, s.shards);
+    std::set<size_t> pending;
+    size_t unfinished = 0;
+    for (size_t i = 0; i < status.size(); ++i)
+      if (status[i].state != PointState::kFinished) {
+        pending.insert(shard_of[i]);
+        ++unfinished;
+      }
+    fmt::print("occam submit: {} ({} points, {} unfinished)\n{}", d.name, plan.points.size(),
+               unfinished, describe_shards(plan, s.shards));
+    if (pending.empty()) {
+      fmt::print("nothing to submit: every point is finished\n");
+      return 0;
+    }
+    size_t max_array_size = 0;
+    try {
+      max_array_size = cluster_max_array_size();
+    } catch (const Error& e) {
+      if (!f->dry_run) throw;
+      max_array_size = 1001;  // SLURM's default
+      fmt::print("({}; assuming MaxArraySize = {})\n", e.what(), max_array_size);
+    }
+    const std::vector<JobArray> arrays =
+        split_into_arrays({pending.begin(), pending.end()}, max_array_size, s.options.throttle);
+    fmt::print("{} of {} shards to run, in {} array(s) (MaxArraySize {})\n", pending.size(),
+               s.shards, arrays.size(), max_array_size);
+    const std::string script = sbatch_script(s);
+    const std::filesystem::path script_path = next_script_path(s.results_dir);
+    if (f->dry_run) {
+      fmt::print("{}:\n{}", script_path.string(), script);
+      for (const JobArray& a : arrays) {
+        std::string line;
+        for (const std::string& arg : sbatch_command(script_path, a)) line += arg + " ";
+        fmt::print("{}\n", line);
+      }
+      return 0;
+    }
+    write_plan_file(s.results_dir, plan);  // status and merge read it before any task starts
+    write_text_atomically(script_path, script);
+    for (const JobArray& a : arrays) {
+      const std::string id = submit_array(script_path, a);
+      record_array(s.results_dir, {id, a.offset, s.shards, a.spec, script_path.string()});
+      fmt::print("submitted job array {} (--array={}, shards {} to {})\n", id, a.spec,
+                 a.shards.front(), a.shards.back());
+    }
+    fmt::print("status: occam status {0}\nwhen done: occam merge {0}\n", s.results_dir.string());
+    return 0;
+  };
+}
+
+std::function<int()> add_status_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "status", "Finished, failed, running and missing points of a results folder");
+  auto dir_text = std::make_shared<std::string>();
+  cmd->add_option("folder", *dir_text, "results/<experiment>")->required();
+  return [=]() {
+    const std::filesystem::path dir = results_folder(*dir_text);
+    const Plan plan = read_plan_file(dir);
+    const std::vector<PointStatus> status = store_status(dir, plan);
+    const std::vector<ArrayRecord> arrays = read_array_records(dir);
+
+    // Scheduler state: the shard each pending or running task holds, from one squeue call.
+    std::map<size_t, std::set<size_t>> running, queued;  // shard count -> shards
+    std::string queue_note, accounting_note;
+    std::map<std::string, const ArrayRecord*> by_id;
+    for (const ArrayRecord& a : arrays) by_id[a.job_id] = &a;
+    if (!arrays.empty())
+      for (const TaskState& t : queued_tasks(dir.filename().string(), &queue_note))
+        if (auto it = by_id.find(t.job_id); it != by_id.end())
+          (t.state == "RUNNING" ? running : queued)[it->second->shards].insert(it->second->offset +
+                                                                               t.task);
+    auto held = [&](const std::map<size_t, std::set<size_t>>& tasks, size_t point) {
+      for (const auto& [count, shards] : tasks)
+        if (shards.count(assign_shards(plan, count)[point])) return true;
+      return false;
+    };
+
+    std::vector<std::string> finished, failed, in_run, in_queue, started, missing;
+    for (size_t i = 0; i < status.size(); ++i) {
+      const std::string& id = plan.points[i].id;
+      switch (status[i].state) {
+        case PointState::kFinished:
+          finished.push_back(id);
+          break;
+        case PointState::kFailed:
+          failed.push_back(id + ": " + status[i].error);
+          break;
+        default:
+          if (held(running, i))
+            in_run.push_back(id);
+          else if (held(queued, i))
+            in_queue.push_back(id);
+          else
+            (status[i].state == PointState::kStarted ? started : missing).push_back(id);
+      }
+    }
+    fmt::print(
+        "{}: {} points: {} finished, {} failed, {} running, {} queued, {} started without a "
+        "running task (killed?), {} missing\n",
+        dir.string(), plan.points.size(), finished.size(), failed.size(), in_run.size(),
+        in_queue.size(), started.size(), missing.size());
+    for (const std::string& f : failed) fmt::print("failed {}\n", f);
+    print_ids("running", in_run);
+    print_ids("started, no task running", started);
+    print_ids("missing", missing);
+    if (!queue_note.empty()) fmt::print("({})\n", queue_note);
+    if (!arrays.empty()) {
+      for (const TaskState& t : accounted_tasks(arrays, &accounting_note))
+        if (t.state != "COMPLETED" && t.state != "RUNNING" && t.state != "PENDING")
+          fmt::print("task {}_{} (shard {}): {}, exit {}\n", t.job_id, t.task,
+                     by_id.count(t.job_id) ? by_id[t.job_id]->offset + t.task : t.task, t.state,
+                     t.exit_code);
+      if (!accounting_note.empty()) fmt::print("({})\n", accounting_note);
+    }
+    if (!started.empty() || !missing.empty() || !failed.empty())
+      fmt::print("to compute what is left: occam submit <descriptor> --slurm (the same flags)\n");
+    return 0;
+  };
+}
+
+std::function<int()> add_merge_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "merge", "Rebuild results.csv, results.jsonl, manifest.json and the report from the points");
+  auto dir_text = std::make_shared<std::string>();
+  cmd->add_option("folder", *dir_text, "results/<experiment>")->required();
+  return [=]() {
+    const std::filesystem::path dir = results_folder(*dir_text);
+    const MergeSummary m = merge_results(dir);
+    fmt::print("merge: {} points: {} finished, {} failed, {} missing\n", m.points, m.finished,
+               m.failed, m.unfinished.size());
+    print_ids("missing", m.unfinished);
+    fmt::print("report: {}\n", write_report(dir).string());
+    return 0;
+  };
+}
+
+}  // namespace occam::cli
