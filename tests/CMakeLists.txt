@@ -9,3 +9,4 @@ target_compile_definitions(occam_tests PRIVATE OCCAM_TEST_DATA="${CMAKE_CURRENT_
 gtest_discover_tests(occam_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)
 
 add_subdirectory(cli)
+add_subdirectory(slurm)
