@@ -31,6 +31,15 @@ std::filesystem::path results_folder(const std::string& text) {
   return dir;
 }
 
+// A subcommand whose one argument is a results folder.
+std::function<int()> add_folder_command(CLI::App& app, const char* name, const char* help,
+                                        std::function<int(const std::filesystem::path&)> run) {
+  auto* cmd = app.add_subcommand(name, help);
+  auto dir_text = std::make_shared<std::string>();
+  cmd->add_option("folder", *dir_text, "results/<experiment>")->required();
+  return [=]() { return run(results_folder(*dir_text)); };
+}
+
 // slurm/submit-<n>.sbatch with the first unused n: an earlier submission's script stays.
 std::filesystem::path next_script_path(const std::filesystem::path& dir) {
   for (int n = 1;; ++n) {
@@ -45,6 +54,73 @@ void print_ids(const char* what, const std::vector<std::string>& ids) {
   std::string list;
   for (size_t i = 0; i < shown; ++i) list += " " + ids[i];
   fmt::print("{} ({}):{}{}\n", what, ids.size(), list, shown < ids.size() ? " ..." : "");
+}
+
+// `occam status`: the store's view of every point, and the scheduler's of the tasks.
+int print_status(const std::filesystem::path& dir) {
+  const Plan plan = read_plan_file(dir);
+  const std::vector<PointStatus> status = store_status(dir, plan);
+  const std::vector<ArrayRecord> arrays = read_array_records(dir);
+
+  // Scheduler state: the shard each pending or running task holds, from one squeue call.
+  std::map<size_t, std::set<size_t>> running, queued;  // shard count -> shards
+  std::string queue_note, accounting_note;
+  std::map<std::string, const ArrayRecord*> by_id;
+  for (const ArrayRecord& a : arrays) by_id[a.job_id] = &a;
+  if (!arrays.empty())
+    for (const TaskState& t : queued_tasks(dir.filename().string(), &queue_note))
+      if (auto it = by_id.find(t.job_id); it != by_id.end())
+        (t.state == "RUNNING" ? running : queued)[it->second->shards].insert(it->second->offset +
+                                                                             t.task);
+  std::map<size_t, std::vector<size_t>> shard_of;  // per shard count, as the tasks divide
+  for (const ArrayRecord& a : arrays)
+    if (!shard_of.count(a.shards)) shard_of[a.shards] = assign_shards(plan, a.shards);
+  auto held = [&](const std::map<size_t, std::set<size_t>>& tasks, size_t point) {
+    for (const auto& [count, shards] : tasks)
+      if (shards.count(shard_of.at(count)[point])) return true;
+    return false;
+  };
+
+  std::vector<std::string> finished, failed, in_run, in_queue, started, missing;
+  for (size_t i = 0; i < status.size(); ++i) {
+    const std::string& id = plan.points[i].id;
+    switch (status[i].state) {
+      case PointState::kFinished:
+        finished.push_back(id);
+        break;
+      case PointState::kFailed:
+        failed.push_back(id + ": " + status[i].error);
+        break;
+      default:
+        if (held(running, i))
+          in_run.push_back(id);
+        else if (held(queued, i))
+          in_queue.push_back(id);
+        else
+          (status[i].state == PointState::kStarted ? started : missing).push_back(id);
+    }
+  }
+  fmt::print(
+      "{}: {} points: {} finished, {} failed, {} running, {} queued, {} started without a "
+      "running task (killed?), {} missing\n",
+      dir.string(), plan.points.size(), finished.size(), failed.size(), in_run.size(),
+      in_queue.size(), started.size(), missing.size());
+  for (const std::string& f : failed) fmt::print("failed {}\n", f);
+  print_ids("running", in_run);
+  print_ids("started, no task running", started);
+  print_ids("missing", missing);
+  if (!queue_note.empty()) fmt::print("({})\n", queue_note);
+  if (!arrays.empty()) {
+    for (const TaskState& t : accounted_tasks(arrays, &accounting_note))
+      if (t.state != "COMPLETED" && t.state != "RUNNING" && t.state != "PENDING")
+        fmt::print("task {}_{} (shard {}): {}, exit {}\n", t.job_id, t.task,
+                   by_id.count(t.job_id) ? by_id[t.job_id]->offset + t.task : t.task, t.state,
+                   t.exit_code);
+    if (!accounting_note.empty()) fmt::print("({})\n", accounting_note);
+  }
+  if (!started.empty() || !missing.empty() || !failed.empty())
+    fmt::print("to compute what is left: occam submit <descriptor> --slurm (the same flags)\n");
+  return 0;
 }
 
 }  // namespace
@@ -155,89 +231,23 @@ std::function<int()> add_submit_command(CLI::App& app) {
 }
 
 std::function<int()> add_status_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand(
-      "status", "Finished, failed, running and missing points of a results folder");
-  auto dir_text = std::make_shared<std::string>();
-  cmd->add_option("folder", *dir_text, "results/<experiment>")->required();
-  return [=]() {
-    const std::filesystem::path dir = results_folder(*dir_text);
-    const Plan plan = read_plan_file(dir);
-    const std::vector<PointStatus> status = store_status(dir, plan);
-    const std::vector<ArrayRecord> arrays = read_array_records(dir);
-
-    // Scheduler state: the shard each pending or running task holds, from one squeue call.
-    std::map<size_t, std::set<size_t>> running, queued;  // shard count -> shards
-    std::string queue_note, accounting_note;
-    std::map<std::string, const ArrayRecord*> by_id;
-    for (const ArrayRecord& a : arrays) by_id[a.job_id] = &a;
-    if (!arrays.empty())
-      for (const TaskState& t : queued_tasks(dir.filename().string(), &queue_note))
-        if (auto it = by_id.find(t.job_id); it != by_id.end())
-          (t.state == "RUNNING" ? running : queued)[it->second->shards].insert(it->second->offset +
-                                                                               t.task);
-    auto held = [&](const std::map<size_t, std::set<size_t>>& tasks, size_t point) {
-      for (const auto& [count, shards] : tasks)
-        if (shards.count(assign_shards(plan, count)[point])) return true;
-      return false;
-    };
-
-    std::vector<std::string> finished, failed, in_run, in_queue, started, missing;
-    for (size_t i = 0; i < status.size(); ++i) {
-      const std::string& id = plan.points[i].id;
-      switch (status[i].state) {
-        case PointState::kFinished:
-          finished.push_back(id);
-          break;
-        case PointState::kFailed:
-          failed.push_back(id + ": " + status[i].error);
-          break;
-        default:
-          if (held(running, i))
-            in_run.push_back(id);
-          else if (held(queued, i))
-            in_queue.push_back(id);
-          else
-            (status[i].state == PointState::kStarted ? started : missing).push_back(id);
-      }
-    }
-    fmt::print(
-        "{}: {} points: {} finished, {} failed, {} running, {} queued, {} started without a "
-        "running task (killed?), {} missing\n",
-        dir.string(), plan.points.size(), finished.size(), failed.size(), in_run.size(),
-        in_queue.size(), started.size(), missing.size());
-    for (const std::string& f : failed) fmt::print("failed {}\n", f);
-    print_ids("running", in_run);
-    print_ids("started, no task running", started);
-    print_ids("missing", missing);
-    if (!queue_note.empty()) fmt::print("({})\n", queue_note);
-    if (!arrays.empty()) {
-      for (const TaskState& t : accounted_tasks(arrays, &accounting_note))
-        if (t.state != "COMPLETED" && t.state != "RUNNING" && t.state != "PENDING")
-          fmt::print("task {}_{} (shard {}): {}, exit {}\n", t.job_id, t.task,
-                     by_id.count(t.job_id) ? by_id[t.job_id]->offset + t.task : t.task, t.state,
-                     t.exit_code);
-      if (!accounting_note.empty()) fmt::print("({})\n", accounting_note);
-    }
-    if (!started.empty() || !missing.empty() || !failed.empty())
-      fmt::print("to compute what is left: occam submit <descriptor> --slurm (the same flags)\n");
-    return 0;
-  };
+  return add_folder_command(app, "status",
+                            "Finished, failed, running and missing points of a results folder",
+                            print_status);
 }
 
 std::function<int()> add_merge_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand(
-      "merge", "Rebuild results.csv, results.jsonl, manifest.json and the report from the points");
-  auto dir_text = std::make_shared<std::string>();
-  cmd->add_option("folder", *dir_text, "results/<experiment>")->required();
-  return [=]() {
-    const std::filesystem::path dir = results_folder(*dir_text);
-    const MergeSummary m = merge_results(dir);
-    fmt::print("merge: {} points: {} finished, {} failed, {} missing\n", m.points, m.finished,
-               m.failed, m.unfinished.size());
-    print_ids("missing", m.unfinished);
-    fmt::print("report: {}\n", write_report(dir).string());
-    return 0;
-  };
+  return add_folder_command(
+      app, "merge",
+      "Rebuild results.csv, results.jsonl, manifest.json and the report from the points",
+      [](const std::filesystem::path& dir) {
+        const MergeSummary m = merge_results(dir);
+        fmt::print("merge: {} points: {} finished, {} failed, {} missing\n", m.points, m.finished,
+                   m.failed, m.unfinished.size());
+        print_ids("missing", m.unfinished);
+        fmt::print("report: {}\n", write_report(dir).string());
+        return 0;
+      });
 }
 
 }  // namespace occam::cli
