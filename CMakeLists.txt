@@ -13,6 +13,7 @@ option(OCCAM_WERROR "Treat compiler warnings as errors" OFF)
 option(OCCAM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(OCCAM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(OCCAM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(OCCAM_FUZZ "Build the libFuzzer targets (clang), everything with ASan and UBSan" OFF)
 
 # Threads must be found before glslang: its exported targets name Threads::Threads.
 find_package(Threads REQUIRED)
@@ -47,6 +48,17 @@ if(OCCAM_SANITIZE)
   add_compile_definitions(OCCAM_SANITIZE)
 endif()
 
+if(OCCAM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "OCCAM_FUZZ needs clang (the fuzz preset names clang++-15)")
+  endif()
+  # Every library of occam is instrumented for coverage and checked; only the fuzz targets link
+  # libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 include(shaders/compile_shaders.cmake)
 
 add_subdirectory(shaders)
@@ -60,6 +72,10 @@ target_link_libraries(occam PRIVATE occam_core CLI11::CLI11)
 add_dependencies(occam occam_shaders)
 add_subdirectory(experiments)
 
+if(OCCAM_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+endif()
 if(OCCAM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

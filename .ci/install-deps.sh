@@ -17,6 +17,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev      # tests and benchmarks
   python3-matplotlib                              # report plots
   clang-format                                    # the committed .clang-format
+  clang-15 libfuzzer-15-dev                       # fuzz targets (libFuzzer, ASan, UBSan)
   slurm-wlm munge                                 # a single-node SLURM for the cluster test
 )
 

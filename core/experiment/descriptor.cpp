@@ -129,8 +129,6 @@ ParamValue check_key(const std::string& key, const ParamValue& value, const Sour
 }
 
 Descriptor read_descriptor(const std::string& file) {
-  Descriptor d;
-  d.file = file;
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec))
     throw Error(SourceLocation{file},
@@ -139,7 +137,53 @@ Descriptor read_descriptor(const std::string& file) {
   if (!in) throw Error(SourceLocation{file}, "cannot read the descriptor (missing file?)");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  d.text = buffer.str();
+  return parse_descriptor(buffer.str(), file);
+}
+
+// Arrays and inline tables nested deeper than a descriptor ever needs are refused before the
+// TOML parser, whose recursion they would take deep into the stack.
+void check_nesting(const std::string& text, const std::string& file) {
+  constexpr int kMaxDepth = 16;
+  int depth = 0, line = 1, column = 0;
+  char quote = 0;  // inside a '...' or "..." string
+  bool comment = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    ++column;
+    if (c == '\n') {
+      ++line;
+      column = 0;
+      comment = false;
+      continue;
+    }
+    if (comment) continue;
+    if (quote) {
+      if (c == '\\' && quote == '"')
+        ++i;
+      else if (c == quote)
+        quote = 0;
+      continue;
+    }
+    if (c == '#') {
+      comment = true;
+    } else if (c == '"' || c == '\'') {
+      quote = c;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxDepth)
+        throw Error(SourceLocation{file, line, column},
+                    fmt::format("arrays or tables nested more than {} deep; expected a flat "
+                                "descriptor",
+                                kMaxDepth));
+    } else if ((c == ']' || c == '}') && depth > 0)
+      --depth;
+  }
+}
+
+Descriptor parse_descriptor(const std::string& text, const std::string& file) {
+  Descriptor d;
+  d.file = file;
+  d.text = text;
+  check_nesting(text, file);
   toml::table root;
   try {
     root = toml::parse(d.text, file);

@@ -31,6 +31,8 @@ struct Descriptor {
 };
 
 Descriptor read_descriptor(const std::string& file);
+// The same from the descriptor's text; `file` names it in messages.
+Descriptor parse_descriptor(const std::string& text, const std::string& file);
 
 // "camera.<name>.<key>" (the descriptor's [camera.<name>] table spelled as one key) as
 // "<name>.<key>"; any other key as it is.

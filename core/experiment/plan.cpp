@@ -66,7 +66,7 @@ void check_method_and_view(const std::map<std::string, LocatedValue>& located,
 
 // The sweep's size before any point is built: a product of axes that runs to millions would
 // exhaust memory in planning alone.
-void check_point_count(const Descriptor& d) {
+void check_point_count(const Descriptor& d, size_t max_points) {
   double count = 1;
   std::string axes;
   for (const SweepAxis& a : d.axes) {
@@ -74,11 +74,11 @@ void check_point_count(const Descriptor& d) {
     axes += fmt::format("{}{} ({} values)", axes.empty() ? "" : " x ", join(a.keys, " + "),
                         a.values.size());
   }
-  if (count > double(kMaxPlanPoints))
-    throw Error(d.axes.front().where,
+  if (count > double(max_points))
+    throw Error(d.axes.empty() ? SourceLocation{d.file} : d.axes.front().where,
                 fmt::format("the sweep makes {:.0f} points, over the limit of {}: {}; expected "
                             "fewer values per axis, or several experiments",
-                            count, kMaxPlanPoints, axes));
+                            count, max_points, axes));
 }
 
 // A swept camera key varies only points of that camera; with none, the axis does nothing.
@@ -142,7 +142,7 @@ StageCounts count_stages(const std::vector<Point>& points) {
   return c;
 }
 
-Plan make_plan(const Descriptor& d) {
+Plan make_plan(const Descriptor& d, const PlanOptions& options) {
   // Start every point from the schema's defaults, then the descriptor's base values.
   std::map<std::string, LocatedValue> base;
   for (const SchemaSection& s : experiment_schema())
@@ -150,7 +150,7 @@ Plan make_plan(const Descriptor& d) {
       base[s.name + "." + p.name] = {p.default_value, {d.file}};
   for (const auto& [k, v] : d.base) base[k] = v;
 
-  check_point_count(d);
+  check_point_count(d, options.max_points);
   std::vector<std::map<std::string, LocatedValue>> expanded = {base};
   for (const SweepAxis& axis : d.axes) {
     std::vector<std::map<std::string, LocatedValue>> next;
@@ -166,12 +166,8 @@ Plan make_plan(const Descriptor& d) {
   Plan plan;
   std::set<std::string> seen, scenes;  // scenes: each checked once for what its eye sees
   // Each object once: its bounds for placement, a tracer for the plan's view checks.
-  struct ObjectInfo {
-    BoundingSphere bounds;
-    std::unique_ptr<EmbreeTracer> tracer;
-    std::vector<glm::dvec3> vertices;  // up to 4096 of them, to test what a camera sees
-  };
-  std::map<std::string, ObjectInfo> objects;
+  PlannedObjects own_objects;
+  PlannedObjects& objects = options.objects ? *options.objects : own_objects;
   bool eye_given = d.base.count("scene.eye") > 0;
   for (const SweepAxis& a : d.axes)
     eye_given |= std::find(a.keys.begin(), a.keys.end(), "scene.eye") != a.keys.end();
@@ -240,7 +236,15 @@ Plan make_plan(const Descriptor& d) {
       continue;  // the same point reached through an axis that does not apply
     p.scene_key = hash_hex(canonical_of(p.params, "scene."));
     const bool truth = std::get<bool>(p.params.at("metrics.ground_truth"));
-    p.truth_key = truth ? p.scene_key : "";
+    // Embree's truth of a scene is shared by every point of it; analytic truth is another.
+    const bool analytic = p.text("metrics.truth") == "analytic";
+    p.truth_key = !truth ? "" : analytic ? hash_hex(p.scene_key + "/analytic") : p.scene_key;
+    if (truth && analytic && !analytic_object(p.text("scene.object")))
+      throw Error(located.at("metrics.truth").where,
+                  fmt::format("key 'metrics.truth' = \"analytic\" needs a procedural object "
+                              "with a closed form (procedural:<sphere|cube|torus|two_spheres|"
+                              "pillar_room>), not {}; expected truth = \"embree\"",
+                              quoted(p.text("scene.object"))));
     if (method == "envmap") {
       p.envmap_key = hash_hex(p.scene_key + "/envmap/" + std::to_string(res));
     } else {

@@ -2,10 +2,13 @@
 // The plan: the sweep expanded into points, each with only the stages its outputs need. Points
 // are named by a hash of their canonical parameters, never by position, so nothing is renumbered.
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "experiment/descriptor.h"
+#include "groundtruth/embree_tracer.h"
+#include "math/bounds.h"
 
 namespace occam {
 
@@ -31,14 +34,29 @@ struct StageCounts {
 
 struct Plan {
   std::vector<Point> points;
-  StageCounts stages;  // how many times each stage runs for the whole plan
+  StageCounts stages;                 // how many times each stage runs for the whole plan
   std::vector<std::string> warnings;  // located: settings that run but cannot measure anything
 };
 
 // The most points one plan may hold (planning holds every point in memory).
 inline constexpr size_t kMaxPlanPoints = 100000;
 
-Plan make_plan(const Descriptor& d);
+// An object as planning checks cameras and eyes against it, loaded once per object name.
+struct PlannedObject {
+  BoundingSphere bounds;
+  std::unique_ptr<EmbreeTracer> tracer;
+  std::vector<glm::dvec3> vertices;  // up to 4096 of them, to test what a camera sees
+};
+using PlannedObjects = std::map<std::string, PlannedObject>;
+
+struct PlanOptions {
+  size_t max_points = kMaxPlanPoints;
+  // Objects already loaded, kept by a caller that plans many descriptors (a fuzzer, a test);
+  // null: loaded for this plan alone.
+  PlannedObjects* objects = nullptr;
+};
+
+Plan make_plan(const Descriptor& d, const PlanOptions& options = {});
 StageCounts count_stages(const std::vector<Point>& points);   // each stage once per distinct key
 std::string describe(const Plan& plan, const Descriptor& d);  // what --dry-run prints
 

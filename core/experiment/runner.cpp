@@ -89,7 +89,7 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
     scene = build_scene_stage(p);
     ++ran.scenes;
   }
-  auto& truth = caches.truths[p.scene_key + (p.truth_key.empty() ? "/rays" : "/truth")];
+  auto& truth = caches.truths[p.truth_key.empty() ? p.scene_key + "/rays" : p.truth_key];
   if (!truth) {
     truth = build_truth_stage(*scene, p);
     ran.ground_truths += !p.truth_key.empty();

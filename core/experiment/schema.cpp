@@ -72,6 +72,9 @@ const std::vector<SchemaSection>& experiment_schema() {
       {"metrics", ParamTable({
                       {"ground_truth", ParamType::kBool, true,
                        "trace Embree ground truth; without it only hits and time are recorded"},
+                      choice("truth", "embree", {"embree", "analytic"},
+                             "ground truth: Embree on the object's mesh, or the exact surfaces "
+                             "a procedural object tessellates (closed forms in double)"),
                       {"band_px", ParamType::kInt, int64_t(2),
                        "half width of the silhouette band, impostor texels", 0, 64},
                       {"capture_error", ParamType::kBool, true,

@@ -2,11 +2,14 @@
 
 #include <algorithm>
 
+#include <tbb/parallel_for.h>
+
 #include <fmt/format.h>
 
 #include "cameras/reference_pinhole.h"
 #include "cameras/registry.h"
 #include "capture/exact_capture.h"
+#include "groundtruth/analytic_tracer.h"
 #include "intersect/cpu_intersect.h"
 #include "reflect/reflector_setup.h"
 #include "render/placement.h"
@@ -58,10 +61,15 @@ double share_of_rays_hitting(const Point& p, const EmbreeTracer& object) {
 std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& p) {
   auto t = std::make_unique<TruthStage>();
   t->rays = point_secondary_rays(p, s.scene, int(p.integer("scene.eye_resolution")));
-  if (p.flag("metrics.ground_truth")) {
-    t->truth.resize(t->rays.rays.size());
+  if (!p.flag("metrics.ground_truth")) return t;
+  t->truth.resize(t->rays.rays.size());
+  if (p.text("metrics.truth") == "embree") {
     s.tracer->trace(t->rays.rays, t->truth);
+    return t;
   }
+  const std::vector<AnalyticPrimitive> shapes = analytic_shapes(p.text("scene.object"));
+  tbb::parallel_for(size_t(0), t->rays.rays.size(),
+                    [&](size_t i) { t->truth[i] = trace_analytic(shapes, t->rays.rays[i]); });
   return t;
 }
 

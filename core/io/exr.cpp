@@ -1,5 +1,7 @@
 #include "io/exr.h"
 
+#include <algorithm>
+
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
@@ -75,8 +77,21 @@ ExrImage read_exr(const std::filesystem::path& path) {
     Imf::InputFile file(path.string().c_str());
     const Imath::Box2i dw = file.header().dataWindow();
     ExrImage image;
-    image.width = dw.max.x - dw.min.x + 1;
-    image.height = dw.max.y - dw.min.y + 1;
+    const int64_t width = int64_t(dw.max.x) - dw.min.x + 1,
+                  height = int64_t(dw.max.y) - dw.min.y + 1;
+    // Sizes come from the file: check them before anything is allocated from them.
+    constexpr int64_t kMaxPixels = int64_t(1) << 28;
+    int64_t channels = 0;
+    for (auto it = file.header().channels().begin(); it != file.header().channels().end(); ++it)
+      ++channels;
+    if (width <= 0 || height <= 0 || width > kMaxPixels / height ||
+        width * height * std::max<int64_t>(channels, 1) > kMaxPixels)
+      throw Error(SourceLocation{path.string()},
+                  fmt::format("EXR data window of {} x {} pixels and {} channels is empty or over "
+                              "the limit of {} values",
+                              width, height, channels, kMaxPixels));
+    image.width = int(width);
+    image.height = int(height);
     for (auto it = file.header().begin(); it != file.header().end(); ++it)
       if (const auto* s = dynamic_cast<const Imf::StringAttribute*>(&it.attribute()))
         image.attributes[it.name()] = s->value();
@@ -84,14 +99,16 @@ ExrImage read_exr(const std::filesystem::path& path) {
     for (auto it = file.header().channels().begin(); it != file.header().channels().end(); ++it) {
       const bool is_uint = it.channel().type == Imf::UINT;
       ExrChannel& c = is_uint ? image.add_uint(it.name()) : image.add_float(it.name());
-      char* base = is_uint ? (char*)c.uints.data() : (char*)c.floats.data();
-      base -= 4 * (size_t(dw.min.x) + size_t(dw.min.y) * image.width);  // data window origin
-      frame.insert(c.name,
-                   Imf::Slice(is_uint ? Imf::UINT : Imf::FLOAT, base, 4, 4 * size_t(image.width)));
+      void* base = is_uint ? static_cast<void*>(c.uints.data()) : c.floats.data();
+      // Slice::Make places the data window's origin at `base` without out-of-range pointers.
+      frame.insert(c.name, Imf::Slice::Make(is_uint ? Imf::UINT : Imf::FLOAT, base, dw, 4,
+                                            4 * size_t(image.width)));
     }
     file.setFrameBuffer(frame);
     file.readPixels(dw.min.y, dw.max.y);
     return image;
+  } catch (const Error&) {
+    throw;
   } catch (const std::exception& e) {
     throw Error(SourceLocation{path.string()}, fmt::format("cannot read EXR: {}", e.what()));
   }

@@ -22,6 +22,39 @@ std::filesystem::path resolve_mesh_path(const std::string& name) {
          name.substr(kPrefix.size());
 }
 
+namespace {
+
+constexpr uintmax_t kMaxMeshFileBytes = uintmax_t(2) << 30;
+constexpr size_t kMaxMeshTriangles = size_t(64) << 20;  // 64M: about 4 GiB as occam holds them
+
+// Reads with one importer setup for files and memory: points and lines cannot be impostored, so
+// they are dropped instead of failing mixed files.
+const aiScene* read_scene(Assimp::Importer& importer, const std::string& label,
+                          const std::function<const aiScene*(unsigned)>& read) {
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
+                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                         aiProcess_SortByPType | aiProcess_FindInvalidData |
+                         aiProcess_ValidateDataStructure;
+  const aiScene* scene = read(flags);
+  if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
+    const std::string why = importer.GetErrorString();
+    // Points and lines are dropped above, so a point cloud reaches validation with empty meshes.
+    const bool no_faces = why.find("no faces") != std::string::npos;
+    throw Error(SourceLocation{label},
+                no_faces ? "cannot read mesh: it holds points or lines but no triangles (expected "
+                           "a triangle mesh; assimp: " +
+                               why + ")"
+                         : fmt::format("cannot read mesh: {}", why));
+  }
+  return scene;
+}
+
+TriangleMesh mesh_from_scene(const aiScene* scene, const std::string& label,
+                             const MeshLoadOptions& options, std::vector<std::string>* warnings);
+
+}  // namespace
+
 TriangleMesh load_mesh(const std::string& name, const MeshLoadOptions& options,
                        std::vector<std::string>* warnings) {
   const std::filesystem::path path = resolve_mesh_path(name);
@@ -29,31 +62,45 @@ TriangleMesh load_mesh(const std::string& name, const MeshLoadOptions& options,
   if (!std::filesystem::is_regular_file(path, ec))
     throw Error(SourceLocation{path.string()},
                 "mesh file not found (expected an OBJ, PLY, glTF or other assimp format)");
-
+  if (const uintmax_t bytes = std::filesystem::file_size(path, ec);
+      !ec && bytes > kMaxMeshFileBytes)
+    throw Error(
+        SourceLocation{path.string()},
+        fmt::format("mesh file of {} bytes is over the {} byte limit", bytes, kMaxMeshFileBytes));
   Assimp::Importer importer;
-  // Points and lines cannot be impostored; drop them instead of failing on mixed files.
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
-                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                         aiProcess_SortByPType | aiProcess_FindInvalidData |
-                         aiProcess_ValidateDataStructure;
-  const aiScene* scene = importer.ReadFile(path.string(), flags);
-  if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
-    const std::string why = importer.GetErrorString();
-    // Points and lines are dropped above, so a point cloud reaches validation with empty meshes.
-    const bool no_faces = why.find("no faces") != std::string::npos;
-    throw Error(SourceLocation{path.string()},
-                no_faces ? "cannot read mesh: it holds points or lines but no triangles (expected "
-                           "a triangle mesh; assimp: " +
-                               why + ")"
-                         : fmt::format("cannot read mesh: {}", why));
-  }
+  const aiScene* scene = read_scene(importer, path.string(), [&](unsigned flags) {
+    return importer.ReadFile(path.string(), flags);
+  });
+  return mesh_from_scene(scene, path.string(), options, warnings);
+}
 
+TriangleMesh load_mesh_from_memory(std::span<const uint8_t> bytes, const std::string& format,
+                                   const MeshLoadOptions& options,
+                                   std::vector<std::string>* warnings) {
+  const std::string label = "<memory>." + format;
+  if (bytes.size() > kMaxMeshFileBytes)
+    throw Error(SourceLocation{label}, "mesh over the size limit");
+  Assimp::Importer importer;
+  const aiScene* scene = read_scene(importer, label, [&](unsigned flags) {
+    return importer.ReadFileFromMemory(bytes.data(), bytes.size(), flags, format.c_str());
+  });
+  return mesh_from_scene(scene, label, options, warnings);
+}
+
+namespace {
+
+TriangleMesh mesh_from_scene(const aiScene* scene, const std::string& label,
+                             const MeshLoadOptions& options, std::vector<std::string>* warnings) {
+  size_t faces = 0;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) faces += scene->mMeshes[m]->mNumFaces;
+  if (faces > kMaxMeshTriangles)
+    throw Error(SourceLocation{label},
+                fmt::format("mesh of {} faces is over the limit of {}", faces, kMaxMeshTriangles));
   // Node transforms are applied here in double, not by assimp in float: a model placed 1e6
   // units out by its node would otherwise be rounded to 1/16 unit before it is normalized.
   std::vector<glm::dvec3> positions;
   TriangleMesh mesh;
-  mesh.name = path.filename().string();
+  mesh.name = std::filesystem::path(label).filename().string();
   float largest_stored = 0;  // the largest coordinate as the file stores it (float32)
   const std::function<void(const aiNode*, const glm::dmat4&)> visit = [&](const aiNode* node,
                                                                           const glm::dmat4&
@@ -81,7 +128,7 @@ TriangleMesh load_mesh(const std::string& name, const MeshLoadOptions& options,
     for (unsigned c = 0; c < node->mNumChildren; ++c) visit(node->mChildren[c], world);
   };
   visit(scene->mRootNode, glm::dmat4(1.0));
-  if (mesh.triangles.empty()) throw Error(SourceLocation{path.string()}, "mesh has no triangles");
+  if (mesh.triangles.empty()) throw Error(SourceLocation{label}, "mesh has no triangles");
 
   Bounds3 box;
   for (const glm::dvec3& p : positions) box.extend(p);
@@ -100,12 +147,14 @@ TriangleMesh load_mesh(const std::string& name, const MeshLoadOptions& options,
           "{}: vertices are stored {:.3g} bounding radii from the file's origin; read as float32 "
           "they are rounded to {:.2g} bounding radii, which the ground truth and the impostor "
           "both see (expected a model stored near its own origin: re-export it centred)",
-          path.string(), double(largest_stored) * scale, rounding));
+          label, double(largest_stored) * scale, rounding));
   }
   mesh.positions.reserve(positions.size());
   for (const glm::dvec3& p : positions) mesh.positions.emplace_back((p - centre) * scale);
   mesh.validate();
   return mesh;
 }
+
+}  // namespace
 
 }  // namespace occam

@@ -1,6 +1,8 @@
 #pragma once
 // Mesh files through assimp (OBJ, PLY, glTF and the other formats it reads).
+#include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -21,5 +23,9 @@ struct MeshLoadOptions {
 // file; what loads but loses precision is added to `warnings` when given.
 TriangleMesh load_mesh(const std::string& name, const MeshLoadOptions& options = {},
                        std::vector<std::string>* warnings = nullptr);
+// The same from a file's bytes; `format` is its extension ("obj", "ply", "gltf", "glb", "dae").
+TriangleMesh load_mesh_from_memory(std::span<const uint8_t> bytes, const std::string& format,
+                                   const MeshLoadOptions& options = {},
+                                   std::vector<std::string>* warnings = nullptr);
 
 }  // namespace occam

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
 #include <fmt/format.h>
 
+#include "scene/analytic_primitive.h"
 #include "scene/mesh_import.h"
 #include "scene/procedural.h"
 #include "scene/scene.h"
@@ -16,34 +18,41 @@ namespace {
 
 constexpr std::string_view kProcedural = "procedural:";
 
+// None for shapes with no closed form (bumpy_sphere).
+std::optional<std::vector<ProceduralPart>> procedural_parts(const std::string& name) {
+  using Kind = AnalyticPrimitive::Kind;
+  const glm::dmat4 identity(1.0);
+  const auto at = [](const glm::dvec3& translate) {
+    return make_transform(translate, {0, 1, 0}, 0, 1);
+  };
+  if (name == "sphere") return {{{{Kind::kSphere, glm::dvec3(1.0), identity}, 48}}};
+  if (name == "cube")  // corners on the unit sphere
+    return {{{{Kind::kBox, glm::dvec3(1.0 / std::sqrt(3.0)), identity}, 16}}};
+  if (name == "torus")  // axis along x: the impostor camera on +x looks through the hole
+    return {
+        {{{Kind::kTorus, {0.7, 0.3, 0.0}, make_transform({0, 0, 0}, {0, 0, 1}, 90.0, 1.0)}, 48}}};
+  if (name == "two_spheres")  // the front one (toward +x) hides part of the back one
+    return {{{{Kind::kSphere, glm::dvec3(0.6), at({-0.35, 0, 0})}, 48},
+             {{Kind::kSphere, glm::dvec3(0.45), at({0.4, 0.15, 0.05})}, 48}}};
+  if (name == "pillar_room")  // a wall across -x with a square pillar in front of it (+x)
+    return {{{{Kind::kBox, {0.04, 0.6, 0.6}, at({-0.5, 0, 0})}, 24},
+             {{Kind::kBox, {0.12, 0.6, 0.12}, at({0.3, 0, 0})}, 24}}};
+  return std::nullopt;
+}
+
 TriangleMesh procedural_object(const std::string& name, const SourceLocation& where) {
-  if (name == "sphere") return make_sphere(1.0, 96, 48);
-  if (name == "cube") return make_box(glm::dvec3(1.0 / std::sqrt(3.0)), 16);  // corners at 1
   if (name == "bumpy_sphere") return make_bumpy_sphere(20000, 0.9, 0.1);
-  if (name == "torus") {  // axis along x: the impostor camera on +x looks through the hole
-    TriangleMesh t = make_torus(0.7, 0.3, 128, 48);
-    t.transform(make_transform({0, 0, 0}, {0, 0, 1}, 90.0, 1.0));
-    return t;
-  }
-  if (name == "two_spheres") {  // the front one (toward +x) hides part of the back one
-    TriangleMesh back = make_sphere(0.6, 96, 48), front = make_sphere(0.45, 96, 48);
-    back.transform(make_transform({-0.35, 0, 0}, {0, 1, 0}, 0, 1));
-    front.transform(make_transform({0.4, 0.15, 0.05}, {0, 1, 0}, 0, 1));
-    TriangleMesh both = merge({back, front});
-    both.name = "two_spheres";
-    return both;
-  }
-  if (name == "pillar_room") {  // a wall across -x with a square pillar in front of it (+x)
-    TriangleMesh wall = make_box({0.04, 0.6, 0.6}, 24), pillar = make_box({0.12, 0.6, 0.12}, 24);
-    wall.transform(make_transform({-0.5, 0, 0}, {0, 1, 0}, 0, 1));
-    pillar.transform(make_transform({0.3, 0, 0}, {0, 1, 0}, 0, 1));
-    TriangleMesh room = merge({wall, pillar});
-    room.name = "pillar_room";
-    return room;
-  }
-  throw Error(where, fmt::format("unknown procedural object '{}'{}; expected one of: {}", name,
-                                 did_you_mean(name, procedural_object_names()),
-                                 join(procedural_object_names(), ", ")));
+  const auto parts = procedural_parts(name);
+  if (!parts)
+    throw Error(where, fmt::format("unknown procedural object '{}'{}; expected one of: {}", name,
+                                   did_you_mean(name, procedural_object_names()),
+                                   join(procedural_object_names(), ", ")));
+  if (parts->size() == 1) return tessellate(parts->front().shape, parts->front().level);
+  std::vector<TriangleMesh> meshes;
+  for (const ProceduralPart& part : *parts) meshes.push_back(tessellate(part.shape, part.level));
+  TriangleMesh all = merge(meshes);
+  all.name = name;
+  return all;
 }
 
 }  // namespace
@@ -67,6 +76,18 @@ void check_object(const std::string& object, const SourceLocation& where) {
     throw Error(where, fmt::format("key 'scene.object': {}: mesh file not found (expected an OBJ, "
                                    "PLY, glTF or other assimp format, or procedural:<name>)",
                                    quoted(path.string())));
+}
+
+std::optional<std::vector<ProceduralPart>> analytic_object(const std::string& object) {
+  if (object.rfind(kProcedural, 0) != 0) return std::nullopt;
+  return procedural_parts(object.substr(kProcedural.size()));
+}
+
+std::vector<AnalyticPrimitive> analytic_shapes(const std::string& object) {
+  std::vector<AnalyticPrimitive> shapes;
+  if (const auto parts = analytic_object(object))
+    for (const ProceduralPart& part : *parts) shapes.push_back(part.shape);
+  return shapes;
 }
 
 TriangleMesh load_object(const std::string& object, const SourceLocation& where,

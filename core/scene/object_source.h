@@ -2,9 +2,11 @@
 // Where a scene's object comes from: a mesh file, one of Debian's assimp test models
 // (assimp:<path>), or a procedural shape (procedural:<name>). Every object is built at bounding
 // radius 1 about the origin, so one descriptor carries across objects.
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "scene/analytic_primitive.h"
 #include "scene/triangle_mesh.h"
 #include "util/error.h"
 
@@ -16,6 +18,18 @@ const std::vector<std::string>& procedural_object_names();
 // Fails, located at `where`, for a missing mesh file or an unknown procedural name, without
 // loading anything.
 void check_object(const std::string& object, const SourceLocation& where);
+
+// A procedural object's exact surface and the tessellation level its mesh uses.
+struct ProceduralPart {
+  AnalyticPrimitive shape;
+  int level;
+};
+
+// The exact surfaces of a procedural object (what its mesh tessellates), for analytic ground
+// truth; none for mesh files and shapes with no closed form.
+std::optional<std::vector<ProceduralPart>> analytic_object(const std::string& object);
+// Their surfaces alone; empty where there are none.
+std::vector<AnalyticPrimitive> analytic_shapes(const std::string& object);
 
 // The object at bounding radius 1 about the origin: procedural, or a mesh file scaled there (in
 // double). What loads but loses precision is added to `warnings` when given.
