@@ -2,7 +2,10 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "scene/procedural.h"
+#include "util/error.h"
 
 namespace occam {
 
@@ -65,11 +68,53 @@ glm::dvec3 specular_point(const Reflector& r, const glm::dvec3& eye,
     }
     return best;
   }
-  const double radius = r.radius;
-  glm::dvec3 p = r.center - radius * glm::normalize(r.center - object_centre);
-  for (int i = 0; i < 20; ++i)
-    p = r.center +
-        radius * glm::normalize(glm::normalize(eye - p) + glm::normalize(object_centre - p));
+  return sphere_specular_point(r.center, r.radius, eye, object_centre);
+}
+
+glm::dvec3 sphere_specular_point(const glm::dvec3& centre, double radius, const glm::dvec3& eye,
+                                 const glm::dvec3& object_centre) {
+  // The point lies on the great circle through the eye and the object, on the arc between the
+  // directions to them: angle 0 faces the object, angle `phi` the eye. The residual is positive
+  // at one end and negative at the other, so bisection brackets the root however the eye is
+  // placed.
+  const glm::dvec3 to_object = object_centre - centre, to_eye = eye - centre;
+  if (glm::length(to_object) <= radius || glm::length(to_eye) <= radius)
+    throw Error(
+        fmt::format("no specular point: the eye [{}, {}, {}] or the object's centre lies "
+                    "inside the reflector sphere (radius {})",
+                    eye.x, eye.y, eye.z, radius));
+  const glm::dvec3 u = glm::normalize(to_object);
+  const glm::dvec3 across = to_eye - glm::dot(to_eye, u) * u;
+  const double phi = std::atan2(glm::length(across), glm::dot(to_eye, u));
+  if (glm::length(across) <= 1e-12 * glm::length(to_eye)) {
+    if (phi > 1.0) throw Error("no specular point: the object lies straight behind the sphere");
+    return centre + radius * u;  // eye and object on one line: the point facing both
+  }
+  const glm::dvec3 v = glm::normalize(across);
+  const auto point = [&](double a) {
+    return centre + radius * (std::cos(a) * u + std::sin(a) * v);
+  };
+  // The signed angle from the normal to a direction, in the u-v plane: the residual, the sum of
+  // the angles to the eye and to the object, is continuous on the arc (a direction turns
+  // opposite to the normal only for the eye's or the object's antipode, beyond the arc).
+  const glm::dvec3 w = glm::cross(u, v);
+  const auto angle = [&](const glm::dvec3& n, const glm::dvec3& d) {
+    return std::atan2(glm::dot(glm::cross(n, d), w), glm::dot(n, d));
+  };
+  const auto residual = [&](double a) {
+    const glm::dvec3 p = point(a), n = (p - centre) / radius;
+    return angle(n, eye - p) + angle(n, object_centre - p);
+  };
+  double lo = 0.0, hi = phi;  // residual(lo) > 0 > residual(hi)
+  if (!(residual(lo) > 0.0 && residual(hi) < 0.0))
+    throw Error("no specular point: the reflection residual does not change sign on the arc");
+  for (int i = 0; i < 200 && hi - lo > 1e-15; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (residual(mid) > 0.0 ? lo : hi) = mid;
+  }
+  if (!(hi - lo <= 1e-12))
+    throw Error("no specular point: the bisection did not converge");
+  const glm::dvec3 p = point(0.5 * (lo + hi));
   return p;
 }
 

@@ -15,9 +15,12 @@ Reflector make_reflector(std::string_view shape, const glm::dvec3& center, doubl
 glm::dvec3 default_eye(std::string_view shape);
 
 // The specular point: the reflector point whose normal bisects the directions to the eye and to
-// `object_centre`: for a sphere by fixed-point iteration; for a plane in closed form through the
-// object's mirror image; for a mesh the best face centre.
+// `object_centre`: for a sphere by bisection on the great circle (throws an Error when there is
+// none); for a plane in closed form through the object's mirror image; for a mesh the best face
+// centre.
 glm::dvec3 specular_point(const Reflector& reflector, const glm::dvec3& eye,
                           const glm::dvec3& object_centre);
+glm::dvec3 sphere_specular_point(const glm::dvec3& centre, double radius, const glm::dvec3& eye,
+                                 const glm::dvec3& object_centre);
 
 }  // namespace occam
