@@ -230,5 +230,42 @@ TEST_F(Experiment, EveryReflectorShapeSeesTheObjectAndABlindEyeIsNamed) {
   std::filesystem::remove_all(options.results_root);
 }
 
+// One results table, one set of rays: every camera and method of a scene shares the reference's
+// band and hidden set, so their shares have the same denominators; a hit counts as covered only
+// near the truth, so the environment map's coverage is below its hit rate.
+TEST_F(Experiment, EveryCameraOfASceneHasTheSameDenominators) {
+  const Descriptor d = read_descriptor(std::string(OCCAM_TEST_DATA) + "/same_reference.toml");
+  const Plan plan = make_plan(d);
+  ASSERT_EQ(plan.points.size(), 4u);
+  EXPECT_EQ(plan.stages.references, 1u);
+  RunOptions options;
+  options.results_root =
+      std::filesystem::temp_directory_path() / ("occam_same_ref_" + std::to_string(::getpid()));
+  const RunSummary run = run_experiment(d, plan, options);
+  ASSERT_EQ(run.failed, 0u);
+  EXPECT_EQ(run.ran.references, 1u);
+  std::vector<nlohmann::json> metrics, references;
+  for (const Point& p : plan.points) {
+    std::ifstream in(run.dir / p.id / "metrics.json");
+    const nlohmann::json j = nlohmann::json::parse(in);
+    metrics.push_back(j["metrics"]);
+    references.push_back(j["reference"]);
+  }
+  EXPECT_GT(metrics[0]["band_truth_hits"].get<size_t>(), 0u);
+  EXPECT_GT(metrics[0]["hidden_truth_hits"].get<size_t>(), 0u);  // the front sphere hides some
+  for (size_t i = 0; i < metrics.size(); ++i) {
+    const std::string what =
+        plan.points[i].text("impostor.camera") + "/" + plan.points[i].text("intersect.method");
+    for (const char* key : {"rays", "truth_hits", "band_truth_hits", "hidden_truth_hits"})
+      EXPECT_EQ(metrics[i][key], metrics[0][key]) << key << " of " << what;
+    EXPECT_EQ(references[i], references[0]) << what;
+    EXPECT_LE(metrics[i]["covered"].get<size_t>(), metrics[i]["both_hit"].get<size_t>()) << what;
+  }
+  const nlohmann::json& envmap = metrics[0];
+  ASSERT_EQ(plan.points[0].text("intersect.method"), "envmap");
+  EXPECT_LT(envmap["coverage"].get<double>(), 0.5 * envmap["hit_rate"].get<double>());
+  std::filesystem::remove_all(options.results_root);
+}
+
 }  // namespace
 }  // namespace occam

@@ -125,17 +125,19 @@ double Point::number(const std::string& key) const {
 }
 
 StageCounts count_stages(const std::vector<Point>& points) {
-  std::set<std::string> scenes, truths, captures, envmaps;
+  std::set<std::string> scenes, truths, references, captures, envmaps;
   StageCounts c;
   for (const Point& p : points) {
     scenes.insert(p.scene_key);
     if (!p.truth_key.empty() && truths.insert(p.truth_key).second)
       c.refractions += p.text("scene.rays") == "refract";
+    if (!p.reference_key.empty()) references.insert(p.reference_key);
     if (!p.capture_key.empty()) captures.insert(p.capture_key);
     if (!p.envmap_key.empty()) envmaps.insert(p.envmap_key);
   }
   c.scenes = scenes.size();
   c.ground_truths = truths.size();
+  c.references = references.size();
   c.captures = captures.size();
   c.envmap_captures = envmaps.size();
   c.intersections = points.size();
@@ -241,6 +243,10 @@ Plan make_plan(const Descriptor& d) {
     p.scene_key = hash_hex(canonical_of(p.params, "scene."));
     const bool truth = std::get<bool>(p.params.at("metrics.ground_truth"));
     p.truth_key = truth ? p.scene_key : "";
+    // One reference per scene and impostor resolution, whatever the camera or method.
+    if (truth)
+      p.reference_key = hash_hex(p.scene_key + "/reference/" + std::to_string(res) + "/" +
+                                 canonical_of(p.params, "metrics.band"));
     if (method == "envmap") {
       p.envmap_key = hash_hex(p.scene_key + "/envmap/" + std::to_string(res));
     } else {
@@ -272,11 +278,10 @@ std::string describe(const Plan& plan, const Descriptor& d) {
                               plan.points.size(), d.axes.size());
   const StageCounts& c = plan.stages;
   s += fmt::format(
-      "stages: scene load {}, ground truth {}, refraction {}, capture {}, envmap capture {}, "
-      "intersection {}, "
-      "metrics {}, outputs {}\n",
-      c.scenes, c.ground_truths, c.refractions, c.captures, c.envmap_captures, c.intersections,
-      plan.points.size(), plan.points.size());
+      "stages: scene load {}, ground truth {}, refraction {}, reference {}, capture {}, envmap "
+      "capture {}, intersection {}, metrics {}, outputs {}\n",
+      c.scenes, c.ground_truths, c.refractions, c.references, c.captures, c.envmap_captures,
+      c.intersections, plan.points.size(), plan.points.size());
   for (const Point& p : plan.points) {
     std::string varying;
     for (const SweepAxis& a : d.axes)

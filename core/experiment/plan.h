@@ -15,7 +15,7 @@ struct Point {
   std::map<std::string, ParamValue>
       params;  // schema defaults + base + axis values; camera keys of its camera only
   // Stage keys: points that share a key share that stage's output.
-  std::string scene_key, truth_key, capture_key, envmap_key;
+  std::string scene_key, truth_key, reference_key, capture_key, envmap_key;
 
   const ParamValue& at(const std::string& key) const;
   std::string text(const std::string& key) const { return std::get<std::string>(at(key)); }
@@ -25,13 +25,13 @@ struct Point {
 };
 
 struct StageCounts {
-  size_t scenes = 0, ground_truths = 0, refractions = 0, captures = 0, envmap_captures = 0,
-         intersections = 0;
+  size_t scenes = 0, ground_truths = 0, refractions = 0, references = 0, captures = 0,
+         envmap_captures = 0, intersections = 0;
 };
 
 struct Plan {
   std::vector<Point> points;
-  StageCounts stages;  // how many times each stage runs for the whole plan
+  StageCounts stages;                 // how many times each stage runs for the whole plan
   std::vector<std::string> warnings;  // located: settings that run but cannot measure anything
 };
 

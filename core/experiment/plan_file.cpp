@@ -16,6 +16,7 @@ void write_plan_file(const std::filesystem::path& dir, const Plan& plan) {
                       {"params", nlohmann::json::parse(p.canonical)},
                       {"scene_key", p.scene_key},
                       {"truth_key", p.truth_key},
+                      {"reference_key", p.reference_key},
                       {"capture_key", p.capture_key},
                       {"envmap_key", p.envmap_key}});
   // Concurrent shards write the same content; the rename keeps any reader from a torn file.
@@ -37,6 +38,7 @@ Plan read_plan_file(const std::filesystem::path& dir) {
       p.canonical = j.at("params").dump();
       p.scene_key = j.at("scene_key").get<std::string>();
       p.truth_key = j.at("truth_key").get<std::string>();
+      p.reference_key = j.value("reference_key", "");  // plans written before the reference stage
       p.capture_key = j.at("capture_key").get<std::string>();
       p.envmap_key = j.at("envmap_key").get<std::string>();
       plan.points.push_back(std::move(p));

@@ -36,6 +36,15 @@ std::string percent(const nlohmann::json& row, const std::string& key) {
   return fmt::format("{:.2f}%", 100.0 * row[key].get<double>());
 }
 
+// "97.12% (1234/1270)": a share with the counts it was taken over.
+std::string counted(const nlohmann::json& row, const std::string& share, const std::string& count,
+                    const std::string& denominator) {
+  const std::string p = percent(row, "metrics." + share);
+  if (!row.contains("metrics." + count) || !row.contains("metrics." + denominator)) return p;
+  return fmt::format("{} ({}/{})", p, cell(row, "metrics." + count),
+                     cell(row, "metrics." + denominator));
+}
+
 }  // namespace
 
 std::filesystem::path write_report(const std::filesystem::path& dir) {
@@ -85,13 +94,35 @@ std::filesystem::path write_report(const std::filesystem::path& dir) {
   if (plot_status != 0)
     md += "\n(plots: experiments/plot_results.py failed; is python3-matplotlib installed?)\n";
 
+  // Each measure's header links to its definition; the folder may be anywhere.
+  std::error_code ec;
+  std::filesystem::path docs = std::filesystem::path(OCCAM_SOURCE_DIR) / "docs" / "metrics.md";
+  if (const auto rel = std::filesystem::relative(docs, std::filesystem::absolute(dir), ec);
+      !ec && !rel.empty())
+    docs = rel;
+  const auto defined = [&](const char* title, const char* anchor) {
+    return fmt::format("[{}]({}#{})", title, docs.string(), anchor);
+  };
   md += "\n## Results\n\n| point | status |";
   for (const std::string& key : varying) md += " " + key.substr(6) + " |";
-  md +=
-      " coverage | band | hidden | false hits | wrong surface | pos. err | PSNR dB | steps | "
-      "ns/ray | capture ms | silhouette samples (useful) | resolution lost | raster vs exact: "
-      "coverage, depth p99 |\n|";
-  for (size_t i = 0; i < 15 + varying.size(); ++i) md += "---|";
+  const std::pair<const char*, const char*> headers[] = {
+      {"coverage", "coverage"},
+      {"hit rate", "hit-rate"},
+      {"band", "band-coverage"},
+      {"hidden", "hidden-coverage"},
+      {"false hits", "false-hit-rate"},
+      {"wrong surface", "wrong-surface-rate"},
+      {"pos. err", "position-error"},
+      {"PSNR dB", "image-psnr"},
+      {"steps", "steps"},
+      {"ns/ray", "time-per-ray"},
+      {"capture ms", "capture-time"},
+      {"silhouette samples (useful)", "silhouette-samples"},
+      {"resolution lost", "resolution-lost"},
+      {"raster vs exact: coverage, depth p99", "raster-against-exact"}};
+  for (const auto& [title, anchor] : headers) md += " " + defined(title, anchor) + " |";
+  md += "\n|";
+  for (size_t i = 0; i < 2 + std::size(headers) + varying.size(); ++i) md += "---|";
   md += "\n";
   for (const auto& row : rows) {
     // A point whose reflector shows the eye nothing of the object measured nothing: say so.
@@ -108,25 +139,25 @@ std::filesystem::path write_report(const std::filesystem::path& dir) {
             ? fmt::format("{}, {}", percent(row, "capture.raster_coverage_agreement"),
                           cell(row, "capture.raster_depth_error_p99", "{:.1e}"))
             : "";
-    md += fmt::format(
-        " {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
-        percent(row, "metrics.coverage"), percent(row, "metrics.band_coverage"),
-        percent(row, "metrics.hidden_coverage"), percent(row, "metrics.false_hit_rate"),
-        percent(row, "metrics.wrong_surface_rate"), cell(row, "metrics.position_error_mean"),
-        no_truth ? "n/a" : cell(row, "metrics.image_psnr_db", "{:.1f}"),
-        cell(row, "metrics.steps_mean", "{:.1f}"), cell(row, "metrics.ns_per_ray", "{:.1f}"),
-        cell(row, "capture.capture_wall_ms", "{:.1f}"), sil,
-        percent(row, "capture.resolution_lost"), raster);
+    md += fmt::format(" {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+                      counted(row, "coverage", "covered", "truth_hits"),
+                      counted(row, "hit_rate", "both_hit", "truth_hits"),
+                      counted(row, "band_coverage", "band_covered", "band_truth_hits"),
+                      counted(row, "hidden_coverage", "hidden_covered", "hidden_truth_hits"),
+                      counted(row, "false_hit_rate", "false_hits", "hits"),
+                      counted(row, "wrong_surface_rate", "wrong_surfaces", "both_hit"),
+                      cell(row, "metrics.position_error_mean"),
+                      no_truth ? "n/a" : cell(row, "metrics.image_psnr_db", "{:.1f}"),
+                      cell(row, "metrics.steps_mean", "{:.1f}"),
+                      cell(row, "metrics.ns_per_ray", "{:.1f}"),
+                      cell(row, "capture.capture_wall_ms", "{:.1f}"), sil,
+                      percent(row, "capture.resolution_lost"), raster);
   }
-  md +=
-      "\nColumns: coverage of the ground-truth hits, overall, in the impostor's silhouette band "
-      "and among points "
-      "hidden from the impostor camera; false hits among the method's hits; wrong surface among "
-      "rays both hit; "
-      "position error in bounding radii; steps per ray; capture ms: the impostor's raster "
-      "capture, wall time with upload, culling or subdivision and readback. All numbers: "
-      "`results.csv`, "
-      "`results.jsonl`.\n";
+  md += fmt::format(
+      "\nEach share is followed by its count over its denominator; band and hidden come from one "
+      "reference per scene (the pinhole at the impostor centre), the same for every row of that "
+      "scene. Definitions: [{}]({}). All numbers: `results.csv`, `results.jsonl`.\n",
+      "docs/metrics.md", docs.string());
 
   md +=
       "\n## Images (reflection, ground truth, position error)\n\n| point | reflection | truth | "

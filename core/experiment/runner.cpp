@@ -19,9 +19,10 @@
 #include "experiment/shard.h"
 #include "experiment/stages.h"
 #include "io/atomic_file.h"
-#include "io/exr.h"
-#include "io/png.h"
 #include "metrics/metrics_json.h"
+#include "metrics/ray_records.h"
+#include "metrics/reflection_images.h"
+#include "metrics/visibility.h"
 #include "util/build_info.h"
 #include "vk/context.h"
 
@@ -51,33 +52,39 @@ std::string machine() {
 void write_images(const std::filesystem::path& dir, const SecondaryRays& rays,
                   const MethodMetrics& m, const ReferenceView& ref,
                   const std::map<std::string, std::string>& meta) {
-  const int w = rays.width, h = rays.height;
-  const std::vector<glm::vec3> truth = truth_image(ref);
-  for (const auto& [name, image] :
-       {std::pair{"reflection", &m.image}, std::pair{"truth", &truth}}) {
-    ExrImage exr;
-    exr.width = w;
-    exr.height = h;
-    exr.attributes = meta;
-    for (int k = 0; k < 3; ++k) {
-      std::vector<float> c(image->size());
-      for (size_t i = 0; i < c.size(); ++i) c[i] = (*image)[i][k];
-      exr.add_float(std::string(1, "RGB"[k])).floats = std::move(c);
-    }
-    if (image == &m.image) exr.add_float("position_error").floats = m.position_error;
-    write_exr(dir / (std::string(name) + ".exr"), exr);
-    write_png_rgb(dir / (std::string(name) + ".png"), w, h, *image);
-  }
-  std::vector<float> error(m.position_error.size(), std::numeric_limits<float>::quiet_NaN());
-  for (size_t i = 0; i < error.size(); ++i)
-    if (glm::length(m.image[i]) > 0 || glm::length(truth[i]) > 0) error[i] = m.position_error[i];
-  write_png_false_colour(dir / "error.png", w, h, error, 0.0f, 0.05f);
+  write_reflection_images(dir / "reflection", rays.width, rays.height, m.image, &m.position_error,
+                          meta, dir / "error.png");
+  write_reflection_images(dir / "truth", rays.width, rays.height, truth_image(ref), nullptr, meta);
+}
+
+// What every point of the scene was scored against: the same numbers for each camera and method.
+nlohmann::json reference_json(const ReferenceSet& reference, const Point& p, double tolerance,
+                              double bounding_radius) {
+  nlohmann::json camera;
+  for (const auto& [key, value] : reference.camera_params.values())
+    camera[key] = nlohmann::json::parse(to_string(value.value));  // exact: shortest round trip
+  return {
+      {"camera", "pinhole at the impostor centre, fitted to the bounding sphere"},
+      {"camera_params", camera},
+      {"centre", {reference.centre.x, reference.centre.y, reference.centre.z}},
+      {"bounding_radius", bounding_radius},
+      {"resolution", reference.options.resolution},
+      {"band_px", reference.options.band_px},
+      {"band_depth_jump", reference.options.depth_jump},
+      {"band_truth_hits", reference.band_truth_hits},
+      {"hidden_truth_hits", reference.hidden_truth_hits},
+      {"visibility_eps", kVisibilityEps},
+      {"texel_footprint", reference.texel_footprint},
+      {"hit_tolerance", p.number("metrics.hit_tolerance")},
+      {"hit_tolerance_unit", p.text("metrics.hit_tolerance_unit")},
+      {"hit_tolerance_bounding_radii", bounding_radius > 0 ? tolerance / bounding_radius : 0.0}};
 }
 
 // One run's stage caches, keyed as in the plan.
 struct Caches {
   std::map<std::string, std::unique_ptr<SceneStage>> scenes;
   std::map<std::string, std::unique_ptr<TruthStage>> truths;
+  std::map<std::string, std::unique_ptr<ReferenceSet>> references;
   std::map<std::string, std::unique_ptr<CaptureStage>> captures;
   std::map<std::string, std::unique_ptr<EnvmapStage>> envmaps;
 };
@@ -116,31 +123,33 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
   ++ran.intersections;
 
   nlohmann::json out = {{"point", p.id}, {"code_version", code_version()}};
-  const Camera<float>& camera =
-      capture ? (capture->visibility_camera ? *capture->visibility_camera : *capture->camera_f)
-              : envmap->map->face_camera(0);
-  const ImpostorImage& image =
-      capture ? (capture->visibility_camera ? capture->visibility_image : capture->image)
-              : envmap->map->face(0);
   const TexelSource texels = capture ? texel_source(capture->image) : texel_source(*envmap->map);
   if (p.flag("metrics.ground_truth")) {  // also with no secondary rays: counts of 0, shares n/a
+    auto& reference = caches.references[p.reference_key];
+    if (!reference) {
+      reference = build_reference_stage(*scene, *truth, p);
+      ++ran.references;
+    }
+    const double r = scene->bounds.radius;
     const ReferenceView ref{truth->rays,
                             truth->truth,
                             scene->scene,
-                            camera,
-                            image,
-                            scene->bounds.radius,
-                            int(p.integer("metrics.band_px"))};
+                            *reference,
+                            r,
+                            hit_tolerance_world(p, *reference, r)};
     MethodMetrics m = evaluate(ref, p.text("intersect.method"), run.outcomes, texels);
     m.time_ms = run.time_ms;
     m.timer = run.timer;
     m.ns_per_ray = run.outcomes.empty() ? 0 : 1e6 * run.time_ms / double(run.outcomes.size());
     out["metrics"] = to_json(m);
+    out["reference"] = reference_json(*reference, p, ref.hit_tolerance, r);
     if (p.flag("outputs.images")) {
       std::map<std::string, std::string> meta = build_metadata();
       meta["occam.point_id"] = p.id;
       meta["occam.params"] = p.canonical;
+      meta["occam.vulkan_device"] = ctx.device_name();
       write_images(dir, truth->rays, m, ref, meta);
+      write_ray_records(dir, truth->rays, truth->truth, run.outcomes, *reference);
     }
   } else {
     size_t hits = 0;
@@ -257,6 +266,7 @@ RunSummary run_experiment(const Descriptor& d, const Plan& whole, const RunOptio
        {{"scene", summary.ran.scenes},
         {"ground_truth", summary.ran.ground_truths},
         {"refraction", summary.ran.refractions},
+        {"reference", summary.ran.references},
         {"capture", summary.ran.captures},
         {"envmap_capture", summary.ran.envmap_captures},
         {"intersection", summary.ran.intersections}}}};

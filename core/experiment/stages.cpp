@@ -1,6 +1,7 @@
 #include "experiment/stages.h"
 
 #include <algorithm>
+#include <chrono>
 
 #include <fmt/format.h>
 
@@ -8,6 +9,7 @@
 #include "cameras/registry.h"
 #include "capture/exact_capture.h"
 #include "intersect/cpu_intersect.h"
+#include "metrics/visibility.h"
 #include "reflect/reflector_setup.h"
 #include "render/placement.h"
 #include "scene/object_source.h"
@@ -65,6 +67,22 @@ std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& 
   return t;
 }
 
+std::unique_ptr<ReferenceSet> build_reference_stage(const SceneStage& s, const TruthStage& t,
+                                                    const Point& p) {
+  ReferenceOptions options;
+  options.resolution = int(p.integer("impostor.resolution"));
+  options.band_px = int(p.integer("metrics.band_px"));
+  options.depth_jump = p.number("metrics.band_depth_jump");
+  return std::make_unique<ReferenceSet>(build_reference_set(
+      s.scene, *s.tracer, s.bounds, s.scene.reflectors[0].center, t.rays, t.truth, options));
+}
+
+double hit_tolerance_world(const Point& p, const ReferenceSet& reference, double bounding_radius) {
+  const double unit = p.text("metrics.hit_tolerance_unit") == "texels" ? reference.texel_footprint
+                                                                       : bounding_radius;
+  return p.number("metrics.hit_tolerance") * unit;
+}
+
 std::unique_ptr<CaptureStage> build_capture_stage(const vk::Context& context, const SceneStage& s,
                                                   const Point& p) {
   auto c = std::make_unique<CaptureStage>();
@@ -77,7 +95,11 @@ std::unique_ptr<CaptureStage> build_capture_stage(const vk::Context& context, co
   c->camera_f = make_camera<float>(camera, params);
   c->camera_d = make_camera<double>(camera, params);
   if (p.text("impostor.capture") == "exact") {
+    const auto start = std::chrono::steady_clock::now();
     c->image = exact_capture(s.scene, *s.tracer, *c->camera_d);
+    c->timing.wall_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    c->timing.submit_ms = c->timing.wall_ms;  // no GPU: the trace is the capture
   } else {
     RasterCapture raster(context, camera, c->camera_f->width(), c->camera_f->height());
     raster.capture(s.scene, *c->camera_f);  // the first draw pays the shader JIT
@@ -91,31 +113,27 @@ std::unique_ptr<CaptureStage> build_capture_stage(const vk::Context& context, co
   set_billboard_plane(*c->target);
   c->gpu = std::make_unique<GpuIntersector>(context, *c->target);
   const auto* with_ref_f = dynamic_cast<const HasReferencePinhole<float>*>(c->camera_f.get());
-  const auto* with_ref_d = dynamic_cast<const HasReferencePinhole<double>*>(c->camera_d.get());
-  if (with_ref_f && with_ref_d) {
+  if (with_ref_f) {
     c->resolution_lost = with_ref_f->resolution_lost();
-    // The reference pinhole with the same centre: which samples can it not see?
-    const PinholeCamera<double>& ref_cam = with_ref_d->reference();
-    const ImpostorImage reference = exact_capture(s.scene, *s.tracer, ref_cam);
-    c->visibility_camera = std::make_unique<PinholeCamera<float>>(with_ref_f->reference());
-    c->visibility_image = reference;
-    SilhouetteSamples sil;
-    sil.mask.assign(c->image.size(), 0);
+    // Which samples can a pinhole at the same centre not see? Those hidden from the centre.
+    const glm::dvec3 centre = s.scene.reflectors[0].center;
+    std::vector<glm::dvec3> samples;
+    std::vector<size_t> texels;
     for (size_t t = 0; t < c->image.size(); ++t) {
       if (!c->image.covered(t)) continue;
       const glm::dvec2 pixel(double(t % size_t(res)) + 0.5, double(t / size_t(res)) + 0.5);
-      const auto x = c->camera_d->unproject(pixel, c->image.depth[t]);
-      if (!x) continue;
-      const auto q = ref_cam.project(*x);
-      bool hidden = true;
-      if (q) {
-        const int u = int(q->pixel.x), v = int(q->pixel.y);
-        if (u >= 0 && v >= 0 && u < reference.width && v < reference.height) {
-          const size_t r = size_t(v) * reference.width + u;
-          hidden = !reference.covered(r) || reference.depth[r] < q->depth - 0.01 * s.bounds.radius;
-        }
+      if (const auto x = c->camera_d->unproject(pixel, c->image.depth[t])) {
+        samples.push_back(*x);
+        texels.push_back(t);
       }
-      sil.mask[t] = hidden;
+    }
+    const std::vector<double> first = first_surface_from(*s.tracer, centre, samples);
+    SilhouetteSamples sil;
+    sil.mask.assign(c->image.size(), 0);
+    for (size_t k = 0; k < samples.size(); ++k) {
+      const bool hidden =
+          blocked(first[k], glm::distance(samples[k], centre), kVisibilityEps * s.bounds.radius);
+      sil.mask[texels[k]] = hidden;
       sil.count += hidden;
     }
     c->silhouettes = std::move(sil);

@@ -13,6 +13,7 @@
 #include "intersect/environment_map.h"
 #include "intersect/gpu_intersect.h"
 #include "intersect/impostor_target.h"
+#include "metrics/reference_set.h"
 #include "metrics/reflection_metrics.h"
 #include "reflect/secondary_rays.h"
 
@@ -32,7 +33,8 @@ struct TruthStage {
   std::vector<Hit> truth;  // empty when metrics.ground_truth is off
 };
 
-// SPOC-style cameras: texels whose sample the reference pinhole with the same centre cannot see.
+// SPOC-style cameras: texels whose sample is hidden from the impostor centre, which a pinhole there
+// cannot see.
 struct SilhouetteSamples {
   size_t count = 0;   // per impostor
   size_t useful = 0;  // of those, texels an accepted hit used (set per point)
@@ -48,9 +50,6 @@ struct CaptureStage {
   CaptureTiming timing;
   std::unique_ptr<GpuIntersector> gpu;
   std::optional<SilhouetteSamples> silhouettes;
-  // The pinhole from the same centre that visibility is judged by (SPOC: its reference).
-  std::unique_ptr<Camera<float>> visibility_camera;
-  ImpostorImage visibility_image;
   std::optional<ImpostorAgreement> raster_vs_exact;  // raster captures: measured against Embree
   double resolution_lost = 0;  // linear resolution given up to a wider field of view
 };
@@ -68,6 +67,11 @@ void place_reflector_and_eye(const Point& p, Scene& scene);
 // `object`): 0 means the reflector shows the eye nothing of it.
 double share_of_rays_hitting(const Point& p, const EmbreeTracer& object);
 std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& p);
+// The scene's fixed reference (metrics/reference_set.h), once per scene, eye and resolution.
+std::unique_ptr<ReferenceSet> build_reference_stage(const SceneStage& s, const TruthStage& t,
+                                                    const Point& p);
+// The point's hit tolerance in world units (metrics.hit_tolerance in its unit).
+double hit_tolerance_world(const Point& p, const ReferenceSet& reference, double bounding_radius);
 std::unique_ptr<CaptureStage> build_capture_stage(const vk::Context& context, const SceneStage& s,
                                                   const Point& p);
 std::unique_ptr<EnvmapStage> build_envmap_stage(const vk::Context& context, const SceneStage& s,

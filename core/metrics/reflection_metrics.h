@@ -11,6 +11,7 @@
 #include "groundtruth/ray.h"
 #include "impostor/impostor_image.h"
 #include "intersect/method.h"
+#include "metrics/reference_set.h"
 #include "reflect/secondary_rays.h"
 #include "scene/scene.h"
 
@@ -32,31 +33,35 @@ struct ReferenceView {
   const SecondaryRays& rays;
   const std::vector<Hit>& truth;  // Embree, per ray, against the impostored objects only
   const Scene& scene;
-  // Silhouette band, visibility and pixel error are judged in a pinhole image from the impostor's
-  // centre: the impostor itself for a pinhole, the reference pinhole for a SPOC.
-  const Camera<float>& impostor_camera;
-  const ImpostorImage& impostor;
+  // The scene's one reference: band, hidden set and pixel error, the same for every camera.
+  const ReferenceSet& reference;
   double bounding_radius;
-  int band_px = 2;  // the silhouette band's half width
+  double hit_tolerance;  // world units: a hit farther than this from the truth is not covered
 };
 
 struct MethodMetrics {
   std::string method;
   size_t rays = 0, truth_hits = 0, hits = 0;
-  size_t band_truth_hits = 0, hidden_truth_hits = 0;
-  size_t both_hit = 0;  // rays the truth and the method both hit: coverage's numerator
-  double coverage = 0, band_coverage = 0, hidden_coverage = 0;
+  size_t band_truth_hits = 0, hidden_truth_hits = 0;  // from the scene's reference
+  size_t both_hit = 0;  // rays the truth and the method both hit, anywhere: hit_rate's numerator
+  size_t covered = 0, band_covered = 0, hidden_covered = 0;  // hits within the tolerance
+  size_t false_hits = 0, wrong_surfaces = 0;
+  double hit_tolerance = 0;  // world units
+  double coverage = 0, band_coverage = 0, hidden_coverage = 0, hit_rate = 0;
   double false_hit_rate = 0, wrong_surface_rate = 0;
   double t_error_mean = 0, position_error_mean = 0, position_error_p95 = 0;  // in bounding radii
   double angle_error_deg_mean = 0, normal_error_deg_mean = 0;
-  double pixel_error_mean = 0, pixel_error_p95 = 0;  // reprojected into the impostor camera
+  double pixel_error_mean = 0, pixel_error_p95 = 0;  // reprojected into the reference camera
   double image_rmse = 0, image_psnr_db = 0;
   double steps_mean = 0, steps_p95 = 0, steps_max = 0;
   std::array<size_t, kEndReasonCount> end_reasons{};
   double time_ms = 0, ns_per_ray = 0;  // intersection only
   std::string timer;                   // "gpu timestamps" or "cpu steady clock"
   std::vector<glm::vec3> image;        // the reflection image (eye resolution), black where missed
-  std::vector<float> position_error;   // per eye pixel, bounding radii; 0 where not both hit
+  // Per eye pixel, bounding radii; kNoPositionError where the truth and the method did not both
+  // hit.
+  std::vector<float> position_error;
+  static constexpr float kNoPositionError = -1.0f;
 };
 
 MethodMetrics evaluate(const ReferenceView& ref, const std::string& method,

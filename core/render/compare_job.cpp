@@ -16,6 +16,7 @@
 #include "io/exr.h"
 #include "io/png.h"
 #include "metrics/metrics_json.h"
+#include "metrics/reflection_images.h"
 #include "reflect/reflector_setup.h"
 #include "render/placement.h"
 #include "scene/object_source.h"
@@ -40,32 +41,6 @@ TwinAgreement twin_agreement(Method m, std::span<const RayOutcome> gpu,
   a.max_position_diff = diffs.empty() ? 0.0 : *std::max_element(diffs.begin(), diffs.end());
   a.p999_position_diff = quantile(diffs, 0.999);
   return a;
-}
-
-void write_reflection(const std::filesystem::path& stem, int w, int h,
-                      const std::vector<glm::vec3>& image, const std::vector<float>* error,
-                      const std::map<std::string, std::string>& meta) {
-  ExrImage exr;
-  exr.width = w;
-  exr.height = h;
-  exr.attributes = meta;
-  const char* names[] = {"R", "G", "B"};
-  for (int k = 0; k < 3; ++k) {
-    auto& c = exr.add_float(names[k]).floats;
-    for (size_t i = 0; i < image.size(); ++i) c[i] = image[i][k];
-  }
-  std::vector<float> mask(image.size());
-  for (size_t i = 0; i < image.size(); ++i) mask[i] = glm::length(image[i]) > 0 ? 1.0f : 0.0f;
-  exr.add_float("hit").floats = mask;  // add_float may move earlier channels: copy, never hold
-  if (error) exr.add_float("position_error").floats = *error;
-  write_exr(stem.string() + ".exr", exr);
-  write_png_rgb(stem.string() + ".png", w, h, image);
-  if (error) {
-    std::vector<float> e = *error;
-    for (size_t i = 0; i < e.size(); ++i)
-      if (mask[i] == 0.0f) e[i] = std::numeric_limits<float>::quiet_NaN();
-    write_png_false_colour(stem.string() + ".error.png", w, h, e, 0.0f, 0.1f);
-  }
 }
 
 }  // namespace
@@ -107,7 +82,12 @@ CompareResult run_compare_job(const vk::Context& context, const CompareJob& job)
       make_secondary_rays(scene.reflectors[0], scene.eye, job.eye_resolution, job.kind);
   std::vector<Hit> truth(rays.rays.size());
   tracer.trace(rays.rays, truth);
-  const ReferenceView ref{rays, truth, scene, *camera_f, impostor, bounds.radius};
+  ReferenceOptions reference_options;  // the experiment defaults (experiment/schema.cpp)
+  reference_options.resolution = job.impostor_resolution;
+  const ReferenceSet reference = build_reference_set(
+      scene, tracer, bounds, scene.reflectors[0].center, rays, truth, reference_options);
+  const ReferenceView ref{rays,      truth,         scene,
+                          reference, bounds.radius, 2.0 * reference.texel_footprint};
   result.rays = rays.rays.size();
 
   std::unique_ptr<EnvironmentMap> envmap;
@@ -161,10 +141,12 @@ CompareResult run_compare_job(const vk::Context& context, const CompareJob& job)
     meta["occam.camera." + key] = to_string(value.value);
   const std::filesystem::path out = job.out_dir;
   const int w = rays.width, h = rays.height;
-  write_reflection(out / "truth", w, h, truth_image(ref), nullptr, meta);
+  write_reflection_images(out / "truth", w, h, truth_image(ref), nullptr, meta);
   for (const MethodMetrics& g : result.gpu) {
     meta["occam.method"] = g.method;
-    write_reflection(out / ("reflection_" + g.method), w, h, g.image, &g.position_error, meta);
+    const std::filesystem::path stem = out / ("reflection_" + g.method);
+    write_reflection_images(stem, w, h, g.image, &g.position_error, meta,
+                            stem.string() + ".error.png", 0.1f);
   }
   std::string md = fmt::format(
       "{} secondary rays from a {} reflector, {} hit the object in the ground truth ({} in the "

@@ -1,0 +1,21 @@
+#pragma once
+// A reflection image (a method's, or the ground truth's) at eye resolution as EXR and PNG files.
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace occam {
+
+// Writes <stem>.exr (R, G, B; with `position_error` also position_error and position_error_valid,
+// 1 where the truth and the method both hit) and <stem>.png; with `error_png`, the position
+// error in false colour from 0 to `error_max` bounding radii, black where not valid.
+void write_reflection_images(const std::filesystem::path& stem, int width, int height,
+                             const std::vector<glm::vec3>& image,
+                             const std::vector<float>* position_error,
+                             std::map<std::string, std::string> attributes,
+                             const std::filesystem::path& error_png = {}, float error_max = 0.05f);
+
+}  // namespace occam
