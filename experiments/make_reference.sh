@@ -12,6 +12,8 @@ for name in quickstart methods resolution spoc_occluder spoc_torus spoc_geometry
   build/release/occam run "experiments/$name.toml" --results results --force
   mkdir -p "$out/$name"
   cp "results/$name/report.md" "results/$name/results.csv" "$out/$name/"
+  # One folder deeper than results/<name>: the links to docs/metrics.md too.
+  sed -i 's#](\.\./\.\./docs/#](../../../docs/#g' "$out/$name/report.md"
   cp results/"$name"/*.png "$out/$name/" 2>/dev/null || true
 done
 bench=(--benchmark_repetitions=3 --benchmark_report_aggregates_only=true --benchmark_out_format=json)
