@@ -15,7 +15,7 @@ packages=(
   libtomlplusplus-dev nlohmann-json3-dev          # experiment descriptors, JSON results
   libcli11-dev libfmt-dev                         # command line, formatting
   libgtest-dev libgmock-dev libbenchmark-dev      # tests and benchmarks
-  python3-matplotlib                              # report plots
+  python3-matplotlib python3-numpy                # report plots, the metrics cross-check
   clang-format                                    # the committed .clang-format
   slurm-wlm munge                                 # a single-node SLURM for the cluster test
 )

@@ -10,3 +10,8 @@ gtest_discover_tests(occam_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)
 
 add_subdirectory(cli)
 add_subdirectory(slurm)
+
+# metrics.json against an independent numpy recomputation from the points' own per-ray files.
+add_test(NAME metrics.crosscheck
+         COMMAND sh -c "'$<TARGET_FILE:occam>' run '${CMAKE_CURRENT_SOURCE_DIR}/data/same_reference.toml' --results '${CMAKE_CURRENT_BINARY_DIR}/crosscheck' --force && /usr/bin/python3 '${CMAKE_CURRENT_SOURCE_DIR}/metrics_crosscheck.py' '${CMAKE_CURRENT_BINARY_DIR}/crosscheck/same_reference'")
+set_tests_properties(metrics.crosscheck PROPERTIES TIMEOUT 300)

@@ -1,0 +1,129 @@
+#!/usr/bin/env python3
+"""An independent recomputation of one point's shares from its own files: rays.npy (per secondary
+ray), reference.npy (per reference texel) and metrics.json. It rebuilds the reference camera's
+projection, the band (coverage and depth edges, widened), the hidden set (the recorded first
+surface against the distance to the truth point), correct hits within the tolerance and false
+hits with numpy alone, and requires the counts and shares of metrics.json exactly.
+
+usage: metrics_crosscheck.py RESULTS_DIR   (every point folder with rays.npy is checked)
+"""
+import json
+import os
+import sys
+
+import numpy as np
+
+
+def unit(v):
+    return v * (1.0 / np.sqrt(np.dot(v, v)))  # as glm::normalize
+
+
+def project(cam, points):
+    """Pixel coordinates and a validity mask of world points in the pinhole `cam`."""
+    eye, look, up = (np.array(cam[k], dtype=np.float64) for k in ("position", "look_at", "up"))
+    forward = unit(look - eye)
+    right = unit(np.cross(forward, up))
+    down = np.cross(forward, right)
+    d = points - eye
+    x, y, z = (d[:, 0] * a[0] + d[:, 1] * a[1] + d[:, 2] * a[2] for a in (right, down, forward))
+    fy = 0.5 * cam["height"] / np.tan(0.5 * cam["fov_y_deg"] * np.pi / 180.0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        px = fy * (x / z) + 0.5 * cam["width"]
+        py = fy * (y / z) + 0.5 * cam["height"]
+    ok = (z >= cam["near"]) & (z <= cam["far"]) & np.isfinite(px) & np.isfinite(py)
+    return px, py, ok
+
+
+def band_of(covered, depth, jump, k):
+    """Texels within k (Chebyshev) of a texel whose 4-neighbour differs in coverage or depth."""
+    edge = np.zeros(covered.shape, dtype=bool)
+    for axis in (0, 1):
+        a = [slice(None)] * 2
+        b = [slice(None)] * 2
+        a[axis], b[axis] = slice(None, -1), slice(1, None)
+        a, b = tuple(a), tuple(b)
+        step = np.abs(depth[a] - depth[b]) > jump  # float32, as the C++ compares
+        differs = (covered[a] != covered[b]) | (covered[a] & step)
+        edge[a] |= differs
+        edge[b] |= differs
+    band = edge.copy()
+    h, w = covered.shape
+    padded = np.pad(edge, k)
+    for dy in range(-k, k + 1):
+        for dx in range(-k, k + 1):
+            band |= padded[k + dy:k + dy + h, k + dx:k + dx + w]
+    return band
+
+
+def check(point_dir):
+    doc = json.load(open(os.path.join(point_dir, "metrics.json")))
+    m, ref = doc["metrics"], doc["reference"]
+    rays = np.load(os.path.join(point_dir, "rays.npy"))
+    cam = ref["camera_params"]
+    texels = np.load(os.path.join(point_dir, "reference.npy"))
+    covered = texels["covered"].reshape(cam["height"], cam["width"]) > 0
+    depth = texels["depth"].astype(np.float32).reshape(covered.shape)
+
+    r = ref["bounding_radius"]
+    truth = rays["truth_hit"] > 0
+    hit = rays["method_hit"] > 0
+    xt = np.stack([rays["truth_x"], rays["truth_y"], rays["truth_z"]], axis=1)
+    xm = np.stack([rays["method_x"], rays["method_y"], rays["method_z"]], axis=1)
+
+    band = band_of(covered, depth, np.float32(ref["band_depth_jump"] * r), ref["band_px"])
+    px, py, ok = project(cam, xt)
+    ix, iy = np.floor(np.where(ok, px, -1)).astype(np.int64), np.floor(np.where(ok, py, -1)).astype(np.int64)
+    inside = ok & (ix >= 0) & (iy >= 0) & (ix < cam["width"]) & (iy < cam["height"])
+    in_band = np.zeros(len(rays), dtype=bool)
+    in_band[inside] = band[iy[inside], ix[inside]]
+    in_band &= truth
+
+    c = np.array(ref["centre"], dtype=np.float64)
+    d = xt - c
+    distance = np.sqrt(d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1] + d[:, 2] * d[:, 2])
+    hidden = truth & (rays["first_surface"] < distance - ref["visibility_eps"] * r)
+
+    e = xm - xt
+    error = np.sqrt(e[:, 0] * e[:, 0] + e[:, 1] * e[:, 1] + e[:, 2] * e[:, 2])
+    correct = truth & hit & (error <= m["hit_tolerance_world"])
+
+    def share(a, b):
+        return None if b == 0 else a / b
+
+    found = {
+        "truth_hits": int(truth.sum()), "hits": int(hit.sum()), "both_hit": int((truth & hit).sum()),
+        "band_truth_hits": int(in_band.sum()), "hidden_truth_hits": int(hidden.sum()),
+        "covered": int(correct.sum()), "band_covered": int((correct & in_band).sum()),
+        "hidden_covered": int((correct & hidden).sum()), "false_hits": int((hit & ~truth).sum()),
+    }
+    found["coverage"] = share(found["covered"], found["truth_hits"])
+    found["hit_rate"] = share(found["both_hit"], found["truth_hits"])
+    found["band_coverage"] = share(found["band_covered"], found["band_truth_hits"])
+    found["hidden_coverage"] = share(found["hidden_covered"], found["hidden_truth_hits"])
+    found["false_hit_rate"] = share(found["false_hits"], found["hits"])
+    wrong = {k: (v, m.get(k)) for k, v in found.items() if m.get(k) != v}
+    # The flags recorded per ray must be those recomputed here, ray for ray.
+    if not np.array_equal(in_band, rays["in_band"] > 0):
+        wrong["in_band rays"] = int((in_band != (rays["in_band"] > 0)).sum())
+    if not np.array_equal(hidden, rays["hidden"] > 0):
+        wrong["hidden rays"] = int((hidden != (rays["hidden"] > 0)).sum())
+    return found, wrong
+
+
+def main(results):
+    points = sorted(p for p in os.listdir(results) if os.path.exists(os.path.join(results, p, "rays.npy")))
+    assert points, f"no point with rays.npy under {results}"
+    failed = False
+    for p in points:
+        found, wrong = check(os.path.join(results, p))
+        print(f"{p}: coverage {found['covered']}/{found['truth_hits']}, band {found['band_covered']}/"
+              f"{found['band_truth_hits']}, hidden {found['hidden_covered']}/{found['hidden_truth_hits']}, "
+              f"false hits {found['false_hits']}/{found['hits']}" + (f"; DIFFERS {wrong}" if wrong else ""))
+        failed |= bool(wrong)
+    if failed:
+        sys.exit(1)
+    print(f"metrics.json agrees exactly with the recomputation for {len(points)} point(s)")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])
