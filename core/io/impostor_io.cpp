@@ -15,6 +15,9 @@ void write_impostor_exr(const std::filesystem::path& path, const ImpostorImage& 
   exr.width = im.width;
   exr.height = im.height;
   exr.attributes = attributes;
+  // A depth-aware viewer would put Z = 0 at the eye: say what it means here.
+  exr.attributes["occam.empty_texels"] =
+      "no surface where object = 0: there Z = 0 and R = G = B = A = 0, not a depth at the eye";
   const char* colour_names[] = {"R", "G", "B", "A"};
   for (int k = 0; k < 4; ++k) {
     auto& c = exr.add_float(colour_names[k]).floats;

@@ -25,6 +25,11 @@ const char* type_name(ParamType t) {
   return "?";
 }
 
+std::string to_text(const ParamValue& v) {
+  if (const auto* s = std::get_if<std::string>(&v)) return *s;
+  return to_string(v);
+}
+
 std::string to_string(const ParamValue& v) {
   return std::visit(
       [](const auto& x) -> std::string {

@@ -21,6 +21,8 @@ const char* type_name(ParamType type);
 using ParamValue = std::variant<bool, int64_t, double, std::string, glm::dvec3>;
 // As JSON text: strings quoted and escaped, vec3 as [x,y,z]. Messages and result files share it.
 std::string to_string(const ParamValue& value);
+// As to_string, but a string is its bare text: for attributes that are not JSON (EXR headers).
+std::string to_text(const ParamValue& value);
 
 struct ParamSpec {
   std::string name;

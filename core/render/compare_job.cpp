@@ -138,7 +138,7 @@ CompareResult run_compare_job(const vk::Context& context, const CompareJob& job)
   meta["occam.mesh"] = job.mesh;
   meta["occam.camera"] = job.camera;
   for (const auto& [key, value] : params.values())
-    meta["occam.camera." + key] = to_string(value.value);
+    meta["occam.camera." + key] = to_text(value.value);
   const std::filesystem::path out = job.out_dir;
   const int w = rays.width, h = rays.height;
   write_reflection_images(out / "truth", w, h, truth_image(ref), nullptr, meta);

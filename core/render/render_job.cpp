@@ -65,7 +65,7 @@ RenderResult run_render_job(const vk::Context& context, const RenderJob& job) {
   meta["occam.mesh"] = job.mesh;
   meta["occam.camera"] = job.camera;
   for (const auto& [key, value] : params.values())
-    meta["occam.camera." + key] = to_string(value.value);
+    meta["occam.camera." + key] = to_text(value.value);
   meta["occam.vulkan_device"] = context.driver_version();
   const std::filesystem::path out = job.out_dir;
   result.raster_exr = out / "raster.exr";
