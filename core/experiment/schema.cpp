@@ -69,17 +69,27 @@ const std::vector<SchemaSection>& experiment_schema() {
            {"max_steps", ParamType::kInt, int64_t(1024), "steps per ray", 1, 1 << 20},
            {"refine_steps", ParamType::kInt, int64_t(8), "bisection steps after a crossing", 0, 64},
        })},
-      {"metrics", ParamTable({
-                      {"ground_truth", ParamType::kBool, true,
-                       "trace Embree ground truth; without it only hits and time are recorded"},
-                      choice("truth", "embree", {"embree", "analytic"},
-                             "ground truth: Embree on the object's mesh, or the exact surfaces "
-                             "a procedural object tessellates (closed forms in double)"),
-                      {"band_px", ParamType::kInt, int64_t(2),
-                       "half width of the silhouette band, impostor texels", 0, 64},
-                      {"capture_error", ParamType::kBool, true,
-                       "also capture exactly through Embree to measure the raster capture's error"},
-                  })},
+      {"metrics",
+       ParamTable({
+           {"ground_truth", ParamType::kBool, true,
+            "trace Embree ground truth; without it only hits and time are recorded"},
+           choice("truth", "embree", {"embree", "analytic"},
+                  "ground truth: Embree on the object's mesh, or the exact surfaces a procedural "
+                  "object tessellates (closed forms in double)"),
+           {"band_px", ParamType::kInt, int64_t(2),
+            "half width of the silhouette band, reference texels", 0, 64},
+           {"band_depth_jump", ParamType::kFloat, 0.1,
+            "a depth step between neighbouring reference texels above this (bounding "
+            "radii) is a band edge",
+            0.0, 100.0, true},
+           {"hit_tolerance", ParamType::kFloat, 2.0,
+            "a hit counts as covered within this distance of the truth (docs/metrics.md)", 0.0, 1e6,
+            true},
+           choice("hit_tolerance_unit", "texels", {"texels", "bounding_radii"},
+                  "texels: reference pinhole texel footprints at the object's centre"),
+           {"capture_error", ParamType::kBool, true,
+            "also capture exactly through Embree to measure the raster capture's error"},
+       })},
       {"outputs",
        ParamTable({
            {"images", ParamType::kBool, true, "write EXR and PNG reflection images per point"},
