@@ -57,9 +57,21 @@ template <typename T>
 struct PixelRay {
   static constexpr int kMaxSegments = 8;
   std::array<RaySegment<T>, kMaxSegments> segments{};
-  int segment_count = 0;  // 0 for curved rays: then evaluate unproject(pixel, depth)
-  T depth_begin = 0;      // the ray's whole depth interval
+  int segment_count = 0;  // 0 for curved rays (evaluate unproject(pixel, depth)) and holes
+  // No depth of the pixel has a preimage (outside a fisheye's image circle, a linear SPOC's hole
+  // at the pole, a non-finite pixel): callers skip it instead of sampling a curve that is not
+  // there. Never set together with pieces.
+  bool hole = false;
+  T depth_begin = 0;  // the ray's whole depth interval
   T depth_end = 0;
+
+  static PixelRay none(T begin, T end) {
+    PixelRay r;
+    r.hole = true;
+    r.depth_begin = begin;
+    r.depth_end = end;
+    return r;
+  }
 };
 
 // A stretch t in [t_begin, t_end] of a world ray inside one projective piece of a camera.
@@ -95,7 +107,8 @@ class Camera {
   virtual std::optional<ImagePoint<T>> project(const Vec3<T>& world) const = 0;
   // Image point and depth -> world point; empty where the pair has no preimage.
   virtual std::optional<Vec3<T>> unproject(const Vec2<T>& pixel, T depth) const = 0;
-  // The pixel's ray with its straight pieces (none for curved rays); segment_count < 0 never.
+  // The pixel's ray with its straight pieces (none for curved rays), or a hole (PixelRay::none);
+  // segment_count < 0 never.
   virtual PixelRay<T> ray(const Vec2<T>& pixel) const = 0;
   // How fast a world ray through `world` with direction `direction` moves in the image, in pixels
   // per unit of world length (|J d| / |d|). Empty outside the domain. Drives step control.

@@ -91,12 +91,7 @@ std::optional<ImagePoint<T>> GraphCamera<T>::project(const Vec3<T>& world) const
 
 template <typename T>
 PixelRay<T> GraphCamera<T>::ray(const Vec2<T>& pixel) const {
-  if (!in_image(pixel)) {
-    PixelRay<T> none;
-    none.depth_begin = this->near_;
-    none.depth_end = this->far_;
-    return none;
-  }
+  if (!in_image(pixel)) return PixelRay<T>::none(this->near_, this->far_);
   return walk_graph_ray(frusta_, root_.ray(pixel).segments[0]);
 }
 

@@ -52,7 +52,7 @@ PixelRay<T> OrthographicCamera<T>::ray(const Vec2<T>& pixel) const {
   PixelRay<T> r;
   r.depth_begin = near_;
   r.depth_end = far_;
-  if (!is_finite(pixel)) return r;
+  if (!is_finite(pixel)) return PixelRay<T>::none(near_, far_);
   r.segments[0] = {plane_point(pixel), frame_.forward, near_, far_};
   r.segment_count = 1;
   return r;

@@ -74,9 +74,9 @@ PixelRay<T> PinholeCamera<T>::ray(const Vec2<T>& pixel) const {
   PixelRay<T> r;
   r.depth_begin = near_;
   r.depth_end = far_;
-  if (!is_finite(pixel)) return r;
+  if (!is_finite(pixel)) return PixelRay<T>::none(near_, far_);
   const Vec3<T> d = per_depth(pixel);
-  if (!is_finite(d)) return r;
+  if (!is_finite(d)) return PixelRay<T>::none(near_, far_);
   r.segments[0] = {frame_.eye, d, near_, far_};
   r.segment_count = 1;
   return r;

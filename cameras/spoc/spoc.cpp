@@ -159,7 +159,12 @@ std::optional<Vec3<T>> SpocCamera<T>::unproject(const Vec2<T>& pixel, T depth) c
 }
 
 template <typename T>
-PixelRay<T> SpocCamera<T>::ray(const Vec2<T>&) const {
+PixelRay<T> SpocCamera<T>::ray(const Vec2<T>& pixel) const {
+  // The linear profile's outward displacement leaves no preimage for r' < D g(z); g grows with
+  // depth, so a pixel inside that radius at near is inside it at every depth.
+  const T hole_radius = bump_ ? T(0) : displacement_ * ramp(this->near_);
+  if (!is_finite(pixel) || glm::length(pixel - pole_) < hole_radius)
+    return PixelRay<T>::none(this->near_, this->far_);
   PixelRay<T> r;  // curved: evaluate unproject(pixel, depth)
   r.depth_begin = this->near_;
   r.depth_end = this->far_;

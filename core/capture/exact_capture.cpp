@@ -19,6 +19,7 @@ std::vector<RaySegment<double>> traceable_pieces(const Camera<double>& camera,
                                                  const glm::dvec2& pixel, int samples,
                                                  double tolerance = 1e-7) {
   const PixelRay<double> ray = camera.ray(pixel);
+  if (ray.hole) return {};
   if (ray.segment_count > 0)
     return {ray.segments.begin(), ray.segments.begin() + ray.segment_count};
   const double d0 = std::max(ray.depth_begin, 1e-9), d1 = ray.depth_end;
