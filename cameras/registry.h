@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cameras/camera.h"
+#include "cameras/camera_hooks.h"
 #include "params/param.h"
 
 namespace occam {
@@ -17,18 +18,30 @@ struct CameraEntry {
   const ParamTable& (*parameters)();
   std::unique_ptr<Camera<double>> (*make_double)(const ResolvedParams&);
   std::unique_ptr<Camera<float>> (*make_float)(const ResolvedParams&);
+  // The optional hooks of camera_hooks.h; null where the camera declares none.
+  void (*fit_to_object)(const ObjectView&, ParamSet&) = nullptr;
+  std::vector<NamedParams> (*contract_parameter_sets)() = nullptr;
 };
 
-// Builds the entry of a camera class template Model<T> with kName, kSummary and parameters().
+// Builds the entry of a camera class template Model<T> with kName, kSummary and parameters(),
+// and the hooks of camera_hooks.h it declares.
 template <template <typename> class Model>
 CameraEntry camera_entry() {
-  return {Model<double>::kName, Model<double>::kSummary, &Model<double>::parameters,
-          [](const ResolvedParams& p) -> std::unique_ptr<Camera<double>> {
-            return std::make_unique<Model<double>>(p);
-          },
-          [](const ResolvedParams& p) -> std::unique_ptr<Camera<float>> {
-            return std::make_unique<Model<float>>(p);
-          }};
+  using M = Model<double>;
+  CameraEntry e{.name = M::kName,
+                .summary = M::kSummary,
+                .parameters = &M::parameters,
+                .make_double = [](const ResolvedParams& p) -> std::unique_ptr<Camera<double>> {
+                  return std::make_unique<Model<double>>(p);
+                },
+                .make_float = [](const ResolvedParams& p) -> std::unique_ptr<Camera<float>> {
+                  return std::make_unique<Model<float>>(p);
+                }};
+  if constexpr (requires(const ObjectView& v, ParamSet& p) { M::fit_to_object(v, p); })
+    e.fit_to_object = &M::fit_to_object;
+  if constexpr (requires { M::contract_parameter_sets(); })
+    e.contract_parameter_sets = &M::contract_parameter_sets;
+  return e;
 }
 
 const std::vector<CameraEntry>& camera_registry();
@@ -38,15 +51,19 @@ const CameraEntry& find_camera(std::string_view name, const SourceLocation& wher
 
 // Checks `params` against the camera's table and builds it.
 template <typename T>
-std::unique_ptr<Camera<T>> make_camera(std::string_view name, const ParamSet& params,
-                                       const SourceLocation& where = {"camera"}) {
-  const CameraEntry& entry = find_camera(name, where);
+std::unique_ptr<Camera<T>> make_camera(const CameraEntry& entry, const ParamSet& params) {
   const ResolvedParams resolved =
       resolve(entry.parameters(), params, "camera '" + std::string(entry.name) + "'");
   if constexpr (std::is_same_v<T, double>)
     return entry.make_double(resolved);
   else
     return entry.make_float(resolved);
+}
+
+template <typename T>
+std::unique_ptr<Camera<T>> make_camera(std::string_view name, const ParamSet& params,
+                                       const SourceLocation& where = {"camera"}) {
+  return make_camera<T>(find_camera(name, where), params);
 }
 
 }  // namespace occam

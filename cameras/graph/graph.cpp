@@ -17,6 +17,22 @@ constexpr const char* kDefaultOps =
     "bend left point=[0, 0, 0.2] normal=[0, 0, 1] eye=[0, 0, -7] -> left_behind; "
     "merge right_behind left_behind point=[0, 0, 0.8] normal=[0, 0, 1] eye=[0, 0, -2] -> beyond";
 
+}  // namespace
+
+template <typename T>
+std::vector<NamedParams> GraphCamera<T>::contract_parameter_sets() {
+  // graph_occluder.toml's split graph.
+  ParamSet split(SourceLocation{"graph contract set 'split_bend'"});
+  split.set("ops", std::string("split root normal=[1, 0, 0] -> right left; "
+                               "bend right point=[0, 0, -1] normal=[0, 0, 1] "
+                               "eye=[-0.68, 0.52, -2.4] -> r2; "
+                               "bend left point=[0, 0, -1] normal=[0, 0, 1] "
+                               "eye=[-0.34, 0.26, -2.4] -> l2"));
+  return {{"split_bend", split}};
+}
+
+namespace {
+
 AnchorFrame anchor_frame(const PinholeCamera<double>& root, const ResolvedParams& p) {
   AnchorFrame f;
   f.origin = p.get_vec3("anchor");

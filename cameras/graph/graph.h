@@ -38,6 +38,14 @@ class GraphCamera final : public FrameCamera<T>, public HasReferencePinhole<T> {
   static constexpr std::string_view kSummary =
       "graph camera: pinhole frusta joined by bend, split and merge planes; polyline rays";
   static const ParamTable& parameters();
+  // Placement: the root pinhole's field of view, and the anchor frame on the object.
+  static void fit_to_object(const ObjectView& view, ParamSet& params) {
+    PinholeCamera<double>::fit_to_object(view, params);
+    params.set("anchor", view.sphere.center);
+    params.set("bounding_radius", view.sphere.radius);
+  }
+  // The contract runs a second graph: a split whose halves bend toward eyes of their own.
+  static std::vector<NamedParams> contract_parameter_sets();
 
   explicit GraphCamera(const ResolvedParams& params);
 

@@ -8,6 +8,7 @@
 // Domain: near <= depth <= far; near may be 0, since no divide by depth happens.
 #include <string_view>
 
+#include "cameras/camera_hooks.h"
 #include "cameras/frame_camera.h"
 #include "params/param.h"
 
@@ -20,6 +21,10 @@ class OrthographicCamera final : public FrameCamera<T> {
   static constexpr std::string_view kSummary =
       "parallel projection: straight parallel rays, depth along the view axis";
   static const ParamTable& parameters();
+  // Placement: an image height that holds the sphere, with its margin.
+  static void fit_to_object(const ObjectView& view, ParamSet& params) {
+    params.set("view_height", 2.0 * ObjectView::kMargin * view.sphere.radius);
+  }
 
   explicit OrthographicCamera(const ResolvedParams& params);
 

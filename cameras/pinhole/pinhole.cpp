@@ -30,6 +30,12 @@ const ParamTable& PinholeCamera<T>::parameters() {
 }
 
 template <typename T>
+void PinholeCamera<T>::fit_to_object(const ObjectView& view, ParamSet& params) {
+  const double half = std::asin(std::min(1.0, ObjectView::kMargin / view.distance));
+  params.set("fov_y_deg", 2.0 * half * 180.0 / std::numbers::pi);
+}
+
+template <typename T>
 PinholeCamera<T>::PinholeCamera(const ResolvedParams& p, double focal_scale) : FrameCamera<T>(p) {
   double fy = p.get_float("fy"), fx = p.get_float("fx");
   if (fx == 0.0) {

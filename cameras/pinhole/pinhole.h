@@ -14,6 +14,7 @@
 // no projection, which keeps the projective divide away from zero.
 #include <string_view>
 
+#include "cameras/camera_hooks.h"
 #include "cameras/frame_camera.h"
 #include "params/param.h"
 
@@ -26,6 +27,8 @@ class PinholeCamera final : public FrameCamera<T> {
   static constexpr std::string_view kSummary =
       "planar pinhole: straight rays, depth = z along the optical axis";
   static const ParamTable& parameters();
+  // Placement: the field of view that holds the sphere's silhouette, with its margin.
+  static void fit_to_object(const ObjectView& view, ParamSet& params);
 
   explicit PinholeCamera(const ResolvedParams& params, double focal_scale = 1.0);
 

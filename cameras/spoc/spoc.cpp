@@ -41,6 +41,20 @@ const ParamTable& SpocCamera<T>::parameters() {
   return table;
 }
 
+template <typename T>
+std::vector<NamedParams> SpocCamera<T>::contract_parameter_sets() {
+  ParamSet bump(SourceLocation{"spoc contract set 'bump'"});  // the quickstart's SPOC
+  bump.set("profile", std::string("bump"));
+  bump.set("displacement", 0.5);
+  bump.set("falloff_radius", 3.0);
+  // The ramp nearly full from the eye on, so pixels around the pole are holes at every depth.
+  ParamSet hole(SourceLocation{"spoc contract set 'linear_hole'"});
+  hole.set("ramp_start", -100.0);
+  hole.set("ramp_end", -4.0);
+  hole.set("displacement", 0.5);
+  return {{"bump", bump}, {"linear_hole", hole}};
+}
+
 namespace {
 
 // How much wider the field of view must be for the displaced silhouette of the bounding sphere

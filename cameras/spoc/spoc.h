@@ -39,6 +39,16 @@ class SpocCamera final : public FrameCamera<T>, public HasReferencePinhole<T> {
   static constexpr std::string_view kSummary =
       "single-pole occlusion camera: depth-dependent radial distortion of a pinhole";
   static const ParamTable& parameters();
+  // Placement: the reference pinhole's field of view, the pole at the object's centre and the
+  // bounding radius as the unit of the ramp.
+  static void fit_to_object(const ObjectView& view, ParamSet& params) {
+    PinholeCamera<double>::fit_to_object(view, params);
+    params.set("pole", view.sphere.center);
+    params.set("bounding_radius", view.sphere.radius);
+  }
+  // The contract runs the bump profile too (the defaults are linear), and a linear profile whose
+  // hole covers pixels at every depth.
+  static std::vector<NamedParams> contract_parameter_sets();
 
   explicit SpocCamera(const ResolvedParams& params);
 

@@ -1,21 +1,21 @@
 #pragma once
 // Default placement of an impostor camera: on a given side of the object's bounding sphere,
-// aimed at its centre, with a field of view and depth range that fit the sphere.
+// aimed at its centre, with a depth range that fits the sphere; the camera's fit_to_object hook
+// (cameras/camera_hooks.h) fits its own parameters, such as the field of view.
 #include <string_view>
 
+#include "cameras/registry.h"
 #include "math/bounds.h"
 #include "params/param.h"
 
 namespace occam {
 
-// Values the camera's table does not declare are left out, so this works for any camera that
-// has a view frame. `distance` is in bounding radii from the centre.
+// View-frame values the camera's table does not declare are left out, so this works for any
+// camera. `distance` is in bounding radii from the centre.
+ParamSet place_camera(const CameraEntry& camera, const BoundingSphere& sphere,
+                      const glm::dvec3& from_direction, int resolution, double distance = 3.0);
 ParamSet place_camera(std::string_view camera, const BoundingSphere& sphere,
                       const glm::dvec3& from_direction, int resolution, double distance = 3.0);
-
-}  // namespace occam
-
-namespace occam {
 
 // An impostor camera at `eye` (for instance the reflector's centre) aimed at the sphere's centre,
 // with a field of view and depth range that just fit the sphere.
