@@ -17,5 +17,19 @@ foreach(camera ${OCCAM_CAMERA_SHADERS})
 endforeach()
 occam_add_shader(envmap.comp NAME envmap.comp)
 
+# Test-only cameras (tests/cameras/, GLSL in tests/shaders/cameras/) get the kernels their
+# suites run: raster capture and the contract.
+if(OCCAM_BUILD_TESTS)
+  file(GLOB test_camera_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/shaders/cameras/*.glsl)
+  foreach(path ${test_camera_sources})
+    get_filename_component(camera ${path} NAME_WE)
+    foreach(kernel capture.vert capture.frag ../tests/shaders/camera_contract.comp)
+      get_filename_component(kernel_name ${kernel} NAME)
+      occam_add_shader(${kernel} NAME ${kernel_name} CAMERA ${camera}
+                       CAMERA_ROOT ${CMAKE_SOURCE_DIR}/tests/shaders)
+    endforeach()
+  endforeach()
+endif()
+
 get_property(spirv_outputs GLOBAL PROPERTY OCCAM_SPIRV_OUTPUTS)
 add_custom_target(occam_shaders ALL DEPENDS ${spirv_outputs})

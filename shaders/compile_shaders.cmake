@@ -5,12 +5,16 @@ set(OCCAM_SPIRV_DIR ${CMAKE_BINARY_DIR}/spirv)
 set(OCCAM_SHADER_SOURCE_DIR ${CMAKE_SOURCE_DIR}/shaders)
 set_property(GLOBAL PROPERTY OCCAM_SPIRV_OUTPUTS "")
 
-# occam_add_shader(<source> NAME <spirv name> [CAMERA <camera>])
-# With CAMERA, the kernel's `#include "camera.glsl"` resolves to shaders/cameras/<camera>.glsl and
-# the output is <name>.<camera>.spv: one SPIR-V per kernel x camera.
+# occam_add_shader(<source> NAME <spirv name> [CAMERA <camera> [CAMERA_ROOT <dir>]])
+# With CAMERA, the kernel's `#include "camera.glsl"` resolves to shaders/cameras/<camera>.glsl
+# (or <dir>/cameras/<camera>.glsl, for test-only cameras) and the output is <name>.<camera>.spv:
+# one SPIR-V per kernel x camera.
 function(occam_add_shader source)
-  cmake_parse_arguments(ARG "" "NAME;CAMERA" "" ${ARGN})
+  cmake_parse_arguments(ARG "" "NAME;CAMERA;CAMERA_ROOT" "" ${ARGN})
   set(include_args -I${OCCAM_SHADER_SOURCE_DIR})
+  if(ARG_CAMERA_ROOT)
+    list(APPEND include_args -I${ARG_CAMERA_ROOT})
+  endif()
   set(output ${OCCAM_SPIRV_DIR}/${ARG_NAME}.spv)
   if(ARG_CAMERA)
     set(shim_dir ${CMAKE_BINARY_DIR}/shader_shims/${ARG_CAMERA})

@@ -1,7 +1,8 @@
 find_package(GTest CONFIG REQUIRED)
 include(GoogleTest)
 
-file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/cameras/*.cpp)
 add_executable(occam_tests ${test_sources} support/gpu.cpp)
 target_include_directories(occam_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(occam_tests PRIVATE occam_core GTest::gtest_main TBB::tbb)

@@ -7,8 +7,10 @@
 #include "capture/raster_capture.h"
 #include "render/placement.h"
 #include "scene/mesh_import.h"
+#include "scene/procedural.h"
 #include "support/gpu.h"
 #include "support/report.h"
+#include "support/test_cameras.h"
 
 namespace occam {
 namespace {
@@ -23,25 +25,23 @@ constexpr double kSubdividedSameTriangleMax = 5e-2;
 constexpr double kSubdividedDepthP99 = 5e-2;
 
 struct RasterCase {
-  std::string camera;
+  CameraEntry camera;
   std::string mesh;
 };
 
 void PrintTo(const RasterCase& c, std::ostream* os) {
-  *os << c.camera << " on " << c.mesh;
+  *os << c.camera.name << " on " << c.mesh;
 }
 
-// Every registered camera that declares raster capture, on two real meshes: a new camera is held
-// to the exact capture with no edit here.
+// Every registered (and test-only) camera that declares raster capture, on two real meshes: a
+// new camera is held to the exact capture with no edit here.
 std::vector<RasterCase> raster_cases() {
   std::vector<RasterCase> cases;
   const BoundingSphere unit{{0, 0, 0}, 1.0};
-  for (const CameraEntry& e : camera_registry())
-    if (make_camera<float>(e.name, place_camera(e.name, unit, {0.3, 0.35, 1.0}, 256))
-            ->caps()
-            .raster_capture)
+  for (const CameraEntry& e : testing::suite_cameras())
+    if (make_camera<float>(e, place_camera(e, unit, {0.3, 0.35, 1.0}, 256))->caps().raster_capture)
       for (const char* mesh : {"assimp:PLY/Wuson.ply", "assimp:OBJ/spider.obj"})
-        cases.push_back({std::string(e.name), mesh});
+        cases.push_back({e, mesh});
   return cases;
 }
 
@@ -55,7 +55,7 @@ TEST_P(RasterAgainstExact, DepthAgreesPerTexel) {
   const ParamSet params = place_camera(c.camera, scene.bounding_sphere(), {0.3, 0.35, 1.0}, 256);
   const auto camera_f = make_camera<float>(c.camera, params);
   const auto camera_d = make_camera<double>(c.camera, params);
-  RasterCapture raster(context(), c.camera, 256, 256);
+  RasterCapture raster(context(), c.camera.name, 256, 256);
   const ImpostorImage rastered = raster.capture(scene, *camera_f);
   const EmbreeTracer tracer(scene);
   const ImpostorImage exact = exact_capture(scene, tracer, *camera_d);
@@ -91,8 +91,34 @@ TEST_P(RasterAgainstExact, DepthAgreesPerTexel) {
 
 INSTANTIATE_TEST_SUITE_P(Registry, RasterAgainstExact, ::testing::ValuesIn(raster_cases()),
                          [](const auto& param_info) {
-                           return param_info.param.camera + "_" + std::to_string(param_info.index);
+                           return std::string(param_info.param.camera.name) + "_" +
+                                  std::to_string(param_info.index);
                          });
+
+class RasterSubdivision : public testing::GpuTest {
+ protected:
+  // Triangles a 128^2 capture of a 12-triangle box draws, the camera 1.5 bounding radii out.
+  size_t triangles_drawn(const CameraEntry& entry) {
+    Scene scene;
+    scene.objects.push_back({"box", make_box({0.5, 0.5, 0.5})});
+    const auto camera = make_camera<float>(
+        entry, place_camera(entry, scene.bounding_sphere(), {0.3, 0.35, 1.0}, 128, 1.5));
+    RasterCapture raster(context(), entry.name, 128, 128);
+    CaptureTiming timing;
+    const ImpostorImage image = raster.capture(scene, *camera, &timing);
+    EXPECT_GT(image.covered_count(), 1000u) << entry.name << " should see the box";
+    return timing.triangles_drawn;
+  }
+};
+
+TEST_F(RasterSubdivision, FollowsTheImagesOfLinesNotTheRayShape) {
+  // The fisheye's rays are straight (linear_rays, piecewise_linear_rays), but its images of
+  // straight edges are curves: its capture must subdivide. The pinhole's must not.
+  const CameraEntry fisheye = camera_entry<FisheyeCamera>();
+  ASSERT_TRUE(make_camera<float>(fisheye, {})->caps().piecewise_linear_rays);
+  EXPECT_GT(triangles_drawn(fisheye), 12u * 2);
+  EXPECT_EQ(triangles_drawn(find_camera("pinhole")), 12u);
+}
 
 }  // namespace
 }  // namespace occam
