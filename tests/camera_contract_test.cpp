@@ -1,6 +1,7 @@
-// The camera contract, run on every registered camera: a camera added to the registry is covered
-// here with no edit. CPU double is the reference; CPU float and the GLSL twin on Vulkan are held to
-// it with stated bounds.
+// The camera contract, run on every registered camera (and the test-only ones), at its defaults
+// and at each parameter set it declares (contract_parameter_sets): a camera added to the registry
+// is covered here with no edit. CPU double is the reference; CPU float and the GLSL twin on Vulkan
+// are held to it with stated bounds.
 #include <cmath>
 #include <random>
 
@@ -9,18 +10,41 @@
 #include "cameras/registry.h"
 #include "support/gpu.h"
 #include "support/report.h"
+#include "support/test_cameras.h"
 #include "vk/buffer.h"
 #include "vk/compute_kernel.h"
 #include "vk/shader_library.h"
 
 namespace occam {
 
-// Test names and failure messages show the camera's name, not the entry's bytes.
-void PrintTo(const CameraEntry& entry, std::ostream* os) {
-  *os << entry.name;
+namespace {
+
+// One camera at one parameter set: its defaults (set "") or one it declares.
+struct ContractCase {
+  CameraEntry entry;
+  std::string set;
+  ParamSet overrides;
+};
+
+std::string case_name(const ContractCase& c) {
+  return c.set.empty() ? std::string(c.entry.name) : std::string(c.entry.name) + "_" + c.set;
 }
 
-namespace {
+// Test names and failure messages show the case's name, not its bytes.
+void PrintTo(const ContractCase& c, std::ostream* os) {
+  *os << case_name(c);
+}
+
+std::vector<ContractCase> contract_cases() {
+  std::vector<ContractCase> cases;
+  for (const CameraEntry& e : testing::suite_cameras()) {
+    cases.push_back({e, "", {}});
+    if (e.contract_parameter_sets)
+      for (NamedParams& s : e.contract_parameter_sets())
+        cases.push_back({e, std::move(s.name), std::move(s.params)});
+  }
+  return cases;
+}
 
 // Bounds the suite asserts (the note on the camera-contract issue quotes them).
 constexpr double kDoubleRoundTrip =
@@ -29,12 +53,17 @@ constexpr double kFloatRoundTripPx = 5e-3;  // pixels, over depths near..far = 0
 constexpr double kFloatRoundTripDepth = 2e-6;
 constexpr double kGpuPx = 5e-3;  // GLSL float against C++ double
 constexpr double kGpuDepth = 2e-6;
+// Holes are allowed, but tests that skip them must still check this share of their pixels, so
+// a camera that calls every pixel a hole fails. The fisheye's image circle covers 59% of a
+// 320x240 image and 11 of the 25 pixels of the grid below.
+constexpr double kCheckedShare = 0.4;
 
-// The camera's defaults plus the overrides its table declares.
-ParamSet test_params(const CameraEntry& e, double near_depth = 0.5, double far_depth = 1000.0) {
+// The camera's defaults, the frame and image the suite sets where the table declares them, and
+// the case's overrides.
+ParamSet test_params(const ContractCase& c, double near_depth = 0.5, double far_depth = 1000.0) {
   ParamSet p(SourceLocation{"camera_contract_test"});
   auto put = [&](const char* key, ParamValue v) {
-    if (e.parameters().find(key)) p.set(key, std::move(v));
+    if (c.entry.parameters().find(key)) p.set(key, std::move(v));
   };
   put("position", glm::dvec3(0.3, -0.2, 5.0));
   put("look_at", glm::dvec3(0.0, 0.1, 0.0));
@@ -42,7 +71,42 @@ ParamSet test_params(const CameraEntry& e, double near_depth = 0.5, double far_d
   put("height", int64_t(240));
   put("near", near_depth);
   put("far", far_depth);
+  for (const auto& [key, value] : c.overrides.values()) p.set(key, value.value, value.where);
   return p;
+}
+
+// A hole pixel must be one: no depth of it, from near to far, has a preimage.
+void expect_no_preimage(const Camera<double>& cam, const glm::dvec2& pixel) {
+  for (int k = 0; k <= 32; ++k) {
+    const double depth = cam.near_depth() * std::pow(cam.far_depth() / cam.near_depth(), k / 32.0);
+    EXPECT_FALSE(cam.unproject(pixel, depth))
+        << "pixel (" << pixel.x << ", " << pixel.y << ") is a hole, yet depth " << depth
+        << " has a preimage";
+  }
+}
+
+// A pixel whose ray starts at near: the image centre unless it is a hole (a SPOC's pole).
+glm::dvec2 probe_pixel(const Camera<double>& cam) {
+  const glm::dvec2 size(cam.width(), cam.height());
+  for (const glm::dvec2 at : {glm::dvec2(0.5, 0.5), glm::dvec2(0.25, 0.5), glm::dvec2(0.75, 0.5),
+                              glm::dvec2(0.5, 0.25), glm::dvec2(0.5, 0.75)}) {
+    const glm::dvec2 pixel = at * size;
+    if (cam.unproject(pixel, cam.near_depth()) && cam.unproject(pixel, cam.near_depth() + 1.0))
+      return pixel;
+  }
+  ADD_FAILURE() << "no probe pixel has a ray from near";
+  return 0.5 * size;
+}
+
+// The pixels of a 5x5 grid over the image, its corners included. It stays off the centre lines,
+// where a graph camera's split seam lies: a pixel on the seam belongs to two frusta, whose
+// polylines differ, so float and double may take different ones.
+std::vector<glm::dvec2> grid_pixels(const Camera<double>& cam) {
+  std::vector<glm::dvec2> out;
+  for (double v : {0.0, 0.2, 0.47, 0.73, 1.0})
+    for (double u : {0.0, 0.2, 0.47, 0.73, 1.0})
+      out.push_back({0.5 + u * (cam.width() - 1.0), 0.5 + v * (cam.height() - 1.0)});
+  return out;
 }
 
 struct Sample {
@@ -62,11 +126,11 @@ std::vector<Sample> samples(const Camera<double>& cam, size_t n, uint32_t seed) 
   return out;
 }
 
-class CameraContract : public ::testing::TestWithParam<CameraEntry> {
+class CameraContract : public ::testing::TestWithParam<ContractCase> {
  protected:
   void SetUp() override {
-    cam_d = make_camera<double>(GetParam().name, test_params(GetParam()));
-    cam_f = make_camera<float>(GetParam().name, test_params(GetParam()));
+    cam_d = make_camera<double>(GetParam().entry, test_params(GetParam()));
+    cam_f = make_camera<float>(GetParam().entry, test_params(GetParam()));
   }
   std::unique_ptr<Camera<double>> cam_d;
   std::unique_ptr<Camera<float>> cam_f;
@@ -142,12 +206,25 @@ TEST_P(CameraContract, DepthIsMonotoneAlongEachRay) {
 }
 
 TEST_P(CameraContract, StraightPiecesMatchTheCurve) {
-  for (const Sample& s : samples(*cam_d, 500, 5)) {
+  // Holes list no pieces and have no preimage; every other pixel of a straight or polyline
+  // camera lists its pieces.
+  const std::vector<Sample> all = samples(*cam_d, 500, 5);
+  size_t holes = 0;
+  for (const Sample& s : all) {
     const PixelRay<double> ray = cam_d->ray(s.pixel);
     ASSERT_GE(ray.segment_count, 0);
     ASSERT_LE(ray.segment_count, PixelRay<double>::kMaxSegments);
+    if (ray.hole) {
+      ++holes;
+      ASSERT_EQ(ray.segment_count, 0) << "a hole lists no pieces";
+      expect_no_preimage(*cam_d, s.pixel);
+      continue;
+    }
     if (cam_d->caps().linear_rays) {
       ASSERT_EQ(ray.segment_count, 1);
+    }
+    if (cam_d->caps().piecewise_linear_rays) {
+      ASSERT_GE(ray.segment_count, 1);
     }
     for (int k = 0; k < ray.segment_count; ++k) {
       const RaySegment<double>& seg = ray.segments[k];
@@ -164,6 +241,8 @@ TEST_P(CameraContract, StraightPiecesMatchTheCurve) {
       }
     }
   }
+  EXPECT_GE(double(all.size() - holes), kCheckedShare * double(all.size()));
+  RecordProperty("holes", std::to_string(holes));
 }
 
 TEST_P(CameraContract, RaySpeedMatchesFiniteDifferences) {
@@ -187,7 +266,7 @@ TEST_P(CameraContract, RaySpeedMatchesFiniteDifferences) {
 TEST_P(CameraContract, DomainEdgesGiveEmptyResultsNeverNaN) {
   const double nan = std::numeric_limits<double>::quiet_NaN(),
                inf = std::numeric_limits<double>::infinity();
-  const glm::dvec2 centre(0.5 * cam_d->width(), 0.5 * cam_d->height());
+  const glm::dvec2 centre = probe_pixel(*cam_d);
   const glm::dvec3 x0 = *cam_d->unproject(centre, cam_d->near_depth());
   const glm::dvec3 x1 = *cam_d->unproject(centre, cam_d->near_depth() + 1.0);
   const glm::dvec3 toward = x1 - x0;  // one unit of depth along the centre ray
@@ -206,6 +285,7 @@ TEST_P(CameraContract, DomainEdgesGiveEmptyResultsNeverNaN) {
   EXPECT_FALSE(cam_d->unproject({nan, 1}, 2.0));
   EXPECT_FALSE(cam_d->unproject(centre, nan));
   EXPECT_EQ(cam_d->ray({nan, 1}).segment_count, 0);
+  EXPECT_TRUE(cam_d->ray({nan, 1}).hole);
   EXPECT_FALSE(cam_d->ray_speed(x1, {0, 0, 0}));
   EXPECT_FALSE(cam_d->ray_speed(x1, {nan, 0, 0}));
   EXPECT_FALSE(cam_f->project(glm::vec3(1e38f, 1e38f, -1e38f)));
@@ -224,15 +304,20 @@ TEST_P(CameraContract, DomainEdgesGiveEmptyResultsNeverNaN) {
 }
 
 TEST_P(CameraContract, HugeDepthRangeStaysFiniteAndAccurate) {
-  // Depths from 1e-4 to 1e6 in one camera, in double and float.
-  const auto wide_d = make_camera<double>(GetParam().name, test_params(GetParam(), 1e-4, 1e6));
-  const auto wide_f = make_camera<float>(GetParam().name, test_params(GetParam(), 1e-4, 1e6));
+  // Depths from 1e-4 to 1e6 in one camera, in double and float, over a grid of pixels: holes
+  // are skipped (and must have no preimage), but a stated share must answer at every depth.
+  const auto wide_d = make_camera<double>(GetParam().entry, test_params(GetParam(), 1e-4, 1e6));
+  const auto wide_f = make_camera<float>(GetParam().entry, test_params(GetParam(), 1e-4, 1e6));
+  const std::vector<glm::dvec2> grid = grid_pixels(*wide_d);
   for (double depth : {1e-4 * (1 + 1e-6), 1e-3, 1.0, 1e3, 1e6 * (1 - 1e-6)}) {
     int answered = 0;
-    for (const glm::dvec2 px :
-         {glm::dvec2(0.5, 0.5), glm::dvec2(160, 120), glm::dvec2(319.5, 239.5)}) {
+    for (const glm::dvec2 px : grid) {
+      if (wide_d->ray(px).hole) {
+        EXPECT_FALSE(wide_d->unproject(px, depth)) << "a hole answered at depth " << depth;
+        continue;
+      }
       const auto x = wide_d->unproject(px, depth);
-      if (!x) continue;  // a hole (SPOC) is a domain edge
+      if (!x) continue;  // a domain edge at this depth (a SPOC's hole grows with depth)
       ++answered;
       const auto p = wide_d->project(*x);
       ASSERT_TRUE(p) << depth;
@@ -246,9 +331,10 @@ TEST_P(CameraContract, HugeDepthRangeStaysFiniteAndAccurate) {
       ASSERT_TRUE(is_finite(pf->pixel));
       // float32 world coordinates carry about 1e-7 of the scene's scale (the eye sits 5 units
       // out), so near the eye the error is absolute, far away relative.
-      EXPECT_LT(std::abs(double(pf->depth) - depth), 1e-6 * std::max(depth, 5.0)) << depth;
+      EXPECT_LT(std::abs(double(pf->depth) - depth), 1e-6 * std::max(depth, 5.0))
+          << depth << " at (" << px.x << ", " << px.y << ")";
     }
-    EXPECT_GE(answered, 2) << depth;
+    EXPECT_GE(answered, kCheckedShare * double(grid.size())) << depth;
   }
 }
 
@@ -261,14 +347,14 @@ TEST_P(CameraContract, Std140BlockIsWholeVec4s) {
 // The GLSL twin: camera_contract.comp.<camera> runs cam_project, cam_unproject and cam_ray_speed
 // over the same cases on Vulkan.
 class CameraContractGpu : public testing::GpuTest,
-                          public ::testing::WithParamInterface<CameraEntry> {};
+                          public ::testing::WithParamInterface<ContractCase> {};
 
 TEST_P(CameraContractGpu, ShaderAgreesWithCppDouble) {
-  const CameraEntry& entry = GetParam();
+  const CameraEntry& entry = GetParam().entry;
   const std::string kernel_name = "camera_contract.comp." + std::string(entry.name);
   ASSERT_TRUE(vk::spirv_exists(kernel_name)) << "add shaders/cameras/" << entry.name << ".glsl";
-  const auto cam_d = make_camera<double>(entry.name, test_params(entry));
-  const auto cam_f = make_camera<float>(entry.name, test_params(entry));
+  const auto cam_d = make_camera<double>(entry, test_params(GetParam()));
+  const auto cam_f = make_camera<float>(entry, test_params(GetParam()));
 
   struct Case {
     glm::vec4 world, pixel_depth, direction;
@@ -288,11 +374,13 @@ TEST_P(CameraContractGpu, ShaderAgreesWithCppDouble) {
                      glm::vec4(glm::vec3(dir), 0)});
   }
   // Domain edges: behind the camera and past far must come back empty on the GPU too.
-  const glm::dvec3 x0 = *cam_d->unproject({160, 120}, cam_d->near_depth());
-  const glm::dvec3 ahead = *cam_d->unproject({160, 120}, cam_d->near_depth() + 1) - x0;
-  cases.push_back({glm::vec4(glm::vec3(x0 - 3.0 * ahead), 0), glm::vec4(160, 120, -1, 0),
+  const glm::dvec2 probe = probe_pixel(*cam_d);
+  const glm::vec2 probe_f(probe);
+  const glm::dvec3 x0 = *cam_d->unproject(probe, cam_d->near_depth());
+  const glm::dvec3 ahead = *cam_d->unproject(probe, cam_d->near_depth() + 1) - x0;
+  cases.push_back({glm::vec4(glm::vec3(x0 - 3.0 * ahead), 0), glm::vec4(probe_f, -1, 0),
                    glm::vec4(1, 0, 0, 0)});
-  cases.push_back({glm::vec4(glm::vec3(x0 + 5000.0 * ahead), 0), glm::vec4(160, 120, 5000, 0),
+  cases.push_back({glm::vec4(glm::vec3(x0 + 5000.0 * ahead), 0), glm::vec4(probe_f, 5000, 0),
                    glm::vec4(1, 0, 0, 0)});
 
   const auto block = cam_f->pack_std140();
@@ -349,14 +437,14 @@ TEST_P(CameraContractGpu, ShaderAgreesWithCppDouble) {
   RecordProperty("worst_speed_relative", testing::sci(worst_speed));
 }
 
-std::string camera_name(const ::testing::TestParamInfo<CameraEntry>& info) {
-  return std::string(info.param.name);
+std::string param_name(const ::testing::TestParamInfo<ContractCase>& info) {
+  return case_name(info.param);
 }
 
-INSTANTIATE_TEST_SUITE_P(Registry, CameraContract, ::testing::ValuesIn(camera_registry()),
-                         camera_name);
-INSTANTIATE_TEST_SUITE_P(Registry, CameraContractGpu, ::testing::ValuesIn(camera_registry()),
-                         camera_name);
+INSTANTIATE_TEST_SUITE_P(Registry, CameraContract, ::testing::ValuesIn(contract_cases()),
+                         param_name);
+INSTANTIATE_TEST_SUITE_P(Registry, CameraContractGpu, ::testing::ValuesIn(contract_cases()),
+                         param_name);
 
 }  // namespace
 }  // namespace occam
