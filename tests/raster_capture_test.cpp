@@ -111,6 +111,26 @@ class RasterSubdivision : public testing::GpuTest {
   }
 };
 
+TEST_F(RasterSubdivision, NothingInTheDomainIsAnEmptyImpostor) {
+  // One zero-area triangle through the object's centre, which is the SPOC's pole: the pole has
+  // no image under the linear profile, so subdivision drops the triangle. As the pinhole (which
+  // draws nothing of it), the SPOC gives an empty impostor, and says what it dropped.
+  TriangleMesh sliver;
+  sliver.positions = {{-1, 0, 0}, {0, 0, 0}, {1, 0, 0}};
+  sliver.triangles = {{0, 1, 2}};
+  Scene scene;
+  scene.objects.push_back({"sliver", sliver});
+  for (const char* name : {"spoc", "pinhole"}) {
+    const auto camera =
+        make_camera<float>(name, place_camera(name, scene.bounding_sphere(), {0.3, 0.35, 1}, 64));
+    RasterCapture raster(context(), name, 64, 64);
+    CaptureTiming timing;
+    const ImpostorImage image = raster.capture(scene, *camera, &timing);
+    EXPECT_EQ(image.covered_count(), 0u) << name;
+    EXPECT_EQ(timing.triangles_dropped, std::string(name) == "spoc" ? 1u : 0u) << name;
+  }
+}
+
 TEST_F(RasterSubdivision, FollowsTheImagesOfLinesNotTheRayShape) {
   // The fisheye's rays are straight (linear_rays, piecewise_linear_rays), but its images of
   // straight edges are curves: its capture must subdivide. The pinhole's must not.

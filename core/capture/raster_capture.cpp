@@ -251,8 +251,23 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
       {0, uint32_t(mesh.triangles.size() * 3), 0, uint32_t(camera.capture_passes())}};
   if (piece_draws == PieceDraws::kCulledPerPiece && camera.capture_passes() > 1)
     draws = cull_per_piece(camera, mesh, objects, parents);
-  if (mesh.triangles.empty())
-    throw Error("RasterCapture: no triangle of the scene projects into the camera's domain");
+  const auto report = [&](double gpu_ms, double submit_ms) {
+    if (!timing) return;
+    timing->gpu_ms = gpu_ms;
+    timing->submit_ms = submit_ms;
+    timing->subdivide_ms = subdivide_ms;
+    timing->triangles_drawn = mesh.triangles.size();
+    timing->triangles_dropped = subdivided.dropped;
+    timing->max_edge_error_px = subdivided.max_error_px;
+    timing->wall_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  };
+  if (mesh.triangles.empty()) {
+    // Nothing left in the camera's domain (a triangle in a linear SPOC's hole): an empty
+    // impostor, as a pinhole gives for a scene outside its frustum; the timing counts the drops.
+    report(0.0, 0.0);
+    return ImpostorImage(int(s.width), int(s.height));
+  }
 
   const vk::Context& ctx = s.context;
   const std::vector<std::byte> block = camera.pack_std140();
@@ -343,16 +358,7 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
     out.normal[i] = normal[i];
     out.triangle[i] = ids[i].y;
   }
-  if (timing) {
-    timing->gpu_ms = s.timer->elapsed_ms();
-    timing->submit_ms = submit_ms;
-    timing->subdivide_ms = subdivide_ms;
-    timing->triangles_drawn = mesh.triangles.size();
-    timing->triangles_dropped = subdivided.dropped;
-    timing->max_edge_error_px = subdivided.max_error_px;
-    timing->wall_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  }
+  report(s.timer->elapsed_ms(), submit_ms);
   return out;
 }
 

@@ -43,7 +43,8 @@ class RasterCapture {
   // Throws if the camera is not the one the pipeline was built for or lacks raster capture.
   // Cameras whose images of lines are not lines (no CameraCaps::lines_image_to_lines) get their
   // triangles subdivided first, so that linear rasterization between projected vertices stays
-  // within max_error_px of the true image.
+  // within max_error_px of the true image. A scene none of whose triangles is left in the
+  // camera's domain gives an empty impostor, its triangles counted in timing->triangles_dropped.
   ImpostorImage capture(const Scene& scene, const Camera<float>& camera,
                         CaptureTiming* timing = nullptr,
                         PieceDraws piece_draws = PieceDraws::kCulledPerPiece,
