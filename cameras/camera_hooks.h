@@ -2,6 +2,8 @@
 // Optional static hooks of a camera class Model<T>, which camera_entry (registry.h) picks up
 // when the class declares them. Without them a camera still registers: placement then fits only
 // its view frame, and the contract suite runs it at its defaults.
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -22,6 +24,9 @@ struct ObjectView {
   int resolution = 256;   // image width and height
   // The silhouette's margin: the sphere is fitted as if its radius were this much larger.
   static constexpr double kMargin = 1.05;
+
+  // The angle between the axis to the centre and the silhouette, margin included (radians).
+  double half_angle() const { return std::asin(std::min(1.0, kMargin / distance)); }
 };
 
 // A named set of parameter overrides. Hook:

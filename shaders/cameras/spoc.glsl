@@ -104,13 +104,7 @@ bool cam_ray_speed(vec3 p, vec3 dir, out float speed) {
 }
 
 // Per-vertex projection; the capture subdivides triangles beforehand so that linear
-// rasterization between projected vertices stays within the stated error. Vertices without a
-// projection are placed behind the near plane, which clips their triangles.
-vec4 cam_clip_position(vec3 p) {
-  vec2 pixel;
-  float depth;
-  if (!cam_project(p, pixel, depth)) return vec4(0.0, 0.0, -1.0, 1.0);
-  return ppc_clip_from_pixel(pixel, depth);
-}
+// rasterization between projected vertices stays within the stated error.
+#include "common/subdivided_clip.glsl"
 
 #endif

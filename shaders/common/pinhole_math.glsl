@@ -17,10 +17,3 @@ vec3 ppc_unproject(vec2 pixel, float depth) {
 
 // Image velocity of a point moving with unit direction d (view space), quotient rule.
 vec2 ppc_image_velocity(vec3 v, vec3 d) { return cam.intrinsics.xy * (d.xy * v.z - v.xy * d.z) / (v.z * v.z); }
-
-// Homogeneous clip position for a pixel and depth, reverse-Z (1 at near): w = depth keeps
-// perspective-correct interpolation.
-vec4 ppc_clip_from_pixel(vec2 pixel, float depth) {
-  float n = cam.eye_near.w, f = cam.right_far.w;
-  return vec4((2.0 * pixel / cam.image.xy - 1.0) * depth, n * (f - depth) / (f - n), depth);
-}

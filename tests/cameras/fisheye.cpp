@@ -26,8 +26,7 @@ const ParamTable& FisheyeCamera<T>::parameters() {
 
 template <typename T>
 void FisheyeCamera<T>::fit_to_object(const ObjectView& view, ParamSet& params) {
-  const double half = std::asin(std::min(1.0, ObjectView::kMargin / view.distance));
-  params.set("fov_deg", 2.0 * half * 180.0 / std::numbers::pi);
+  params.set("fov_deg", 2.0 * view.half_angle() * 180.0 / std::numbers::pi);
 }
 
 template <typename T>

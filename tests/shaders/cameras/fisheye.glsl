@@ -58,14 +58,6 @@ bool cam_ray_speed(vec3 p, vec3 dir, out float speed) {
   return true;
 }
 
-// Per-vertex projection with w = depth, as subdivided capture needs; vertices without a
-// projection go behind the near plane, which clips their triangles.
-vec4 cam_clip_position(vec3 p) {
-  vec2 pixel;
-  float depth;
-  if (!cam_project(p, pixel, depth)) return vec4(0.0, 0.0, -1.0, 1.0);
-  float n = cam.eye_near.w, f = cam.right_far.w;
-  return vec4((2.0 * pixel / cam.image.xy - 1.0) * depth, n * (f - depth) / (f - n), depth);
-}
+#include "common/subdivided_clip.glsl"
 
 #endif
