@@ -30,6 +30,11 @@ const ParamTable& PinholeCamera<T>::parameters() {
 }
 
 template <typename T>
+void PinholeCamera<T>::fit_to_object(const ObjectView& view, ParamSet& params) {
+  params.set("fov_y_deg", 2.0 * view.half_angle() * 180.0 / std::numbers::pi);
+}
+
+template <typename T>
 PinholeCamera<T>::PinholeCamera(const ResolvedParams& p, double focal_scale) : FrameCamera<T>(p) {
   double fy = p.get_float("fy"), fx = p.get_float("fx");
   if (fx == 0.0) {
@@ -74,9 +79,9 @@ PixelRay<T> PinholeCamera<T>::ray(const Vec2<T>& pixel) const {
   PixelRay<T> r;
   r.depth_begin = near_;
   r.depth_end = far_;
-  if (!is_finite(pixel)) return r;
+  if (!is_finite(pixel)) return PixelRay<T>::none(near_, far_);
   const Vec3<T> d = per_depth(pixel);
-  if (!is_finite(d)) return r;
+  if (!is_finite(d)) return PixelRay<T>::none(near_, far_);
   r.segments[0] = {frame_.eye, d, near_, far_};
   r.segment_count = 1;
   return r;

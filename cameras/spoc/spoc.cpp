@@ -41,6 +41,20 @@ const ParamTable& SpocCamera<T>::parameters() {
   return table;
 }
 
+template <typename T>
+std::vector<NamedParams> SpocCamera<T>::contract_parameter_sets() {
+  ParamSet bump(SourceLocation{"spoc contract set 'bump'"});  // the quickstart's SPOC
+  bump.set("profile", std::string("bump"));
+  bump.set("displacement", 0.5);
+  bump.set("falloff_radius", 3.0);
+  // The ramp nearly full from the eye on, so pixels around the pole are holes at every depth.
+  ParamSet hole(SourceLocation{"spoc contract set 'linear_hole'"});
+  hole.set("ramp_start", -100.0);
+  hole.set("ramp_end", -4.0);
+  hole.set("displacement", 0.5);
+  return {{"bump", bump}, {"linear_hole", hole}};
+}
+
 namespace {
 
 // How much wider the field of view must be for the displaced silhouette of the bounding sphere
@@ -159,7 +173,12 @@ std::optional<Vec3<T>> SpocCamera<T>::unproject(const Vec2<T>& pixel, T depth) c
 }
 
 template <typename T>
-PixelRay<T> SpocCamera<T>::ray(const Vec2<T>&) const {
+PixelRay<T> SpocCamera<T>::ray(const Vec2<T>& pixel) const {
+  // The linear profile's outward displacement leaves no preimage for r' < D g(z); g grows with
+  // depth, so a pixel inside that radius at near is inside it at every depth.
+  const T hole_radius = bump_ ? T(0) : displacement_ * ramp(this->near_);
+  if (!is_finite(pixel) || glm::length(pixel - pole_) < hole_radius)
+    return PixelRay<T>::none(this->near_, this->far_);
   PixelRay<T> r;  // curved: evaluate unproject(pixel, depth)
   r.depth_begin = this->near_;
   r.depth_end = this->far_;
