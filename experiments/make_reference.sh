@@ -3,12 +3,12 @@
 # benchmarks' JSON (medians of 3 repetitions). Takes about 15 minutes on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake --preset release >/dev/null
-cmake --build --preset release
+cmake --preset ci >/dev/null  # the build tests/run.sh makes: one folder, no rebuild between them
+cmake --build --preset ci
 out=results/reference
 mkdir -p "$out"
 for name in quickstart methods resolution spoc_occluder spoc_torus spoc_geometry spoc_params \
-  graph_occluder graph_torus graph_room; do
+  graph_occluder graph_torus graph_room tuned; do
   build/release/occam run "experiments/$name.toml" --results results --force
   mkdir -p "$out/$name"
   cp "results/$name/report.md" "results/$name/results.csv" "$out/$name/"
@@ -16,10 +16,12 @@ for name in quickstart methods resolution spoc_occluder spoc_torus spoc_geometry
   sed -i 's#](\.\./\.\./docs/#](../../../docs/#g' "$out/$name/report.md"
   cp results/"$name"/*.png "$out/$name/" 2>/dev/null || true
 done
+python3 experiments/best_setting.py results/tuned >"$out/tuned/best.md"
 bench=(--benchmark_repetitions=3 --benchmark_report_aggregates_only=true --benchmark_out_format=json)
 build/release/bench/embree_bench "${bench[@]}" --benchmark_out="$out/embree_bench.json"
 build/release/bench/intersect_bench "${bench[@]}" --benchmark_out="$out/intersect_bench.json" \
   --benchmark_filter='(EmbreeSameRays|Vulkan/(hierarchical|curve|dda|graph_curve|graph_dda|graph_bend_curve|graph_bend_dda)|Cpu/(curve|graph_curve|graph_bend_curve))/tris:(10000|1000000)/res:(256|1024)'
 build/release/bench/capture_bench "${bench[@]}" --benchmark_out="$out/capture_bench.json" \
   --benchmark_filter='RasterCapture/(pinhole|spoc_bump)/tris:(10000|100000)/res:(256|512)|RasterCapture/spoc_linear|RasterCapture/(graph_instanced|graph_per_frustum|pinhole_for_graph)/'
+build/release/experiments/tessellation_error >"$out/tessellation_error.md"
 echo "reference results: $out"

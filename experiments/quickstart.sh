@@ -4,6 +4,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash .ci/install-deps.sh
-cmake --preset release >/dev/null
-cmake --build --preset release
+cmake --preset ci >/dev/null  # the build tests/run.sh makes: one folder, no rebuild between them
+cmake --build --preset ci
 ./build/release/occam run experiments/quickstart.toml

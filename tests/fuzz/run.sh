@@ -22,8 +22,8 @@ for t in "${targets[@]}"; do
   build/fuzz/tests/fuzz/${t}_fuzz "$corpus" "build/fuzz/tests/fuzz/seeds/$t" \
     -max_total_time="$seconds" -print_final_stats=1 -rss_limit_mb=4096 -timeout=30 \
     -dict=tests/fuzz/dictionary.txt -artifact_prefix="tests/fuzz/regressions/$t/" >"$log" 2>&1 || true
-  runs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || echo 0)
-  rate=$(grep -o 'stat::average_exec_per_sec: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || echo 0)
+  runs=$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | tail -1 | grep -o '[0-9]*$' || echo 0)
+  rate=$(grep -oE 'stat::average_exec_per_sec: *[0-9]+' "$log" | tail -1 | grep -o '[0-9]*$' || echo 0)
   found=$(grep -cE '^==[0-9]+==ERROR|runtime error:|deadly signal|Test unit written' "$log" || true)
   printf '%-12s %14s %10s %s\n' "$t" "$runs" "$rate" "$found (log: $log)"
 done
