@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <assimp/Importer.hpp>
 
+#include "scene/isolated_import.h"
 #include "util/error.h"
 
 namespace occam {
@@ -67,11 +68,16 @@ TriangleMesh load_mesh(const std::string& name, const MeshLoadOptions& options,
     throw Error(
         SourceLocation{path.string()},
         fmt::format("mesh file of {} bytes is over the {} byte limit", bytes, kMaxMeshFileBytes));
-  Assimp::Importer importer;
-  const aiScene* scene = read_scene(importer, path.string(), [&](unsigned flags) {
-    return importer.ReadFile(path.string(), flags);
-  });
-  return mesh_from_scene(scene, path.string(), options, warnings);
+  return import_isolated(
+      path.string(),
+      [&](std::vector<std::string>& notes) {
+        Assimp::Importer importer;
+        const aiScene* scene = read_scene(importer, path.string(), [&](unsigned flags) {
+          return importer.ReadFile(path.string(), flags);
+        });
+        return mesh_from_scene(scene, path.string(), options, &notes);
+      },
+      warnings);
 }
 
 TriangleMesh load_mesh_from_memory(std::span<const uint8_t> bytes, const std::string& format,
@@ -80,11 +86,16 @@ TriangleMesh load_mesh_from_memory(std::span<const uint8_t> bytes, const std::st
   const std::string label = "<memory>." + format;
   if (bytes.size() > kMaxMeshFileBytes)
     throw Error(SourceLocation{label}, "mesh over the size limit");
-  Assimp::Importer importer;
-  const aiScene* scene = read_scene(importer, label, [&](unsigned flags) {
-    return importer.ReadFileFromMemory(bytes.data(), bytes.size(), flags, format.c_str());
-  });
-  return mesh_from_scene(scene, label, options, warnings);
+  return import_isolated(
+      label,
+      [&](std::vector<std::string>& notes) {
+        Assimp::Importer importer;
+        const aiScene* scene = read_scene(importer, label, [&](unsigned flags) {
+          return importer.ReadFileFromMemory(bytes.data(), bytes.size(), flags, format.c_str());
+        });
+        return mesh_from_scene(scene, label, options, &notes);
+      },
+      warnings);
 }
 
 namespace {

@@ -1,5 +1,7 @@
 # libFuzzer targets (clang, with AddressSanitizer and UndefinedBehaviorSanitizer), built by the
-# `fuzz` preset. Each target's CTest entry replays its seeds and its regression inputs once;
+# `fuzz` preset. Mesh import runs in a child process (scene/isolated_import.h), limited here to
+# 10 s and 2 GiB so that inputs on which assimp hangs or grows end quickly as errors; the
+# per-malloc limit is raised so a child's large allocation is the child's to fail. Each target's CTest entry replays its seeds and its regression inputs once;
 # tests/fuzz/run.sh SECONDS fuzzes them for real.
 set(fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(seed_dir ${CMAKE_CURRENT_BINARY_DIR}/seeds)
@@ -29,10 +31,10 @@ function(occam_fuzzer name source)
     endforeach()
   endforeach()
   add_test(NAME fuzz.replay.${name}
-           COMMAND ${name}_fuzz -runs=0 -rss_limit_mb=4096 -timeout=60
+           COMMAND ${name}_fuzz -runs=0 -rss_limit_mb=4096 -malloc_limit_mb=16384 -timeout=60
                    -dict=${fuzz_dir}/dictionary.txt ${seeds} ${fuzz_dir}/regressions/${name})
   set_tests_properties(fuzz.replay.${name} PROPERTIES TIMEOUT 300
-    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1;LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/sanitizer/lsan.supp:print_suppressions=0;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+    ENVIRONMENT "OCCAM_MESH_TIME_LIMIT_S=10;OCCAM_MESH_MEMORY_MIB=2048;ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1;LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/sanitizer/lsan.supp:print_suppressions=0;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 endfunction()
 
 occam_fuzzer(descriptor descriptor_fuzz.cpp ${CMAKE_SOURCE_DIR}/tests/descriptors/*.toml
