@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/error_of.h"
+
 #include "scene/isolated_import.h"
 #include "scene/mesh_import.h"
 #include "scene/procedural.h"
@@ -15,14 +17,7 @@
 namespace occam {
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::error_of;
 
 TEST(IsolatedImport, AGoodImportComesBackWhole) {
   const TriangleMesh sphere = make_sphere(1.0, 16, 8);

@@ -2,20 +2,15 @@
 // expected.
 #include <gtest/gtest.h>
 
+#include "support/error_of.h"
+
 #include "cameras/registry.h"
 #include "params/value_parse.h"
 
 namespace occam {
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::error_of;
 
 ParamSet one(const std::string& key, ParamValue v) {
   ParamSet p(SourceLocation{"exp.toml", 3});
