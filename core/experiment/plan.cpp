@@ -244,9 +244,9 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
     if (truth && analytic && !analytic_object(p.text("scene.object")))
       throw Error(located.at("metrics.truth").where,
                   fmt::format("key 'metrics.truth' = \"analytic\" needs a procedural object "
-                              "with a closed form (procedural:<sphere|cube|torus|two_spheres|"
-                              "pillar_room>), not {}; expected truth = \"embree\"",
-                              quoted(p.text("scene.object"))));
+                              "with a closed form (procedural:<{}>), not {}; expected truth = "
+                              "\"embree\"",
+                              join(analytic_object_names(), "|"), quoted(p.text("scene.object"))));
     // One reference per scene and impostor resolution, whatever the camera or method.
     if (truth)
       p.reference_key = hash_hex(p.scene_key + "/reference/" + std::to_string(res) + "/" +

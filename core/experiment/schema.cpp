@@ -1,6 +1,8 @@
 #include "experiment/schema.h"
 
 #include "intersect/method.h"
+#include "scene/object_source.h"
+#include "util/suggest.h"
 
 namespace occam {
 namespace {
@@ -32,10 +34,8 @@ const std::vector<SchemaSection>& experiment_schema() {
       {"scene",
        ParamTable({
            {"object", ParamType::kString, std::string("assimp:PLY/Wuson.ply"),
-            "mesh file, assimp:<path>, or "
-            "procedural:<sphere|cube|torus|two_spheres|pillar_room|bumpy_sphere>; "
-            "scaled to "
-            "bounding radius 1 at the origin"},
+            "mesh file, assimp:<path>, or procedural:<" + join(procedural_object_names(), "|") +
+                ">; scaled to bounding radius 1 at the origin"},
            choice("reflector", "sphere", {"sphere", "plane", "torus"}, "reflector shape"),
            {"reflector_center", ParamType::kVec3, glm::dvec3(2.2, 0, 0),
             "reflector centre, bounding radii"},

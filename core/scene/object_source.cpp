@@ -83,6 +83,13 @@ std::optional<std::vector<ProceduralPart>> analytic_object(const std::string& ob
   return procedural_parts(object.substr(kProcedural.size()));
 }
 
+std::vector<std::string> analytic_object_names() {
+  std::vector<std::string> names;
+  for (const std::string& name : procedural_object_names())
+    if (procedural_parts(name)) names.push_back(name);
+  return names;
+}
+
 std::vector<AnalyticPrimitive> analytic_shapes(const std::string& object) {
   std::vector<AnalyticPrimitive> shapes;
   if (const auto parts = analytic_object(object))

@@ -28,6 +28,8 @@ struct ProceduralPart {
 // The exact surfaces of a procedural object (what its mesh tessellates), for analytic ground
 // truth; none for mesh files and shapes with no closed form.
 std::optional<std::vector<ProceduralPart>> analytic_object(const std::string& object);
+// The procedural names that have exact surfaces (analytic_object answers for them).
+std::vector<std::string> analytic_object_names();
 // Their surfaces alone; empty where there are none.
 std::vector<AnalyticPrimitive> analytic_shapes(const std::string& object);
 
