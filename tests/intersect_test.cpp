@@ -123,6 +123,30 @@ TEST(Intersect, StartingAtTheBoundingSphereLosesNoHit) {
   }
 }
 
+// dda needs both ends of a span projected; a span that starts before the camera's near depth or
+// ends past its far one (bounds wider than the depth range the camera was placed for) is cut to
+// the domain's edges instead of being dropped.
+TEST(Intersect, DdaSearchesSpansThatStartOutsideTheDomain) {
+  CompareJob job;
+  job.mesh = "procedural:sphere";
+  const Scene scene = compare_scene(job);
+  Fixture f(scene.objects[0].mesh, job.reflector.center, 256);
+  ImpostorTarget padded = *f.target;
+  padded.bounds.radius *= 1.3;  // the march now starts in front of near for most rays
+  const SecondaryRays rays =
+      make_secondary_rays(job.reflector, scene.eye, 96, SecondaryKind::kReflect);
+  IntersectParams params;
+  params.max_steps = 1 << 16;  // spans from near the near plane image far outside the picture
+  std::vector<RayOutcome> tight(rays.rays.size()), loose(rays.rays.size());
+  intersect_cpu(Method::kDda, *f.target, params, rays.rays, tight);
+  intersect_cpu(Method::kDda, padded, params, rays.rays, loose);
+  const auto hits = [](const std::vector<RayOutcome>& v) {
+    return double(std::count_if(v.begin(), v.end(), [](const RayOutcome& o) { return o.hit(); }));
+  };
+  ASSERT_GT(hits(tight), 500.0);
+  EXPECT_GE(hits(loose), 0.99 * hits(tight));
+}
+
 TEST(Intersect, BillboardReproducesTheRayQuadIntersection) {
   // A planar textured object lying in the billboard's own plane: the billboard is then exact.
   TriangleMesh quad = make_plane(1.6, 8);

@@ -77,6 +77,9 @@ class Search {
   RayOutcome dda(float t0, float t1);
   // One span of dda; true when the search ends in it (a hit, or out of steps).
   bool dda_span(const ProjectiveSpan<float>& span, RayOutcome& out, bool& any_domain);
+  // Shrinks [t0, t1] to the part inside the camera's domain (a line enters it once, before near,
+  // and leaves once, past far), since dda needs both ends projected; false when none is.
+  bool clip_to_domain(float& t0, float& t1, int piece) const;
   RayOutcome hierarchical(float t0, float t1);
   float step_for_pixels(float t, float pixels, float span) const;
   float box_min_depth(int level, glm::vec2 lo, glm::vec2 hi) const;
@@ -232,22 +235,11 @@ RayOutcome Search::dda(float t0, float t1) {
 bool Search::dda_span(const ProjectiveSpan<float>& span, RayOutcome& out, bool& any_domain) {
   const Camera<float>& camera = target_.camera;
   float t0 = span.t_begin, t1 = span.t_end;
-  auto a = camera.project_in_piece(at(t0), span.piece);
-  auto b = camera.project_in_piece(at(t1), span.piece);
-  if (!a && !b) return false;
+  if (!clip_to_domain(t0, t1, span.piece)) return false;
   any_domain = true;
-  // One end outside the domain (before near, past far): walk that end in to the domain's edge,
-  // which a line crosses once, so the rest of the span is still searched.
-  if (!a || !b) {
-    float in = a ? t0 : t1, outside = a ? t1 : t0;
-    for (int i = 0; i < 32; ++i) {
-      const float mid = 0.5f * (in + outside);
-      (camera.project_in_piece(at(mid), span.piece) ? in : outside) = mid;
-    }
-    (a ? t1 : t0) = in;
-    (a ? b : a) = camera.project_in_piece(at(in), span.piece);
-    if (!a || !b) return false;
-  }
+  const auto a = camera.project_in_piece(at(t0), span.piece);
+  const auto b = camera.project_in_piece(at(t1), span.piece);
+  if (!a || !b) return false;
   const float k0 = 1.0f / a->w, k1 = 1.0f / b->w;
   const float q0 = t0 * k0, q1 = t1 * k1;
   const auto t_at = [&](float u) { return glm::mix(q0, q1, u) / glm::mix(k0, k1, u); };
@@ -292,6 +284,31 @@ bool Search::dda_span(const ProjectiveSpan<float>& span, RayOutcome& out, bool& 
     }
   }
   return false;
+}
+
+bool Search::clip_to_domain(float& t0, float& t1, int piece) const {
+  const auto inside = [&](float t) {
+    return target_.camera.project_in_piece(at(t), piece).has_value();
+  };
+  const bool in0 = inside(t0), in1 = inside(t1);
+  if (in0 && in1) return true;
+  float seed = in0 ? t0 : t1;
+  bool found = in0 || in1;
+  for (int k = 1; k < 16 && !found; ++k) {  // both ends out: look for the part between them
+    seed = t0 + (t1 - t0) * float(k) / 16.0f;
+    found = inside(seed);
+  }
+  if (!found) return false;
+  const auto edge = [&](float in, float out) {
+    for (int i = 0; i < 32; ++i) {
+      const float mid = 0.5f * (in + out);
+      (inside(mid) ? in : out) = mid;
+    }
+    return in;
+  };
+  if (!in0) t0 = edge(seed, t0);
+  if (!in1) t1 = edge(seed, t1);
+  return true;
 }
 
 RayOutcome Search::hierarchical(float t0, float t1) {

@@ -216,35 +216,49 @@ float dda_depth_at(float u, float k0, float k1, float q0, float q1, int piece) {
 #endif
 }
 
+bool in_piece_domain(float t, int piece) {
+  vec2 pixel;
+  float w, depth;
+  return cam_project_in_piece(ray_at(t), piece, pixel, w, depth);
+}
+
+// Bisects for the domain's edge between a point inside it and one outside.
+float domain_edge(float inside, float outside, int piece) {
+  for (int i = 0; i < 32; ++i) {
+    float mid = 0.5 * (inside + outside);
+    if (in_piece_domain(mid, piece)) inside = mid;
+    else outside = mid;
+  }
+  return inside;
+}
+
+// Shrinks [t0, t1] to the part inside the camera's domain (see cpu_intersect.cpp).
+bool clip_span_to_domain(inout float t0, inout float t1, int piece) {
+  bool in0 = in_piece_domain(t0, piece), in1 = in_piece_domain(t1, piece);
+  if (in0 && in1) return true;
+  float seed = in0 ? t0 : t1;
+  bool found = in0 || in1;
+  for (int k = 1; k < 16 && !found; ++k) {
+    seed = t0 + (t1 - t0) * float(k) / 16.0;
+    found = in_piece_domain(seed, piece);
+  }
+  if (!found) return false;
+  if (!in0) t0 = domain_edge(seed, t0, piece);
+  if (!in1) t1 = domain_edge(seed, t1, piece);
+  return true;
+}
+
 // One stretch of the ray inside one projective piece; true when the search ends in it.
 bool dda_span(vec3 span, inout Outcome o, inout bool any_domain) {
   float t0 = span.x, t1 = span.y;
   int piece = int(span.z);
   vec2 pa, pb;
   float wa, wb, da, db;
+  if (!clip_span_to_domain(t0, t1, piece)) return false;
+  any_domain = true;
   bool ok_a = cam_project_in_piece(ray_at(t0), piece, pa, wa, da);
   bool ok_b = cam_project_in_piece(ray_at(t1), piece, pb, wb, db);
-  if (!ok_a && !ok_b) return false;
-  any_domain = true;
-  // One end outside the domain: walk it in to the domain's edge (see cpu_intersect.cpp).
-  if (!ok_a || !ok_b) {
-    float t_in = ok_a ? t0 : t1, t_out = ok_a ? t1 : t0;
-    vec2 pm;
-    float wm, dm;
-    for (int i = 0; i < 32; ++i) {
-      float mid = 0.5 * (t_in + t_out);
-      if (cam_project_in_piece(ray_at(mid), piece, pm, wm, dm)) t_in = mid;
-      else t_out = mid;
-    }
-    if (ok_a) {
-      t1 = t_in;
-      ok_b = cam_project_in_piece(ray_at(t1), piece, pb, wb, db);
-    } else {
-      t0 = t_in;
-      ok_a = cam_project_in_piece(ray_at(t0), piece, pa, wa, da);
-    }
-    if (!ok_a || !ok_b) return false;
-  }
+  if (!ok_a || !ok_b) return false;
   float k0 = 1.0 / wa, k1 = 1.0 / wb;
   float q0 = t0 * k0, q1 = t1 * k1;
   vec2 delta = pb - pa;
