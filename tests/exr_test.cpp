@@ -83,5 +83,35 @@ TEST(Exr, WrongChannelSizeIsRejectedAndLeavesNoFile) {
   EXPECT_FALSE(std::filesystem::exists(path));
 }
 
+// Sizes in a file are checked before anything is allocated from them: a header that claims a
+// 20001 x 20001 data window is refused with a message, not attempted.
+TEST(Exr, AHugeDataWindowIsRefusedBeforeAllocation) {
+  ExrImage image;
+  image.width = 4;
+  image.height = 4;
+  image.add_float("Z").floats.assign(16, 1.0f);
+  const auto path = temp_path("huge_window.exr");
+  write_exr(path, image);
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  in.close();
+  const std::string key = std::string("dataWindow") + '\0' + "box2i" + '\0';
+  const size_t at = bytes.find(key);
+  ASSERT_NE(at, std::string::npos);
+  const size_t box = at + key.size() + 4;  // after the attribute's size: xMin yMin xMax yMax
+  const int32_t huge = 20000;  // 4e8 values: past the reader's limit, within OpenEXR's own checks
+  std::memcpy(&bytes[box + 8], &huge, 4);
+  std::memcpy(&bytes[box + 12], &huge, 4);
+  bytes.append(size_t(1) << 16, '\0');  // room for the line offsets OpenEXR reads on opening
+  std::ofstream(path, std::ios::binary) << bytes;
+  try {
+    read_exr(path);
+    ADD_FAILURE() << "a 20001 x 20001 data window was read";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("over the limit"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace occam
