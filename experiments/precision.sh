@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Regenerates docs/precision.md and results/reference/precision/cameras.csv (a few seconds).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cmake --preset ci >/dev/null
+cmake --build --preset ci --target precision
+mkdir -p results/reference/precision
+build/release/experiments/precision docs/precision.md results/reference/precision/cameras.csv
