@@ -9,6 +9,14 @@
 
 namespace occam {
 
+// The search over the target's stored impostor in the precision of `camera`: the target's own
+// camera for float, or its double twin, which measures what float32 arithmetic costs each
+// method (docs/precision.md). The stored depths are float either way.
+template <typename T>
+BasicRayOutcome<T> intersect_cpu_in(Method method, const ImpostorTarget& target,
+                                    const Camera<T>& camera, const IntersectParams& params,
+                                    const Ray& ray);
+
 // One ray (unit direction). Method::kEnvmap is answered by EnvironmentMap, not here.
 RayOutcome intersect_cpu(Method method, const ImpostorTarget& target, const IntersectParams& params,
                          const Ray& ray);

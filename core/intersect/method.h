@@ -43,14 +43,18 @@ enum class EndReason : uint32_t {
 inline constexpr int kEndReasonCount = 6;
 std::string_view end_reason_name(EndReason r);
 
-struct RayOutcome {
-  float t = 0.0f;         // hit distance along the unit ray direction
-  glm::vec3 position{0};  // the answer's world point (on the ray, except for envmap)
-  uint32_t texel = 0;     // impostor texel of the hit (envmap: face * size^2 + texel)
+// What a search answers for one ray, in the precision it ran in (the float32 reference and the
+// GPU are float; the double twin measures their rounding, docs/precision.md).
+template <typename T>
+struct BasicRayOutcome {
+  T t = 0;              // hit distance along the unit ray direction
+  Vec3<T> position{0};  // the answer's world point (on the ray, except for envmap)
+  uint32_t texel = 0;   // impostor texel of the hit (envmap: face * size^2 + texel)
   EndReason reason = EndReason::kLeftImage;
   uint32_t steps = 0;
 
   bool hit() const { return reason == EndReason::kHit; }
 };
+using RayOutcome = BasicRayOutcome<float>;
 
 }  // namespace occam
