@@ -25,5 +25,6 @@ build/release/bench/capture_bench "${bench[@]}" --benchmark_out="$out/capture_be
   --benchmark_filter='RasterCapture/(pinhole|spoc_bump)/tris:(10000|100000)/res:(256|512)|RasterCapture/spoc_linear|RasterCapture/(graph_instanced|graph_per_frustum|pinhole_for_graph)/'
 build/release/experiments/tessellation_error >"$out/tessellation_error.md"
 mkdir -p "$out/precision"
-build/release/experiments/precision docs/precision.md "$out/precision/cameras.csv"
+build/release/experiments/precision docs/precision.md "$out/precision/cameras.csv" \
+  "$out/precision/methods.csv"
 echo "reference results: $out"

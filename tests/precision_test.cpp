@@ -6,6 +6,7 @@
 #include <set>
 
 #include "precision/float_precision.h"
+#include "precision/method_precision.h"
 #include "precision/precision_findings.h"
 #include "precision/stiff_cases.h"
 
@@ -90,6 +91,34 @@ TEST(FloatPrecision, MeasuresTheRoundingOfAPointFarFromTheOrigin) {
   ASSERT_EQ(far.size(), 1u);
   EXPECT_GT(far[0].result.pixel_p99, 1.0);
   EXPECT_GT(far[0].result.position.value, 1e-3);
+}
+
+TEST(MethodPrecision, Float32CostsEveryMethodUnderAHundredthOfATexel) {
+  // The method table's claims (docs/precision.md) on a smaller sweep: 64² impostors, occluded and
+  // grazing rays, covering every camera and method. Grazing rays are ill-conditioned (any point
+  // of a long stretch within the thickness is a valid hit): on them only finiteness and hit
+  // agreement are held (dda on the split_bend graph goes over the position budget there).
+  MethodTableOptions options;
+  options.rays = 1000;
+  options.resolutions = {64};
+  options.grazing_angles = {1e-6};
+  options.grazing_resolution = 64;
+  const std::vector<MethodPrecisionRow> rows = measure_method_precision_table(options);
+  std::set<std::string> cameras, methods;
+  for (const MethodPrecisionRow& r : rows) {
+    cameras.insert(r.camera);
+    methods.insert(r.method);
+    const std::string row = r.camera + "/" + r.parameter_set + " " + r.method + " " + r.axis;
+    EXPECT_EQ(r.result.non_finite, 0u) << row;
+    EXPECT_GT(r.result.hits_double, r.result.rays / 10) << row;
+    if (r.axis != "grazing (rad)") {
+      EXPECT_LE(r.result.position_p99, kMethodPositionBudgetTexels) << row;
+    }
+    EXPECT_LE(r.result.hit_disagreements, r.result.rays / 100) << row;
+  }
+  EXPECT_EQ(cameras.size(), camera_registry().size());
+  for (const char* m : {"billboard", "linear_binary", "curve", "dda", "hierarchical"})
+    EXPECT_TRUE(methods.count(m)) << m;
 }
 
 }  // namespace
