@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <map>
+#include <optional>
 #include <set>
 
 #include <fmt/format.h>
@@ -97,6 +98,59 @@ void check_camera_axes_apply(const Descriptor& d, const Plan& plan) {
     }
 }
 
+bool reads_shape_key(const std::string& object, const std::string& key) {
+  const std::vector<std::string> keys = shape_keys(object);
+  return std::find(keys.begin(), keys.end(), key.substr(std::string("shape.").size())) !=
+         keys.end();
+}
+
+// Where the descriptor gives `key`, in its base or as a sweep axis; none when it does not.
+std::optional<SourceLocation> where_given(const Descriptor& d, const std::string& key) {
+  if (d.base.count(key)) return d.base.at(key).where;
+  for (const SweepAxis& a : d.axes)
+    if (std::find(a.keys.begin(), a.keys.end(), key) != a.keys.end()) return a.where;
+  return std::nullopt;
+}
+
+// The point's [shape] keys that its object reads.
+ShapeParams shape_of(const std::map<std::string, LocatedValue>& located,
+                     const std::string& object) {
+  std::map<std::string, LocatedValue> values;
+  for (const auto& [k, v] : located)
+    if (k.rfind("shape.", 0) == 0 && reads_shape_key(object, k)) values[k.substr(6)] = v;
+  return ShapeParams(std::move(values));
+}
+
+// A [shape] key the user gave must size some point's object; else it changes nothing.
+void check_shape_keys_apply(const Descriptor& d, const Plan& plan) {
+  std::set<std::string> objects;
+  for (const Point& p : plan.points) objects.insert(p.text("scene.object"));
+  for (const SchemaSection& section : experiment_schema()) {
+    if (section.name != "shape") continue;
+    for (const ParamSpec& spec : section.table.specs()) {
+      const std::string key = "shape." + spec.name;
+      const auto where = where_given(d, key);
+      if (!where) continue;
+      bool read = false;
+      for (const std::string& object : objects) read |= reads_shape_key(object, key);
+      if (read) continue;
+      const std::vector<std::string> readers = objects_reading(spec.name);
+      throw Error(*where, fmt::format("key '{}' sizes {}, but no point's scene.object is one "
+                                      "(they are {}): it would change nothing; expected such an "
+                                      "object or no '{}'",
+                                      key, join(readers, " and "),
+                                      join({objects.begin(), objects.end()}, ", "), key));
+    }
+  }
+}
+
+std::string shape_canonical(const std::map<std::string, LocatedValue>& located,
+                            const std::string& object) {
+  std::map<std::string, ParamValue> values;
+  for (const auto& [k, v] : located)
+    if (k.rfind("shape.", 0) == 0 && reads_shape_key(object, k)) values[k] = v.value;
+  return canonical_of(values);
+}
 }  // namespace
 
 std::string hash_hex(const std::string& text) {
@@ -181,33 +235,35 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
     const std::string camera = std::get<std::string>(located.at("impostor.camera").value);
     find_camera(camera, located.at("impostor.camera").where);
     const std::string method = std::get<std::string>(located.at("intersect.method").value);
-    check_object(std::get<std::string>(located.at("scene.object").value),
-                 located.at("scene.object").where);
+    const std::string object = std::get<std::string>(located.at("scene.object").value);
+    check_object(object, located.at("scene.object").where);
+    const ShapeParams shape = shape_of(located, object);
+    const std::string object_key = object + shape_canonical(located, object);
     {
       // The camera's own checks (combinations, folds, a graph's planes) before any work, at the
       // keys' places, on the camera as the run will place it in the scene.
-      const std::string object = std::get<std::string>(located.at("scene.object").value);
-      if (!objects.count(object)) {
+      if (!objects.count(object_key)) {
         Scene scene;  // bounded as the scene stage bounds it
         scene.objects.push_back(
-            {object, load_object(object, located.at("scene.object").where, &plan.warnings)});
+            {object, load_object(object, located.at("scene.object").where, &plan.warnings, shape)});
         const TriangleMesh& mesh = scene.objects[0].mesh;
         std::vector<glm::dvec3> sample;
         const size_t stride = std::max<size_t>(1, mesh.positions.size() / 4096);
         for (size_t i = 0; i < mesh.positions.size(); i += stride)
           sample.emplace_back(mesh.positions[i]);
-        objects[object] = {scene.bounding_sphere(), std::make_unique<EmbreeTracer>(scene),
-                           std::move(sample)};
+        objects[object_key] = {scene.bounding_sphere(), std::make_unique<EmbreeTracer>(scene),
+                               std::move(sample)};
       }
-      ParamSet camera_params = place_camera_at(
-          camera, std::get<glm::dvec3>(located.at("scene.reflector_center").value),
-          objects[object].bounds, int(std::get<int64_t>(located.at("impostor.resolution").value)));
+      ParamSet camera_params =
+          place_camera_at(camera, std::get<glm::dvec3>(located.at("scene.reflector_center").value),
+                          objects[object_key].bounds,
+                          int(std::get<int64_t>(located.at("impostor.resolution").value)));
       for (const auto& [k, v] : located)
         if (k.rfind(camera + ".", 0) == 0)
           camera_params.set(k.substr(camera.size() + 1), v.value, v.where);
       const auto placed =
           make_camera<double>(camera, camera_params, located.at("impostor.camera").where);
-      check_method_and_view(located, *placed, objects[object].vertices);
+      check_method_and_view(located, *placed, objects[object_key].vertices);
     }
     // Camera keys apply only to points of that camera: a pinhole point is not multiplied by SPOC
     // axes.
@@ -216,6 +272,7 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
       const std::string section = k.substr(0, k.find('.'));
       const bool camera_key = !find_section(section);
       if (camera_key && section != camera) continue;
+      if (section == "shape" && !reads_shape_key(object, k)) continue;
       if (k == "experiment.name" || k == "experiment.description") continue;
       if (method == "envmap" && (k == "impostor.capture" || camera_key))
         continue;  // envmap captures its own cube
@@ -236,12 +293,12 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
     p.id = hash_hex(p.canonical);
     if (!seen.insert(p.id).second)
       continue;  // the same point reached through an axis that does not apply
-    p.scene_key = hash_hex(canonical_of(p.params, "scene."));
+    p.scene_key = hash_hex(canonical_of(p.params, "scene.") + canonical_of(p.params, "shape."));
     const bool truth = std::get<bool>(p.params.at("metrics.ground_truth"));
     // Embree's truth of a scene is shared by every point of it; analytic truth is another.
     const bool analytic = p.text("metrics.truth") == "analytic";
     p.truth_key = !truth ? "" : analytic ? hash_hex(p.scene_key + "/analytic") : p.scene_key;
-    if (truth && analytic && !analytic_object(p.text("scene.object")))
+    if (truth && analytic && !analytic_object(object, shape))
       throw Error(located.at("metrics.truth").where,
                   fmt::format("key 'metrics.truth' = \"analytic\" needs a procedural object "
                               "with a closed form (procedural:<{}>), not {}; expected truth = "
@@ -262,7 +319,7 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
       p.capture_key = hash_hex(p.scene_key + canonical_of(capture));
     }
     if (scenes.insert(p.scene_key).second &&
-        share_of_rays_hitting(p, *objects.at(p.text("scene.object")).tracer) == 0.0)
+        share_of_rays_hitting(p, *objects.at(object_key).tracer) == 0.0)
       plan.warnings.push_back(fmt::format(
           "{}: the {} reflector at {} shows the eye at {} nothing of the object: none of its "
           "reflected rays meets the object, so points {} and the others of this scene get no "
@@ -273,6 +330,7 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
     plan.points.push_back(std::move(p));
   }
   check_camera_axes_apply(d, plan);
+  check_shape_keys_apply(d, plan);
   plan.stages = count_stages(plan.points);
   return plan;
 }

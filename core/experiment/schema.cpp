@@ -2,6 +2,7 @@
 
 #include "intersect/method.h"
 #include "scene/object_source.h"
+#include "scene/shape_parameters.h"
 #include "util/suggest.h"
 
 namespace occam {
@@ -35,7 +36,8 @@ const std::vector<SchemaSection>& experiment_schema() {
        ParamTable({
            {"object", ParamType::kString, std::string("assimp:PLY/Wuson.ply"),
             "mesh file, assimp:<path>, or procedural:<" + join(procedural_object_names(), "|") +
-                ">; scaled to bounding radius 1 at the origin"},
+                ">; a mesh is scaled to bounding radius 1 at the origin, a procedural object "
+                "sized by [shape] (about the unit sphere by default)"},
            choice("reflector", "sphere", {"sphere", "plane", "torus"}, "reflector shape"),
            {"reflector_center", ParamType::kVec3, glm::dvec3(2.2, 0, 0),
             "reflector centre, bounding radii"},
@@ -51,6 +53,8 @@ const std::vector<SchemaSection>& experiment_schema() {
            {"eta", ParamType::kFloat, 1.0 / 1.5, "relative index of refraction for refract rays",
             0.0, 10.0, true},
        })},
+      // Read by procedural objects only, each its own keys (scene/shape_parameters.h).
+      {"shape", shape_parameters()},
       {"impostor",
        ParamTable({
            {"camera", ParamType::kString, std::string("pinhole"),

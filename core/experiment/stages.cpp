@@ -19,10 +19,17 @@
 
 namespace occam {
 
+ShapeParams point_shape(const Point& p) {
+  std::map<std::string, LocatedValue> values;
+  for (const auto& [k, v] : p.params)
+    if (k.rfind("shape.", 0) == 0) values[k.substr(6)] = {v, SourceLocation{k}};
+  return ShapeParams(std::move(values));
+}
+
 std::unique_ptr<SceneStage> build_scene_stage(const Point& p) {
   auto s = std::make_unique<SceneStage>();
   const std::string object = p.text("scene.object");
-  TriangleMesh mesh = load_object(object, SourceLocation{"scene.object"});
+  TriangleMesh mesh = load_object(object, SourceLocation{"scene.object"}, nullptr, point_shape(p));
   s->scene.objects.push_back({object, std::move(mesh), glm::vec3(0.8f, 0.75f, 0.6f)});
   place_reflector_and_eye(p, s->scene);
   s->bounds = s->scene.bounding_sphere();
@@ -69,7 +76,8 @@ std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& 
     s.tracer->trace(t->rays.rays, t->truth);
     return t;
   }
-  const std::vector<AnalyticPrimitive> shapes = analytic_shapes(p.text("scene.object"));
+  const std::vector<AnalyticPrimitive> shapes =
+      analytic_shapes(p.text("scene.object"), point_shape(p));
   tbb::parallel_for(size_t(0), t->rays.rays.size(),
                     [&](size_t i) { t->truth[i] = trace_analytic(shapes, t->rays.rays[i]); });
   return t;

@@ -16,6 +16,7 @@
 #include "metrics/reference_set.h"
 #include "metrics/reflection_metrics.h"
 #include "reflect/secondary_rays.h"
+#include "scene/shape_parameters.h"
 
 namespace occam {
 namespace vk {
@@ -59,6 +60,8 @@ struct EnvmapStage {
   std::unique_ptr<GpuEnvironmentMap> gpu;
 };
 
+// The point's [shape] keys (those its object reads; planning dropped the rest).
+ShapeParams point_shape(const Point& p);
 // The object (scene/object_source.h), the reflector and the eye aimed at its specular point.
 std::unique_ptr<SceneStage> build_scene_stage(const Point& p);
 // The point's reflector, and its eye aimed at the specular point, into `scene`.

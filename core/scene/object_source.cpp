@@ -18,31 +18,73 @@ namespace {
 
 constexpr std::string_view kProcedural = "procedural:";
 
-// None for shapes with no closed form (bumpy_sphere).
-std::optional<std::vector<ProceduralPart>> procedural_parts(const std::string& name) {
+// Local y (the torus's axis as tessellated) turned onto -axis; a torus is the same either way,
+// and the default axis +x gives the quarter turn about z the torus has always had.
+glm::dmat4 torus_rotation(const glm::dvec3& axis) {
+  const glm::dvec3 to = -glm::normalize(axis), y(0, 1, 0);
+  const glm::dvec3 about = glm::cross(y, to);
+  const double c = std::clamp(glm::dot(y, to), -1.0, 1.0);
+  if (glm::length(about) < 1e-12)
+    return c > 0 ? glm::dmat4(1.0) : make_transform({}, {1, 0, 0}, 180, 1);
+  return make_transform({}, about, glm::degrees(std::acos(c)), 1);
+}
+
+void check_half_extents(const ShapeParams& shape, const std::string& key) {
+  const glm::dvec3 h = shape.vec3(key);
+  if (!(h.x > 0 && h.y > 0 && h.z > 0))
+    shape.fail(key, "a box needs a positive size along every axis", "three positive numbers");
+}
+
+// None for shapes with no closed form (bumpy_sphere). Sizes from `shape` ([shape] keys).
+std::optional<std::vector<ProceduralPart>> procedural_parts(const std::string& name,
+                                                            const ShapeParams& shape) {
   using Kind = AnalyticPrimitive::Kind;
   const glm::dmat4 identity(1.0);
   const auto at = [](const glm::dvec3& translate) {
     return make_transform(translate, {0, 1, 0}, 0, 1);
   };
-  if (name == "sphere") return {{{{Kind::kSphere, glm::dvec3(1.0), identity}, 48}}};
-  if (name == "cube")  // corners on the unit sphere
-    return {{{{Kind::kBox, glm::dvec3(1.0 / std::sqrt(3.0)), identity}, 16}}};
-  if (name == "torus")  // axis along x: the impostor camera on +x looks through the hole
+  const int64_t level = shape.integer("level");
+  if (level != 0 && level < 4)
+    shape.fail("level", "too coarse to hold the shape", "0 (each shape's own) or 4 and more");
+  const auto level_or = [&](int own) { return level == 0 ? own : int(level); };
+  if (name == "sphere") return {{{{Kind::kSphere, glm::dvec3(1.0), identity}, level_or(48)}}};
+  if (name == "cube") {
+    check_half_extents(shape, "box_half_extents");
+    return {{{{Kind::kBox, shape.vec3("box_half_extents"), identity}, level_or(16)}}};
+  }
+  if (name == "torus") {
+    const double major = shape.number("torus_major"), minor = shape.number("torus_minor");
+    if (!(minor < major))
+      shape.fail("torus_minor",
+                 fmt::format("not below torus_major = {} (the tube would cross "
+                             "the axis)",
+                             major),
+                 "a radius below torus_major");
+    const glm::dvec3 axis = shape.vec3("torus_axis");
+    if (!(glm::length(axis) > 0)) shape.fail("torus_axis", "no direction", "a non-zero vector");
+    return {{{{Kind::kTorus, {major, minor, 0.0}, torus_rotation(axis)}, level_or(48)}}};
+  }
+  if (name == "two_spheres")
     return {
-        {{{Kind::kTorus, {0.7, 0.3, 0.0}, make_transform({0, 0, 0}, {0, 0, 1}, 90.0, 1.0)}, 48}}};
-  if (name == "two_spheres")  // the front one (toward +x) hides part of the back one
-    return {{{{Kind::kSphere, glm::dvec3(0.6), at({-0.35, 0, 0})}, 48},
-             {{Kind::kSphere, glm::dvec3(0.45), at({0.4, 0.15, 0.05})}, 48}}};
-  if (name == "pillar_room")  // a wall across -x with a square pillar in front of it (+x)
-    return {{{{Kind::kBox, {0.04, 0.6, 0.6}, at({-0.5, 0, 0})}, 24},
-             {{Kind::kBox, {0.12, 0.6, 0.12}, at({0.3, 0, 0})}, 24}}};
+        {{{Kind::kSphere, glm::dvec3(shape.number("back_radius")), at(shape.vec3("back_center"))},
+          level_or(48)},
+         {{Kind::kSphere, glm::dvec3(shape.number("front_radius")), at(shape.vec3("front_center"))},
+          level_or(48)}}};
+  if (name == "pillar_room") {
+    check_half_extents(shape, "wall_half_extents");
+    check_half_extents(shape, "pillar_half_extents");
+    return {{{{Kind::kBox, shape.vec3("wall_half_extents"), at(shape.vec3("wall_center"))},
+              level_or(24)},
+             {{Kind::kBox, shape.vec3("pillar_half_extents"), at(shape.vec3("pillar_center"))},
+              level_or(24)}}};
+  }
   return std::nullopt;
 }
 
-TriangleMesh procedural_object(const std::string& name, const SourceLocation& where) {
+TriangleMesh procedural_object(const std::string& name, const SourceLocation& where,
+                               const ShapeParams& shape) {
   if (name == "bumpy_sphere") return make_bumpy_sphere(20000, 0.9, 0.1);
-  const auto parts = procedural_parts(name);
+  const auto parts = procedural_parts(name, shape);
   if (!parts)
     throw Error(where, fmt::format("unknown procedural object '{}'{}; expected one of: {}", name,
                                    did_you_mean(name, procedural_object_names()),
@@ -67,7 +109,8 @@ void check_object(const std::string& object, const SourceLocation& where) {
   if (object.rfind(kProcedural, 0) == 0) {
     const std::string name = object.substr(kProcedural.size());
     const auto& names = procedural_object_names();
-    if (std::find(names.begin(), names.end(), name) == names.end()) procedural_object(name, where);
+    if (std::find(names.begin(), names.end(), name) == names.end())
+      procedural_object(name, where, {});
     return;
   }
   std::error_code ec;
@@ -78,29 +121,31 @@ void check_object(const std::string& object, const SourceLocation& where) {
                                    quoted(path.string())));
 }
 
-std::optional<std::vector<ProceduralPart>> analytic_object(const std::string& object) {
+std::optional<std::vector<ProceduralPart>> analytic_object(const std::string& object,
+                                                           const ShapeParams& shape) {
   if (object.rfind(kProcedural, 0) != 0) return std::nullopt;
-  return procedural_parts(object.substr(kProcedural.size()));
+  return procedural_parts(object.substr(kProcedural.size()), shape);
 }
 
 std::vector<std::string> analytic_object_names() {
   std::vector<std::string> names;
   for (const std::string& name : procedural_object_names())
-    if (procedural_parts(name)) names.push_back(name);
+    if (procedural_parts(name, {})) names.push_back(name);
   return names;
 }
 
-std::vector<AnalyticPrimitive> analytic_shapes(const std::string& object) {
+std::vector<AnalyticPrimitive> analytic_shapes(const std::string& object,
+                                               const ShapeParams& shape) {
   std::vector<AnalyticPrimitive> shapes;
-  if (const auto parts = analytic_object(object))
+  if (const auto parts = analytic_object(object, shape))
     for (const ProceduralPart& part : *parts) shapes.push_back(part.shape);
   return shapes;
 }
 
 TriangleMesh load_object(const std::string& object, const SourceLocation& where,
-                         std::vector<std::string>* warnings) {
+                         std::vector<std::string>* warnings, const ShapeParams& shape) {
   if (object.rfind(kProcedural, 0) == 0)
-    return procedural_object(object.substr(kProcedural.size()), where);
+    return procedural_object(object.substr(kProcedural.size()), where, shape);
   try {
     return load_mesh(object, {.normalize_to_unit_sphere = true}, warnings);
   } catch (const Error& e) {

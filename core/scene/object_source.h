@@ -1,12 +1,14 @@
 #pragma once
 // Where a scene's object comes from: a mesh file, one of Debian's assimp test models
-// (assimp:<path>), or a procedural shape (procedural:<name>). Every object is built at bounding
-// radius 1 about the origin, so one descriptor carries across objects.
+// (assimp:<path>), or a procedural shape (procedural:<name>). Every object is built about the
+// unit sphere at the origin (meshes scaled there, procedural shapes sized so by default), so one
+// descriptor carries across objects.
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "scene/analytic_primitive.h"
+#include "scene/shape_parameters.h"
 #include "scene/triangle_mesh.h"
 #include "util/error.h"
 
@@ -25,17 +27,21 @@ struct ProceduralPart {
   int level;
 };
 
-// The exact surfaces of a procedural object (what its mesh tessellates), for analytic ground
-// truth; none for mesh files and shapes with no closed form.
-std::optional<std::vector<ProceduralPart>> analytic_object(const std::string& object);
+// The exact surfaces of a procedural object (what its mesh tessellates) with sizes from `shape`,
+// for analytic ground truth; none for mesh files and shapes with no closed form.
+std::optional<std::vector<ProceduralPart>> analytic_object(const std::string& object,
+                                                           const ShapeParams& shape = {});
 // The procedural names that have exact surfaces (analytic_object answers for them).
 std::vector<std::string> analytic_object_names();
 // Their surfaces alone; empty where there are none.
-std::vector<AnalyticPrimitive> analytic_shapes(const std::string& object);
+std::vector<AnalyticPrimitive> analytic_shapes(const std::string& object,
+                                               const ShapeParams& shape = {});
 
-// The object at bounding radius 1 about the origin: procedural, or a mesh file scaled there (in
-// double). What loads but loses precision is added to `warnings` when given.
+// The object: procedural, sized by `shape` (about the unit sphere by default), or a mesh file
+// scaled to bounding radius 1 about the origin (in double). What loads but loses precision is added to `warnings` when
+// given.
 TriangleMesh load_object(const std::string& object, const SourceLocation& where,
-                         std::vector<std::string>* warnings = nullptr);
+                         std::vector<std::string>* warnings = nullptr,
+                         const ShapeParams& shape = {});
 
 }  // namespace occam
