@@ -10,7 +10,27 @@ file(GLOB_RECURSE core_sources CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/precision/*.cpp)
 file(GLOB_RECURSE camera_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cameras/*.cpp)
 
-add_library(occam_core STATIC ${core_sources} ${camera_sources})
+# The code version runs record and resume by (util/build_info.h): a hash of the sources the
+# library, its cameras and its shaders are built from, taken when one of them changes.
+file(GLOB_RECURSE stamped_sources CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h
+  ${CMAKE_SOURCE_DIR}/cameras/*.cpp ${CMAKE_SOURCE_DIR}/cameras/*.h
+  ${CMAKE_SOURCE_DIR}/shaders/*.glsl ${CMAKE_SOURCE_DIR}/shaders/*.comp
+  ${CMAKE_SOURCE_DIR}/shaders/*.vert ${CMAKE_SOURCE_DIR}/shaders/*.frag
+  ${CMAKE_SOURCE_DIR}/shaders/*.h)
+string(REPLACE ";" "\n" stamped_list "${stamped_sources}")
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/stamped_sources.txt
+     CONTENT "${stamped_list}\n")
+set(source_stamp ${CMAKE_CURRENT_BINARY_DIR}/generated/source_stamp.cpp)
+add_custom_command(
+  OUTPUT ${source_stamp}
+  COMMAND ${CMAKE_COMMAND} -DLIST=${CMAKE_CURRENT_BINARY_DIR}/generated/stamped_sources.txt
+          -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${source_stamp}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/util/source_stamp.cmake
+  DEPENDS ${stamped_sources} ${CMAKE_CURRENT_SOURCE_DIR}/util/source_stamp.cmake
+  COMMENT "Stamping the code version")
+
+add_library(occam_core STATIC ${core_sources} ${camera_sources} ${source_stamp})
 target_include_directories(occam_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR})
 target_compile_definitions(occam_core
   PRIVATE OCCAM_SPIRV_BUILD_DIR="${OCCAM_SPIRV_DIR}" OCCAM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

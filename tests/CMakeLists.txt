@@ -12,6 +12,15 @@ gtest_discover_tests(occam_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)
 add_subdirectory(cli)
 add_subdirectory(slurm)
 
+# The code version runs resume by is the built sources' hash (core/util/source_stamp.cmake).
+add_test(NAME build.source_stamp
+         COMMAND ${CMAKE_COMMAND} -DLIST=${CMAKE_BINARY_DIR}/core/generated/stamped_sources.txt
+                 -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                 -DSTAMP=${CMAKE_BINARY_DIR}/core/generated/source_stamp.cpp
+                 -DSCRIPT=${CMAKE_SOURCE_DIR}/core/util/source_stamp.cmake
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/source_stamp
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/build/source_stamp_test.cmake)
+
 # metrics.json against an independent numpy recomputation from the points' own per-ray files.
 add_test(NAME metrics.crosscheck
          COMMAND sh -c "'$<TARGET_FILE:occam>' run '${CMAKE_CURRENT_SOURCE_DIR}/data/same_reference.toml' --results '${CMAKE_CURRENT_BINARY_DIR}/crosscheck' --force && /usr/bin/python3 '${CMAKE_CURRENT_SOURCE_DIR}/metrics_crosscheck.py' '${CMAKE_CURRENT_BINARY_DIR}/crosscheck/same_reference'")

@@ -191,7 +191,9 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
 }  // namespace
 
 std::string code_version() {
-  return std::string(OCCAM_VERSION) + "+" + git_revision();
+  // The sources' own hash, not a revision: a point is skipped only when the code that would
+  // compute it again is exactly the code that did.
+  return std::string(OCCAM_VERSION) + "+" + source_stamp().substr(0, 16);
 }
 
 RunSummary run_experiment(const Descriptor& d, const Plan& whole, const RunOptions& options) {

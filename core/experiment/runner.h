@@ -30,7 +30,8 @@ struct RunSummary {
 RunSummary run_experiment(const Descriptor& descriptor, const Plan& plan,
                           const RunOptions& options);
 
-// "<occam version>+<git revision>": a point computed by other code is recomputed.
+// "<occam version>+<16 hex digits of the source stamp>" (util/build_info.h): a point computed
+// by other code is recomputed.
 std::string code_version();
 
 }  // namespace occam
