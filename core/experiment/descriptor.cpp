@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "cameras/registry.h"
+#include "experiment/eye_path.h"
 #include "experiment/schema.h"
 #include "params/value_parse.h"
 #include "util/suggest.h"
@@ -25,7 +26,9 @@ SourceLocation key_location(const toml::key& key, const std::string& file) {
 
 std::vector<std::string> section_names() {
   std::vector<std::string> names;
-  for (const SchemaSection& s : experiment_schema()) names.push_back(s.name);
+  for (const SchemaSection& s : experiment_schema())
+    if (s.name.find('.') == std::string::npos)
+      names.push_back(s.name);  // [scene.eye_path]: in [scene]
   names.push_back("camera");
   names.push_back("sweep");
   return names;
@@ -92,6 +95,22 @@ std::vector<LocatedValue> axis_values(const std::string& key, const toml::node& 
   return values;
 }
 
+// [scene.eye_path]: its keys as scene.eye_path.<key>; positions may be a TOML array of eyes.
+void read_eye_path(const toml::node& node, const SourceLocation& where, const std::string& file,
+                   Descriptor& d) {
+  const toml::table* path = node.as_table();
+  if (!path)
+    throw Error(where, "[scene.eye_path] must be a table (kind = \"orbit\", frames = 16, ...)");
+  for (const auto& [k, v] : *path) {
+    const std::string full = kEyePathPrefix + std::string(k.str());
+    const SourceLocation at = key_location(k, file);
+    const ParamValue value = full == std::string(kEyePathPrefix) + "positions" && v.is_array()
+                                 ? ParamValue(eye_positions_text(v, file))
+                                 : value_from_toml(v, file, full);
+    d.base[full] = {check_key(full, value, at), at};
+  }
+}
+
 }  // namespace
 
 std::string canonical_key(const std::string& key) {
@@ -108,13 +127,16 @@ ParamValue check_key(const std::string& key, const ParamValue& value, const Sour
     throw Error(
         where,
         fmt::format("key '{}': expected section.key (for example impostor.resolution)", key));
+  if (const SchemaSection* s = section_of_key(key)) {
+    const std::string name = key.substr(s->name.size() + 1);
+    ParamSet one(where);
+    one.set(name, value, where);
+    const ResolvedParams r = resolve(s->table, one, "[" + s->name + "]");
+    return r.values().at(name).value;
+  }
   const std::string section = key.substr(0, dot), name = key.substr(dot + 1);
   ParamSet one(where);
   one.set(name, value, where);
-  if (const SchemaSection* s = find_section(section)) {
-    const ResolvedParams r = resolve(s->table, one, "[" + section + "]");
-    return r.values().at(name).value;
-  }
   std::vector<std::string> cameras;
   for (const CameraEntry& e : camera_registry()) cameras.emplace_back(e.name);
   if (std::find(cameras.begin(), cameras.end(), section) == cameras.end()) {
@@ -255,6 +277,10 @@ Descriptor parse_descriptor(const std::string& text, const std::string& file) {
     for (const auto& [k, v] : *table) {
       const std::string full = section + "." + std::string(k.str());
       const SourceLocation at = key_location(k, file);
+      if (full + "." == kEyePathPrefix) {
+        read_eye_path(v, at, file, d);
+        continue;
+      }
       d.base[full] = {check_key(full, value_from_toml(v, file, full), at), at};
     }
   }

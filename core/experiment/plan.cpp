@@ -18,11 +18,13 @@
 namespace occam {
 namespace {
 
+// `params` as canonical JSON, only the keys starting with `prefix` and none with `except`.
 std::string canonical_of(const std::map<std::string, ParamValue>& params,
-                         const std::string& prefix = "") {
+                         const std::string& prefix = "", const std::string& except = "") {
   std::string s = "{";
   for (const auto& [k, v] : params) {
     if (!prefix.empty() && k.rfind(prefix, 0) != 0) continue;
+    if (!except.empty() && k.rfind(except, 0) == 0) continue;
     if (s.size() > 1) s += ",";
     s += "\"" + k + "\":" + value_json(v);
   }
@@ -97,6 +99,27 @@ void check_camera_axes_apply(const Descriptor& d, const Plan& plan) {
     }
 }
 
+// Each eye of the point whose reflector shows it nothing of the object gets a warning.
+void warn_blind_frames(const Point& p, const EmbreeTracer& object,
+                       const std::map<std::string, LocatedValue>& located,
+                       std::vector<std::string>& warnings) {
+  std::vector<std::string> blind;
+  for (size_t f = 0; f < p.frames.size(); ++f)
+    if (share_of_rays_hitting(p, p.frames[f].eye, object) == 0.0)
+      blind.push_back(p.has_eye_path()
+                          ? fmt::format("frame {} at {}", f, value_json(p.frames[f].eye))
+                          : value_json(p.frames[f].eye));
+  if (blind.empty()) return;
+  warnings.push_back(fmt::format(
+      "{}: the {} reflector at {} shows the eye at {} nothing of the object: none of its "
+      "reflected rays meets the object, so points {} and the others of this scene get no "
+      "ground-truth hits there (expected scene.eye{} or scene.reflector_center placed so the "
+      "object appears in the reflector)",
+      located.at("scene.reflector").where.str(), p.text("scene.reflector"),
+      value_json(p.at("scene.reflector_center")), join(blind, ", "), p.id,
+      p.has_eye_path() ? ", [scene.eye_path]" : ""));
+}
+
 }  // namespace
 
 std::string hash_hex(const std::string& text) {
@@ -129,18 +152,20 @@ StageCounts count_stages(const std::vector<Point>& points) {
   StageCounts c;
   for (const Point& p : points) {
     scenes.insert(p.scene_key);
-    if (!p.truth_key.empty() && truths.insert(p.truth_key).second)
-      c.refractions += p.text("scene.rays") == "refract";
-    if (!p.reference_key.empty()) references.insert(p.reference_key);
+    for (const EyeFrame& f : p.frames) {
+      if (!f.truth_key.empty() && truths.insert(f.truth_key).second)
+        c.refractions += p.text("scene.rays") == "refract";
+      if (!f.reference_key.empty()) references.insert(f.reference_key);
+    }
     if (!p.capture_key.empty()) captures.insert(p.capture_key);
     if (!p.envmap_key.empty()) envmaps.insert(p.envmap_key);
+    c.intersections += p.frames.size();  // one per frame, all on the point's one capture
   }
   c.scenes = scenes.size();
   c.ground_truths = truths.size();
   c.references = references.size();
   c.captures = captures.size();
   c.envmap_captures = envmaps.size();
-  c.intersections = points.size();
   return c;
 }
 
@@ -170,14 +195,17 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
   // Each object once: its bounds for placement, a tracer for the plan's view checks.
   PlannedObjects own_objects;
   PlannedObjects& objects = options.objects ? *options.objects : own_objects;
-  bool eye_given = d.base.count("scene.eye") > 0;
-  for (const SweepAxis& a : d.axes)
-    eye_given |= std::find(a.keys.begin(), a.keys.end(), "scene.eye") != a.keys.end();
+  std::set<std::string> given;  // keys the descriptor or --set gave, as a value or an axis
+  for (const auto& [k, v] : d.base) given.insert(k);
+  for (const SweepAxis& a : d.axes) given.insert(a.keys.begin(), a.keys.end());
+  const bool eye_given = given.count("scene.eye") > 0;
   for (auto& located : expanded) {
     if (!eye_given) {
       const LocatedValue& reflector = located.at("scene.reflector");
       located["scene.eye"] = {default_eye(std::get<std::string>(reflector.value)), reflector.where};
     }
+    std::vector<EyeFrame> frames = eye_path_frames(located, given);
+    const std::string path_kind = std::get<std::string>(located.at("scene.eye_path.kind").value);
     const std::string camera = std::get<std::string>(located.at("impostor.camera").value);
     find_camera(camera, located.at("impostor.camera").where);
     const std::string method = std::get<std::string>(located.at("intersect.method").value);
@@ -217,6 +245,7 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
       const bool camera_key = !find_section(section);
       if (camera_key && section != camera) continue;
       if (k == "experiment.name" || k == "experiment.description") continue;
+      if (k.rfind(kEyePathPrefix, 0) == 0 && !eye_path_key_applies(k, path_kind)) continue;
       if (method == "envmap" && (k == "impostor.capture" || camera_key))
         continue;  // envmap captures its own cube
       p.params[k] = v.value;
@@ -236,21 +265,30 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
     p.id = hash_hex(p.canonical);
     if (!seen.insert(p.id).second)
       continue;  // the same point reached through an axis that does not apply
-    p.scene_key = hash_hex(canonical_of(p.params, "scene."));
+    // The scene without its eye path: a path's points share the capture of the scene's.
+    p.scene_key = hash_hex(canonical_of(p.params, "scene.", kEyePathPrefix));
     const bool truth = std::get<bool>(p.params.at("metrics.ground_truth"));
     // Embree's truth of a scene is shared by every point of it; analytic truth is another.
     const bool analytic = p.text("metrics.truth") == "analytic";
-    p.truth_key = !truth ? "" : analytic ? hash_hex(p.scene_key + "/analytic") : p.scene_key;
+    const std::string truth_key = !truth     ? ""
+                                  : analytic ? hash_hex(p.scene_key + "/analytic")
+                                             : p.scene_key;
     if (truth && analytic && !analytic_object(p.text("scene.object")))
       throw Error(located.at("metrics.truth").where,
                   fmt::format("key 'metrics.truth' = \"analytic\" needs a procedural object "
                               "with a closed form (procedural:<{}>), not {}; expected truth = "
                               "\"embree\"",
                               join(analytic_object_names(), "|"), quoted(p.text("scene.object"))));
-    // One reference per scene and impostor resolution, whatever the camera or method.
-    if (truth)
-      p.reference_key = hash_hex(p.scene_key + "/reference/" + std::to_string(res) + "/" +
-                                 canonical_of(p.params, "metrics.band"));
+    // One reference per scene, eye and impostor resolution, whatever the camera or method; a
+    // path's frames are keyed by their eyes, so points on one path share them.
+    for (EyeFrame& f : frames) {
+      const std::string eye = p.has_eye_path() ? "/eye/" + value_json(f.eye) : "";
+      f.truth_key = truth_key.empty() ? "" : eye.empty() ? truth_key : hash_hex(truth_key + eye);
+      if (truth)
+        f.reference_key = hash_hex(p.scene_key + eye + "/reference/" + std::to_string(res) + "/" +
+                                   canonical_of(p.params, "metrics.band"));
+    }
+    p.frames = std::move(frames);
     if (method == "envmap") {
       p.envmap_key = hash_hex(p.scene_key + "/envmap/" + std::to_string(res));
     } else {
@@ -261,15 +299,8 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
           capture[k] = v;
       p.capture_key = hash_hex(p.scene_key + canonical_of(capture));
     }
-    if (scenes.insert(p.scene_key).second &&
-        share_of_rays_hitting(p, *objects.at(p.text("scene.object")).tracer) == 0.0)
-      plan.warnings.push_back(fmt::format(
-          "{}: the {} reflector at {} shows the eye at {} nothing of the object: none of its "
-          "reflected rays meets the object, so points {} and the others of this scene get no "
-          "ground-truth hits (expected scene.eye or scene.reflector_center placed so the object "
-          "appears in the reflector)",
-          located.at("scene.reflector").where.str(), p.text("scene.reflector"),
-          value_json(p.at("scene.reflector_center")), value_json(p.at("scene.eye")), p.id));
+    if (scenes.insert(p.scene_key + canonical_of(p.params, kEyePathPrefix)).second)
+      warn_blind_frames(p, *objects.at(p.text("scene.object")).tracer, located, plan.warnings);
     plan.points.push_back(std::move(p));
   }
   check_camera_axes_apply(d, plan);
@@ -291,8 +322,10 @@ std::string describe(const Plan& plan, const Descriptor& d) {
     for (const SweepAxis& a : d.axes)
       for (const std::string& k : a.keys)
         if (p.params.count(k)) varying += fmt::format(" {}={}", k, value_json(p.params.at(k)));
-    s += fmt::format("  {} {} {}{}\n", p.id, p.text("impostor.camera"), p.text("intersect.method"),
-                     varying);
+    const std::string frames =
+        p.has_eye_path() ? fmt::format(" ({} frames, one capture)", p.frames.size()) : "";
+    s += fmt::format("  {} {} {}{}{}\n", p.id, p.text("impostor.camera"),
+                     p.text("intersect.method"), varying, frames);
   }
   return s;
 }

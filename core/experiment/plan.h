@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "experiment/descriptor.h"
+#include "experiment/eye_path.h"
 #include "groundtruth/embree_tracer.h"
 #include "math/bounds.h"
 
@@ -18,7 +19,11 @@ struct Point {
   std::map<std::string, ParamValue>
       params;  // schema defaults + base + axis values; camera keys of its camera only
   // Stage keys: points that share a key share that stage's output.
-  std::string scene_key, truth_key, reference_key, capture_key, envmap_key;
+  std::string scene_key, capture_key, envmap_key;
+  // The eyes the one capture is scored from, each with its truth and reference keys: one frame
+  // at scene.eye, or the frames of [scene.eye_path].
+  std::vector<EyeFrame> frames;
+  bool has_eye_path() const { return params.count("scene.eye_path.kind") != 0; }
 
   const ParamValue& at(const std::string& key) const;
   std::string text(const std::string& key) const { return std::get<std::string>(at(key)); }

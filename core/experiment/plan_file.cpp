@@ -11,14 +11,20 @@ namespace occam {
 
 void write_plan_file(const std::filesystem::path& dir, const Plan& plan) {
   nlohmann::json points = nlohmann::json::array();
-  for (const Point& p : plan.points)
+  for (const Point& p : plan.points) {
+    nlohmann::json frames = nlohmann::json::array();
+    for (const EyeFrame& f : p.frames)
+      frames.push_back({{"eye", {f.eye.x, f.eye.y, f.eye.z}},
+                        {"angle_deg", f.angle_deg},
+                        {"truth_key", f.truth_key},
+                        {"reference_key", f.reference_key}});
     points.push_back({{"id", p.id},
                       {"params", nlohmann::json::parse(p.canonical)},
                       {"scene_key", p.scene_key},
-                      {"truth_key", p.truth_key},
-                      {"reference_key", p.reference_key},
                       {"capture_key", p.capture_key},
-                      {"envmap_key", p.envmap_key}});
+                      {"envmap_key", p.envmap_key},
+                      {"frames", frames}});
+  }
   // Concurrent shards write the same content; the rename keeps any reader from a torn file.
   write_text_atomically(dir / "plan.json", nlohmann::json{{"points", points}}.dump(1) + "\n");
 }
@@ -37,8 +43,21 @@ Plan read_plan_file(const std::filesystem::path& dir) {
       p.id = j.at("id").get<std::string>();
       p.canonical = j.at("params").dump();
       p.scene_key = j.at("scene_key").get<std::string>();
-      p.truth_key = j.at("truth_key").get<std::string>();
-      p.reference_key = j.value("reference_key", "");  // plans written before the reference stage
+      if (j.contains("frames")) {
+        for (const nlohmann::json& f : j.at("frames")) {
+          EyeFrame frame;
+          for (int k = 0; k < 3; ++k) frame.eye[k] = f.at("eye").at(k).get<double>();
+          frame.angle_deg = f.at("angle_deg").get<double>();
+          frame.truth_key = f.at("truth_key").get<std::string>();
+          frame.reference_key = f.at("reference_key").get<std::string>();
+          p.frames.push_back(std::move(frame));
+        }
+      } else {  // plans written before eye paths: one frame
+        EyeFrame frame;
+        frame.truth_key = j.at("truth_key").get<std::string>();
+        frame.reference_key = j.value("reference_key", "");  // and before the reference stage
+        p.frames.push_back(std::move(frame));
+      }
       p.capture_key = j.at("capture_key").get<std::string>();
       p.envmap_key = j.at("envmap_key").get<std::string>();
       plan.points.push_back(std::move(p));

@@ -1,5 +1,6 @@
 #include "experiment/result_table.h"
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 
@@ -43,16 +44,59 @@ void flatten(const nlohmann::json& j, const std::string& prefix, nlohmann::json&
   }
 }
 
+// One table as CSV and JSON lines: `columns` first, then every other key of the rows, sorted.
+void write_table(const std::filesystem::path& csv_path, const std::filesystem::path& jsonl_path,
+                 std::vector<std::string> columns, const std::set<std::string>& more,
+                 const std::vector<nlohmann::json>& rows) {
+  for (const std::string& key : more)
+    if (std::find(columns.begin(), columns.end(), key) == columns.end()) columns.push_back(key);
+  std::string csv, jsonl;
+  for (size_t c = 0; c < columns.size(); ++c) csv += (c ? "," : "") + columns[c];
+  csv += "\n";
+  for (const nlohmann::json& row : rows) {
+    for (size_t c = 0; c < columns.size(); ++c)
+      csv +=
+          (c ? "," : "") + csv_cell(row.contains(columns[c]) ? row[columns[c]] : nlohmann::json());
+    csv += "\n";
+    jsonl += row.dump() + "\n";
+  }
+  write_text_atomically(csv_path, csv);
+  write_text_atomically(jsonl_path, jsonl);
+}
+
+// frames.csv, frames.jsonl: one row per frame of each eye path, with its point's parameters.
+void write_frame_tables(const std::filesystem::path& dir, const std::vector<nlohmann::json>& rows,
+                        const std::vector<nlohmann::json>& frame_lists) {
+  std::vector<nlohmann::json> frames;
+  std::set<std::string> keys;
+  for (size_t i = 0; i < rows.size(); ++i)
+    for (const nlohmann::json& f : frame_lists[i]) {
+      nlohmann::json row = {{"point", rows[i]["point"]}};
+      for (auto it = rows[i].begin(); it != rows[i].end(); ++it)
+        if (it.key().rfind("param.", 0) == 0) row[it.key()] = *it;
+      nlohmann::json flat;
+      flatten(f, "metrics", flat);
+      for (auto it = flat.begin(); it != flat.end(); ++it) row[it.key()] = *it;
+      for (auto it = row.begin(); it != row.end(); ++it) keys.insert(it.key());
+      frames.push_back(std::move(row));
+    }
+  if (frames.empty()) return;
+  write_table(dir / "frames.csv", dir / "frames.jsonl",
+              {"point", "metrics.frame", "metrics.eye_angle_deg", "metrics.eye_distance_ratio"},
+              keys, frames);
+}
+
 }  // namespace
 
 const std::vector<std::string>& timing_columns() {
   static const std::vector<std::string> columns = {"metrics.time_ms", "metrics.ns_per_ray",
-                                                   "capture.capture_ms", "capture.subdivide_ms"};
+                                                   "capture.capture_ms", "capture.capture_wall_ms",
+                                                   "capture.subdivide_ms"};
   return columns;
 }
 
 void write_result_tables(const std::filesystem::path& dir, const Plan& plan) {
-  std::vector<nlohmann::json> rows;
+  std::vector<nlohmann::json> rows, frame_lists;
   std::set<std::string> param_keys, value_keys;
   for (const Point& p : plan.points) {
     nlohmann::json row = {{"point", p.id}};
@@ -65,6 +109,9 @@ void write_result_tables(const std::filesystem::path& dir, const Plan& plan) {
     const nlohmann::json error = read_json(dir / p.id / "error.json");
     row["status"] = !metrics.is_null() ? "ok" : !error.is_null() ? "failed" : "missing";
     if (!error.is_null()) row["error"] = error.value("error", "");
+    frame_lists.push_back(!metrics.is_null() && metrics.contains("frames")
+                              ? metrics["frames"]
+                              : nlohmann::json::array());
     if (!metrics.is_null()) {
       nlohmann::json flat;
       flatten(metrics, "", flat);
@@ -80,18 +127,8 @@ void write_result_tables(const std::filesystem::path& dir, const Plan& plan) {
   columns.insert(columns.end(), param_keys.begin(), param_keys.end());
   columns.insert(columns.end(), value_keys.begin(), value_keys.end());
   columns.push_back("error");
-  std::string csv, jsonl;
-  for (size_t c = 0; c < columns.size(); ++c) csv += (c ? "," : "") + columns[c];
-  csv += "\n";
-  for (const nlohmann::json& row : rows) {
-    for (size_t c = 0; c < columns.size(); ++c)
-      csv +=
-          (c ? "," : "") + csv_cell(row.contains(columns[c]) ? row[columns[c]] : nlohmann::json());
-    csv += "\n";
-    jsonl += row.dump() + "\n";
-  }
-  write_text_atomically(dir / "results.csv", csv);
-  write_text_atomically(dir / "results.jsonl", jsonl);
+  write_table(dir / "results.csv", dir / "results.jsonl", columns, {}, rows);
+  write_frame_tables(dir, rows, frame_lists);
 }
 
 }  // namespace occam

@@ -1,9 +1,11 @@
 #include "experiment/runner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include <OpenEXR/OpenEXRConfig.h>
 #include <assimp/version.h>
@@ -19,6 +21,7 @@
 #include "experiment/shard.h"
 #include "experiment/stages.h"
 #include "io/atomic_file.h"
+#include "metrics/eye_angle_curve.h"
 #include "metrics/metrics_json.h"
 #include "metrics/ray_records.h"
 #include "metrics/reflection_images.h"
@@ -89,18 +92,111 @@ struct Caches {
   std::map<std::string, std::unique_ptr<EnvmapStage>> envmaps;
 };
 
+// What a run gives without ground truth: counts and time, no shares.
+nlohmann::json run_json(const MethodRun& run) {
+  size_t hits = 0;
+  for (const RayOutcome& o : run.outcomes) hits += o.hit();
+  return {{"rays", run.outcomes.size()},
+          {"hits", hits},
+          {"time_ms", run.time_ms},
+          {"timer", run.timer}};
+}
+
+// One frame of an eye path: where its eye is, and its metrics.
+nlohmann::json frame_json(const EyeFrame& frame, size_t index, nlohmann::json metrics) {
+  metrics["frame"] = index;
+  metrics["eye"] = {frame.eye.x, frame.eye.y, frame.eye.z};
+  metrics["eye_angle_deg"] = frame.angle_deg;
+  metrics["eye_distance_ratio"] = frame.distance_ratio;
+  return metrics;
+}
+
+// Error against eye angle, summed up: coverage at the smallest angle, and the angles at which it
+// first falls 1 and 5 points below that; with what Pasman's model of the error needs (the
+// object's radius and its distance from the impostor centre).
+nlohmann::json view_summary(const Point& p, const nlohmann::json& frames, double centre_distance,
+                            double bounding_radius) {
+  std::vector<CurveSample> coverage;
+  double max_angle = 0;
+  for (const nlohmann::json& f : frames) {
+    max_angle = std::max(max_angle, f["eye_angle_deg"].get<double>());
+    if (f.contains("coverage") && f["coverage"].is_number())
+      coverage.push_back({f["eye_angle_deg"].get<double>(), f["coverage"].get<double>()});
+  }
+  const auto angle_json = [](std::optional<double> a) {
+    return a ? nlohmann::json(*a) : nlohmann::json();  // null: it never falls that far
+  };
+  nlohmann::json v = {{"kind", p.text("scene.eye_path.kind")},
+                      {"frames", frames.size()},
+                      {"max_angle_deg", max_angle},
+                      {"centre_distance", centre_distance},
+                      {"bounding_radius", bounding_radius}};
+  if (coverage.empty()) return v;
+  const auto first = std::min_element(
+      coverage.begin(), coverage.end(),
+      [](const CurveSample& a, const CurveSample& b) { return a.angle_deg < b.angle_deg; });
+  v["coverage_at_placement"] = first->value;
+  v["coverage_min"] =
+      std::min_element(coverage.begin(), coverage.end(), [](const auto& a, const auto& b) {
+        return a.value < b.value;
+      })->value;
+  v["coverage_drop_1pt_deg"] = angle_json(first_drop_angle(coverage, 0.01));
+  v["coverage_drop_5pt_deg"] = angle_json(first_drop_angle(coverage, 0.05));
+  return v;
+}
+
+// One frame of a point scored on the point's capture: its rays and truth, its reference, the
+// method's run and, with ground truth, the metrics (null without).
+struct FrameResult {
+  MethodRun run;
+  std::optional<MethodMetrics> metrics;
+  const TruthStage* truth = nullptr;
+  const ReferenceSet* reference = nullptr;
+};
+
+FrameResult compute_frame(const Point& p, const EyeFrame& frame, const SceneStage& scene,
+                          CaptureStage* capture, EnvmapStage* envmap, Caches& caches,
+                          StageCounts& ran) {
+  FrameResult result;
+  // Without ground truth the rays are still the frame's own, shared by the scene's points.
+  auto& truth =
+      caches.truths[!frame.truth_key.empty() ? frame.truth_key
+                                             : p.scene_key + "/rays/" + value_json(frame.eye)];
+  if (!truth) {
+    truth = build_truth_stage(scene, p, frame.eye);
+    ran.ground_truths += !frame.truth_key.empty();
+    ran.refractions += p.text("scene.rays") == "refract";
+  }
+  result.truth = truth.get();
+  result.run = run_method(p, *truth, capture, envmap);
+  ++ran.intersections;
+  if (!p.flag("metrics.ground_truth")) return result;
+  auto& reference = caches.references[frame.reference_key];
+  if (!reference) {
+    reference = build_reference_stage(scene, *truth, p);
+    ++ran.references;
+  }
+  result.reference = reference.get();
+  const double r = scene.bounds.radius;
+  const ReferenceView ref{
+      truth->rays, truth->truth, scene.scene, *reference, r, hit_tolerance_world(p, *reference, r)};
+  const TexelSource texels = capture ? texel_source(capture->image) : texel_source(*envmap->map);
+  MethodMetrics m = evaluate(ref, p.text("intersect.method"), result.run.outcomes, texels);
+  m.time_ms = result.run.time_ms;
+  m.timer = result.run.timer;
+  m.ns_per_ray = result.run.outcomes.empty()
+                     ? 0
+                     : 1e6 * result.run.time_ms / double(result.run.outcomes.size());
+  result.metrics = std::move(m);
+  return result;
+}
+
 nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& caches,
                              StageCounts& ran, const std::filesystem::path& dir) {
   auto& scene = caches.scenes[p.scene_key];
   if (!scene) {
     scene = build_scene_stage(p);
     ++ran.scenes;
-  }
-  auto& truth = caches.truths[p.truth_key.empty() ? p.scene_key + "/rays" : p.truth_key];
-  if (!truth) {
-    truth = build_truth_stage(*scene, p);
-    ran.ground_truths += !p.truth_key.empty();
-    ran.refractions += p.text("scene.rays") == "refract";
   }
   CaptureStage* capture = nullptr;
   EnvmapStage* envmap = nullptr;
@@ -119,45 +215,39 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
     }
     envmap = e.get();
   }
-  const MethodRun run = run_method(p, *truth, capture, envmap);
-  ++ran.intersections;
 
   nlohmann::json out = {{"point", p.id}, {"code_version", code_version()}};
-  const TexelSource texels = capture ? texel_source(capture->image) : texel_source(*envmap->map);
-  if (p.flag("metrics.ground_truth")) {  // also with no secondary rays: counts of 0, shares n/a
-    auto& reference = caches.references[p.reference_key];
-    if (!reference) {
-      reference = build_reference_stage(*scene, *truth, p);
-      ++ran.references;
-    }
-    const double r = scene->bounds.radius;
-    const ReferenceView ref{truth->rays,
-                            truth->truth,
-                            scene->scene,
-                            *reference,
-                            r,
-                            hit_tolerance_world(p, *reference, r)};
-    MethodMetrics m = evaluate(ref, p.text("intersect.method"), run.outcomes, texels);
-    m.time_ms = run.time_ms;
-    m.timer = run.timer;
-    m.ns_per_ray = run.outcomes.empty() ? 0 : 1e6 * run.time_ms / double(run.outcomes.size());
-    out["metrics"] = to_json(m);
-    out["reference"] = reference_json(*reference, p, ref.hit_tolerance, r);
+  nlohmann::json frames = nlohmann::json::array();
+  std::vector<RayOutcome> first_outcomes;  // the first frame's: silhouette samples used
+  for (size_t f = 0; f < p.frames.size(); ++f) {
+    FrameResult r = compute_frame(p, p.frames[f], *scene, capture, envmap, caches, ran);
+    nlohmann::json metrics = r.metrics ? to_json(*r.metrics) : run_json(r.run);
+    if (p.has_eye_path()) frames.push_back(frame_json(p.frames[f], f, metrics));
+    if (f != 0) continue;
+    // The point's own metrics, images and ray records are its first frame's.
+    out["metrics"] = std::move(metrics);
+    first_outcomes = std::move(r.run.outcomes);
+    if (!r.metrics) continue;
+    const double radius = scene->bounds.radius;
+    out["reference"] =
+        reference_json(*r.reference, p, hit_tolerance_world(p, *r.reference, radius), radius);
     if (p.flag("outputs.images")) {
       std::map<std::string, std::string> meta = build_metadata();
       meta["occam.point_id"] = p.id;
       meta["occam.params"] = p.canonical;
       meta["occam.vulkan_device"] = ctx.device_name();
-      write_images(dir, truth->rays, m, ref, meta);
-      write_ray_records(dir, truth->rays, truth->truth, run.outcomes, *reference);
+      const ReferenceView ref{r.truth->rays, r.truth->truth,
+                              scene->scene,  *r.reference,
+                              radius,        hit_tolerance_world(p, *r.reference, radius)};
+      write_images(dir, r.truth->rays, *r.metrics, ref, meta);
+      write_ray_records(dir, r.truth->rays, r.truth->truth, first_outcomes, *r.reference);
     }
-  } else {
-    size_t hits = 0;
-    for (const RayOutcome& o : run.outcomes) hits += o.hit();
-    out["metrics"] = {{"rays", run.outcomes.size()},
-                      {"hits", hits},
-                      {"time_ms", run.time_ms},
-                      {"timer", run.timer}};
+  }
+  if (p.has_eye_path()) {
+    out["view"] = view_summary(
+        p, frames, glm::distance(scene->scene.reflectors[0].center, scene->bounds.center),
+        scene->bounds.radius);
+    out["frames"] = std::move(frames);
   }
   if (capture) {
     nlohmann::json c = {{"capture_ms", capture->timing.submit_ms},
@@ -174,7 +264,7 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
     if (capture->silhouettes) {
       size_t useful = 0;
       std::vector<uint8_t> touched(capture->image.size(), 0);
-      for (const RayOutcome& o : run.outcomes)
+      for (const RayOutcome& o : first_outcomes)
         if (o.hit() && o.texel < touched.size()) touched[o.texel] = 1;
       for (size_t t = 0; t < touched.size(); ++t)
         useful += touched[t] && capture->silhouettes->mask[t];

@@ -51,6 +51,32 @@ const std::vector<SchemaSection>& experiment_schema() {
            {"eta", ParamType::kFloat, 1.0 / 1.5, "relative index of refraction for refract rays",
             0.0, 10.0, true},
        })},
+      // Written [scene.eye_path] in a descriptor; its keys are scene.eye_path.<key>.
+      {"scene.eye_path",
+       ParamTable({
+           choice("kind", "none", {"none", "orbit", "dolly", "line", "list"},
+                  "how the eye moves over the point's frames; the impostor is placed for "
+                  "scene.eye and captured once for all of them"),
+           {"frames", ParamType::kInt, int64_t(16),
+            "frames of an orbit, dolly or line, first and last included", 1, 1024},
+           {"from_deg", ParamType::kFloat, 0.0,
+            "orbit: first angle about the axis, degrees (0 is scene.eye)", -360.0, 360.0},
+           {"to_deg", ParamType::kFloat, 90.0, "orbit: last angle about the axis, degrees", -360.0,
+            360.0},
+           {"axis", ParamType::kVec3, glm::dvec3(0.0),
+            "orbit: the axis through the reflector centre; [0, 0, 0]: the one perpendicular to "
+            "scene.eye's offset nearest to world up, so the orbit's angle is the eye angle"},
+           {"from_scale", ParamType::kFloat, 0.75,
+            "dolly: first eye distance from the reflector centre, in multiples of scene.eye's", 0.0,
+            100.0, true},
+           {"to_scale", ParamType::kFloat, 1.5, "dolly: last eye distance, in the same multiples",
+            0.0, 100.0, true},
+           {"end", ParamType::kVec3, glm::dvec3(0.0),
+            "line: the last eye (the first is scene.eye); required for a line"},
+           {"positions", ParamType::kString, std::string(),
+            "list: the eyes, [[x, y, z], ...] (or the text \"[x, y, z], [x, y, z]\"); required "
+            "for a list"},
+       })},
       {"impostor",
        ParamTable({
            {"camera", ParamType::kString, std::string("pinhole"),
@@ -96,6 +122,15 @@ const std::vector<SchemaSection>& experiment_schema() {
        })},
   };
   return schema;
+}
+
+const SchemaSection* section_of_key(const std::string& key) {
+  const SchemaSection* best = nullptr;
+  for (const SchemaSection& s : experiment_schema())
+    if (key.size() > s.name.size() + 1 && key.compare(0, s.name.size(), s.name) == 0 &&
+        key[s.name.size()] == '.' && (!best || s.name.size() > best->name.size()))
+      best = &s;
+  return best;
 }
 
 const SchemaSection* find_section(const std::string& name) {

@@ -16,5 +16,8 @@ struct SchemaSection {
 
 const std::vector<SchemaSection>& experiment_schema();
 const SchemaSection* find_section(const std::string& name);
+// The section a "section.key" belongs to, the longest that prefixes it ("scene.eye_path.frames"
+// is in [scene.eye_path], "scene.eye" in [scene]); null for camera keys.
+const SchemaSection* section_of_key(const std::string& key);
 
 }  // namespace occam

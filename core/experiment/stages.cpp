@@ -32,37 +32,47 @@ std::unique_ptr<SceneStage> build_scene_stage(const Point& p) {
 
 namespace {
 
-SecondaryRays point_secondary_rays(const Point& p, const Scene& scene, int resolution) {
+SecondaryRays point_secondary_rays(const Point& p, const Reflector& reflector, const Eye& eye,
+                                   int resolution) {
   const SecondaryKind kind =
       p.text("scene.rays") == "refract" ? SecondaryKind::kRefract : SecondaryKind::kReflect;
-  return make_secondary_rays(scene.reflectors[0], scene.eye, resolution, kind,
-                             p.number("scene.eta"));
+  return make_secondary_rays(reflector, eye, resolution, kind, p.number("scene.eta"));
 }
 
 }  // namespace
+
+Eye aimed_eye(const Point& p, const Reflector& reflector, const glm::dvec3& position) {
+  Eye eye;
+  eye.position = position;
+  eye.fov_y_deg = p.number("scene.eye_fov_y_deg");
+  eye.look_at = specular_point(reflector, position, glm::dvec3(0.0));
+  return eye;
+}
 
 void place_reflector_and_eye(const Point& p, Scene& scene) {
   scene.reflectors = {make_reflector(p.text("scene.reflector"),
                                      std::get<glm::dvec3>(p.at("scene.reflector_center")),
                                      p.number("scene.reflector_radius"))};
-  scene.eye.position = std::get<glm::dvec3>(p.at("scene.eye"));
-  scene.eye.fov_y_deg = p.number("scene.eye_fov_y_deg");
-  scene.eye.look_at = specular_point(scene.reflectors[0], scene.eye.position, glm::dvec3(0.0));
+  scene.eye = aimed_eye(p, scene.reflectors[0], std::get<glm::dvec3>(p.at("scene.eye")));
 }
 
-double share_of_rays_hitting(const Point& p, const EmbreeTracer& object) {
+double share_of_rays_hitting(const Point& p, const glm::dvec3& eye, const EmbreeTracer& object) {
   Scene scene;
   place_reflector_and_eye(p, scene);
-  const SecondaryRays rays = point_secondary_rays(p, scene, 32);
+  const SecondaryRays rays =
+      point_secondary_rays(p, scene.reflectors[0], aimed_eye(p, scene.reflectors[0], eye), 32);
   std::vector<Hit> hits(rays.rays.size());
   object.trace(rays.rays, hits);
   const auto hit = std::count_if(hits.begin(), hits.end(), [](const Hit& h) { return h.hit(); });
   return double(hit) / double(32 * 32);
 }
 
-std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& p) {
+std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& p,
+                                              const glm::dvec3& eye) {
   auto t = std::make_unique<TruthStage>();
-  t->rays = point_secondary_rays(p, s.scene, int(p.integer("scene.eye_resolution")));
+  const Reflector& reflector = s.scene.reflectors[0];
+  t->rays = point_secondary_rays(p, reflector, aimed_eye(p, reflector, eye),
+                                 int(p.integer("scene.eye_resolution")));
   if (!p.flag("metrics.ground_truth")) return t;
   t->truth.resize(t->rays.rays.size());
   if (p.text("metrics.truth") == "embree") {

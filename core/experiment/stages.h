@@ -61,12 +61,16 @@ struct EnvmapStage {
 
 // The object (scene/object_source.h), the reflector and the eye aimed at its specular point.
 std::unique_ptr<SceneStage> build_scene_stage(const Point& p);
-// The point's reflector, and its eye aimed at the specular point, into `scene`.
+// The point's reflector, and its eye (scene.eye) aimed at the specular point, into `scene`.
 void place_reflector_and_eye(const Point& p, Scene& scene);
-// The share of a 32x32 sample of the eye's secondary rays that hit the object (traced by
-// `object`): 0 means the reflector shows the eye nothing of it.
-double share_of_rays_hitting(const Point& p, const EmbreeTracer& object);
-std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& p);
+// The point's eye at `position` aimed at the specular point of `reflector`.
+Eye aimed_eye(const Point& p, const Reflector& reflector, const glm::dvec3& position);
+// The share of a 32x32 sample of the secondary rays of an eye at `eye` that hit the object
+// (traced by `object`): 0 means the reflector shows that eye nothing of it.
+double share_of_rays_hitting(const Point& p, const glm::dvec3& eye, const EmbreeTracer& object);
+// The secondary rays and ground truth of the point's frame with its eye at `eye`.
+std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& p,
+                                              const glm::dvec3& eye);
 // The scene's fixed reference (metrics/reference_set.h), once per scene, eye and resolution.
 std::unique_ptr<ReferenceSet> build_reference_stage(const SceneStage& s, const TruthStage& t,
                                                     const Point& p);

@@ -1,0 +1,213 @@
+#include "experiment/eye_path.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include "params/value_parse.h"
+#include "reflect/reflector_setup.h"
+#include "util/suggest.h"
+
+namespace occam {
+namespace {
+
+// The keys each kind reads besides `kind`; any other path key given with that kind is an error.
+const std::map<std::string, std::vector<std::string>>& kind_keys() {
+  static const std::map<std::string, std::vector<std::string>> keys = {
+      {"none", {}},
+      {"orbit", {"frames", "from_deg", "to_deg", "axis"}},
+      {"dolly", {"frames", "from_scale", "to_scale"}},
+      {"line", {"frames", "end"}},
+      {"list", {"positions"}}};
+  return keys;
+}
+
+std::string kinds_reading(const std::string& name) {
+  std::vector<std::string> kinds;
+  for (const auto& [kind, names] : kind_keys())
+    if (std::find(names.begin(), names.end(), name) != names.end())
+      kinds.push_back("\"" + kind + "\"");
+  return join(kinds, " or ");
+}
+
+// `v` turned by `deg` degrees about the unit `axis` (Rodrigues).
+glm::dvec3 rotated(const glm::dvec3& v, const glm::dvec3& axis, double deg) {
+  const double a = deg * M_PI / 180.0, c = std::cos(a), s = std::sin(a);
+  return v * c + glm::cross(axis, v) * s + axis * glm::dot(axis, v) * (1.0 - c);
+}
+
+// The unit axis of an orbit of the eye offset `offset`. [0, 0, 0] picks the axis perpendicular
+// to the offset nearest to world up (world x when the eye is straight above), so that the orbit's
+// angle is the eye angle the curves are drawn against; an axis along the offset cannot move it.
+glm::dvec3 orbit_axis(const glm::dvec3& given, const glm::dvec3& offset,
+                      const SourceLocation& where) {
+  const glm::dvec3 v = glm::normalize(offset);
+  if (given == glm::dvec3(0.0)) {
+    glm::dvec3 a = glm::dvec3(0, 1, 0) - v.y * v;
+    if (glm::length(a) < 1e-6) a = glm::dvec3(1, 0, 0) - v.x * v;
+    return glm::normalize(a);
+  }
+  const glm::dvec3 a = glm::normalize(given);
+  if (glm::length(glm::cross(a, v)) < 1e-9)
+    throw Error(where, fmt::format("key 'axis' of [scene.eye_path] = {} lies along scene.eye's "
+                                   "offset from the reflector centre, so the orbit would not "
+                                   "move the eye; expected another axis, or [0, 0, 0] for one "
+                                   "perpendicular to the offset",
+                                   to_string(given)));
+  return a;
+}
+
+// The i-th of n evenly spaced values from `from` to `to`, both included.
+double step(double from, double to, size_t i, size_t n) {
+  return n == 1 ? from : from + (to - from) * double(i) / double(n - 1);
+}
+
+}  // namespace
+
+bool eye_path_key_applies(const std::string& key, const std::string& kind) {
+  if (key.rfind(kEyePathPrefix, 0) != 0) return false;
+  if (kind == "none") return false;
+  const std::string name = key.substr(std::string(kEyePathPrefix).size());
+  if (name == "kind") return true;
+  const auto it = kind_keys().find(kind);
+  return it != kind_keys().end() &&
+         std::find(it->second.begin(), it->second.end(), name) != it->second.end();
+}
+
+std::vector<glm::dvec3> parse_eye_positions(const std::string& text, const SourceLocation& where) {
+  std::vector<glm::dvec3> eyes;
+  size_t at = 0;
+  const auto fail = [&](const std::string& why) {
+    throw Error(where, fmt::format("key 'positions' of [scene.eye_path] = {}: {}; expected "
+                                   "\"[x, y, z], [x, y, z], ...\" with at least one eye",
+                                   quoted(text), why));
+  };
+  while (true) {
+    at = text.find_first_not_of(" \t\n,;", at);
+    if (at == std::string::npos) break;
+    if (text[at] != '[') fail(fmt::format("unexpected '{}' at character {}", text[at], at + 1));
+    const size_t close = text.find(']', at);
+    if (close == std::string::npos) fail("a '[' without its ']'");
+    const ParamValue v = parse_value_text(text.substr(at, close - at + 1));
+    const auto* eye = std::get_if<glm::dvec3>(&v);
+    if (!eye) fail(fmt::format("eye {} is not 3 numbers", eyes.size() + 1));
+    if (!std::isfinite(eye->x) || !std::isfinite(eye->y) || !std::isfinite(eye->z))
+      fail(fmt::format("eye {} is not finite", eyes.size() + 1));
+    eyes.push_back(*eye);
+    at = close + 1;
+  }
+  if (eyes.empty()) fail("no eye");
+  constexpr size_t kMaxEyes = 1024;  // as many as `frames` allows
+  if (eyes.size() > kMaxEyes) fail(fmt::format("{} eyes, over {}", eyes.size(), kMaxEyes));
+  return eyes;
+}
+
+std::string eye_positions_text(const toml::node& node, const std::string& file) {
+  const toml::array* list = node.as_array();
+  if (!list || list->empty())
+    throw Error(location_of(node, file),
+                "key 'positions' of [scene.eye_path]: expected an array of [x, y, z] eyes, for "
+                "example [[0.8, 1.5, 2.0], [1.2, 1.5, 1.8]]");
+  std::vector<std::string> eyes;
+  for (const toml::node& e : *list) {
+    const toml::array* xyz = e.as_array();
+    const ParamValue v = xyz && xyz->size() == 3
+                             ? value_from_toml(e, file, "scene.eye_path.positions")
+                             : ParamValue(false);
+    if (!std::holds_alternative<glm::dvec3>(v))
+      throw Error(location_of(e, file),
+                  "key 'positions' of [scene.eye_path]: each eye must be an array of 3 numbers");
+    eyes.push_back(to_string(v));
+  }
+  return join(eyes, ", ");
+}
+
+std::vector<EyeFrame> eye_path_frames(const std::map<std::string, LocatedValue>& located,
+                                      const std::set<std::string>& given) {
+  const auto value = [&](const std::string& name) -> const LocatedValue& {
+    return located.at(kEyePathPrefix + name);
+  };
+  const auto number = [&](const std::string& name) {
+    const ParamValue& v = value(name).value;
+    if (const auto* i = std::get_if<int64_t>(&v)) return double(*i);
+    return std::get<double>(v);
+  };
+  const LocatedValue& kind_value = value("kind");
+  const std::string kind = std::get<std::string>(kind_value.value);
+  for (const std::string& key : given) {
+    if (key.rfind(kEyePathPrefix, 0) != 0 || key == std::string(kEyePathPrefix) + "kind") continue;
+    if (eye_path_key_applies(key, kind)) continue;
+    const std::string name = key.substr(std::string(kEyePathPrefix).size());
+    throw Error(located.at(key).where,
+                fmt::format("key '{}' of [scene.eye_path] is read by kind = {}, but this point's "
+                            "kind is \"{}\" ({}); expected the key dropped or kind set",
+                            name, kinds_reading(name), kind, kind_value.where.str()));
+  }
+  const glm::dvec3 placed = std::get<glm::dvec3>(located.at("scene.eye").value);
+  const glm::dvec3 centre = std::get<glm::dvec3>(located.at("scene.reflector_center").value);
+  std::vector<glm::dvec3> eyes;
+  const size_t n = size_t(std::get<int64_t>(value("frames").value));
+  if (kind == "none") {
+    eyes = {placed};
+  } else if (kind == "orbit") {
+    const glm::dvec3 axis =
+        orbit_axis(std::get<glm::dvec3>(value("axis").value), placed - centre, value("axis").where);
+    for (size_t i = 0; i < n; ++i)
+      eyes.push_back(centre + rotated(placed - centre, axis,
+                                      step(number("from_deg"), number("to_deg"), i, n)));
+  } else if (kind == "dolly") {
+    for (size_t i = 0; i < n; ++i)
+      eyes.push_back(centre +
+                     step(number("from_scale"), number("to_scale"), i, n) * (placed - centre));
+  } else if (kind == "line") {
+    if (!given.count(std::string(kEyePathPrefix) + "end"))
+      throw Error(kind_value.where,
+                  "[scene.eye_path] kind = \"line\" needs key 'end', the last eye (the first is "
+                  "scene.eye)");
+    const glm::dvec3 end = std::get<glm::dvec3>(value("end").value);
+    for (size_t i = 0; i < n; ++i) eyes.push_back(placed + step(0.0, 1.0, i, n) * (end - placed));
+  } else {  // list
+    if (!given.count(std::string(kEyePathPrefix) + "positions"))
+      throw Error(kind_value.where,
+                  "[scene.eye_path] kind = \"list\" needs key 'positions', the eyes as "
+                  "[[x, y, z], ...]");
+    eyes = parse_eye_positions(std::get<std::string>(value("positions").value),
+                               value("positions").where);
+  }
+
+  const Reflector reflector =
+      make_reflector(std::get<std::string>(located.at("scene.reflector").value), centre,
+                     std::get<double>(located.at("scene.reflector_radius").value));
+  const double placed_distance = glm::length(placed - centre);
+  std::vector<EyeFrame> frames;
+  for (size_t i = 0; i < eyes.size(); ++i) {
+    EyeFrame f;
+    f.eye = eyes[i];
+    const glm::dvec3 offset = f.eye - centre;
+    const double length = glm::length(offset);
+    if (!(length > 0) || !(placed_distance > 0) || !std::isfinite(length))
+      throw Error(kind == "none" ? located.at("scene.eye").where : kind_value.where,
+                  fmt::format("frame {}'s eye {} lies on the reflector centre; expected eyes "
+                              "outside the reflector",
+                              i, to_string(f.eye)));
+    f.angle_deg = glm::degrees(std::acos(
+        std::clamp(glm::dot(offset, placed - centre) / (length * placed_distance), -1.0, 1.0)));
+    f.distance_ratio = length / placed_distance;
+    try {
+      specular_point(reflector, f.eye, glm::dvec3(0.0));  // the eye's look-at: it must exist
+    } catch (const Error& e) {
+      if (kind == "none") throw;
+      throw Error(kind_value.where,
+                  fmt::format("[scene.eye_path] frame {} puts the eye at {}, where it cannot "
+                              "look at the object in the reflector ({}); expected a path that "
+                              "stays outside the reflector and off the line behind it",
+                              i, to_string(f.eye), e.what()));
+    }
+    frames.push_back(f);
+  }
+  return frames;
+}
+
+}  // namespace occam

@@ -1,0 +1,47 @@
+#pragma once
+// Eye paths ([scene.eye_path]): the eyes of a point's frames. The impostor is placed and captured
+// once, for scene.eye; every frame has its own secondary rays, ground truth and reference, and is
+// scored on the one capture. Kinds: an orbit of scene.eye about the reflector centre, a dolly
+// toward or away from it, a line from scene.eye to an end point, and a list of positions.
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "params/param.h"
+
+namespace toml {
+inline namespace v3 {
+class node;
+}  // namespace v3
+}  // namespace toml
+
+namespace occam {
+
+inline constexpr const char* kEyePathPrefix = "scene.eye_path.";
+
+struct EyeFrame {
+  glm::dvec3 eye{0.0};
+  // At the impostor centre (the reflector centre), between this eye and scene.eye, the eye the
+  // impostor was placed for; and this eye's distance from it over scene.eye's.
+  double angle_deg = 0, distance_ratio = 1;
+  // Stage keys (set by the plan): points that share them share the frame's rays and reference.
+  std::string truth_key, reference_key;
+};
+
+// The frames of one point from its values (schema defaults filled in); `given` holds the keys the
+// descriptor or --set gave, so a key of another kind is an error at its place. Without a path:
+// one frame at scene.eye. Each eye must have a specular point on the reflector.
+std::vector<EyeFrame> eye_path_frames(const std::map<std::string, LocatedValue>& located,
+                                      const std::set<std::string>& given);
+
+// Whether a path key is part of the point: kind always when there is a path, the others when they
+// belong to the point's kind.
+bool eye_path_key_applies(const std::string& key, const std::string& kind);
+
+// "[x, y, z], [x, y, z], ...": the eyes of a list path.
+std::vector<glm::dvec3> parse_eye_positions(const std::string& text, const SourceLocation& where);
+// A TOML array of [x, y, z] arrays as that text (how a descriptor may spell `positions`).
+std::string eye_positions_text(const toml::node& node, const std::string& file);
+
+}  // namespace occam
