@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """Plots for an occam experiment report: error against run time with the Pareto front marked,
-and one plot per swept parameter. Reads <results>/results.jsonl, writes PNGs beside it.
+one plot per swept parameter, and for eye paths the error against eye angle. Reads <results>/results.jsonl, writes PNGs beside it.
 
 Usage: plot_results.py results/<experiment>
 """
 import json
+import math
 from math import nan
 import os
 import sys
@@ -26,6 +27,74 @@ def pareto(points):
         if not any((t2 <= t and e2 <= e) and (t2 < t or e2 < e) for j, (t2, e2) in enumerate(points) if j != i):
             front.append(i)
     return sorted(front, key=lambda i: points[i][0])
+
+
+def pasman_error(theta_deg, r, d):
+    """Pasman's analytic error of an image-with-depth impostor seen at theta from its capture
+    direction: (1 - cos 2 theta) * 2 atan(r / d), radians, for radius r at distance d."""
+    t = math.radians(theta_deg)
+    return (1.0 - math.cos(2.0 * t)) * 2.0 * math.atan(r / d)
+
+
+def eye_angle_plot(folder, points):
+    """Coverage, band coverage, position error and PSNR against the eye's angle from the eye the
+    impostor was placed for: every point of an eye path on one chart, Pasman's model beside the
+    position error. Reads frames.jsonl; returns the file written, or None."""
+    path = os.path.join(folder, "frames.jsonl")
+    if not os.path.exists(path):
+        return None
+    frames = [json.loads(line) for line in open(path) if line.strip()]
+    frames = [f for f in frames if f.get("metrics.coverage") is not None]
+    if not frames:
+        return None
+    by_point = {}
+    for f in frames:
+        by_point.setdefault(f["point"], []).append(f)
+    # A dolly keeps the angle at 0: its curves run against the eye's distance instead.
+    by_angle = any(f["metrics.eye_angle_deg"] > 1e-9 for f in frames)
+    x_key = "metrics.eye_angle_deg" if by_angle else "metrics.eye_distance_ratio"
+    objects = sorted({f.get("param.scene.object", "") for f in frames})
+    cameras = sorted({f.get("param.impostor.camera", "") for f in frames})
+    colours = {c: f"C{i}" for i, c in enumerate(cameras)}
+    styles = ["-", "--", ":", "-."]
+    panels = [("metrics.coverage", "coverage", 1.0), ("metrics.band_coverage", "band coverage", 1.0),
+              ("metrics.position_error_mean", "mean position error (bounding radii)", 1.0),
+              ("metrics.image_psnr_db", "reflection PSNR (dB)", 1.0)]
+    fig, axes = plt.subplots(2, 2, figsize=(12, 8.5))
+    for point, rows in sorted(by_point.items()):
+        rows.sort(key=lambda f: f[x_key])
+        r0 = rows[0]
+        obj = r0.get("param.scene.object", "")
+        name = f"{r0.get('param.impostor.camera', '?')}/{r0.get('param.intersect.method', '?')}"
+        if len(objects) > 1:
+            name += f" on {obj.split('/')[-1].split(':')[-1]}"
+        for ax, (key, title, scale) in zip(axes.flat, panels):
+            pts = [(f[x_key], f.get(key)) for f in rows if f.get(key) is not None]
+            ax.plot([p[0] for p in pts], [scale * p[1] for p in pts], marker="o", ms=3,
+                    color=colours[r0.get("param.impostor.camera", "")],
+                    ls=styles[objects.index(obj) % len(styles)], label=f"{name} ({point[:6]})")
+    for ax, (key, title, scale) in zip(axes.flat, panels):
+        ax.set_xlabel("eye angle from the placement eye (deg)" if by_angle
+                      else "eye distance / placement eye distance")
+        ax.set_ylabel(title)
+        ax.grid(True, alpha=0.3)
+    axes[0][0].legend(fontsize=7)
+    if by_angle:
+        models = sorted({(p["view.bounding_radius"], p["view.centre_distance"]) for p in points
+                         if p.get("view.bounding_radius") and p.get("view.centre_distance")})
+        top = max(f["metrics.eye_angle_deg"] for f in frames)
+        twin = axes[1][0].twinx()
+        for r, d in models:
+            xs = [top * i / 100.0 for i in range(101)]
+            twin.plot(xs, [pasman_error(x, r, d) for x in xs], "k--", lw=1,
+                      label=f"Pasman (1 - cos 2θ)·2·atan(r/d), r={r:.2f}, d={d:.2f}")
+        twin.set_ylabel("Pasman model error (rad)")
+        twin.legend(fontsize=7, loc="upper left")
+    fig.suptitle("error against eye angle: one capture per point, reused for every frame")
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, "eye_angle.png"), dpi=100)
+    plt.close(fig)
+    return "eye_angle.png"
 
 
 def main(folder):
@@ -84,6 +153,8 @@ def main(folder):
         fig.savefig(os.path.join(folder, name), dpi=110)
         plt.close(fig)
         written.append(name)
+    if eye := eye_angle_plot(folder, rows):
+        written.append(eye)
     print("plot_results: wrote " + ", ".join(written))
 
 

@@ -1,0 +1,63 @@
+#include "experiment/eye_angle_report.h"
+
+#include <fmt/format.h>
+
+namespace occam {
+namespace {
+
+std::string text(const nlohmann::json& row, const std::string& key) {
+  if (!row.contains(key) || !row[key].is_string()) return "";
+  return row[key].get<std::string>();
+}
+
+std::string number(const nlohmann::json& row, const std::string& key, const char* format) {
+  if (!row.contains(key) || !row[key].is_number()) return "";
+  return fmt::format(fmt::runtime(format), row[key].get<double>());
+}
+
+// The angle a curve first drops by, or "none up to <max>°" when it never does.
+std::string drop(const nlohmann::json& row, const std::string& key) {
+  if (!row.contains("view.coverage_at_placement")) return "n/a";  // no ground-truth hits
+  if (row.contains(key) && row[key].is_number())
+    return fmt::format("{:.1f}°", row[key].get<double>());
+  return fmt::format("none up to {}°", number(row, "view.max_angle_deg", "{:.0f}"));
+}
+
+}  // namespace
+
+std::string eye_angle_section(const std::vector<nlohmann::json>& rows,
+                              const std::filesystem::path& dir) {
+  std::string table;
+  for (const nlohmann::json& row : rows) {
+    if (!row.contains("view.frames")) continue;
+    table += fmt::format(
+        "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", text(row, "point"),
+        text(row, "param.scene.object"), text(row, "param.impostor.camera"),
+        text(row, "param.intersect.method"), number(row, "view.frames", "{:.0f}"),
+        number(row, "view.max_angle_deg", "{:.1f}°"),
+        row.contains("view.coverage_at_placement")
+            ? fmt::format("{:.2f}%", 100.0 * row["view.coverage_at_placement"].get<double>())
+            : "n/a",
+        drop(row, "view.coverage_drop_1pt_deg"), drop(row, "view.coverage_drop_5pt_deg"),
+        row.contains("view.coverage_min") && row["view.coverage_min"].is_number()
+            ? fmt::format("{:.2f}%", 100.0 * row["view.coverage_min"].get<double>())
+            : "n/a");
+  }
+  if (table.empty()) return "";
+  std::string md =
+      "\n## Error against eye angle\n\n"
+      "Each point's impostor is placed and captured once, for scene.eye; every frame of its eye "
+      "path is scored on that capture with its own rays, ground truth and reference. The angle "
+      "is taken at the impostor centre (the reflector centre) between the frame's eye and "
+      "scene.eye. Per-frame numbers: `frames.csv`.\n\n";
+  if (std::filesystem::exists(dir / "eye_angle.png"))
+    md += "![error against eye angle](eye_angle.png)\n\n";
+  md +=
+      "| point | object | camera | method | frames | largest angle | coverage at scene.eye | "
+      "first 1 point lost at | first 5 points lost at | lowest coverage |\n"
+      "|---|---|---|---|---|---|---|---|---|---|\n";
+  return md + table +
+         "\nA drop angle is interpolated linearly between the two frames around the crossing.\n";
+}
+
+}  // namespace occam
