@@ -1,21 +1,26 @@
 #!/usr/bin/env bash
 # Regenerates results/reference/: each standard experiment's report, table and plots, and the
 # benchmarks' JSON (medians of 3 repetitions). Takes about 15 minutes on 2 cores.
+# With experiment names as arguments, reruns only those (no benchmarks).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake --preset ci >/dev/null  # the build tests/run.sh makes: one folder, no rebuild between them
 cmake --build --preset ci
 out=results/reference
 mkdir -p "$out"
-for name in quickstart methods resolution spoc_occluder spoc_torus spoc_geometry spoc_params \
-  graph_occluder graph_torus graph_room tuned; do
+names=(quickstart methods resolution spoc_occluder spoc_torus spoc_geometry spoc_params
+  graph_occluder graph_torus graph_room tuned view_independence)
+[ $# -gt 0 ] && names=("$@")
+for name in "${names[@]}"; do
   build/release/occam run "experiments/$name.toml" --results results --force
   mkdir -p "$out/$name"
   cp "results/$name/report.md" "results/$name/results.csv" "$out/$name/"
   # One folder deeper than results/<name>: the links to docs/metrics.md too.
   sed -i 's#](\.\./\.\./docs/#](../../../docs/#g' "$out/$name/report.md"
   cp results/"$name"/*.png "$out/$name/" 2>/dev/null || true
+  cp results/"$name"/frames.csv "$out/$name/" 2>/dev/null || true  # eye paths: one row per frame
 done
+[ $# -gt 0 ] && { echo "reference results: $out (${names[*]})"; exit 0; }
 python3 experiments/best_setting.py results/tuned >"$out/tuned/best.md"
 bench=(--benchmark_repetitions=3 --benchmark_report_aggregates_only=true --benchmark_out_format=json)
 build/release/bench/embree_bench "${bench[@]}" --benchmark_out="$out/embree_bench.json"

@@ -57,23 +57,24 @@ def eye_angle_plot(folder, points):
     cameras = sorted({f.get("param.impostor.camera", "") for f in frames})
     colours = {c: f"C{i}" for i, c in enumerate(cameras)}
     styles = ["-", "--", ":", "-."]
-    panels = [("metrics.coverage", "coverage", 1.0), ("metrics.band_coverage", "band coverage", 1.0),
-              ("metrics.position_error_mean", "mean position error (bounding radii)", 1.0),
-              ("metrics.image_psnr_db", "reflection PSNR (dB)", 1.0)]
+    panels = [("metrics.coverage", "coverage"), ("metrics.band_coverage", "band coverage"),
+              ("metrics.position_error_mean", "mean position error (bounding radii)"),
+              ("metrics.image_psnr_db", "reflection PSNR (dB)")]
     fig, axes = plt.subplots(2, 2, figsize=(12, 8.5))
-    for point, rows in sorted(by_point.items()):
+    order = lambda item: (item[1][0].get("param.scene.object", ""), item[1][0].get("param.impostor.camera", ""), item[0])
+    for point, rows in sorted(by_point.items(), key=order):
         rows.sort(key=lambda f: f[x_key])
         r0 = rows[0]
         obj = r0.get("param.scene.object", "")
         name = f"{r0.get('param.impostor.camera', '?')}/{r0.get('param.intersect.method', '?')}"
         if len(objects) > 1:
             name += f" on {obj.split('/')[-1].split(':')[-1]}"
-        for ax, (key, title, scale) in zip(axes.flat, panels):
+        for ax, (key, title) in zip(axes.flat, panels):
             pts = [(f[x_key], f.get(key)) for f in rows if f.get(key) is not None]
-            ax.plot([p[0] for p in pts], [scale * p[1] for p in pts], marker="o", ms=3,
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], marker="o", ms=3,
                     color=colours[r0.get("param.impostor.camera", "")],
                     ls=styles[objects.index(obj) % len(styles)], label=f"{name} ({point[:6]})")
-    for ax, (key, title, scale) in zip(axes.flat, panels):
+    for ax, (key, title) in zip(axes.flat, panels):
         ax.set_xlabel("eye angle from the placement eye (deg)" if by_angle
                       else "eye distance / placement eye distance")
         ax.set_ylabel(title)
