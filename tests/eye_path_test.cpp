@@ -12,16 +12,17 @@
 #include "experiment/descriptor.h"
 #include "experiment/eye_path.h"
 #include "experiment/plan.h"
-#include "experiment/result_table.h"
 #include "experiment/runner.h"
 #include "metrics/eye_angle_curve.h"
 #include "support/error_of.h"
 #include "support/gpu.h"
+#include "support/same_tables.h"
 
 namespace occam {
 namespace {
 
 using testing::error_of;
+using testing::expect_same_tables;
 
 const std::string kOrbit = std::string(OCCAM_TEST_DATA) + "/eye_orbit.toml";
 
@@ -55,7 +56,7 @@ TEST(EyePath, AnOrbitOfFourFramesCapturesOncePerCamera) {
   const glm::dvec3 offset = placed - centre;
   const double lean = offset.y * offset.y / glm::dot(offset, offset);
   for (size_t f = 0; f < 4; ++f) {
-    const EyeFrame& frame = about_up.points[0].frames[f];
+    const Frame& frame = about_up.points[0].frames[f];
     EXPECT_NEAR(frame.eye.y, placed.y, 1e-12);
     const double cos_angle = lean + (1 - lean) * std::cos(glm::radians(10.0 * double(f)));
     EXPECT_NEAR(frame.angle_deg, glm::degrees(std::acos(cos_angle)), 1e-9);
@@ -129,18 +130,6 @@ TEST(EyePath, FirstDropAngleInterpolatesBetweenTheFramesAroundTheCrossing) {
 
 class EyePathRun : public testing::GpuTest {};
 
-// Every row without its timing columns: what a rerun must reproduce.
-std::vector<nlohmann::json> deterministic_rows(const std::filesystem::path& file) {
-  std::vector<nlohmann::json> rows;
-  std::ifstream in(file);
-  for (std::string line; std::getline(in, line);) {
-    nlohmann::json row = nlohmann::json::parse(line);
-    for (const std::string& column : timing_columns()) row.erase(column);
-    rows.push_back(std::move(row));
-  }
-  return rows;
-}
-
 TEST_F(EyePathRun, OneCaptureServesEveryFrameAndRerunsAgree) {
   const Descriptor d = read_descriptor(kOrbit);
   const Plan plan = make_plan(d);
@@ -164,13 +153,17 @@ TEST_F(EyePathRun, OneCaptureServesEveryFrameAndRerunsAgree) {
     ASSERT_EQ(m["frames"].size(), 4u) << p.id;
     EXPECT_EQ(m["metrics"], [&] {  // the point's own metrics are its first frame's
       nlohmann::json first = m["frames"][0];
-      for (const char* key : {"frame", "eye", "eye_angle_deg", "eye_distance_ratio"})
+      for (const char* key :
+           {"frame", "eye", "eye_angle_deg", "eye_distance_ratio", "capture_frame", "recaptured",
+            "capture_ms", "exact_bvh_ms", "exact_trace_ms"})
         first.erase(key);
       return first;
     }());
     for (size_t f = 0; f < 4; ++f) {
       EXPECT_NEAR(m["frames"][f]["eye_angle_deg"].get<double>(), 10.0 * double(f), 1e-9);
       EXPECT_GT(m["frames"][f]["truth_hits"].get<size_t>(), 20u) << f;
+      EXPECT_EQ(m["frames"][f]["capture_frame"], 0) << "the object stands still: one capture";
+      EXPECT_EQ(m["frames"][f]["recaptured"], f == 0) << f;
     }
     // Each frame has its own rays: the reflection moves over the eye image.
     EXPECT_NE(m["frames"][0]["truth_hits"], m["frames"][3]["truth_hits"]);
@@ -182,13 +175,7 @@ TEST_F(EyePathRun, OneCaptureServesEveryFrameAndRerunsAgree) {
   EXPECT_EQ(size_t(std::count(std::istreambuf_iterator<char>(frames_csv), {}, '\n')), 1u + 8u);
 
   options.results_root = root / "b";
-  const RunSummary rerun = run_experiment(d, plan, options);
-  ASSERT_EQ(rerun.failed, 0u);
-  for (const char* table : {"results.jsonl", "frames.jsonl"}) {
-    const auto a = deterministic_rows(run.dir / table), b = deterministic_rows(rerun.dir / table);
-    ASSERT_EQ(a.size(), b.size()) << table;
-    for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i], b[i]) << table << " row " << i;
-  }
+  expect_same_tables(run.dir, run_experiment(d, plan, options));
   std::filesystem::remove_all(root);
 }
 

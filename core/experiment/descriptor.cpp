@@ -12,6 +12,7 @@
 
 #include "cameras/registry.h"
 #include "experiment/eye_path.h"
+#include "experiment/motion.h"
 #include "experiment/schema.h"
 #include "params/value_parse.h"
 #include "util/suggest.h"
@@ -95,14 +96,15 @@ std::vector<LocatedValue> axis_values(const std::string& key, const toml::node& 
   return values;
 }
 
-// [scene.eye_path]: its keys as scene.eye_path.<key>; positions may be a TOML array of eyes.
-void read_eye_path(const toml::node& node, const SourceLocation& where, const std::string& file,
-                   Descriptor& d) {
-  const toml::table* path = node.as_table();
-  if (!path)
-    throw Error(where, "[scene.eye_path] must be a table (kind = \"orbit\", frames = 16, ...)");
-  for (const auto& [k, v] : *path) {
-    const std::string full = kEyePathPrefix + std::string(k.str());
+// [scene.eye_path] and [scene.motion]: their keys as <section>.<key>; an eye path's positions
+// may be a TOML array of eyes.
+void read_subsection(const std::string& section, const toml::node& node,
+                     const SourceLocation& where, const std::string& file, Descriptor& d) {
+  const toml::table* table = node.as_table();
+  if (!table)
+    throw Error(where, fmt::format("[{}] must be a table (kind = ..., frames = 16, ...)", section));
+  for (const auto& [k, v] : *table) {
+    const std::string full = section + "." + std::string(k.str());
     const SourceLocation at = key_location(k, file);
     const ParamValue value = full == std::string(kEyePathPrefix) + "positions" && v.is_array()
                                  ? ParamValue(eye_positions_text(v, file))
@@ -277,8 +279,8 @@ Descriptor parse_descriptor(const std::string& text, const std::string& file) {
     for (const auto& [k, v] : *table) {
       const std::string full = section + "." + std::string(k.str());
       const SourceLocation at = key_location(k, file);
-      if (full + "." == kEyePathPrefix) {
-        read_eye_path(v, at, file, d);
+      if (full + "." == kEyePathPrefix || full + "." == kMotionPrefix) {
+        read_subsection(full, v, at, file, d);
         continue;
       }
       d.base[full] = {check_key(full, value_from_toml(v, file, full), at), at};

@@ -124,8 +124,8 @@ std::string eye_positions_text(const toml::node& node, const std::string& file) 
   return join(eyes, ", ");
 }
 
-std::vector<EyeFrame> eye_path_frames(const std::map<std::string, LocatedValue>& located,
-                                      const std::set<std::string>& given) {
+std::vector<Frame> eye_path_frames(const std::map<std::string, LocatedValue>& located,
+                                   const std::set<std::string>& given) {
   const auto value = [&](const std::string& name) -> const LocatedValue& {
     return located.at(kEyePathPrefix + name);
   };
@@ -181,9 +181,9 @@ std::vector<EyeFrame> eye_path_frames(const std::map<std::string, LocatedValue>&
       make_reflector(std::get<std::string>(located.at("scene.reflector").value), centre,
                      std::get<double>(located.at("scene.reflector_radius").value));
   const double placed_distance = glm::length(placed - centre);
-  std::vector<EyeFrame> frames;
+  std::vector<Frame> frames;
   for (size_t i = 0; i < eyes.size(); ++i) {
-    EyeFrame f;
+    Frame f;
     f.eye = eyes[i];
     const glm::dvec3 offset = f.eye - centre;
     const double length = glm::length(offset);

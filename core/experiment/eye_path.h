@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "experiment/frame.h"
 #include "params/param.h"
 
 namespace toml {
@@ -20,20 +21,11 @@ namespace occam {
 
 inline constexpr const char* kEyePathPrefix = "scene.eye_path.";
 
-struct EyeFrame {
-  glm::dvec3 eye{0.0};
-  // At the impostor centre (the reflector centre), between this eye and scene.eye, the eye the
-  // impostor was placed for; and this eye's distance from it over scene.eye's.
-  double angle_deg = 0, distance_ratio = 1;
-  // Stage keys (set by the plan): points that share them share the frame's rays and reference.
-  std::string truth_key, reference_key;
-};
-
 // The frames of one point from its values (schema defaults filled in); `given` holds the keys the
 // descriptor or --set gave, so a key of another kind is an error at its place. Without a path:
 // one frame at scene.eye. Each eye must have a specular point on the reflector.
-std::vector<EyeFrame> eye_path_frames(const std::map<std::string, LocatedValue>& located,
-                                      const std::set<std::string>& given);
+std::vector<Frame> eye_path_frames(const std::map<std::string, LocatedValue>& located,
+                                   const std::set<std::string>& given);
 
 // Whether a path key is part of the point: kind always when there is a path, the others when they
 // belong to the point's kind.

@@ -1,5 +1,6 @@
 #include "experiment/plan.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <map>
 #include <set>
@@ -7,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "cameras/registry.h"
+#include "experiment/motion.h"
 #include "experiment/schema.h"
 #include "experiment/stages.h"
 #include "intersect/method.h"
@@ -18,13 +20,16 @@
 namespace occam {
 namespace {
 
-// `params` as canonical JSON, only the keys starting with `prefix` and none with `except`.
+// `params` as canonical JSON, only the keys starting with `prefix` and none with an `except`.
 std::string canonical_of(const std::map<std::string, ParamValue>& params,
-                         const std::string& prefix = "", const std::string& except = "") {
+                         const std::string& prefix = "",
+                         const std::vector<std::string>& except = {}) {
   std::string s = "{";
   for (const auto& [k, v] : params) {
     if (!prefix.empty() && k.rfind(prefix, 0) != 0) continue;
-    if (!except.empty() && k.rfind(except, 0) == 0) continue;
+    if (std::any_of(except.begin(), except.end(),
+                    [&](const std::string& e) { return k.rfind(e, 0) == 0; }))
+      continue;
     if (s.size() > 1) s += ",";
     s += "\"" + k + "\":" + value_json(v);
   }
@@ -99,13 +104,77 @@ void check_camera_axes_apply(const Descriptor& d, const Plan& plan) {
     }
 }
 
-// Each eye of the point whose reflector shows it nothing of the object gets a warning.
+// The point's frames: its eye path's eyes and its motion's poses, frame by frame (either may
+// have one frame, held for all), each with the frame its capture policy captures it at.
+std::vector<Frame> point_frames(const std::map<std::string, LocatedValue>& located,
+                                const std::set<std::string>& given) {
+  std::vector<Frame> frames = eye_path_frames(located, given);
+  const std::vector<glm::dmat4> poses = motion_poses(located, given);
+  if (frames.size() > 1 && poses.size() > 1 && frames.size() != poses.size())
+    throw Error(located.at("scene.motion.frames").where,
+                fmt::format("[scene.motion] has {} frames and [scene.eye_path] {}; expected as "
+                            "many, frame by frame",
+                            poses.size(), frames.size()));
+  if (frames.size() == 1) frames.resize(poses.size(), frames[0]);
+  const std::string policy = std::get<std::string>(located.at("impostor.capture_policy").value);
+  const size_t k = size_t(std::get<int64_t>(located.at("impostor.capture_every_k").value));
+  for (size_t f = 0; f < frames.size(); ++f) {
+    frames[f].pose = poses[poses.size() == 1 ? 0 : f];
+    frames[f].capture_frame = capture_frame_of(f, policy, k);
+  }
+  return frames;
+}
+
+std::string pose_json(const glm::dmat4& m) {
+  std::string s = "[";
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) s += fmt::format("{}{:.17g}", c + r ? "," : "", m[c][r]);
+  return s + "]";
+}
+
+// Each frame's stage keys: the object at its pose, the rays and truth of its eye there, its
+// reference, and the capture (or cube map) of its capture frame's pose. Frames, and points, that
+// share a key share the stage; without an eye path or motion the keys are the scene's.
+void key_frames(Point& p, std::vector<Frame> frames, const std::string& camera, bool envmap) {
+  const bool truth = p.flag("metrics.ground_truth");
+  const bool analytic = p.text("metrics.truth") == "analytic";
+  const std::string res = std::to_string(p.integer("impostor.resolution"));
+  std::map<std::string, ParamValue> capture;  // what a capture depends on besides the scene
+  for (const auto& [k, v] : p.params)
+    if ((k.rfind("impostor.", 0) == 0 && k != "impostor.capture_policy" &&
+         k != "impostor.capture_every_k") ||
+        k.rfind(camera + ".", 0) == 0 || k == "metrics.capture_error")
+      capture[k] = v;
+  for (Frame& f : frames) {
+    f.scene_key = f.pose == glm::dmat4(1.0) ? p.scene_key
+                                            : hash_hex(p.scene_key + "/pose/" + pose_json(f.pose));
+    const std::string eye = p.has_eye_path() ? "/eye/" + value_json(f.eye) : "";
+    const std::string truth_base = analytic ? hash_hex(f.scene_key + "/analytic") : f.scene_key;
+    f.truth_key = !truth ? "" : eye.empty() ? truth_base : hash_hex(truth_base + eye);
+    if (truth)
+      f.reference_key = hash_hex(f.scene_key + eye + "/reference/" + res + "/" +
+                                 canonical_of(p.params, "metrics.band"));
+  }
+  for (Frame& f : frames) {
+    const std::string& scene = frames[f.capture_frame].scene_key;
+    if (envmap)
+      f.envmap_key = hash_hex(scene + "/envmap/" + res);
+    else
+      f.capture_key = hash_hex(scene + canonical_of(capture));
+  }
+  p.capture_key = frames[0].capture_key;
+  p.envmap_key = frames[0].envmap_key;
+  p.frames = std::move(frames);
+}
+
+// Each eye of the point whose reflector shows it nothing of the object (unmoved) gets a warning.
 void warn_blind_frames(const Point& p, const EmbreeTracer& object,
                        const std::map<std::string, LocatedValue>& located,
                        std::vector<std::string>& warnings) {
   std::vector<std::string> blind;
   for (size_t f = 0; f < p.frames.size(); ++f)
-    if (share_of_rays_hitting(p, p.frames[f].eye, object) == 0.0)
+    if (p.frames[f].pose == glm::dmat4(1.0) &&  // `object` is where it was loaded
+        share_of_rays_hitting(p, p.frames[f].eye, object) == 0.0)
       blind.push_back(p.has_eye_path()
                           ? fmt::format("frame {} at {}", f, value_json(p.frames[f].eye))
                           : value_json(p.frames[f].eye));
@@ -152,14 +221,15 @@ StageCounts count_stages(const std::vector<Point>& points) {
   StageCounts c;
   for (const Point& p : points) {
     scenes.insert(p.scene_key);
-    for (const EyeFrame& f : p.frames) {
+    for (const Frame& f : p.frames) {
+      scenes.insert(f.scene_key);  // a moved object is a scene of its own (a BVH rebuilt)
       if (!f.truth_key.empty() && truths.insert(f.truth_key).second)
         c.refractions += p.text("scene.rays") == "refract";
       if (!f.reference_key.empty()) references.insert(f.reference_key);
+      if (!f.capture_key.empty()) captures.insert(f.capture_key);
+      if (!f.envmap_key.empty()) envmaps.insert(f.envmap_key);
     }
-    if (!p.capture_key.empty()) captures.insert(p.capture_key);
-    if (!p.envmap_key.empty()) envmaps.insert(p.envmap_key);
-    c.intersections += p.frames.size();  // one per frame, all on the point's one capture
+    c.intersections += p.frames.size();  // one per frame, on the capture its policy keeps
   }
   c.scenes = scenes.size();
   c.ground_truths = truths.size();
@@ -204,8 +274,10 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
       const LocatedValue& reflector = located.at("scene.reflector");
       located["scene.eye"] = {default_eye(std::get<std::string>(reflector.value)), reflector.where};
     }
-    std::vector<EyeFrame> frames = eye_path_frames(located, given);
+    std::vector<Frame> frames = point_frames(located, given);
     const std::string path_kind = std::get<std::string>(located.at("scene.eye_path.kind").value);
+    const bool moving = std::get<std::string>(located.at("scene.motion.kind").value) != "none";
+    const std::string policy = std::get<std::string>(located.at("impostor.capture_policy").value);
     const std::string camera = std::get<std::string>(located.at("impostor.camera").value);
     find_camera(camera, located.at("impostor.camera").where);
     const std::string method = std::get<std::string>(located.at("intersect.method").value);
@@ -246,6 +318,11 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
       if (camera_key && section != camera) continue;
       if (k == "experiment.name" || k == "experiment.description") continue;
       if (k.rfind(kEyePathPrefix, 0) == 0 && !eye_path_key_applies(k, path_kind)) continue;
+      if (k.rfind(kMotionPrefix, 0) == 0 && !moving) continue;
+      // A capture policy means something only over several frames, k only for every_k.
+      if ((k == "impostor.capture_policy" && frames.size() == 1) ||
+          (k == "impostor.capture_every_k" && (frames.size() == 1 || policy != "every_k")))
+        continue;
       if (method == "envmap" && (k == "impostor.capture" || camera_key))
         continue;  // envmap captures its own cube
       p.params[k] = v.value;
@@ -265,40 +342,21 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
     p.id = hash_hex(p.canonical);
     if (!seen.insert(p.id).second)
       continue;  // the same point reached through an axis that does not apply
-    // The scene without its eye path: a path's points share the capture of the scene's.
-    p.scene_key = hash_hex(canonical_of(p.params, "scene.", kEyePathPrefix));
-    const bool truth = std::get<bool>(p.params.at("metrics.ground_truth"));
-    // Embree's truth of a scene is shared by every point of it; analytic truth is another.
+    // The scene without its eye path and motion: their points share the scene's first capture.
+    p.scene_key = hash_hex(canonical_of(p.params, "scene.", {kEyePathPrefix, kMotionPrefix}));
     const bool analytic = p.text("metrics.truth") == "analytic";
-    const std::string truth_key = !truth     ? ""
-                                  : analytic ? hash_hex(p.scene_key + "/analytic")
-                                             : p.scene_key;
-    if (truth && analytic && !analytic_object(p.text("scene.object")))
+    if (p.flag("metrics.ground_truth") && analytic && !analytic_object(p.text("scene.object")))
       throw Error(located.at("metrics.truth").where,
                   fmt::format("key 'metrics.truth' = \"analytic\" needs a procedural object "
                               "with a closed form (procedural:<{}>), not {}; expected truth = "
                               "\"embree\"",
                               join(analytic_object_names(), "|"), quoted(p.text("scene.object"))));
-    // One reference per scene, eye and impostor resolution, whatever the camera or method; a
-    // path's frames are keyed by their eyes, so points on one path share them.
-    for (EyeFrame& f : frames) {
-      const std::string eye = p.has_eye_path() ? "/eye/" + value_json(f.eye) : "";
-      f.truth_key = truth_key.empty() ? "" : eye.empty() ? truth_key : hash_hex(truth_key + eye);
-      if (truth)
-        f.reference_key = hash_hex(p.scene_key + eye + "/reference/" + std::to_string(res) + "/" +
-                                   canonical_of(p.params, "metrics.band"));
-    }
-    p.frames = std::move(frames);
-    if (method == "envmap") {
-      p.envmap_key = hash_hex(p.scene_key + "/envmap/" + std::to_string(res));
-    } else {
-      std::map<std::string, ParamValue> capture;
-      for (const auto& [k, v] : p.params)
-        if (k.rfind("impostor.", 0) == 0 || k.rfind(camera + ".", 0) == 0 ||
-            k == "metrics.capture_error")
-          capture[k] = v;
-      p.capture_key = hash_hex(p.scene_key + canonical_of(capture));
-    }
+    if (p.flag("metrics.ground_truth") && analytic && moving)
+      throw Error(located.at("metrics.truth").where,
+                  "key 'metrics.truth' = \"analytic\" traces the object where it was made; "
+                  "[scene.motion] moves it, so expected truth = \"embree\" (traced on the moved "
+                  "object)");
+    key_frames(p, std::move(frames), camera, method == "envmap");
     if (scenes.insert(p.scene_key + canonical_of(p.params, kEyePathPrefix)).second)
       warn_blind_frames(p, *objects.at(p.text("scene.object")).tracer, located, plan.warnings);
     plan.points.push_back(std::move(p));
@@ -322,8 +380,13 @@ std::string describe(const Plan& plan, const Descriptor& d) {
     for (const SweepAxis& a : d.axes)
       for (const std::string& k : a.keys)
         if (p.params.count(k)) varying += fmt::format(" {}={}", k, value_json(p.params.at(k)));
+    std::set<std::string> captures;
+    for (const Frame& f : p.frames) captures.insert(f.capture_key + f.envmap_key);
     const std::string frames =
-        p.has_eye_path() ? fmt::format(" ({} frames, one capture)", p.frames.size()) : "";
+        p.frames.size() < 2 ? ""
+        : captures.size() == 1
+            ? fmt::format(" ({} frames, one capture)", p.frames.size())
+            : fmt::format(" ({} frames, {} captures)", p.frames.size(), captures.size());
     s += fmt::format("  {} {} {}{}{}\n", p.id, p.text("impostor.camera"),
                      p.text("intersect.method"), varying, frames);
   }

@@ -18,12 +18,14 @@ struct Point {
   std::string canonical;  // canonical JSON of params (sorted keys)
   std::map<std::string, ParamValue>
       params;  // schema defaults + base + axis values; camera keys of its camera only
-  // Stage keys: points that share a key share that stage's output.
+  // Stage keys: points that share a key share that stage's output. The capture and cube map
+  // keys are the first frame's.
   std::string scene_key, capture_key, envmap_key;
-  // The eyes the one capture is scored from, each with its truth and reference keys: one frame
-  // at scene.eye, or the frames of [scene.eye_path].
-  std::vector<EyeFrame> frames;
+  // Its frames, each with its stage keys: one frame at scene.eye, or the frames of
+  // [scene.eye_path] and [scene.motion].
+  std::vector<Frame> frames;
   bool has_eye_path() const { return params.count("scene.eye_path.kind") != 0; }
+  bool has_motion() const { return params.count("scene.motion.kind") != 0; }
 
   const ParamValue& at(const std::string& key) const;
   std::string text(const std::string& key) const { return std::get<std::string>(at(key)); }

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "experiment/budget_report.h"
 #include "experiment/eye_angle_report.h"
 #include "io/atomic_file.h"
 #include "util/error.h"
@@ -161,6 +162,7 @@ std::filesystem::path write_report(const std::filesystem::path& dir) {
       "docs/metrics.md", docs.string());
 
   md += eye_angle_section(rows, dir);
+  md += budget_section(rows, dir);
   md +=
       "\n## Images (reflection, ground truth, position error)\n\n| point | reflection | truth | "
       "error |\n|---|---|---|---|\n";

@@ -89,9 +89,11 @@ void write_frame_tables(const std::filesystem::path& dir, const std::vector<nloh
 }  // namespace
 
 const std::vector<std::string>& timing_columns() {
-  static const std::vector<std::string> columns = {"metrics.time_ms", "metrics.ns_per_ray",
-                                                   "capture.capture_ms", "capture.capture_wall_ms",
-                                                   "capture.subdivide_ms"};
+  static const std::vector<std::string> columns = {
+      "metrics.time_ms",          "metrics.ns_per_ray",     "capture.capture_ms",
+      "capture.capture_wall_ms",  "capture.subdivide_ms",   "metrics.capture_ms",
+      "metrics.exact_bvh_ms",     "metrics.exact_trace_ms", "budget.capture_ms_per_frame",
+      "budget.exact_ms_per_frame"};  // the last five: per frame (frames.csv) and per policy
   return columns;
 }
 

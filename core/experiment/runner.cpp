@@ -15,13 +15,13 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
+#include "experiment/frame_summary.h"
 #include "experiment/plan_file.h"
 #include "experiment/point_state.h"
 #include "experiment/result_table.h"
 #include "experiment/shard.h"
 #include "experiment/stages.h"
 #include "io/atomic_file.h"
-#include "metrics/eye_angle_curve.h"
 #include "metrics/metrics_json.h"
 #include "metrics/ray_records.h"
 #include "metrics/reflection_images.h"
@@ -102,47 +102,20 @@ nlohmann::json run_json(const MethodRun& run) {
           {"timer", run.timer}};
 }
 
-// One frame of an eye path: where its eye is, and its metrics.
-nlohmann::json frame_json(const EyeFrame& frame, size_t index, nlohmann::json metrics) {
+// One frame of an eye path or a motion: where its eye is, which capture answered it, what that
+// capture cost at this frame (0 between captures), what the exact method cost, and its metrics.
+nlohmann::json frame_json(const Frame& frame, size_t index, nlohmann::json metrics,
+                          double capture_ms, const SceneStage& scene, const TruthStage& truth) {
   metrics["frame"] = index;
   metrics["eye"] = {frame.eye.x, frame.eye.y, frame.eye.z};
   metrics["eye_angle_deg"] = frame.angle_deg;
   metrics["eye_distance_ratio"] = frame.distance_ratio;
+  metrics["capture_frame"] = frame.capture_frame;
+  metrics["recaptured"] = frame.capture_frame == index;
+  metrics["capture_ms"] = frame.capture_frame == index ? capture_ms : 0.0;
+  metrics["exact_bvh_ms"] = scene.bvh_ms;
+  metrics["exact_trace_ms"] = truth.trace_ms;
   return metrics;
-}
-
-// Error against eye angle, summed up: coverage at the smallest angle, and the angles at which it
-// first falls 1 and 5 points below that; with what Pasman's model of the error needs (the
-// object's radius and its distance from the impostor centre).
-nlohmann::json view_summary(const Point& p, const nlohmann::json& frames, double centre_distance,
-                            double bounding_radius) {
-  std::vector<CurveSample> coverage;
-  double max_angle = 0;
-  for (const nlohmann::json& f : frames) {
-    max_angle = std::max(max_angle, f["eye_angle_deg"].get<double>());
-    if (f.contains("coverage") && f["coverage"].is_number())
-      coverage.push_back({f["eye_angle_deg"].get<double>(), f["coverage"].get<double>()});
-  }
-  const auto angle_json = [](std::optional<double> a) {
-    return a ? nlohmann::json(*a) : nlohmann::json();  // null: it never falls that far
-  };
-  nlohmann::json v = {{"kind", p.text("scene.eye_path.kind")},
-                      {"frames", frames.size()},
-                      {"max_angle_deg", max_angle},
-                      {"centre_distance", centre_distance},
-                      {"bounding_radius", bounding_radius}};
-  if (coverage.empty()) return v;
-  const auto first = std::min_element(
-      coverage.begin(), coverage.end(),
-      [](const CurveSample& a, const CurveSample& b) { return a.angle_deg < b.angle_deg; });
-  v["coverage_at_placement"] = first->value;
-  v["coverage_min"] =
-      std::min_element(coverage.begin(), coverage.end(), [](const auto& a, const auto& b) {
-        return a.value < b.value;
-      })->value;
-  v["coverage_drop_1pt_deg"] = angle_json(first_drop_angle(coverage, 0.01));
-  v["coverage_drop_5pt_deg"] = angle_json(first_drop_angle(coverage, 0.05));
-  return v;
 }
 
 // One frame of a point scored on the point's capture: its rays and truth, its reference, the
@@ -154,7 +127,7 @@ struct FrameResult {
   const ReferenceSet* reference = nullptr;
 };
 
-FrameResult compute_frame(const Point& p, const EyeFrame& frame, const SceneStage& scene,
+FrameResult compute_frame(const Point& p, const Frame& frame, const SceneStage& scene,
                           CaptureStage* capture, EnvmapStage* envmap, Caches& caches,
                           StageCounts& ran) {
   FrameResult result;
@@ -191,44 +164,64 @@ FrameResult compute_frame(const Point& p, const EyeFrame& frame, const SceneStag
   return result;
 }
 
-nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& caches,
-                             StageCounts& ran, const std::filesystem::path& dir) {
-  auto& scene = caches.scenes[p.scene_key];
-  if (!scene) {
-    scene = build_scene_stage(p);
+// The object where frame `frame` has it: the scene stage, or the scene moved by the frame's pose.
+SceneStage& scene_of(const Point& p, const Frame& frame, Caches& caches, StageCounts& ran) {
+  auto& base = caches.scenes[p.scene_key];
+  if (!base) {
+    base = build_scene_stage(p);
     ++ran.scenes;
   }
-  CaptureStage* capture = nullptr;
-  EnvmapStage* envmap = nullptr;
-  if (!p.capture_key.empty()) {
-    auto& c = caches.captures[p.capture_key];
-    if (!c) {
-      c = build_capture_stage(ctx, *scene, p);
-      ++ran.captures;
-    }
-    capture = c.get();
-  } else {
-    auto& e = caches.envmaps[p.envmap_key];
-    if (!e) {
-      e = build_envmap_stage(ctx, *scene, p);
-      ++ran.envmap_captures;
-    }
-    envmap = e.get();
+  if (frame.scene_key.empty() || frame.scene_key == p.scene_key) return *base;
+  auto& moved = caches.scenes[frame.scene_key];
+  if (!moved) {
+    moved = moved_scene_stage(*base, frame.pose);
+    ++ran.scenes;
   }
+  return *moved;
+}
 
+nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& caches,
+                             StageCounts& ran, const std::filesystem::path& dir) {
   nlohmann::json out = {{"point", p.id}, {"code_version", code_version()}};
   nlohmann::json frames = nlohmann::json::array();
   std::vector<RayOutcome> first_outcomes;  // the first frame's: silhouette samples used
+  CaptureStage* first_capture = nullptr;
+  const bool several = p.has_eye_path() || p.has_motion();
   for (size_t f = 0; f < p.frames.size(); ++f) {
-    FrameResult r = compute_frame(p, p.frames[f], *scene, capture, envmap, caches, ran);
+    const Frame& frame = p.frames[f];
+    // The impostor its capture policy keeps: captured at capture_frame, of the object there.
+    SceneStage& captured_scene = scene_of(p, p.frames[frame.capture_frame], caches, ran);
+    CaptureStage* capture = nullptr;
+    EnvmapStage* envmap = nullptr;
+    double capture_ms = 0;
+    if (!frame.capture_key.empty()) {
+      auto& c = caches.captures[frame.capture_key];
+      if (!c) {
+        c = build_capture_stage(ctx, captured_scene, p);
+        ++ran.captures;
+      }
+      capture = c.get();
+      capture_ms = capture->timing.wall_ms;
+    } else {
+      auto& e = caches.envmaps[frame.envmap_key];
+      if (!e) {
+        e = build_envmap_stage(ctx, captured_scene, p);
+        ++ran.envmap_captures;
+      }
+      envmap = e.get();
+      capture_ms = envmap->map->capture_ms();
+    }
+    SceneStage& scene = scene_of(p, frame, caches, ran);
+    FrameResult r = compute_frame(p, frame, scene, capture, envmap, caches, ran);
     nlohmann::json metrics = r.metrics ? to_json(*r.metrics) : run_json(r.run);
-    if (p.has_eye_path()) frames.push_back(frame_json(p.frames[f], f, metrics));
+    if (several) frames.push_back(frame_json(frame, f, metrics, capture_ms, scene, *r.truth));
     if (f != 0) continue;
     // The point's own metrics, images and ray records are its first frame's.
+    first_capture = capture;
     out["metrics"] = std::move(metrics);
     first_outcomes = std::move(r.run.outcomes);
     if (!r.metrics) continue;
-    const double radius = scene->bounds.radius;
+    const double radius = scene.bounds.radius;
     out["reference"] =
         reference_json(*r.reference, p, hit_tolerance_world(p, *r.reference, radius), radius);
     if (p.flag("outputs.images")) {
@@ -237,18 +230,20 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
       meta["occam.params"] = p.canonical;
       meta["occam.vulkan_device"] = ctx.device_name();
       const ReferenceView ref{r.truth->rays, r.truth->truth,
-                              scene->scene,  *r.reference,
+                              scene.scene,   *r.reference,
                               radius,        hit_tolerance_world(p, *r.reference, radius)};
       write_images(dir, r.truth->rays, *r.metrics, ref, meta);
       write_ray_records(dir, r.truth->rays, r.truth->truth, first_outcomes, *r.reference);
     }
   }
-  if (p.has_eye_path()) {
-    out["view"] = view_summary(
-        p, frames, glm::distance(scene->scene.reflectors[0].center, scene->bounds.center),
-        scene->bounds.radius);
-    out["frames"] = std::move(frames);
-  }
+  const SceneStage& scene = scene_of(p, p.frames[0], caches, ran);
+  if (p.has_eye_path())
+    out["view"] = view_summary(p, frames,
+                               glm::distance(scene.scene.reflectors[0].center, scene.bounds.center),
+                               scene.bounds.radius);
+  if (p.has_motion()) out["budget"] = budget_summary(p, frames);
+  if (several) out["frames"] = std::move(frames);
+  CaptureStage* capture = first_capture;  // the point's capture columns are the first capture's
   if (capture) {
     nlohmann::json c = {{"capture_ms", capture->timing.submit_ms},
                         {"capture_wall_ms", capture->timing.wall_ms},  // with culling, subdivision

@@ -77,6 +77,20 @@ const std::vector<SchemaSection>& experiment_schema() {
             "list: the eyes, [[x, y, z], ...] (or the text \"[x, y, z], [x, y, z]\"); required "
             "for a list"},
        })},
+      // Written [scene.motion]; its keys are scene.motion.<key>.
+      {"scene.motion",
+       ParamTable({
+           choice("kind", "none", {"none", "rigid"},
+                  "rigid: the object turns and moves over the point's frames (time is the frame "
+                  "index); each frame's ground truth is traced on the moved object"),
+           {"frames", ParamType::kInt, int64_t(16), "frames, first and last included", 1, 1024},
+           {"translate", ParamType::kVec3, glm::dvec3(0.0),
+            "the object's displacement at the last frame, bounding radii"},
+           {"axis", ParamType::kVec3, glm::dvec3(0, 1, 0),
+            "the axis through the object's centre it turns about"},
+           {"rotate_deg", ParamType::kFloat, 0.0, "the object's turn at the last frame, degrees",
+            -3600.0, 3600.0},
+       })},
       {"impostor",
        ParamTable({
            {"camera", ParamType::kString, std::string("pinhole"),
@@ -84,6 +98,11 @@ const std::vector<SchemaSection>& experiment_schema() {
            {"resolution", ParamType::kInt, int64_t(256), "impostor width and height", 8, 8192},
            choice("capture", "raster", {"raster", "exact"},
                   "raster on Vulkan, or exact through Embree"),
+           choice("capture_policy", "once", {"once", "every_frame", "every_k"},
+                  "when a point with several frames captures again: at its first frame only, at "
+                  "every frame, or every capture_every_k frames"),
+           {"capture_every_k", ParamType::kInt, int64_t(4),
+            "capture_policy = \"every_k\": frames between captures", 1, 1024},
        })},
       {"intersect",
        ParamTable({

@@ -19,6 +19,15 @@
 
 namespace occam {
 
+namespace {
+
+double milliseconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+}  // namespace
+
 std::unique_ptr<SceneStage> build_scene_stage(const Point& p) {
   auto s = std::make_unique<SceneStage>();
   const std::string object = p.text("scene.object");
@@ -26,7 +35,20 @@ std::unique_ptr<SceneStage> build_scene_stage(const Point& p) {
   s->scene.objects.push_back({object, std::move(mesh), glm::vec3(0.8f, 0.75f, 0.6f)});
   place_reflector_and_eye(p, s->scene);
   s->bounds = s->scene.bounding_sphere();
+  const auto start = std::chrono::steady_clock::now();
   s->tracer = std::make_unique<EmbreeTracer>(s->scene);
+  s->bvh_ms = milliseconds_since(start);
+  return s;
+}
+
+std::unique_ptr<SceneStage> moved_scene_stage(const SceneStage& base, const glm::dmat4& pose) {
+  auto s = std::make_unique<SceneStage>();
+  s->scene = base.scene;
+  for (SceneObject& o : s->scene.objects) o.mesh.transform(pose);
+  s->bounds = s->scene.bounding_sphere();
+  const auto start = std::chrono::steady_clock::now();
+  s->tracer = std::make_unique<EmbreeTracer>(s->scene);
+  s->bvh_ms = milliseconds_since(start);
   return s;
 }
 
@@ -76,7 +98,9 @@ std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& 
   if (!p.flag("metrics.ground_truth")) return t;
   t->truth.resize(t->rays.rays.size());
   if (p.text("metrics.truth") == "embree") {
+    const auto start = std::chrono::steady_clock::now();
     s.tracer->trace(t->rays.rays, t->truth);
+    t->trace_ms = milliseconds_since(start);
     return t;
   }
   const std::vector<AnalyticPrimitive> shapes = analytic_shapes(p.text("scene.object"));

@@ -26,11 +26,13 @@ struct SceneStage {
   Scene scene;
   std::unique_ptr<EmbreeTracer> tracer;
   BoundingSphere bounds;
+  double bvh_ms = 0;  // building the tracer's BVH (steady clock): the exact method's per-frame cost
 };
 
 struct TruthStage {
   SecondaryRays rays;
   std::vector<Hit> truth;  // empty when metrics.ground_truth is off
+  double trace_ms = 0;     // tracing the truth (steady clock)
 };
 
 // SPOC-style cameras: texels whose sample is hidden from the impostor centre, which a pinhole there
@@ -61,6 +63,9 @@ struct EnvmapStage {
 
 // The object (scene/object_source.h), the reflector and the eye aimed at its specular point.
 std::unique_ptr<SceneStage> build_scene_stage(const Point& p);
+// The scene of `base` with its objects moved by `pose` (a frame of [scene.motion]), bounded and
+// traced anew.
+std::unique_ptr<SceneStage> moved_scene_stage(const SceneStage& base, const glm::dmat4& pose);
 // The point's reflector, and its eye (scene.eye) aimed at the specular point, into `scene`.
 void place_reflector_and_eye(const Point& p, Scene& scene);
 // The point's eye at `position` aimed at the specular point of `reflector`.

@@ -1,0 +1,55 @@
+#include "experiment/budget_report.h"
+
+#include <fmt/format.h>
+
+namespace occam {
+namespace {
+
+std::string number(const nlohmann::json& row, const std::string& key, const char* format,
+                   double scale = 1.0) {
+  if (!row.contains(key) || !row[key].is_number()) return "n/a";
+  return fmt::format(fmt::runtime(format), scale * row[key].get<double>());
+}
+
+std::string text(const nlohmann::json& row, const std::string& key) {
+  return row.contains(key) && row[key].is_string() ? row[key].get<std::string>() : "";
+}
+
+}  // namespace
+
+std::string budget_section(const std::vector<nlohmann::json>& rows,
+                           const std::filesystem::path& dir) {
+  std::string table;
+  for (const nlohmann::json& row : rows) {
+    if (!row.contains("budget.frames")) continue;
+    const std::string policy = text(row, "budget.policy");
+    table += fmt::format(
+        "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", text(row, "point"),
+        text(row, "param.scene.object"), text(row, "param.impostor.camera"),
+        policy == "every_k" ? "every_k, k = " + number(row, "budget.every_k", "{:.0f}") : policy,
+        number(row, "budget.captures", "{:.0f}") + " / " + number(row, "budget.frames", "{:.0f}"),
+        number(row, "budget.capture_ms_per_frame", "{:.2f}"),
+        number(row, "budget.coverage_mean", "{:.2f}%", 100.0),
+        number(row, "budget.coverage_worst", "{:.2f}%", 100.0),
+        number(row, "budget.position_error_mean", "{:.4f}"),
+        number(row, "budget.position_error_worst", "{:.4f}"),
+        number(row, "budget.exact_ms_per_frame", "{:.2f}"));
+  }
+  if (table.empty()) return "";
+  return "\n## Capture budgets\n\n"
+         "The object moves over the frames ([scene.motion]); each policy keeps the impostor of "
+         "the frame it last captured at and answers the frames after it from there. Capture "
+         "time is wall-clock (culling, subdivision, draw), charged to the frames that capture; "
+         "the errors are over all frames, so they include the error built up between captures. "
+         "The exact method's time is Embree's BVH rebuild for the moved object plus its trace "
+         "of the frame's secondary rays (steady clock). Per-frame numbers: `frames.csv`.\n\n" +
+         std::string(std::filesystem::exists(dir / "budget.png")
+                         ? "![error between captures](budget.png)\n\n"
+                         : "") +
+         "| point | object | camera | policy | captures / frames | capture ms per frame | "
+         "coverage mean | worst | pos. err mean | worst | exact ms per frame (BVH + trace) |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|\n" +
+         table;
+}
+
+}  // namespace occam

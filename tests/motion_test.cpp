@@ -1,0 +1,124 @@
+// A moving object under each capture policy: the plan captures at the frames each policy names
+// and shares what the policies share, each frame's truth is traced on the moved object, error
+// builds up between captures, and reruns agree in every non-timing column.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+#include <nlohmann/json.hpp>
+
+#include "experiment/descriptor.h"
+#include "experiment/motion.h"
+#include "experiment/plan.h"
+#include "experiment/runner.h"
+#include "support/gpu.h"
+#include "support/same_tables.h"
+
+namespace occam {
+namespace {
+
+const std::string kMoving = std::string(OCCAM_TEST_DATA) + "/moving_object.toml";
+
+std::string policy_of(const Point& p) {
+  const std::string policy = p.text("impostor.capture_policy");
+  return policy == "every_k" ? "every_" + std::to_string(p.integer("impostor.capture_every_k"))
+                             : policy;
+}
+
+TEST(Motion, CaptureFramesFollowThePolicy) {
+  EXPECT_EQ(capture_frame_of(5, "once", 4), 0u);
+  EXPECT_EQ(capture_frame_of(5, "every_frame", 4), 5u);
+  EXPECT_EQ(capture_frame_of(5, "every_k", 2), 4u);
+  EXPECT_EQ(capture_frame_of(3, "every_k", 4), 0u);
+  EXPECT_EQ(capture_frame_of(4, "every_k", 4), 4u);
+}
+
+TEST(Motion, EachPolicyCapturesAtItsFramesAndPoliciesShareCaptures) {
+  const Plan plan = make_plan(read_descriptor(kMoving));
+  ASSERT_EQ(plan.points.size(), 4u);
+  const std::map<std::string, size_t> expected = {
+      {"once", 1}, {"every_frame", 6}, {"every_2", 3}, {"every_4", 2}};
+  for (const Point& p : plan.points) {
+    ASSERT_EQ(p.frames.size(), 6u);
+    std::set<std::string> captures;
+    for (const Frame& f : p.frames) captures.insert(f.capture_key);
+    EXPECT_EQ(captures.size(), expected.at(policy_of(p))) << policy_of(p);
+    // The first frame's pose is the object as loaded: its capture is the scene's.
+    EXPECT_EQ(p.frames[0].scene_key, p.scene_key);
+    EXPECT_NE(p.frames[5].scene_key, p.scene_key);
+  }
+  const std::string plan_text = describe(plan, read_descriptor(kMoving));
+  EXPECT_NE(plan_text.find("(6 frames, 3 captures)"), std::string::npos) << plan_text;
+  EXPECT_NE(plan_text.find("(6 frames, one capture)"), std::string::npos) << plan_text;
+  // Frame f's capture is the same for every policy that captures at f: six poses, six captures.
+  EXPECT_EQ(plan.stages.captures, 6u);
+  EXPECT_EQ(plan.stages.scenes, 6u);         // the object at each pose, a BVH each
+  EXPECT_EQ(plan.stages.ground_truths, 6u);  // shared by the four policies
+  EXPECT_EQ(plan.stages.intersections, 24u);
+  // The last pose: turned 30 degrees about y and moved up 0.3.
+  const glm::dvec4 x = plan.points[0].frames[5].pose * glm::dvec4(1, 0, 0, 1);
+  EXPECT_NEAR(x.x, std::cos(glm::radians(30.0)), 1e-12);
+  EXPECT_NEAR(x.y, 0.3, 1e-12);
+  EXPECT_NEAR(x.z, -std::sin(glm::radians(30.0)), 1e-12);
+}
+
+class MotionRun : public testing::GpuTest {};
+
+TEST_F(MotionRun, ErrorBuildsUpBetweenCapturesAndRerunsAgree) {
+  const Descriptor d = read_descriptor(kMoving);
+  const Plan plan = make_plan(d);
+  const auto root =
+      std::filesystem::temp_directory_path() / ("occam_motion_" + std::to_string(::getpid()));
+  RunOptions options;
+  options.results_root = root / "a";
+  const RunSummary run = run_experiment(d, plan, options);
+  ASSERT_EQ(run.failed, 0u);
+  EXPECT_EQ(run.ran.captures, 6u);
+  EXPECT_EQ(run.ran.scenes, 6u);
+  std::ifstream manifest_file(run.dir / "manifest.json");
+  EXPECT_EQ(nlohmann::json::parse(manifest_file)["stage_runs"]["capture"], 6);
+  std::map<std::string, nlohmann::json> by_policy;
+  for (const Point& p : plan.points) {
+    std::ifstream in(run.dir / p.id / "metrics.json");
+    by_policy[policy_of(p)] = nlohmann::json::parse(in);
+  }
+  const nlohmann::json& every = by_policy["every_frame"];
+  const nlohmann::json& once = by_policy["once"];
+  EXPECT_EQ(every["budget"]["captures"], 6);
+  EXPECT_EQ(once["budget"]["captures"], 1);
+  EXPECT_EQ(by_policy["every_2"]["budget"]["captures"], 3);
+  EXPECT_EQ(by_policy["every_2"]["budget"]["every_k"], 2);
+  for (size_t f = 0; f < 6; ++f) {
+    const nlohmann::json& a = every["frames"][f];
+    const nlohmann::json& b = once["frames"][f];
+    // The same frame, the same truth: only the impostor differs.
+    EXPECT_EQ(a["truth_hits"], b["truth_hits"]) << f;
+    EXPECT_GT(a["exact_bvh_ms"].get<double>(), 0.0) << f;
+    EXPECT_EQ(b["recaptured"], f == 0) << f;
+    EXPECT_EQ(b["capture_ms"].get<double>() > 0, f == 0) << f;
+    // A fresh capture answers each frame about as well as the first; the first impostor does
+    // not follow the object.
+    EXPECT_GT(a["coverage"].get<double>(), 0.85) << f;
+    if (f > 0) {
+      EXPECT_LT(b["coverage"].get<double>(), a["coverage"].get<double>() - 0.1) << f;
+    }
+  }
+  EXPECT_NE(every["frames"][0]["truth_hits"], every["frames"][5]["truth_hits"]);  // it moved
+  EXPECT_LT(once["budget"]["coverage_worst"].get<double>(),
+            by_policy["every_4"]["budget"]["coverage_worst"].get<double>() + 1e-12);
+  EXPECT_LT(by_policy["every_4"]["budget"]["coverage_mean"].get<double>(),
+            by_policy["every_2"]["budget"]["coverage_mean"].get<double>());
+  EXPECT_LT(by_policy["every_2"]["budget"]["coverage_mean"].get<double>(),
+            every["budget"]["coverage_mean"].get<double>());
+
+  options.results_root = root / "b";
+  testing::expect_same_tables(run.dir, run_experiment(d, plan, options));
+  std::filesystem::remove_all(root);
+}
+
+}  // namespace
+}  // namespace occam
