@@ -9,7 +9,7 @@ cmake --build --preset ci
 out=results/reference
 mkdir -p "$out"
 names=(quickstart methods resolution spoc_occluder spoc_torus spoc_geometry spoc_params
-  graph_occluder graph_torus graph_room tuned view_independence)
+  graph_occluder graph_torus graph_room tuned view_independence dynamic)
 [ $# -gt 0 ] && names=("$@")
 for name in "${names[@]}"; do
   build/release/occam run "experiments/$name.toml" --results results --force

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Plots for an occam experiment report: error against run time with the Pareto front marked,
-one plot per swept parameter, and for eye paths the error against eye angle. Reads <results>/results.jsonl, writes PNGs beside it.
+one plot per swept parameter, for eye paths the error against eye angle, and for moving
+objects the error frame by frame under each capture policy. Reads <results>/results.jsonl, writes PNGs beside it.
 
 Usage: plot_results.py results/<experiment>
 """
@@ -44,7 +45,7 @@ def eye_angle_plot(folder, points):
     if not os.path.exists(path):
         return None
     frames = [json.loads(line) for line in open(path) if line.strip()]
-    frames = [f for f in frames if f.get("metrics.coverage") is not None]
+    frames = [f for f in frames if f.get("metrics.coverage") is not None and "param.scene.eye_path.kind" in f]
     if not frames:
         return None
     by_point = {}
@@ -96,6 +97,46 @@ def eye_angle_plot(folder, points):
     fig.savefig(os.path.join(folder, "eye_angle.png"), dpi=100)
     plt.close(fig)
     return "eye_angle.png"
+
+
+def policy(row):
+    p = row.get("param.impostor.capture_policy", "once")
+    return f"every_k, k={row.get('param.impostor.capture_every_k')}" if p == "every_k" else p
+
+
+def budget_plot(folder):
+    """Coverage and position error frame by frame for each point of a moving object, the frames
+    that captured marked: how error builds up between captures under each policy. Reads
+    frames.jsonl; returns the file written, or None."""
+    path = os.path.join(folder, "frames.jsonl")
+    if not os.path.exists(path):
+        return None
+    frames = [json.loads(line) for line in open(path) if line.strip()]
+    frames = [f for f in frames if f.get("metrics.coverage") is not None and "param.scene.motion.kind" in f]
+    if not frames:
+        return None
+    by_point = {}
+    for f in frames:
+        by_point.setdefault(f["point"], []).append(f)
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
+    for point, rows in sorted(by_point.items(), key=lambda item: (label(item[1][0]), policy(item[1][0]))):
+        rows.sort(key=lambda f: f["metrics.frame"])
+        obj = rows[0].get("param.scene.object", "").split("/")[-1].split(":")[-1]
+        name = f"{label(rows[0])} on {obj}, {policy(rows[0])}"
+        for ax, key in zip(axes, ["metrics.coverage", "metrics.position_error_mean"]):
+            line, = ax.plot([f["metrics.frame"] for f in rows], [f[key] for f in rows], "-", label=name)
+            shot = [f for f in rows if f.get("metrics.recaptured")]
+            ax.plot([f["metrics.frame"] for f in shot], [f[key] for f in shot], "o", color=line.get_color(), ms=4)
+    for ax, title in zip(axes, ["coverage", "mean position error (bounding radii)"]):
+        ax.set_xlabel("frame (dots: the impostor was captured at this frame)")
+        ax.set_ylabel(title)
+        ax.grid(True, alpha=0.3)
+    axes[0].legend(fontsize=7)
+    fig.suptitle("a moving object: error between captures, by capture policy")
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, "budget.png"), dpi=100)
+    plt.close(fig)
+    return "budget.png"
 
 
 def main(folder):
@@ -154,8 +195,9 @@ def main(folder):
         fig.savefig(os.path.join(folder, name), dpi=110)
         plt.close(fig)
         written.append(name)
-    if eye := eye_angle_plot(folder, rows):
-        written.append(eye)
+    for extra in (eye_angle_plot(folder, rows), budget_plot(folder)):
+        if extra:
+            written.append(extra)
     print("plot_results: wrote " + ", ".join(written))
 
 
