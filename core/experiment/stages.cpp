@@ -19,6 +19,15 @@
 
 namespace occam {
 
+namespace {
+
+double milliseconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+}  // namespace
+
 ShapeParams point_shape(const Point& p) {
   std::map<std::string, LocatedValue> values;
   for (const auto& [k, v] : p.params)
@@ -33,47 +42,72 @@ std::unique_ptr<SceneStage> build_scene_stage(const Point& p) {
   s->scene.objects.push_back({object, std::move(mesh), glm::vec3(0.8f, 0.75f, 0.6f)});
   place_reflector_and_eye(p, s->scene);
   s->bounds = s->scene.bounding_sphere();
+  const auto start = std::chrono::steady_clock::now();
   s->tracer = std::make_unique<EmbreeTracer>(s->scene);
+  s->bvh_ms = milliseconds_since(start);
+  return s;
+}
+
+std::unique_ptr<SceneStage> moved_scene_stage(const SceneStage& base, const glm::dmat4& pose) {
+  auto s = std::make_unique<SceneStage>();
+  s->scene = base.scene;
+  for (SceneObject& o : s->scene.objects) o.mesh.transform(pose);
+  s->bounds = s->scene.bounding_sphere();
+  const auto start = std::chrono::steady_clock::now();
+  s->tracer = std::make_unique<EmbreeTracer>(s->scene);
+  s->bvh_ms = milliseconds_since(start);
   return s;
 }
 
 namespace {
 
-SecondaryRays point_secondary_rays(const Point& p, const Scene& scene, int resolution) {
+SecondaryRays point_secondary_rays(const Point& p, const Reflector& reflector, const Eye& eye,
+                                   int resolution) {
   const SecondaryKind kind =
       p.text("scene.rays") == "refract" ? SecondaryKind::kRefract : SecondaryKind::kReflect;
-  return make_secondary_rays(scene.reflectors[0], scene.eye, resolution, kind,
-                             p.number("scene.eta"));
+  return make_secondary_rays(reflector, eye, resolution, kind, p.number("scene.eta"));
 }
 
 }  // namespace
+
+Eye aimed_eye(const Point& p, const Reflector& reflector, const glm::dvec3& position) {
+  Eye eye;
+  eye.position = position;
+  eye.fov_y_deg = p.number("scene.eye_fov_y_deg");
+  eye.look_at = specular_point(reflector, position, glm::dvec3(0.0));
+  return eye;
+}
 
 void place_reflector_and_eye(const Point& p, Scene& scene) {
   scene.reflectors = {make_reflector(p.text("scene.reflector"),
                                      std::get<glm::dvec3>(p.at("scene.reflector_center")),
                                      p.number("scene.reflector_radius"))};
-  scene.eye.position = std::get<glm::dvec3>(p.at("scene.eye"));
-  scene.eye.fov_y_deg = p.number("scene.eye_fov_y_deg");
-  scene.eye.look_at = specular_point(scene.reflectors[0], scene.eye.position, glm::dvec3(0.0));
+  scene.eye = aimed_eye(p, scene.reflectors[0], std::get<glm::dvec3>(p.at("scene.eye")));
 }
 
-double share_of_rays_hitting(const Point& p, const EmbreeTracer& object) {
+double share_of_rays_hitting(const Point& p, const glm::dvec3& eye, const EmbreeTracer& object) {
   Scene scene;
   place_reflector_and_eye(p, scene);
-  const SecondaryRays rays = point_secondary_rays(p, scene, 32);
+  const SecondaryRays rays =
+      point_secondary_rays(p, scene.reflectors[0], aimed_eye(p, scene.reflectors[0], eye), 32);
   std::vector<Hit> hits(rays.rays.size());
   object.trace(rays.rays, hits);
   const auto hit = std::count_if(hits.begin(), hits.end(), [](const Hit& h) { return h.hit(); });
   return double(hit) / double(32 * 32);
 }
 
-std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& p) {
+std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& p,
+                                              const glm::dvec3& eye) {
   auto t = std::make_unique<TruthStage>();
-  t->rays = point_secondary_rays(p, s.scene, int(p.integer("scene.eye_resolution")));
+  const Reflector& reflector = s.scene.reflectors[0];
+  t->rays = point_secondary_rays(p, reflector, aimed_eye(p, reflector, eye),
+                                 int(p.integer("scene.eye_resolution")));
   if (!p.flag("metrics.ground_truth")) return t;
   t->truth.resize(t->rays.rays.size());
   if (p.text("metrics.truth") == "embree") {
+    const auto start = std::chrono::steady_clock::now();
     s.tracer->trace(t->rays.rays, t->truth);
+    t->trace_ms = milliseconds_since(start);
     return t;
   }
   const std::vector<AnalyticPrimitive> shapes =
