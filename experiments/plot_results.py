@@ -37,20 +37,30 @@ def pasman_error(theta_deg, r, d):
     return (1.0 - math.cos(2.0 * t)) * 2.0 * math.atan(r / d)
 
 
+def frames_by_point(folder, kind_key):
+    """The scored frames of frames.jsonl whose point has `kind_key` (an eye path's or a motion's
+    kind), by point id in file order; empty without the file."""
+    path = os.path.join(folder, "frames.jsonl")
+    if not os.path.exists(path):
+        return {}
+    by_point = {}
+    for line in open(path):
+        if not line.strip():
+            continue
+        f = json.loads(line)
+        if f.get("metrics.coverage") is not None and kind_key in f:
+            by_point.setdefault(f["point"], []).append(f)
+    return by_point
+
+
 def eye_angle_plot(folder, points):
     """Coverage, band coverage, position error and PSNR against the eye's angle from the eye the
     impostor was placed for: every point of an eye path on one chart, Pasman's model beside the
     position error. Reads frames.jsonl; returns the file written, or None."""
-    path = os.path.join(folder, "frames.jsonl")
-    if not os.path.exists(path):
+    by_point = frames_by_point(folder, "param.scene.eye_path.kind")
+    if not by_point:
         return None
-    frames = [json.loads(line) for line in open(path) if line.strip()]
-    frames = [f for f in frames if f.get("metrics.coverage") is not None and "param.scene.eye_path.kind" in f]
-    if not frames:
-        return None
-    by_point = {}
-    for f in frames:
-        by_point.setdefault(f["point"], []).append(f)
+    frames = [f for rows in by_point.values() for f in rows]
     # A dolly keeps the angle at 0: its curves run against the eye's distance instead.
     by_angle = any(f["metrics.eye_angle_deg"] > 1e-9 for f in frames)
     x_key = "metrics.eye_angle_deg" if by_angle else "metrics.eye_distance_ratio"
@@ -108,16 +118,9 @@ def budget_plot(folder):
     """Coverage and position error frame by frame for each point of a moving object, the frames
     that captured marked: how error builds up between captures under each policy. Reads
     frames.jsonl; returns the file written, or None."""
-    path = os.path.join(folder, "frames.jsonl")
-    if not os.path.exists(path):
+    by_point = frames_by_point(folder, "param.scene.motion.kind")
+    if not by_point:
         return None
-    frames = [json.loads(line) for line in open(path) if line.strip()]
-    frames = [f for f in frames if f.get("metrics.coverage") is not None and "param.scene.motion.kind" in f]
-    if not frames:
-        return None
-    by_point = {}
-    for f in frames:
-        by_point.setdefault(f["point"], []).append(f)
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
     for point, rows in sorted(by_point.items(), key=lambda item: (label(item[1][0]), policy(item[1][0]))):
         rows.sort(key=lambda f: f["metrics.frame"])
