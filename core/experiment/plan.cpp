@@ -26,7 +26,8 @@ std::string canonical_of(const std::map<std::string, ParamValue>& params,
                          const std::string& prefix = "",
                          const std::vector<std::string>& except = {}) {
   std::string s = "{";
-  for (const auto& [k, v] : params) {
+  for (const auto& [key, v] : params) {
+    const std::string& k = key;  // a structured binding cannot be captured before C++20's P1091
     if (!prefix.empty() && k.rfind(prefix, 0) != 0) continue;
     if (std::any_of(except.begin(), except.end(),
                     [&](const std::string& e) { return k.rfind(e, 0) == 0; }))
