@@ -9,6 +9,7 @@ packages=(
   libvulkan-dev vulkan-validationlayers           # Vulkan loader, headers, Khronos validation layer
   mesa-vulkan-drivers                             # lavapipe, the CPU Vulkan device CI runs on
   glslang-tools glslang-dev spirv-tools           # GLSL -> SPIR-V at build time, spirv-val
+  spirv-cross                                     # SPIR-V reflection for the layout test
   libopenexr-dev libpng-dev                       # EXR results and PNG previews
   libembree-dev libtbb-dev                        # ground truth ray tracing
   libassimp-dev assimp-testmodels                 # mesh import and real test meshes

@@ -141,7 +141,7 @@ class Camera {
   // so loops run to known bounds; without them the GLSL defaults (its largest sizes) hold.
   virtual std::vector<uint32_t> shader_constants() const { return {}; }
 
-  // The parameters as the GLSL CameraBlock (std140) reads them: always float on the GPU.
+  // The camera's block (shaders/device_interface.h) as its kernels read it: always float.
   virtual std::vector<std::byte> pack_std140() const = 0;
 };
 

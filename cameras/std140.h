@@ -1,32 +1,33 @@
 #pragma once
-// std140 packing for camera blocks. Every camera block is an array of vec4 so that the C++ and
-// GLSL layouts cannot drift through alignment rules.
+// Camera blocks as the kernels read them: the structs of shaders/device_interface.h, filled by
+// member name, always in float.
 #include <cstddef>
 #include <cstring>
+#include <type_traits>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "shaders/device_interface.h"
+
 namespace occam {
 
-class Std140Writer {
- public:
-  Std140Writer& vec4(double x, double y = 0, double z = 0, double w = 0) {
-    const glm::vec4 v{static_cast<float>(x), static_cast<float>(y), static_cast<float>(z),
-                      static_cast<float>(w)};
-    const size_t at = bytes_.size();
-    bytes_.resize(at + sizeof v);
-    std::memcpy(bytes_.data() + at, &v, sizeof v);
-    return *this;
-  }
-  template <typename V>
-  Std140Writer& vec3_w(const V& v, double w) {
-    return vec4(double(v.x), double(v.y), double(v.z), w);
-  }
-  std::vector<std::byte> take() { return std::move(bytes_); }
+inline glm::vec4 block_vec4(double x, double y = 0, double z = 0, double w = 0) {
+  return {float(x), float(y), float(z), float(w)};
+}
 
- private:
-  std::vector<std::byte> bytes_;
-};
+template <typename V>
+glm::vec4 block_vec3_w(const V& v, double w) {
+  return block_vec4(double(v.x), double(v.y), double(v.z), w);
+}
+
+// The bytes of a block, for its uniform buffer.
+template <typename Block>
+std::vector<std::byte> block_bytes(const Block& block) {
+  static_assert(std::is_trivially_copyable_v<Block> && sizeof(Block) % 16 == 0);
+  std::vector<std::byte> bytes(sizeof(Block));
+  std::memcpy(bytes.data(), &block, sizeof(Block));
+  return bytes;
+}
 
 }  // namespace occam

@@ -13,14 +13,14 @@ layout(location = 1) out vec3 v_world;
 layout(location = 2) flat out int v_piece;
 out gl_PerVertex {
   vec4 gl_Position;
-  float gl_ClipDistance[GRAPH_MAX_CLIPS];
+  float gl_ClipDistance[kGraphMaxClips];
 };
 
 void main() {
   v_piece = gl_InstanceIndex;
   v_world = position;
   gl_Position = cam_piece_clip_position(position, v_piece);
-  for (int k = 0; k < GRAPH_MAX_CLIPS; ++k)
+  for (int k = 0; k < kGraphMaxClips; ++k)
     gl_ClipDistance[k] = cam_piece_clip_distance(position, v_piece, k);
 }
 #else

@@ -1,19 +1,14 @@
 #version 450
 // GPU twin of EnvironmentMap::lookup: six 90-degree pinhole faces, looked up by direction only.
+#extension GL_GOOGLE_include_directive : require
+#include "device_interface.h"
+
 layout(local_size_x = 64) in;
 
-layout(std430, set = 0, binding = 0) readonly buffer FaceDepth { float face_depth[]; };  // negative = empty
-layout(std430, set = 0, binding = 1) readonly buffer Rays { vec4 rays[]; };
-layout(std430, set = 0, binding = 2) writeonly buffer Outcomes { vec4 outcomes[]; };
-layout(std140, set = 0, binding = 3) uniform Cube {
-  vec4 centre_resolution;  // xyz centre, w face resolution
-  vec4 right[6];
-  vec4 down[6];
-  vec4 forward[6];
-  uvec4 ray_count;
-} cube;
-
-const uint kHit = 0u, kLeftImage = 1u, kOutsideDomain = 3u;
+layout(std430, set = 0, binding = 0) readonly buffer FaceDepth { float face_depth[]; };  // kEmptyDepth = empty
+layout(std430, set = 0, binding = 1) readonly buffer Rays { DeviceRay rays[]; };
+layout(std430, set = 0, binding = 2) writeonly buffer Outcomes { PackedOutcome outcomes[]; };
+layout(std140, set = 0, binding = 3) uniform CubeUniform { CubeBlock cube; };
 
 uint cube_face(vec3 d) {
   vec3 a = abs(d);
@@ -25,8 +20,8 @@ uint cube_face(vec3 d) {
 void main() {
   uint i = gl_GlobalInvocationID.x;
   if (i >= cube.ray_count.x) return;
-  vec3 origin = rays[2u * i].xyz;
-  vec3 d = normalize(rays[2u * i + 1u].xyz);
+  vec3 origin = rays[i].origin.xyz;
+  vec3 d = normalize(rays[i].direction.xyz);
   uint f = cube_face(d);
   float res = cube.centre_resolution.w;
   float z = dot(d, cube.forward[f].xyz);
@@ -49,6 +44,6 @@ void main() {
       reason = kHit;
     }
   }
-  outcomes[2u * i] = vec4(t, position);
-  outcomes[2u * i + 1u] = vec4(uintBitsToFloat(texel), uintBitsToFloat(reason), uintBitsToFloat(1u), 0.0);
+  outcomes[i].t_position = vec4(t, position);
+  outcomes[i].texel_reason_steps = uvec4(texel, reason, 1u, 0u);
 }

@@ -8,11 +8,10 @@
 #include <gtest/gtest.h>
 
 #include "cameras/registry.h"
+#include "support/camera_kernel.h"
 #include "support/gpu.h"
 #include "support/report.h"
 #include "support/test_cameras.h"
-#include "vk/buffer.h"
-#include "vk/compute_kernel.h"
 #include "vk/shader_library.h"
 
 namespace occam {
@@ -338,12 +337,6 @@ TEST_P(CameraContract, HugeDepthRangeStaysFiniteAndAccurate) {
   }
 }
 
-TEST_P(CameraContract, Std140BlockIsWholeVec4s) {
-  const auto block = cam_f->pack_std140();
-  EXPECT_GT(block.size(), 0u);
-  EXPECT_EQ(block.size() % 16, 0u);
-}
-
 // The GLSL twin: camera_contract.comp.<camera> runs cam_project, cam_unproject and cam_ray_speed
 // over the same cases on Vulkan.
 class CameraContractGpu : public testing::GpuTest,
@@ -356,13 +349,7 @@ TEST_P(CameraContractGpu, ShaderAgreesWithCppDouble) {
   const auto cam_d = make_camera<double>(entry, test_params(GetParam()));
   const auto cam_f = make_camera<float>(entry, test_params(GetParam()));
 
-  struct Case {
-    glm::vec4 world, pixel_depth, direction;
-  };
-  struct Answer {
-    glm::vec4 projected, unprojected, speed;
-  };
-  std::vector<Case> cases;
+  std::vector<device::CameraCase> cases;
   std::mt19937 rng(7);
   std::normal_distribution<double> n(0.0, 1.0);
   for (const Sample& s : samples(*cam_d, 2048, 7)) {
@@ -383,26 +370,14 @@ TEST_P(CameraContractGpu, ShaderAgreesWithCppDouble) {
   cases.push_back({glm::vec4(glm::vec3(x0 + 5000.0 * ahead), 0), glm::vec4(probe_f, 5000, 0),
                    glm::vec4(1, 0, 0, 0)});
 
-  const auto block = cam_f->pack_std140();
-  vk::Buffer uniform = vk::Buffer::uniform(context(), block.size());
-  uniform.write(block.data(), block.size());
-  vk::Buffer in = vk::Buffer::storage_from(context(), std::span<const Case>(cases));
-  vk::Buffer out = vk::Buffer::storage(context(), cases.size() * sizeof(Answer));
-  vk::ComputeKernel kernel(context(), kernel_name,
-                           {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                            VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
-                           sizeof(uint32_t));
-  const uint32_t count = uint32_t(cases.size());
-  const std::array<const vk::Buffer*, 3> buffers = {&uniform, &in, &out};
-  context().submit_and_wait(
-      [&](VkCommandBuffer cmd) { kernel.record(cmd, buffers, (count + 63) / 64, 1, 1, &count); });
-  const auto answers = out.as<Answer>();
+  const std::vector<device::CameraAnswer> answers =
+      testing::run_camera_kernel(context(), *cam_f, cases);
 
   double worst_px = 0, worst_depth = 0, worst_point = 0, worst_speed = 0;
   size_t domain_disagreements = 0;
   for (size_t i = 0; i < cases.size(); ++i) {
-    const Case& c = cases[i];
-    const Answer& a = answers[i];
+    const device::CameraCase& c = cases[i];
+    const device::CameraAnswer& a = answers[i];
     const auto p = cam_d->project(glm::dvec3(glm::vec3(c.world)));
     if (bool(p) != (a.projected.w == 1.0f)) {
       ++domain_disagreements;

@@ -27,7 +27,7 @@ struct AnchorFrame {
 };
 
 struct FrustumGraph {
-  static constexpr int kMaxNodes = 16, kMaxPieces = 16;
+  static constexpr int kMaxNodes = device::kGraphMaxNodes, kMaxPieces = device::kGraphMaxPieces;
   GraphFrusta<double> frusta;
   std::vector<std::string> node_names;
   std::vector<std::vector<int>> piece_paths;  // root .. node, per piece

@@ -1,6 +1,7 @@
 #include "cameras/graph/graph.h"
 
 #include <algorithm>
+#include <memory>
 
 #include "cameras/graph/frustum_graph.h"
 #include "cameras/std140.h"
@@ -183,30 +184,29 @@ std::optional<ProjectivePoint<T>> GraphCamera<T>::project_in_piece(const Vec3<T>
 
 template <typename T>
 std::vector<std::byte> GraphCamera<T>::pack_std140() const {
-  // Layout of CameraBlock in shaders/cameras/graph.glsl: the root pinhole's block, the counts,
-  // then fixed-size node and piece tables.
-  std::vector<std::byte> block = root_.pack_std140();
-  Std140Writer w;
-  w.vec4(double(frusta_.nodes.size()), double(frusta_.pieces.size()), frusta_.guard_px);
-  for (size_t i = 0; i < size_t(FrustumGraph::kMaxNodes); ++i) {
-    const GraphNode<T> n = i < frusta_.nodes.size() ? frusta_.nodes[i] : GraphNode<T>{};
-    w.vec3_w(n.eye, double(int(n.exit)));
-    w.vec4(n.entry.x, n.entry.y, n.entry.z, n.entry.w);
-    w.vec4(n.exit_plane.x, n.exit_plane.y, n.exit_plane.z, n.exit_plane.w);
-    w.vec4(n.child[0], n.child[1], n.has_entry ? 1.0 : 0.0);
+  // Unused node and piece slots stay zero.
+  const auto plane = [](const Vec4<T>& v) { return block_vec4(v.x, v.y, v.z, v.w); };
+  auto block = std::make_unique<device::GraphBlock>();
+  root_.write_pinhole_members(*block);
+  block->counts =
+      block_vec4(double(frusta_.nodes.size()), double(frusta_.pieces.size()), frusta_.guard_px);
+  for (size_t i = 0; i < frusta_.nodes.size(); ++i) {
+    const GraphNode<T>& n = frusta_.nodes[i];
+    device::GraphNodeBlock& b = block->nodes[i];
+    b.eye_exit = block_vec3_w(n.eye, double(int(n.exit)));
+    b.entry = plane(n.entry);
+    b.exit_plane = plane(n.exit_plane);
+    b.links = block_vec4(n.child[0], n.child[1], n.has_entry ? 1.0 : 0.0);
   }
-  for (size_t i = 0; i < size_t(FrustumGraph::kMaxPieces); ++i) {
-    const GraphPiece<T> p = i < frusta_.pieces.size() ? frusta_.pieces[i] : GraphPiece<T>{};
-    for (const Vec4<T>& r : p.rows) w.vec4(r.x, r.y, r.z, r.w);
-    w.vec4(p.clip_count, p.chain_count, p.node);
-    for (const Vec4<T>& c : p.clips) w.vec4(c.x, c.y, c.z, c.w);
-    std::array<double, 8> chain{};
-    for (int k = 0; k < p.chain_count; ++k) chain[size_t(k)] = p.chain[size_t(k)];
-    w.vec4(chain[0], chain[1], chain[2], chain[3]).vec4(chain[4], chain[5], chain[6], chain[7]);
+  for (size_t i = 0; i < frusta_.pieces.size(); ++i) {
+    const GraphPiece<T>& p = frusta_.pieces[i];
+    device::GraphPieceBlock& b = block->pieces[i];
+    for (size_t k = 0; k < p.rows.size(); ++k) b.rows[k] = plane(p.rows[k]);
+    b.counts = block_vec4(p.clip_count, p.chain_count, p.node);
+    for (size_t k = 0; k < p.clips.size(); ++k) b.clips[k] = plane(p.clips[k]);
+    for (int k = 0; k < p.chain_count; ++k) b.chain[k / 4][k % 4] = float(p.chain[size_t(k)]);
   }
-  const std::vector<std::byte> tables = w.take();
-  block.insert(block.end(), tables.begin(), tables.end());
-  return block;
+  return block_bytes(*block);
 }
 
 template class GraphCamera<float>;

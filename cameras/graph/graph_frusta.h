@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cameras/camera.h"
+#include "shaders/device_interface.h"
 
 namespace occam {
 
@@ -30,7 +31,8 @@ struct GraphNode {
 
 template <typename T>
 struct GraphPiece {
-  static constexpr int kMaxClips = 8, kMaxChain = 7;
+  // The sizes of graph.glsl's tables (device::GraphPieceBlock).
+  static constexpr int kMaxClips = device::kGraphMaxClips, kMaxChain = device::kGraphMaxChain;
   int node = 0;
   std::array<Vec4<T>, 3> rows{};  // world point -> (u w, v w, w) of the root image
   int clip_count = 0;

@@ -70,14 +70,13 @@ std::optional<T> OrthographicCamera<T>::ray_speed(const Vec3<T>& world,
 
 template <typename T>
 std::vector<std::byte> OrthographicCamera<T>::pack_std140() const {
-  // Layout of CameraBlock in shaders/cameras/orthographic.glsl.
-  return Std140Writer()
-      .vec3_w(frame_.eye, near_)
-      .vec3_w(frame_.right, far_)
-      .vec3_w(frame_.down, 0.0)
-      .vec3_w(frame_.forward, 0.0)
-      .vec4(pixels_per_unit_, width_, height_)
-      .take();
+  device::OrthographicBlock block{};
+  block.eye_near = block_vec3_w(frame_.eye, near_);
+  block.right_far = block_vec3_w(frame_.right, far_);
+  block.down = block_vec3_w(frame_.down, 0.0);
+  block.forward = block_vec3_w(frame_.forward, 0.0);
+  block.scale = block_vec4(pixels_per_unit_, width_, height_);
+  return block_bytes(block);
 }
 
 template class OrthographicCamera<float>;

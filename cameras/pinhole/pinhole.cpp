@@ -3,8 +3,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "cameras/std140.h"
-
 namespace occam {
 
 template <typename T>
@@ -103,15 +101,9 @@ std::optional<T> PinholeCamera<T>::ray_speed(const Vec3<T>& world, const Vec3<T>
 
 template <typename T>
 std::vector<std::byte> PinholeCamera<T>::pack_std140() const {
-  // Layout of CameraBlock in shaders/cameras/pinhole.glsl.
-  return Std140Writer()
-      .vec3_w(frame_.eye, near_)
-      .vec3_w(frame_.right, far_)
-      .vec3_w(frame_.down, 0.0)
-      .vec3_w(frame_.forward, 0.0)
-      .vec4(fx_, fy_, cx_, cy_)
-      .vec4(width_, height_)
-      .take();
+  device::PinholeBlock block{};
+  write_pinhole_members(block);
+  return block_bytes(block);
 }
 
 template class PinholeCamera<float>;

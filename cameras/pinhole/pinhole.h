@@ -16,6 +16,7 @@
 
 #include "cameras/camera_hooks.h"
 #include "cameras/frame_camera.h"
+#include "cameras/std140.h"
 #include "params/param.h"
 
 namespace occam {
@@ -52,6 +53,18 @@ class PinholeCamera final : public FrameCamera<T> {
   T fy() const { return fy_; }
   T cx() const { return cx_; }
   T cy() const { return cy_; }
+
+  // Writes the pinhole's members (OCCAM_PINHOLE_MEMBERS) of `block`: a device::PinholeBlock, or
+  // the block of a camera built on a pinhole, which begins with them.
+  template <typename Block>
+  void write_pinhole_members(Block& block) const {
+    block.eye_near = block_vec3_w(frame_.eye, near_);
+    block.right_far = block_vec3_w(frame_.right, far_);
+    block.down = block_vec3_w(frame_.down, 0.0);
+    block.forward = block_vec3_w(frame_.forward, 0.0);
+    block.intrinsics = block_vec4(fx_, fy_, cx_, cy_);
+    block.image = block_vec4(width_, height_);
+  }
 
  private:
   using FrameCamera<T>::frame_;

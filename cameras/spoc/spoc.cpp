@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "cameras/std140.h"
-
 namespace occam {
 
 template <typename T>
@@ -223,15 +221,11 @@ std::optional<T> SpocCamera<T>::ray_speed(const Vec3<T>& world, const Vec3<T>& d
 
 template <typename T>
 std::vector<std::byte> SpocCamera<T>::pack_std140() const {
-  // Layout of CameraBlock in shaders/cameras/spoc.glsl: the reference pinhole's block, then the
-  // distortion.
-  std::vector<std::byte> block = reference_.pack_std140();
-  std::vector<std::byte> extra = Std140Writer()
-                                     .vec4(pole_.x, pole_.y, displacement_, falloff_)
-                                     .vec4(ramp_start_, ramp_end_, bump_ ? 1.0 : 0.0, pole_depth_)
-                                     .take();
-  block.insert(block.end(), extra.begin(), extra.end());
-  return block;
+  device::SpocBlock block{};
+  reference_.write_pinhole_members(block);
+  block.pole = block_vec4(pole_.x, pole_.y, displacement_, falloff_);
+  block.ramp = block_vec4(ramp_start_, ramp_end_, bump_ ? 1.0 : 0.0, pole_depth_);
+  return block_bytes(block);
 }
 
 template class SpocCamera<float>;

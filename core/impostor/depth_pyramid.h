@@ -7,12 +7,13 @@
 #include <glm/glm.hpp>
 
 #include "impostor/impostor_image.h"
+#include "shaders/device_interface.h"
 
 namespace occam {
 
 struct DepthPyramid {
-  static constexpr float kEmptyMin = 3.0e38f;
-  static constexpr float kEmptyMax = -3.0e38f;
+  static constexpr float kEmptyMin = device::kEmptyMin;  // as intersect.comp reads them
+  static constexpr float kEmptyMax = device::kEmptyMax;
 
   struct Level {
     int width = 0, height = 0;

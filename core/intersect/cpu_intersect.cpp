@@ -4,15 +4,17 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <limits>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "shaders/device_interface.h"
+
 namespace occam {
 namespace {
 
-constexpr float kNoSurface = -std::numeric_limits<float>::infinity();
+// The GPU twin's value, so both searches compare the same numbers.
+constexpr float kNoSurface = device::kNoSurface;
 
 // One look at the impostor from a point of the ray.
 struct Probe {

@@ -2,11 +2,11 @@
 
 #include <array>
 #include <chrono>
-#include <cstring>
 #include <functional>
 
 #include "cameras/pinhole/pinhole.h"
 #include "intersect/environment_map.h"
+#include "shaders/device_interface.h"
 #include "vk/buffer.h"
 #include "vk/compute_kernel.h"
 #include "vk/context.h"
@@ -15,31 +15,25 @@
 namespace occam {
 namespace {
 
-// std140 SearchBlock of intersect.comp.
-struct SearchBlock {
-  uint32_t method, ray_count, width, height;
-  uint32_t levels, max_steps, refine_steps, pad0;
-  float stride_px, thickness, pad1, pad2;
-  glm::vec4 bounds;
-  glm::vec4 billboard;
-};
+using device::CubeBlock;
+using device::DeviceRay;
+using device::PackedOutcome;
+using device::SearchBlock;
 
-std::vector<glm::vec4> pack_rays(std::span<const Ray> rays) {
-  std::vector<glm::vec4> packed(2 * rays.size());
-  for (size_t i = 0; i < rays.size(); ++i) {
-    packed[2 * i] = glm::vec4(glm::vec3(rays[i].origin), 0.0f);
-    packed[2 * i + 1] = glm::vec4(glm::vec3(rays[i].direction), 0.0f);
-  }
+std::vector<DeviceRay> pack_rays(std::span<const Ray> rays) {
+  std::vector<DeviceRay> packed(rays.size());
+  for (size_t i = 0; i < rays.size(); ++i)
+    packed[i] = {glm::vec4(glm::vec3(rays[i].origin), 0.0f),
+                 glm::vec4(glm::vec3(rays[i].direction), 0.0f)};
   return packed;
 }
 
 void unpack_outcomes(const vk::Buffer& buffer, std::span<RayOutcome> out) {
-  const auto v = buffer.as<glm::vec4>();
+  const auto v = buffer.as<PackedOutcome>();
   for (size_t i = 0; i < out.size(); ++i) {
-    const glm::vec4 a = v[2 * i], b = v[2 * i + 1];
-    uint32_t bits[3];
-    std::memcpy(bits, &b, sizeof bits);
-    out[i] = {a.x, glm::vec3(a.y, a.z, a.w), bits[0], EndReason(bits[1]), bits[2]};
+    const glm::vec4 a = v[i].t_position;
+    const glm::uvec4 b = v[i].texel_reason_steps;
+    out[i] = {a.x, glm::vec3(a.y, a.z, a.w), b.x, EndReason(b.y), b.z};
   }
 }
 
@@ -52,9 +46,9 @@ GpuRunTiming dispatch(
   if (out.size() < rays.size()) throw Error("GPU intersection: outcome span shorter than ray span");
   if (rays.empty()) return {};
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<glm::vec4> packed = pack_rays(rays);
-  const vk::Buffer ray_buffer = vk::Buffer::storage_from(ctx, std::span<const glm::vec4>(packed));
-  const vk::Buffer out_buffer = vk::Buffer::storage(ctx, packed.size() * sizeof(glm::vec4));
+  const std::vector<DeviceRay> packed = pack_rays(rays);
+  const vk::Buffer ray_buffer = vk::Buffer::storage_from(ctx, std::span<const DeviceRay>(packed));
+  const vk::Buffer out_buffer = vk::Buffer::storage(ctx, rays.size() * sizeof(PackedOutcome));
   const std::vector<const vk::Buffer*> bound = bind(ray_buffer, out_buffer);
   const uint32_t groups = uint32_t((rays.size() + 63) / 64);
   const auto submit = std::chrono::steady_clock::now();
@@ -103,13 +97,13 @@ GpuIntersector::GpuIntersector(const vk::Context& context, const ImpostorTarget&
   s.camera.write(block.data(), block.size());
   std::vector<float> depth(target.image.size());
   for (size_t i = 0; i < depth.size(); ++i)
-    depth[i] = target.image.covered(i) ? target.image.depth[i] : -1.0f;
+    depth[i] = target.image.covered(i) ? target.image.depth[i] : device::kEmptyDepth;
   s.depth = vk::Buffer::storage_from(context, std::span<const float>(depth));
   s.pyramid = vk::Buffer::storage_from(context, std::span<const glm::vec2>(target.pyramid.min_max));
-  std::vector<glm::uvec4> levels;
+  std::vector<device::PyramidLevelBlock> levels;
   for (const DepthPyramid::Level& l : target.pyramid.levels)
-    levels.emplace_back(uint32_t(l.width), uint32_t(l.height), uint32_t(l.offset), 0u);
-  s.levels = vk::Buffer::storage_from(context, std::span<const glm::uvec4>(levels));
+    levels.push_back({uint32_t(l.width), uint32_t(l.height), uint32_t(l.offset), 0u});
+  s.levels = vk::Buffer::storage_from(context, std::span<const device::PyramidLevelBlock>(levels));
   s.search = vk::Buffer::uniform(context, sizeof(SearchBlock));
 }
 
@@ -159,13 +153,6 @@ struct GpuEnvironmentMap::Impl {
         timer(c) {}
 };
 
-// std140 Cube block of envmap.comp.
-struct CubeBlock {
-  glm::vec4 centre_resolution;
-  glm::vec4 right[6], down[6], forward[6];
-  glm::uvec4 ray_count;
-};
-
 GpuEnvironmentMap::GpuEnvironmentMap(const vk::Context& context, const EnvironmentMap& map)
     : impl_(std::make_unique<Impl>(context)) {
   std::vector<float> depth;
@@ -174,7 +161,7 @@ GpuEnvironmentMap::GpuEnvironmentMap(const vk::Context& context, const Environme
   for (int f = 0; f < 6; ++f) {
     const ImpostorImage& face = map.face(f);
     for (size_t i = 0; i < face.size(); ++i)
-      depth.push_back(face.covered(i) ? face.depth[i] : -1.0f);
+      depth.push_back(face.covered(i) ? face.depth[i] : device::kEmptyDepth);
     const auto& frame = dynamic_cast<const PinholeCamera<float>&>(map.face_camera(f)).frame();
     block.right[f] = glm::vec4(frame.right, 0);
     block.down[f] = glm::vec4(frame.down, 0);

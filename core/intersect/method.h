@@ -8,11 +8,20 @@
 #include <glm/glm.hpp>
 
 #include "cameras/camera.h"
+#include "shaders/device_interface.h"
 #include "util/error.h"
 
 namespace occam {
 
-enum class Method : uint32_t { kBillboard, kEnvmap, kLinearBinary, kDda, kCurve, kHierarchical };
+// The numbers the kernels read (shaders/device_interface.h).
+enum class Method : uint32_t {
+  kBillboard = device::kBillboard,
+  kEnvmap = device::kEnvmap,
+  kLinearBinary = device::kLinearBinary,
+  kDda = device::kDda,
+  kCurve = device::kCurve,
+  kHierarchical = device::kHierarchical,
+};
 inline constexpr std::array kAllMethods = {Method::kBillboard,    Method::kEnvmap,
                                            Method::kLinearBinary, Method::kDda,
                                            Method::kCurve,        Method::kHierarchical};
@@ -31,14 +40,16 @@ struct IntersectParams {
   float thickness = 0.05f;  // accepted depth behind a surface, in bounding radii
 };
 
-// Why a ray's search stopped. The GPU kernels write the same numbers.
+// Why a ray's search stopped; the kernels write the same numbers (shaders/device_interface.h).
 enum class EndReason : uint32_t {
-  kHit = 0,
-  kLeftImage = 1,      // the ray left the image or the impostor's bounds without a hit
-  kOutOfSteps = 2,     // max_steps reached
-  kOutsideDomain = 3,  // never inside the camera's domain (behind the eye, outside [near, far])
-  kRejected = 4,       // its only crossings sat on depth discontinuities (false hits rejected)
-  kMissedBounds = 5,   // the ray does not meet the impostor's bounding sphere
+  kHit = device::kHit,
+  kLeftImage = device::kLeftImage,    // the ray left the image or the impostor's bounds, no hit
+  kOutOfSteps = device::kOutOfSteps,  // max_steps reached
+  // Never inside the camera's domain (behind the eye, outside [near, far]).
+  kOutsideDomain = device::kOutsideDomain,
+  // Its only crossings sat on depth discontinuities (false hits rejected).
+  kRejected = device::kRejected,
+  kMissedBounds = device::kMissedBounds,  // the ray does not meet the impostor's bounding sphere
 };
 inline constexpr int kEndReasonCount = 6;
 std::string_view end_reason_name(EndReason r);

@@ -2,40 +2,18 @@
 #ifndef OCCAM_CAMERA_GLSL
 #define OCCAM_CAMERA_GLSL
 
-#define GRAPH_MAX_NODES 16
-#define GRAPH_MAX_PIECES 16
-#define GRAPH_MAX_CLIPS 8
-#define GRAPH_MAX_CHAIN 7
+#include "device_interface.h"
 
 // The sizes this camera's tables use (GraphCamera::shader_constants): loops run to these known
 // bounds, which the compiler unrolls, and without early exits. On lavapipe that halves the cost
 // of a projection through one or two frusta against loops bounded by values read from the block
 // with early exits, and doubles it through six (every frustum is tested). Unused clip slots are
 // zero planes, which every point passes, so each piece may loop over the largest clip count.
-layout(constant_id = 0) const int kGraphPieces = GRAPH_MAX_PIECES;
-layout(constant_id = 1) const int kGraphClips = GRAPH_MAX_CLIPS;
-layout(constant_id = 2) const int kGraphChain = GRAPH_MAX_CHAIN;
+layout(constant_id = 0) const int kGraphPieces = kGraphMaxPieces;
+layout(constant_id = 1) const int kGraphClips = kGraphMaxClips;
+layout(constant_id = 2) const int kGraphChain = kGraphMaxChain;
 
-struct GraphNodeBlock {
-  vec4 eye_exit;    // xyz eye, w exit (0 none, 1 continue into child 0, 2 split)
-  vec4 entry;       // bend and merge nodes begin where dot(n, x) + w >= 0
-  vec4 exit_plane;  // continue: the child's entry; split: child 0 where it is >= 0
-  vec4 links;       // child 0, child 1, has entry
-};
-
-struct GraphPieceBlock {
-  vec4 rows[3];  // world -> (u w, v w, w) of the root image
-  vec4 counts;   // clip count, chain count, node
-  vec4 clips[GRAPH_MAX_CLIPS];
-  vec4 chain[2];  // nodes with an entry along the path, deepest first
-};
-
-layout(std140, set = 0, binding = 0) uniform CameraBlock {
-#include "common/pinhole_block.glsl"  // the root pinhole
-  vec4 counts;  // nodes, pieces, guard band in pixels
-  GraphNodeBlock nodes[GRAPH_MAX_NODES];
-  GraphPieceBlock pieces[GRAPH_MAX_PIECES];
-} cam;
+layout(std140, set = 0, binding = 0) uniform CameraUniform { GraphBlock cam; };
 
 // Raster capture draws every frustum as its own instance: its matrix places the vertex, its
 // planes clip, and the fragment stage computes the polyline depth.
@@ -110,7 +88,7 @@ bool cam_unproject(vec2 pixel, float depth, out vec3 p) {
   vec3 origin = cam.eye_near.xyz;
   vec3 per_depth = ppc_unproject(pixel, 1.0) - origin;
   int node = 0;
-  for (int step = 0; step < 2 * GRAPH_MAX_NODES; ++step) {
+  for (int step = 0; step < 2 * kGraphMaxNodes; ++step) {
     int exit = int(cam.nodes[node].eye_exit.w);
     vec4 plane = cam.nodes[node].exit_plane;
     vec4 links = cam.nodes[node].links;
@@ -172,7 +150,7 @@ vec4 cam_clip_position(vec3 p) { return cam_piece_clip_position(p, 0); }
 
 // Perspective DDA runs frustum by frustum (see Camera::projective_spans).
 #define CAM_PROJECTIVE_PIECES 1
-#define CAM_MAX_SPANS GRAPH_MAX_PIECES
+#define CAM_MAX_SPANS kGraphMaxPieces
 
 // Half-space k of a piece's bounds: its clips, then w > 0 and the guarded image rectangle.
 vec4 graph_bound(int i, int k) {

@@ -2,13 +2,9 @@
 #ifndef OCCAM_CAMERA_GLSL
 #define OCCAM_CAMERA_GLSL
 
-layout(std140, set = 0, binding = 0) uniform CameraBlock {
-  vec4 eye_near;   // xyz point on the image plane at the image centre, w near
-  vec4 right_far;  // xyz right axis, w far
-  vec4 down;       // xyz image-down axis
-  vec4 forward;    // xyz viewing direction
-  vec4 scale;      // pixels per world unit, width, height
-} cam;
+#include "device_interface.h"
+
+layout(std140, set = 0, binding = 0) uniform CameraUniform { OrthographicBlock cam; };
 
 #include "common/view_frame.glsl"
 

@@ -2,9 +2,9 @@
 #ifndef OCCAM_CAMERA_GLSL
 #define OCCAM_CAMERA_GLSL
 
-layout(std140, set = 0, binding = 0) uniform CameraBlock {
-#include "common/pinhole_block.glsl"
-} cam;
+#include "device_interface.h"
+
+layout(std140, set = 0, binding = 0) uniform CameraUniform { PinholeBlock cam; };
 
 #include "common/view_frame.glsl"
 #include "common/pinhole_math.glsl"

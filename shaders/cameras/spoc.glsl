@@ -2,11 +2,9 @@
 #ifndef OCCAM_CAMERA_GLSL
 #define OCCAM_CAMERA_GLSL
 
-layout(std140, set = 0, binding = 0) uniform CameraBlock {
-#include "common/pinhole_block.glsl"  // the reference pinhole
-  vec4 pole;        // pole pixel xy, displacement D (px), falloff radius R (px)
-  vec4 ramp;        // z_s, z_e, profile (0 linear, 1 bump), pole depth
-} cam;
+#include "device_interface.h"
+
+layout(std140, set = 0, binding = 0) uniform CameraUniform { SpocBlock cam; };
 
 #include "common/view_frame.glsl"
 #include "common/pinhole_math.glsl"

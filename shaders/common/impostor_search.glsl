@@ -1,11 +1,7 @@
 // GPU twin of core/intersect/cpu_intersect.cpp: the search methods over one impostor, written
 // against the camera functions of camera.glsl. Keep the two texts in step; the tests hold the
-// answers to each other.
-
-const uint kBillboard = 0u, kLinearBinary = 2u, kDda = 3u, kCurve = 4u, kHierarchical = 5u;
-const uint kHit = 0u, kLeftImage = 1u, kOutOfSteps = 2u, kOutsideDomain = 3u, kRejected = 4u, kMissedBounds = 5u;
-const float kNoSurface = -3.0e38;
-const float kEmptyMin = 3.0e38;
+// answers to each other. The method and end-reason numbers and kNoSurface come from
+// device_interface.h.
 
 struct Probe {
   bool in_domain;
@@ -305,12 +301,12 @@ Outcome dda(float t0, float t1) {
 }
 
 float pyramid_box_min(int level, vec2 lo, vec2 hi) {
-  uvec4 L = pyramid_levels[level];  // width, height, offset
+  PyramidLevelBlock L = pyramid_levels[level];
   int x0 = max(0, int(floor(lo.x)) >> level), y0 = max(0, int(floor(lo.y)) >> level);
-  int x1 = min(int(L.x) - 1, int(floor(hi.x)) >> level), y1 = min(int(L.y) - 1, int(floor(hi.y)) >> level);
+  int x1 = min(int(L.width) - 1, int(floor(hi.x)) >> level), y1 = min(int(L.height) - 1, int(floor(hi.y)) >> level);
   float m = kEmptyMin;
   for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x) m = min(m, pyramid[L.z + uint(y) * L.x + uint(x)].x);
+    for (int x = x0; x <= x1; ++x) m = min(m, pyramid[L.offset + uint(y) * L.width + uint(x)].x);
   return m;
 }
 

@@ -1,6 +1,6 @@
-// The planar pinhole's projection over a CameraBlock that begins with the pinhole's six vec4s
-// (eye_near, right_far, down, forward, intrinsics, image): shared by the pinhole and by cameras
-// built on a reference pinhole. Include after the block and common/view_frame.glsl.
+// The planar pinhole's projection over a camera block that begins with OCCAM_PINHOLE_MEMBERS
+// (device_interface.h): shared by the pinhole and by cameras built on a reference pinhole.
+// Include after the block and common/view_frame.glsl.
 bool ppc_project(vec3 p, out vec2 pixel, out float depth) {
   vec3 v = cam_to_view(p);
   depth = v.z;

@@ -1,4 +1,4 @@
-// Helpers for cameras whose CameraBlock begins with eye_near, right_far, down and forward (the
+// Helpers for cameras whose block (device_interface.h) begins with eye_near, right_far, down and forward (the
 // GPU side of cameras/view_frame.h). Include after declaring the block.
 vec3 cam_direction_to_view(vec3 d) { return vec3(dot(d, cam.right_far.xyz), dot(d, cam.down.xyz), dot(d, cam.forward.xyz)); }
 

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "cameras/std140.h"
+#include "shaders/cameras/fisheye_block.h"
 
 namespace occam {
 
@@ -109,15 +110,14 @@ std::optional<T> FisheyeCamera<T>::ray_speed(const Vec3<T>& world, const Vec3<T>
 
 template <typename T>
 std::vector<std::byte> FisheyeCamera<T>::pack_std140() const {
-  // Layout of CameraBlock in tests/shaders/cameras/fisheye.glsl.
-  return Std140Writer()
-      .vec3_w(frame_.eye, near_)
-      .vec3_w(frame_.right, far_)
-      .vec3_w(frame_.down, 0.0)
-      .vec3_w(frame_.forward, 0.0)
-      .vec4(focal_, max_angle_, centre_.x, centre_.y)
-      .vec4(width_, height_)
-      .take();
+  device::FisheyeBlock block{};
+  block.eye_near = block_vec3_w(frame_.eye, near_);
+  block.right_far = block_vec3_w(frame_.right, far_);
+  block.down = block_vec3_w(frame_.down, 0.0);
+  block.forward = block_vec3_w(frame_.forward, 0.0);
+  block.lens = block_vec4(focal_, max_angle_, centre_.x, centre_.y);
+  block.image = block_vec4(width_, height_);
+  return block_bytes(block);
 }
 
 template class FisheyeCamera<float>;

@@ -3,29 +3,19 @@
 // reference (one thread per case).
 #extension GL_GOOGLE_include_directive : require
 #include "camera.glsl"
+#include "camera_case.h"
 
 layout(local_size_x = 64) in;
 
-struct Case {
-  vec4 world;        // xyz: point to project and to measure ray speed at
-  vec4 pixel_depth;  // xy pixel, z depth: input of unproject
-  vec4 direction;    // xyz: world direction for ray speed
-};
-struct Answer {
-  vec4 projected;    // xy pixel, z depth, w 1 if in the domain
-  vec4 unprojected;  // xyz point, w 1 if in the domain
-  vec4 speed;        // x pixels per unit length, w 1 if in the domain
-};
-
-layout(std430, set = 0, binding = 1) readonly buffer Cases { Case cases[]; };
-layout(std430, set = 0, binding = 2) writeonly buffer Answers { Answer answers[]; };
+layout(std430, set = 0, binding = 1) readonly buffer Cases { CameraCase cases[]; };
+layout(std430, set = 0, binding = 2) writeonly buffer Answers { CameraAnswer answers[]; };
 layout(push_constant) uniform Push { uint count; } push;
 
 void main() {
   uint i = gl_GlobalInvocationID.x;
   if (i >= push.count) return;
-  Case c = cases[i];
-  Answer a;
+  CameraCase c = cases[i];
+  CameraAnswer a;
   vec2 pixel;
   float depth;
   bool ok = cam_project(c.world.xyz, pixel, depth);

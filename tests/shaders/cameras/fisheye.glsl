@@ -2,14 +2,9 @@
 #ifndef OCCAM_CAMERA_GLSL
 #define OCCAM_CAMERA_GLSL
 
-layout(std140, set = 0, binding = 0) uniform CameraBlock {
-  vec4 eye_near;   // xyz eye, w near
-  vec4 right_far;  // xyz right axis, w far
-  vec4 down;       // xyz image-down axis
-  vec4 forward;    // xyz optical axis
-  vec4 lens;       // pixels per radian, largest angle off the axis, image centre
-  vec4 image;      // width, height
-} cam;
+#include "cameras/fisheye_block.h"
+
+layout(std140, set = 0, binding = 0) uniform CameraUniform { FisheyeBlock cam; };
 
 #include "common/view_frame.glsl"
 

@@ -1,0 +1,166 @@
+// The host/device interface: the constants, table sizes and block layouts that the C++ host and
+// the GLSL kernels must agree on, written once. The text is the common subset of C++20 and GLSL
+// 4.50: C++ includes it as "shaders/device_interface.h" (namespace occam::device, with GLM types
+// for the GLSL ones), the kernels as "device_interface.h".
+//
+// Blocks hold only 4-byte scalars and 16-byte vec4 / uvec4, with every vec4 on a 16-byte
+// boundary, so that std140 (uniform) and std430 (storage) lay them out as a C++ compiler does
+// without padding. The static_asserts below pin the C++ side; tests/layout/device_layout_test.cpp
+// compares every block with the SPIR-V's own reflection.
+#ifndef OCCAM_DEVICE_INTERFACE_H
+#define OCCAM_DEVICE_INTERFACE_H
+
+#ifdef __cplusplus
+#include <cstddef>
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+namespace occam::device {
+using uint = uint32_t;
+using vec4 = glm::vec4;
+using uvec4 = glm::uvec4;
+#define OCCAM_CONST inline constexpr
+#else
+#define OCCAM_CONST const
+#endif
+
+// Search methods (occam::Method); SearchBlock::method holds one.
+OCCAM_CONST uint kBillboard = 0u, kEnvmap = 1u, kLinearBinary = 2u, kDda = 3u, kCurve = 4u,
+                 kHierarchical = 5u;
+// Why a ray's search stopped (occam::EndReason); PackedOutcome::texel_reason_steps.y holds one.
+OCCAM_CONST uint kHit = 0u, kLeftImage = 1u, kOutOfSteps = 2u, kOutsideDomain = 3u, kRejected = 4u,
+                 kMissedBounds = 5u;
+
+// The stored depth of an empty texel in the depth buffers the kernels read (any negative value
+// reads as empty).
+OCCAM_CONST float kEmptyDepth = -1.0f;
+// A probe's depth gap where it sees no surface: below every real gap. Finite, since GLSL gives
+// no infinity literal and its implementations may not keep one.
+OCCAM_CONST float kNoSurface = -3.0e38f;
+// The min and max of a depth pyramid cell that covers no texel.
+OCCAM_CONST float kEmptyMin = 3.0e38f;
+OCCAM_CONST float kEmptyMax = -3.0e38f;
+
+// The graph camera's table sizes: GraphBlock holds this many nodes and pieces, each piece this
+// many clip planes and chain nodes.
+OCCAM_CONST int kGraphMaxNodes = 16, kGraphMaxPieces = 16, kGraphMaxClips = 8, kGraphMaxChain = 7;
+
+// One world ray of a batch (storage buffer Rays).
+struct DeviceRay {
+  vec4 origin;     // xyz
+  vec4 direction;  // xyz, not necessarily unit
+};
+
+// One ray's answer (storage buffer Outcomes).
+struct PackedOutcome {
+  vec4 t_position;           // x t, yzw world position
+  uvec4 texel_reason_steps;  // texel, end reason, steps
+};
+
+// One level of a depth pyramid (storage buffer PyramidLevels): its cells are
+// pyramid[offset + y * width + x], each the (min, max) depth.
+struct PyramidLevelBlock {
+  uint width, height, offset, pad;
+};
+
+// intersect.comp's search knobs and target.
+struct SearchBlock {
+  uint method, ray_count, width, height;
+  uint levels, max_steps, refine_steps, pad0;
+  float stride_px, thickness, pad1, pad2;
+  vec4 bounds;     // sphere centre, radius
+  vec4 billboard;  // plane normal, offset
+};
+
+// envmap.comp's cube: six 90-degree pinhole faces around one centre.
+struct CubeBlock {
+  vec4 centre_resolution;  // xyz centre, w face resolution
+  vec4 right[6];
+  vec4 down[6];
+  vec4 forward[6];
+  uvec4 ray_count;
+};
+
+// The planar pinhole's camera members, which the blocks of cameras built on a pinhole begin
+// with (common/view_frame.glsl and common/pinhole_math.glsl read them).
+#define OCCAM_PINHOLE_MEMBERS                     \
+  vec4 eye_near;   /* xyz eye, w near */          \
+  vec4 right_far;  /* xyz right axis, w far */    \
+  vec4 down;       /* xyz image-down axis */      \
+  vec4 forward;    /* xyz optical axis */         \
+  vec4 intrinsics; /* fx, fy, cx, cy in pixels */ \
+  vec4 image;      /* width, height */
+
+// cameras/pinhole.
+struct PinholeBlock {
+  OCCAM_PINHOLE_MEMBERS
+};
+
+// cameras/spoc: the reference pinhole, then the distortion.
+struct SpocBlock {
+  OCCAM_PINHOLE_MEMBERS
+  vec4 pole;  // pole pixel xy, displacement D (px), falloff radius R (px)
+  vec4 ramp;  // z_s, z_e, profile (0 linear, 1 bump), pole depth
+};
+
+// cameras/orthographic.
+struct OrthographicBlock {
+  vec4 eye_near;   // xyz point on the image plane at the image centre, w near
+  vec4 right_far;  // xyz right axis, w far
+  vec4 down;       // xyz image-down axis
+  vec4 forward;    // xyz viewing direction
+  vec4 scale;      // pixels per world unit, width, height
+};
+
+// cameras/graph: one node of the graph.
+struct GraphNodeBlock {
+  vec4 eye_exit;    // xyz eye, w exit (0 none, 1 continue into child 0, 2 split)
+  vec4 entry;       // bend and merge nodes begin where dot(n, x) + w >= 0
+  vec4 exit_plane;  // continue: the child's entry; split: child 0 where it is >= 0
+  vec4 links;       // child 0, child 1, has entry
+};
+
+// cameras/graph: one frustum (piece).
+struct GraphPieceBlock {
+  vec4 rows[3];  // world -> (u w, v w, w) of the root image
+  vec4 counts;   // clip count, chain count, node
+  vec4 clips[kGraphMaxClips];
+  vec4 chain[(kGraphMaxChain + 3) / 4];  // nodes with an entry along the path, deepest first
+};
+
+// cameras/graph: the root pinhole, the counts, then fixed-size node and piece tables.
+struct GraphBlock {
+  OCCAM_PINHOLE_MEMBERS
+  vec4 counts;  // nodes, pieces, guard band in pixels
+  GraphNodeBlock nodes[kGraphMaxNodes];
+  GraphPieceBlock pieces[kGraphMaxPieces];
+};
+
+#ifdef __cplusplus
+// The std140 offsets, as the rules give them; the reflection test checks the compiler agrees.
+static_assert(sizeof(DeviceRay) == 32 && offsetof(DeviceRay, direction) == 16);
+static_assert(sizeof(PackedOutcome) == 32 && offsetof(PackedOutcome, texel_reason_steps) == 16);
+static_assert(sizeof(PyramidLevelBlock) == 16 && offsetof(PyramidLevelBlock, offset) == 8);
+static_assert(offsetof(SearchBlock, levels) == 16 && offsetof(SearchBlock, stride_px) == 32);
+static_assert(offsetof(SearchBlock, bounds) == 48 && offsetof(SearchBlock, billboard) == 64);
+static_assert(sizeof(SearchBlock) == 80);
+static_assert(offsetof(CubeBlock, right) == 16 && offsetof(CubeBlock, down) == 112);
+static_assert(offsetof(CubeBlock, forward) == 208 && offsetof(CubeBlock, ray_count) == 304);
+static_assert(sizeof(CubeBlock) == 320);
+static_assert(offsetof(PinholeBlock, intrinsics) == 64 && sizeof(PinholeBlock) == 96);
+static_assert(offsetof(SpocBlock, pole) == 96 && offsetof(SpocBlock, ramp) == 112);
+static_assert(sizeof(SpocBlock) == 128);
+static_assert(offsetof(OrthographicBlock, scale) == 64 && sizeof(OrthographicBlock) == 80);
+static_assert(sizeof(GraphNodeBlock) == 64 && offsetof(GraphNodeBlock, links) == 48);
+static_assert(offsetof(GraphPieceBlock, counts) == 48 && offsetof(GraphPieceBlock, clips) == 64);
+static_assert(offsetof(GraphPieceBlock, chain) == 64 + 16 * kGraphMaxClips);
+static_assert(sizeof(GraphPieceBlock) == 64 + 16 * kGraphMaxClips + 32);
+static_assert(offsetof(GraphBlock, counts) == 96 && offsetof(GraphBlock, nodes) == 112);
+static_assert(offsetof(GraphBlock, pieces) == 112 + 64 * kGraphMaxNodes);
+static_assert(sizeof(GraphBlock) == 112 + 64 * kGraphMaxNodes + 224 * kGraphMaxPieces);
+}  // namespace occam::device
+#endif
+
+#undef OCCAM_CONST
+#endif

@@ -1,0 +1,281 @@
+// Holds the C++ side of every block in shaders/device_interface.h (and the test fisheye's
+// tests/shaders/cameras/fisheye_block.h) to the layout glslang gave it: each compiled kernel's
+// reflection (spirv-cross --reflect) against offsetof and sizeof. A member reordered, added,
+// removed or retyped on one side, or a block declared outside the shared header, fails here.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "render/placement.h"
+#include "shaders/camera_case.h"
+#include "shaders/cameras/fisheye_block.h"
+#include "shaders/device_interface.h"
+#include "support/test_cameras.h"
+#include "util/process.h"
+
+namespace occam::device {
+namespace {
+
+using nlohmann::json;
+
+struct MemberLayout {
+  std::string name;
+  size_t offset, size;
+};
+struct StructLayout {
+  size_t size;
+  std::vector<MemberLayout> members;
+};
+
+#define MEMBER(S, m)                 \
+  MemberLayout {                     \
+#m, offsetof(S, m), sizeof(S::m) \
+  }
+#define PINHOLE(S)                                                                \
+  MEMBER(S, eye_near), MEMBER(S, right_far), MEMBER(S, down), MEMBER(S, forward), \
+      MEMBER(S, intrinsics), MEMBER(S, image)
+
+// The C++ side, by GLSL struct name.
+const std::map<std::string, StructLayout>& cpp_layouts() {
+  static const std::map<std::string, StructLayout> table = {
+      {"DeviceRay", {sizeof(DeviceRay), {MEMBER(DeviceRay, origin), MEMBER(DeviceRay, direction)}}},
+      {"PackedOutcome",
+       {sizeof(PackedOutcome),
+        {MEMBER(PackedOutcome, t_position), MEMBER(PackedOutcome, texel_reason_steps)}}},
+      {"PyramidLevelBlock",
+       {sizeof(PyramidLevelBlock),
+        {MEMBER(PyramidLevelBlock, width), MEMBER(PyramidLevelBlock, height),
+         MEMBER(PyramidLevelBlock, offset), MEMBER(PyramidLevelBlock, pad)}}},
+      {"SearchBlock",
+       {sizeof(SearchBlock),
+        {MEMBER(SearchBlock, method), MEMBER(SearchBlock, ray_count), MEMBER(SearchBlock, width),
+         MEMBER(SearchBlock, height), MEMBER(SearchBlock, levels), MEMBER(SearchBlock, max_steps),
+         MEMBER(SearchBlock, refine_steps), MEMBER(SearchBlock, pad0),
+         MEMBER(SearchBlock, stride_px), MEMBER(SearchBlock, thickness), MEMBER(SearchBlock, pad1),
+         MEMBER(SearchBlock, pad2), MEMBER(SearchBlock, bounds), MEMBER(SearchBlock, billboard)}}},
+      {"CubeBlock",
+       {sizeof(CubeBlock),
+        {MEMBER(CubeBlock, centre_resolution), MEMBER(CubeBlock, right), MEMBER(CubeBlock, down),
+         MEMBER(CubeBlock, forward), MEMBER(CubeBlock, ray_count)}}},
+      {"PinholeBlock", {sizeof(PinholeBlock), {PINHOLE(PinholeBlock)}}},
+      {"SpocBlock",
+       {sizeof(SpocBlock), {PINHOLE(SpocBlock), MEMBER(SpocBlock, pole), MEMBER(SpocBlock, ramp)}}},
+      {"OrthographicBlock",
+       {sizeof(OrthographicBlock),
+        {MEMBER(OrthographicBlock, eye_near), MEMBER(OrthographicBlock, right_far),
+         MEMBER(OrthographicBlock, down), MEMBER(OrthographicBlock, forward),
+         MEMBER(OrthographicBlock, scale)}}},
+      {"GraphNodeBlock",
+       {sizeof(GraphNodeBlock),
+        {MEMBER(GraphNodeBlock, eye_exit), MEMBER(GraphNodeBlock, entry),
+         MEMBER(GraphNodeBlock, exit_plane), MEMBER(GraphNodeBlock, links)}}},
+      {"GraphPieceBlock",
+       {sizeof(GraphPieceBlock),
+        {MEMBER(GraphPieceBlock, rows), MEMBER(GraphPieceBlock, counts),
+         MEMBER(GraphPieceBlock, clips), MEMBER(GraphPieceBlock, chain)}}},
+      {"GraphBlock",
+       {sizeof(GraphBlock),
+        {PINHOLE(GraphBlock), MEMBER(GraphBlock, counts), MEMBER(GraphBlock, nodes),
+         MEMBER(GraphBlock, pieces)}}},
+      {"CameraCase",
+       {sizeof(CameraCase),
+        {MEMBER(CameraCase, world), MEMBER(CameraCase, pixel_depth),
+         MEMBER(CameraCase, direction)}}},
+      {"CameraAnswer",
+       {sizeof(CameraAnswer),
+        {MEMBER(CameraAnswer, projected), MEMBER(CameraAnswer, unprojected),
+         MEMBER(CameraAnswer, speed)}}},
+      {"FisheyeBlock",
+       {sizeof(FisheyeBlock),
+        {MEMBER(FisheyeBlock, eye_near), MEMBER(FisheyeBlock, right_far),
+         MEMBER(FisheyeBlock, down), MEMBER(FisheyeBlock, forward), MEMBER(FisheyeBlock, lens),
+         MEMBER(FisheyeBlock, image)}}},
+  };
+  return table;
+}
+
+std::vector<std::filesystem::path> spirv_files() {
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(OCCAM_SPIRV_DIR))
+    if (e.path().extension() == ".spv") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+json reflect(const std::filesystem::path& spv) {
+  const ProcessResult r = run_process({OCCAM_SPIRV_CROSS, spv.string(), "--reflect"});
+  if (!r.started || r.status != 0)
+    throw std::runtime_error(spv.string() + ": spirv-cross --reflect failed: " + r.err);
+  return json::parse(r.out);
+}
+
+size_t scalar_size(const std::string& type) {
+  static const std::map<std::string, size_t> sizes = {
+      {"float", 4},  {"int", 4},    {"uint", 4},   {"vec2", 8},   {"ivec2", 8},
+      {"uvec2", 8},  {"vec3", 12},  {"ivec3", 12}, {"uvec3", 12}, {"vec4", 16},
+      {"ivec4", 16}, {"uvec4", 16}, {"mat4", 64}};
+  const auto it = sizes.find(type);
+  return it == sizes.end() ? 0 : it->second;
+}
+
+// One kernel's reflection: its struct types and the sizes the layout gave them.
+class Reflection {
+ public:
+  explicit Reflection(const json& r) : types_(r.at("types")) {
+    // A struct's size is the stride of an array of it, or the size of the block it fills.
+    for (const auto& [id, type] : types_.items())
+      for (const json& m : type.at("members"))
+        if (m.contains("array_stride") && types_.contains(m.at("type").get<std::string>()))
+          struct_size_[m.at("type").get<std::string>()] = m.at("array_stride").get<size_t>();
+    for (const char* kind : {"ubos", "ssbos"})
+      if (r.contains(kind))
+        for (const json& block : r.at(kind)) {
+          const json& members = types_.at(block.at("type").get<std::string>()).at("members");
+          if (members.size() == 1 && !members[0].contains("array"))
+            struct_size_[members[0].at("type").get<std::string>()] =
+                block.at("block_size").get<size_t>();
+        }
+  }
+
+  const json& types() const { return types_; }
+  const json& type(const std::string& id) const { return types_.at(id); }
+  bool is_struct(const std::string& type) const { return types_.contains(type); }
+  std::string name(const std::string& id) const { return types_.at(id).at("name"); }
+  size_t struct_size(const std::string& id) const {
+    const auto it = struct_size_.find(id);
+    return it == struct_size_.end() ? 0 : it->second;
+  }
+  size_t member_size(const json& m) const {
+    const std::string type = m.at("type");
+    size_t count = 1;
+    if (m.contains("array")) {
+      for (const json& n : m.at("array")) count *= n.get<size_t>();
+      return count * m.at("array_stride").get<size_t>();
+    }
+    return is_struct(type) ? struct_size(type) : scalar_size(type);
+  }
+
+ private:
+  json types_;
+  std::map<std::string, size_t> struct_size_;
+};
+
+// Every difference between the GLSL struct `id` and the C++ struct of the same name.
+std::vector<std::string> compare(const Reflection& r, const std::string& id,
+                                 const StructLayout& cpp) {
+  std::vector<std::string> diffs;
+  const std::string name = r.name(id);
+  const json& members = r.type(id).at("members");
+  const size_t glsl_size = r.struct_size(id);
+  if (glsl_size != 0 && glsl_size != cpp.size)
+    diffs.push_back(name + ": GLSL size " + std::to_string(glsl_size) + ", C++ sizeof " +
+                    std::to_string(cpp.size));
+  for (size_t i = 0; i < std::max(members.size(), cpp.members.size()); ++i) {
+    if (i >= members.size()) {
+      diffs.push_back(name + ": C++ member '" + cpp.members[i].name + "' is not in GLSL");
+      continue;
+    }
+    const json& m = members[i];
+    const std::string member = m.at("name");
+    if (i >= cpp.members.size() || cpp.members[i].name != member) {
+      diffs.push_back(name + ": GLSL member " + std::to_string(i) + " is '" + member +
+                      "', C++ member " + std::to_string(i) + " is '" +
+                      (i < cpp.members.size() ? cpp.members[i].name : std::string("(none)")) + "'");
+      continue;
+    }
+    const size_t offset = m.at("offset"), size = r.member_size(m);
+    if (offset != cpp.members[i].offset || size != cpp.members[i].size)
+      diffs.push_back(name + "." + member + ": GLSL offset " + std::to_string(offset) + " size " +
+                      std::to_string(size) + ", C++ offsetof " +
+                      std::to_string(cpp.members[i].offset) + " sizeof " +
+                      std::to_string(cpp.members[i].size));
+  }
+  return diffs;
+}
+
+TEST(DeviceLayout, EveryKernelBlockMatchesItsCppStruct) {
+  const auto files = spirv_files();
+  ASSERT_FALSE(files.empty()) << "no SPIR-V in " << OCCAM_SPIRV_DIR;
+  size_t compared = 0;
+  for (const auto& spv : files) {
+    SCOPED_TRACE(spv.filename().string());
+    const json j = reflect(spv);
+    const Reflection r(j);
+    for (const auto& [id, type] : r.types().items()) {
+      const auto cpp = cpp_layouts().find(type.at("name").get<std::string>());
+      const json& members = type.at("members");
+      // Function-local copies of a struct carry no offsets; only laid-out ones are compared.
+      if (cpp == cpp_layouts().end() || members.empty() || !members[0].contains("offset")) continue;
+      for (const std::string& d : compare(r, id, cpp->second)) ADD_FAILURE() << d;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, files.size()) << "too few blocks were found to compare";
+}
+
+TEST(DeviceLayout, EveryBlockComesFromTheSharedHeader) {
+  // A uniform block is one member of a shared struct; a storage buffer of structs holds shared
+  // structs; so no kernel declares a layout the C++ side does not see.
+  for (const auto& spv : spirv_files()) {
+    SCOPED_TRACE(spv.filename().string());
+    const json j = reflect(spv);
+    const Reflection r(j);
+    for (const char* kind : {"ubos", "ssbos"}) {
+      if (!j.contains(kind)) continue;
+      for (const json& block : j.at(kind)) {
+        const json& members = r.type(block.at("type")).at("members");
+        for (const json& m : members) {
+          const std::string type = m.at("type");
+          const bool shared = r.is_struct(type) && cpp_layouts().contains(r.name(type));
+          if (std::string(kind) == "ubos") {
+            EXPECT_TRUE(members.size() == 1 && shared)
+                << "uniform block " << block.at("name")
+                << " is not one struct of shaders/device_interface.h";
+          } else if (r.is_struct(type)) {
+            EXPECT_TRUE(shared) << "storage buffer " << block.at("name") << " holds struct "
+                                << r.name(type) << ", not one of shaders/device_interface.h";
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(DeviceLayout, EveryCppStructIsUsedBySomeKernel) {
+  // A struct no kernel lays out would go unchecked (renamed on the GLSL side, say).
+  std::set<std::string> seen;
+  for (const auto& spv : spirv_files()) {
+    const json j = reflect(spv);
+    for (const auto& [id, type] : j.at("types").items())
+      if (!type.at("members").empty() && type.at("members")[0].contains("offset"))
+        seen.insert(type.at("name").get<std::string>());
+  }
+  for (const auto& [name, layout] : cpp_layouts())
+    EXPECT_TRUE(seen.contains(name)) << name << " is laid out by no kernel in " << OCCAM_SPIRV_DIR;
+}
+
+TEST(DeviceLayout, EveryCameraWritesTheBlockItsKernelsRead) {
+  // The shared structs match; this holds each camera to the one its GLSL declares, by size (a
+  // camera that packed another camera's struct, or bytes of its own, fails).
+  const BoundingSphere unit{{0, 0, 0}, 1.0};
+  for (const CameraEntry& e : testing::suite_cameras()) {
+    const auto camera = make_camera<float>(e, place_camera(e, unit, {0.3, 0.35, 1.0}, 64));
+    const std::filesystem::path spv = std::filesystem::path(OCCAM_SPIRV_DIR) /
+                                      ("camera_contract.comp." + std::string(e.name) + ".spv");
+    const json j = reflect(spv);
+    size_t block_size = 0;
+    for (const json& ubo : j.at("ubos"))
+      if (ubo.at("set") == 0 && ubo.at("binding") == 0) block_size = ubo.at("block_size");
+    EXPECT_EQ(camera->pack_std140().size(), block_size) << e.name << " against " << spv;
+  }
+}
+
+}  // namespace
+}  // namespace occam::device

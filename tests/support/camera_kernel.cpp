@@ -1,0 +1,31 @@
+#include "support/camera_kernel.h"
+
+#include <array>
+#include <string>
+
+#include "vk/buffer.h"
+#include "vk/compute_kernel.h"
+
+namespace occam::testing {
+
+std::vector<device::CameraAnswer> run_camera_kernel(const vk::Context& context,
+                                                    const Camera<float>& camera,
+                                                    std::span<const device::CameraCase> cases) {
+  const auto block = camera.pack_std140();
+  vk::Buffer uniform = vk::Buffer::uniform(context, block.size());
+  uniform.write(block.data(), block.size());
+  vk::Buffer in = vk::Buffer::storage_from(context, cases);
+  vk::Buffer out = vk::Buffer::storage(context, cases.size() * sizeof(device::CameraAnswer));
+  vk::ComputeKernel kernel(context, "camera_contract.comp." + std::string(camera.name()),
+                           {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                            VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+                           sizeof(uint32_t), camera.shader_constants());
+  const uint32_t count = uint32_t(cases.size());
+  const std::array<const vk::Buffer*, 3> buffers = {&uniform, &in, &out};
+  context.submit_and_wait(
+      [&](VkCommandBuffer cmd) { kernel.record(cmd, buffers, (count + 63) / 64, 1, 1, &count); });
+  const auto answers = out.as<device::CameraAnswer>().first(cases.size());
+  return {answers.begin(), answers.end()};
+}
+
+}  // namespace occam::testing
