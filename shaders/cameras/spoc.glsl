@@ -40,7 +40,8 @@ bool cam_project(vec3 p, out vec2 pixel, out float depth) {
   }
   float rp = r + g * spoc_falloff(r);
   pixel = cam.pole.xy + q * (rp / r);
-  return rp >= 0.0;
+  // As SpocCamera::project: a pixel the division made infinite or NaN has no image.
+  return rp >= 0.0 && !any(isinf(pixel)) && !any(isnan(pixel));
 }
 
 bool spoc_undistort(float rp, float z, out float r) {
