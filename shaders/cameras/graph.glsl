@@ -87,6 +87,7 @@ bool cam_unproject(vec2 pixel, float depth, out vec3 p) {
   if (!cam_in_depth_range(depth) || !graph_in_image(pixel, cam.counts.z)) return false;
   vec3 origin = cam.eye_near.xyz;
   vec3 per_depth = ppc_unproject(pixel, 1.0) - origin;
+  float begin = cam.eye_near.w;  // where the current leg starts, in depth
   int node = 0;
   for (int step = 0; step < 2 * kGraphMaxNodes; ++step) {
     int exit = int(cam.nodes[node].eye_exit.w);
@@ -98,7 +99,10 @@ bool cam_unproject(vec2 pixel, float depth, out vec3 p) {
     }
     if (exit != 1) break;
     float rate = dot(plane.xyz, per_depth);
-    float cross = -graph_plane(plane, origin) / rate;
+    // As walk_graph_ray (cameras/graph/graph_frusta.h): never step back behind the leg's start,
+    // which rounding can put past the plane's crossing (NaN also reads as the start).
+    float raw = -graph_plane(plane, origin) / rate;
+    float cross = raw > begin ? raw : begin;
     if (!(rate > 0.0) || !(cross < cam.right_far.w) || depth <= cross) break;
     vec3 q = origin + cross * per_depth;
     vec3 d = q - cam.nodes[int(links.x)].eye_exit.xyz;
@@ -106,6 +110,7 @@ bool cam_unproject(vec2 pixel, float depth, out vec3 p) {
     if (!(len > 0.0)) break;
     per_depth = d / len;
     origin = q - cross * per_depth;
+    begin = cross;
     node = int(links.x);
   }
   p = origin + depth * per_depth;
