@@ -30,20 +30,18 @@ TEST(Pinhole, AgreesWithGlmPerspectiveAndProject) {
 
   std::mt19937 rng(12111);
   std::uniform_real_distribution<double> u(-2.0, 2.0);
-  int checked = 0;
+  // Every point of the cube lies between near and far, so every one must project.
   for (int i = 0; i < 1000; ++i) {
     const glm::dvec3 x(u(rng), u(rng), u(rng));
     const auto ours = cam->project(x);
-    ASSERT_TRUE(ours);
+    ASSERT_TRUE(ours) << "(" << x.x << ", " << x.y << ", " << x.z << ")";
     const glm::dvec3 win = glm::project(x, view, proj, viewport);
     // GLM's window y grows upward; ours grows downward.
     EXPECT_NEAR(ours->pixel.x, win.x, 1e-9 * w);
     EXPECT_NEAR(ours->pixel.y, h - win.y, 1e-9 * h);
     // Our depth is view-space z; GLM's view space looks down -z.
     EXPECT_NEAR(ours->depth, -(view * glm::dvec4(x, 1.0)).z, 1e-12 * ours->depth);
-    ++checked;
   }
-  EXPECT_EQ(checked, 1000);
 }
 
 TEST(Pinhole, IntrinsicsOverrideFieldOfView) {

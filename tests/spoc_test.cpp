@@ -1,6 +1,7 @@
 // The SPOC's stiff places: the pole, the hole's edge, both ends of the depth ramp, profiles close
 // to folding; and a check against the independent model in research/models/spoc_recon.py.
 #include <cmath>
+#include <map>
 
 #include <gtest/gtest.h>
 
@@ -188,9 +189,18 @@ TEST(Spoc, ProfilesCloseToFoldingAreAcceptedAndFoldingOnesRejected) {
 }
 
 TEST(Spoc, StiffSweepProducesNoNaNOrInf) {
-  size_t checked = 0;
+  // Every answer at the stiff depths and radii is finite. The counts show the answers were
+  // there to check: a camera whose unproject came back empty everywhere would pass the finiteness
+  // checks alone.
+  struct Answered {
+    size_t unprojected = 0, projected = 0, speeds = 0;
+  };
+  std::map<std::string, Answered> d_by_profile;
+  Answered f_answers;
+  size_t cases = 0;
   for (const char* profile : {"linear", "bump"})
     for (double d : {-1.5, 0.5, 2.0}) {
+      Answered& d_answers = d_by_profile[profile];
       ParamSet p = model_params(profile);
       p.set("displacement", std::string(profile) == "bump" ? d / 4 : d);
       const auto cam_d = make_camera<double>("spoc", p);
@@ -198,36 +208,47 @@ TEST(Spoc, StiffSweepProducesNoNaNOrInf) {
       for (double z :
            {0.1, 5.0, 9.999999, 10.0, 10.000001, 12.5, 14.999999, 15.0, 15.000001, 99.0, 100.0})
         for (double rp : {0.0, 1e-9, 1e-3, 0.5, 39.999, 40.0, 40.001, 119.9, 120.0, 300.0}) {
+          ++cases;
           const glm::dvec2 pixel = dynamic_cast<const SpocCamera<double>&>(*cam_d).pole_pixel() +
                                    rp * glm::dvec2(0.8, 0.6);
-          for (const auto& x : {cam_d->unproject(pixel, z)}) {
-            if (!x) continue;
+          if (const auto x = cam_d->unproject(pixel, z)) {
+            ++d_answers.unprojected;
             ASSERT_TRUE(is_finite(*x));
-            const auto back = cam_d->project(*x);
-            if (back) {
+            if (const auto back = cam_d->project(*x)) {
+              ++d_answers.projected;
               ASSERT_TRUE(is_finite(back->pixel) && std::isfinite(back->depth));
             }
-            const auto speed = cam_d->ray_speed(*x, {0.3, -0.2, -1});
-            if (speed) {
+            if (const auto speed = cam_d->ray_speed(*x, {0.3, -0.2, -1})) {
+              ++d_answers.speeds;
               ASSERT_TRUE(std::isfinite(*speed));
             }
           }
-          const auto xf = cam_f->unproject(glm::vec2(pixel), float(z));
-          if (xf) {
+          if (const auto xf = cam_f->unproject(glm::vec2(pixel), float(z))) {
+            ++f_answers.unprojected;
             ASSERT_TRUE(is_finite(*xf));
-            const auto back = cam_f->project(*xf);
-            if (back) {
+            if (const auto back = cam_f->project(*xf)) {
+              ++f_answers.projected;
               ASSERT_TRUE(is_finite(back->pixel) && std::isfinite(back->depth));
             }
-            const auto speed = cam_f->ray_speed(*xf, {0.3f, -0.2f, -1.0f});
-            if (speed) {
+            if (const auto speed = cam_f->ray_speed(*xf, {0.3f, -0.2f, -1.0f})) {
+              ++f_answers.speeds;
               ASSERT_TRUE(std::isfinite(*speed));
             }
           }
-          ++checked;
         }
     }
-  EXPECT_EQ(checked, 2u * 3u * 11u * 10u);
+  // A point unproject gives lies in the domain, so project and ray_speed answer there too.
+  for (const Answered& a : {d_by_profile["linear"], d_by_profile["bump"], f_answers}) {
+    EXPECT_EQ(a.projected, a.unprojected);
+    EXPECT_EQ(a.speeds, a.unprojected);
+  }
+  // The bump has no hole: every pixel has a preimage at every depth. The linear profile's hole
+  // around the pole leaves some cases without one, and only some.
+  const size_t per_profile = cases / 2;
+  EXPECT_EQ(d_by_profile["bump"].unprojected, per_profile);
+  EXPECT_GT(d_by_profile["linear"].unprojected, per_profile / 2);
+  EXPECT_LT(d_by_profile["linear"].unprojected, per_profile);
+  EXPECT_GT(f_answers.unprojected, cases / 2);
 }
 
 }  // namespace
