@@ -14,10 +14,32 @@ namespace {
 
 using testing::GpuTest;
 
-TEST_F(GpuTest, PicksLavapipeUnlessAnotherDeviceIsNamed) {
+TEST(VulkanDeviceSelection, PrefersTheNamedDeviceThenLavapipeThenTheFirst) {
+  const std::vector<std::string> gpu_first = {"NVIDIA H100 80GB HBM3", "llvmpipe (LLVM 15.0.6)"};
+  EXPECT_EQ(vk::choose_device(gpu_first, ""), 1u);
+  EXPECT_EQ(vk::choose_device(gpu_first, "nvidia"), 0u);  // case-insensitive substring
+  EXPECT_EQ(vk::choose_device(gpu_first, "LLVMPIPE"), 1u);
+  EXPECT_EQ(vk::choose_device({"AMD Radeon", "Intel Arc"}, ""), 0u);
+  EXPECT_EQ(vk::choose_device({"AMD Radeon", "Intel Arc"}, "arc"), 1u);
+}
+
+TEST(VulkanDeviceSelection, UnknownDeviceNameListsTheAvailableOnes) {
+  try {
+    vk::choose_device({"NVIDIA H100", "llvmpipe (LLVM 15.0.6)"}, "no-such-gpu-xyz");
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(),
+                 "no Vulkan device matches 'no-such-gpu-xyz' (OCCAM_DEVICE or --device); "
+                 "available: 'NVIDIA H100', 'llvmpipe (LLVM 15.0.6)'");
+  }
+}
+
+TEST_F(GpuTest, PicksTheDeviceTheSelectionRuleChooses) {
+  // Whatever devices this machine has: the context holds the one choose_device names.
+  const std::vector<std::string> names = vk::device_names(context().instance());
+  ASSERT_FALSE(names.empty());
   const char* wanted = std::getenv("OCCAM_DEVICE");
-  const std::string expected = wanted && *wanted ? wanted : "llvmpipe";
-  EXPECT_NE(context().device_name().find(expected), std::string::npos) << context().device_name();
+  EXPECT_EQ(context().device_name(), names[vk::choose_device(names, wanted ? wanted : "")]);
 }
 
 TEST_F(GpuTest, ValidationLayerIsOnUnlessTurnedOff) {
@@ -51,18 +73,21 @@ TEST_F(GpuTest, OversizedStorageBufferIsAClearError) {
   }
 }
 
-TEST(VulkanDeviceSelection, UnknownDeviceNameListsTheAvailableOnes) {
+TEST(VulkanDeviceSelection, AContextForAnUnknownDeviceIsAClearError) {
+  std::string why;
+  if (!testing::shared_context(&why)) {
+    if (testing::vulkan_required()) FAIL() << why;
+    GTEST_SKIP() << why;
+  }
   vk::ContextOptions options;
   options.device_name = "no-such-gpu-xyz";
   try {
     vk::Context context(options);
     FAIL() << "expected an error";
   } catch (const Error& e) {
-    const std::string what = e.what();
-    // Without any device the message says so instead; both are clear errors.
-    EXPECT_TRUE(what.find("no Vulkan device matches 'no-such-gpu-xyz'") != std::string::npos ||
-                what.find("no Vulkan") != std::string::npos)
-        << what;
+    EXPECT_NE(std::string(e.what()).find("no Vulkan device matches 'no-such-gpu-xyz'"),
+              std::string::npos)
+        << e.what();
   }
 }
 

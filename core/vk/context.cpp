@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 
 #include <dlfcn.h>
 
@@ -147,6 +148,34 @@ void Context::create_instance() {
   }
 }
 
+std::vector<std::string> device_names(VkInstance instance) {
+  uint32_t count = 0;
+  vkEnumeratePhysicalDevices(instance, &count, nullptr);
+  std::vector<VkPhysicalDevice> devices(count);
+  vkEnumeratePhysicalDevices(instance, &count, devices.data());
+  std::vector<std::string> names;
+  for (VkPhysicalDevice d : devices) {
+    VkPhysicalDeviceProperties p;
+    vkGetPhysicalDeviceProperties(d, &p);
+    names.emplace_back(p.deviceName);
+  }
+  return names;
+}
+
+size_t choose_device(const std::vector<std::string>& names, const std::string& wanted) {
+  const auto find = [&](const std::string& needle) -> std::optional<size_t> {
+    for (size_t i = 0; i < names.size(); ++i)
+      if (lower(names[i]).find(lower(needle)) != std::string::npos) return i;
+    return std::nullopt;
+  };
+  if (wanted.empty()) return find("llvmpipe").value_or(0);
+  if (const auto i = find(wanted)) return *i;
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + ("'" + n + "'");
+  throw Error(fmt::format("no Vulkan device matches '{}' (OCCAM_DEVICE or --device); available: {}",
+                          wanted, list));
+}
+
 void Context::pick_physical_device(const std::string& wanted) {
   uint32_t count = 0;
   vkEnumeratePhysicalDevices(instance_, &count, nullptr);
@@ -155,26 +184,7 @@ void Context::pick_physical_device(const std::string& wanted) {
   if (devices.empty())
     throw Error("no Vulkan device found: install mesa-vulkan-drivers (lavapipe) or a GPU driver");
 
-  std::vector<std::string> names;
-  for (VkPhysicalDevice d : devices) {
-    VkPhysicalDeviceProperties p;
-    vkGetPhysicalDeviceProperties(d, &p);
-    names.emplace_back(p.deviceName);
-  }
-  auto find = [&](const std::string& needle) -> int {
-    for (size_t i = 0; i < names.size(); ++i)
-      if (lower(names[i]).find(lower(needle)) != std::string::npos) return int(i);
-    return -1;
-  };
-  int index = wanted.empty() ? find("llvmpipe") : find(wanted);
-  if (index < 0 && !wanted.empty()) {
-    std::string list;
-    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + ("'" + n + "'");
-    throw Error(fmt::format(
-        "no Vulkan device matches '{}' (OCCAM_DEVICE or --device); available: {}", wanted, list));
-  }
-  if (index < 0) index = 0;
-  physical_ = devices[size_t(index)];
+  physical_ = devices[choose_device(device_names(instance_), wanted)];
   vkGetPhysicalDeviceProperties(physical_, &properties_);
   vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
   device_name_ = properties_.deviceName;

@@ -22,6 +22,13 @@ struct ContextOptions {
   static ContextOptions from_environment();
 };
 
+// The names of the instance's physical devices, in enumeration order.
+std::vector<std::string> device_names(VkInstance instance);
+// The device a Context picks among `names`: the first whose name contains `wanted`
+// (case-insensitive); without `wanted` the first lavapipe ("llvmpipe"), else the first. Throws
+// when `wanted` matches none, listing the names.
+size_t choose_device(const std::vector<std::string>& names, const std::string& wanted);
+
 class Context {
  public:
   explicit Context(const ContextOptions& options = ContextOptions::from_environment());
@@ -30,7 +37,6 @@ class Context {
   Context& operator=(const Context&) = delete;
 
   VkInstance instance() const { return instance_; }
-  VkPhysicalDevice physical_device() const { return physical_; }
   VkDevice device() const { return device_; }
   VkQueue queue() const { return queue_; }
   const std::string& device_name() const { return device_name_; }
