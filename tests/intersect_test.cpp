@@ -287,6 +287,26 @@ INSTANTIATE_TEST_SUITE_P(Cameras, DdaAgainstCurve, ::testing::Values("pinhole", 
 
 class IntersectGpu : public testing::GpuTest {};
 
+// The CPU search and its Vulkan twin answer every ray alike: the same hit or miss, and hit points
+// within 1e-3 bounding radii (float rounding on either side moves a refined crossing by a small
+// part of one step; measured at most 1.5e-4, the SPOC's curve).
+void expect_twins_agree(const CompareResult& r) {
+  for (const TwinAgreement& t : r.twins) {
+    EXPECT_EQ(t.hit_disagreements, 0u) << t.method << ": rays with a hit on one side only";
+    EXPECT_LT(t.max_position_diff, 1e-3) << t.method;
+    ::testing::Test::RecordProperty(t.method + "_max_position_diff",
+                                    testing::sci(t.max_position_diff));
+  }
+}
+
+CompareResult compare_twins(const vk::Context& context, CompareJob job, const std::string& tag) {
+  job.out_dir = std::filesystem::temp_directory_path() /
+                ("occam_" + tag + "_twins_" + std::to_string(::getpid()));
+  const CompareResult r = run_compare_job(context, job);
+  std::filesystem::remove_all(job.out_dir);
+  return r;
+}
+
 TEST_F(IntersectGpu, EnvmapParallaxErrorGrowsAsTheObjectComesNear) {
   // Rays start 0.3 off the cube map's centre, as from a reflector's surface; the error is the
   // angle between the looked-up point and the true one, seen from the ray's origin.
@@ -330,16 +350,9 @@ TEST_F(IntersectGpu, CpuAndVulkanTwinsAgreeOnTheGraphCamera) {
   job.camera = "graph";
   job.methods = {Method::kBillboard, Method::kLinearBinary, Method::kDda, Method::kCurve,
                  Method::kHierarchical};
-  job.out_dir =
-      std::filesystem::temp_directory_path() / ("occam_graph_twins_" + std::to_string(::getpid()));
-  const CompareResult r = run_compare_job(context(), job);
-  std::filesystem::remove_all(job.out_dir);
+  const CompareResult r = compare_twins(context(), job, "graph");
   ASSERT_EQ(r.twins.size(), job.methods.size());
-  for (const TwinAgreement& t : r.twins) {
-    EXPECT_GE(t.hit_agreement, 0.999) << t.method;
-    EXPECT_LT(t.p999_position_diff, 1e-3) << t.method;
-    RecordProperty(t.method + "_max_position_diff", testing::sci(t.max_position_diff));
-  }
+  expect_twins_agree(r);
   for (const MethodMetrics& m : r.gpu)
     if (m.method == "curve") {
       EXPECT_GT(m.coverage, 0.9);
@@ -382,16 +395,9 @@ TEST_F(IntersectGpu, MarchesFindSurfacesOnTheBoundingSphere) {
 TEST_F(IntersectGpu, CpuAndVulkanTwinsAgree) {
   CompareJob job;
   job.eye_resolution = 128;
-  job.out_dir =
-      std::filesystem::temp_directory_path() / ("occam_twins_" + std::to_string(::getpid()));
-  const CompareResult r = run_compare_job(context(), job);
-  std::filesystem::remove_all(job.out_dir);
+  const CompareResult r = compare_twins(context(), job, "pinhole");
   ASSERT_EQ(r.twins.size(), kAllMethods.size());
-  for (const TwinAgreement& t : r.twins) {
-    EXPECT_GE(t.hit_agreement, 0.999) << t.method;
-    EXPECT_LT(t.p999_position_diff, 1e-3) << t.method;  // bounding radii
-    RecordProperty(t.method + "_max_position_diff", testing::sci(t.max_position_diff));
-  }
+  expect_twins_agree(r);
   // The pinhole impostor misses part of what the reflector sees around the silhouette.
   for (const MethodMetrics& m : r.gpu)
     if (m.method == "curve") {
@@ -399,6 +405,34 @@ TEST_F(IntersectGpu, CpuAndVulkanTwinsAgree) {
       EXPECT_GT(m.coverage, 0.9);
       EXPECT_LT(m.band_coverage, m.coverage);
     }
+}
+
+// The cameras without dda, each method but envmap (which has no impostor camera), and the SPOC's
+// bump profile beside its linear default.
+TEST_F(IntersectGpu, CpuAndVulkanTwinsAgreeOnTheSpocAndOrthographicCameras) {
+  ParamSet bump(SourceLocation{"intersect_test"});
+  bump.set("profile", std::string("bump"));
+  bump.set("displacement", 0.5);
+  bump.set("falloff_radius", 3.0);
+  const std::tuple<std::string, std::string, ParamSet> cases[] = {
+      {"spoc", "spoc", {}}, {"spoc_bump", "spoc", bump}, {"orthographic", "orthographic", {}}};
+  for (const auto& [tag, camera, params] : cases) {
+    SCOPED_TRACE(tag);
+    CompareJob job;
+    job.eye_resolution = 96;
+    job.camera = camera;
+    job.camera_params = params;
+    job.methods = {Method::kBillboard, Method::kLinearBinary, Method::kCurve,
+                   Method::kHierarchical};
+    const CompareResult r = compare_twins(context(), job, tag);
+    ASSERT_EQ(r.twins.size(), job.methods.size());
+    expect_twins_agree(r);
+    // Agreement on misses alone would say little: the marches hit most rays.
+    for (const MethodMetrics& m : r.gpu)
+      if (m.method != "billboard") {
+        EXPECT_GT(m.coverage, 0.5) << m.method;
+      }
+  }
 }
 
 }  // namespace

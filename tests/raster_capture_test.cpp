@@ -18,7 +18,9 @@ namespace {
 // Bounds for cameras that raster capture subdivides. Measured for the SPOC's defaults at 256^2:
 // coverage 99.93% (Wuson) and 99.84% (spider), same triangle 95.5% and 92.9%, same-triangle
 // relative depth error at most 1.4e-2 and 6.6e-3, p99 over both 4.0e-3 and 2.4e-2 (the spider's
-// thin legs: a texel beside a leg may see the leg or the ground behind it).
+// thin legs: a texel beside a leg may see the leg or the ground behind it). Its bump profile
+// (displacement 0.5, falloff 3): coverage 99.99% and 99.97%, same triangle 98.9% and 98.6%,
+// same-triangle max 8.7e-3 and 3.0e-3, p99 1.4e-3 and 1.1e-3.
 constexpr double kSubdividedCoverage = 0.998;
 constexpr double kSubdividedSameTriangle = 0.9;
 constexpr double kSubdividedSameTriangleMax = 5e-2;
@@ -27,21 +29,34 @@ constexpr double kSubdividedDepthP99 = 5e-2;
 struct RasterCase {
   CameraEntry camera;
   std::string mesh;
+  std::string set;     // "" for the camera's defaults
+  ParamSet overrides;  // of the placement
 };
 
 void PrintTo(const RasterCase& c, std::ostream* os) {
-  *os << c.camera.name << " on " << c.mesh;
+  *os << c.camera.name << (c.set.empty() ? "" : "_" + c.set) << " on " << c.mesh;
+}
+
+// The SPOC's bump profile as the quickstart sets it (its default is the linear profile).
+ParamSet spoc_bump() {
+  ParamSet p(SourceLocation{"raster_capture_test"});
+  p.set("profile", std::string("bump"));
+  p.set("displacement", 0.5);
+  p.set("falloff_radius", 3.0);
+  return p;
 }
 
 // Every registered (and test-only) camera that declares raster capture, on two real meshes: a
-// new camera is held to the exact capture with no edit here.
+// new camera is held to the exact capture with no edit here. The SPOC also with its bump.
 std::vector<RasterCase> raster_cases() {
   std::vector<RasterCase> cases;
   const BoundingSphere unit{{0, 0, 0}, 1.0};
   for (const CameraEntry& e : testing::suite_cameras())
     if (make_camera<float>(e, place_camera(e, unit, {0.3, 0.35, 1.0}, 256))->caps().raster_capture)
-      for (const char* mesh : {"assimp:PLY/Wuson.ply", "assimp:OBJ/spider.obj"})
-        cases.push_back({e, mesh});
+      for (const char* mesh : {"assimp:PLY/Wuson.ply", "assimp:OBJ/spider.obj"}) {
+        cases.push_back({e, mesh, "", {}});
+        if (e.name == "spoc") cases.push_back({e, mesh, "bump", spoc_bump()});
+      }
   return cases;
 }
 
@@ -52,7 +67,8 @@ TEST_P(RasterAgainstExact, DepthAgreesPerTexel) {
   const RasterCase c = GetParam();
   Scene scene;
   scene.objects.push_back({c.mesh, load_mesh(c.mesh)});
-  const ParamSet params = place_camera(c.camera, scene.bounding_sphere(), {0.3, 0.35, 1.0}, 256);
+  ParamSet params = place_camera(c.camera, scene.bounding_sphere(), {0.3, 0.35, 1.0}, 256);
+  for (const auto& [key, value] : c.overrides.values()) params.set(key, value.value, value.where);
   const auto camera_f = make_camera<float>(c.camera, params);
   const auto camera_d = make_camera<double>(c.camera, params);
   RasterCapture raster(context(), c.camera.name, 256, 256);
@@ -91,8 +107,9 @@ TEST_P(RasterAgainstExact, DepthAgreesPerTexel) {
 
 INSTANTIATE_TEST_SUITE_P(Registry, RasterAgainstExact, ::testing::ValuesIn(raster_cases()),
                          [](const auto& param_info) {
-                           return std::string(param_info.param.camera.name) + "_" +
-                                  std::to_string(param_info.index);
+                           const RasterCase& c = param_info.param;
+                           return std::string(c.camera.name) + (c.set.empty() ? "" : "_" + c.set) +
+                                  "_" + std::to_string(param_info.index);
                          });
 
 class RasterSubdivision : public testing::GpuTest {

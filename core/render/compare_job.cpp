@@ -38,6 +38,7 @@ TwinAgreement twin_agreement(Method m, std::span<const RayOutcome> gpu,
       diffs.push_back(glm::distance(gpu[i].position, cpu[i].position));
   }
   a.hit_agreement = gpu.empty() ? 1.0 : double(same) / double(gpu.size());
+  a.hit_disagreements = gpu.size() - same;
   a.max_position_diff = diffs.empty() ? 0.0 : *std::max_element(diffs.begin(), diffs.end());
   a.p999_position_diff = quantile(diffs, 0.999);
   return a;

@@ -37,6 +37,7 @@ struct CompareJob {
 struct TwinAgreement {
   std::string method;
   double hit_agreement = 0;      // fraction of rays with the same hit or miss on CPU and GPU
+  size_t hit_disagreements = 0;  // rays with a hit on one side only
   double max_position_diff = 0;  // over rays both hit, bounding radii
   double p999_position_diff = 0;
 };
