@@ -1,5 +1,6 @@
-// Raster capture cost on Vulkan per camera, resolution and triangle count, timed on the GPU with
-// timestamp queries (manual time), next to the exact capture through Embree.
+// Raster capture cost on Vulkan per camera, resolution and triangle count, timed by the steady
+// clock around subdivision, upload, draw and readback (manual time), next to the exact capture
+// through Embree.
 #include <benchmark/benchmark.h>
 
 #include "bench_scenes.h"

@@ -7,7 +7,6 @@
 #include "util/error.h"
 #include "vk/buffer.h"
 #include "vk/compute_kernel.h"
-#include "vk/gpu_timer.h"
 
 namespace occam {
 namespace {
@@ -46,20 +45,6 @@ TEST_F(GpuTest, ValidationLayerIsOnUnlessTurnedOff) {
   const char* v = std::getenv("OCCAM_VALIDATION");
   if (v && std::string(v) == "0") GTEST_SKIP() << "OCCAM_VALIDATION=0";
   EXPECT_TRUE(context().validation_enabled());
-}
-
-TEST_F(GpuTest, TimestampsMeasureSubmittedWork) {
-  vk::GpuTimer timer(context());
-  vk::Buffer buffer = vk::Buffer::storage(context(), 64 << 20);
-  context().submit_and_wait([&](VkCommandBuffer cmd) {
-    timer.record_start(cmd);
-    vkCmdFillBuffer(cmd, buffer.handle(), 0, VK_WHOLE_SIZE, 0x3f800000u);  // 1.0f
-    timer.record_stop(cmd);
-    vk::record_full_barrier(cmd);
-  });
-  EXPECT_GT(timer.elapsed_ms(), 0.0);
-  EXPECT_LT(timer.elapsed_ms(), 10000.0);
-  EXPECT_EQ(buffer.as<float>()[12345], 1.0f);
 }
 
 TEST_F(GpuTest, OversizedStorageBufferIsAClearError) {

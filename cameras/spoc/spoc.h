@@ -70,8 +70,7 @@ class SpocCamera final : public FrameCamera<T>, public HasReferencePinhole<T> {
   const PinholeCamera<T>& reference() const override { return reference_; }
   Vec2<T> pole_pixel() const { return pole_; }
   T displacement_px() const { return displacement_; }
-  // The field of view's widening (1 when widen_fov is off) and the linear resolution it costs.
-  T fov_scale() const { return fov_scale_; }
+  // The linear resolution the field of view's widening costs (0 when widen_fov is off).
   T resolution_lost() const override { return T(1) - T(1) / fov_scale_; }
   T falloff_px() const { return falloff_; }
   T ramp(T z) const;  // g(z)

@@ -11,7 +11,6 @@
 #include "vk/compute_kernel.h"
 #include "vk/context.h"
 #include "vk/descriptors.h"
-#include "vk/gpu_timer.h"
 #include "vk/image.h"
 #include "vk/shader_library.h"
 
@@ -76,7 +75,6 @@ struct RasterCapture::Impl {
   VkPipeline pipeline = VK_NULL_HANDLE;
   std::vector<std::unique_ptr<vk::Image2D>> colour;
   std::unique_ptr<vk::Image2D> depth;
-  std::unique_ptr<vk::GpuTimer> timer;
 
   Impl(const vk::Context& c, std::string_view name, int w, int h)
       : context(c), camera_name(name), width(uint32_t(w)), height(uint32_t(h)) {}
@@ -204,7 +202,6 @@ RasterCapture::RasterCapture(const vk::Context& context, std::string_view camera
   impl_->depth =
       std::make_unique<vk::Image2D>(context, impl_->width, impl_->height, VK_FORMAT_D32_SFLOAT,
                                     VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT);
-  impl_->timer = std::make_unique<vk::GpuTimer>(context);
 }
 
 RasterCapture::~RasterCapture() {
@@ -251,9 +248,8 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
       {0, uint32_t(mesh.triangles.size() * 3), 0, uint32_t(camera.capture_passes())}};
   if (piece_draws == PieceDraws::kCulledPerPiece && camera.capture_passes() > 1)
     draws = cull_per_piece(camera, mesh, objects, parents);
-  const auto report = [&](double gpu_ms, double submit_ms) {
+  const auto report = [&](double submit_ms) {
     if (!timing) return;
-    timing->gpu_ms = gpu_ms;
     timing->submit_ms = submit_ms;
     timing->subdivide_ms = subdivide_ms;
     timing->triangles_drawn = mesh.triangles.size();
@@ -265,7 +261,7 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
   if (mesh.triangles.empty()) {
     // Nothing left in the camera's domain (a triangle in a linear SPOC's hole): an empty
     // impostor, as a pinhole gives for a scene outside its frustum; the timing counts the drops.
-    report(0.0, 0.0);
+    report(0.0);
     return ImpostorImage(int(s.width), int(s.height));
   }
 
@@ -297,7 +293,6 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
                      VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
     vk::transition(cmd, *s.depth, VK_IMAGE_LAYOUT_UNDEFINED,
                    VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
-    s.timer->record_start(cmd);
     std::array<VkRenderingAttachmentInfo, kColourFormats.size()> attachments{};
     for (size_t i = 0; i < attachments.size(); ++i) {
       attachments[i] = {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -333,7 +328,6 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
       vkCmdDrawIndexed(cmd, d.count, d.instances, d.first, 0, d.piece);
     }
     vkCmdEndRendering(cmd);
-    s.timer->record_stop(cmd);
     for (size_t i = 0; i < s.colour.size(); ++i) {
       vk::transition(cmd, *s.colour[i], VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                      VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
@@ -358,7 +352,7 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
     out.normal[i] = normal[i];
     out.triangle[i] = ids[i].y;
   }
-  report(s.timer->elapsed_ms(), submit_ms);
+  report(submit_ms);
   return out;
 }
 

@@ -15,7 +15,6 @@ class Context;
 }
 
 struct CaptureTiming {
-  double gpu_ms = 0.0;  // draw only, from timestamp queries
   double submit_ms =
       0.0;               // steady clock around submit and fence wait: draw and copy to host memory
   double wall_ms = 0.0;  // upload + draw + readback, steady clock

@@ -45,12 +45,6 @@ void flatten(const nlohmann::json& j, const std::string& prefix, nlohmann::json&
 
 }  // namespace
 
-const std::vector<std::string>& timing_columns() {
-  static const std::vector<std::string> columns = {"metrics.time_ms", "metrics.ns_per_ray",
-                                                   "capture.capture_ms", "capture.subdivide_ms"};
-  return columns;
-}
-
 void write_result_tables(const std::filesystem::path& dir, const Plan& plan) {
   std::vector<nlohmann::json> rows;
   std::set<std::string> param_keys, value_keys;

@@ -9,9 +9,6 @@
 
 namespace occam {
 
-// Columns whose values depend on the machine's load, not on the inputs.
-const std::vector<std::string>& timing_columns();
-
 void write_result_tables(const std::filesystem::path& dir, const Plan& plan);
 
 }  // namespace occam

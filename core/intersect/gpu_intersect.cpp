@@ -10,7 +10,6 @@
 #include "vk/buffer.h"
 #include "vk/compute_kernel.h"
 #include "vk/context.h"
-#include "vk/gpu_timer.h"
 
 namespace occam {
 namespace {
@@ -37,10 +36,10 @@ void unpack_outcomes(const vk::Buffer& buffer, std::span<RayOutcome> out) {
   }
 }
 
-// Uploads rays, records one dispatch between timestamps, reads outcomes back. `bind` lists the
-// kernel's buffers given the ray and outcome buffers.
+// Uploads rays, records one dispatch, reads outcomes back. `bind` lists the kernel's buffers given
+// the ray and outcome buffers.
 GpuRunTiming dispatch(
-    const vk::Context& ctx, vk::ComputeKernel& kernel, vk::GpuTimer& timer,
+    const vk::Context& ctx, vk::ComputeKernel& kernel,
     const std::function<std::vector<const vk::Buffer*>(const vk::Buffer&, const vk::Buffer&)>& bind,
     std::span<const Ray> rays, std::span<RayOutcome> out) {
   if (out.size() < rays.size()) throw Error("GPU intersection: outcome span shorter than ray span");
@@ -52,16 +51,11 @@ GpuRunTiming dispatch(
   const std::vector<const vk::Buffer*> bound = bind(ray_buffer, out_buffer);
   const uint32_t groups = uint32_t((rays.size() + 63) / 64);
   const auto submit = std::chrono::steady_clock::now();
-  ctx.submit_and_wait([&](VkCommandBuffer cmd) {
-    timer.record_start(cmd);
-    kernel.record(cmd, bound, groups);
-    timer.record_stop(cmd);
-  });
+  ctx.submit_and_wait([&](VkCommandBuffer cmd) { kernel.record(cmd, bound, groups); });
   const double submit_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - submit).count();
   unpack_outcomes(out_buffer, out.first(rays.size()));
   GpuRunTiming timing;
-  timing.gpu_ms = timer.elapsed_ms();
   timing.submit_ms = submit_ms;
   timing.wall_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -75,7 +69,6 @@ struct GpuIntersector::Impl {
   const ImpostorTarget& target;
   vk::Buffer camera, depth, pyramid, levels, search;
   vk::ComputeKernel kernel;
-  vk::GpuTimer timer;
 
   Impl(const vk::Context& c, const ImpostorTarget& t)
       : context(c),
@@ -85,8 +78,7 @@ struct GpuIntersector::Impl {
                 VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                 VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                 VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
-               0, t.camera.shader_constants()),
-        timer(c) {}
+               0, t.camera.shader_constants()) {}
 };
 
 GpuIntersector::GpuIntersector(const vk::Context& context, const ImpostorTarget& target)
@@ -131,7 +123,7 @@ GpuRunTiming GpuIntersector::run(Method method, const IntersectParams& params,
   block.billboard = glm::vec4(s.target.billboard_normal, s.target.billboard_offset);
   s.search.write(&block, sizeof block);
   return dispatch(
-      s.context, s.kernel, s.timer,
+      s.context, s.kernel,
       [&](const vk::Buffer& in, const vk::Buffer& outcomes) {
         return std::vector<const vk::Buffer*>{&s.camera, &s.depth,  &s.pyramid, &s.levels,
                                               &in,       &outcomes, &s.search};
@@ -143,14 +135,12 @@ struct GpuEnvironmentMap::Impl {
   const vk::Context& context;
   vk::Buffer depth, cube;
   vk::ComputeKernel kernel;
-  vk::GpuTimer timer;
 
   explicit Impl(const vk::Context& c)
       : context(c),
         kernel(c, "envmap.comp",
                {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER}),
-        timer(c) {}
+                VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER}) {}
 };
 
 GpuEnvironmentMap::GpuEnvironmentMap(const vk::Context& context, const EnvironmentMap& map)
@@ -179,7 +169,7 @@ GpuRunTiming GpuEnvironmentMap::run(std::span<const Ray> rays, std::span<RayOutc
   const glm::uvec4 count(uint32_t(rays.size()), 0, 0, 0);
   s.cube.write(&count, sizeof count, offsetof(CubeBlock, ray_count));
   return dispatch(
-      s.context, s.kernel, s.timer,
+      s.context, s.kernel,
       [&](const vk::Buffer& in, const vk::Buffer& outcomes) {
         return std::vector<const vk::Buffer*>{&s.depth, &in, &outcomes, &s.cube};
       },

@@ -15,8 +15,6 @@ class Context;
 class EnvironmentMap;
 
 struct GpuRunTiming {
-  double gpu_ms =
-      0;  // timestamp queries around the dispatch (lavapipe's do not bracket compute work)
   double submit_ms = 0;  // steady clock around submit and fence wait of the dispatch alone
   double wall_ms = 0;    // upload, dispatch and readback
 };

@@ -5,7 +5,6 @@
 
 #include "io/exr.h"
 #include "io/png.h"
-#include "util/error.h"
 
 namespace occam {
 
@@ -32,35 +31,6 @@ void write_impostor_exr(const std::filesystem::path& path, const ImpostorImage& 
   exr.add_uint("object").uints = im.object;
   exr.add_uint("triangle").uints = im.triangle;
   write_exr(path, exr);
-}
-
-ImpostorImage read_impostor_exr(const std::filesystem::path& path,
-                                std::map<std::string, std::string>* attributes) {
-  const ExrImage exr = read_exr(path);
-  ImpostorImage im(exr.width, exr.height);
-  auto floats = [&](const char* name) -> const std::vector<float>& {
-    const ExrChannel* c = exr.find(name);
-    if (!c || c->type != ExrChannel::Type::kFloat)
-      throw Error(SourceLocation{path.string()}, std::string("missing float channel ") + name);
-    return c->floats;
-  };
-  auto uints = [&](const char* name) -> const std::vector<uint32_t>& {
-    const ExrChannel* c = exr.find(name);
-    if (!c || c->type != ExrChannel::Type::kUint)
-      throw Error(SourceLocation{path.string()}, std::string("missing uint channel ") + name);
-    return c->uints;
-  };
-  const char* colour_names[] = {"R", "G", "B", "A"};
-  for (int k = 0; k < 4; ++k)
-    for (size_t i = 0; i < im.size(); ++i) im.colour[i][k] = floats(colour_names[k])[i];
-  const char* normal_names[] = {"N.x", "N.y", "N.z"};
-  for (int k = 0; k < 3; ++k)
-    for (size_t i = 0; i < im.size(); ++i) im.normal[i][k] = floats(normal_names[k])[i];
-  im.depth = floats("Z");
-  im.object = uints("object");
-  im.triangle = uints("triangle");
-  if (attributes) *attributes = exr.attributes;
-  return im;
 }
 
 void write_impostor_previews(const std::filesystem::path& stem, const ImpostorImage& im) {

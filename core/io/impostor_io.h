@@ -11,8 +11,6 @@ namespace occam {
 // Channels: R G B A (shaded colour), Z (camera depth), N.x N.y N.z, object, triangle.
 void write_impostor_exr(const std::filesystem::path& path, const ImpostorImage& image,
                         const std::map<std::string, std::string>& attributes);
-ImpostorImage read_impostor_exr(const std::filesystem::path& path,
-                                std::map<std::string, std::string>* attributes);
 
 // <stem>.colour.png and <stem>.depth.png (false colour over the covered depth range).
 void write_impostor_previews(const std::filesystem::path& stem, const ImpostorImage& image);

@@ -87,15 +87,4 @@ ParamValue value_from_toml(const toml::node& node, const std::string& file,
               fmt::format("key '{}': expected a bool, number, string or array of 3 numbers", key));
 }
 
-ParamSet params_from_toml(const toml::table& table, const std::string& file) {
-  ParamSet set(location_of(table, file));
-  for (const auto& [key, node] : table) {
-    const std::string k(key.str());
-    const toml::source_region& r = key.source();  // the key's place, not its value's
-    set.set(k, value_from_toml(node, file, k),
-            SourceLocation{file, int(r.begin.line), int(r.begin.column)});
-  }
-  return set;
-}
-
 }  // namespace occam

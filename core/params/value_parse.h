@@ -7,7 +7,6 @@
 namespace toml {
 inline namespace v3 {
 class node;
-class table;
 }  // namespace v3
 }  // namespace toml
 
@@ -23,7 +22,5 @@ std::pair<std::string, ParamValue> parse_assignment(const std::string& text,
 SourceLocation location_of(const toml::node& node, const std::string& file);
 // A TOML value as a ParamValue; arrays of 3 numbers become vec3. Other shapes are errors.
 ParamValue value_from_toml(const toml::node& node, const std::string& file, const std::string& key);
-// Every key of a table, located.
-ParamSet params_from_toml(const toml::table& table, const std::string& file);
 
 }  // namespace occam
