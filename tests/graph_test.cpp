@@ -18,7 +18,7 @@
 namespace occam {
 namespace {
 
-// The research model's set-up (models/graphcam_recon.py), turned to face its bend plane: a root
+// The independent model's set-up, turned to face its bend plane: a root
 // eye at (0, 0, 10) looking down -z, a bend plane z = 2 and a child eye at (2, 0, 12).
 ParamSet model_params(const std::string& ops, double far = 100.0) {
   ParamSet p(SourceLocation{"graph_test"});

@@ -1,5 +1,5 @@
 // The SPOC's stiff places: the pole, the hole's edge, both ends of the depth ramp, profiles close
-// to folding; and a check against the independent model in research/models/spoc_recon.py.
+// to folding; and a check against an independent model of the linear profile.
 #include <cmath>
 #include <map>
 
@@ -42,8 +42,10 @@ std::unique_ptr<SpocCamera<T>> spoc(const ParamSet& p) {
 }
 
 TEST(Spoc, MatchesTheIndependentModel) {
-  // spoc_recon.py prints the reference-image radius along the SPOC ray 60 px from the pole:
-  // [60.0, 60.0, 55.71, 48.0, 30.0, 30.0] at depths 0.5, 1, 1.1, 1.25, 1.5 and 2.25 pole depths.
+  // The reference-image radius along the SPOC ray 60 px from the pole, by hand from the closed
+  // form r = (r' - D g) / (1 - D g / R) (spoc.h) with D = 40, R = 120 and the ramp over 1..1.5
+  // pole depths: [60.0, 60.0, 55.71, 48.0, 30.0, 30.0] at depths 0.5, 1, 1.1, 1.25, 1.5 and 2.25
+  // pole depths.
   const auto cam = spoc<double>(model_params());
   EXPECT_NEAR(cam->displacement_px(), 40.0, 1e-9);
   EXPECT_NEAR(cam->falloff_px(), 120.0, 1e-9);

@@ -3,7 +3,7 @@
 // bent, split and merged by planes into a graph of pinhole frusta, so that one image shows
 // regions no single pinhole sees at once, around an occluder or a corner.
 //
-// The construction is a reconstruction (research notes section 2), with these choices:
+// The construction is a reconstruction, with these choices:
 // - bend: beyond a plane, rays continue from where they cross it, away from a new eye. A split
 //   divides a frustum by a plane through its eye into two children that keep the eye (bend them
 //   to give them their own). A merge ends the two branches of one split at a common plane and

@@ -84,7 +84,7 @@ SpocCamera<T>::SpocCamera(const ResolvedParams& p)
   bump_ = p.get_string("profile") == "bump";
   if (!(p.get_float("ramp_end") > p.get_float("ramp_start")))
     p.fail("ramp_end", "must be greater than ramp_start");
-  // dr'/dr = 1 + D g f'(r) must stay positive (research notes section 1.2).
+  // dr'/dr = 1 + D g f'(r) must stay positive (the fold-free bounds in spoc.h).
   if (bump_ && std::abs(d) >= r / 4)
     p.fail("displacement",
            "the bump profile folds the image unless |displacement| < falloff_radius / 4");

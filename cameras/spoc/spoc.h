@@ -3,10 +3,10 @@
 // around a pole, by an amount that depends on depth, so that samples just behind an occluder's
 // silhouette move out into view.
 //
-// The form is a reconstruction (research notes section 1.2 and section 9), not the published
-// formula, which could not be read. It preserves what the sources state: the distortion is radial
-// in the image and centred on the occluder; it depends on depth, so rays are 3-D curves; forward
-// projection is closed-form and fast; the ray-plane undistortion is closed-form (a quadratic).
+// The form is a reconstruction, not the published formula, which could not be read. It preserves
+// what the sources state: the distortion is radial in the image and centred on the occluder; it
+// depends on depth, so rays are 3-D curves; forward projection is closed-form and fast; the
+// ray-plane undistortion is closed-form (a quadratic).
 //
 //   (u, v, z) = PPC(P), r = |(u, v) - pole|, e = ((u, v) - pole) / r
 //   g(z) = clamp((z - z_s) / (z_e - z_s), 0, 1)            the depth ramp

@@ -184,7 +184,7 @@ RasterCapture::RasterCapture(const vk::Context& context, std::string_view camera
                             height, context.limits().maxImageDimension2D));
   {
     // lavapipe draws into the first small targets of a process several times slower until a
-    // >=1024^2 colour+depth pair has existed (research/toolchain.md, section 3).
+    // >=1024^2 colour+depth pair has existed (measured on Mesa 22.3's lavapipe).
     vk::Image2D warm_colour(context, 1024, 1024, VK_FORMAT_R32G32B32A32_SFLOAT, kAttachmentUsage);
     vk::Image2D warm_depth(context, 1024, 1024, VK_FORMAT_D32_SFLOAT,
                            VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT);

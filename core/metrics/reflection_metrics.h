@@ -1,6 +1,6 @@
 #pragma once
 // How well an intersection method answers the secondary rays, measured against Embree's ground
-// truth (definitions: research notes section 6.2). One MethodMetrics per method and impostor.
+// truth (definitions: docs/metrics.md). One MethodMetrics per method and impostor.
 #include <array>
 #include <functional>
 #include <span>
