@@ -8,11 +8,11 @@
 #include "camera.glsl"
 #include "common/shading.glsl"
 
-layout(std430, set = 0, binding = 1) readonly buffer FaceNormals { vec4 face_normals[]; };
-layout(std430, set = 0, binding = 2) readonly buffer FaceObjects { uint face_objects[]; };
-layout(std430, set = 0, binding = 3) readonly buffer ObjectAlbedo { vec4 object_albedo[]; };
+layout(std430, set = 0, binding = kCaptureNormals) readonly buffer FaceNormals { vec4 face_normals[]; };
+layout(std430, set = 0, binding = kCaptureObjects) readonly buffer FaceObjects { uint face_objects[]; };
+layout(std430, set = 0, binding = kCaptureAlbedo) readonly buffer ObjectAlbedo { vec4 object_albedo[]; };
 // The scene triangle each drawn triangle came from (drawn meshes may be subdivided).
-layout(std430, set = 0, binding = 4) readonly buffer FaceParents { uint face_parent[]; };
+layout(std430, set = 0, binding = kCaptureParents) readonly buffer FaceParents { uint face_parent[]; };
 
 layout(push_constant) uniform Push { uint first_triangle; } push;  // of this draw
 

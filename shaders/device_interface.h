@@ -46,6 +46,24 @@ OCCAM_CONST float kEmptyMax = -3.0e38f;
 // many clip planes and chain nodes.
 OCCAM_CONST int kGraphMaxNodes = 16, kGraphMaxPieces = 16, kGraphMaxClips = 8, kGraphMaxChain = 7;
 
+// The graph camera's specialization constants (GraphCamera::shader_constants): its piece count
+// and the largest clip and chain counts of its pieces.
+OCCAM_CONST int kGraphPiecesConstant = 0, kGraphClipsConstant = 1, kGraphChainConstant = 2,
+                kGraphConstantCount = 3;
+
+// Descriptor bindings (set 0). Every camera kernel reads the camera's block at kCameraBinding.
+OCCAM_CONST int kCameraBinding = 0;
+// intersect.comp.
+OCCAM_CONST int kIntersectCamera = kCameraBinding, kIntersectDepth = 1, kIntersectPyramid = 2,
+                kIntersectLevels = 3, kIntersectRays = 4, kIntersectOutcomes = 5,
+                kIntersectSearch = 6, kIntersectBindings = 7;
+// envmap.comp.
+OCCAM_CONST int kEnvmapDepth = 0, kEnvmapRays = 1, kEnvmapOutcomes = 2, kEnvmapCube = 3,
+                kEnvmapBindings = 4;
+// capture.vert and capture.frag.
+OCCAM_CONST int kCaptureCamera = kCameraBinding, kCaptureNormals = 1, kCaptureObjects = 2,
+                kCaptureAlbedo = 3, kCaptureParents = 4, kCaptureBindings = 5;
+
 // One world ray of a batch (storage buffer Rays).
 struct DeviceRay {
   vec4 origin;     // xyz

@@ -5,10 +5,10 @@
 
 layout(local_size_x = 64) in;
 
-layout(std430, set = 0, binding = 0) readonly buffer FaceDepth { float face_depth[]; };  // kEmptyDepth = empty
-layout(std430, set = 0, binding = 1) readonly buffer Rays { DeviceRay rays[]; };
-layout(std430, set = 0, binding = 2) writeonly buffer Outcomes { PackedOutcome outcomes[]; };
-layout(std140, set = 0, binding = 3) uniform CubeUniform { CubeBlock cube; };
+layout(std430, set = 0, binding = kEnvmapDepth) readonly buffer FaceDepth { float face_depth[]; };  // kEmptyDepth = empty
+layout(std430, set = 0, binding = kEnvmapRays) readonly buffer Rays { DeviceRay rays[]; };
+layout(std430, set = 0, binding = kEnvmapOutcomes) writeonly buffer Outcomes { PackedOutcome outcomes[]; };
+layout(std140, set = 0, binding = kEnvmapCube) uniform CubeUniform { CubeBlock cube; };
 
 uint cube_face(vec3 d) {
   vec3 a = abs(d);

@@ -6,12 +6,12 @@
 
 layout(local_size_x = 64) in;
 
-layout(std430, set = 0, binding = 1) readonly buffer ImpostorDepth { float impostor_depth[]; };  // kEmptyDepth = empty
-layout(std430, set = 0, binding = 2) readonly buffer Pyramid { vec2 pyramid[]; };
-layout(std430, set = 0, binding = 3) readonly buffer PyramidLevels { PyramidLevelBlock pyramid_levels[]; };
-layout(std430, set = 0, binding = 4) readonly buffer Rays { DeviceRay rays[]; };
-layout(std430, set = 0, binding = 5) writeonly buffer Outcomes { PackedOutcome outcomes[]; };
-layout(std140, set = 0, binding = 6) uniform SearchUniform { SearchBlock search; };
+layout(std430, set = 0, binding = kIntersectDepth) readonly buffer ImpostorDepth { float impostor_depth[]; };  // kEmptyDepth = empty
+layout(std430, set = 0, binding = kIntersectPyramid) readonly buffer Pyramid { vec2 pyramid[]; };
+layout(std430, set = 0, binding = kIntersectLevels) readonly buffer PyramidLevels { PyramidLevelBlock pyramid_levels[]; };
+layout(std430, set = 0, binding = kIntersectRays) readonly buffer Rays { DeviceRay rays[]; };
+layout(std430, set = 0, binding = kIntersectOutcomes) writeonly buffer Outcomes { PackedOutcome outcomes[]; };
+layout(std140, set = 0, binding = kIntersectSearch) uniform SearchUniform { SearchBlock search; };
 
 #include "common/impostor_search.glsl"
 

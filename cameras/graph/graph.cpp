@@ -152,7 +152,11 @@ std::vector<uint32_t> GraphCamera<T>::shader_constants() const {
     clips = std::max(clips, uint32_t(p.clip_count));
     chain = std::max(chain, uint32_t(p.chain_count));
   }
-  return {uint32_t(frusta_.pieces.size()), clips, chain};
+  std::vector<uint32_t> constants(device::kGraphConstantCount);
+  constants[device::kGraphPiecesConstant] = uint32_t(frusta_.pieces.size());
+  constants[device::kGraphClipsConstant] = clips;
+  constants[device::kGraphChainConstant] = chain;
+  return constants;
 }
 
 template <typename T>

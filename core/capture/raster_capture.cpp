@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "capture/adaptive_subdivision.h"
+#include "shaders/device_interface.h"
 #include "vk/buffer.h"
 #include "vk/check.h"
 #include "vk/compute_kernel.h"
@@ -83,13 +84,10 @@ struct RasterCapture::Impl {
 
 void RasterCapture::Impl::build_pipeline() {
   VkDevice device = context.device();
+  std::vector<VkDescriptorType> types(device::kCaptureBindings, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
+  types[device::kCaptureCamera] = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
   descriptors = std::make_unique<vk::BufferDescriptorSet>(
-      device,
-      std::vector<VkDescriptorType>{
-          VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-          VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-          VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
-      VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
+      device, types, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
   const VkDescriptorSetLayout set_layout = descriptors->layout();
   VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   layout_info.setLayoutCount = 1;
@@ -278,8 +276,12 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
   std::vector<glm::vec4> albedo;
   for (const SceneObject& o : scene.objects) albedo.emplace_back(o.albedo, 1.0f);
   vk::Buffer albedo_buffer = vk::Buffer::storage_from(ctx, std::span<const glm::vec4>(albedo));
-  const std::array<const vk::Buffer*, 5> bound = {&camera_buffer, &normal_buffer, &object_buffer,
-                                                  &albedo_buffer, &parent_buffer};
+  std::array<const vk::Buffer*, device::kCaptureBindings> bound{};
+  bound[device::kCaptureCamera] = &camera_buffer;
+  bound[device::kCaptureNormals] = &normal_buffer;
+  bound[device::kCaptureObjects] = &object_buffer;
+  bound[device::kCaptureAlbedo] = &albedo_buffer;
+  bound[device::kCaptureParents] = &parent_buffer;
   s.descriptors->update(bound);
 
   std::vector<vk::Buffer> readback;

@@ -3,6 +3,7 @@
 #include <array>
 #include <chrono>
 #include <functional>
+#include <initializer_list>
 
 #include "cameras/pinhole/pinhole.h"
 #include "intersect/environment_map.h"
@@ -62,6 +63,13 @@ GpuRunTiming dispatch(
   return timing;
 }
 
+// The descriptor types of a kernel with `count` bindings: storage buffers but for `uniforms`.
+std::vector<VkDescriptorType> bindings(int count, std::initializer_list<int> uniforms) {
+  std::vector<VkDescriptorType> types(size_t(count), VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
+  for (int u : uniforms) types[size_t(u)] = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+  return types;
+}
+
 }  // namespace
 
 struct GpuIntersector::Impl {
@@ -74,10 +82,8 @@ struct GpuIntersector::Impl {
       : context(c),
         target(t),
         kernel(c, "intersect.comp." + std::string(t.camera.name()),
-               {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
+               bindings(device::kIntersectBindings,
+                        {device::kIntersectCamera, device::kIntersectSearch}),
                0, t.camera.shader_constants()) {}
 };
 
@@ -125,8 +131,15 @@ GpuRunTiming GpuIntersector::run(Method method, const IntersectParams& params,
   return dispatch(
       s.context, s.kernel,
       [&](const vk::Buffer& in, const vk::Buffer& outcomes) {
-        return std::vector<const vk::Buffer*>{&s.camera, &s.depth,  &s.pyramid, &s.levels,
-                                              &in,       &outcomes, &s.search};
+        std::vector<const vk::Buffer*> b(device::kIntersectBindings);
+        b[device::kIntersectCamera] = &s.camera;
+        b[device::kIntersectDepth] = &s.depth;
+        b[device::kIntersectPyramid] = &s.pyramid;
+        b[device::kIntersectLevels] = &s.levels;
+        b[device::kIntersectRays] = &in;
+        b[device::kIntersectOutcomes] = &outcomes;
+        b[device::kIntersectSearch] = &s.search;
+        return b;
       },
       rays, out);
 }
@@ -138,9 +151,7 @@ struct GpuEnvironmentMap::Impl {
 
   explicit Impl(const vk::Context& c)
       : context(c),
-        kernel(c, "envmap.comp",
-               {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER}) {}
+        kernel(c, "envmap.comp", bindings(device::kEnvmapBindings, {device::kEnvmapCube})) {}
 };
 
 GpuEnvironmentMap::GpuEnvironmentMap(const vk::Context& context, const EnvironmentMap& map)
@@ -171,7 +182,12 @@ GpuRunTiming GpuEnvironmentMap::run(std::span<const Ray> rays, std::span<RayOutc
   return dispatch(
       s.context, s.kernel,
       [&](const vk::Buffer& in, const vk::Buffer& outcomes) {
-        return std::vector<const vk::Buffer*>{&s.depth, &in, &outcomes, &s.cube};
+        std::vector<const vk::Buffer*> b(device::kEnvmapBindings);
+        b[device::kEnvmapDepth] = &s.depth;
+        b[device::kEnvmapRays] = &in;
+        b[device::kEnvmapOutcomes] = &outcomes;
+        b[device::kEnvmapCube] = &s.cube;
+        return b;
       },
       rays, out);
 }

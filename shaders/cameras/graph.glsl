@@ -9,11 +9,11 @@
 // of a projection through one or two frusta against loops bounded by values read from the block
 // with early exits, and doubles it through six (every frustum is tested). Unused clip slots are
 // zero planes, which every point passes, so each piece may loop over the largest clip count.
-layout(constant_id = 0) const int kGraphPieces = kGraphMaxPieces;
-layout(constant_id = 1) const int kGraphClips = kGraphMaxClips;
-layout(constant_id = 2) const int kGraphChain = kGraphMaxChain;
+layout(constant_id = kGraphPiecesConstant) const int kGraphPieces = kGraphMaxPieces;
+layout(constant_id = kGraphClipsConstant) const int kGraphClips = kGraphMaxClips;
+layout(constant_id = kGraphChainConstant) const int kGraphChain = kGraphMaxChain;
 
-layout(std140, set = 0, binding = 0) uniform CameraUniform { GraphBlock cam; };
+layout(std140, set = 0, binding = kCameraBinding) uniform CameraUniform { GraphBlock cam; };
 
 // Raster capture draws every frustum as its own instance: its matrix places the vertex, its
 // planes clip, and the fragment stage computes the polyline depth.

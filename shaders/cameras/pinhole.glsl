@@ -4,7 +4,7 @@
 
 #include "device_interface.h"
 
-layout(std140, set = 0, binding = 0) uniform CameraUniform { PinholeBlock cam; };
+layout(std140, set = 0, binding = kCameraBinding) uniform CameraUniform { PinholeBlock cam; };
 
 #include "common/view_frame.glsl"
 #include "common/pinhole_math.glsl"

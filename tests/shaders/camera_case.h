@@ -6,9 +6,14 @@
 #ifdef __cplusplus
 #include "shaders/device_interface.h"
 namespace occam::device {
+#define OCCAM_CONST inline constexpr
 #else
 #include "device_interface.h"
+#define OCCAM_CONST const
 #endif
+
+// camera_contract.comp's bindings, after the camera's block at kCameraBinding.
+OCCAM_CONST int kContractCases = 1, kContractAnswers = 2, kContractBindings = 3;
 
 struct CameraCase {
   vec4 world;        // xyz: point to project and to measure ray speed at
@@ -27,4 +32,6 @@ static_assert(sizeof(CameraCase) == 48 && offsetof(CameraCase, direction) == 32)
 static_assert(sizeof(CameraAnswer) == 48 && offsetof(CameraAnswer, speed) == 32);
 }  // namespace occam::device
 #endif
+
+#undef OCCAM_CONST
 #endif

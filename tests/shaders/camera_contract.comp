@@ -7,8 +7,8 @@
 
 layout(local_size_x = 64) in;
 
-layout(std430, set = 0, binding = 1) readonly buffer Cases { CameraCase cases[]; };
-layout(std430, set = 0, binding = 2) writeonly buffer Answers { CameraAnswer answers[]; };
+layout(std430, set = 0, binding = kContractCases) readonly buffer Cases { CameraCase cases[]; };
+layout(std430, set = 0, binding = kContractAnswers) writeonly buffer Answers { CameraAnswer answers[]; };
 layout(push_constant) uniform Push { uint count; } push;
 
 void main() {

@@ -16,12 +16,15 @@ std::vector<device::CameraAnswer> run_camera_kernel(const vk::Context& context,
   uniform.write(block.data(), block.size());
   vk::Buffer in = vk::Buffer::storage_from(context, cases);
   vk::Buffer out = vk::Buffer::storage(context, cases.size() * sizeof(device::CameraAnswer));
-  vk::ComputeKernel kernel(context, "camera_contract.comp." + std::string(camera.name()),
-                           {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                            VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+  std::vector<VkDescriptorType> types(device::kContractBindings, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
+  types[device::kCameraBinding] = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+  vk::ComputeKernel kernel(context, "camera_contract.comp." + std::string(camera.name()), types,
                            sizeof(uint32_t), camera.shader_constants());
   const uint32_t count = uint32_t(cases.size());
-  const std::array<const vk::Buffer*, 3> buffers = {&uniform, &in, &out};
+  std::array<const vk::Buffer*, device::kContractBindings> buffers{};
+  buffers[device::kCameraBinding] = &uniform;
+  buffers[device::kContractCases] = &in;
+  buffers[device::kContractAnswers] = &out;
   context.submit_and_wait(
       [&](VkCommandBuffer cmd) { kernel.record(cmd, buffers, (count + 63) / 64, 1, 1, &count); });
   const auto answers = out.as<device::CameraAnswer>().first(cases.size());

@@ -4,7 +4,7 @@
 
 #include "cameras/fisheye_block.h"
 
-layout(std140, set = 0, binding = 0) uniform CameraUniform { FisheyeBlock cam; };
+layout(std140, set = 0, binding = kCameraBinding) uniform CameraUniform { FisheyeBlock cam; };
 
 #include "common/view_frame.glsl"
 
