@@ -1,9 +1,11 @@
 #include "experiment/runner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include <OpenEXR/OpenEXRConfig.h>
 #include <assimp/version.h>
@@ -13,6 +15,7 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
+#include "experiment/frame_summary.h"
 #include "experiment/plan_file.h"
 #include "experiment/point_state.h"
 #include "experiment/result_table.h"
@@ -89,76 +92,158 @@ struct Caches {
   std::map<std::string, std::unique_ptr<EnvmapStage>> envmaps;
 };
 
-nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& caches,
-                             StageCounts& ran, const std::filesystem::path& dir) {
-  auto& scene = caches.scenes[p.scene_key];
-  if (!scene) {
-    scene = build_scene_stage(p);
-    ++ran.scenes;
-  }
-  auto& truth = caches.truths[p.truth_key.empty() ? p.scene_key + "/rays" : p.truth_key];
+// What a run gives without ground truth: counts and time, no shares.
+nlohmann::json run_json(const MethodRun& run) {
+  size_t hits = 0;
+  for (const RayOutcome& o : run.outcomes) hits += o.hit();
+  return {{"rays", run.outcomes.size()},
+          {"hits", hits},
+          {"time_ms", run.time_ms},
+          {"timer", run.timer}};
+}
+
+// One frame of an eye path or a motion: where its eye is, which capture answered it, what that
+// capture cost at this frame (0 between captures), what the exact method cost, and its metrics.
+nlohmann::json frame_json(const Frame& frame, size_t index, nlohmann::json metrics,
+                          double capture_ms, const SceneStage& scene, const TruthStage& truth) {
+  metrics["frame"] = index;
+  metrics["eye"] = {frame.eye.x, frame.eye.y, frame.eye.z};
+  metrics["eye_angle_deg"] = frame.angle_deg;
+  metrics["eye_distance_ratio"] = frame.distance_ratio;
+  metrics["capture_frame"] = frame.capture_frame;
+  metrics["recaptured"] = frame.capture_frame == index;
+  metrics["capture_ms"] = frame.capture_frame == index ? capture_ms : 0.0;
+  metrics["exact_bvh_ms"] = scene.bvh_ms;
+  metrics["exact_trace_ms"] = truth.trace_ms;
+  return metrics;
+}
+
+// One frame of a point scored on the point's capture: its rays and truth, its reference, the
+// method's run and, with ground truth, the metrics (null without).
+struct FrameResult {
+  MethodRun run;
+  std::optional<MethodMetrics> metrics;
+  const TruthStage* truth = nullptr;
+  const ReferenceSet* reference = nullptr;
+};
+
+FrameResult compute_frame(const Point& p, const Frame& frame, const SceneStage& scene,
+                          CaptureStage* capture, EnvmapStage* envmap, Caches& caches,
+                          StageCounts& ran) {
+  FrameResult result;
+  // Without ground truth the rays are still the frame's own, shared by the scene's points.
+  auto& truth =
+      caches.truths[!frame.truth_key.empty() ? frame.truth_key
+                                             : p.scene_key + "/rays/" + value_json(frame.eye)];
   if (!truth) {
-    truth = build_truth_stage(*scene, p);
-    ran.ground_truths += !p.truth_key.empty();
+    truth = build_truth_stage(scene, p, frame.eye);
+    ran.ground_truths += !frame.truth_key.empty();
     ran.refractions += p.text("scene.rays") == "refract";
   }
-  CaptureStage* capture = nullptr;
-  EnvmapStage* envmap = nullptr;
-  if (!p.capture_key.empty()) {
-    auto& c = caches.captures[p.capture_key];
-    if (!c) {
-      c = build_capture_stage(ctx, *scene, p);
-      ++ran.captures;
-    }
-    capture = c.get();
-  } else {
-    auto& e = caches.envmaps[p.envmap_key];
-    if (!e) {
-      e = build_envmap_stage(ctx, *scene, p);
-      ++ran.envmap_captures;
-    }
-    envmap = e.get();
-  }
-  const MethodRun run = run_method(p, *truth, capture, envmap);
+  result.truth = truth.get();
+  result.run = run_method(p, *truth, capture, envmap);
   ++ran.intersections;
-
-  nlohmann::json out = {{"point", p.id}, {"code_version", code_version()}};
+  if (!p.flag("metrics.ground_truth")) return result;
+  auto& reference = caches.references[frame.reference_key];
+  if (!reference) {
+    reference = build_reference_stage(scene, *truth, p);
+    ++ran.references;
+  }
+  result.reference = reference.get();
+  const double r = scene.bounds.radius;
+  const ReferenceView ref{
+      truth->rays, truth->truth, scene.scene, *reference, r, hit_tolerance_world(p, *reference, r)};
   const TexelSource texels = capture ? texel_source(capture->image) : texel_source(*envmap->map);
-  if (p.flag("metrics.ground_truth")) {  // also with no secondary rays: counts of 0, shares n/a
-    auto& reference = caches.references[p.reference_key];
-    if (!reference) {
-      reference = build_reference_stage(*scene, *truth, p);
-      ++ran.references;
+  MethodMetrics m = evaluate(ref, p.text("intersect.method"), result.run.outcomes, texels);
+  m.time_ms = result.run.time_ms;
+  m.timer = result.run.timer;
+  m.ns_per_ray = result.run.outcomes.empty()
+                     ? 0
+                     : 1e6 * result.run.time_ms / double(result.run.outcomes.size());
+  result.metrics = std::move(m);
+  return result;
+}
+
+// The object where frame `frame` has it: the scene stage, or the scene moved by the frame's pose.
+SceneStage& scene_of(const Point& p, const Frame& frame, Caches& caches, StageCounts& ran) {
+  auto& base = caches.scenes[p.scene_key];
+  if (!base) {
+    base = build_scene_stage(p);
+    ++ran.scenes;
+  }
+  if (frame.scene_key.empty() || frame.scene_key == p.scene_key) return *base;
+  auto& moved = caches.scenes[frame.scene_key];
+  if (!moved) {
+    moved = moved_scene_stage(*base, frame.pose);
+    ++ran.scenes;
+  }
+  return *moved;
+}
+
+nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& caches,
+                             StageCounts& ran, const std::filesystem::path& dir) {
+  nlohmann::json out = {{"point", p.id}, {"code_version", code_version()}};
+  nlohmann::json frames = nlohmann::json::array();
+  std::vector<RayOutcome> first_outcomes;  // the first frame's: silhouette samples used
+  CaptureStage* first_capture = nullptr;
+  const bool several = p.has_eye_path() || p.has_motion();
+  for (size_t f = 0; f < p.frames.size(); ++f) {
+    const Frame& frame = p.frames[f];
+    // The impostor its capture policy keeps: captured at capture_frame, of the object there.
+    SceneStage& captured_scene = scene_of(p, p.frames[frame.capture_frame], caches, ran);
+    CaptureStage* capture = nullptr;
+    EnvmapStage* envmap = nullptr;
+    double capture_ms = 0;
+    if (!frame.capture_key.empty()) {
+      auto& c = caches.captures[frame.capture_key];
+      if (!c) {
+        c = build_capture_stage(ctx, captured_scene, p);
+        ++ran.captures;
+      }
+      capture = c.get();
+      capture_ms = capture->timing.wall_ms;
+    } else {
+      auto& e = caches.envmaps[frame.envmap_key];
+      if (!e) {
+        e = build_envmap_stage(ctx, captured_scene, p);
+        ++ran.envmap_captures;
+      }
+      envmap = e.get();
+      capture_ms = envmap->map->capture_ms();
     }
-    const double r = scene->bounds.radius;
-    const ReferenceView ref{truth->rays,
-                            truth->truth,
-                            scene->scene,
-                            *reference,
-                            r,
-                            hit_tolerance_world(p, *reference, r)};
-    MethodMetrics m = evaluate(ref, p.text("intersect.method"), run.outcomes, texels);
-    m.time_ms = run.time_ms;
-    m.timer = run.timer;
-    m.ns_per_ray = run.outcomes.empty() ? 0 : 1e6 * run.time_ms / double(run.outcomes.size());
-    out["metrics"] = to_json(m);
-    out["reference"] = reference_json(*reference, p, ref.hit_tolerance, r);
+    SceneStage& scene = scene_of(p, frame, caches, ran);
+    FrameResult r = compute_frame(p, frame, scene, capture, envmap, caches, ran);
+    nlohmann::json metrics = r.metrics ? to_json(*r.metrics) : run_json(r.run);
+    if (several) frames.push_back(frame_json(frame, f, metrics, capture_ms, scene, *r.truth));
+    if (f != 0) continue;
+    // The point's own metrics, images and ray records are its first frame's.
+    first_capture = capture;
+    out["metrics"] = std::move(metrics);
+    first_outcomes = std::move(r.run.outcomes);
+    if (!r.metrics) continue;
+    const double radius = scene.bounds.radius;
+    out["reference"] =
+        reference_json(*r.reference, p, hit_tolerance_world(p, *r.reference, radius), radius);
     if (p.flag("outputs.images")) {
       std::map<std::string, std::string> meta = build_metadata();
       meta["occam.point_id"] = p.id;
       meta["occam.params"] = p.canonical;
       meta["occam.vulkan_device"] = ctx.device_name();
-      write_images(dir, truth->rays, m, ref, meta);
-      write_ray_records(dir, truth->rays, truth->truth, run.outcomes, *reference);
+      const ReferenceView ref{r.truth->rays, r.truth->truth,
+                              scene.scene,   *r.reference,
+                              radius,        hit_tolerance_world(p, *r.reference, radius)};
+      write_images(dir, r.truth->rays, *r.metrics, ref, meta);
+      write_ray_records(dir, r.truth->rays, r.truth->truth, first_outcomes, *r.reference);
     }
-  } else {
-    size_t hits = 0;
-    for (const RayOutcome& o : run.outcomes) hits += o.hit();
-    out["metrics"] = {{"rays", run.outcomes.size()},
-                      {"hits", hits},
-                      {"time_ms", run.time_ms},
-                      {"timer", run.timer}};
   }
+  const SceneStage& scene = scene_of(p, p.frames[0], caches, ran);
+  if (p.has_eye_path())
+    out["view"] = view_summary(p, frames,
+                               glm::distance(scene.scene.reflectors[0].center, scene.bounds.center),
+                               scene.bounds.radius);
+  if (p.has_motion()) out["budget"] = budget_summary(p, frames);
+  if (several) out["frames"] = std::move(frames);
+  CaptureStage* capture = first_capture;  // the point's capture columns are the first capture's
   if (capture) {
     nlohmann::json c = {{"capture_ms", capture->timing.submit_ms},
                         {"capture_wall_ms", capture->timing.wall_ms},  // with culling, subdivision
@@ -174,7 +259,7 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
     if (capture->silhouettes) {
       size_t useful = 0;
       std::vector<uint8_t> touched(capture->image.size(), 0);
-      for (const RayOutcome& o : run.outcomes)
+      for (const RayOutcome& o : first_outcomes)
         if (o.hit() && o.texel < touched.size()) touched[o.texel] = 1;
       for (size_t t = 0; t < touched.size(); ++t)
         useful += touched[t] && capture->silhouettes->mask[t];
@@ -191,7 +276,9 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
 }  // namespace
 
 std::string code_version() {
-  return std::string(OCCAM_VERSION) + "+" + git_revision();
+  // The sources' own hash, not a revision: a point is skipped only when the code that would
+  // compute it again is exactly the code that did.
+  return std::string(OCCAM_VERSION) + "+" + source_stamp().substr(0, 16);
 }
 
 RunSummary run_experiment(const Descriptor& d, const Plan& whole, const RunOptions& options) {

@@ -2,6 +2,7 @@
 
 #include "intersect/method.h"
 #include "scene/object_source.h"
+#include "scene/shape_parameters.h"
 #include "util/suggest.h"
 
 namespace occam {
@@ -35,7 +36,8 @@ const std::vector<SchemaSection>& experiment_schema() {
        ParamTable({
            {"object", ParamType::kString, std::string("assimp:PLY/Wuson.ply"),
             "mesh file, assimp:<path>, or procedural:<" + join(procedural_object_names(), "|") +
-                ">; scaled to bounding radius 1 at the origin"},
+                ">; a mesh is scaled to bounding radius 1 at the origin, a procedural object "
+                "sized by [shape] (about the unit sphere by default)"},
            choice("reflector", "sphere", {"sphere", "plane", "torus"}, "reflector shape"),
            {"reflector_center", ParamType::kVec3, glm::dvec3(2.2, 0, 0),
             "reflector centre, bounding radii"},
@@ -51,6 +53,48 @@ const std::vector<SchemaSection>& experiment_schema() {
            {"eta", ParamType::kFloat, 1.0 / 1.5, "relative index of refraction for refract rays",
             0.0, 10.0, true},
        })},
+      // Written [scene.eye_path] in a descriptor; its keys are scene.eye_path.<key>.
+      {"scene.eye_path",
+       ParamTable({
+           choice("kind", "none", {"none", "orbit", "dolly", "line", "list"},
+                  "how the eye moves over the point's frames; the impostor is placed for "
+                  "scene.eye and captured once for all of them"),
+           {"frames", ParamType::kInt, int64_t(16),
+            "frames of an orbit, dolly or line, first and last included", 1, 1024},
+           {"from_deg", ParamType::kFloat, 0.0,
+            "orbit: first angle about the axis, degrees (0 is scene.eye)", -360.0, 360.0},
+           {"to_deg", ParamType::kFloat, 90.0, "orbit: last angle about the axis, degrees", -360.0,
+            360.0},
+           {"axis", ParamType::kVec3, glm::dvec3(0.0),
+            "orbit: the axis through the reflector centre; [0, 0, 0]: the one perpendicular to "
+            "scene.eye's offset nearest to world up, so the orbit's angle is the eye angle"},
+           {"from_scale", ParamType::kFloat, 0.75,
+            "dolly: first eye distance from the reflector centre, in multiples of scene.eye's", 0.0,
+            100.0, true},
+           {"to_scale", ParamType::kFloat, 1.5, "dolly: last eye distance, in the same multiples",
+            0.0, 100.0, true},
+           {"end", ParamType::kVec3, glm::dvec3(0.0),
+            "line: the last eye (the first is scene.eye); required for a line"},
+           {"positions", ParamType::kString, std::string(),
+            "list: the eyes, [[x, y, z], ...] (or the text \"[x, y, z], [x, y, z]\"); required "
+            "for a list"},
+       })},
+      // Written [scene.motion]; its keys are scene.motion.<key>.
+      {"scene.motion",
+       ParamTable({
+           choice("kind", "none", {"none", "rigid"},
+                  "rigid: the object turns and moves over the point's frames (time is the frame "
+                  "index); each frame's ground truth is traced on the moved object"),
+           {"frames", ParamType::kInt, int64_t(16), "frames, first and last included", 1, 1024},
+           {"translate", ParamType::kVec3, glm::dvec3(0.0),
+            "the object's displacement at the last frame, bounding radii"},
+           {"axis", ParamType::kVec3, glm::dvec3(0, 1, 0),
+            "the axis through the object's centre it turns about"},
+           {"rotate_deg", ParamType::kFloat, 0.0, "the object's turn at the last frame, degrees",
+            -3600.0, 3600.0},
+       })},
+      // Read by procedural objects only, each its own keys (scene/shape_parameters.h).
+      {"shape", shape_parameters()},
       {"impostor",
        ParamTable({
            {"camera", ParamType::kString, std::string("pinhole"),
@@ -58,6 +102,11 @@ const std::vector<SchemaSection>& experiment_schema() {
            {"resolution", ParamType::kInt, int64_t(256), "impostor width and height", 8, 8192},
            choice("capture", "raster", {"raster", "exact"},
                   "raster on Vulkan, or exact through Embree"),
+           choice("capture_policy", "once", {"once", "every_frame", "every_k"},
+                  "when a point with several frames captures again: at its first frame only, at "
+                  "every frame, or every capture_every_k frames"),
+           {"capture_every_k", ParamType::kInt, int64_t(4),
+            "capture_policy = \"every_k\": frames between captures", 1, 1024},
        })},
       {"intersect",
        ParamTable({
@@ -96,6 +145,15 @@ const std::vector<SchemaSection>& experiment_schema() {
        })},
   };
   return schema;
+}
+
+const SchemaSection* section_of_key(const std::string& key) {
+  const SchemaSection* best = nullptr;
+  for (const SchemaSection& s : experiment_schema())
+    if (key.size() > s.name.size() + 1 && key.compare(0, s.name.size(), s.name) == 0 &&
+        key[s.name.size()] == '.' && (!best || s.name.size() > best->name.size()))
+      best = &s;
+  return best;
 }
 
 const SchemaSection* find_section(const std::string& name) {

@@ -16,6 +16,7 @@
 #include "metrics/reference_set.h"
 #include "metrics/reflection_metrics.h"
 #include "reflect/secondary_rays.h"
+#include "scene/shape_parameters.h"
 
 namespace occam {
 namespace vk {
@@ -26,11 +27,13 @@ struct SceneStage {
   Scene scene;
   std::unique_ptr<EmbreeTracer> tracer;
   BoundingSphere bounds;
+  double bvh_ms = 0;  // building the tracer's BVH (steady clock): the exact method's per-frame cost
 };
 
 struct TruthStage {
   SecondaryRays rays;
   std::vector<Hit> truth;  // empty when metrics.ground_truth is off
+  double trace_ms = 0;     // tracing the truth (steady clock)
 };
 
 // SPOC-style cameras: texels whose sample is hidden from the impostor centre, which a pinhole there
@@ -59,14 +62,23 @@ struct EnvmapStage {
   std::unique_ptr<GpuEnvironmentMap> gpu;
 };
 
+// The point's [shape] keys (those its object reads; planning dropped the rest).
+ShapeParams point_shape(const Point& p);
 // The object (scene/object_source.h), the reflector and the eye aimed at its specular point.
 std::unique_ptr<SceneStage> build_scene_stage(const Point& p);
-// The point's reflector, and its eye aimed at the specular point, into `scene`.
+// The scene of `base` with its objects moved by `pose` (a frame of [scene.motion]), bounded and
+// traced anew.
+std::unique_ptr<SceneStage> moved_scene_stage(const SceneStage& base, const glm::dmat4& pose);
+// The point's reflector, and its eye (scene.eye) aimed at the specular point, into `scene`.
 void place_reflector_and_eye(const Point& p, Scene& scene);
-// The share of a 32x32 sample of the eye's secondary rays that hit the object (traced by
-// `object`): 0 means the reflector shows the eye nothing of it.
-double share_of_rays_hitting(const Point& p, const EmbreeTracer& object);
-std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& p);
+// The point's eye at `position` aimed at the specular point of `reflector`.
+Eye aimed_eye(const Point& p, const Reflector& reflector, const glm::dvec3& position);
+// The share of a 32x32 sample of the secondary rays of an eye at `eye` that hit the object
+// (traced by `object`): 0 means the reflector shows that eye nothing of it.
+double share_of_rays_hitting(const Point& p, const glm::dvec3& eye, const EmbreeTracer& object);
+// The secondary rays and ground truth of the point's frame with its eye at `eye`.
+std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& p,
+                                              const glm::dvec3& eye);
 // The scene's fixed reference (metrics/reference_set.h), once per scene, eye and resolution.
 std::unique_ptr<ReferenceSet> build_reference_stage(const SceneStage& s, const TruthStage& t,
                                                     const Point& p);
