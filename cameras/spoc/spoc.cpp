@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "cameras/std140.h"
-
 namespace occam {
 
 template <typename T>
@@ -86,7 +84,7 @@ SpocCamera<T>::SpocCamera(const ResolvedParams& p)
   bump_ = p.get_string("profile") == "bump";
   if (!(p.get_float("ramp_end") > p.get_float("ramp_start")))
     p.fail("ramp_end", "must be greater than ramp_start");
-  // dr'/dr = 1 + D g f'(r) must stay positive (research notes section 1.2).
+  // dr'/dr = 1 + D g f'(r) must stay positive (the fold-free bounds in spoc.h).
   if (bump_ && std::abs(d) >= r / 4)
     p.fail("displacement",
            "the bump profile folds the image unless |displacement| < falloff_radius / 4");
@@ -223,15 +221,11 @@ std::optional<T> SpocCamera<T>::ray_speed(const Vec3<T>& world, const Vec3<T>& d
 
 template <typename T>
 std::vector<std::byte> SpocCamera<T>::pack_std140() const {
-  // Layout of CameraBlock in shaders/cameras/spoc.glsl: the reference pinhole's block, then the
-  // distortion.
-  std::vector<std::byte> block = reference_.pack_std140();
-  std::vector<std::byte> extra = Std140Writer()
-                                     .vec4(pole_.x, pole_.y, displacement_, falloff_)
-                                     .vec4(ramp_start_, ramp_end_, bump_ ? 1.0 : 0.0, pole_depth_)
-                                     .take();
-  block.insert(block.end(), extra.begin(), extra.end());
-  return block;
+  device::SpocBlock block{};
+  reference_.write_pinhole_members(block);
+  block.pole = block_vec4(pole_.x, pole_.y, displacement_, falloff_);
+  block.ramp = block_vec4(ramp_start_, ramp_end_, bump_ ? 1.0 : 0.0, pole_depth_);
+  return block_bytes(block);
 }
 
 template class SpocCamera<float>;

@@ -3,10 +3,10 @@
 // around a pole, by an amount that depends on depth, so that samples just behind an occluder's
 // silhouette move out into view.
 //
-// The form is a reconstruction (research notes section 1.2 and section 9), not the published
-// formula, which could not be read. It preserves what the sources state: the distortion is radial
-// in the image and centred on the occluder; it depends on depth, so rays are 3-D curves; forward
-// projection is closed-form and fast; the ray-plane undistortion is closed-form (a quadratic).
+// The form is a reconstruction, not the published formula, which could not be read. It preserves
+// what the sources state: the distortion is radial in the image and centred on the occluder; it
+// depends on depth, so rays are 3-D curves; forward projection is closed-form and fast; the
+// ray-plane undistortion is closed-form (a quadratic).
 //
 //   (u, v, z) = PPC(P), r = |(u, v) - pole|, e = ((u, v) - pole) / r
 //   g(z) = clamp((z - z_s) / (z_e - z_s), 0, 1)            the depth ramp
@@ -70,8 +70,7 @@ class SpocCamera final : public FrameCamera<T>, public HasReferencePinhole<T> {
   const PinholeCamera<T>& reference() const override { return reference_; }
   Vec2<T> pole_pixel() const { return pole_; }
   T displacement_px() const { return displacement_; }
-  // The field of view's widening (1 when widen_fov is off) and the linear resolution it costs.
-  T fov_scale() const { return fov_scale_; }
+  // The linear resolution the field of view's widening costs (0 when widen_fov is off).
   T resolution_lost() const override { return T(1) - T(1) / fov_scale_; }
   T falloff_px() const { return falloff_; }
   T ramp(T z) const;  // g(z)

@@ -6,12 +6,12 @@
 #include <fmt/format.h>
 
 #include "capture/adaptive_subdivision.h"
+#include "shaders/device_interface.h"
 #include "vk/buffer.h"
 #include "vk/check.h"
 #include "vk/compute_kernel.h"
 #include "vk/context.h"
 #include "vk/descriptors.h"
-#include "vk/gpu_timer.h"
 #include "vk/image.h"
 #include "vk/shader_library.h"
 
@@ -76,7 +76,6 @@ struct RasterCapture::Impl {
   VkPipeline pipeline = VK_NULL_HANDLE;
   std::vector<std::unique_ptr<vk::Image2D>> colour;
   std::unique_ptr<vk::Image2D> depth;
-  std::unique_ptr<vk::GpuTimer> timer;
 
   Impl(const vk::Context& c, std::string_view name, int w, int h)
       : context(c), camera_name(name), width(uint32_t(w)), height(uint32_t(h)) {}
@@ -85,13 +84,10 @@ struct RasterCapture::Impl {
 
 void RasterCapture::Impl::build_pipeline() {
   VkDevice device = context.device();
+  std::vector<VkDescriptorType> types(device::kCaptureBindings, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
+  types[device::kCaptureCamera] = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
   descriptors = std::make_unique<vk::BufferDescriptorSet>(
-      device,
-      std::vector<VkDescriptorType>{
-          VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-          VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-          VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
-      VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
+      device, types, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
   const VkDescriptorSetLayout set_layout = descriptors->layout();
   VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   layout_info.setLayoutCount = 1;
@@ -186,7 +182,7 @@ RasterCapture::RasterCapture(const vk::Context& context, std::string_view camera
                             height, context.limits().maxImageDimension2D));
   {
     // lavapipe draws into the first small targets of a process several times slower until a
-    // >=1024^2 colour+depth pair has existed (research/toolchain.md, section 3).
+    // >=1024^2 colour+depth pair has existed (measured on Mesa 22.3's lavapipe).
     vk::Image2D warm_colour(context, 1024, 1024, VK_FORMAT_R32G32B32A32_SFLOAT, kAttachmentUsage);
     vk::Image2D warm_depth(context, 1024, 1024, VK_FORMAT_D32_SFLOAT,
                            VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT);
@@ -204,7 +200,6 @@ RasterCapture::RasterCapture(const vk::Context& context, std::string_view camera
   impl_->depth =
       std::make_unique<vk::Image2D>(context, impl_->width, impl_->height, VK_FORMAT_D32_SFLOAT,
                                     VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT);
-  impl_->timer = std::make_unique<vk::GpuTimer>(context);
 }
 
 RasterCapture::~RasterCapture() {
@@ -251,9 +246,8 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
       {0, uint32_t(mesh.triangles.size() * 3), 0, uint32_t(camera.capture_passes())}};
   if (piece_draws == PieceDraws::kCulledPerPiece && camera.capture_passes() > 1)
     draws = cull_per_piece(camera, mesh, objects, parents);
-  const auto report = [&](double gpu_ms, double submit_ms) {
+  const auto report = [&](double submit_ms) {
     if (!timing) return;
-    timing->gpu_ms = gpu_ms;
     timing->submit_ms = submit_ms;
     timing->subdivide_ms = subdivide_ms;
     timing->triangles_drawn = mesh.triangles.size();
@@ -265,7 +259,7 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
   if (mesh.triangles.empty()) {
     // Nothing left in the camera's domain (a triangle in a linear SPOC's hole): an empty
     // impostor, as a pinhole gives for a scene outside its frustum; the timing counts the drops.
-    report(0.0, 0.0);
+    report(0.0);
     return ImpostorImage(int(s.width), int(s.height));
   }
 
@@ -282,8 +276,12 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
   std::vector<glm::vec4> albedo;
   for (const SceneObject& o : scene.objects) albedo.emplace_back(o.albedo, 1.0f);
   vk::Buffer albedo_buffer = vk::Buffer::storage_from(ctx, std::span<const glm::vec4>(albedo));
-  const std::array<const vk::Buffer*, 5> bound = {&camera_buffer, &normal_buffer, &object_buffer,
-                                                  &albedo_buffer, &parent_buffer};
+  std::array<const vk::Buffer*, device::kCaptureBindings> bound{};
+  bound[device::kCaptureCamera] = &camera_buffer;
+  bound[device::kCaptureNormals] = &normal_buffer;
+  bound[device::kCaptureObjects] = &object_buffer;
+  bound[device::kCaptureAlbedo] = &albedo_buffer;
+  bound[device::kCaptureParents] = &parent_buffer;
   s.descriptors->update(bound);
 
   std::vector<vk::Buffer> readback;
@@ -297,7 +295,6 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
                      VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
     vk::transition(cmd, *s.depth, VK_IMAGE_LAYOUT_UNDEFINED,
                    VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
-    s.timer->record_start(cmd);
     std::array<VkRenderingAttachmentInfo, kColourFormats.size()> attachments{};
     for (size_t i = 0; i < attachments.size(); ++i) {
       attachments[i] = {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -333,7 +330,6 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
       vkCmdDrawIndexed(cmd, d.count, d.instances, d.first, 0, d.piece);
     }
     vkCmdEndRendering(cmd);
-    s.timer->record_stop(cmd);
     for (size_t i = 0; i < s.colour.size(); ++i) {
       vk::transition(cmd, *s.colour[i], VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                      VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
@@ -358,7 +354,7 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
     out.normal[i] = normal[i];
     out.triangle[i] = ids[i].y;
   }
-  report(s.timer->elapsed_ms(), submit_ms);
+  report(submit_ms);
   return out;
 }
 

@@ -4,16 +4,18 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <limits>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "shaders/device_interface.h"
+
 namespace occam {
 namespace {
 
+// The GPU twin's value (finite, as GLSL needs), so both searches compare the same numbers.
 template <typename T>
-constexpr T kNoSurface = -std::numeric_limits<T>::infinity();
+constexpr T kNoSurface = T(device::kNoSurface);
 
 // One look at the impostor from a point of the ray.
 template <typename T>
