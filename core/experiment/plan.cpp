@@ -230,7 +230,10 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
   for (auto& located : expanded) {
     if (!eye_given) {
       const LocatedValue& reflector = located.at("scene.reflector");
-      located["scene.eye"] = {default_eye(std::get<std::string>(reflector.value)), reflector.where};
+      const bool refract = std::get<std::string>(located.at("scene.rays").value) == "refract";
+      located["scene.eye"] = {
+          refract ? default_refraction_eye() : default_eye(std::get<std::string>(reflector.value)),
+          reflector.where};
     }
     const std::string camera = std::get<std::string>(located.at("impostor.camera").value);
     find_camera(camera, located.at("impostor.camera").where);
@@ -265,6 +268,14 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
           make_camera<double>(camera, camera_params, located.at("impostor.camera").where);
       check_method_and_view(located, *placed, objects[object_key].vertices);
     }
+    const bool refract = std::get<std::string>(located.at("scene.rays").value) == "refract";
+    if (refract && std::get<std::string>(located.at("scene.exit").value) != "single" &&
+        std::get<std::string>(located.at("scene.reflector").value) == "plane")
+      throw Error(located.at("scene.exit").where,
+                  fmt::format("key 'scene.exit' = \"{}\" follows rays through solid glass, but a "
+                              "plane reflector bounds no solid; expected scene.reflector = "
+                              "\"sphere\" or \"torus\", or scene.exit = \"single\"",
+                              std::get<std::string>(located.at("scene.exit").value)));
     // Camera keys apply only to points of that camera: a pinhole point is not multiplied by SPOC
     // axes.
     Point p;
@@ -274,6 +285,8 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
       if (camera_key && section != camera) continue;
       if (section == "shape" && !reads_shape_key(object, k)) continue;
       if (k == "experiment.name" || k == "experiment.description") continue;
+      if ((k == "scene.exit" || k == "scene.max_bounces") && !refract)
+        continue;  // only refracted rays have a way out of the glass
       if (method == "envmap" && (k == "impostor.capture" || camera_key))
         continue;  // envmap captures its own cube
       p.params[k] = v.value;

@@ -15,6 +15,7 @@
 
 #include "experiment/plan_file.h"
 #include "experiment/point_state.h"
+#include "experiment/refraction_stage.h"
 #include "experiment/result_table.h"
 #include "experiment/shard.h"
 #include "experiment/stages.h"
@@ -123,6 +124,10 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
   ++ran.intersections;
 
   nlohmann::json out = {{"point", p.id}, {"code_version", code_version()}};
+  if (truth->exit) {
+    out["refraction"] = exit_agreement_json(*truth->exit);
+    out["refraction"]["stage_ms"] = truth->refraction_ms;
+  }
   const TexelSource texels = capture ? texel_source(capture->image) : texel_source(*envmap->map);
   if (p.flag("metrics.ground_truth")) {  // also with no secondary rays: counts of 0, shares n/a
     auto& reference = caches.references[p.reference_key];

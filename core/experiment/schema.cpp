@@ -44,14 +44,23 @@ const std::vector<SchemaSection>& experiment_schema() {
            {"reflector_radius", ParamType::kFloat, 0.8, "reflector radius (plane: half side)", 0.0,
             1e6, true},
            {"eye", ParamType::kVec3, glm::dvec3(0.8, 1.5, 2.0),
-            "eye position; it looks at the specular point (default: one per reflector shape that "
-            "sees the object in it; this one for the sphere)"},
+            "eye position; it looks at the specular point, or for refract rays at the reflector's "
+            "centre (default: one per reflector shape that sees the object in it, this one for "
+            "the sphere; for refract rays one beyond the glass, reflect/reflector_setup.h)"},
            {"eye_fov_y_deg", ParamType::kFloat, 12.0, "eye field of view, degrees", 0.0, 179.0,
             true},
            {"eye_resolution", ParamType::kInt, int64_t(256), "eye image width and height", 8, 4096},
            choice("rays", "reflect", {"reflect", "refract"}, "secondary ray type"),
            {"eta", ParamType::kFloat, 1.0 / 1.5, "relative index of refraction for refract rays",
             0.0, 10.0, true},
+           choice("exit", "single", {"single", "exact"},
+                  "where refract rays leave the glass: single bends them once at the entry (no "
+                  "exit surface); exact follows them through the solid reflector (sphere or "
+                  "torus, index 1 / eta) and out; read only with rays = \"refract\""),
+           {"max_bounces", ParamType::kInt, int64_t(4),
+            "total internal reflections an exact path through the glass may take; one more ends "
+            "it (read only with rays = \"refract\")",
+            0, 1000},
        })},
       // Read by procedural objects only, each its own keys (scene/shape_parameters.h).
       {"shape", shape_parameters()},

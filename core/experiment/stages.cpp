@@ -10,6 +10,7 @@
 #include "cameras/reference_pinhole.h"
 #include "cameras/registry.h"
 #include "capture/exact_capture.h"
+#include "experiment/refraction_stage.h"
 #include "groundtruth/analytic_tracer.h"
 #include "intersect/cpu_intersect.h"
 #include "metrics/visibility.h"
@@ -39,11 +40,11 @@ std::unique_ptr<SceneStage> build_scene_stage(const Point& p) {
 
 namespace {
 
-SecondaryRays point_secondary_rays(const Point& p, const Scene& scene, int resolution) {
-  const SecondaryKind kind =
-      p.text("scene.rays") == "refract" ? SecondaryKind::kRefract : SecondaryKind::kReflect;
-  return make_secondary_rays(scene.reflectors[0], scene.eye, resolution, kind,
-                             p.number("scene.eta"));
+SecondaryRays point_secondary_rays(const Point& p, const Scene& scene, int resolution,
+                                   const EmbreeTracer& object) {
+  if (p.text("scene.rays") == "refract")
+    return build_refraction_stage(p, scene, object, resolution).exit.rays;
+  return make_secondary_rays(scene.reflectors[0], scene.eye, resolution, SecondaryKind::kReflect);
 }
 
 }  // namespace
@@ -54,13 +55,17 @@ void place_reflector_and_eye(const Point& p, Scene& scene) {
                                      p.number("scene.reflector_radius"))};
   scene.eye.position = std::get<glm::dvec3>(p.at("scene.eye"));
   scene.eye.fov_y_deg = p.number("scene.eye_fov_y_deg");
-  scene.eye.look_at = specular_point(scene.reflectors[0], scene.eye.position, glm::dvec3(0.0));
+  // Refracted rays look through the glass's centre; reflected ones at the specular point.
+  scene.eye.look_at =
+      p.text("scene.rays") == "refract"
+          ? scene.reflectors[0].center
+          : specular_point(scene.reflectors[0], scene.eye.position, glm::dvec3(0.0));
 }
 
 double share_of_rays_hitting(const Point& p, const EmbreeTracer& object) {
   Scene scene;
   place_reflector_and_eye(p, scene);
-  const SecondaryRays rays = point_secondary_rays(p, scene, 32);
+  const SecondaryRays rays = point_secondary_rays(p, scene, 32, object);
   std::vector<Hit> hits(rays.rays.size());
   object.trace(rays.rays, hits);
   const auto hit = std::count_if(hits.begin(), hits.end(), [](const Hit& h) { return h.hit(); });
@@ -69,7 +74,22 @@ double share_of_rays_hitting(const Point& p, const EmbreeTracer& object) {
 
 std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& p) {
   auto t = std::make_unique<TruthStage>();
-  t->rays = point_secondary_rays(p, s.scene, int(p.integer("scene.eye_resolution")));
+  const int resolution = int(p.integer("scene.eye_resolution"));
+  std::optional<RefractionStage> refraction;
+  if (p.text("scene.rays") == "refract") {
+    const auto start = std::chrono::steady_clock::now();
+    refraction = build_refraction_stage(p, s.scene, *s.tracer, resolution);
+    t->refraction_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    t->rays = refraction->exit.rays;
+  } else {
+    t->rays = point_secondary_rays(p, s.scene, resolution, *s.tracer);
+  }
+  if (refraction && refraction->exact) {  // the final hit against the exact path's, by Embree
+    std::vector<Hit> hits(t->rays.rays.size());
+    s.tracer->trace(t->rays.rays, hits);
+    t->exit = compare_exits(refraction->exit, hits, *refraction->exact);
+  }
   if (!p.flag("metrics.ground_truth")) return t;
   t->truth.resize(t->rays.rays.size());
   if (p.text("metrics.truth") == "embree") {

@@ -15,6 +15,7 @@
 #include "intersect/impostor_target.h"
 #include "metrics/reference_set.h"
 #include "metrics/reflection_metrics.h"
+#include "reflect/refraction_rays.h"
 #include "reflect/secondary_rays.h"
 #include "scene/shape_parameters.h"
 
@@ -31,7 +32,9 @@ struct SceneStage {
 
 struct TruthStage {
   SecondaryRays rays;
-  std::vector<Hit> truth;  // empty when metrics.ground_truth is off
+  std::vector<Hit> truth;             // empty when metrics.ground_truth is off
+  std::optional<ExitAgreement> exit;  // refracted rays: the exit method against the exact path
+  double refraction_ms = 0;           // the refraction stage, exact paths included (wall clock)
 };
 
 // SPOC-style cameras: texels whose sample is hidden from the impostor centre, which a pinhole there

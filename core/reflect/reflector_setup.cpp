@@ -32,6 +32,10 @@ glm::dvec3 default_eye(std::string_view shape) {
   return {0.8, 1.5, 2.0};
 }
 
+glm::dvec3 default_refraction_eye() {
+  return {5.0, 0.35, 0.25};
+}
+
 glm::dvec3 specular_point(const Reflector& r, const glm::dvec3& eye,
                           const glm::dvec3& object_centre) {
   if (r.shape == ReflectorShape::kPlane) {

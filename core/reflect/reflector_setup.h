@@ -13,6 +13,9 @@ Reflector make_reflector(std::string_view shape, const glm::dvec3& center, doubl
 // An eye that sees the object (radius 1 at the origin) in the default reflector of each shape
 // (centre (2.2, 0, 0), radius 0.8): the scene's eye when the descriptor gives none.
 glm::dvec3 default_eye(std::string_view shape);
+// For refracted rays, an eye that looks at the object through the default reflector, from
+// beyond it (the eye, the glass centre and the object nearly on one line).
+glm::dvec3 default_refraction_eye();
 
 // The specular point: the reflector point whose normal bisects the directions to the eye and to
 // `object_centre`: for a sphere by bisection on the great circle (throws an Error when there is

@@ -43,8 +43,7 @@ std::optional<SurfaceHit> hit_plane(const Reflector& r, const glm::dvec3& o, con
 
 }  // namespace
 
-SecondaryRays make_secondary_rays(const Reflector& reflector, const Eye& eye, int resolution,
-                                  SecondaryKind kind, double eta) {
+std::unique_ptr<Camera<double>> eye_camera(const Eye& eye, int resolution) {
   ParamSet p(SourceLocation{"eye"});
   p.set("position", eye.position);
   p.set("look_at", eye.look_at);
@@ -52,7 +51,19 @@ SecondaryRays make_secondary_rays(const Reflector& reflector, const Eye& eye, in
   p.set("fov_y_deg", eye.fov_y_deg);
   p.set("width", int64_t(resolution));
   p.set("height", int64_t(resolution));
-  const auto camera = make_camera<double>("pinhole", p);
+  return make_camera<double>("pinhole", p);
+}
+
+Ray eye_pixel_ray(const Camera<double>& eye, uint32_t pixel) {
+  const uint32_t width = uint32_t(eye.width());
+  const RaySegment<double> seg =
+      eye.ray({double(pixel % width) + 0.5, double(pixel / width) + 0.5}).segments[0];
+  return {seg.at(0.0), glm::normalize(seg.per_depth)};
+}
+
+SecondaryRays make_secondary_rays(const Reflector& reflector, const Eye& eye, int resolution,
+                                  SecondaryKind kind, double eta) {
+  const auto camera = eye_camera(eye, resolution);
 
   std::unique_ptr<EmbreeTracer> mesh_tracer;
   if (reflector.shape == ReflectorShape::kMesh) {
@@ -81,10 +92,13 @@ SecondaryRays make_secondary_rays(const Reflector& reflector, const Eye& eye, in
                                                        : glm::refract(d, hit->normal, eta);
       if (glm::length(dir) == 0.0) continue;  // no transmitted ray
       dir = glm::normalize(dir);
-      // Start a hair off the surface, on the side the ray leaves to.
+      // Start a hair off the surface, on the side the ray leaves to: a reflected ray along the
+      // normal, a refracted one along itself, so at index 1 it stays on the eye ray's line.
       const double side = glm::dot(dir, hit->normal) >= 0 ? 1.0 : -1.0;
+      const double gap = 1e-5 * std::max(1.0, glm::length(point));
       out.rays.push_back(
-          {point + side * 1e-5 * std::max(1.0, glm::length(point)) * hit->normal, dir});
+          {kind == SecondaryKind::kReflect ? point + side * gap * hit->normal : point + gap * dir,
+           dir});
       out.pixel.push_back(uint32_t(y * resolution + x));
       out.surface_point.emplace_back(point);
       out.surface_normal.emplace_back(hit->normal);

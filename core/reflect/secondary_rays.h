@@ -3,8 +3,10 @@
 // spawns one secondary ray from the surface point. The ray type is an input, so refraction uses
 // the same path as reflection.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
+#include "cameras/camera.h"
 #include "groundtruth/ray.h"
 #include "scene/scene.h"
 
@@ -19,6 +21,11 @@ struct SecondaryRays {
   std::vector<glm::vec3> surface_point;  // on the reflector
   std::vector<glm::vec3> surface_normal;
 };
+
+// The eye as a square pinhole camera of `resolution` pixels a side.
+std::unique_ptr<Camera<double>> eye_camera(const Eye& eye, int resolution);
+// The eye's ray through the centre of `pixel` (row-major index), unit direction.
+Ray eye_pixel_ray(const Camera<double>& eye, uint32_t pixel);
 
 // One ray per eye pixel that sees `reflector` (the first reflector hit along the eye ray).
 // kRefract bends the ray into the surface with relative index `eta` (n_outside / n_inside);

@@ -1,0 +1,153 @@
+#include "reflect/refraction_rays.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <tbb/parallel_for.h>
+
+#include <fmt/format.h>
+
+#include "scene/analytic_primitive.h"
+#include "util/suggest.h"
+
+namespace occam {
+namespace {
+
+// The value at quantile q of `v` (sorted in place); 0 for none.
+double quantile(std::vector<double>& v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, size_t(q * double(v.size())))];
+}
+
+bool leaves(const RefractedPath& p) {
+  return p.end == PathEnd::kHitObject || p.end == PathEnd::kEscaped;
+}
+
+}  // namespace
+
+std::string_view exit_method_name(ExitMethod m) {
+  switch (m) {
+    case ExitMethod::kSingle:
+      return "single";
+    case ExitMethod::kExact:
+      return "exact";
+  }
+  return "unknown";
+}
+
+ExitMethod parse_exit_method(std::string_view name, const SourceLocation& where) {
+  std::vector<std::string> names;
+  for (ExitMethod m : kAllExitMethods) {
+    if (exit_method_name(m) == name) return m;
+    names.emplace_back(exit_method_name(m));
+  }
+  throw Error(where, fmt::format("unknown exit method '{}'{}; expected one of: {}", name,
+                                 did_you_mean(std::string(name), names), join(names, ", ")));
+}
+
+std::unique_ptr<GlassSurface> glass_of(const Reflector& r) {
+  if (r.shape == ReflectorShape::kSphere) {
+    AnalyticPrimitive sphere;
+    sphere.size = glm::dvec3(r.radius);
+    sphere.to_world[3] = glm::dvec4(r.center, 1.0);
+    return analytic_glass({sphere});
+  }
+  if (r.shape == ReflectorShape::kMesh) return mesh_glass(r.mesh);
+  throw Error(
+      "a plane reflector bounds no solid, so it cannot be glass; expected a sphere or "
+      "torus reflector");
+}
+
+RefractionPaths trace_refraction_paths(const Reflector& reflector, const Eye& eye, int resolution,
+                                       const SolidRefractionParams& params,
+                                       const ObjectTrace& object) {
+  const auto glass = glass_of(reflector);
+  const auto camera = eye_camera(eye, resolution);
+  std::vector<RefractedPath> all(size_t(resolution) * size_t(resolution));
+  tbb::parallel_for(size_t(0), all.size(), [&](size_t i) {
+    all[i] = trace_solid_refraction(*glass, object, eye_pixel_ray(*camera, uint32_t(i)), params);
+  });
+  RefractionPaths out;
+  out.width = out.height = resolution;
+  for (size_t i = 0; i < all.size(); ++i) {
+    if (all[i].entries == 0) continue;  // the eye sees past the glass here
+    out.pixel.push_back(uint32_t(i));
+    out.paths.push_back(all[i]);
+  }
+  return out;
+}
+
+ExitRays exact_exit_rays(const RefractionPaths& exact) {
+  ExitRays out;
+  out.rays.width = exact.width;
+  out.rays.height = exact.height;
+  for (size_t k = 0; k < exact.paths.size(); ++k) {
+    const RefractedPath& p = exact.paths[k];
+    if (p.tir) out.tir_pixels.push_back(exact.pixel[k]);
+    if (!leaves(p)) continue;
+    append_exit_ray(out.rays, exact.pixel[k], p.exit_point, p.exit_direction);
+  }
+  return out;
+}
+
+void append_exit_ray(SecondaryRays& rays, uint32_t pixel, const glm::dvec3& point,
+                     const glm::dvec3& direction) {
+  // Start a hair along the ray: the ray stays on its line, off the surface it leaves.
+  const double gap = 1e-5 * std::max(1.0, glm::length(point));
+  rays.rays.push_back({point + gap * direction, direction});
+  rays.pixel.push_back(pixel);
+  rays.surface_point.emplace_back(point);
+  rays.surface_normal.emplace_back(direction);  // the surface normal is not kept
+}
+
+ExitAgreement compare_exits(const ExitRays& method, const std::vector<Hit>& method_hits,
+                            const RefractionPaths& exact) {
+  const SecondaryRays& rays = method.rays;
+  if (method_hits.size() != rays.rays.size())
+    throw Error(
+        fmt::format("compare_exits: {} hits for {} rays", method_hits.size(), rays.rays.size()));
+  ExitAgreement a;
+  a.glass_pixels = exact.paths.size();
+  a.method_rays = rays.rays.size();
+  const size_t pixels = size_t(exact.width) * size_t(exact.height);
+  std::vector<int64_t> ray_of(pixels, -1);
+  for (size_t i = 0; i < rays.pixel.size(); ++i) ray_of.at(rays.pixel[i]) = int64_t(i);
+  std::vector<uint8_t> method_tir(pixels, 0);
+  for (uint32_t px : method.tir_pixels) method_tir.at(px) = 1;
+  std::vector<double> point_err, dir_err, hit_err;
+  for (size_t k = 0; k < exact.paths.size(); ++k) {
+    const RefractedPath& p = exact.paths[k];
+    const int64_t i = ray_of[exact.pixel[k]];
+    const bool tir = method_tir[exact.pixel[k]];
+    a.tir_truth += p.tir;
+    a.tir_method += tir;
+    a.tir_agree += tir == p.tir;
+    a.no_ray += i < 0 && !tir;
+    if (i < 0) continue;
+    const Ray& r = rays.rays[size_t(i)];
+    const Hit& h = method_hits[size_t(i)];
+    const bool exact_hit = p.end == PathEnd::kHitObject;
+    if (h.hit() != exact_hit)
+      ++a.hit_disagree;
+    else
+      ++a.hit_agree;
+    if (!leaves(p)) continue;
+    ++a.compared;
+    point_err.push_back(glm::distance(r.origin, p.exit_point));
+    dir_err.push_back(
+        std::acos(std::clamp(glm::dot(glm::normalize(r.direction), p.exit_direction), -1.0, 1.0)));
+    if (h.hit() && exact_hit)
+      hit_err.push_back(glm::distance(r.origin + h.t * r.direction,
+                                      p.exit_point + p.object_hit.t * p.exit_direction));
+  }
+  a.exit_point_p50 = quantile(point_err, 0.5);
+  a.exit_point_p99 = quantile(point_err, 0.99);
+  a.exit_dir_p50 = quantile(dir_err, 0.5);
+  a.exit_dir_p99 = quantile(dir_err, 0.99);
+  a.final_hit_p50 = quantile(hit_err, 0.5);
+  a.final_hit_p99 = quantile(hit_err, 0.99);
+  return a;
+}
+
+}  // namespace occam

@@ -1,0 +1,72 @@
+#pragma once
+// Solid glass in the scene: the reflector's shape made of glass, the eye's exact paths through
+// it, and the rays each exit-point method sends on to the impostor. The rays are plain
+// SecondaryRays, so the intersection methods answer them as they answer reflected rays.
+#include <memory>
+#include <string_view>
+#include <vector>
+
+#include "reflect/secondary_rays.h"
+#include "reflect/solid_refraction.h"
+#include "util/error.h"
+
+namespace occam {
+
+// How a method finds where the refracted ray leaves the glass.
+enum class ExitMethod {
+  kSingle,  // no exit surface: bent once at the entry, as if the glass were infinitely thick
+  kExact,   // the exact path through the glass (reflect/solid_refraction.h)
+};
+inline constexpr ExitMethod kAllExitMethods[] = {ExitMethod::kSingle, ExitMethod::kExact};
+std::string_view exit_method_name(ExitMethod m);
+ExitMethod parse_exit_method(std::string_view name, const SourceLocation& where);
+
+// The reflector as a solid: a sphere in closed form, a mesh (the torus) through Embree. A plane
+// bounds no solid: an Error.
+std::unique_ptr<GlassSurface> glass_of(const Reflector& reflector);
+
+// The exact path of the eye ray of every eye pixel that enters the glass.
+struct RefractionPaths {
+  int width = 0, height = 0;
+  std::vector<uint32_t> pixel;
+  std::vector<RefractedPath> paths;
+};
+RefractionPaths trace_refraction_paths(const Reflector& reflector, const Eye& eye, int resolution,
+                                       const SolidRefractionParams& params,
+                                       const ObjectTrace& object);
+
+// What an exit method sends on: a ray for each eye pixel whose path it lets out of the glass,
+// and the pixels it ended by total internal reflection.
+struct ExitRays {
+  SecondaryRays rays;
+  std::vector<uint32_t> tir_pixels;
+};
+
+// The exact exit: a ray from each path's last exit, for paths that leave the glass (those the
+// bounce limit or the entry limit ended send none).
+ExitRays exact_exit_rays(const RefractionPaths& exact);
+// Appends the ray that leaves the glass at `point` along unit `direction` from eye `pixel`.
+void append_exit_ray(SecondaryRays& rays, uint32_t pixel, const glm::dvec3& point,
+                     const glm::dvec3& direction);
+
+// A method's rays against the exact paths, per eye pixel both have.
+struct ExitAgreement {
+  size_t glass_pixels = 0;  // pixels whose eye ray enters the glass
+  size_t method_rays = 0;   // rays the method sent on
+  size_t compared = 0;      // pixels with a method ray and an exact path that left the glass
+  double exit_point_p50 = 0, exit_point_p99 = 0;  // |ray origin - exact exit|, world units
+  double exit_dir_p50 = 0, exit_dir_p99 = 0;      // angle to the exact exit direction, radians
+  size_t tir_truth = 0;                           // exact paths total internal reflection ended
+  size_t tir_method = 0;  // glass pixels the method ended by total internal reflection
+  size_t tir_agree = 0;   // glass pixels on which both agree whether TIR ended the path
+  size_t no_ray = 0;      // glass pixels the method neither sent on nor ended by TIR
+  // The final hit, the method's ray traced against the object beside the exact path's hit.
+  size_t hit_agree = 0;                         // both miss, or both hit (distances below)
+  size_t hit_disagree = 0;                      // one hits, the other not
+  double final_hit_p50 = 0, final_hit_p99 = 0;  // distance between both hits, world units
+};
+// `method_hits[i]` answers `method.rays.rays[i]` against the real object.
+ExitAgreement compare_exits(const ExitRays& method, const std::vector<Hit>& method_hits,
+                            const RefractionPaths& exact);
+
+}  // namespace occam
