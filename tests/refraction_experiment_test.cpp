@@ -16,6 +16,7 @@
 #include "impostor/depth_pyramid.h"
 #include "intersect/cpu_intersect.h"
 #include "intersect/impostor_target.h"
+#include "reflect/back_search_exit.h"
 #include "reflect/reflector_setup.h"
 #include "reflect/refraction_rays.h"
 #include "render/placement.h"
@@ -133,6 +134,8 @@ TEST(RefractionRays, IndexOneEveryExitMethodIsTheStraightPath) {
   const int resolution = 48;
   SolidRefractionParams index_one;
   index_one.index = 1.0;
+  const auto surface = glass_of(glass);
+  const auto map = capture_back_faces(*surface, glass_bounds(glass), eye.position, 128);
   const auto camera = eye_camera(eye, resolution);
   for (ExitMethod m : kAllExitMethods) {
     SecondaryRays rays;
@@ -140,6 +143,8 @@ TEST(RefractionRays, IndexOneEveryExitMethodIsTheStraightPath) {
       rays = make_secondary_rays(glass, eye, resolution, SecondaryKind::kRefract, 1.0);
     if (m == ExitMethod::kExact)
       rays = exact_exit_rays(trace_refraction_paths(glass, eye, resolution, index_one, {})).rays;
+    if (m == ExitMethod::kBackSearch)
+      rays = back_search_exit_rays(*surface, *map, eye, resolution, 1.0).rays;
     ASSERT_GT(rays.rays.size(), 1500u) << exit_method_name(m);
     double off_line = 0, off_direction = 0;
     for (size_t i = 0; i < rays.rays.size(); ++i) {
@@ -157,39 +162,46 @@ TEST(RefractionRays, IndexOneEveryExitMethodIsTheStraightPath) {
 
 class RefractionExperiment : public testing::GpuTest {};
 
-// Both exit methods through a glass sphere: the exact exit agrees with the exact path, the single
-// bend misses the exit by about the glass's thickness, and the stage ran once per method.
+// Every exit method through a glass sphere: the exact exit agrees with the exact path, the back
+// search within a few texels of its map, the single bend misses the exit by about the glass's
+// thickness, and the stage ran once per method.
 TEST_F(RefractionExperiment, RunRecordsEachExitMethodAgainstTheExactPath) {
   Descriptor d = refraction_descriptor("single");
   SweepAxis exits;
   exits.keys = {"scene.exit"};
   exits.where = {"test", 1};
-  for (const char* e : {"single", "exact"}) exits.values.push_back({{std::string(e), {"test"}}});
+  for (const char* e : {"single", "exact", "back_search"})
+    exits.values.push_back({{std::string(e), {"test"}}});
   d.axes.push_back(exits);
   apply_override(d, "scene.object", std::string("procedural:sphere"), {"--set scene.object"});
   const Plan plan = make_plan(d);
-  ASSERT_EQ(plan.points.size(), 2u);
+  ASSERT_EQ(plan.points.size(), 3u);
   EXPECT_TRUE(plan.warnings.empty()) << plan.warnings.front();
   RunOptions options;
   options.results_root =
       std::filesystem::temp_directory_path() / ("occam_refraction_" + std::to_string(::getpid()));
   const RunSummary run = run_experiment(d, plan, options);
   ASSERT_EQ(run.failed, 0u);
-  EXPECT_EQ(run.ran.refractions, 2u);
+  EXPECT_EQ(run.ran.refractions, 3u);
   for (const Point& p : plan.points) {
     std::ifstream in(run.dir / p.id / "metrics.json");
     const nlohmann::json j = nlohmann::json::parse(in);
     const nlohmann::json& r = j.at("refraction");
-    const bool exact = p.text("scene.exit") == "exact";
+    const std::string exit = p.text("scene.exit");
     EXPECT_GT(r["glass_pixels"].get<size_t>(), 500u);
     EXPECT_GT(r["compared"].get<size_t>(), 500u);
-    EXPECT_GT(j["metrics"]["truth_hits"].get<size_t>(), 100u) << p.text("scene.exit");
-    if (exact) {
-      EXPECT_LT(r["exit_point_p99"].get<double>(), 1e-4);
+    EXPECT_GT(j["metrics"]["truth_hits"].get<size_t>(), 100u) << exit;
+    EXPECT_EQ(r["tir_truth"], 0);  // a sphere entered from outside never reflects totally
+    if (exit == "exact") {
+      EXPECT_LT(r["exit_point_p99"].get<double>(), 1e-6);  // float surface points
       EXPECT_LT(r["exit_dir_rad_p99"].get<double>(), 1e-9);
       EXPECT_EQ(r["tir_agree"], r["glass_pixels"]);
       EXPECT_EQ(r["final_hit_disagree"], 0);
       EXPECT_LT(r["final_hit_p99"].get<double>(), 1e-4);
+    } else if (exit == "back_search") {
+      EXPECT_EQ(r["tir_agree"], r["glass_pixels"]);
+      EXPECT_LT(r["exit_point_p99"].get<double>(), 0.03);  // texels of 1.6 / 256 bounding radii
+      EXPECT_LT(r["no_ray"].get<double>(), 0.01 * r["glass_pixels"].get<double>());
     } else {
       EXPECT_GT(r["exit_point_p50"].get<double>(), 0.5);  // a chord of a sphere of radius 0.8
       EXPECT_GT(r["exit_dir_rad_p50"].get<double>(), 0.02);

@@ -70,6 +70,7 @@ TEST(SolidRefraction, GlassSphereMatchesClosedForm) {
       const SphereExit e = closed_form_exit(c, radius, index, path.entry_point, ray.direction);
       worst_point = std::max(worst_point, glm::distance(path.exit_point, e.point));
       worst_dir = std::max(worst_dir, glm::distance(path.exit_direction, e.direction));
+      worst_dir = std::max(worst_dir, glm::distance(path.exit_normal, (e.point - c) / radius));
     }
     EXPECT_LT(worst_point, 1e-9) << "index " << index;
     EXPECT_LT(worst_dir, 1e-9) << "index " << index;

@@ -287,6 +287,9 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
       if (k == "experiment.name" || k == "experiment.description") continue;
       if ((k == "scene.exit" || k == "scene.max_bounces") && !refract)
         continue;  // only refracted rays have a way out of the glass
+      if (k == "scene.back_face_resolution" &&
+          (!refract || std::get<std::string>(located.at("scene.exit").value) != "back_search"))
+        continue;
       if (method == "envmap" && (k == "impostor.capture" || camera_key))
         continue;  // envmap captures its own cube
       p.params[k] = v.value;

@@ -1,8 +1,20 @@
 #include "experiment/refraction_stage.h"
 
+#include <chrono>
+
 #include <nlohmann/json.hpp>
 
+#include "reflect/back_search_exit.h"
+
 namespace occam {
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+}  // namespace
 
 RefractionStage build_refraction_stage(const Point& p, const Scene& scene,
                                        const EmbreeTracer& object, int resolution) {
@@ -10,15 +22,34 @@ RefractionStage build_refraction_stage(const Point& p, const Scene& scene,
   const Reflector& glass = scene.reflectors.at(0);
   const ExitMethod method = parse_exit_method(p.text("scene.exit"), SourceLocation{"scene.exit"});
   const double eta = p.number("scene.eta");
-  if (method == ExitMethod::kSingle)
+  auto start = std::chrono::steady_clock::now();
+  if (method == ExitMethod::kSingle) {
     s.exit.rays = make_secondary_rays(glass, scene.eye, resolution, SecondaryKind::kRefract, eta);
+    s.method_ms = ms_since(start);
+  }
   if (glass.shape == ReflectorShape::kPlane) return s;  // planning refuses an exact plane
   SolidRefractionParams params;
   params.index = 1.0 / eta;
   params.max_bounces = int(p.integer("scene.max_bounces"));
+  start = std::chrono::steady_clock::now();
   s.exact = trace_refraction_paths(glass, scene.eye, resolution, params,
                                    [&](const Ray& r) { return object.trace(r); });
-  if (method == ExitMethod::kExact) s.exit = exact_exit_rays(*s.exact);
+  s.exact_ms = ms_since(start);
+  if (method == ExitMethod::kExact) {
+    start = std::chrono::steady_clock::now();
+    s.exit = exact_exit_rays(*s.exact);
+    s.method_ms = s.exact_ms + ms_since(start);
+  }
+  if (method == ExitMethod::kBackSearch) {
+    start = std::chrono::steady_clock::now();
+    const auto surface = glass_of(glass);
+    const auto map = capture_back_faces(*surface, glass_bounds(glass), scene.eye.position,
+                                        int(p.integer("scene.back_face_resolution")));
+    s.method_capture_ms = ms_since(start);
+    start = std::chrono::steady_clock::now();
+    s.exit = back_search_exit_rays(*surface, *map, scene.eye, resolution, params.index);
+    s.method_ms = ms_since(start);
+  }
   return s;
 }
 

@@ -15,6 +15,9 @@ namespace occam {
 struct RefractionStage {
   ExitRays exit;                         // what the exit method sends on to the impostor
   std::optional<RefractionPaths> exact;  // none for glass with no inside (a plane)
+  // Wall clock: the exact paths, the exit method (exact: converting the paths; back_search: its
+  // search, with the back-face capture apart).
+  double exact_ms = 0, method_ms = 0, method_capture_ms = 0;
 };
 
 // The point's glass (its reflector's shape, index 1 / scene.eta), its eye at `resolution`, the

@@ -126,7 +126,9 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
   nlohmann::json out = {{"point", p.id}, {"code_version", code_version()}};
   if (truth->exit) {
     out["refraction"] = exit_agreement_json(*truth->exit);
-    out["refraction"]["stage_ms"] = truth->refraction_ms;
+    out["refraction"]["exact_ms"] = truth->exact_ms;
+    out["refraction"]["exit_method_ms"] = truth->exit_method_ms;
+    out["refraction"]["exit_capture_ms"] = truth->exit_capture_ms;
   }
   const TexelSource texels = capture ? texel_source(capture->image) : texel_source(*envmap->map);
   if (p.flag("metrics.ground_truth")) {  // also with no secondary rays: counts of 0, shares n/a

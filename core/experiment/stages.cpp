@@ -77,10 +77,10 @@ std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& 
   const int resolution = int(p.integer("scene.eye_resolution"));
   std::optional<RefractionStage> refraction;
   if (p.text("scene.rays") == "refract") {
-    const auto start = std::chrono::steady_clock::now();
     refraction = build_refraction_stage(p, s.scene, *s.tracer, resolution);
-    t->refraction_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    t->exact_ms = refraction->exact_ms;
+    t->exit_method_ms = refraction->method_ms;
+    t->exit_capture_ms = refraction->method_capture_ms;
     t->rays = refraction->exit.rays;
   } else {
     t->rays = point_secondary_rays(p, s.scene, resolution, *s.tracer);

@@ -34,7 +34,8 @@ struct TruthStage {
   SecondaryRays rays;
   std::vector<Hit> truth;             // empty when metrics.ground_truth is off
   std::optional<ExitAgreement> exit;  // refracted rays: the exit method against the exact path
-  double refraction_ms = 0;           // the refraction stage, exact paths included (wall clock)
+  // Refracted rays, wall clock (core/experiment/refraction_stage.h).
+  double exact_ms = 0, exit_method_ms = 0, exit_capture_ms = 0;
 };
 
 // SPOC-style cameras: texels whose sample is hidden from the impostor centre, which a pinhole there

@@ -32,6 +32,8 @@ std::string_view exit_method_name(ExitMethod m) {
       return "single";
     case ExitMethod::kExact:
       return "exact";
+    case ExitMethod::kBackSearch:
+      return "back_search";
   }
   return "unknown";
 }
@@ -57,6 +59,11 @@ std::unique_ptr<GlassSurface> glass_of(const Reflector& r) {
   throw Error(
       "a plane reflector bounds no solid, so it cannot be glass; expected a sphere or "
       "torus reflector");
+}
+
+BoundingSphere glass_bounds(const Reflector& r) {
+  if (r.shape == ReflectorShape::kMesh) return r.mesh.bounding_sphere();
+  return {r.center, r.radius};
 }
 
 RefractionPaths trace_refraction_paths(const Reflector& reflector, const Eye& eye, int resolution,
@@ -86,19 +93,19 @@ ExitRays exact_exit_rays(const RefractionPaths& exact) {
     const RefractedPath& p = exact.paths[k];
     if (p.tir) out.tir_pixels.push_back(exact.pixel[k]);
     if (!leaves(p)) continue;
-    append_exit_ray(out.rays, exact.pixel[k], p.exit_point, p.exit_direction);
+    append_exit_ray(out.rays, exact.pixel[k], p.exit_point, p.exit_normal, p.exit_direction);
   }
   return out;
 }
 
 void append_exit_ray(SecondaryRays& rays, uint32_t pixel, const glm::dvec3& point,
-                     const glm::dvec3& direction) {
+                     const glm::dvec3& normal, const glm::dvec3& direction) {
   // Start a hair along the ray: the ray stays on its line, off the surface it leaves.
   const double gap = 1e-5 * std::max(1.0, glm::length(point));
   rays.rays.push_back({point + gap * direction, direction});
   rays.pixel.push_back(pixel);
   rays.surface_point.emplace_back(point);
-  rays.surface_normal.emplace_back(direction);  // the surface normal is not kept
+  rays.surface_normal.emplace_back(normal);
 }
 
 ExitAgreement compare_exits(const ExitRays& method, const std::vector<Hit>& method_hits,
@@ -134,7 +141,7 @@ ExitAgreement compare_exits(const ExitRays& method, const std::vector<Hit>& meth
       ++a.hit_agree;
     if (!leaves(p)) continue;
     ++a.compared;
-    point_err.push_back(glm::distance(r.origin, p.exit_point));
+    point_err.push_back(glm::distance(glm::dvec3(rays.surface_point[size_t(i)]), p.exit_point));
     dir_err.push_back(
         std::acos(std::clamp(glm::dot(glm::normalize(r.direction), p.exit_direction), -1.0, 1.0)));
     if (h.hit() && exact_hit)

@@ -14,16 +14,19 @@ namespace occam {
 
 // How a method finds where the refracted ray leaves the glass.
 enum class ExitMethod {
-  kSingle,  // no exit surface: bent once at the entry, as if the glass were infinitely thick
-  kExact,   // the exact path through the glass (reflect/solid_refraction.h)
+  kSingle,      // no exit surface: bent once at the entry, as if the glass were infinitely thick
+  kExact,       // the exact path through the glass (reflect/solid_refraction.h)
+  kBackSearch,  // the refracted ray searched against the back-face map (reflect/back_search_exit.h)
 };
-inline constexpr ExitMethod kAllExitMethods[] = {ExitMethod::kSingle, ExitMethod::kExact};
+inline constexpr ExitMethod kAllExitMethods[] = {ExitMethod::kSingle, ExitMethod::kExact,
+                                                 ExitMethod::kBackSearch};
 std::string_view exit_method_name(ExitMethod m);
 ExitMethod parse_exit_method(std::string_view name, const SourceLocation& where);
 
 // The reflector as a solid: a sphere in closed form, a mesh (the torus) through Embree. A plane
 // bounds no solid: an Error.
 std::unique_ptr<GlassSurface> glass_of(const Reflector& reflector);
+BoundingSphere glass_bounds(const Reflector& reflector);
 
 // The exact path of the eye ray of every eye pixel that enters the glass.
 struct RefractionPaths {
@@ -45,16 +48,17 @@ struct ExitRays {
 // The exact exit: a ray from each path's last exit, for paths that leave the glass (those the
 // bounce limit or the entry limit ended send none).
 ExitRays exact_exit_rays(const RefractionPaths& exact);
-// Appends the ray that leaves the glass at `point` along unit `direction` from eye `pixel`.
+// Appends the ray that leaves the glass at `point` (outward unit `normal`) along unit
+// `direction`, for eye `pixel`.
 void append_exit_ray(SecondaryRays& rays, uint32_t pixel, const glm::dvec3& point,
-                     const glm::dvec3& direction);
+                     const glm::dvec3& normal, const glm::dvec3& direction);
 
 // A method's rays against the exact paths, per eye pixel both have.
 struct ExitAgreement {
   size_t glass_pixels = 0;  // pixels whose eye ray enters the glass
   size_t method_rays = 0;   // rays the method sent on
   size_t compared = 0;      // pixels with a method ray and an exact path that left the glass
-  double exit_point_p50 = 0, exit_point_p99 = 0;  // |ray origin - exact exit|, world units
+  double exit_point_p50 = 0, exit_point_p99 = 0;  // |method's exit - exact exit|, world units
   double exit_dir_p50 = 0, exit_dir_p99 = 0;      // angle to the exact exit direction, radians
   size_t tir_truth = 0;                           // exact paths total internal reflection ended
   size_t tir_method = 0;  // glass pixels the method ended by total internal reflection

@@ -88,6 +88,7 @@ RefractedPath trace_solid_refraction(const GlassSurface& glass, const ObjectTrac
     d = *refract_direction(d, outward, 1.0 / params.index);
     // Inside: every crossing leaves the glass, unless it reflects totally.
     bool first_segment = true;
+    glm::dvec3 n_exit(0.0);
     while (true) {
       const std::optional<GlassHit> exit = glass.hit(Ray{o, d, surface_gap(o)});
       if (!exit) {
@@ -95,6 +96,7 @@ RefractedPath trace_solid_refraction(const GlassSurface& glass, const ObjectTrac
         // goes on as if it had missed it; any other is a hole in the mesh.
         if (first_segment && (grazing || glm::dot(d, outward) > -kGrazing)) {
           d = before;
+          n_exit = outward;
           break;
         }
         path.end = PathEnd::kLost;
@@ -106,6 +108,7 @@ RefractedPath trace_solid_refraction(const GlassSurface& glass, const ObjectTrac
       const glm::dvec3 n = facing(exit->normal, d);
       if (const auto out = refract_direction(d, n, params.index)) {
         d = *out;
+        n_exit = -n;
         break;
       }
       d = glm::normalize(glm::reflect(d, n));
@@ -121,6 +124,7 @@ RefractedPath trace_solid_refraction(const GlassSurface& glass, const ObjectTrac
     }
     path.exit_point = o;
     path.exit_direction = d;
+    path.exit_normal = n_exit;
     t_min = surface_gap(o);
   }
 }

@@ -37,6 +37,7 @@ struct RefractedPath {
   // The last ray to leave the glass (its point on the surface, unit direction); for a path the
   // bounce limit ended, the last reflection point and the reflected direction.
   glm::dvec3 exit_point{0.0}, exit_direction{0.0};
+  glm::dvec3 exit_normal{0.0};  // the glass's outward unit normal at exit_point
   Hit object_hit;  // along the last segment, when end == kHitObject (t from exit_point)
 };
 

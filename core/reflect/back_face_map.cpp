@@ -1,0 +1,45 @@
+#include "reflect/back_face_map.h"
+
+#include <tbb/parallel_for.h>
+
+#include "cameras/registry.h"
+#include "render/placement.h"
+
+namespace occam {
+
+std::unique_ptr<BackFaceMap> capture_back_faces(const GlassSurface& glass,
+                                                const BoundingSphere& bounds, const glm::dvec3& eye,
+                                                int resolution) {
+  auto m = std::make_unique<BackFaceMap>();
+  const ParamSet params = place_camera_at("pinhole", eye, bounds, resolution);
+  m->camera_f = make_camera<float>("pinhole", params);
+  m->camera_d = make_camera<double>("pinhole", params);
+  m->image = ImpostorImage(m->camera_d->width(), m->camera_d->height());
+  tbb::parallel_for(size_t(0), m->image.size(), [&](size_t t) {
+    const glm::dvec2 pixel(double(t % size_t(m->image.width)) + 0.5,
+                           double(t / size_t(m->image.width)) + 0.5);
+    const RaySegment<double> seg = m->camera_d->ray(pixel).segments[0];
+    // t in units of depth: the segment's direction advances one unit of depth.
+    const Ray front{seg.at(seg.depth_begin), seg.per_depth, 0.0, seg.depth_end - seg.depth_begin};
+    const std::optional<GlassHit> in = glass.hit(front);
+    if (!in) return;
+    const double gap = 1e-6 * (seg.depth_end - seg.depth_begin);
+    const std::optional<GlassHit> out =
+        glass.hit(Ray{front.origin, front.direction, in->t + gap, front.t_max});
+    if (!out) return;
+    const glm::dvec3 n = glm::dot(out->normal, seg.per_depth) > 0 ? out->normal : -out->normal;
+    m->image.depth[t] = float(seg.depth_begin + out->t);
+    m->image.normal[t] = glm::vec4(glm::vec3(n), 0.0f);
+    m->image.colour[t] = glm::vec4(1.0f);
+    m->image.object[t] = 1;
+  });
+  m->pyramid = DepthPyramid(m->image);
+  // The search clips rays to the bounds: a margin lets a ray reach past a back face that lies
+  // on them (a sphere's), so its crossing is seen.
+  m->target = std::make_unique<ImpostorTarget>(ImpostorTarget{
+      m->image, m->pyramid, *m->camera_f, BoundingSphere{bounds.center, 1.1 * bounds.radius}});
+  set_billboard_plane(*m->target);
+  return m;
+}
+
+}  // namespace occam
