@@ -160,6 +160,34 @@ TEST(RefractionRays, IndexOneEveryExitMethodIsTheStraightPath) {
   }
 }
 
+// The exact exit against the exact paths through a glass torus (rays re-enter it, some end by
+// TIR): no error, to rounding, and full TIR agreement.
+TEST(RefractionRays, TheExactExitAgreesWithItself) {
+  Scene scene;
+  scene.objects.push_back({"object", make_sphere(1.0, 96, 48)});
+  const EmbreeTracer tracer(scene);
+  const Reflector glass = make_reflector("torus", {2.2, 0, 0}, 0.8);
+  Eye eye;
+  eye.position = default_refraction_eye();
+  eye.look_at = glass.center;
+  eye.fov_y_deg = 16.0;
+  SolidRefractionParams params;
+  params.index = 2.4;
+  const RefractionPaths paths =
+      trace_refraction_paths(glass, eye, 64, params, [&](const Ray& r) { return tracer.trace(r); });
+  const ExitRays exit = exact_exit_rays(paths);
+  std::vector<Hit> hits(exit.rays.rays.size());
+  tracer.trace(exit.rays.rays, hits);
+  const ExitAgreement a = compare_exits(exit, hits, paths);
+  ASSERT_GT(a.compared, 1000u);
+  EXPECT_GT(a.tir_truth, 0u);
+  EXPECT_EQ(a.tir_agree, a.glass_pixels);
+  EXPECT_EQ(a.no_ray, 0u);
+  EXPECT_EQ(a.hit_disagree, 0u);
+  EXPECT_LT(a.exit_point_p99, 1e-6);  // float surface points
+  EXPECT_LT(a.exit_dir_p99, 1e-12);
+}
+
 class RefractionExperiment : public testing::GpuTest {};
 
 // Every exit method through a glass sphere: the exact exit agrees with the exact path, the back

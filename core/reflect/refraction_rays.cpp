@@ -142,8 +142,9 @@ ExitAgreement compare_exits(const ExitRays& method, const std::vector<Hit>& meth
     if (!leaves(p)) continue;
     ++a.compared;
     point_err.push_back(glm::distance(glm::dvec3(rays.surface_point[size_t(i)]), p.exit_point));
+    const glm::dvec3 u = glm::normalize(r.direction);  // the angle, well conditioned near 0
     dir_err.push_back(
-        std::acos(std::clamp(glm::dot(glm::normalize(r.direction), p.exit_direction), -1.0, 1.0)));
+        std::atan2(glm::length(glm::cross(u, p.exit_direction)), glm::dot(u, p.exit_direction)));
     if (h.hit() && exact_hit)
       hit_err.push_back(glm::distance(r.origin + h.t * r.direction,
                                       p.exit_point + p.object_hit.t * p.exit_direction));
