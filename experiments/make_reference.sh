@@ -8,7 +8,7 @@ cmake --build --preset ci
 out=results/reference
 mkdir -p "$out"
 for name in quickstart methods resolution spoc_occluder spoc_torus spoc_geometry spoc_params \
-  graph_occluder graph_torus graph_room tuned; do
+  graph_occluder graph_torus graph_room tuned refraction; do
   build/release/occam run "experiments/$name.toml" --results results --force
   mkdir -p "$out/$name"
   cp "results/$name/report.md" "results/$name/results.csv" "$out/$name/"
@@ -17,6 +17,7 @@ for name in quickstart methods resolution spoc_occluder spoc_torus spoc_geometry
   cp results/"$name"/*.png "$out/$name/" 2>/dev/null || true
 done
 python3 experiments/best_setting.py results/tuned >"$out/tuned/best.md"
+python3 experiments/refraction_table.py results/refraction >"$out/refraction/table.md"
 bench=(--benchmark_repetitions=3 --benchmark_report_aggregates_only=true --benchmark_out_format=json)
 build/release/bench/embree_bench "${bench[@]}" --benchmark_out="$out/embree_bench.json"
 build/release/bench/intersect_bench "${bench[@]}" --benchmark_out="$out/intersect_bench.json" \

@@ -1,0 +1,68 @@
+#!/usr/bin/env python3
+"""The refraction experiment's table: each exit method's error against the exact path through
+the glass, beside the impostor's own error on the rays the method sends.
+
+    experiments/refraction_table.py results/refraction
+
+Reads every point's params.json and metrics.json ("refraction" and "metrics", written by
+occam run for points with scene.rays = "refract"); prints a Markdown table. Distances are in
+world units (the object has bounding radius 1); exit directions in degrees.
+"""
+import json
+import math
+import os
+import sys
+
+
+def fmt(v, digits=4):
+    return "n/a" if v is None else f"{v:.{digits}g}"
+
+
+def pct(num, den):
+    return "n/a" if not den else f"{100.0 * num / den:.1f}%"
+
+
+def ns_per_ray(ms, rays):
+    return None if not rays else 1e6 * ms / rays
+
+
+def main(folder):
+    rows = []
+    for point in sorted(os.listdir(folder)):
+        metrics = os.path.join(folder, point, "metrics.json")
+        if not os.path.isfile(metrics):
+            continue
+        m = json.load(open(metrics))
+        p = json.load(open(os.path.join(folder, point, "params.json")))
+        if "refraction" not in m:
+            continue
+        rows.append((p, m))
+    order = {"single": 0, "back_search": 1, "exact": 2}
+    rows.sort(key=lambda r: (r[0]["scene.object"], r[0]["scene.reflector"],
+                             -r[0]["scene.eta"], order.get(r[0]["scene.exit"], 9)))
+    print("| glass | index | exit | glass px | TIR truth / method / agree | exit point p50 / p99 "
+          "| exit dir p50 / p99 (deg) | final hit differs from exact (share) | final hit dist "
+          "p50 / p99 | impostor coverage | exit ns/ray | back-face capture ms | exact ns/ray "
+          "| impostor ns/ray |")
+    print("|" + "---|" * 14)
+    for p, m in rows:
+        r, im = m["refraction"], m["metrics"]
+        glass = r["glass_pixels"]
+        exit_ns = ns_per_ray(r["exit_method_ms"], glass)
+        capture = fmt(r["exit_capture_ms"], 3) if p["scene.exit"] == "back_search" else "-"
+        print(f"| {p['scene.reflector']} | {1.0 / p['scene.eta']:.2f} | {p['scene.exit']} | {glass} "
+              f"| {r['tir_truth']} / {r['tir_method']} / {pct(r['tir_agree'], glass)} "
+              f"| {fmt(r['exit_point_p50'], 3)} / {fmt(r['exit_point_p99'], 3)} "
+              f"| {fmt(math.degrees(r['exit_dir_rad_p50']), 3)} / "
+              f"{fmt(math.degrees(r['exit_dir_rad_p99']), 3)} "
+              f"| {pct(r['final_hit_disagree'], r['final_hit_agree'] + r['final_hit_disagree'])} "
+              f"| {fmt(r['final_hit_p50'], 3)} / {fmt(r['final_hit_p99'], 3)} "
+              f"| {fmt(100 * im['coverage'], 4) + '%' if im.get('coverage') is not None else 'n/a'} "
+              f"| {fmt(exit_ns, 3)} | {capture} | {fmt(ns_per_ray(r['exact_ms'], glass), 3)} "
+              f"| {fmt(im.get('ns_per_ray'), 3)} |")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit("usage: refraction_table.py <results/refraction>")
+    main(sys.argv[1])
