@@ -19,6 +19,7 @@
 #include "reflect/back_search_exit.h"
 #include "reflect/reflector_setup.h"
 #include "reflect/refraction_rays.h"
+#include "reflect/wyman05_exit.h"
 #include "render/placement.h"
 #include "scene/procedural.h"
 #include "support/gpu.h"
@@ -145,6 +146,8 @@ TEST(RefractionRays, IndexOneEveryExitMethodIsTheStraightPath) {
       rays = exact_exit_rays(trace_refraction_paths(glass, eye, resolution, index_one, {})).rays;
     if (m == ExitMethod::kBackSearch)
       rays = back_search_exit_rays(*surface, *map, eye, resolution, 1.0).rays;
+    if (m == ExitMethod::kWyman05)
+      rays = wyman05_exit_rays(*surface, *map, eye, resolution, 1.0).rays;
     ASSERT_GT(rays.rays.size(), 1500u) << exit_method_name(m);
     double off_line = 0, off_direction = 0;
     for (size_t i = 0; i < rays.rays.size(); ++i) {

@@ -144,6 +144,11 @@ void check_shape_keys_apply(const Descriptor& d, const Plan& plan) {
   }
 }
 
+// The exit methods that capture the glass's back faces.
+bool reads_back_faces(const std::string& exit) {
+  return exit == "back_search" || exit == "wyman05";
+}
+
 std::string shape_canonical(const std::map<std::string, LocatedValue>& located,
                             const std::string& object) {
   std::map<std::string, ParamValue> values;
@@ -288,7 +293,7 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
       if ((k == "scene.exit" || k == "scene.max_bounces") && !refract)
         continue;  // only refracted rays have a way out of the glass
       if (k == "scene.back_face_resolution" &&
-          (!refract || std::get<std::string>(located.at("scene.exit").value) != "back_search"))
+          (!refract || !reads_back_faces(std::get<std::string>(located.at("scene.exit").value))))
         continue;
       if (method == "envmap" && (k == "impostor.capture" || camera_key))
         continue;  // envmap captures its own cube

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "reflect/back_search_exit.h"
+#include "reflect/wyman05_exit.h"
 
 namespace occam {
 namespace {
@@ -40,14 +41,16 @@ RefractionStage build_refraction_stage(const Point& p, const Scene& scene,
     s.exit = exact_exit_rays(*s.exact);
     s.method_ms = s.exact_ms + ms_since(start);
   }
-  if (method == ExitMethod::kBackSearch) {
+  if (method == ExitMethod::kBackSearch || method == ExitMethod::kWyman05) {
     start = std::chrono::steady_clock::now();
     const auto surface = glass_of(glass);
     const auto map = capture_back_faces(*surface, glass_bounds(glass), scene.eye.position,
                                         int(p.integer("scene.back_face_resolution")));
     s.method_capture_ms = ms_since(start);
     start = std::chrono::steady_clock::now();
-    s.exit = back_search_exit_rays(*surface, *map, scene.eye, resolution, params.index);
+    s.exit = method == ExitMethod::kBackSearch
+                 ? back_search_exit_rays(*surface, *map, scene.eye, resolution, params.index)
+                 : wyman05_exit_rays(*surface, *map, scene.eye, resolution, params.index);
     s.method_ms = ms_since(start);
   }
   return s;

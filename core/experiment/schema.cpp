@@ -53,14 +53,15 @@ const std::vector<SchemaSection>& experiment_schema() {
            choice("rays", "reflect", {"reflect", "refract"}, "secondary ray type"),
            {"eta", ParamType::kFloat, 1.0 / 1.5, "relative index of refraction for refract rays",
             0.0, 10.0, true},
-           choice("exit", "single", {"single", "exact", "back_search"},
+           choice("exit", "single", {"single", "exact", "back_search", "wyman05"},
                   "where refract rays leave the glass: single bends them once at the entry (no "
                   "exit surface); exact follows them through the solid reflector (sphere or "
                   "torus, index 1 / eta) and out; back_search searches the glass's back-face map "
-                  "along the refracted ray; read only with rays = \"refract\""),
+                  "along the refracted ray; wyman05 blends the thickness along the eye ray and "
+                  "along the normal (Wyman 2005); read only with rays = \"refract\""),
            {"back_face_resolution", ParamType::kInt, int64_t(256),
-            "back_search: the back-face map's width and height, a pinhole at the eye (read only "
-            "with exit = \"back_search\")",
+            "back_search and wyman05: the back-face map's width and height, a pinhole at the eye "
+            "(read only with those exits)",
             8, 8192},
            {"max_bounces", ParamType::kInt, int64_t(4),
             "total internal reflections an exact path through the glass may take; one more ends "

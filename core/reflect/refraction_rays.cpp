@@ -34,6 +34,8 @@ std::string_view exit_method_name(ExitMethod m) {
       return "exact";
     case ExitMethod::kBackSearch:
       return "back_search";
+    case ExitMethod::kWyman05:
+      return "wyman05";
   }
   return "unknown";
 }

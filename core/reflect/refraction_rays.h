@@ -17,9 +17,10 @@ enum class ExitMethod {
   kSingle,      // no exit surface: bent once at the entry, as if the glass were infinitely thick
   kExact,       // the exact path through the glass (reflect/solid_refraction.h)
   kBackSearch,  // the refracted ray searched against the back-face map (reflect/back_search_exit.h)
+  kWyman05,     // Wyman 2005's distance blend on the back-face map (reflect/wyman05_exit.h)
 };
 inline constexpr ExitMethod kAllExitMethods[] = {ExitMethod::kSingle, ExitMethod::kExact,
-                                                 ExitMethod::kBackSearch};
+                                                 ExitMethod::kBackSearch, ExitMethod::kWyman05};
 std::string_view exit_method_name(ExitMethod m);
 ExitMethod parse_exit_method(std::string_view name, const SourceLocation& where);
 

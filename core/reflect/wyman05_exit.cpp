@@ -1,0 +1,50 @@
+#include "reflect/wyman05_exit.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "reflect/image_space_exit.h"
+
+namespace occam {
+namespace {
+
+// The map's texel under `p`, and the back-face point on the map's ray through it at the depth
+// it holds; none off the map or where it holds no glass.
+std::optional<ExitEstimate> back_face_under(const BackFaceMap& map, const glm::dvec3& p) {
+  const auto ip = map.camera_d->project(p);
+  if (!ip) return std::nullopt;
+  const int x = int(std::floor(ip->pixel.x)), y = int(std::floor(ip->pixel.y));
+  if (x < 0 || y < 0 || x >= map.image.width || y >= map.image.height) return std::nullopt;
+  const uint32_t texel = uint32_t(y * map.image.width + x);
+  if (!map.image.covered(texel)) return std::nullopt;
+  const auto back = map.camera_d->unproject(ip->pixel, double(map.image.depth[texel]));
+  if (!back) return std::nullopt;
+  return ExitEstimate{*back, texel};
+}
+
+}  // namespace
+
+ExitRays wyman05_exit_rays(const GlassSurface& glass, const BackFaceMap& map, const Eye& eye,
+                           int resolution, double index) {
+  return image_space_exit_rays(
+      glass, map, eye, resolution, index,
+      [&](const glm::dvec3& entry, const glm::dvec3& n_in, const glm::dvec3& view,
+          const glm::dvec3& inside) -> std::optional<ExitEstimate> {
+        const std::optional<ExitEstimate> behind = back_face_under(map, entry);
+        if (!behind) return std::nullopt;
+        const double d_v = glm::distance(behind->point, entry);
+        const double gap = 1e-5 * std::max(1.0, glm::length(entry));
+        const std::optional<GlassHit> across = glass.hit(Ray{entry, -n_in, gap});
+        if (!across) return std::nullopt;
+        const double d_n = across->t;
+        const double i = std::acos(std::clamp(-glm::dot(view, n_in), -1.0, 1.0));
+        const double r = std::acos(std::clamp(-glm::dot(inside, n_in), -1.0, 1.0));
+        const double w = i > 1e-9 ? r / i : 1.0 / index;  // r / i tends to 1 / index
+        const glm::dvec3 point = entry + (w * d_v + (1.0 - w) * d_n) * inside;
+        const std::optional<ExitEstimate> exit = back_face_under(map, point);
+        if (!exit) return std::nullopt;
+        return ExitEstimate{point, exit->texel};
+      });
+}
+
+}  // namespace occam
