@@ -37,7 +37,7 @@ def main(folder):
         if "refraction" not in m:
             continue
         rows.append((p, m))
-    order = {"single": 0, "back_search": 1, "exact": 2}
+    order = {"single": 0, "wyman05": 1, "back_search": 2, "exact": 3}
     rows.sort(key=lambda r: (r[0]["scene.object"], r[0]["scene.reflector"],
                              -r[0]["scene.eta"], order.get(r[0]["scene.exit"], 9)))
     print("| glass | index | exit | glass px | TIR truth / method / agree | exit point p50 / p99 "
@@ -49,7 +49,7 @@ def main(folder):
         r, im = m["refraction"], m["metrics"]
         glass = r["glass_pixels"]
         exit_ns = ns_per_ray(r["exit_method_ms"], glass)
-        capture = fmt(r["exit_capture_ms"], 3) if p["scene.exit"] == "back_search" else "-"
+        capture = fmt(r["exit_capture_ms"], 3) if p["scene.exit"] in ("back_search", "wyman05") else "-"
         print(f"| {p['scene.reflector']} | {1.0 / p['scene.eta']:.2f} | {p['scene.exit']} | {glass} "
               f"| {r['tir_truth']} / {r['tir_method']} / {pct(r['tir_agree'], glass)} "
               f"| {fmt(r['exit_point_p50'], 3)} / {fmt(r['exit_point_p99'], 3)} "
