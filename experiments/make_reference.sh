@@ -9,7 +9,7 @@ cmake --build --preset ci
 out=results/reference
 mkdir -p "$out"
 names=(quickstart methods resolution spoc_occluder spoc_torus spoc_geometry spoc_params
-  graph_occluder graph_torus graph_room tuned view_independence dynamic)
+  graph_occluder graph_torus graph_room tuned view_independence dynamic refraction)
 [ $# -gt 0 ] && names=("$@")
 for name in "${names[@]}"; do
   build/release/occam run "experiments/$name.toml" --results results --force
@@ -22,6 +22,7 @@ for name in "${names[@]}"; do
 done
 [ $# -gt 0 ] && { echo "reference results: $out (${names[*]})"; exit 0; }
 python3 experiments/best_setting.py results/tuned >"$out/tuned/best.md"
+python3 experiments/refraction_table.py results/refraction >"$out/refraction/table.md"
 bench=(--benchmark_repetitions=3 --benchmark_report_aggregates_only=true --benchmark_out_format=json)
 build/release/bench/embree_bench "${bench[@]}" --benchmark_out="$out/embree_bench.json"
 build/release/bench/intersect_bench "${bench[@]}" --benchmark_out="$out/intersect_bench.json" \

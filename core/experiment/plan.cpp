@@ -237,6 +237,11 @@ void check_shape_keys_apply(const Descriptor& d, const Plan& plan) {
   }
 }
 
+// The exit methods that capture the glass's back faces.
+bool reads_back_faces(const std::string& exit) {
+  return exit == "back_search" || exit == "wyman05";
+}
+
 std::string shape_canonical(const std::map<std::string, LocatedValue>& located,
                             const std::string& object) {
   std::map<std::string, ParamValue> values;
@@ -327,7 +332,10 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
   for (auto& located : expanded) {
     if (!eye_given) {
       const LocatedValue& reflector = located.at("scene.reflector");
-      located["scene.eye"] = {default_eye(std::get<std::string>(reflector.value)), reflector.where};
+      const bool refract = std::get<std::string>(located.at("scene.rays").value) == "refract";
+      located["scene.eye"] = {
+          refract ? default_refraction_eye() : default_eye(std::get<std::string>(reflector.value)),
+          reflector.where};
     }
     std::vector<Frame> frames = point_frames(located, given);
     const std::string path_kind = std::get<std::string>(located.at("scene.eye_path.kind").value);
@@ -366,6 +374,14 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
           make_camera<double>(camera, camera_params, located.at("impostor.camera").where);
       check_method_and_view(located, *placed, objects[object_key].vertices);
     }
+    const bool refract = std::get<std::string>(located.at("scene.rays").value) == "refract";
+    if (refract && std::get<std::string>(located.at("scene.exit").value) != "single" &&
+        std::get<std::string>(located.at("scene.reflector").value) == "plane")
+      throw Error(located.at("scene.exit").where,
+                  fmt::format("key 'scene.exit' = \"{}\" follows rays through solid glass, but a "
+                              "plane reflector bounds no solid; expected scene.reflector = "
+                              "\"sphere\" or \"torus\", or scene.exit = \"single\"",
+                              std::get<std::string>(located.at("scene.exit").value)));
     // Camera keys apply only to points of that camera: a pinhole point is not multiplied by SPOC
     // axes.
     Point p;
@@ -380,6 +396,11 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
       // A capture policy means something only over several frames, k only for every_k.
       if ((k == "impostor.capture_policy" && frames.size() == 1) ||
           (k == "impostor.capture_every_k" && (frames.size() == 1 || policy != "every_k")))
+        continue;
+      if ((k == "scene.exit" || k == "scene.max_bounces") && !refract)
+        continue;  // only refracted rays have a way out of the glass
+      if (k == "scene.back_face_resolution" &&
+          (!refract || !reads_back_faces(std::get<std::string>(located.at("scene.exit").value))))
         continue;
       if (method == "envmap" && (k == "impostor.capture" || camera_key))
         continue;  // envmap captures its own cube

@@ -18,6 +18,7 @@
 #include "experiment/frame_summary.h"
 #include "experiment/plan_file.h"
 #include "experiment/point_state.h"
+#include "experiment/refraction_stage.h"
 #include "experiment/result_table.h"
 #include "experiment/shard.h"
 #include "experiment/stages.h"
@@ -219,6 +220,12 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
     // The point's own metrics, images and ray records are its first frame's.
     first_capture = capture;
     out["metrics"] = std::move(metrics);
+    if (r.truth->exit) {
+      out["refraction"] = exit_agreement_json(*r.truth->exit);
+      out["refraction"]["exact_ms"] = r.truth->exact_ms;
+      out["refraction"]["exit_method_ms"] = r.truth->exit_method_ms;
+      out["refraction"]["exit_capture_ms"] = r.truth->exit_capture_ms;
+    }
     first_outcomes = std::move(r.run.outcomes);
     if (!r.metrics) continue;
     const double radius = scene.bounds.radius;

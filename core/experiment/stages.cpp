@@ -10,6 +10,7 @@
 #include "cameras/reference_pinhole.h"
 #include "cameras/registry.h"
 #include "capture/exact_capture.h"
+#include "experiment/refraction_stage.h"
 #include "groundtruth/analytic_tracer.h"
 #include "intersect/cpu_intersect.h"
 #include "metrics/visibility.h"
@@ -62,10 +63,10 @@ std::unique_ptr<SceneStage> moved_scene_stage(const SceneStage& base, const glm:
 namespace {
 
 SecondaryRays point_secondary_rays(const Point& p, const Reflector& reflector, const Eye& eye,
-                                   int resolution) {
-  const SecondaryKind kind =
-      p.text("scene.rays") == "refract" ? SecondaryKind::kRefract : SecondaryKind::kReflect;
-  return make_secondary_rays(reflector, eye, resolution, kind, p.number("scene.eta"));
+                                   int resolution, const EmbreeTracer& object) {
+  if (p.text("scene.rays") == "refract")
+    return build_refraction_stage(p, reflector, eye, object, resolution).exit.rays;
+  return make_secondary_rays(reflector, eye, resolution, SecondaryKind::kReflect);
 }
 
 }  // namespace
@@ -74,7 +75,10 @@ Eye aimed_eye(const Point& p, const Reflector& reflector, const glm::dvec3& posi
   Eye eye;
   eye.position = position;
   eye.fov_y_deg = p.number("scene.eye_fov_y_deg");
-  eye.look_at = specular_point(reflector, position, glm::dvec3(0.0));
+  // Refracted rays look through the glass's centre; reflected ones at the specular point.
+  eye.look_at = p.text("scene.rays") == "refract"
+                    ? reflector.center
+                    : specular_point(reflector, position, glm::dvec3(0.0));
   return eye;
 }
 
@@ -88,8 +92,8 @@ void place_reflector_and_eye(const Point& p, Scene& scene) {
 double share_of_rays_hitting(const Point& p, const glm::dvec3& eye, const EmbreeTracer& object) {
   Scene scene;
   place_reflector_and_eye(p, scene);
-  const SecondaryRays rays =
-      point_secondary_rays(p, scene.reflectors[0], aimed_eye(p, scene.reflectors[0], eye), 32);
+  const SecondaryRays rays = point_secondary_rays(
+      p, scene.reflectors[0], aimed_eye(p, scene.reflectors[0], eye), 32, object);
   std::vector<Hit> hits(rays.rays.size());
   object.trace(rays.rays, hits);
   const auto hit = std::count_if(hits.begin(), hits.end(), [](const Hit& h) { return h.hit(); });
@@ -100,8 +104,23 @@ std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& 
                                               const glm::dvec3& eye) {
   auto t = std::make_unique<TruthStage>();
   const Reflector& reflector = s.scene.reflectors[0];
-  t->rays = point_secondary_rays(p, reflector, aimed_eye(p, reflector, eye),
-                                 int(p.integer("scene.eye_resolution")));
+  const Eye framed = aimed_eye(p, reflector, eye);
+  const int resolution = int(p.integer("scene.eye_resolution"));
+  std::optional<RefractionStage> refraction;
+  if (p.text("scene.rays") == "refract") {
+    refraction = build_refraction_stage(p, reflector, framed, *s.tracer, resolution);
+    t->exact_ms = refraction->exact_ms;
+    t->exit_method_ms = refraction->method_ms;
+    t->exit_capture_ms = refraction->method_capture_ms;
+    t->rays = refraction->exit.rays;
+  } else {
+    t->rays = point_secondary_rays(p, reflector, framed, resolution, *s.tracer);
+  }
+  if (refraction && refraction->exact) {  // the final hit against the exact path's, by Embree
+    std::vector<Hit> hits(t->rays.rays.size());
+    s.tracer->trace(t->rays.rays, hits);
+    t->exit = compare_exits(refraction->exit, hits, *refraction->exact);
+  }
   if (!p.flag("metrics.ground_truth")) return t;
   t->truth.resize(t->rays.rays.size());
   if (p.text("metrics.truth") == "embree") {

@@ -15,6 +15,7 @@
 #include "intersect/impostor_target.h"
 #include "metrics/reference_set.h"
 #include "metrics/reflection_metrics.h"
+#include "reflect/refraction_rays.h"
 #include "reflect/secondary_rays.h"
 #include "scene/shape_parameters.h"
 
@@ -32,8 +33,11 @@ struct SceneStage {
 
 struct TruthStage {
   SecondaryRays rays;
-  std::vector<Hit> truth;  // empty when metrics.ground_truth is off
-  double trace_ms = 0;     // tracing the truth (steady clock)
+  std::vector<Hit> truth;             // empty when metrics.ground_truth is off
+  double trace_ms = 0;                // tracing the truth (steady clock)
+  std::optional<ExitAgreement> exit;  // refracted rays: the exit method against the exact path
+  // Refracted rays, wall clock (core/experiment/refraction_stage.h).
+  double exact_ms = 0, exit_method_ms = 0, exit_capture_ms = 0;
 };
 
 // SPOC-style cameras: texels whose sample is hidden from the impostor centre, which a pinhole there
