@@ -111,7 +111,11 @@ def eye_angle_plot(folder, points):
 
 def policy(row):
     p = row.get("param.impostor.capture_policy", "once")
-    return f"every_k, k={row.get('param.impostor.capture_every_k')}" if p == "every_k" else p
+    if p == "every_k":
+        return f"every_k, k={row.get('param.impostor.capture_every_k')}"
+    if p == "on_error":
+        return f"on_error, >{row.get('param.impostor.capture_on_error_texels')} texels"
+    return p
 
 
 def budget_plot(folder):

@@ -11,10 +11,13 @@
 #include <unistd.h>
 #include <nlohmann/json.hpp>
 
+#include "cameras/registry.h"
+#include "experiment/capture_estimate.h"
 #include "experiment/descriptor.h"
 #include "experiment/motion.h"
 #include "experiment/plan.h"
 #include "experiment/runner.h"
+#include "render/placement.h"
 #include "support/gpu.h"
 #include "support/same_tables.h"
 
@@ -29,6 +32,42 @@ std::string policy_of(const Point& p) {
                              : policy;
 }
 
+// A pinhole impostor at (0, 0, 3) looking at the unit sphere at the origin, 64 texels wide.
+std::unique_ptr<Camera<double>> pinhole_at_z3() {
+  return make_camera<double>("pinhole", place_camera_at("pinhole", {0, 0, 3}, {{0, 0, 0}, 1}, 64));
+}
+
+TEST(Motion, ScreenMotionIsTheLargestTexelDisplacement) {
+  const auto camera = pinhole_at_z3();
+  const std::vector<glm::dvec3> then = {{0, 0, 0}, {0.5, 0, 0}};
+  EXPECT_EQ(screen_motion_texels(*camera, then, then), 0.0);
+  // Moving across the view at a fixed depth moves a pinhole's image linearly.
+  const auto one = screen_motion_texels(*camera, then, {{0, 0, 0}, {0.6, 0, 0}});
+  const auto two = screen_motion_texels(*camera, then, {{0.2, 0, 0}, {0.5, 0, 0}});
+  ASSERT_TRUE(one && two);
+  EXPECT_GT(*one, 1.0);
+  EXPECT_NEAR(*two, 2.0 * *one, 1e-9);
+  // Behind the camera: no estimate.
+  EXPECT_FALSE(screen_motion_texels(*camera, then, {{0, 0, 0}, {0, 0, 5}}));
+}
+
+TEST(Motion, OnErrorCapturesWhenTheEstimatePassesTheThreshold) {
+  const auto camera = pinhole_at_z3();
+  const std::vector<glm::dvec3> start = {{0, 0, 0}};
+  const double step = *screen_motion_texels(*camera, start, {{0.05, 0, 0}});
+  std::vector<Frame> frames(8);
+  const auto vertices_at = [](size_t f) {
+    // Frame 6 jumps behind the camera: it captures, being beyond any estimate.
+    return std::vector<glm::dvec3>{f == 6 ? glm::dvec3(0, 0, 5) : glm::dvec3(0.05 * f, 0, 0)};
+  };
+  plan_on_error_captures(frames, 2.5 * step, vertices_at, [](size_t) { return pinhole_at_z3(); });
+  const std::vector<size_t> expected = {0, 0, 0, 3, 3, 3, 6, 7};
+  for (size_t f = 0; f < frames.size(); ++f) EXPECT_EQ(frames[f].capture_frame, expected[f]) << f;
+  EXPECT_NEAR(*frames[2].capture_motion_texels, 2.0 * step, 1e-9);
+  EXPECT_NEAR(*frames[3].capture_motion_texels, 3.0 * step, 1e-9);
+  EXPECT_FALSE(frames[6].capture_motion_texels);
+}
+
 TEST(Motion, CaptureFramesFollowThePolicy) {
   EXPECT_EQ(capture_frame_of(5, "once", 4), 0u);
   EXPECT_EQ(capture_frame_of(5, "every_frame", 4), 5u);
@@ -39,13 +78,28 @@ TEST(Motion, CaptureFramesFollowThePolicy) {
 
 TEST(Motion, EachPolicyCapturesAtItsFramesAndPoliciesShareCaptures) {
   const Plan plan = make_plan(read_descriptor(kMoving));
-  ASSERT_EQ(plan.points.size(), 4u);
+  ASSERT_EQ(plan.points.size(), 5u);
   const std::map<std::string, size_t> expected = {
       {"once", 1}, {"every_frame", 6}, {"every_2", 3}, {"every_4", 2}};
   for (const Point& p : plan.points) {
     ASSERT_EQ(p.frames.size(), 6u);
     std::set<std::string> captures;
     for (const Frame& f : p.frames) captures.insert(f.capture_key);
+    if (policy_of(p) == "on_error") {
+      // It captures where its estimate passed 8 texels, and only there.
+      size_t recaptures = 0;
+      for (size_t f = 1; f < 6; ++f) {
+        ASSERT_TRUE(p.frames[f].capture_motion_texels) << f;
+        const bool captured = p.frames[f].capture_frame == f;
+        EXPECT_EQ(captured, *p.frames[f].capture_motion_texels > 8.0)
+            << f << ": " << *p.frames[f].capture_motion_texels;
+        recaptures += captured;
+      }
+      EXPECT_GT(recaptures, 0u);
+      EXPECT_LT(recaptures, 5u);
+      EXPECT_EQ(captures.size(), recaptures + 1);
+      continue;
+    }
     EXPECT_EQ(captures.size(), expected.at(policy_of(p))) << policy_of(p);
     // The first frame's pose is the object as loaded: its capture is the scene's.
     EXPECT_EQ(p.frames[0].scene_key, p.scene_key);
@@ -58,7 +112,7 @@ TEST(Motion, EachPolicyCapturesAtItsFramesAndPoliciesShareCaptures) {
   EXPECT_EQ(plan.stages.captures, 6u);
   EXPECT_EQ(plan.stages.scenes, 6u);         // the object at each pose, a BVH each
   EXPECT_EQ(plan.stages.ground_truths, 6u);  // shared by the four policies
-  EXPECT_EQ(plan.stages.intersections, 24u);
+  EXPECT_EQ(plan.stages.intersections, 30u);
   // The last pose: turned 30 degrees about y and moved up 0.3.
   const glm::dvec4 x = plan.points[0].frames[5].pose * glm::dvec4(1, 0, 0, 1);
   EXPECT_NEAR(x.x, std::cos(glm::radians(30.0)), 1e-12);
@@ -114,6 +168,12 @@ TEST_F(MotionRun, ErrorBuildsUpBetweenCapturesAndRerunsAgree) {
             by_policy["every_2"]["budget"]["coverage_mean"].get<double>());
   EXPECT_LT(by_policy["every_2"]["budget"]["coverage_mean"].get<double>(),
             every["budget"]["coverage_mean"].get<double>());
+  // on_error records its estimate per frame and keeps more coverage than capturing once.
+  const nlohmann::json& on_error = by_policy["on_error"];
+  EXPECT_EQ(on_error["budget"]["on_error_texels"], 8.0);
+  EXPECT_GT(on_error["frames"][1]["capture_motion_texels"].get<double>(), 0.0);
+  EXPECT_GT(on_error["budget"]["coverage_mean"].get<double>(),
+            once["budget"]["coverage_mean"].get<double>());
 
   options.results_root = root / "b";
   testing::expect_same_tables(run.dir, run_experiment(d, plan, options));

@@ -15,6 +15,15 @@ std::string text(const nlohmann::json& row, const std::string& key) {
   return row.contains(key) && row[key].is_string() ? row[key].get<std::string>() : "";
 }
 
+// every_k with its k, on_error with its threshold.
+std::string policy_label(const nlohmann::json& row) {
+  const std::string policy = text(row, "budget.policy");
+  if (policy == "every_k") return "every_k, k = " + number(row, "budget.every_k", "{:.0f}");
+  if (policy == "on_error")
+    return "on_error, > " + number(row, "budget.on_error_texels", "{:g}") + " texels";
+  return policy;
+}
+
 }  // namespace
 
 std::string budget_section(const std::vector<nlohmann::json>& rows,
@@ -22,11 +31,9 @@ std::string budget_section(const std::vector<nlohmann::json>& rows,
   std::string table;
   for (const nlohmann::json& row : rows) {
     if (!row.contains("budget.frames")) continue;
-    const std::string policy = text(row, "budget.policy");
     table += fmt::format(
         "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", text(row, "point"),
-        text(row, "param.scene.object"), text(row, "param.impostor.camera"),
-        policy == "every_k" ? "every_k, k = " + number(row, "budget.every_k", "{:.0f}") : policy,
+        text(row, "param.scene.object"), text(row, "param.impostor.camera"), policy_label(row),
         number(row, "budget.captures", "{:.0f}") + " / " + number(row, "budget.frames", "{:.0f}"),
         number(row, "budget.capture_ms_per_frame", "{:.2f}"),
         number(row, "budget.coverage_mean", "{:.2f}%", 100.0),
@@ -38,7 +45,9 @@ std::string budget_section(const std::vector<nlohmann::json>& rows,
   if (table.empty()) return "";
   return "\n## Capture budgets\n\n"
          "The object moves over the frames ([scene.motion]); each policy keeps the impostor of "
-         "the frame it last captured at and answers the frames after it from there. Capture "
+         "the frame it last captured at and answers the frames after it from there; on_error "
+         "captures again when the object's largest motion in the impostor since the last capture "
+         "(a few vertices projected by that capture's camera) passes its threshold. Capture "
          "time is wall-clock (culling, subdivision, draw), charged to the frames that capture; "
          "the errors are over all frames, so they include the error built up between captures. "
          "The exact method's time is Embree's BVH rebuild for the moved object plus its trace "

@@ -63,6 +63,7 @@ nlohmann::json budget_summary(const Point& p, const nlohmann::json& frames) {
                       {"capture_ms_per_frame", capture_ms / n},
                       {"exact_ms_per_frame", exact_ms / n}};
   if (policy == "every_k") b["every_k"] = p.integer("impostor.capture_every_k");
+  if (policy == "on_error") b["on_error_texels"] = p.number("impostor.capture_on_error_texels");
   if (scored == 0) return b;  // shares of nothing: left out, not 0
   b["coverage_mean"] = coverage / double(scored);
   b["coverage_worst"] = worst_coverage;

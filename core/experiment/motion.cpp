@@ -1,27 +1,62 @@
 #include "experiment/motion.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "scene/scene.h"
 
 namespace occam {
 
+namespace {
+
+// The keys each kind reads besides kind and frames.
+const std::map<std::string, std::vector<std::string>>& kind_keys() {
+  static const std::map<std::string, std::vector<std::string>> keys = {
+      {"none", {}},
+      {"rigid", {"translate", "axis", "rotate_deg"}},
+      {"wobble", {"amplitude", "wavenumber", "rate"}}};
+  return keys;
+}
+
+std::string kinds_reading(const std::string& name) {
+  std::string kinds;
+  for (const auto& [kind, names] : kind_keys())
+    if (kind != "none" && (name == "frames" || std::count(names.begin(), names.end(), name)))
+      kinds += (kinds.empty() ? "\"" : " or \"") + kind + "\"";
+  return "kind = " + kinds;
+}
+
+}  // namespace
+
+bool motion_key_applies(const std::string& key, const std::string& kind) {
+  if (key.rfind(kMotionPrefix, 0) != 0 || kind == "none") return false;
+  const std::string name = key.substr(std::string(kMotionPrefix).size());
+  if (name == "kind" || name == "frames") return true;
+  const auto it = kind_keys().find(kind);
+  return it != kind_keys().end() &&
+         std::find(it->second.begin(), it->second.end(), name) != it->second.end();
+}
+
 std::vector<glm::dmat4> motion_poses(const std::map<std::string, LocatedValue>& located,
                                      const std::set<std::string>& given) {
   const auto value = [&](const std::string& name) -> const LocatedValue& {
     return located.at(kMotionPrefix + name);
   };
-  const LocatedValue& kind = value("kind");
-  if (std::get<std::string>(kind.value) == "none") {
-    for (const std::string& key : given)
-      if (key.rfind(kMotionPrefix, 0) == 0 && key != std::string(kMotionPrefix) + "kind")
-        throw Error(located.at(key).where,
-                    fmt::format("key '{}' of [scene.motion] is read by kind = \"rigid\", but this "
-                                "point has no motion ({}); expected kind = \"rigid\" or the key "
-                                "dropped",
-                                key.substr(std::string(kMotionPrefix).size()), kind.where.str()));
-    return {glm::dmat4(1.0)};
-  }
+  const LocatedValue& kind_value = value("kind");
+  const std::string kind = std::get<std::string>(kind_value.value);
+  for (const std::string& key : given)
+    if (key.rfind(kMotionPrefix, 0) == 0 && key != std::string(kMotionPrefix) + "kind" &&
+        !motion_key_applies(key, kind)) {
+      const std::string name = key.substr(std::string(kMotionPrefix).size());
+      throw Error(located.at(key).where,
+                  fmt::format("key '{}' of [scene.motion] is read by {}, but this point's kind "
+                              "is \"{}\" ({}); expected the key dropped or kind set",
+                              name, kinds_reading(name), kind, kind_value.where.str()));
+    }
+  if (kind == "none") return {glm::dmat4(1.0)};
+  const size_t n = size_t(std::get<int64_t>(value("frames").value));
+  if (kind == "wobble") return std::vector<glm::dmat4>(n, glm::dmat4(1.0));
   const glm::dvec3 axis = std::get<glm::dvec3>(value("axis").value);
   const double degrees = std::get<double>(value("rotate_deg").value);
   if (degrees != 0.0 && !(glm::length(axis) > 1e-12))
@@ -29,7 +64,6 @@ std::vector<glm::dmat4> motion_poses(const std::map<std::string, LocatedValue>& 
                 "key 'axis' of [scene.motion] is zero; expected the direction the object turns "
                 "about, for example [0, 1, 0]");
   const glm::dvec3 translate = std::get<glm::dvec3>(value("translate").value);
-  const size_t n = size_t(std::get<int64_t>(value("frames").value));
   std::vector<glm::dmat4> poses;
   for (size_t i = 0; i < n; ++i) {
     const double t = n == 1 ? 0.0 : double(i) / double(n - 1);
@@ -38,6 +72,15 @@ std::vector<glm::dmat4> motion_poses(const std::map<std::string, LocatedValue>& 
                                    t * degrees, 1.0));
   }
   return poses;
+}
+
+Wobble motion_wobble(const std::map<std::string, LocatedValue>& located) {
+  if (std::get<std::string>(located.at(std::string(kMotionPrefix) + "kind").value) != "wobble")
+    return {};
+  const auto number = [&](const std::string& name) {
+    return std::get<double>(located.at(kMotionPrefix + name).value);
+  };
+  return {number("amplitude"), number("wavenumber"), number("rate")};
 }
 
 size_t capture_frame_of(size_t f, const std::string& policy, size_t every_k) {

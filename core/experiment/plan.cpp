@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "cameras/registry.h"
+#include "experiment/capture_estimate.h"
 #include "experiment/motion.h"
 #include "experiment/schema.h"
 #include "experiment/stages.h"
@@ -16,6 +17,7 @@
 #include "reflect/reflector_setup.h"
 #include "render/placement.h"
 #include "scene/object_source.h"
+#include "scene/wobble.h"
 #include "util/suggest.h"
 
 namespace occam {
@@ -119,11 +121,58 @@ std::vector<Frame> point_frames(const std::map<std::string, LocatedValue>& locat
   if (frames.size() == 1) frames.resize(poses.size(), frames[0]);
   const std::string policy = std::get<std::string>(located.at("impostor.capture_policy").value);
   const size_t k = size_t(std::get<int64_t>(located.at("impostor.capture_every_k").value));
+  const Wobble wobble = motion_wobble(located);
   for (size_t f = 0; f < frames.size(); ++f) {
     frames[f].pose = poses[poses.size() == 1 ? 0 : f];
+    frames[f].wobble = wobble;
+    frames[f].wobble_frame = wobble.amplitude != 0.0 ? f : 0;
     frames[f].capture_frame = capture_frame_of(f, policy, k);
   }
   return frames;
+}
+
+// The point's impostor camera as a capture of the object bounded by `bounds` places it: at the
+// reflector centre, fitted to the sphere, with the point's own camera keys.
+std::unique_ptr<Camera<double>> placed_camera(const std::map<std::string, LocatedValue>& located,
+                                              const BoundingSphere& bounds) {
+  const std::string camera = std::get<std::string>(located.at("impostor.camera").value);
+  ParamSet params =
+      place_camera_at(camera, std::get<glm::dvec3>(located.at("scene.reflector_center").value),
+                      bounds, int(std::get<int64_t>(located.at("impostor.resolution").value)));
+  for (const auto& [k, v] : located)
+    if (k.rfind(camera + ".", 0) == 0) params.set(k.substr(camera.size() + 1), v.value, v.where);
+  return make_camera<double>(camera, params, located.at("impostor.camera").where);
+}
+
+// capture_policy = "on_error": each frame's capture from the object's motion in the impostor of
+// the last capture, estimated on up to 64 of the planned vertices moved (and wobbled) as the
+// frames have them. A capture at frame f places its camera on the bounding sphere moved by that
+// frame's pose (a wobble's sphere is taken as the rest shape's).
+void plan_on_error(const std::map<std::string, LocatedValue>& located, const PlannedObject& object,
+                   std::vector<Frame>& frames) {
+  std::vector<glm::dvec3> sample, normals;
+  const size_t stride = std::max<size_t>(1, object.vertices.size() / 64);
+  for (size_t i = 0; i < object.vertices.size(); i += stride) {
+    sample.push_back(object.vertices[i]);
+    normals.push_back(object.normals[i]);
+  }
+  const auto vertices_at = [&](size_t f) {
+    std::vector<glm::dvec3> moved;
+    for (size_t i = 0; i < sample.size(); ++i) {
+      const glm::dvec3 v =
+          wobbled_position(frames[f].wobble, sample[i], normals[i], frames[f].wobble_frame);
+      moved.emplace_back(frames[f].pose * glm::dvec4(v, 1.0));
+    }
+    return moved;
+  };
+  const auto camera_at = [&](size_t f) {
+    BoundingSphere moved = object.bounds;
+    moved.center = glm::dvec3(frames[f].pose * glm::dvec4(object.bounds.center, 1.0));
+    return placed_camera(located, moved);
+  };
+  plan_on_error_captures(frames,
+                         std::get<double>(located.at("impostor.capture_on_error_texels").value),
+                         vertices_at, camera_at);
 }
 
 std::string pose_json(const glm::dmat4& m) {
@@ -142,13 +191,17 @@ void key_frames(Point& p, std::vector<Frame> frames, const std::string& camera, 
   const std::string res = std::to_string(p.integer("impostor.resolution"));
   std::map<std::string, ParamValue> capture;  // what a capture depends on besides the scene
   for (const auto& [k, v] : p.params)
-    if ((k.rfind("impostor.", 0) == 0 && k != "impostor.capture_policy" &&
-         k != "impostor.capture_every_k") ||
+    if ((k.rfind("impostor.", 0) == 0 && k.rfind("impostor.capture_", 0) != 0) ||
         k.rfind(camera + ".", 0) == 0 || k == "metrics.capture_error")
       capture[k] = v;
   for (Frame& f : frames) {
-    f.scene_key = f.pose == glm::dmat4(1.0) ? p.scene_key
-                                            : hash_hex(p.scene_key + "/pose/" + pose_json(f.pose));
+    const std::string wobble =
+        f.wobble_frame == 0 ? ""
+                            : fmt::format("/wobble/{:.17g},{:.17g},{:.17g}/{}", f.wobble.amplitude,
+                                          f.wobble.wavenumber, f.wobble.rate, f.wobble_frame);
+    f.scene_key = f.pose == glm::dmat4(1.0) && wobble.empty()
+                      ? p.scene_key
+                      : hash_hex(p.scene_key + "/pose/" + pose_json(f.pose) + wobble);
     const std::string eye = p.has_eye_path() ? "/eye/" + value_json(f.eye) : "";
     const std::string truth_base = analytic ? hash_hex(f.scene_key + "/analytic") : f.scene_key;
     f.truth_key = !truth ? "" : eye.empty() ? truth_base : hash_hex(truth_base + eye);
@@ -330,7 +383,8 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
     }
     std::vector<Frame> frames = point_frames(located, given);
     const std::string path_kind = std::get<std::string>(located.at("scene.eye_path.kind").value);
-    const bool moving = std::get<std::string>(located.at("scene.motion.kind").value) != "none";
+    const std::string motion_kind = std::get<std::string>(located.at("scene.motion.kind").value);
+    const bool moving = motion_kind != "none";
     const std::string policy = std::get<std::string>(located.at("impostor.capture_policy").value);
     const std::string camera = std::get<std::string>(located.at("impostor.camera").value);
     find_camera(camera, located.at("impostor.camera").where);
@@ -347,23 +401,19 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
         scene.objects.push_back(
             {object, load_object(object, located.at("scene.object").where, &plan.warnings, shape)});
         const TriangleMesh& mesh = scene.objects[0].mesh;
-        std::vector<glm::dvec3> sample;
+        std::vector<glm::dvec3> sample, sample_normals;
+        const std::vector<glm::dvec3> normals = vertex_normals(mesh);
         const size_t stride = std::max<size_t>(1, mesh.positions.size() / 4096);
-        for (size_t i = 0; i < mesh.positions.size(); i += stride)
+        for (size_t i = 0; i < mesh.positions.size(); i += stride) {
           sample.emplace_back(mesh.positions[i]);
+          sample_normals.push_back(normals[i]);
+        }
         objects[object_key] = {scene.bounding_sphere(), std::make_unique<EmbreeTracer>(scene),
-                               std::move(sample)};
+                               std::move(sample), std::move(sample_normals)};
       }
-      ParamSet camera_params =
-          place_camera_at(camera, std::get<glm::dvec3>(located.at("scene.reflector_center").value),
-                          objects[object_key].bounds,
-                          int(std::get<int64_t>(located.at("impostor.resolution").value)));
-      for (const auto& [k, v] : located)
-        if (k.rfind(camera + ".", 0) == 0)
-          camera_params.set(k.substr(camera.size() + 1), v.value, v.where);
-      const auto placed =
-          make_camera<double>(camera, camera_params, located.at("impostor.camera").where);
-      check_method_and_view(located, *placed, objects[object_key].vertices);
+      const PlannedObject& planned = objects[object_key];
+      check_method_and_view(located, *placed_camera(located, planned.bounds), planned.vertices);
+      if (policy == "on_error") plan_on_error(located, planned, frames);
     }
     // Camera keys apply only to points of that camera: a pinhole point is not multiplied by SPOC
     // axes.
@@ -375,10 +425,12 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
       if (section == "shape" && !reads_shape_key(object, k)) continue;
       if (k == "experiment.name" || k == "experiment.description") continue;
       if (k.rfind(kEyePathPrefix, 0) == 0 && !eye_path_key_applies(k, path_kind)) continue;
-      if (k.rfind(kMotionPrefix, 0) == 0 && !moving) continue;
-      // A capture policy means something only over several frames, k only for every_k.
+      if (k.rfind(kMotionPrefix, 0) == 0 && !motion_key_applies(k, motion_kind)) continue;
+      // A capture policy means something only over several frames, k only for every_k, the
+      // threshold only for on_error.
       if ((k == "impostor.capture_policy" && frames.size() == 1) ||
-          (k == "impostor.capture_every_k" && (frames.size() == 1 || policy != "every_k")))
+          (k == "impostor.capture_every_k" && (frames.size() == 1 || policy != "every_k")) ||
+          (k == "impostor.capture_on_error_texels" && (frames.size() == 1 || policy != "on_error")))
         continue;
       if (method == "envmap" && (k == "impostor.capture" || camera_key))
         continue;  // envmap captures its own cube

@@ -53,6 +53,7 @@ struct PlannedObject {
   BoundingSphere bounds;
   std::unique_ptr<EmbreeTracer> tracer;
   std::vector<glm::dvec3> vertices;  // up to 4096 of them, to test what a camera sees
+  std::vector<glm::dvec3> normals;   // their rest normals (scene/wobble.h)
 };
 using PlannedObjects = std::map<std::string, PlannedObject>;
 

@@ -174,7 +174,7 @@ SceneStage& scene_of(const Point& p, const Frame& frame, Caches& caches, StageCo
   if (frame.scene_key.empty() || frame.scene_key == p.scene_key) return *base;
   auto& moved = caches.scenes[frame.scene_key];
   if (!moved) {
-    moved = moved_scene_stage(*base, frame.pose);
+    moved = moved_scene_stage(*base, frame);
     ++ran.scenes;
   }
   return *moved;
@@ -215,6 +215,9 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
     FrameResult r = compute_frame(p, frame, scene, capture, envmap, caches, ran);
     nlohmann::json metrics = r.metrics ? to_json(*r.metrics) : run_json(r.run);
     if (several) frames.push_back(frame_json(frame, f, metrics, capture_ms, scene, *r.truth));
+    if (several && p.params.count("impostor.capture_on_error_texels"))
+      frames.back()["capture_motion_texels"] =
+          frame.capture_motion_texels ? nlohmann::json(*frame.capture_motion_texels) : nullptr;
     if (f != 0) continue;
     // The point's own metrics, images and ray records are its first frame's.
     first_capture = capture;

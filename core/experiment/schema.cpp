@@ -82,9 +82,10 @@ const std::vector<SchemaSection>& experiment_schema() {
       // Written [scene.motion]; its keys are scene.motion.<key>.
       {"scene.motion",
        ParamTable({
-           choice("kind", "none", {"none", "rigid"},
-                  "rigid: the object turns and moves over the point's frames (time is the frame "
-                  "index); each frame's ground truth is traced on the moved object"),
+           choice("kind", "none", {"none", "rigid", "wobble"},
+                  "rigid: the object turns and moves over the point's frames; wobble: its "
+                  "surface ripples along its normals (time is the frame index); each frame's "
+                  "ground truth is traced on the moved object"),
            {"frames", ParamType::kInt, int64_t(16), "frames, first and last included", 1, 1024},
            {"translate", ParamType::kVec3, glm::dvec3(0.0),
             "the object's displacement at the last frame, bounding radii"},
@@ -92,6 +93,12 @@ const std::vector<SchemaSection>& experiment_schema() {
             "the axis through the object's centre it turns about"},
            {"rotate_deg", ParamType::kFloat, 0.0, "the object's turn at the last frame, degrees",
             -3600.0, 3600.0},
+           {"amplitude", ParamType::kFloat, 0.05,
+            "wobble: the ripple's amplitude along the normals, bounding radii", 0.0, 1.0},
+           {"wavenumber", ParamType::kFloat, 6.0,
+            "wobble: the ripple's wavenumber along y, radians per bounding radius", 0.0, 1000.0},
+           {"rate", ParamType::kFloat, 0.3, "wobble: the ripple's phase step, radians per frame",
+            -100.0, 100.0},
        })},
       // Read by procedural objects only, each its own keys (scene/shape_parameters.h).
       {"shape", shape_parameters()},
@@ -102,11 +109,16 @@ const std::vector<SchemaSection>& experiment_schema() {
            {"resolution", ParamType::kInt, int64_t(256), "impostor width and height", 8, 8192},
            choice("capture", "raster", {"raster", "exact"},
                   "raster on Vulkan, or exact through Embree"),
-           choice("capture_policy", "once", {"once", "every_frame", "every_k"},
+           choice("capture_policy", "once", {"once", "every_frame", "every_k", "on_error"},
                   "when a point with several frames captures again: at its first frame only, at "
-                  "every frame, or every capture_every_k frames"),
+                  "every frame, every capture_every_k frames, or when the object has moved more "
+                  "than capture_on_error_texels in the impostor since its last capture"),
            {"capture_every_k", ParamType::kInt, int64_t(4),
             "capture_policy = \"every_k\": frames between captures", 1, 1024},
+           {"capture_on_error_texels", ParamType::kFloat, 2.0,
+            "capture_policy = \"on_error\": the object's largest motion in the impostor image "
+            "since the last capture, texels, past which a frame captures again",
+            0.0, 1e6},
        })},
       {"intersect",
        ParamTable({

@@ -16,6 +16,7 @@
 #include "reflect/reflector_setup.h"
 #include "render/placement.h"
 #include "scene/object_source.h"
+#include "scene/wobble.h"
 
 namespace occam {
 
@@ -48,10 +49,14 @@ std::unique_ptr<SceneStage> build_scene_stage(const Point& p) {
   return s;
 }
 
-std::unique_ptr<SceneStage> moved_scene_stage(const SceneStage& base, const glm::dmat4& pose) {
+std::unique_ptr<SceneStage> moved_scene_stage(const SceneStage& base, const Frame& frame) {
   auto s = std::make_unique<SceneStage>();
   s->scene = base.scene;
-  for (SceneObject& o : s->scene.objects) o.mesh.transform(pose);
+  for (SceneObject& o : s->scene.objects) {
+    if (frame.wobble_frame != 0)
+      o.mesh = wobbled(o.mesh, vertex_normals(o.mesh), frame.wobble, frame.wobble_frame);
+    o.mesh.transform(frame.pose);
+  }
   s->bounds = s->scene.bounding_sphere();
   const auto start = std::chrono::steady_clock::now();
   s->tracer = std::make_unique<EmbreeTracer>(s->scene);

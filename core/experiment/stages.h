@@ -66,9 +66,9 @@ struct EnvmapStage {
 ShapeParams point_shape(const Point& p);
 // The object (scene/object_source.h), the reflector and the eye aimed at its specular point.
 std::unique_ptr<SceneStage> build_scene_stage(const Point& p);
-// The scene of `base` with its objects moved by `pose` (a frame of [scene.motion]), bounded and
-// traced anew.
-std::unique_ptr<SceneStage> moved_scene_stage(const SceneStage& base, const glm::dmat4& pose);
+// The scene of `base` with its objects where `frame` has them ([scene.motion]: wobbled, then
+// moved by its pose), bounded and traced anew (the BVH rebuilt and timed).
+std::unique_ptr<SceneStage> moved_scene_stage(const SceneStage& base, const Frame& frame);
 // The point's reflector, and its eye (scene.eye) aimed at the specular point, into `scene`.
 void place_reflector_and_eye(const Point& p, Scene& scene);
 // The point's eye at `position` aimed at the specular point of `reflector`.
