@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Plots for an occam experiment report: error against run time with the Pareto front marked,
 one plot per swept parameter, for eye paths the error against eye angle, and for moving
-objects the error frame by frame under each capture policy. Reads <results>/results.jsonl, writes PNGs beside it.
+objects the error frame by frame under each capture policy, and for points with frames an
+animated strip of each frame's reflection, truth and error (experiments/sequences.py). Reads <results>/results.jsonl, writes PNGs beside it.
 
 Usage: plot_results.py results/<experiment>
 """
@@ -15,6 +16,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+from sequences import write_sequences  # noqa: E402
 
 
 def label(row):
@@ -205,6 +208,9 @@ def main(folder):
     for extra in (eye_angle_plot(folder, rows), budget_plot(folder)):
         if extra:
             written.append(extra)
+    sequences = write_sequences(folder)
+    if sequences:
+        written.append(f"{len(sequences)} animated sequences in sequences/")
     print("plot_results: wrote " + ", ".join(written))
 
 

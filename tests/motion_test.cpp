@@ -139,6 +139,11 @@ TEST_F(MotionRun, ErrorBuildsUpBetweenCapturesAndRerunsAgree) {
   for (const Point& p : plan.points) {
     std::ifstream in(run.dir / p.id / "metrics.json");
     by_policy[policy_of(p)] = nlohmann::json::parse(in);
+    // Each frame's images for a person to look at.
+    for (const char* frame : {"000", "005"})
+      for (const char* image : {"reflection.png", "truth.png", "error.png"})
+        EXPECT_TRUE(std::filesystem::exists(run.dir / p.id / "frames" / frame / image))
+            << p.id << " " << frame << " " << image;
   }
   const nlohmann::json& every = by_policy["every_frame"];
   const nlohmann::json& once = by_policy["once"];

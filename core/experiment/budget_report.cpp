@@ -32,7 +32,7 @@ std::string budget_section(const std::vector<nlohmann::json>& rows,
   for (const nlohmann::json& row : rows) {
     if (!row.contains("budget.frames")) continue;
     table += fmt::format(
-        "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", text(row, "point"),
+        "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", text(row, "point"),
         text(row, "param.scene.object"), text(row, "param.impostor.camera"), policy_label(row),
         number(row, "budget.captures", "{:.0f}") + " / " + number(row, "budget.frames", "{:.0f}"),
         number(row, "budget.capture_ms_per_frame", "{:.2f}"),
@@ -40,7 +40,10 @@ std::string budget_section(const std::vector<nlohmann::json>& rows,
         number(row, "budget.coverage_worst", "{:.2f}%", 100.0),
         number(row, "budget.position_error_mean", "{:.4f}"),
         number(row, "budget.position_error_worst", "{:.4f}"),
-        number(row, "budget.exact_ms_per_frame", "{:.2f}"));
+        number(row, "budget.exact_ms_per_frame", "{:.2f}"),
+        std::filesystem::exists(dir / "sequences" / (text(row, "point") + ".png"))
+            ? "[frames](sequences/" + text(row, "point") + ".png)"
+            : "");
   }
   if (table.empty()) return "";
   return "\n## Capture budgets\n\n"
@@ -51,13 +54,18 @@ std::string budget_section(const std::vector<nlohmann::json>& rows,
          "time is wall-clock (culling, subdivision, draw), charged to the frames that capture; "
          "the errors are over all frames, so they include the error built up between captures. "
          "The exact method's time is Embree's BVH rebuild for the moved object plus its trace "
-         "of the frame's secondary rays (steady clock). Per-frame numbers: `frames.csv`.\n\n" +
+         "of the frame's secondary rays (steady clock). Per-frame numbers: `frames.csv`; each "
+         "point's "
+         "sequence is an animated PNG of its frames' reflection, ground truth and position "
+         "error (0 to 0.05 bounding radii, black where either misses), from the PNGs in "
+         "`<point>/frames/`.\n\n" +
          std::string(std::filesystem::exists(dir / "budget.png")
                          ? "![error between captures](budget.png)\n\n"
                          : "") +
          "| point | object | camera | policy | captures / frames | capture ms per frame | "
-         "coverage mean | worst | pos. err mean | worst | exact ms per frame (BVH + trace) |\n"
-         "|---|---|---|---|---|---|---|---|---|---|---|\n" +
+         "coverage mean | worst | pos. err mean | worst | exact ms per frame (BVH + trace) | "
+         "sequence |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|\n" +
          table;
 }
 

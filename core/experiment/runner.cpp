@@ -215,6 +215,16 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
     FrameResult r = compute_frame(p, frame, scene, capture, envmap, caches, ran);
     nlohmann::json metrics = r.metrics ? to_json(*r.metrics) : run_json(r.run);
     if (several) frames.push_back(frame_json(frame, f, metrics, capture_ms, scene, *r.truth));
+    if (several && r.metrics && p.flag("outputs.images")) {
+      // The sequence a person looks at (experiments/plot_results.py animates it).
+      const double radius = scene.bounds.radius;
+      const ReferenceView ref{r.truth->rays, r.truth->truth,
+                              scene.scene,   *r.reference,
+                              radius,        hit_tolerance_world(p, *r.reference, radius)};
+      write_reflection_pngs(dir / "frames" / fmt::format("{:03d}", f), r.truth->rays.width,
+                            r.truth->rays.height, r.metrics->image, truth_image(ref),
+                            r.metrics->position_error);
+    }
     if (several && p.params.count("impostor.capture_on_error_texels"))
       frames.back()["capture_motion_texels"] =
           frame.capture_motion_texels ? nlohmann::json(*frame.capture_motion_texels) : nullptr;

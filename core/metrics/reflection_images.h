@@ -18,4 +18,10 @@ void write_reflection_images(const std::filesystem::path& stem, int width, int h
                              std::map<std::string, std::string> attributes,
                              const std::filesystem::path& error_png = {}, float error_max = 0.05f);
 
+// One frame of a sequence as PNG only: <dir>/reflection.png, truth.png and error.png (the
+// position error in false colour as above).
+void write_reflection_pngs(const std::filesystem::path& dir, int width, int height,
+                           const std::vector<glm::vec3>& image, const std::vector<glm::vec3>& truth,
+                           const std::vector<float>& position_error, float error_max = 0.05f);
+
 }  // namespace occam

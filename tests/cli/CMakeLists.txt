@@ -86,3 +86,8 @@ occam_cli_test(bad_shard ON "--shard: expected I/N with 0 <= I < N \\(shard I of
                run ${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml --shard 2/2 --results ${scratch}/bad_shard/results)
 occam_cli_test(status_not_results ON "no plan here" status ${CMAKE_SOURCE_DIR}/tests)
 occam_cli_test(submit_needs_slurm ON "--slurm is required" submit ${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml)
+
+# A deforming object's frames as PNGs and, per point, an animated PNG the report links.
+add_test(NAME cli.sequences
+         COMMAND sh -c "'${occam_bin}' run '${CMAKE_SOURCE_DIR}/tests/data/wobbling_object.toml' --results '${scratch}/sequences' --force && /usr/bin/python3 '${CMAKE_CURRENT_SOURCE_DIR}/check_sequences.py' '${scratch}/sequences/wobbling_object' 4")
+set_tests_properties(cli.sequences PROPERTIES TIMEOUT 300)
