@@ -71,6 +71,20 @@ TEST(MotionWobble, EachFrameIsItsOwnSceneAndCapturesFollowThePolicy) {
   EXPECT_EQ(plan.stages.ground_truths, 4u);
 }
 
+TEST(MotionWobble, ASweptKindDropsTheOtherKindsKeys) {
+  const Plan plan =
+      make_plan(read_descriptor(std::string(OCCAM_TEST_DATA) + "/rigid_or_wobble.toml"));
+  ASSERT_EQ(plan.points.size(), 2u);
+  for (const Point& p : plan.points) {
+    const bool rigid = p.text("scene.motion.kind") == "rigid";
+    EXPECT_EQ(p.params.count("scene.motion.translate"), rigid ? 1u : 0u);
+    EXPECT_EQ(p.params.count("scene.motion.amplitude"), rigid ? 0u : 1u);
+    EXPECT_EQ(p.frames.size(), 3u);
+    EXPECT_EQ(p.frames[2].wobble_frame, rigid ? 0u : 2u);
+    EXPECT_EQ(p.frames[2].pose == glm::dmat4(1.0), !rigid);
+  }
+}
+
 class MotionWobbleRun : public testing::GpuTest {};
 
 TEST_F(MotionWobbleRun, EveryFrameRebuildsItsBvhAndAStaleImpostorLosesCoverage) {

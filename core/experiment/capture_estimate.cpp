@@ -42,4 +42,31 @@ void plan_on_error_captures(
   }
 }
 
+void plan_on_error(
+    std::vector<Frame>& frames, double threshold, const BoundingSphere& bounds,
+    const std::vector<glm::dvec3>& vertices, const std::vector<glm::dvec3>& normals,
+    const std::function<std::unique_ptr<Camera<double>>(const BoundingSphere&)>& place) {
+  std::vector<glm::dvec3> sample, sample_normals;
+  const size_t stride = std::max<size_t>(1, vertices.size() / 64);
+  for (size_t i = 0; i < vertices.size(); i += stride) {
+    sample.push_back(vertices[i]);
+    sample_normals.push_back(normals.at(i));
+  }
+  const auto vertices_at = [&](size_t f) {
+    std::vector<glm::dvec3> moved;
+    for (size_t i = 0; i < sample.size(); ++i) {
+      const glm::dvec3 v =
+          wobbled_position(frames[f].wobble, sample[i], sample_normals[i], frames[f].wobble_frame);
+      moved.emplace_back(frames[f].pose * glm::dvec4(v, 1.0));
+    }
+    return moved;
+  };
+  const auto camera_at = [&](size_t f) {
+    BoundingSphere moved = bounds;
+    moved.center = glm::dvec3(frames[f].pose * glm::dvec4(bounds.center, 1.0));
+    return place(moved);
+  };
+  plan_on_error_captures(frames, threshold, vertices_at, camera_at);
+}
+
 }  // namespace occam

@@ -12,6 +12,7 @@
 
 #include "cameras/camera.h"
 #include "experiment/frame.h"
+#include "math/bounds.h"
 
 namespace occam {
 
@@ -30,5 +31,14 @@ void plan_on_error_captures(
     std::vector<Frame>& frames, double threshold,
     const std::function<std::vector<glm::dvec3>(size_t)>& vertices_at,
     const std::function<std::unique_ptr<Camera<double>>(size_t)>& camera_at);
+
+// capture_policy = "on_error" over a point's frames: the estimate on up to 64 of the object's
+// `vertices` (with their rest `normals`), moved and wobbled as each frame has them; a capture at
+// frame f places its camera (`place`) on `bounds` moved by that frame's pose (a wobble's sphere is
+// taken as the rest shape's).
+void plan_on_error(
+    std::vector<Frame>& frames, double threshold, const BoundingSphere& bounds,
+    const std::vector<glm::dvec3>& vertices, const std::vector<glm::dvec3>& normals,
+    const std::function<std::unique_ptr<Camera<double>>(const BoundingSphere&)>& place);
 
 }  // namespace occam

@@ -144,37 +144,6 @@ std::unique_ptr<Camera<double>> placed_camera(const std::map<std::string, Locate
   return make_camera<double>(camera, params, located.at("impostor.camera").where);
 }
 
-// capture_policy = "on_error": each frame's capture from the object's motion in the impostor of
-// the last capture, estimated on up to 64 of the planned vertices moved (and wobbled) as the
-// frames have them. A capture at frame f places its camera on the bounding sphere moved by that
-// frame's pose (a wobble's sphere is taken as the rest shape's).
-void plan_on_error(const std::map<std::string, LocatedValue>& located, const PlannedObject& object,
-                   std::vector<Frame>& frames) {
-  std::vector<glm::dvec3> sample, normals;
-  const size_t stride = std::max<size_t>(1, object.vertices.size() / 64);
-  for (size_t i = 0; i < object.vertices.size(); i += stride) {
-    sample.push_back(object.vertices[i]);
-    normals.push_back(object.normals[i]);
-  }
-  const auto vertices_at = [&](size_t f) {
-    std::vector<glm::dvec3> moved;
-    for (size_t i = 0; i < sample.size(); ++i) {
-      const glm::dvec3 v =
-          wobbled_position(frames[f].wobble, sample[i], normals[i], frames[f].wobble_frame);
-      moved.emplace_back(frames[f].pose * glm::dvec4(v, 1.0));
-    }
-    return moved;
-  };
-  const auto camera_at = [&](size_t f) {
-    BoundingSphere moved = object.bounds;
-    moved.center = glm::dvec3(frames[f].pose * glm::dvec4(object.bounds.center, 1.0));
-    return placed_camera(located, moved);
-  };
-  plan_on_error_captures(frames,
-                         std::get<double>(located.at("impostor.capture_on_error_texels").value),
-                         vertices_at, camera_at);
-}
-
 std::string pose_json(const glm::dmat4& m) {
   std::string s = "[";
   for (int c = 0; c < 4; ++c)
@@ -376,12 +345,22 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
   for (const auto& [k, v] : d.base) given.insert(k);
   for (const SweepAxis& a : d.axes) given.insert(a.keys.begin(), a.keys.end());
   const bool eye_given = given.count("scene.eye") > 0;
+  // With [scene.motion] kind swept, a motion key one of the swept kinds reads is for the other
+  // kinds' points to drop, not an error.
+  std::set<std::string> motion_given = given;
+  for (const SweepAxis& a : d.axes)
+    for (size_t k = 0; k < a.keys.size(); ++k)
+      if (a.keys[k] == std::string(kMotionPrefix) + "kind")
+        for (const std::vector<LocatedValue>& row : a.values)
+          std::erase_if(motion_given, [&](const std::string& key) {
+            return motion_key_applies(key, std::get<std::string>(row[k].value));
+          });
   for (auto& located : expanded) {
     if (!eye_given) {
       const LocatedValue& reflector = located.at("scene.reflector");
       located["scene.eye"] = {default_eye(std::get<std::string>(reflector.value)), reflector.where};
     }
-    std::vector<Frame> frames = point_frames(located, given);
+    std::vector<Frame> frames = point_frames(located, motion_given);
     const std::string path_kind = std::get<std::string>(located.at("scene.eye_path.kind").value);
     const std::string motion_kind = std::get<std::string>(located.at("scene.motion.kind").value);
     const bool moving = motion_kind != "none";
@@ -413,7 +392,11 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
       }
       const PlannedObject& planned = objects[object_key];
       check_method_and_view(located, *placed_camera(located, planned.bounds), planned.vertices);
-      if (policy == "on_error") plan_on_error(located, planned, frames);
+      if (policy == "on_error")
+        plan_on_error(frames,
+                      std::get<double>(located.at("impostor.capture_on_error_texels").value),
+                      planned.bounds, planned.vertices, planned.normals,
+                      [&](const BoundingSphere& bounds) { return placed_camera(located, bounds); });
     }
     // Camera keys apply only to points of that camera: a pinhole point is not multiplied by SPOC
     // axes.
