@@ -54,6 +54,21 @@ TEST(MotionWobble, FrameZeroIsTheMeshAndLaterFramesRipple) {
               1.0, 1e-2);
 }
 
+TEST(MotionWobble, VerticesAtOnePositionMoveTogether) {
+  // Two triangles of a fold, not welded: the shared edge's two copies must not tear apart.
+  TriangleMesh mesh;
+  mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 0, 0}, {0, 1, 0}, {0.5f, 0.5f, 1}};
+  mesh.triangles = {{0, 1, 2}, {3, 5, 4}};
+  const std::vector<glm::dvec3> normals = vertex_normals(mesh);
+  EXPECT_EQ(normals[1], normals[3]);
+  EXPECT_EQ(normals[2], normals[4]);
+  EXPECT_NE(normals[0], normals[5]);  // one triangle each: their own face normals
+  const TriangleMesh moved = wobbled(mesh, normals, {0.1, 3.0, 0.7}, 2);
+  EXPECT_EQ(moved.positions[1], moved.positions[3]);
+  EXPECT_EQ(moved.positions[2], moved.positions[4]);
+  EXPECT_NE(moved.positions[2], mesh.positions[2]);
+}
+
 TEST(MotionWobble, EachFrameIsItsOwnSceneAndCapturesFollowThePolicy) {
   const Plan plan = make_plan(read_descriptor(kWobbling));
   ASSERT_EQ(plan.points.size(), 2u);

@@ -1,19 +1,30 @@
 #include "scene/wobble.h"
 
+#include <array>
 #include <cmath>
+#include <map>
 
 namespace occam {
 
 std::vector<glm::dvec3> vertex_normals(const TriangleMesh& mesh) {
-  std::vector<glm::dvec3> normals(mesh.positions.size(), glm::dvec3(0.0));
+  // Vertices at the same position share one normal: meshes split at seams (or not welded at all,
+  // one vertex per corner) then move as one surface and do not tear apart.
+  std::map<std::array<float, 3>, size_t> welded;
+  std::vector<size_t> slot(mesh.positions.size());
+  for (size_t i = 0; i < mesh.positions.size(); ++i) {
+    const glm::vec3& p = mesh.positions[i];
+    slot[i] = welded.emplace(std::array<float, 3>{p.x, p.y, p.z}, welded.size()).first->second;
+  }
+  std::vector<glm::dvec3> sums(welded.size(), glm::dvec3(0.0));
   for (const glm::uvec3& t : mesh.triangles) {
     const glm::dvec3 a(mesh.positions[t.x]), b(mesh.positions[t.y]), c(mesh.positions[t.z]);
     const glm::dvec3 area_normal = glm::cross(b - a, c - a);  // twice the area, along the normal
-    for (int i = 0; i < 3; ++i) normals[t[i]] += area_normal;
+    for (int i = 0; i < 3; ++i) sums[slot[t[i]]] += area_normal;
   }
-  for (glm::dvec3& n : normals) {
-    const double length = glm::length(n);
-    n = length > 0 ? n / length : glm::dvec3(0.0);
+  std::vector<glm::dvec3> normals(mesh.positions.size());
+  for (size_t i = 0; i < normals.size(); ++i) {
+    const double length = glm::length(sums[slot[i]]);
+    normals[i] = length > 0 ? sums[slot[i]] / length : glm::dvec3(0.0);
   }
   return normals;
 }

@@ -18,7 +18,8 @@ struct Wobble {
   double rate = 0;        // radians per frame
 };
 
-// Area-weighted vertex normals of the mesh (zero for a vertex of degenerate triangles only).
+// Area-weighted vertex normals of the mesh, shared by vertices at the same position (zero for a
+// vertex of degenerate triangles only).
 std::vector<glm::dvec3> vertex_normals(const TriangleMesh& mesh);
 
 // Where the rest vertex `position` with rest normal `normal` is at `frame`.
