@@ -32,8 +32,9 @@ std::string budget_section(const std::vector<nlohmann::json>& rows,
   for (const nlohmann::json& row : rows) {
     if (!row.contains("budget.frames")) continue;
     table += fmt::format(
-        "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", text(row, "point"),
-        text(row, "param.scene.object"), text(row, "param.impostor.camera"), policy_label(row),
+        "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", text(row, "point"),
+        text(row, "param.scene.object"), text(row, "param.scene.motion.kind"),
+        text(row, "param.impostor.camera"), policy_label(row),
         number(row, "budget.captures", "{:.0f}") + " / " + number(row, "budget.frames", "{:.0f}"),
         number(row, "budget.capture_ms_per_frame", "{:.2f}"),
         number(row, "budget.coverage_mean", "{:.2f}%", 100.0),
@@ -62,10 +63,10 @@ std::string budget_section(const std::vector<nlohmann::json>& rows,
          std::string(std::filesystem::exists(dir / "budget.png")
                          ? "![error between captures](budget.png)\n\n"
                          : "") +
-         "| point | object | camera | policy | captures / frames | capture ms per frame | "
+         "| point | object | motion | camera | policy | captures / frames | capture ms per frame | "
          "coverage mean | worst | pos. err mean | worst | exact ms per frame (BVH + trace) | "
          "sequence |\n"
-         "|---|---|---|---|---|---|---|---|---|---|---|---|\n" +
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n" +
          table;
 }
 
