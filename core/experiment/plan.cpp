@@ -9,13 +9,16 @@
 #include <fmt/format.h>
 
 #include "cameras/registry.h"
+#include "experiment/capture_estimate.h"
 #include "experiment/motion.h"
 #include "experiment/schema.h"
+#include "experiment/shape_keys.h"
 #include "experiment/stages.h"
 #include "intersect/method.h"
 #include "reflect/reflector_setup.h"
 #include "render/placement.h"
 #include "scene/object_source.h"
+#include "scene/wobble.h"
 #include "util/suggest.h"
 
 namespace occam {
@@ -120,11 +123,27 @@ std::vector<Frame> point_frames(const std::map<std::string, LocatedValue>& locat
   if (frames.size() == 1) frames.resize(poses.size(), frames[0]);
   const std::string policy = std::get<std::string>(located.at("impostor.capture_policy").value);
   const size_t k = size_t(std::get<int64_t>(located.at("impostor.capture_every_k").value));
+  const Wobble wobble = motion_wobble(located);
   for (size_t f = 0; f < frames.size(); ++f) {
     frames[f].pose = poses[poses.size() == 1 ? 0 : f];
+    frames[f].wobble = wobble;
+    frames[f].wobble_frame = wobble.amplitude != 0.0 ? f : 0;
     frames[f].capture_frame = capture_frame_of(f, policy, k);
   }
   return frames;
+}
+
+// The point's impostor camera as a capture of the object bounded by `bounds` places it: at the
+// reflector centre, fitted to the sphere, with the point's own camera keys.
+std::unique_ptr<Camera<double>> placed_camera(const std::map<std::string, LocatedValue>& located,
+                                              const BoundingSphere& bounds) {
+  const std::string camera = std::get<std::string>(located.at("impostor.camera").value);
+  ParamSet params =
+      place_camera_at(camera, std::get<glm::dvec3>(located.at("scene.reflector_center").value),
+                      bounds, int(std::get<int64_t>(located.at("impostor.resolution").value)));
+  for (const auto& [k, v] : located)
+    if (k.rfind(camera + ".", 0) == 0) params.set(k.substr(camera.size() + 1), v.value, v.where);
+  return make_camera<double>(camera, params, located.at("impostor.camera").where);
 }
 
 std::string pose_json(const glm::dmat4& m) {
@@ -143,13 +162,17 @@ void key_frames(Point& p, std::vector<Frame> frames, const std::string& camera, 
   const std::string res = std::to_string(p.integer("impostor.resolution"));
   std::map<std::string, ParamValue> capture;  // what a capture depends on besides the scene
   for (const auto& [k, v] : p.params)
-    if ((k.rfind("impostor.", 0) == 0 && k != "impostor.capture_policy" &&
-         k != "impostor.capture_every_k") ||
+    if ((k.rfind("impostor.", 0) == 0 && k.rfind("impostor.capture_", 0) != 0) ||
         k.rfind(camera + ".", 0) == 0 || k == "metrics.capture_error")
       capture[k] = v;
   for (Frame& f : frames) {
-    f.scene_key = f.pose == glm::dmat4(1.0) ? p.scene_key
-                                            : hash_hex(p.scene_key + "/pose/" + pose_json(f.pose));
+    const std::string wobble =
+        f.wobble_frame == 0 ? ""
+                            : fmt::format("/wobble/{:.17g},{:.17g},{:.17g}/{}", f.wobble.amplitude,
+                                          f.wobble.wavenumber, f.wobble.rate, f.wobble_frame);
+    f.scene_key = f.pose == glm::dmat4(1.0) && wobble.empty()
+                      ? p.scene_key
+                      : hash_hex(p.scene_key + "/pose/" + pose_json(f.pose) + wobble);
     const std::string eye = p.has_eye_path() ? "/eye/" + value_json(f.eye) : "";
     const std::string truth_base = analytic ? hash_hex(f.scene_key + "/analytic") : f.scene_key;
     f.truth_key = !truth ? "" : eye.empty() ? truth_base : hash_hex(truth_base + eye);
@@ -191,52 +214,6 @@ void warn_blind_frames(const Point& p, const EmbreeTracer& object,
       p.has_eye_path() ? ", [scene.eye_path]" : ""));
 }
 
-bool reads_shape_key(const std::string& object, const std::string& key) {
-  const std::vector<std::string> keys = shape_keys(object);
-  return std::find(keys.begin(), keys.end(), key.substr(std::string("shape.").size())) !=
-         keys.end();
-}
-
-// Where the descriptor gives `key`, in its base or as a sweep axis; none when it does not.
-std::optional<SourceLocation> where_given(const Descriptor& d, const std::string& key) {
-  if (d.base.count(key)) return d.base.at(key).where;
-  for (const SweepAxis& a : d.axes)
-    if (std::find(a.keys.begin(), a.keys.end(), key) != a.keys.end()) return a.where;
-  return std::nullopt;
-}
-
-// The point's [shape] keys that its object reads.
-ShapeParams shape_of(const std::map<std::string, LocatedValue>& located,
-                     const std::string& object) {
-  std::map<std::string, LocatedValue> values;
-  for (const auto& [k, v] : located)
-    if (k.rfind("shape.", 0) == 0 && reads_shape_key(object, k)) values[k.substr(6)] = v;
-  return ShapeParams(std::move(values));
-}
-
-// A [shape] key the user gave must size some point's object; else it changes nothing.
-void check_shape_keys_apply(const Descriptor& d, const Plan& plan) {
-  std::set<std::string> objects;
-  for (const Point& p : plan.points) objects.insert(p.text("scene.object"));
-  for (const SchemaSection& section : experiment_schema()) {
-    if (section.name != "shape") continue;
-    for (const ParamSpec& spec : section.table.specs()) {
-      const std::string key = "shape." + spec.name;
-      const auto where = where_given(d, key);
-      if (!where) continue;
-      bool read = false;
-      for (const std::string& object : objects) read |= reads_shape_key(object, key);
-      if (read) continue;
-      const std::vector<std::string> readers = objects_reading(spec.name);
-      throw Error(*where, fmt::format("key '{}' sizes {}, but no point's scene.object is one "
-                                      "(they are {}): it would change nothing; expected such an "
-                                      "object or no '{}'",
-                                      key, join(readers, " and "),
-                                      join({objects.begin(), objects.end()}, ", "), key));
-    }
-  }
-}
-
 // The exit methods that capture the glass's back faces.
 bool reads_back_faces(const std::string& exit) {
   return exit == "back_search" || exit == "wyman05";
@@ -245,10 +222,11 @@ bool reads_back_faces(const std::string& exit) {
 std::string shape_canonical(const std::map<std::string, LocatedValue>& located,
                             const std::string& object) {
   std::map<std::string, ParamValue> values;
-  for (const auto& [k, v] : located)
-    if (k.rfind("shape.", 0) == 0 && reads_shape_key(object, k)) values[k] = v.value;
+  const ShapeParams shape = shape_of(located, object);
+  for (const auto& [k, v] : shape.values()) values["shape." + k] = v.value;
   return canonical_of(values);
 }
+
 }  // namespace
 
 std::string hash_hex(const std::string& text) {
@@ -329,6 +307,16 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
   for (const auto& [k, v] : d.base) given.insert(k);
   for (const SweepAxis& a : d.axes) given.insert(a.keys.begin(), a.keys.end());
   const bool eye_given = given.count("scene.eye") > 0;
+  // With [scene.motion] kind swept, a motion key one of the swept kinds reads is for the other
+  // kinds' points to drop, not an error.
+  std::set<std::string> motion_given = given;
+  for (const SweepAxis& a : d.axes)
+    for (size_t k = 0; k < a.keys.size(); ++k)
+      if (a.keys[k] == std::string(kMotionPrefix) + "kind")
+        for (const std::vector<LocatedValue>& row : a.values)
+          std::erase_if(motion_given, [&](const std::string& key) {
+            return motion_key_applies(key, std::get<std::string>(row[k].value));
+          });
   for (auto& located : expanded) {
     if (!eye_given) {
       const LocatedValue& reflector = located.at("scene.reflector");
@@ -337,9 +325,10 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
           refract ? default_refraction_eye() : default_eye(std::get<std::string>(reflector.value)),
           reflector.where};
     }
-    std::vector<Frame> frames = point_frames(located, given);
+    std::vector<Frame> frames = point_frames(located, motion_given);
     const std::string path_kind = std::get<std::string>(located.at("scene.eye_path.kind").value);
-    const bool moving = std::get<std::string>(located.at("scene.motion.kind").value) != "none";
+    const std::string motion_kind = std::get<std::string>(located.at("scene.motion.kind").value);
+    const bool moving = motion_kind != "none";
     const std::string policy = std::get<std::string>(located.at("impostor.capture_policy").value);
     const std::string camera = std::get<std::string>(located.at("impostor.camera").value);
     find_camera(camera, located.at("impostor.camera").where);
@@ -356,23 +345,23 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
         scene.objects.push_back(
             {object, load_object(object, located.at("scene.object").where, &plan.warnings, shape)});
         const TriangleMesh& mesh = scene.objects[0].mesh;
-        std::vector<glm::dvec3> sample;
+        std::vector<glm::dvec3> sample, sample_normals;
+        const std::vector<glm::dvec3> normals = vertex_normals(mesh);
         const size_t stride = std::max<size_t>(1, mesh.positions.size() / 4096);
-        for (size_t i = 0; i < mesh.positions.size(); i += stride)
+        for (size_t i = 0; i < mesh.positions.size(); i += stride) {
           sample.emplace_back(mesh.positions[i]);
+          sample_normals.push_back(normals[i]);
+        }
         objects[object_key] = {scene.bounding_sphere(), std::make_unique<EmbreeTracer>(scene),
-                               std::move(sample)};
+                               std::move(sample), std::move(sample_normals)};
       }
-      ParamSet camera_params =
-          place_camera_at(camera, std::get<glm::dvec3>(located.at("scene.reflector_center").value),
-                          objects[object_key].bounds,
-                          int(std::get<int64_t>(located.at("impostor.resolution").value)));
-      for (const auto& [k, v] : located)
-        if (k.rfind(camera + ".", 0) == 0)
-          camera_params.set(k.substr(camera.size() + 1), v.value, v.where);
-      const auto placed =
-          make_camera<double>(camera, camera_params, located.at("impostor.camera").where);
-      check_method_and_view(located, *placed, objects[object_key].vertices);
+      const PlannedObject& planned = objects[object_key];
+      check_method_and_view(located, *placed_camera(located, planned.bounds), planned.vertices);
+      if (policy == "on_error")
+        plan_on_error(frames,
+                      std::get<double>(located.at("impostor.capture_on_error_texels").value),
+                      planned.bounds, planned.vertices, planned.normals,
+                      [&](const BoundingSphere& bounds) { return placed_camera(located, bounds); });
     }
     const bool refract = std::get<std::string>(located.at("scene.rays").value) == "refract";
     if (refract && std::get<std::string>(located.at("scene.exit").value) != "single" &&
@@ -392,10 +381,12 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
       if (section == "shape" && !reads_shape_key(object, k)) continue;
       if (k == "experiment.name" || k == "experiment.description") continue;
       if (k.rfind(kEyePathPrefix, 0) == 0 && !eye_path_key_applies(k, path_kind)) continue;
-      if (k.rfind(kMotionPrefix, 0) == 0 && !moving) continue;
-      // A capture policy means something only over several frames, k only for every_k.
+      if (k.rfind(kMotionPrefix, 0) == 0 && !motion_key_applies(k, motion_kind)) continue;
+      // A capture policy means something only over several frames, k only for every_k, the
+      // threshold only for on_error.
       if ((k == "impostor.capture_policy" && frames.size() == 1) ||
-          (k == "impostor.capture_every_k" && (frames.size() == 1 || policy != "every_k")))
+          (k == "impostor.capture_every_k" && (frames.size() == 1 || policy != "every_k")) ||
+          (k == "impostor.capture_on_error_texels" && (frames.size() == 1 || policy != "on_error")))
         continue;
       if ((k == "scene.exit" || k == "scene.max_bounces") && !refract)
         continue;  // only refracted rays have a way out of the glass

@@ -26,6 +26,7 @@ class ShapeParams {
   int64_t integer(const std::string& key) const;
   glm::dvec3 vec3(const std::string& key) const;
   // A located error for `key`: "key 'shape.<key>' = <value>: <what>; expected <expected>".
+  const std::map<std::string, LocatedValue>& values() const { return values_; }
   [[noreturn]] void fail(const std::string& key, const std::string& what,
                          const std::string& expected) const;
 
