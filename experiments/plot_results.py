@@ -40,6 +40,14 @@ def pasman_error(theta_deg, r, d):
     return (1.0 - math.cos(2.0 * t)) * 2.0 * math.atan(r / d)
 
 
+def save(fig, folder, name, dpi):
+    """Lays out, writes and closes `fig` as folder/name; returns the name."""
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, name), dpi=dpi)
+    plt.close(fig)
+    return name
+
+
 def frames_by_point(folder, kind_key):
     """The scored frames of frames.jsonl whose point has `kind_key` (an eye path's or a motion's
     kind), by point id in file order; empty without the file."""
@@ -106,10 +114,7 @@ def eye_angle_plot(folder, points):
         twin.set_ylabel("Pasman model error (rad)")
         twin.legend(fontsize=7, loc="upper left")
     fig.suptitle("error against eye angle: one capture per point, reused for every frame")
-    fig.tight_layout()
-    fig.savefig(os.path.join(folder, "eye_angle.png"), dpi=100)
-    plt.close(fig)
-    return "eye_angle.png"
+    return save(fig, folder, "eye_angle.png", 100)
 
 
 def policy(row):
@@ -143,10 +148,7 @@ def budget_plot(folder):
         ax.grid(True, alpha=0.3)
     axes[0].legend(fontsize=7)
     fig.suptitle("a moving object: error between captures, by capture policy")
-    fig.tight_layout()
-    fig.savefig(os.path.join(folder, "budget.png"), dpi=100)
-    plt.close(fig)
-    return "budget.png"
+    return save(fig, folder, "budget.png", 100)
 
 
 def main(folder):
@@ -177,10 +179,7 @@ def main(folder):
         ax.grid(True, alpha=0.3)
     axes[0].legend(fontsize=7)
     fig.suptitle("error against run time")
-    fig.tight_layout()
-    fig.savefig(os.path.join(folder, "error_vs_time.png"), dpi=110)
-    plt.close(fig)
-    written.append("error_vs_time.png")
+    written.append(save(fig, folder, "error_vs_time.png", 110))
     # One plot per parameter that varies across the points.
     keys = {k for r in rows for k in r if k.startswith("param.")}
     params = [k for k in keys
@@ -200,10 +199,7 @@ def main(folder):
         ax.set_ylabel("coverage")
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=7)
-        fig.tight_layout()
-        name = "axis_" + key[len("param."):].replace(".", "_") + ".png"
-        fig.savefig(os.path.join(folder, name), dpi=110)
-        plt.close(fig)
+        name = save(fig, folder, "axis_" + key[len("param."):].replace(".", "_") + ".png", 110)
         written.append(name)
     for extra in (eye_angle_plot(folder, rows), budget_plot(folder)):
         if extra:
