@@ -116,8 +116,7 @@ glm::dvec3 sphere_specular_point(const glm::dvec3& centre, double radius, const 
     const double mid = 0.5 * (lo + hi);
     (residual(mid) > 0.0 ? lo : hi) = mid;
   }
-  if (!(hi - lo <= 1e-12))
-    throw Error("no specular point: the bisection did not converge");
+  if (!(hi - lo <= 1e-12)) throw Error("no specular point: the bisection did not converge");
   const glm::dvec3 p = point(0.5 * (lo + hi));
   return p;
 }

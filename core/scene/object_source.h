@@ -38,8 +38,8 @@ std::vector<AnalyticPrimitive> analytic_shapes(const std::string& object,
                                                const ShapeParams& shape = {});
 
 // The object: procedural, sized by `shape` (about the unit sphere by default), or a mesh file
-// scaled to bounding radius 1 about the origin (in double). What loads but loses precision is added to `warnings` when
-// given.
+// scaled to bounding radius 1 about the origin (in double). What loads but loses precision is added
+// to `warnings` when given.
 TriangleMesh load_object(const std::string& object, const SourceLocation& where,
                          std::vector<std::string>* warnings = nullptr,
                          const ShapeParams& shape = {});
