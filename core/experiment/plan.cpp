@@ -30,7 +30,7 @@ std::string canonical_of(const std::map<std::string, ParamValue>& params,
                          const std::vector<std::string>& except = {}) {
   std::string s = "{";
   for (const auto& [key, v] : params) {
-    const std::string& k = key;  // a structured binding cannot be captured before C++20's P1091
+    const std::string& k = key;  // clang 15 cannot capture a structured binding (P1091)
     if (!prefix.empty() && k.rfind(prefix, 0) != 0) continue;
     if (std::any_of(except.begin(), except.end(),
                     [&](const std::string& e) { return k.rfind(e, 0) == 0; }))
@@ -219,10 +219,9 @@ bool reads_back_faces(const std::string& exit) {
   return exit == "back_search" || exit == "wyman05";
 }
 
-std::string shape_canonical(const std::map<std::string, LocatedValue>& located,
-                            const std::string& object) {
+// The shape's keys as canonical JSON: objects loaded once per name and shape.
+std::string shape_canonical(const ShapeParams& shape) {
   std::map<std::string, ParamValue> values;
-  const ShapeParams shape = shape_of(located, object);
   for (const auto& [k, v] : shape.values()) values["shape." + k] = v.value;
   return canonical_of(values);
 }
@@ -336,7 +335,7 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
     const std::string object = std::get<std::string>(located.at("scene.object").value);
     check_object(object, located.at("scene.object").where);
     const ShapeParams shape = shape_of(located, object);
-    const std::string object_key = object + shape_canonical(located, object);
+    const std::string object_key = object + shape_canonical(shape);
     {
       // The camera's own checks (combinations, folds, a graph's planes) before any work, at the
       // keys' places, on the camera as the run will place it in the scene.

@@ -11,13 +11,11 @@
 #include "capture/exact_capture.h"
 #include "groundtruth/ray_sets.h"
 #include "intersect/cpu_intersect.h"
-#include "render/placement.h"
+#include "precision/stiff_cases.h"
 #include "scene/object_source.h"
 
 namespace occam {
 namespace {
-
-const glm::dvec3 kFromDirection = glm::normalize(glm::dvec3(0.3, 0.4, 1.0));
 
 Scene object_scene(const std::string& object) {
   Scene scene;
@@ -102,12 +100,8 @@ std::vector<MethodPrecisionRow> measure_method_precision_table(const MethodTable
     const EmbreeTracer tracer(scene);
     const BoundingSphere bounds = scene.bounding_sphere();
     for (const CameraEntry& entry : camera_registry()) {
-      std::vector<NamedParams> sets{{"defaults", ParamSet(SourceLocation{"precision table"})}};
-      if (entry.contract_parameter_sets)
-        for (NamedParams& s : entry.contract_parameter_sets()) sets.push_back(std::move(s));
-      for (const NamedParams& set : sets) {
-        ParamSet params = place_camera(entry, bounds, kFromDirection, c.resolution);
-        for (const auto& [key, v] : set.params.values()) params.set(key, v.value, v.where);
+      for (const NamedParams& set : precision_parameter_sets(entry)) {
+        const ParamSet params = precision_placement(entry, bounds, c.resolution, set.params);
         const auto cam_d = make_camera<double>(entry, params);
         const auto cam_f = make_camera<float>(entry, params);
         const ImpostorImage image = exact_capture(scene, tracer, *cam_d);

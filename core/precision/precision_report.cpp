@@ -28,10 +28,7 @@ std::string over_budget(const FloatPrecision& r, int width) {
 std::vector<PrecisionRow> measure_precision_table(size_t samples, uint64_t seed) {
   std::vector<PrecisionRow> rows;
   for (const CameraEntry& entry : camera_registry()) {
-    std::vector<NamedParams> sets{{"defaults", ParamSet(SourceLocation{"precision table"})}};
-    if (entry.contract_parameter_sets)
-      for (NamedParams& s : entry.contract_parameter_sets()) sets.push_back(std::move(s));
-    for (const NamedParams& set : sets)
+    for (const NamedParams& set : precision_parameter_sets(entry))
       for (const StiffCase& c : stiff_cases(entry, set.params, samples, seed)) {
         PrecisionRow row{std::string(entry.name), set.name, c.axis, c.value, {}, c.error};
         if (c.error.empty()) {

@@ -26,9 +26,8 @@ struct Placed {
 Placed place(const CameraEntry& entry, const ParamSet& overrides, const glm::dvec3& center,
              double scale, int resolution, double near_depth = 0, double far_depth = 0) {
   const BoundingSphere sphere{center, scale};
-  Placed p{place_camera(entry, sphere, kFromDirection, resolution), nullptr,
-           center + kFromDirection * (3.0 * scale)};
-  for (const auto& [key, v] : overrides.values()) p.params.set(key, v.value, v.where);
+  Placed p{precision_placement(entry, sphere, resolution, overrides), nullptr,
+           precision_camera_position(sphere)};
   if (near_depth > 0) p.params.set("near", near_depth);
   if (far_depth > 0) p.params.set("far", far_depth);
   try {
@@ -134,6 +133,24 @@ std::vector<PrecisionSample> pole_points(const SpocCamera<double>& spoc, double 
 }
 
 }  // namespace
+
+std::vector<NamedParams> precision_parameter_sets(const CameraEntry& camera) {
+  std::vector<NamedParams> sets{{"defaults", ParamSet(SourceLocation{"precision table"})}};
+  if (camera.contract_parameter_sets)
+    for (NamedParams& s : camera.contract_parameter_sets()) sets.push_back(std::move(s));
+  return sets;
+}
+
+ParamSet precision_placement(const CameraEntry& camera, const BoundingSphere& sphere,
+                             int resolution, const ParamSet& overrides) {
+  ParamSet params = place_camera(camera, sphere, kFromDirection, resolution);
+  for (const auto& [key, v] : overrides.values()) params.set(key, v.value, v.where);
+  return params;
+}
+
+glm::dvec3 precision_camera_position(const BoundingSphere& sphere) {
+  return sphere.center + kFromDirection * (3.0 * sphere.radius);  // place_camera's distance
+}
 
 std::vector<StiffCase> stiff_cases(const CameraEntry& camera, const ParamSet& overrides,
                                    size_t samples, uint64_t seed) {

@@ -19,6 +19,17 @@ struct StiffCase {
   std::string error;  // why the camera refused this placement; then there are no samples
 };
 
+// The parameter sets both precision tables run a camera with: its defaults, then each set its
+// contract suite runs.
+std::vector<NamedParams> precision_parameter_sets(const CameraEntry& camera);
+
+// The camera placed on `sphere` as the tables place it (from one fixed side, at `resolution`),
+// with `overrides` on top.
+ParamSet precision_placement(const CameraEntry& camera, const BoundingSphere& sphere,
+                             int resolution, const ParamSet& overrides);
+// Where that placement puts the camera.
+glm::dvec3 precision_camera_position(const BoundingSphere& sphere);
+
 // Every case for `camera` with `overrides` on top of its placement; `samples` points each,
 // from `seed`. Cameras whose rays are polylines also get points beside their pieces' planes,
 // and a SPOC points beside its pole.
