@@ -9,7 +9,8 @@ cmake --build --preset ci
 out=results/reference
 mkdir -p "$out"
 names=(quickstart methods resolution spoc_occluder spoc_torus spoc_geometry spoc_params
-  graph_occluder graph_torus graph_room tuned view_independence dynamic refraction)
+  graph_occluder graph_torus graph_room tuned view_independence dynamic refraction
+  refraction_bounces)
 [ $# -gt 0 ] && names=("$@")
 for name in "${names[@]}"; do
   build/release/occam run "experiments/$name.toml" --results results --force
@@ -19,10 +20,12 @@ for name in "${names[@]}"; do
   sed -i 's#](\.\./\.\./docs/#](../../../docs/#g' "$out/$name/report.md"
   cp results/"$name"/*.png "$out/$name/" 2>/dev/null || true
   cp results/"$name"/frames.csv "$out/$name/" 2>/dev/null || true  # eye paths: one row per frame
+  case "$name" in
+    tuned) python3 experiments/best_setting.py results/tuned >"$out/tuned/best.md" ;;
+    refraction*) python3 experiments/refraction_table.py "results/$name" >"$out/$name/table.md" ;;
+  esac
 done
 [ $# -gt 0 ] && { echo "reference results: $out (${names[*]})"; exit 0; }
-python3 experiments/best_setting.py results/tuned >"$out/tuned/best.md"
-python3 experiments/refraction_table.py results/refraction >"$out/refraction/table.md"
 bench=(--benchmark_repetitions=3 --benchmark_report_aggregates_only=true --benchmark_out_format=json)
 build/release/bench/embree_bench "${bench[@]}" --benchmark_out="$out/embree_bench.json"
 build/release/bench/intersect_bench "${bench[@]}" --benchmark_out="$out/intersect_bench.json" \

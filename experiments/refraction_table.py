@@ -6,7 +6,10 @@ the glass, beside the impostor's own error on the rays the method sends.
 
 Reads every point's params.json and metrics.json ("refraction" and "metrics", written by
 occam run for points with scene.rays = "refract"); prints a Markdown table. Distances are in
-world units (the object has bounding radius 1); exit directions in degrees.
+world units (the object has bounding radius 1); exit directions in degrees. k is
+scene.max_bounces: the exact path's bounce limit and the reflections tir_k follows. "Bounces
+agree" is the share of glass pixels whose first stay in the glass took as many internal
+reflections, and ended the same way, as the exact path's.
 """
 import json
 import math
@@ -37,21 +40,25 @@ def main(folder):
         if "refraction" not in m:
             continue
         rows.append((p, m))
-    order = {"single": 0, "wyman05": 1, "back_search": 2, "exact": 3}
+    order = {"single": 0, "wyman05": 1, "back_search": 2, "tir_k": 3, "exact": 4}
     rows.sort(key=lambda r: (r[0]["scene.object"], r[0]["scene.reflector"],
-                             -r[0]["scene.eta"], order.get(r[0]["scene.exit"], 9)))
-    print("| glass | index | exit | glass px | TIR truth / method / agree | exit point p50 / p99 "
-          "| exit dir p50 / p99 (deg) | final hit differs from exact (share) | final hit dist "
-          "p50 / p99 | impostor coverage | exit ns/ray | back-face capture ms | exact ns/ray "
-          "| impostor ns/ray |")
-    print("|" + "---|" * 14)
+                             -r[0]["scene.eta"], r[0].get("scene.max_bounces", 0),
+                             order.get(r[0]["scene.exit"], 9)))
+    print("| glass | index | exit | k | glass px | TIR truth / method / agree | bounces agree "
+          "| exit point p50 / p99 | exit dir p50 / p99 (deg) | final hit differs from exact "
+          "(share) | final hit dist p50 / p99 | impostor coverage | exit ns/ray | face-map "
+          "capture ms | exact ns/ray | impostor ns/ray |")
+    print("|" + "---|" * 16)
     for p, m in rows:
         r, im = m["refraction"], m["metrics"]
         glass = r["glass_pixels"]
         exit_ns = ns_per_ray(r["exit_method_ms"], glass)
-        capture = fmt(r["exit_capture_ms"], 3) if p["scene.exit"] in ("back_search", "wyman05") else "-"
-        print(f"| {p['scene.reflector']} | {1.0 / p['scene.eta']:.2f} | {p['scene.exit']} | {glass} "
+        maps = ("back_search", "wyman05", "tir_k")
+        capture = fmt(r["exit_capture_ms"], 3) if p["scene.exit"] in maps else "-"
+        print(f"| {p['scene.reflector']} | {1.0 / p['scene.eta']:.2f} | {p['scene.exit']} "
+              f"| {p.get('scene.max_bounces', '-')} | {glass} "
               f"| {r['tir_truth']} / {r['tir_method']} / {pct(r['tir_agree'], glass)} "
+              f"| {pct(r.get('bounce_agree', 0), r.get('bounce_compared', 0))} "
               f"| {fmt(r['exit_point_p50'], 3)} / {fmt(r['exit_point_p99'], 3)} "
               f"| {fmt(math.degrees(r['exit_dir_rad_p50']), 3)} / "
               f"{fmt(math.degrees(r['exit_dir_rad_p99']), 3)} "

@@ -17,7 +17,7 @@ using testing::closed_form_exit;
 using testing::sphere_at;
 
 // One back-face map texel's footprint at `point`.
-double texel_tolerance(const BackFaceMap& map, const glm::dvec3& point) {
+double texel_tolerance(const GlassFaceMap& map, const glm::dvec3& point) {
   const auto ip = map.camera_d->project(point);
   const auto a = map.camera_d->unproject(ip->pixel, ip->depth);
   const auto b = map.camera_d->unproject(ip->pixel + glm::dvec2(1, 0), ip->depth);
@@ -38,7 +38,8 @@ struct GlassSphereScene {
     return e;
   }();
   int resolution = 64;
-  std::unique_ptr<BackFaceMap> map = capture_back_faces(*glass, {c, radius}, eye.position, 256);
+  std::unique_ptr<GlassFaceMap> map =
+      capture_glass_faces(*glass, {c, radius}, eye.position, 256, GlassLayer::kBack);
   std::unique_ptr<Camera<double>> camera = eye_camera(eye, resolution);
 };
 

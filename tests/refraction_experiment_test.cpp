@@ -19,6 +19,7 @@
 #include "reflect/back_search_exit.h"
 #include "reflect/reflector_setup.h"
 #include "reflect/refraction_rays.h"
+#include "reflect/tir_k_exit.h"
 #include "reflect/wyman05_exit.h"
 #include "render/placement.h"
 #include "scene/procedural.h"
@@ -136,7 +137,10 @@ TEST(RefractionRays, IndexOneEveryExitMethodIsTheStraightPath) {
   SolidRefractionParams index_one;
   index_one.index = 1.0;
   const auto surface = glass_of(glass);
-  const auto map = capture_back_faces(*surface, glass_bounds(glass), eye.position, 128);
+  const auto capture = [&](GlassLayer layer) {
+    return capture_glass_faces(*surface, glass_bounds(glass), eye.position, 128, layer);
+  };
+  const auto map = capture(GlassLayer::kBack), front = capture(GlassLayer::kFront);
   const auto camera = eye_camera(eye, resolution);
   for (ExitMethod m : kAllExitMethods) {
     SecondaryRays rays;
@@ -148,6 +152,8 @@ TEST(RefractionRays, IndexOneEveryExitMethodIsTheStraightPath) {
       rays = back_search_exit_rays(*surface, *map, eye, resolution, 1.0).rays;
     if (m == ExitMethod::kWyman05)
       rays = wyman05_exit_rays(*surface, *map, eye, resolution, 1.0).rays;
+    if (m == ExitMethod::kTirK)
+      rays = tir_k_exit_rays(*surface, *front, *map, eye, resolution, 1.0, 4).rays;
     ASSERT_GT(rays.rays.size(), 1500u) << exit_method_name(m);
     double off_line = 0, off_direction = 0;
     for (size_t i = 0; i < rays.rays.size(); ++i) {

@@ -179,7 +179,8 @@ std::vector<Frame> eye_path_frames(const std::map<std::string, LocatedValue>& lo
 
   const Reflector reflector =
       make_reflector(std::get<std::string>(located.at("scene.reflector").value), centre,
-                     std::get<double>(located.at("scene.reflector_radius").value));
+                     std::get<double>(located.at("scene.reflector_radius").value),
+                     located.at("scene.reflector").where);
   const double placed_distance = glm::length(placed - centre);
   std::vector<Frame> frames;
   for (size_t i = 0; i < eyes.size(); ++i) {

@@ -214,9 +214,9 @@ void warn_blind_frames(const Point& p, const EmbreeTracer& object,
       p.has_eye_path() ? ", [scene.eye_path]" : ""));
 }
 
-// The exit methods that capture the glass's back faces.
+// The exit methods that capture the glass's face maps.
 bool reads_back_faces(const std::string& exit) {
-  return exit == "back_search" || exit == "wyman05";
+  return exit == "back_search" || exit == "wyman05" || exit == "tir_k";
 }
 
 // The shape's keys as canonical JSON: objects loaded once per name and shape.
@@ -317,6 +317,8 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
             return motion_key_applies(key, std::get<std::string>(row[k].value));
           });
   for (auto& located : expanded) {
+    check_reflector(std::get<std::string>(located.at("scene.reflector").value),
+                    located.at("scene.reflector").where);
     if (!eye_given) {
       const LocatedValue& reflector = located.at("scene.reflector");
       const bool refract = std::get<std::string>(located.at("scene.rays").value) == "refract";
@@ -368,7 +370,8 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
       throw Error(located.at("scene.exit").where,
                   fmt::format("key 'scene.exit' = \"{}\" follows rays through solid glass, but a "
                               "plane reflector bounds no solid; expected scene.reflector = "
-                              "\"sphere\" or \"torus\", or scene.exit = \"single\"",
+                              "\"sphere\", \"torus\" or a closed mesh, or scene.exit = "
+                              "\"single\"",
                               std::get<std::string>(located.at("scene.exit").value)));
     // Camera keys apply only to points of that camera: a pinhole point is not multiplied by SPOC
     // axes.

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "reflect/back_search_exit.h"
+#include "reflect/tir_k_exit.h"
 #include "reflect/wyman05_exit.h"
 
 namespace occam {
@@ -25,6 +26,7 @@ RefractionStage build_refraction_stage(const Point& p, const Reflector& glass, c
   auto start = std::chrono::steady_clock::now();
   if (method == ExitMethod::kSingle) {
     s.exit.rays = make_secondary_rays(glass, eye, resolution, SecondaryKind::kRefract, eta);
+    s.exit.bounces.assign(s.exit.rays.rays.size(), 0);  // bent once, reflected never
     s.method_ms = ms_since(start);
   }
   if (glass.shape == ReflectorShape::kPlane) return s;  // planning refuses an exact plane
@@ -40,16 +42,26 @@ RefractionStage build_refraction_stage(const Point& p, const Reflector& glass, c
     s.exit = exact_exit_rays(*s.exact);
     s.method_ms = s.exact_ms + ms_since(start);
   }
-  if (method == ExitMethod::kBackSearch || method == ExitMethod::kWyman05) {
+  if (method == ExitMethod::kBackSearch || method == ExitMethod::kWyman05 ||
+      method == ExitMethod::kTirK) {
     start = std::chrono::steady_clock::now();
     const auto surface = glass_of(glass);
-    const auto map = capture_back_faces(*surface, glass_bounds(glass), eye.position,
-                                        int(p.integer("scene.back_face_resolution")));
+    const int map_resolution = int(p.integer("scene.back_face_resolution"));
+    const auto capture = [&](GlassLayer layer) {
+      return capture_glass_faces(*surface, glass_bounds(glass), eye.position, map_resolution,
+                                 layer);
+    };
+    const auto back = capture(GlassLayer::kBack);
+    const auto front = method == ExitMethod::kTirK ? capture(GlassLayer::kFront) : nullptr;
     s.method_capture_ms = ms_since(start);
     start = std::chrono::steady_clock::now();
-    s.exit = method == ExitMethod::kBackSearch
-                 ? back_search_exit_rays(*surface, *map, eye, resolution, params.index)
-                 : wyman05_exit_rays(*surface, *map, eye, resolution, params.index);
+    if (method == ExitMethod::kBackSearch)
+      s.exit = back_search_exit_rays(*surface, *back, eye, resolution, params.index);
+    else if (method == ExitMethod::kWyman05)
+      s.exit = wyman05_exit_rays(*surface, *back, eye, resolution, params.index);
+    else
+      s.exit = tir_k_exit_rays(*surface, *front, *back, eye, resolution, params.index,
+                               params.max_bounces);
     s.method_ms = ms_since(start);
   }
   return s;
@@ -67,6 +79,8 @@ nlohmann::json exit_agreement_json(const ExitAgreement& a) {
           {"tir_method", a.tir_method},
           {"tir_agree", a.tir_agree},
           {"no_ray", a.no_ray},
+          {"bounce_compared", a.bounce_compared},
+          {"bounce_agree", a.bounce_agree},
           {"final_hit_agree", a.hit_agree},
           {"final_hit_disagree", a.hit_disagree},
           {"final_hit_p50", a.final_hit_p50},

@@ -38,7 +38,10 @@ const std::vector<SchemaSection>& experiment_schema() {
             "mesh file, assimp:<path>, or procedural:<" + join(procedural_object_names(), "|") +
                 ">; a mesh is scaled to bounding radius 1 at the origin, a procedural object "
                 "sized by [shape] (about the unit sphere by default)"},
-           choice("reflector", "sphere", {"sphere", "plane", "torus"}, "reflector shape"),
+           {"reflector", ParamType::kString, std::string("sphere"),
+            "reflector shape: sphere, plane, torus, or an object as scene.object takes (a mesh "
+            "file, assimp:<path>, procedural:<name>) scaled to reflector_radius about "
+            "reflector_center"},
            {"reflector_center", ParamType::kVec3, glm::dvec3(2.2, 0, 0),
             "reflector centre, bounding radii"},
            {"reflector_radius", ParamType::kFloat, 0.8, "reflector radius (plane: half side)", 0.0,
@@ -53,19 +56,20 @@ const std::vector<SchemaSection>& experiment_schema() {
            choice("rays", "reflect", {"reflect", "refract"}, "secondary ray type"),
            {"eta", ParamType::kFloat, 1.0 / 1.5, "relative index of refraction for refract rays",
             0.0, 10.0, true},
-           choice("exit", "single", {"single", "exact", "back_search", "wyman05"},
+           choice("exit", "single", {"single", "exact", "back_search", "wyman05", "tir_k"},
                   "where refract rays leave the glass: single bends them once at the entry (no "
-                  "exit surface); exact follows them through the solid reflector (sphere or "
-                  "torus, index 1 / eta) and out; back_search searches the glass's back-face map "
-                  "along the refracted ray; wyman05 blends the thickness along the eye ray and "
-                  "along the normal (Wyman 2005); read only with rays = \"refract\""),
+                  "exit surface); exact follows them through the solid reflector (index 1 / eta) "
+                  "and out; back_search searches the glass's back-face map along the refracted "
+                  "ray; wyman05 blends the thickness along the eye ray and along the normal "
+                  "(Wyman 2005); tir_k marches the front and back face maps, reflecting inside up "
+                  "to max_bounces times (Davis & Wyman 2007); read only with rays = \"refract\""),
            {"back_face_resolution", ParamType::kInt, int64_t(256),
-            "back_search and wyman05: the back-face map's width and height, a pinhole at the eye "
-            "(read only with those exits)",
+            "back_search, wyman05 and tir_k: the face maps' width and height, a pinhole at the "
+            "eye (read only with those exits)",
             8, 8192},
            {"max_bounces", ParamType::kInt, int64_t(4),
-            "total internal reflections an exact path through the glass may take; one more ends "
-            "it (read only with rays = \"refract\")",
+            "total internal reflections an exact path through the glass may take, and those "
+            "tir_k follows; one more ends it (read only with rays = \"refract\")",
             0, 1000},
        })},
       // Written [scene.eye_path] in a descriptor; its keys are scene.eye_path.<key>.

@@ -14,18 +14,17 @@ IntersectParams back_search_params() {
   return p;
 }
 
-ExitRays back_search_exit_rays(const GlassSurface& glass, const BackFaceMap& map, const Eye& eye,
+ExitRays back_search_exit_rays(const GlassSurface& glass, const GlassFaceMap& back, const Eye& eye,
                                int resolution, double index, const IntersectParams& params) {
-  return image_space_exit_rays(glass, map, eye, resolution, index,
-                               [&](const glm::dvec3& entry, const glm::dvec3&, const glm::dvec3&,
-                                   const glm::dvec3& inside) -> std::optional<ExitEstimate> {
-                                 const double gap = 1e-5 * std::max(1.0, glm::length(entry));
-                                 const RayOutcome found =
-                                     intersect_cpu(Method::kLinearBinary, *map.target, params,
-                                                   Ray{entry + gap * inside, inside});
-                                 if (!found.hit()) return std::nullopt;
-                                 return ExitEstimate{glm::dvec3(found.position), found.texel};
-                               });
+  return image_space_exit_rays(
+      glass, eye, resolution, index, 0, [&](const InsideRay& r) -> std::optional<ExitEstimate> {
+        const double gap = 1e-5 * std::max(1.0, glm::length(r.from));
+        const RayOutcome found = intersect_cpu(Method::kLinearBinary, *back.target, params,
+                                               Ray{r.from + gap * r.direction, r.direction});
+        if (!found.hit() || !back.image.covered(found.texel)) return std::nullopt;
+        return ExitEstimate{glm::dvec3(found.position),
+                            glm::normalize(glm::dvec3(glm::vec3(back.image.normal[found.texel])))};
+      });
 }
 
 }  // namespace occam

@@ -4,7 +4,7 @@
 // glass's back-face map by the impostor search (intersect/cpu_intersect.h); it leaves there with
 // the map's normal, or total internal reflection ends it (no bounces are followed).
 #include "intersect/method.h"
-#include "reflect/back_face_map.h"
+#include "reflect/glass_face_map.h"
 #include "reflect/refraction_rays.h"
 
 namespace occam {
@@ -13,7 +13,7 @@ namespace occam {
 // diameter), bisection to well under a texel.
 IntersectParams back_search_params();
 
-ExitRays back_search_exit_rays(const GlassSurface& glass, const BackFaceMap& map, const Eye& eye,
+ExitRays back_search_exit_rays(const GlassSurface& glass, const GlassFaceMap& back, const Eye& eye,
                                int resolution, double index,
                                const IntersectParams& params = back_search_params());
 

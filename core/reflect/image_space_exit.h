@@ -1,28 +1,36 @@
 #pragma once
 // What the image-space exit methods share: the eye ray enters the glass exactly (the eye sees
-// its front surface), a method estimates where the refracted ray meets the back faces, and the
-// ray leaves there with the back-face map's normal, or total internal reflection ends it (no
-// bounces are followed).
+// its front surface), a method estimates where the refracted ray meets the glass's faces, and
+// the ray leaves there with the normal the method read, or reflects totally inside. A method
+// follows up to a stated number of internal reflections; one more ends the path.
 #include <functional>
 #include <optional>
 
-#include "reflect/back_face_map.h"
+#include "reflect/glass_face_map.h"
 #include "reflect/refraction_rays.h"
 
 namespace occam {
 
-struct ExitEstimate {
-  glm::dvec3 point;  // on the back faces
-  uint32_t texel;    // the back-face map's texel whose normal the ray leaves with
+// A ray inside the glass: from `from` along unit `direction`, after `bounce` internal
+// reflections. At bounce 0 it has just entered at `from`, where the surface's unit normal
+// `n_in` faces the eye and unit `view` is the eye ray's direction.
+struct InsideRay {
+  glm::dvec3 from, direction;
+  int bounce;
+  glm::dvec3 n_in, view;
 };
 
-// Where the ray refracted at `entry` (unit normal `n_in` facing the eye, unit eye direction
-// `view`) along unit `inside` meets the back faces; none when the method finds no exit.
-using ExitEstimator =
-    std::function<std::optional<ExitEstimate>(const glm::dvec3& entry, const glm::dvec3& n_in,
-                                              const glm::dvec3& view, const glm::dvec3& inside)>;
+struct ExitEstimate {
+  glm::dvec3 point;   // on the glass's faces
+  glm::dvec3 normal;  // outward, unit, as the method read it there
+};
 
-ExitRays image_space_exit_rays(const GlassSurface& glass, const BackFaceMap& map, const Eye& eye,
-                               int resolution, double index, const ExitEstimator& estimate);
+// Where the ray meets the glass's faces; none when the method finds no crossing.
+using ExitEstimator = std::function<std::optional<ExitEstimate>(const InsideRay&)>;
+
+// The rays a method sends on for every eye pixel that enters the glass, following up to
+// `bounces_followed` internal reflections (a path that reflects once more ends in TIR).
+ExitRays image_space_exit_rays(const GlassSurface& glass, const Eye& eye, int resolution,
+                               double index, int bounces_followed, const ExitEstimator& estimate);
 
 }  // namespace occam

@@ -1,15 +1,46 @@
 #include "reflect/reflector_setup.h"
 
 #include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
 
 #include <fmt/format.h>
 
+#include "scene/object_source.h"
 #include "scene/procedural.h"
 #include "util/error.h"
 
 namespace occam {
 
-Reflector make_reflector(std::string_view shape, const glm::dvec3& center, double radius) {
+namespace {
+
+bool built_in_shape(std::string_view shape) {
+  return shape == "sphere" || shape == "plane" || shape == "torus";
+}
+
+// Planning and every stage of a sweep build the reflector again: its mesh is read once.
+const TriangleMesh& reflector_object(const std::string& object, const SourceLocation& where) {
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const TriangleMesh>> loaded;
+  {
+    const std::lock_guard lock(mutex);
+    if (auto found = loaded.find(object); found != loaded.end()) return *found->second;
+  }
+  auto mesh = std::make_shared<const TriangleMesh>(load_object(object, where));
+  const std::lock_guard lock(mutex);
+  return *loaded.emplace(object, std::move(mesh)).first->second;
+}
+
+}  // namespace
+
+void check_reflector(const std::string& shape, const SourceLocation& where) {
+  if (!built_in_shape(shape))
+    check_object(shape, where, "scene.reflector", "\"sphere\", \"plane\", \"torus\", ");
+}
+
+Reflector make_reflector(std::string_view shape, const glm::dvec3& center, double radius,
+                         const SourceLocation& where) {
   Reflector r;
   r.center = center;
   r.radius = radius;
@@ -20,6 +51,10 @@ Reflector make_reflector(std::string_view shape, const glm::dvec3& center, doubl
     r.shape = ReflectorShape::kMesh;
     r.mesh = make_torus(radius, 0.35 * radius, 96, 32);
     r.mesh.transform(make_transform(center, {1, 0, 0}, 60.0, 1.0));
+  } else if (!built_in_shape(shape)) {
+    r.shape = ReflectorShape::kMesh;
+    r.mesh = reflector_object(std::string(shape), where);  // bounding radius 1 at the origin
+    r.mesh.transform(make_transform(center, {1, 0, 0}, 0.0, radius));
   }
   return r;
 }

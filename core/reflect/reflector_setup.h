@@ -4,11 +4,18 @@
 #include <string_view>
 
 #include "scene/scene.h"
+#include "util/error.h"
 
 namespace occam {
 
-// "sphere", "plane" (a square of half side `radius` facing the origin) or "torus" (a mesh).
-Reflector make_reflector(std::string_view shape, const glm::dvec3& center, double radius);
+// "sphere", "plane" (a square of half side `radius` facing the origin), "torus" (a mesh), or
+// any object scene.object takes (a mesh file, assimp:<path>, procedural:<name>), scaled to
+// bounding radius `radius` about `center`. A mesh is loaded once per process.
+Reflector make_reflector(std::string_view shape, const glm::dvec3& center, double radius,
+                         const SourceLocation& where = {"scene.reflector"});
+
+// Fails, located at `where`, for a shape that is neither built in nor an object that exists.
+void check_reflector(const std::string& shape, const SourceLocation& where);
 
 // An eye that sees the object (radius 1 at the origin) in the default reflector of each shape
 // (centre (2.2, 0, 0), radius 0.8): the scene's eye when the descriptor gives none.

@@ -36,6 +36,8 @@ std::string_view exit_method_name(ExitMethod m) {
       return "back_search";
     case ExitMethod::kWyman05:
       return "wyman05";
+    case ExitMethod::kTirK:
+      return "tir_k";
   }
   return "unknown";
 }
@@ -79,6 +81,7 @@ RefractionPaths trace_refraction_paths(const Reflector& reflector, const Eye& ey
   });
   RefractionPaths out;
   out.width = out.height = resolution;
+  out.max_bounces = params.max_bounces;
   for (size_t i = 0; i < all.size(); ++i) {
     if (all[i].entries == 0) continue;  // the eye sees past the glass here
     out.pixel.push_back(uint32_t(i));
@@ -91,31 +94,35 @@ ExitRays exact_exit_rays(const RefractionPaths& exact) {
   ExitRays out;
   out.rays.width = exact.width;
   out.rays.height = exact.height;
+  out.bounces_followed = exact.max_bounces;
   for (size_t k = 0; k < exact.paths.size(); ++k) {
     const RefractedPath& p = exact.paths[k];
     if (p.tir) out.tir_pixels.push_back(exact.pixel[k]);
     if (!leaves(p)) continue;
-    append_exit_ray(out.rays, exact.pixel[k], p.exit_point, p.exit_normal, p.exit_direction);
+    append_exit_ray(out, exact.pixel[k], p.exit_point, p.exit_normal, p.exit_direction,
+                    p.first_stay_bounces);
   }
   return out;
 }
 
-void append_exit_ray(SecondaryRays& rays, uint32_t pixel, const glm::dvec3& point,
-                     const glm::dvec3& normal, const glm::dvec3& direction) {
+void append_exit_ray(ExitRays& exit, uint32_t pixel, const glm::dvec3& point,
+                     const glm::dvec3& normal, const glm::dvec3& direction, int bounces) {
   // Start a hair along the ray: the ray stays on its line, off the surface it leaves.
   const double gap = 1e-5 * std::max(1.0, glm::length(point));
+  SecondaryRays& rays = exit.rays;
   rays.rays.push_back({point + gap * direction, direction});
   rays.pixel.push_back(pixel);
   rays.surface_point.emplace_back(point);
   rays.surface_normal.emplace_back(normal);
+  exit.bounces.push_back(uint16_t(std::clamp(bounces, 0, 65535)));
 }
 
 ExitAgreement compare_exits(const ExitRays& method, const std::vector<Hit>& method_hits,
                             const RefractionPaths& exact) {
   const SecondaryRays& rays = method.rays;
-  if (method_hits.size() != rays.rays.size())
-    throw Error(
-        fmt::format("compare_exits: {} hits for {} rays", method_hits.size(), rays.rays.size()));
+  if (method_hits.size() != rays.rays.size() || method.bounces.size() != rays.rays.size())
+    throw Error(fmt::format("compare_exits: {} hits and {} bounce counts for {} rays",
+                            method_hits.size(), method.bounces.size(), rays.rays.size()));
   ExitAgreement a;
   a.glass_pixels = exact.paths.size();
   a.method_rays = rays.rays.size();
@@ -133,6 +140,16 @@ ExitAgreement compare_exits(const ExitRays& method, const std::vector<Hit>& meth
     a.tir_method += tir;
     a.tir_agree += tir == p.tir;
     a.no_ray += i < 0 && !tir;
+    // Paths that stay in the glass once, as the image-space methods model every path.
+    const bool left = p.entries == 1 && leaves(p);
+    const bool limit = p.entries == 1 && p.end == PathEnd::kBounceLimit;
+    if (left || limit) {
+      ++a.bounce_compared;
+      if (i >= 0)
+        a.bounce_agree += left && method.bounces.at(size_t(i)) == p.first_stay_bounces;
+      else if (tir)
+        a.bounce_agree += limit && method.bounces_followed + 1 == p.first_stay_bounces;
+    }
     if (i < 0) continue;
     const Ray& r = rays.rays[size_t(i)];
     const Hit& h = method_hits[size_t(i)];

@@ -18,9 +18,12 @@ enum class ExitMethod {
   kExact,       // the exact path through the glass (reflect/solid_refraction.h)
   kBackSearch,  // the refracted ray searched against the back-face map (reflect/back_search_exit.h)
   kWyman05,     // Wyman 2005's distance blend on the back-face map (reflect/wyman05_exit.h)
+  kTirK,        // front and back maps, up to scene.max_bounces internal reflections
+                // (Davis & Wyman 2007; reflect/tir_k_exit.h)
 };
 inline constexpr ExitMethod kAllExitMethods[] = {ExitMethod::kSingle, ExitMethod::kExact,
-                                                 ExitMethod::kBackSearch, ExitMethod::kWyman05};
+                                                 ExitMethod::kBackSearch, ExitMethod::kWyman05,
+                                                 ExitMethod::kTirK};
 std::string_view exit_method_name(ExitMethod m);
 ExitMethod parse_exit_method(std::string_view name, const SourceLocation& where);
 
@@ -32,6 +35,7 @@ BoundingSphere glass_bounds(const Reflector& reflector);
 // The exact path of the eye ray of every eye pixel that enters the glass.
 struct RefractionPaths {
   int width = 0, height = 0;
+  int max_bounces = 0;  // the limit the paths were traced with
   std::vector<uint32_t> pixel;
   std::vector<RefractedPath> paths;
 };
@@ -43,16 +47,21 @@ RefractionPaths trace_refraction_paths(const Reflector& reflector, const Eye& ey
 // and the pixels it ended by total internal reflection.
 struct ExitRays {
   SecondaryRays rays;
+  // Per ray: internal reflections before the path first left the glass (the image-space
+  // methods' paths stay once).
+  std::vector<uint16_t> bounces;
   std::vector<uint32_t> tir_pixels;
+  // A TIR pixel reflected this many times and then once more, which ended it.
+  int bounces_followed = 0;
 };
 
 // The exact exit: a ray from each path's last exit, for paths that leave the glass (those the
 // bounce limit or the entry limit ended send none).
 ExitRays exact_exit_rays(const RefractionPaths& exact);
 // Appends the ray that leaves the glass at `point` (outward unit `normal`) along unit
-// `direction`, for eye `pixel`.
-void append_exit_ray(SecondaryRays& rays, uint32_t pixel, const glm::dvec3& point,
-                     const glm::dvec3& normal, const glm::dvec3& direction);
+// `direction`, for eye `pixel`, whose path took `bounces` internal reflections in its first stay.
+void append_exit_ray(ExitRays& exit, uint32_t pixel, const glm::dvec3& point,
+                     const glm::dvec3& normal, const glm::dvec3& direction, int bounces);
 
 // A method's rays against the exact paths, per eye pixel both have.
 struct ExitAgreement {
@@ -65,6 +74,11 @@ struct ExitAgreement {
   size_t tir_method = 0;  // glass pixels the method ended by total internal reflection
   size_t tir_agree = 0;   // glass pixels on which both agree whether TIR ended the path
   size_t no_ray = 0;      // glass pixels the method neither sent on nor ended by TIR
+  // Internal reflections, on the paths that stay in the glass once (what the image-space
+  // methods model): pixels whose exact path left the glass or met the bounce limit without
+  // entering it again, and those on which the method took as many reflections and ended the
+  // same way.
+  size_t bounce_compared = 0, bounce_agree = 0;
   // The final hit, the method's ray traced against the object beside the exact path's hit.
   size_t hit_agree = 0;                         // both miss, or both hit (distances below)
   size_t hit_disagree = 0;                      // one hits, the other not

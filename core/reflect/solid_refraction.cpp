@@ -115,6 +115,7 @@ RefractedPath trace_solid_refraction(const GlassSurface& glass, const ObjectTrac
       outward = -n;
       first_segment = false;
       if (++path.bounces > params.max_bounces) {
+        if (path.entries == 1) path.first_stay_bounces = path.bounces;
         path.end = PathEnd::kBounceLimit;
         path.tir = true;
         path.exit_point = o;
@@ -122,6 +123,7 @@ RefractedPath trace_solid_refraction(const GlassSurface& glass, const ObjectTrac
         return path;
       }
     }
+    if (path.entries == 1) path.first_stay_bounces = path.bounces;
     path.exit_point = o;
     path.exit_direction = d;
     path.exit_normal = n_exit;

@@ -30,9 +30,12 @@ std::string_view path_end_name(PathEnd end);
 
 struct RefractedPath {
   PathEnd end = PathEnd::kEscaped;
-  int entries = 0;              // 0: the ray never met the glass
-  int bounces = 0;              // total internal reflections
-  bool tir = false;             // total internal reflection ended the path (end == kBounceLimit)
+  int entries = 0;   // 0: the ray never met the glass
+  int bounces = 0;   // total internal reflections
+  bool tir = false;  // total internal reflection ended the path (end == kBounceLimit)
+  // Internal reflections before the path first left the glass; while it has entered once
+  // (entries == 1), its end says how that stay ended.
+  int first_stay_bounces = 0;
   glm::dvec3 entry_point{0.0};  // the first entry
   // The last ray to leave the glass (its point on the surface, unit direction); for a path the
   // bounce limit ended, the last reflection point and the reflected direction.

@@ -8,9 +8,9 @@
 namespace occam {
 namespace {
 
-// The map's texel under `p`, and the back-face point on the map's ray through it at the depth
-// it holds; none off the map or where it holds no glass.
-std::optional<ExitEstimate> back_face_under(const BackFaceMap& map, const glm::dvec3& p) {
+// The back-face point on the map's ray through the texel under `p`, at the depth the texel
+// holds, with its normal; none off the map or where it holds no glass.
+std::optional<ExitEstimate> back_face_under(const GlassFaceMap& map, const glm::dvec3& p) {
   const auto ip = map.camera_d->project(p);
   if (!ip) return std::nullopt;
   const int x = int(std::floor(ip->pixel.x)), y = int(std::floor(ip->pixel.y));
@@ -19,31 +19,29 @@ std::optional<ExitEstimate> back_face_under(const BackFaceMap& map, const glm::d
   if (!map.image.covered(texel)) return std::nullopt;
   const auto back = map.camera_d->unproject(ip->pixel, double(map.image.depth[texel]));
   if (!back) return std::nullopt;
-  return ExitEstimate{*back, texel};
+  return ExitEstimate{*back, glm::normalize(glm::dvec3(glm::vec3(map.image.normal[texel])))};
 }
 
 }  // namespace
 
-ExitRays wyman05_exit_rays(const GlassSurface& glass, const BackFaceMap& map, const Eye& eye,
+ExitRays wyman05_exit_rays(const GlassSurface& glass, const GlassFaceMap& back, const Eye& eye,
                            int resolution, double index) {
   return image_space_exit_rays(
-      glass, map, eye, resolution, index,
-      [&](const glm::dvec3& entry, const glm::dvec3& n_in, const glm::dvec3& view,
-          const glm::dvec3& inside) -> std::optional<ExitEstimate> {
-        const std::optional<ExitEstimate> behind = back_face_under(map, entry);
+      glass, eye, resolution, index, 0, [&](const InsideRay& r) -> std::optional<ExitEstimate> {
+        const std::optional<ExitEstimate> behind = back_face_under(back, r.from);
         if (!behind) return std::nullopt;
-        const double d_v = glm::distance(behind->point, entry);
-        const double gap = 1e-5 * std::max(1.0, glm::length(entry));
-        const std::optional<GlassHit> across = glass.hit(Ray{entry, -n_in, gap});
+        const double d_v = glm::distance(behind->point, r.from);
+        const double gap = 1e-5 * std::max(1.0, glm::length(r.from));
+        const std::optional<GlassHit> across = glass.hit(Ray{r.from, -r.n_in, gap});
         if (!across) return std::nullopt;
         const double d_n = across->t;
-        const double i = std::acos(std::clamp(-glm::dot(view, n_in), -1.0, 1.0));
-        const double r = std::acos(std::clamp(-glm::dot(inside, n_in), -1.0, 1.0));
-        const double w = i > 1e-9 ? r / i : 1.0 / index;  // r / i tends to 1 / index
-        const glm::dvec3 point = entry + (w * d_v + (1.0 - w) * d_n) * inside;
-        const std::optional<ExitEstimate> exit = back_face_under(map, point);
+        const double i = std::acos(std::clamp(-glm::dot(r.view, r.n_in), -1.0, 1.0));
+        const double refracted = std::acos(std::clamp(-glm::dot(r.direction, r.n_in), -1.0, 1.0));
+        const double w = i > 1e-9 ? refracted / i : 1.0 / index;  // r / i tends to 1 / index
+        const glm::dvec3 point = r.from + (w * d_v + (1.0 - w) * d_n) * r.direction;
+        const std::optional<ExitEstimate> exit = back_face_under(back, point);
         if (!exit) return std::nullopt;
-        return ExitEstimate{point, exit->texel};
+        return ExitEstimate{point, exit->normal};
       });
 }
 

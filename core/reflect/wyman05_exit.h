@@ -6,12 +6,12 @@
 // refraction. The paper precomputes d_N per vertex; here it is traced exactly at the entry point,
 // which leaves the blend as the method's only approximation. It leaves with the back-face map's
 // normal where the estimated point projects (reflect/image_space_exit.h).
-#include "reflect/back_face_map.h"
+#include "reflect/glass_face_map.h"
 #include "reflect/refraction_rays.h"
 
 namespace occam {
 
-ExitRays wyman05_exit_rays(const GlassSurface& glass, const BackFaceMap& map, const Eye& eye,
+ExitRays wyman05_exit_rays(const GlassSurface& glass, const GlassFaceMap& back, const Eye& eye,
                            int resolution, double index);
 
 }  // namespace occam

@@ -105,7 +105,8 @@ const std::vector<std::string>& procedural_object_names() {
   return names;
 }
 
-void check_object(const std::string& object, const SourceLocation& where) {
+void check_object(const std::string& object, const SourceLocation& where, std::string_view key,
+                  std::string_view also_expected) {
   if (object.rfind(kProcedural, 0) == 0) {
     const std::string name = object.substr(kProcedural.size());
     const auto& names = procedural_object_names();
@@ -116,9 +117,9 @@ void check_object(const std::string& object, const SourceLocation& where) {
   std::error_code ec;
   const auto path = resolve_mesh_path(object);
   if (!std::filesystem::is_regular_file(path, ec))
-    throw Error(where, fmt::format("key 'scene.object': {}: mesh file not found (expected an OBJ, "
-                                   "PLY, glTF or other assimp format, or procedural:<name>)",
-                                   quoted(path.string())));
+    throw Error(where, fmt::format("key '{}': {}: mesh file not found (expected {}an OBJ, PLY, "
+                                   "glTF or other assimp format, or procedural:<name>)",
+                                   key, quoted(path.string()), also_expected));
 }
 
 std::optional<std::vector<ProceduralPart>> analytic_object(const std::string& object,

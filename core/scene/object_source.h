@@ -18,8 +18,9 @@ namespace occam {
 const std::vector<std::string>& procedural_object_names();
 
 // Fails, located at `where`, for a missing mesh file or an unknown procedural name, without
-// loading anything.
-void check_object(const std::string& object, const SourceLocation& where);
+// loading anything; the error names `key` and what it expects besides an object.
+void check_object(const std::string& object, const SourceLocation& where,
+                  std::string_view key = "scene.object", std::string_view also_expected = "");
 
 // A procedural object's exact surface and the tessellation level its mesh uses.
 struct ProceduralPart {

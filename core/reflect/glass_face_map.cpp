@@ -1,4 +1,4 @@
-#include "reflect/back_face_map.h"
+#include "reflect/glass_face_map.h"
 
 #include <tbb/parallel_for.h>
 
@@ -7,10 +7,11 @@
 
 namespace occam {
 
-std::unique_ptr<BackFaceMap> capture_back_faces(const GlassSurface& glass,
-                                                const BoundingSphere& bounds, const glm::dvec3& eye,
-                                                int resolution) {
-  auto m = std::make_unique<BackFaceMap>();
+std::unique_ptr<GlassFaceMap> capture_glass_faces(const GlassSurface& glass,
+                                                  const BoundingSphere& bounds,
+                                                  const glm::dvec3& eye, int resolution,
+                                                  GlassLayer layer) {
+  auto m = std::make_unique<GlassFaceMap>();
   const ParamSet params = place_camera_at("pinhole", eye, bounds, resolution);
   m->camera_f = make_camera<float>("pinhole", params);
   m->camera_d = make_camera<double>("pinhole", params);
@@ -24,18 +25,22 @@ std::unique_ptr<BackFaceMap> capture_back_faces(const GlassSurface& glass,
     const std::optional<GlassHit> in = glass.hit(front);
     if (!in) return;
     const double gap = 1e-6 * (seg.depth_end - seg.depth_begin);
-    const std::optional<GlassHit> out =
+    // A texel whose ray only touches the glass (no second crossing) holds neither layer.
+    const std::optional<GlassHit> second =
         glass.hit(Ray{front.origin, front.direction, in->t + gap, front.t_max});
-    if (!out) return;
-    const glm::dvec3 n = glm::dot(out->normal, seg.per_depth) > 0 ? out->normal : -out->normal;
+    if (!second) return;
+    const std::optional<GlassHit>& out = layer == GlassLayer::kFront ? in : second;
+    // Outward: against the texel's ray on the front faces, along it on the back faces.
+    const bool along = glm::dot(out->normal, seg.per_depth) > 0;
+    const glm::dvec3 n = along == (layer == GlassLayer::kBack) ? out->normal : -out->normal;
     m->image.depth[t] = float(seg.depth_begin + out->t);
     m->image.normal[t] = glm::vec4(glm::vec3(n), 0.0f);
     m->image.colour[t] = glm::vec4(1.0f);
     m->image.object[t] = 1;
   });
   m->pyramid = DepthPyramid(m->image);
-  // The search clips rays to the bounds: a margin lets a ray reach past a back face that lies
-  // on them (a sphere's), so its crossing is seen.
+  // The search clips rays to the bounds: a margin lets a ray reach past a face that lies on them
+  // (a sphere's), so its crossing is seen.
   m->target = std::make_unique<ImpostorTarget>(ImpostorTarget{
       m->image, m->pyramid, *m->camera_f, BoundingSphere{bounds.center, 1.1 * bounds.radius}});
   set_billboard_plane(*m->target);
