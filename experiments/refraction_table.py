@@ -4,7 +4,7 @@ the glass, beside the impostor's own error on the rays the method sends.
 
     experiments/refraction_table.py results/refraction
 
-Reads every point's params.json and metrics.json ("refraction" and "metrics", written by
+Reads the params.json and metrics.json of every point of the folder's plan.json ("refraction" and "metrics", written by
 occam run for points with scene.rays = "refract"); prints a Markdown table. Distances are in
 world units (the object has bounding radius 1); exit directions in degrees. k is
 scene.max_bounces: the exact path's bounce limit and the reflections tir_k follows. "Bounces
@@ -31,7 +31,9 @@ def ns_per_ray(ms, rays):
 
 def main(folder):
     rows = []
-    for point in sorted(os.listdir(folder)):
+    # The points of the folder's last plan: a folder may keep points of earlier descriptors.
+    plan = json.load(open(os.path.join(folder, "plan.json")))
+    for point in sorted(p["id"] for p in plan["points"]):
         metrics = os.path.join(folder, point, "metrics.json")
         if not os.path.isfile(metrics):
             continue
@@ -43,7 +45,8 @@ def main(folder):
     order = {"single": 0, "wyman05": 1, "back_search": 2, "tir_k": 3, "exact": 4}
     rows.sort(key=lambda r: (r[0]["scene.object"], r[0]["scene.reflector"],
                              -r[0]["scene.eta"], r[0].get("scene.max_bounces", 0),
-                             order.get(r[0]["scene.exit"], 9)))
+                             order.get(r[0]["scene.exit"], 9),
+                             r[0].get("scene.face_layer_pairs", 0)))
     print("| glass | index | exit | k | glass px | TIR truth / method / agree | bounces agree "
           "| exit point p50 / p99 | exit dir p50 / p99 (deg) | final hit differs from exact "
           "(share) | final hit dist p50 / p99 | impostor coverage | exit ns/ray | face-map "
@@ -55,7 +58,10 @@ def main(folder):
         exit_ns = ns_per_ray(r["exit_method_ms"], glass)
         maps = ("back_search", "wyman05", "tir_k")
         capture = fmt(r["exit_capture_ms"], 3) if p["scene.exit"] in maps else "-"
-        print(f"| {p['scene.reflector']} | {1.0 / p['scene.eta']:.2f} | {p['scene.exit']} "
+        exit_name = p["scene.exit"]
+        if "scene.face_layer_pairs" in p:
+            exit_name += f" ({p['scene.face_layer_pairs']} pair{'s' if p['scene.face_layer_pairs'] > 1 else ''})"
+        print(f"| {p['scene.reflector']} | {1.0 / p['scene.eta']:.2f} | {exit_name} "
               f"| {p.get('scene.max_bounces', '-')} | {glass} "
               f"| {r['tir_truth']} / {r['tir_method']} / {pct(r['tir_agree'], glass)} "
               f"| {pct(r.get('bounce_agree', 0), r.get('bounce_compared', 0))} "

@@ -39,7 +39,7 @@ struct GlassSphereScene {
   }();
   int resolution = 64;
   std::unique_ptr<GlassFaceMap> map =
-      capture_glass_faces(*glass, {c, radius}, eye.position, 256, GlassLayer::kBack);
+      capture_glass_faces(*glass, {c, radius}, eye.position, 256, kBackFaces);
   std::unique_ptr<Camera<double>> camera = eye_camera(eye, resolution);
 };
 

@@ -137,10 +137,11 @@ TEST(RefractionRays, IndexOneEveryExitMethodIsTheStraightPath) {
   SolidRefractionParams index_one;
   index_one.index = 1.0;
   const auto surface = glass_of(glass);
-  const auto capture = [&](GlassLayer layer) {
+  const auto capture = [&](int layer) {
     return capture_glass_faces(*surface, glass_bounds(glass), eye.position, 128, layer);
   };
-  const auto map = capture(GlassLayer::kBack), front = capture(GlassLayer::kFront);
+  const auto map = capture(kBackFaces), front = capture(kFrontFaces);
+  const std::vector<const GlassFaceMap*> layers{front.get(), map.get()};
   const auto camera = eye_camera(eye, resolution);
   for (ExitMethod m : kAllExitMethods) {
     SecondaryRays rays;
@@ -153,7 +154,7 @@ TEST(RefractionRays, IndexOneEveryExitMethodIsTheStraightPath) {
     if (m == ExitMethod::kWyman05)
       rays = wyman05_exit_rays(*surface, *map, eye, resolution, 1.0).rays;
     if (m == ExitMethod::kTirK)
-      rays = tir_k_exit_rays(*surface, *front, *map, eye, resolution, 1.0, 4).rays;
+      rays = tir_k_exit_rays(*surface, layers, eye, resolution, 1.0, 4).rays;
     ASSERT_GT(rays.rays.size(), 1500u) << exit_method_name(m);
     double off_line = 0, off_direction = 0;
     for (size_t i = 0; i < rays.rays.size(); ++i) {

@@ -9,6 +9,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "reflect/back_search_exit.h"
+#include "reflect/reflector_setup.h"
 #include "reflect/tir_k_exit.h"
 #include "scene/procedural.h"
 #include "support/glass_sphere.h"
@@ -36,13 +37,20 @@ double texel_footprint(const GlassFaceMap& map, const glm::dvec3& point) {
   return glm::distance(*a, *b);
 }
 
+// The first `count` crossings' maps.
 struct GlassMaps {
-  std::unique_ptr<GlassFaceMap> front, back;
+  std::vector<std::unique_ptr<GlassFaceMap>> owned;
+  std::vector<const GlassFaceMap*> layers;
+  const GlassFaceMap& back() const { return *layers[1]; }
 };
 GlassMaps capture_maps(const GlassSurface& glass, const BoundingSphere& bounds, const Eye& eye,
-                       int resolution) {
-  return {capture_glass_faces(glass, bounds, eye.position, resolution, GlassLayer::kFront),
-          capture_glass_faces(glass, bounds, eye.position, resolution, GlassLayer::kBack)};
+                       int resolution, int count = 2) {
+  GlassMaps maps;
+  for (int layer = 0; layer < count; ++layer) {
+    maps.owned.push_back(capture_glass_faces(glass, bounds, eye.position, resolution, layer));
+    maps.layers.push_back(maps.owned.back().get());
+  }
+  return maps;
 }
 
 TEST(TirKExit, GlassSphereExitsWithinATexelOfTheClosedForm) {
@@ -53,7 +61,7 @@ TEST(TirKExit, GlassSphereExitsWithinATexelOfTheClosedForm) {
   const GlassMaps maps = capture_maps(*glass, {c, radius}, eye, 256);
   const auto camera = eye_camera(eye, 64);
   for (double index : {1.1, 1.5, 2.4}) {
-    const ExitRays exits = tir_k_exit_rays(*glass, *maps.front, *maps.back, eye, 64, index, 4);
+    const ExitRays exits = tir_k_exit_rays(*glass, maps.layers, eye, 64, index, 4);
     EXPECT_TRUE(exits.tir_pixels.empty());  // a sphere never reflects totally
     ASSERT_GT(exits.rays.rays.size(), 2000u);
     size_t within = 0;
@@ -63,7 +71,7 @@ TEST(TirKExit, GlassSphereExitsWithinATexelOfTheClosedForm) {
       const RefractedPath exact = trace_solid_refraction(*glass, {}, eye_ray, {index, 4, 16});
       const SphereExit e = closed_form_exit(c, radius, index, exact.entry_point, eye_ray.direction);
       within += glm::distance(glm::dvec3(exits.rays.surface_point[i]), e.point) <=
-                texel_footprint(*maps.back, e.point);
+                texel_footprint(maps.back(), e.point);
     }
     EXPECT_GE(double(within), 0.99 * double(exits.rays.rays.size())) << "index " << index;
   }
@@ -101,10 +109,10 @@ TEST(TirKExit, GlassCubeTakesTheExactPathsInternalReflections) {
     const auto agreement = [&](const ExitRays& method) {
       return compare_exits(method, std::vector<Hit>(method.rays.rays.size()), exact);
     };
-    const ExitAgreement tir_k = agreement(
-        tir_k_exit_rays(*cube.glass, *maps.front, *maps.back, cube.eye, resolution, index, k));
+    const ExitAgreement tir_k =
+        agreement(tir_k_exit_rays(*cube.glass, maps.layers, cube.eye, resolution, index, k));
     const ExitAgreement one =
-        agreement(back_search_exit_rays(*cube.glass, *maps.back, cube.eye, resolution, index));
+        agreement(back_search_exit_rays(*cube.glass, maps.back(), cube.eye, resolution, index));
     ASSERT_GT(tir_k.bounce_compared, 1000u) << "index " << index;
     // The scene is a test of reflections only if many paths take some.
     EXPECT_GT(double(bouncing), 0.2 * double(tir_k.bounce_compared)) << "index " << index;
@@ -114,13 +122,39 @@ TEST(TirKExit, GlassCubeTakesTheExactPathsInternalReflections) {
   }
 }
 
+// A glass torus seen nearly edge on: reflected rays run into the far side of the tube, a span
+// one pair of face maps does not hold. Two pairs hold it, and tir_k then takes the exact
+// reflections on nearly every pixel.
+TEST(TirKExit, ASecondPairOfMapsHoldsTheTorusFarSide) {
+  const Reflector torus = make_reflector("torus", {2.2, 0, 0}, 0.8);
+  const auto glass = glass_of(torus);
+  const BoundingSphere bounds = glass_bounds(torus);
+  const Eye eye = eye_at(default_refraction_eye(), torus.center, 20.0);
+  const int resolution = 64;
+  SolidRefractionParams params;
+  params.index = 1.5;
+  const RefractionPaths exact = trace_refraction_paths(torus, eye, resolution, params, {});
+  const GlassMaps maps = capture_maps(*glass, bounds, eye, 256, 4);
+  const auto agreement = [&](size_t layers) {
+    const ExitRays rays = tir_k_exit_rays(*glass, std::span(maps.layers).first(layers), eye,
+                                          resolution, params.index, 4);
+    return compare_exits(rays, std::vector<Hit>(rays.rays.rays.size()), exact);
+  };
+  const ExitAgreement one = agreement(2), two = agreement(4);
+  ASSERT_GT(two.bounce_compared, 1000u);
+  EXPECT_GE(double(two.bounce_agree), 0.95 * double(two.bounce_compared));  // 96% measured
+  EXPECT_GT(two.bounce_agree, one.bounce_agree + one.bounce_compared / 50);
+  EXPECT_LT(two.no_ray, one.no_ray);
+  EXPECT_THROW(tir_k_exit_rays(*glass, std::span(maps.layers).first(3), eye, 8, 1.5, 4), Error);
+}
+
 // With no reflection followed, a path that reflects totally ends there, stated as TIR; with
 // k = 1 those that would reflect twice end.
 TEST(TirKExit, TheBounceLimitEndsPathsAsTir) {
   const GlassCube cube;
   const GlassMaps maps = capture_maps(*cube.glass, cube.bounds, cube.eye, 256);
-  const ExitRays none = tir_k_exit_rays(*cube.glass, *maps.front, *maps.back, cube.eye, 48, 1.5, 0);
-  const ExitRays one = tir_k_exit_rays(*cube.glass, *maps.front, *maps.back, cube.eye, 48, 1.5, 1);
+  const ExitRays none = tir_k_exit_rays(*cube.glass, maps.layers, cube.eye, 48, 1.5, 0);
+  const ExitRays one = tir_k_exit_rays(*cube.glass, maps.layers, cube.eye, 48, 1.5, 1);
   EXPECT_GT(none.tir_pixels.size(), 100u);
   EXPECT_LT(one.tir_pixels.size(), none.tir_pixels.size());
   for (uint16_t b : none.bounces) EXPECT_EQ(b, 0u);

@@ -395,6 +395,9 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
       if (k == "scene.back_face_resolution" &&
           (!refract || !reads_back_faces(std::get<std::string>(located.at("scene.exit").value))))
         continue;
+      if (k == "scene.face_layer_pairs" &&
+          (!refract || std::get<std::string>(located.at("scene.exit").value) != "tir_k"))
+        continue;
       if (method == "envmap" && (k == "impostor.capture" || camera_key))
         continue;  // envmap captures its own cube
       p.params[k] = v.value;

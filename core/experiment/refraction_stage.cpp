@@ -47,21 +47,28 @@ RefractionStage build_refraction_stage(const Point& p, const Reflector& glass, c
     start = std::chrono::steady_clock::now();
     const auto surface = glass_of(glass);
     const int map_resolution = int(p.integer("scene.back_face_resolution"));
-    const auto capture = [&](GlassLayer layer) {
+    const auto capture = [&](int layer) {
       return capture_glass_faces(*surface, glass_bounds(glass), eye.position, map_resolution,
                                  layer);
     };
-    const auto back = capture(GlassLayer::kBack);
-    const auto front = method == ExitMethod::kTirK ? capture(GlassLayer::kFront) : nullptr;
+    // back_search and wyman05 read the back faces; tir_k every face of its spans.
+    std::vector<std::unique_ptr<GlassFaceMap>> maps;
+    if (method == ExitMethod::kTirK)
+      for (int layer = 0; layer < 2 * int(p.integer("scene.face_layer_pairs")); ++layer)
+        maps.push_back(capture(layer));
+    else
+      maps.push_back(capture(kBackFaces));
     s.method_capture_ms = ms_since(start);
     start = std::chrono::steady_clock::now();
-    if (method == ExitMethod::kBackSearch)
-      s.exit = back_search_exit_rays(*surface, *back, eye, resolution, params.index);
-    else if (method == ExitMethod::kWyman05)
-      s.exit = wyman05_exit_rays(*surface, *back, eye, resolution, params.index);
-    else
-      s.exit = tir_k_exit_rays(*surface, *front, *back, eye, resolution, params.index,
-                               params.max_bounces);
+    if (method == ExitMethod::kBackSearch) {
+      s.exit = back_search_exit_rays(*surface, *maps[0], eye, resolution, params.index);
+    } else if (method == ExitMethod::kWyman05) {
+      s.exit = wyman05_exit_rays(*surface, *maps[0], eye, resolution, params.index);
+    } else {
+      std::vector<const GlassFaceMap*> layers;
+      for (const auto& m : maps) layers.push_back(m.get());
+      s.exit = tir_k_exit_rays(*surface, layers, eye, resolution, params.index, params.max_bounces);
+    }
     s.method_ms = ms_since(start);
   }
   return s;

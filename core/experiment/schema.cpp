@@ -67,6 +67,11 @@ const std::vector<SchemaSection>& experiment_schema() {
             "back_search, wyman05 and tir_k: the face maps' width and height, a pinhole at the "
             "eye (read only with those exits)",
             8, 8192},
+           {"face_layer_pairs", ParamType::kInt, int64_t(1),
+            "tir_k: the spans of glass along each face-map texel's ray it captures (front and "
+            "back faces of each; 1 as in Davis & Wyman 2007, more for glass the eye sees through "
+            "several times; read only with scene.exit = \"tir_k\")",
+            1, 8},
            {"max_bounces", ParamType::kInt, int64_t(4),
             "total internal reflections an exact path through the glass may take, and those "
             "tir_k follows; one more ends it (read only with rays = \"refract\")",

@@ -2,15 +2,19 @@
 
 #include <tbb/parallel_for.h>
 
+#include <fmt/format.h>
+
 #include "cameras/registry.h"
 #include "render/placement.h"
+#include "util/error.h"
 
 namespace occam {
 
 std::unique_ptr<GlassFaceMap> capture_glass_faces(const GlassSurface& glass,
                                                   const BoundingSphere& bounds,
                                                   const glm::dvec3& eye, int resolution,
-                                                  GlassLayer layer) {
+                                                  int layer) {
+  if (layer < 0) throw Error(fmt::format("glass face layer {} (expected >= 0)", layer));
   auto m = std::make_unique<GlassFaceMap>();
   const ParamSet params = place_camera_at("pinhole", eye, bounds, resolution);
   m->camera_f = make_camera<float>("pinhole", params);
@@ -22,17 +26,22 @@ std::unique_ptr<GlassFaceMap> capture_glass_faces(const GlassSurface& glass,
     const RaySegment<double> seg = m->camera_d->ray(pixel).segments[0];
     // t in units of depth: the segment's direction advances one unit of depth.
     const Ray front{seg.at(seg.depth_begin), seg.per_depth, 0.0, seg.depth_end - seg.depth_begin};
-    const std::optional<GlassHit> in = glass.hit(front);
-    if (!in) return;
+    // Crossings up to `layer`, and the exit after it when it enters.
+    const int wanted = layer + 1 + (layer % 2 == 0 ? 1 : 0);
     const double gap = 1e-6 * (seg.depth_end - seg.depth_begin);
-    // A texel whose ray only touches the glass (no second crossing) holds neither layer.
-    const std::optional<GlassHit> second =
-        glass.hit(Ray{front.origin, front.direction, in->t + gap, front.t_max});
-    if (!second) return;
-    const std::optional<GlassHit>& out = layer == GlassLayer::kFront ? in : second;
-    // Outward: against the texel's ray on the front faces, along it on the back faces.
+    std::optional<GlassHit> held, next;
+    double t_min = 0.0;
+    for (int k = 0; k < wanted; ++k) {
+      next = glass.hit(Ray{front.origin, front.direction, t_min, front.t_max});
+      if (!next) return;
+      if (k == layer) held = next;
+      t_min = next->t + gap;
+    }
+    const std::optional<GlassHit>& out = held;
+    // Outward: against the texel's ray where it enters (even crossings), along it where it
+    // leaves.
     const bool along = glm::dot(out->normal, seg.per_depth) > 0;
-    const glm::dvec3 n = along == (layer == GlassLayer::kBack) ? out->normal : -out->normal;
+    const glm::dvec3 n = along == (layer % 2 == 1) ? out->normal : -out->normal;
     m->image.depth[t] = float(seg.depth_begin + out->t);
     m->image.normal[t] = glm::vec4(glm::vec3(n), 0.0f);
     m->image.colour[t] = glm::vec4(1.0f);

@@ -1,8 +1,9 @@
 #pragma once
 // One layer of the glass's faces as an impostor (Wyman 2005; Davis & Wyman 2007): per texel of a
 // pinhole at the eye, the depth and outward normal of the first surface its ray crosses (the
-// front faces) or the second (the back faces, where a ray that entered the glass first leaves
-// it). Captured exactly; the impostor search methods read a map as they read any impostor.
+// front faces), the second (the back faces, where a ray that entered the glass first leaves it)
+// or a later one. Captured exactly; the impostor search methods read a map as they read any
+// impostor.
 #include <memory>
 
 #include "cameras/camera.h"
@@ -14,10 +15,9 @@
 
 namespace occam {
 
-enum class GlassLayer {
-  kFront,  // the first crossing of each texel's ray
-  kBack,   // the second
-};
+// Which crossing of each texel's ray a map holds: 0 the front faces, 1 the back faces, k the
+// (k+1)th crossing (depth peeling, for solids the eye sees through more than once).
+enum GlassLayer : int { kFrontFaces = 0, kBackFaces = 1 };
 
 struct GlassFaceMap {
   std::unique_ptr<Camera<float>> camera_f;
@@ -27,10 +27,11 @@ struct GlassFaceMap {
   std::unique_ptr<ImpostorTarget> target;
 };
 
-// A pinhole at `eye` fitted to the glass's `bounds`, `resolution` texels a side.
+// A pinhole at `eye` fitted to the glass's `bounds`, `resolution` texels a side, holding crossing
+// `layer` (>= 0) where the texel's ray enters and leaves the glass that often: an entering
+// crossing with no exit after it (a ray that touches the glass) holds nothing.
 std::unique_ptr<GlassFaceMap> capture_glass_faces(const GlassSurface& glass,
                                                   const BoundingSphere& bounds,
-                                                  const glm::dvec3& eye, int resolution,
-                                                  GlassLayer layer);
+                                                  const glm::dvec3& eye, int resolution, int layer);
 
 }  // namespace occam

@@ -2,34 +2,44 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
+
+#include <fmt/format.h>
 
 #include "reflect/image_space_exit.h"
+#include "util/error.h"
 
 namespace occam {
 namespace {
 
-// Where a point lies against the two layers of its texel.
-enum class Side : uint8_t { kInside, kFront, kBack, kOff };
+// Where a point lies against the spans of its texel.
+enum class Side : uint8_t { kInside, kBefore, kBehind, kOff };
 
 struct Sample {
   Side side = Side::kOff;
+  int span =
+      -1;  // kInside: the span holding the point; kBefore/kBehind: the span just after/before
   uint32_t texel = 0;
   double depth = 0.0;  // the point's depth in the maps' camera
 };
 
-class TwoLayerMarch {
+class SpanMarch {
  public:
-  TwoLayerMarch(const GlassFaceMap& front, const GlassFaceMap& back)
-      : front_(front), back_(back), bounds_(front.target->bounds) {
-    // Half a texel's footprint at the glass's centre: a step no layer can hide between.
-    const auto centre = front.camera_d->project(bounds_.center);
-    const auto a = front.camera_d->unproject(centre->pixel, centre->depth);
-    const auto b = front.camera_d->unproject(centre->pixel + glm::dvec2(1.0, 0.0), centre->depth);
+  explicit SpanMarch(std::span<const GlassFaceMap* const> layers)
+      : layers_(layers.begin(), layers.end()), bounds_(layers.front()->target->bounds) {
+    if (layers_.size() < 2 || layers_.size() % 2 != 0)
+      throw Error(fmt::format("tir_k needs an even number of face maps, 2 at least; got {}",
+                              layers_.size()));
+    // Half a texel's footprint at the glass's centre: a step no face can hide between.
+    const Camera<double>& camera = *layers_.front()->camera_d;
+    const auto centre = camera.project(bounds_.center);
+    const auto a = camera.unproject(centre->pixel, centre->depth);
+    const auto b = camera.unproject(centre->pixel + glm::dvec2(1.0, 0.0), centre->depth);
     step_ = 0.5 * glm::distance(*a, *b);
   }
 
-  // Where the ray from `from` along unit `d` leaves the span between the layers: the crossing
-  // point and the outward normal of the layer it meets.
+  // Where the ray from `from` along unit `d` leaves the span it is in: the crossing point and
+  // the outward normal of the face it meets.
   std::optional<ExitEstimate> exit(const glm::dvec3& from, const glm::dvec3& d) const {
     const double length = chord(from, d);
     const int steps = int(std::min(8192.0, std::ceil(length / step_)));
@@ -53,21 +63,33 @@ class TwoLayerMarch {
   }
 
  private:
+  double depth(size_t layer, uint32_t texel) const {
+    return double(layers_[layer]->image.depth[texel]);
+  }
+
   Sample sample(const glm::dvec3& p) const {
     Sample s;
-    const auto ip = front_.camera_d->project(p);
+    const GlassFaceMap& first = *layers_.front();
+    const auto ip = first.camera_d->project(p);
     if (!ip) return s;
     const int x = int(std::floor(ip->pixel.x)), y = int(std::floor(ip->pixel.y));
-    if (x < 0 || y < 0 || x >= front_.image.width || y >= front_.image.height) return s;
-    s.texel = uint32_t(y * front_.image.width + x);
+    if (x < 0 || y < 0 || x >= first.image.width || y >= first.image.height) return s;
+    s.texel = uint32_t(y * first.image.width + x);
     s.depth = ip->depth;
-    if (!front_.image.covered(s.texel) || !back_.image.covered(s.texel)) return s;
-    if (s.depth < double(front_.image.depth[s.texel]))
-      s.side = Side::kFront;
-    else if (s.depth > double(back_.image.depth[s.texel]))
-      s.side = Side::kBack;
-    else
-      s.side = Side::kInside;
+    for (size_t j = 0; 2 * j + 1 < layers_.size(); ++j) {
+      // A span is held where both its faces are; later spans never are where this one is not.
+      if (!layers_[2 * j + 1]->image.covered(s.texel)) break;
+      s.span = int(j);
+      if (s.depth < depth(2 * j, s.texel)) {
+        s.side = Side::kBefore;
+        return s;
+      }
+      if (s.depth <= depth(2 * j + 1, s.texel)) {
+        s.side = Side::kInside;
+        return s;
+      }
+      s.side = Side::kBehind;
+    }
     return s;
   }
 
@@ -78,7 +100,8 @@ class TwoLayerMarch {
     return std::max(0.0, -b + std::sqrt(std::max(0.0, b * b - c)));
   }
 
-  // Bisects [t_in, t_out] to the span's edge and reads the layer the ray meets there.
+  // Bisects [t_in, t_out] to the span's edge and reads the face the ray meets there: the face of
+  // the span it was in that lies on the side it left by.
   std::optional<ExitEstimate> crossing(const glm::dvec3& from, const glm::dvec3& d, double t_in,
                                        double t_out) const {
     Sample inside = sample(from + t_in * d), outside = sample(from + t_out * d);
@@ -88,34 +111,33 @@ class TwoLayerMarch {
       (s.side == Side::kInside ? t_in : t_out) = t;
       (s.side == Side::kInside ? inside : outside) = s;
     }
-    const GlassFaceMap* layer = outside.side == Side::kFront  ? &front_
-                                : outside.side == Side::kBack ? &back_
-                                                              : nullptr;
+    const size_t span = size_t(inside.span);
     uint32_t texel = outside.texel;
-    if (!layer) {
-      // Off the glass at its silhouette: the layer nearer in depth at the last inside texel.
+    size_t face = 0;
+    if (outside.side != Side::kOff && layers_[2 * span + 1]->image.covered(texel)) {
+      face = outside.depth < depth(2 * span, texel) ? 2 * span : 2 * span + 1;
+    } else {
+      // Off the span at its silhouette: the face nearer in depth at the last inside texel.
       texel = inside.texel;
-      const double to_front = inside.depth - double(front_.image.depth[texel]);
-      const double to_back = double(back_.image.depth[texel]) - inside.depth;
-      layer = to_front < to_back ? &front_ : &back_;
+      const double to_front = inside.depth - depth(2 * span, texel);
+      const double to_back = depth(2 * span + 1, texel) - inside.depth;
+      face = to_front < to_back ? 2 * span : 2 * span + 1;
     }
-    const glm::dvec3 n = glm::dvec3(glm::vec3(layer->image.normal[texel]));
+    const glm::dvec3 n = glm::dvec3(glm::vec3(layers_[face]->image.normal[texel]));
     if (!(glm::length(n) > 0.0)) return std::nullopt;
     return ExitEstimate{from + 0.5 * (t_in + t_out) * d, glm::normalize(n)};
   }
 
-  const GlassFaceMap& front_;
-  const GlassFaceMap& back_;
+  std::vector<const GlassFaceMap*> layers_;
   BoundingSphere bounds_;
   double step_ = 0.0;
 };
 
 }  // namespace
 
-ExitRays tir_k_exit_rays(const GlassSurface& glass, const GlassFaceMap& front,
-                         const GlassFaceMap& back, const Eye& eye, int resolution, double index,
-                         int max_bounces) {
-  const TwoLayerMarch march(front, back);
+ExitRays tir_k_exit_rays(const GlassSurface& glass, std::span<const GlassFaceMap* const> layers,
+                         const Eye& eye, int resolution, double index, int max_bounces) {
+  const SpanMarch march(layers);
   return image_space_exit_rays(glass, eye, resolution, index, max_bounces,
                                [&](const InsideRay& r) { return march.exit(r.from, r.direction); });
 }
