@@ -14,7 +14,10 @@ layout(std430, set = 0, binding = kCaptureAlbedo) readonly buffer ObjectAlbedo {
 // The scene triangle each drawn triangle came from (drawn meshes may be subdivided).
 layout(std430, set = 0, binding = kCaptureParents) readonly buffer FaceParents { uint face_parent[]; };
 
-layout(push_constant) uniform Push { uint first_triangle; } push;  // of this draw
+// The previous layer's depths when peeling (CapturePush::peel_width > 0); 0 where it is empty.
+layout(std430, set = 0, binding = kCapturePeel) readonly buffer PeelDepth { float peel_depth[]; };
+
+layout(push_constant) uniform PushBlock { CapturePush push; };
 
 layout(location = 1) in vec3 v_world;
 #ifdef CAM_CAPTURE_PIECES
@@ -37,6 +40,11 @@ void main() {
   float near = cam.eye_near.w, far = cam.right_far.w;
   gl_FragDepth = near * (far - out_depth) / ((far - near) * out_depth);
 #endif
+  if (push.peel_width > 0u) {
+    // Depth peeling: keep only what lies behind the previous layer; nothing where it is empty.
+    float before = peel_depth[uint(gl_FragCoord.y) * push.peel_width + uint(gl_FragCoord.x)];
+    if (before <= 0.0 || out_depth <= before * (1.0 + kPeelRelativeGap)) discard;
+  }
   out_colour = vec4(shade(object_albedo[object].rgb, n), 1.0);
   out_normal = vec4(n, 0.0);
   out_id = uvec2(object + 1u, face_parent[triangle]);

@@ -62,7 +62,10 @@ OCCAM_CONST int kEnvmapDepth = 0, kEnvmapRays = 1, kEnvmapOutcomes = 2, kEnvmapC
                 kEnvmapBindings = 4;
 // capture.vert and capture.frag.
 OCCAM_CONST int kCaptureCamera = kCameraBinding, kCaptureNormals = 1, kCaptureObjects = 2,
-                kCaptureAlbedo = 3, kCaptureParents = 4, kCaptureBindings = 5;
+                kCaptureAlbedo = 3, kCaptureParents = 4, kCapturePeel = 5, kCaptureBindings = 6;
+// Depth peeling: a fragment within this share of its depth from the depth the previous layer
+// holds at its texel is that layer's surface again, not the next one behind it.
+OCCAM_CONST float kPeelRelativeGap = 1.0e-5f;
 
 // One world ray of a batch (storage buffer Rays).
 struct DeviceRay {
@@ -98,6 +101,14 @@ struct CubeBlock {
   vec4 down[6];
   vec4 forward[6];
   uvec4 ray_count;
+};
+
+// capture.frag's push constants: the first triangle of the draw (gl_PrimitiveID restarts at
+// every draw) and, for depth peeling, the image width the previous layer's depths are laid out
+// in (0: no peeling).
+struct CapturePush {
+  uint first_triangle;
+  uint peel_width;
 };
 
 // The planar pinhole's camera members, which the blocks of cameras built on a pinhole begin
@@ -166,6 +177,7 @@ static_assert(sizeof(SearchBlock) == 80);
 static_assert(offsetof(CubeBlock, right) == 16 && offsetof(CubeBlock, down) == 112);
 static_assert(offsetof(CubeBlock, forward) == 208 && offsetof(CubeBlock, ray_count) == 304);
 static_assert(sizeof(CubeBlock) == 320);
+static_assert(sizeof(CapturePush) == 8 && offsetof(CapturePush, peel_width) == 4);
 static_assert(offsetof(PinholeBlock, intrinsics) == 64 && sizeof(PinholeBlock) == 96);
 static_assert(offsetof(SpocBlock, pole) == 96 && offsetof(SpocBlock, ramp) == 112);
 static_assert(sizeof(SpocBlock) == 128);

@@ -9,15 +9,11 @@
 #include "scene/shading.h"
 
 namespace occam {
-namespace {
 
-// The straight pieces to trace for one pixel: the camera's own, or chords of its curve. A curve
-// is sampled at `samples` depths (geometric spacing) and consecutive samples are merged into one
-// chord while they stay within `tolerance` (relative to depth) of it, so straight stretches of a
-// curved ray cost one Embree ray.
+// Straight stretches of a curved ray cost one Embree ray.
 std::vector<RaySegment<double>> traceable_pieces(const Camera<double>& camera,
                                                  const glm::dvec2& pixel, int samples,
-                                                 double tolerance = 1e-7) {
+                                                 double tolerance) {
   const PixelRay<double> ray = camera.ray(pixel);
   if (ray.hole) return {};
   if (ray.segment_count > 0)
@@ -56,8 +52,6 @@ std::vector<RaySegment<double>> traceable_pieces(const Camera<double>& camera,
   }
   return chords;
 }
-
-}  // namespace
 
 ImpostorImage exact_capture(const Scene& scene, const EmbreeTracer& tracer,
                             const Camera<double>& camera, int curve_samples) {

@@ -92,8 +92,7 @@ void RasterCapture::Impl::build_pipeline() {
   VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   layout_info.setLayoutCount = 1;
   layout_info.pSetLayouts = &set_layout;
-  // The first triangle of a draw: gl_PrimitiveID restarts at every draw.
-  const VkPushConstantRange push{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(uint32_t)};
+  const VkPushConstantRange push{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(device::CapturePush)};
   layout_info.pushConstantRangeCount = 1;
   layout_info.pPushConstantRanges = &push;
   vk::check(vkCreatePipelineLayout(device, &layout_info, nullptr, &layout),
@@ -211,6 +210,21 @@ RasterCapture::~RasterCapture() {
 ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& camera,
                                      CaptureTiming* timing, PieceDraws piece_draws,
                                      float max_error_px) {
+  return draw(scene, camera, timing, piece_draws, max_error_px, nullptr);
+}
+
+ImpostorImage RasterCapture::capture_behind(const Scene& scene, const Camera<float>& camera,
+                                            const ImpostorImage& layer, CaptureTiming* timing) {
+  if (layer.width != int(impl_->width) || layer.height != int(impl_->height))
+    throw Error(fmt::format("RasterCapture: a {}x{} layer to peel behind, expected {}x{}",
+                            layer.width, layer.height, impl_->width, impl_->height));
+  return draw(scene, camera, timing, PieceDraws::kCulledPerPiece, SubdivisionOptions{}.max_error_px,
+              &layer);
+}
+
+ImpostorImage RasterCapture::draw(const Scene& scene, const Camera<float>& camera,
+                                  CaptureTiming* timing, PieceDraws piece_draws, float max_error_px,
+                                  const ImpostorImage* behind) {
   const auto start = std::chrono::steady_clock::now();
   Impl& s = *impl_;
   if (camera.name() != s.camera_name || !camera.caps().raster_capture)
@@ -282,6 +296,11 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
   bound[device::kCaptureObjects] = &object_buffer;
   bound[device::kCaptureAlbedo] = &albedo_buffer;
   bound[device::kCaptureParents] = &parent_buffer;
+  // Bound whether or not it is read: the shader declares it.
+  const std::vector<float> no_layer(1, 0.0f);
+  vk::Buffer peel_buffer =
+      vk::Buffer::storage_from(ctx, std::span<const float>(behind ? behind->depth : no_layer));
+  bound[device::kCapturePeel] = &peel_buffer;
   s.descriptors->update(bound);
 
   std::vector<vk::Buffer> readback;
@@ -324,9 +343,8 @@ ImpostorImage RasterCapture::capture(const Scene& scene, const Camera<float>& ca
     vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
     vkCmdBindIndexBuffer(cmd, indices.handle(), 0, VK_INDEX_TYPE_UINT32);
     for (const PieceDraw& d : draws) {
-      const uint32_t first_triangle = d.first / 3;
-      vkCmdPushConstants(cmd, s.layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof first_triangle,
-                         &first_triangle);
+      const device::CapturePush push{d.first / 3, behind ? s.width : 0u};
+      vkCmdPushConstants(cmd, s.layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
       vkCmdDrawIndexed(cmd, d.count, d.instances, d.first, 0, d.piece);
     }
     vkCmdEndRendering(cmd);

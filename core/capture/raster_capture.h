@@ -49,7 +49,16 @@ class RasterCapture {
                         PieceDraws piece_draws = PieceDraws::kCulledPerPiece,
                         float max_error_px = SubdivisionOptions{}.max_error_px);
 
+  // Depth peeling: per texel the nearest surface farther than the one `layer` holds, `layer`
+  // being a capture of the same scene through the same camera (empty where `layer` is). Peeling
+  // the result again gives the layer after it.
+  ImpostorImage capture_behind(const Scene& scene, const Camera<float>& camera,
+                               const ImpostorImage& layer, CaptureTiming* timing = nullptr);
+
  private:
+  ImpostorImage draw(const Scene& scene, const Camera<float>& camera, CaptureTiming* timing,
+                     PieceDraws piece_draws, float max_error_px, const ImpostorImage* behind);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -11,6 +11,7 @@
 #include "cameras/registry.h"
 #include "experiment/capture_estimate.h"
 #include "experiment/motion.h"
+#include "experiment/refraction_stage.h"
 #include "experiment/schema.h"
 #include "experiment/shape_keys.h"
 #include "experiment/stages.h"
@@ -373,6 +374,10 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
                               "\"sphere\", \"torus\" or a closed mesh, or scene.exit = "
                               "\"single\"",
                               std::get<std::string>(located.at("scene.exit").value)));
+    if (refract && reads_back_faces(std::get<std::string>(located.at("scene.exit").value)))
+      check_face_map_camera(std::get<std::string>(located.at("scene.face_map_camera").value),
+                            std::get<std::string>(located.at("scene.face_map_capture").value),
+                            located.at("scene.face_map_camera").where);
     // Camera keys apply only to points of that camera: a pinhole point is not multiplied by SPOC
     // axes.
     Point p;
@@ -392,7 +397,8 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
         continue;
       if ((k == "scene.exit" || k == "scene.max_bounces") && !refract)
         continue;  // only refracted rays have a way out of the glass
-      if (k == "scene.back_face_resolution" &&
+      if ((k == "scene.back_face_resolution" || k == "scene.face_map_camera" ||
+           k == "scene.face_map_capture") &&
           (!refract || !reads_back_faces(std::get<std::string>(located.at("scene.exit").value))))
         continue;
       if (k == "scene.face_layer_pairs" &&

@@ -1,10 +1,17 @@
 #include "experiment/refraction_stage.h"
 
 #include <chrono>
+#include <string>
+#include <vector>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "cameras/registry.h"
+#include "render/placement.h"
+
 #include "reflect/back_search_exit.h"
+#include "reflect/glass_face_raster.h"
 #include "reflect/tir_k_exit.h"
 #include "reflect/wyman05_exit.h"
 
@@ -18,21 +25,69 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
+void check_face_map_camera(const std::string& camera, const std::string& capture,
+                           const SourceLocation& where) {
+  const CameraEntry& entry = find_camera(camera, where);
+  if (capture != "raster") return;
+  const BoundingSphere unit{{0, 0, 0}, 1.0};
+  if (!make_camera<float>(entry, place_camera_at(camera, {0, 0, 4}, unit, 16))
+           ->caps()
+           .raster_capture)
+    throw Error(where, fmt::format("key 'scene.face_map_camera' = \"{}\": the camera declares no "
+                                   "raster capture; expected scene.face_map_capture = \"exact\" "
+                                   "or a camera with raster capture",
+                                   camera));
+}
+
+SolidRefractionParams solid_refraction_params(const Point& p) {
+  SolidRefractionParams params;
+  params.index = 1.0 / p.number("scene.eta");
+  params.max_bounces = int(p.integer("scene.max_bounces"));
+  return params;
+}
+
+std::vector<std::unique_ptr<GlassFaceMap>> capture_face_maps(const Point& p, const Reflector& glass,
+                                                             const GlassSurface& surface,
+                                                             const Eye& eye,
+                                                             const vk::Context* context) {
+  const ExitMethod method = parse_exit_method(p.text("scene.exit"), SourceLocation{"scene.exit"});
+  const int resolution = int(p.integer("scene.back_face_resolution"));
+  const std::string camera = p.text("scene.face_map_camera");
+  // back_search and wyman05 read the back faces; tir_k every face of its spans.
+  const int layers = method == ExitMethod::kTirK ? 2 * int(p.integer("scene.face_layer_pairs")) : 2;
+  // The point's own keys of that camera (those of its impostor camera, when it is the same one).
+  ParamSet camera_params(SourceLocation{"scene.face_map_camera"});
+  const std::string prefix = camera + ".";
+  for (const auto& [key, value] : p.params)
+    if (key.rfind(prefix, 0) == 0) camera_params.set(key.substr(prefix.size()), value);
+  std::vector<std::unique_ptr<GlassFaceMap>> maps;
+  if (p.text("scene.face_map_capture") == "raster") {
+    if (!context) throw Error("raster face maps need a Vulkan context");
+    maps = raster_glass_faces(*context, glass_mesh(glass), glass_bounds(glass), eye.position,
+                              resolution, layers, camera, camera_params);
+  } else {
+    for (int layer = method == ExitMethod::kTirK ? 0 : kBackFaces; layer < layers; ++layer)
+      maps.push_back(capture_glass_faces(surface, glass_bounds(glass), eye.position, resolution,
+                                         layer, camera, camera_params));
+  }
+  if (method != ExitMethod::kTirK && maps.size() == 2) maps.erase(maps.begin());
+  return maps;
+}
+
 RefractionStage build_refraction_stage(const Point& p, const Reflector& glass, const Eye& eye,
-                                       const EmbreeTracer& object, int resolution) {
+                                       const EmbreeTracer& object, int resolution,
+                                       const vk::Context* context) {
   RefractionStage s;
   const ExitMethod method = parse_exit_method(p.text("scene.exit"), SourceLocation{"scene.exit"});
-  const double eta = p.number("scene.eta");
   auto start = std::chrono::steady_clock::now();
   if (method == ExitMethod::kSingle) {
-    s.exit.rays = make_secondary_rays(glass, eye, resolution, SecondaryKind::kRefract, eta);
+    s.exit.rays =
+        make_secondary_rays(glass, eye, resolution, SecondaryKind::kRefract, p.number("scene.eta"));
     s.exit.bounces.assign(s.exit.rays.rays.size(), 0);  // bent once, reflected never
     s.method_ms = ms_since(start);
   }
   if (glass.shape == ReflectorShape::kPlane) return s;  // planning refuses an exact plane
-  SolidRefractionParams params;
-  params.index = 1.0 / eta;
-  params.max_bounces = int(p.integer("scene.max_bounces"));
+  const SolidRefractionParams params = solid_refraction_params(p);
   start = std::chrono::steady_clock::now();
   s.exact = trace_refraction_paths(glass, eye, resolution, params,
                                    [&](const Ray& r) { return object.trace(r); });
@@ -46,18 +101,7 @@ RefractionStage build_refraction_stage(const Point& p, const Reflector& glass, c
       method == ExitMethod::kTirK) {
     start = std::chrono::steady_clock::now();
     const auto surface = glass_of(glass);
-    const int map_resolution = int(p.integer("scene.back_face_resolution"));
-    const auto capture = [&](int layer) {
-      return capture_glass_faces(*surface, glass_bounds(glass), eye.position, map_resolution,
-                                 layer);
-    };
-    // back_search and wyman05 read the back faces; tir_k every face of its spans.
-    std::vector<std::unique_ptr<GlassFaceMap>> maps;
-    if (method == ExitMethod::kTirK)
-      for (int layer = 0; layer < 2 * int(p.integer("scene.face_layer_pairs")); ++layer)
-        maps.push_back(capture(layer));
-    else
-      maps.push_back(capture(kBackFaces));
+    const auto maps = capture_face_maps(p, glass, *surface, eye, context);
     s.method_capture_ms = ms_since(start);
     start = std::chrono::steady_clock::now();
     if (method == ExitMethod::kBackSearch) {

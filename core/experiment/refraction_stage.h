@@ -2,15 +2,22 @@
 // The refraction stage of a point whose rays refract into solid glass: the exact paths through
 // the glass, the rays the point's exit method sends on, and how far those are from exact.
 // Planned only for points with scene.rays = "refract" (StageCounts::refractions).
+#include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
 #include "experiment/plan.h"
 #include "groundtruth/embree_tracer.h"
+#include "reflect/glass_face_map.h"
 #include "reflect/refraction_rays.h"
 
 namespace occam {
+namespace vk {
+class Context;
+}
 
 struct RefractionStage {
   ExitRays exit;                         // what the exit method sends on to the impostor
@@ -20,10 +27,27 @@ struct RefractionStage {
   double exact_ms = 0, method_ms = 0, method_capture_ms = 0;
 };
 
+// Fails, located at `where`, for a face-map camera that is not registered, or that cannot raster
+// capture when `capture` is "raster".
+void check_face_map_camera(const std::string& camera, const std::string& capture,
+                           const SourceLocation& where);
+
+// The point's index and bounce limit.
+SolidRefractionParams solid_refraction_params(const Point& p);
+
+// The face maps the point's exit method reads (the back faces for back_search and wyman05, the
+// faces of scene.face_layer_pairs spans for tir_k), through scene.face_map_camera, captured
+// exactly or on Vulkan (scene.face_map_capture = "raster": `context` must be given).
+std::vector<std::unique_ptr<GlassFaceMap>> capture_face_maps(const Point& p, const Reflector& glass,
+                                                             const GlassSurface& surface,
+                                                             const Eye& eye,
+                                                             const vk::Context* context);
+
 // The point's glass (its reflector's shape, index 1 / scene.eta) seen from `eye` (a frame's) at
 // `resolution`, the object traced by `object`.
 RefractionStage build_refraction_stage(const Point& p, const Reflector& glass, const Eye& eye,
-                                       const EmbreeTracer& object, int resolution);
+                                       const EmbreeTracer& object, int resolution,
+                                       const vk::Context* context);
 
 nlohmann::json exit_agreement_json(const ExitAgreement& a);
 

@@ -128,16 +128,16 @@ struct FrameResult {
   const ReferenceSet* reference = nullptr;
 };
 
-FrameResult compute_frame(const Point& p, const Frame& frame, const SceneStage& scene,
-                          CaptureStage* capture, EnvmapStage* envmap, Caches& caches,
-                          StageCounts& ran) {
+FrameResult compute_frame(const vk::Context& ctx, const Point& p, const Frame& frame,
+                          const SceneStage& scene, CaptureStage* capture, EnvmapStage* envmap,
+                          Caches& caches, StageCounts& ran) {
   FrameResult result;
   // Without ground truth the rays are still the frame's own, shared by the scene's points.
   auto& truth =
       caches.truths[!frame.truth_key.empty() ? frame.truth_key
                                              : p.scene_key + "/rays/" + value_json(frame.eye)];
   if (!truth) {
-    truth = build_truth_stage(scene, p, frame.eye);
+    truth = build_truth_stage(scene, p, frame.eye, &ctx);
     ran.ground_truths += !frame.truth_key.empty();
     ran.refractions += p.text("scene.rays") == "refract";
   }
@@ -213,7 +213,7 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
       capture_ms = envmap->map->capture_ms();
     }
     SceneStage& scene = scene_of(p, frame, caches, ran);
-    FrameResult r = compute_frame(p, frame, scene, capture, envmap, caches, ran);
+    FrameResult r = compute_frame(ctx, p, frame, scene, capture, envmap, caches, ran);
     nlohmann::json metrics = r.metrics ? to_json(*r.metrics) : run_json(r.run);
     if (several) frames.push_back(frame_json(frame, f, metrics, capture_ms, scene, *r.truth));
     if (several && r.metrics && p.flag("outputs.images")) {

@@ -67,6 +67,13 @@ const std::vector<SchemaSection>& experiment_schema() {
             "back_search, wyman05 and tir_k: the face maps' width and height, a pinhole at the "
             "eye (read only with those exits)",
             8, 8192},
+           {"face_map_camera", ParamType::kString, std::string("pinhole"),
+            "back_search, wyman05 and tir_k: the registered camera the face maps are captured "
+            "through, at the eye and fitted to the glass, with the point's keys of that camera "
+            "(its impostor camera's, when it is the same; read only with those exits)"},
+           choice("face_map_capture", "exact", {"exact", "raster"},
+                  "how the face maps are captured: exact (Embree along each texel's ray) or "
+                  "raster (Vulkan, by depth peeling; the camera must declare raster capture)"),
            {"face_layer_pairs", ParamType::kInt, int64_t(1),
             "tir_k: the spans of glass along each face-map texel's ray it captures (front and "
             "back faces of each; 1 as in Davis & Wyman 2007, more for glass the eye sees through "

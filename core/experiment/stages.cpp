@@ -67,11 +67,19 @@ std::unique_ptr<SceneStage> moved_scene_stage(const SceneStage& base, const Fram
 
 namespace {
 
-SecondaryRays point_secondary_rays(const Point& p, const Reflector& reflector, const Eye& eye,
-                                   int resolution, const EmbreeTracer& object) {
-  if (p.text("scene.rays") == "refract")
-    return build_refraction_stage(p, reflector, eye, object, resolution).exit.rays;
-  return make_secondary_rays(reflector, eye, resolution, SecondaryKind::kReflect);
+// The rays whose hits are the point's ground truth: reflected, bent once, or leaving the glass
+// on the exact paths (what any exit method is measured against; no face map is captured).
+SecondaryRays truth_rays(const Point& p, const Reflector& reflector, const Eye& eye, int resolution,
+                         const EmbreeTracer& object) {
+  if (p.text("scene.rays") != "refract")
+    return make_secondary_rays(reflector, eye, resolution, SecondaryKind::kReflect);
+  if (p.text("scene.exit") == "single" || reflector.shape == ReflectorShape::kPlane)
+    return make_secondary_rays(reflector, eye, resolution, SecondaryKind::kRefract,
+                               p.number("scene.eta"));
+  return exact_exit_rays(trace_refraction_paths(reflector, eye, resolution,
+                                                solid_refraction_params(p),
+                                                [&](const Ray& r) { return object.trace(r); }))
+      .rays;
 }
 
 }  // namespace
@@ -97,8 +105,8 @@ void place_reflector_and_eye(const Point& p, Scene& scene) {
 double share_of_rays_hitting(const Point& p, const glm::dvec3& eye, const EmbreeTracer& object) {
   Scene scene;
   place_reflector_and_eye(p, scene);
-  const SecondaryRays rays = point_secondary_rays(
-      p, scene.reflectors[0], aimed_eye(p, scene.reflectors[0], eye), 32, object);
+  const SecondaryRays rays =
+      truth_rays(p, scene.reflectors[0], aimed_eye(p, scene.reflectors[0], eye), 32, object);
   std::vector<Hit> hits(rays.rays.size());
   object.trace(rays.rays, hits);
   const auto hit = std::count_if(hits.begin(), hits.end(), [](const Hit& h) { return h.hit(); });
@@ -106,20 +114,20 @@ double share_of_rays_hitting(const Point& p, const glm::dvec3& eye, const Embree
 }
 
 std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& p,
-                                              const glm::dvec3& eye) {
+                                              const glm::dvec3& eye, const vk::Context* context) {
   auto t = std::make_unique<TruthStage>();
   const Reflector& reflector = s.scene.reflectors[0];
   const Eye framed = aimed_eye(p, reflector, eye);
   const int resolution = int(p.integer("scene.eye_resolution"));
   std::optional<RefractionStage> refraction;
   if (p.text("scene.rays") == "refract") {
-    refraction = build_refraction_stage(p, reflector, framed, *s.tracer, resolution);
+    refraction = build_refraction_stage(p, reflector, framed, *s.tracer, resolution, context);
     t->exact_ms = refraction->exact_ms;
     t->exit_method_ms = refraction->method_ms;
     t->exit_capture_ms = refraction->method_capture_ms;
     t->rays = refraction->exit.rays;
   } else {
-    t->rays = point_secondary_rays(p, reflector, framed, resolution, *s.tracer);
+    t->rays = make_secondary_rays(reflector, framed, resolution, SecondaryKind::kReflect);
   }
   if (refraction && refraction->exact) {  // the final hit against the exact path's, by Embree
     std::vector<Hit> hits(t->rays.rays.size());

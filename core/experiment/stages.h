@@ -80,9 +80,10 @@ Eye aimed_eye(const Point& p, const Reflector& reflector, const glm::dvec3& posi
 // The share of a 32x32 sample of the secondary rays of an eye at `eye` that hit the object
 // (traced by `object`): 0 means the reflector shows that eye nothing of it.
 double share_of_rays_hitting(const Point& p, const glm::dvec3& eye, const EmbreeTracer& object);
-// The secondary rays and ground truth of the point's frame with its eye at `eye`.
+// The secondary rays and ground truth of the point's frame with its eye at `eye`; `context`
+// captures raster face maps for refracted rays (experiment/refraction_stage.h).
 std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& p,
-                                              const glm::dvec3& eye);
+                                              const glm::dvec3& eye, const vk::Context* context);
 // The scene's fixed reference (metrics/reference_set.h), once per scene, eye and resolution.
 std::unique_ptr<ReferenceSet> build_reference_stage(const SceneStage& s, const TruthStage& t,
                                                     const Point& p);

@@ -1,15 +1,18 @@
 #pragma once
 // One layer of the glass's faces as an impostor (Wyman 2005; Davis & Wyman 2007): per texel of a
-// pinhole at the eye, the depth and outward normal of the first surface its ray crosses (the
+// camera at the eye, the depth and outward normal of the first surface its ray crosses (the
 // front faces), the second (the back faces, where a ray that entered the glass first leaves it)
-// or a later one. Captured exactly; the impostor search methods read a map as they read any
-// impostor.
+// or a later one. Captured exactly here, through any registered camera; on Vulkan by depth
+// peeling in reflect/glass_face_raster.h. The impostor search methods read a map as they read
+// any impostor.
 #include <memory>
+#include <string_view>
 
 #include "cameras/camera.h"
 #include "impostor/depth_pyramid.h"
 #include "impostor/impostor_image.h"
 #include "intersect/impostor_target.h"
+#include "params/param.h"
 #include "reflect/glass_surface.h"
 #include "scene/scene.h"
 
@@ -27,11 +30,22 @@ struct GlassFaceMap {
   std::unique_ptr<ImpostorTarget> target;
 };
 
-// A pinhole at `eye` fitted to the glass's `bounds`, `resolution` texels a side, holding crossing
+// `camera` at `eye` fitted to the glass's `bounds`, `resolution` texels a side, holding crossing
 // `layer` (>= 0) where the texel's ray enters and leaves the glass that often: an entering
 // crossing with no exit after it (a ray that touches the glass) holds nothing.
+// `camera_params` are set over the placement's (a SPOC's profile, say).
 std::unique_ptr<GlassFaceMap> capture_glass_faces(const GlassSurface& glass,
                                                   const BoundingSphere& bounds,
-                                                  const glm::dvec3& eye, int resolution, int layer);
+                                                  const glm::dvec3& eye, int resolution, int layer,
+                                                  std::string_view camera = "pinhole",
+                                                  const ParamSet& camera_params = {});
+
+// What both captures share: the camera placed, an empty image of its size.
+std::unique_ptr<GlassFaceMap> placed_glass_face_map(std::string_view camera,
+                                                    const BoundingSphere& bounds,
+                                                    const glm::dvec3& eye, int resolution,
+                                                    const ParamSet& camera_params);
+// Once the image is filled: its pyramid and the search target over it.
+void finish_glass_face_map(GlassFaceMap& map, const BoundingSphere& bounds);
 
 }  // namespace occam

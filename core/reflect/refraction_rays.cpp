@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "scene/analytic_primitive.h"
+#include "scene/procedural.h"
 #include "util/suggest.h"
 
 namespace occam {
@@ -68,6 +69,14 @@ std::unique_ptr<GlassSurface> glass_of(const Reflector& r) {
 BoundingSphere glass_bounds(const Reflector& r) {
   if (r.shape == ReflectorShape::kMesh) return r.mesh.bounding_sphere();
   return {r.center, r.radius};
+}
+
+TriangleMesh glass_mesh(const Reflector& r) {
+  if (r.shape == ReflectorShape::kMesh) return r.mesh;
+  if (r.shape != ReflectorShape::kSphere) glass_of(r);  // the plane's error
+  TriangleMesh sphere = make_sphere(r.radius, 192, 96);
+  sphere.transform(make_transform(r.center, {1, 0, 0}, 0.0, 1.0));
+  return sphere;
 }
 
 RefractionPaths trace_refraction_paths(const Reflector& reflector, const Eye& eye, int resolution,

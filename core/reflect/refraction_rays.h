@@ -31,6 +31,9 @@ ExitMethod parse_exit_method(std::string_view name, const SourceLocation& where)
 // bounds no solid: an Error.
 std::unique_ptr<GlassSurface> glass_of(const Reflector& reflector);
 BoundingSphere glass_bounds(const Reflector& reflector);
+// The solid as triangles, for raster capture: the reflector's mesh, or its sphere tessellated
+// finely (192 x 96).
+TriangleMesh glass_mesh(const Reflector& reflector);
 
 // The exact path of the eye ray of every eye pixel that enters the glass.
 struct RefractionPaths {

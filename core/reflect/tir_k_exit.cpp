@@ -30,12 +30,11 @@ class SpanMarch {
     if (layers_.size() < 2 || layers_.size() % 2 != 0)
       throw Error(fmt::format("tir_k needs an even number of face maps, 2 at least; got {}",
                               layers_.size()));
-    // Half a texel's footprint at the glass's centre: a step no face can hide between.
-    const Camera<double>& camera = *layers_.front()->camera_d;
-    const auto centre = camera.project(bounds_.center);
-    const auto a = camera.unproject(centre->pixel, centre->depth);
-    const auto b = camera.unproject(centre->pixel + glm::dvec2(1.0, 0.0), centre->depth);
-    step_ = 0.5 * glm::distance(*a, *b);
+    // Half a texel's footprint, the glass being fitted to the maps' image: a step no face can
+    // hide between. (Read off the image, not the camera, which may be singular at the centre, as
+    // a SPOC is at its pole.)
+    const GlassFaceMap& first = *layers_.front();
+    step_ = bounds_.radius / double(std::max(first.image.width, first.image.height));
   }
 
   // Where the ray from `from` along unit `d` leaves the span it is in: the crossing point and
