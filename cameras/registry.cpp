@@ -10,14 +10,57 @@
 
 namespace occam {
 
+namespace {
+
+struct Registry {
+  std::vector<CameraEntry> cameras;
+  size_t listed = 0;  // the first `listed` are the list below; register_camera appends after them
+};
+
+Registry& registry() {
+  static Registry r = [] {
+    Registry list;
+    list.cameras = {
+        camera_entry<PinholeCamera>(),
+        camera_entry<OrthographicCamera>(),
+        camera_entry<SpocCamera>(),
+        camera_entry<GraphCamera>(),
+    };
+    list.listed = list.cameras.size();
+    return list;
+  }();
+  return r;
+}
+
+std::vector<CameraEntry>& registered_cameras() {
+  return registry().cameras;
+}
+
+}  // namespace
+
 const std::vector<CameraEntry>& camera_registry() {
-  static const std::vector<CameraEntry> cameras = {
-      camera_entry<PinholeCamera>(),
-      camera_entry<OrthographicCamera>(),
-      camera_entry<SpocCamera>(),
-      camera_entry<GraphCamera>(),
-  };
-  return cameras;
+  return registered_cameras();
+}
+
+void register_camera(CameraEntry entry) {
+  for (const CameraEntry& e : registered_cameras())
+    if (e.name == entry.name)
+      throw Error(
+          fmt::format("register_camera: a camera named '{}' is already registered; "
+                      "expected a new name",
+                      entry.name));
+  registered_cameras().push_back(std::move(entry));
+}
+
+void unregister_camera(std::string_view name) {
+  std::vector<CameraEntry>& cameras = registered_cameras();
+  for (size_t i = registry().listed; i < cameras.size(); ++i)
+    if (cameras[i].name == name) {
+      cameras.erase(cameras.begin() + std::ptrdiff_t(i));
+      return;
+    }
+  throw Error(
+      fmt::format("unregister_camera: no camera named '{}' was added by register_camera", name));
 }
 
 const CameraEntry& find_camera(std::string_view name, const SourceLocation& where) {

@@ -46,6 +46,16 @@ CameraEntry camera_entry() {
 
 const std::vector<CameraEntry>& camera_registry();
 
+// Adds a camera built outside the list in registry.cpp (a test's deliberately poor camera, a
+// plugin under trial), so every command that takes a camera by name reaches it. Its kernels are
+// found by Camera::name() (capture.vert.<name>, intersect.comp.<name>), so an entry may wrap a
+// compiled model under another name and placement. A name already registered is an error. Call
+// it before planning: a registration may move the entries that earlier lookups returned.
+void register_camera(CameraEntry entry);
+// Removes a camera register_camera added, so a test leaves the registry as it found it; the
+// cameras of registry.cpp's list stay (removing one is an error).
+void unregister_camera(std::string_view name);
+
 // The entry for `name`; an unknown name is an error at `where` listing the known cameras.
 const CameraEntry& find_camera(std::string_view name, const SourceLocation& where = {"camera"});
 

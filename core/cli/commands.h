@@ -21,6 +21,7 @@ std::function<int()> add_report_command(CLI::App& app);
 std::function<int()> add_submit_command(CLI::App& app);
 std::function<int()> add_status_command(CLI::App& app);
 std::function<int()> add_merge_command(CLI::App& app);
+std::function<int()> add_score_command(CLI::App& app);
 
 // A descriptor with its --set overrides applied, as `run` and `submit` read it.
 Descriptor read_descriptor_with_sets(const std::string& file, const std::vector<std::string>& sets);

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   add(occam::cli::add_submit_command);
   add(occam::cli::add_status_command);
   add(occam::cli::add_merge_command);
+  add(occam::cli::add_score_command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

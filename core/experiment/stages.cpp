@@ -175,7 +175,8 @@ std::unique_ptr<CaptureStage> build_capture_stage(const vk::Context& context, co
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     c->timing.submit_ms = c->timing.wall_ms;  // no GPU: the trace is the capture
   } else {
-    RasterCapture raster(context, camera, c->camera_f->width(), c->camera_f->height());
+    // Kernels are the model's (Camera::name()); a registered entry may wrap one under its own name.
+    RasterCapture raster(context, c->camera_f->name(), c->camera_f->width(), c->camera_f->height());
     raster.capture(s.scene, *c->camera_f);  // the first draw pays the shader JIT
     c->image = raster.capture(s.scene, *c->camera_f, &c->timing);
     if (p.flag("metrics.capture_error"))  // an exact capture costs seconds for curved rays

@@ -1,0 +1,42 @@
+#pragma once
+// `occam score CAMERA`: the suite (score_suite.h) run for one camera beside the built-in
+// pinhole, SPOC and graph cameras, ranked (score_rank.h) and written as score.md, score.json
+// and plots (score_report.h).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "experiment/score_rank.h"
+#include "experiment/score_suite.h"
+
+namespace occam {
+
+// The cameras every score ranks a camera against.
+inline const std::vector<std::string> kScoreBaselines = {"pinhole", "spoc", "graph"};
+
+struct ScoreOptions {
+  std::string camera;
+  std::vector<std::string> sets;  // --set key=value over the suite's values
+  bool tune = false;              // search the camera's declared parameters first (score_tune.h)
+  bool timed = true;              // false: rank on coverage alone
+  std::filesystem::path suite = default_suite_dir();
+  std::filesystem::path cache = "results/score-cache";
+  std::filesystem::path out = "results/score";
+  bool force = false;  // recompute cached points
+};
+
+struct ScoreResult {
+  std::string camera, suite_version, code_version;
+  std::vector<std::string> sets;   // as given, and the tuned ones after them
+  std::vector<std::string> tuned;  // what --tune chose, key=value
+  std::vector<SuiteScene> scenes;
+  std::vector<std::string> cameras;  // the one scored first, then the baselines
+  SuiteRun run;
+  Ranking ranking;
+  bool timed = true;
+  double floor = 0.5;
+};
+
+ScoreResult run_score(const ScoreOptions& options);
+
+}  // namespace occam

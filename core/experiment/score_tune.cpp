@@ -1,0 +1,108 @@
+#include "experiment/score_tune.h"
+
+#include <algorithm>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "cameras/registry.h"
+#include "params/value_parse.h"
+#include "render/placement.h"
+#include "util/error.h"
+#include "util/suggest.h"
+
+namespace occam {
+namespace {
+
+// The mean coverage of `camera` over the suite, at one resolution and method, or -1 when the
+// setting is refused (a value that breaks another parameter's constraint).
+double mean_coverage(const Suite& suite, const ScoreOptions& options,
+                     const std::vector<std::string>& sets) {
+  SuiteRunOptions run;
+  run.cameras = {options.camera};
+  run.sets = sets;
+  run.cache = options.cache;
+  run.force = options.force;
+  try {
+    const SuiteRun r = run_suite(suite, run);
+    double sum = 0;
+    for (const ScorePoint& p : r.points) sum += p.coverage.value_or(0.0);
+    // A scene whose point failed counts as 0, so failing cannot raise the mean.
+    return sum / double(std::max<size_t>(suite.scenes.size(), 1));
+  } catch (const Error& e) {
+    fmt::print("occam score --tune: {} refused: {}\n", join(sets, " "), e.what());
+    return -1.0;
+  }
+}
+
+std::string set_text(const std::string& key, double value, ParamType type) {
+  return type == ParamType::kInt ? fmt::format("{}={}", key, int64_t(std::llround(value)))
+                                 : fmt::format("{}={:.6g}", key, value);
+}
+
+}  // namespace
+
+std::vector<std::string> tunable_parameters(const std::string& camera,
+                                            const std::vector<std::string>& sets) {
+  const CameraEntry& entry = find_camera(camera, SourceLocation{"occam score"});
+  // What placement sets (the view frame, image and depth range, and the fit_to_object keys).
+  const ParamSet placed =
+      place_camera(entry, BoundingSphere{glm::dvec3(0.0), 1.0}, glm::dvec3(1, 0, 0), 256);
+  std::set<std::string> fixed;
+  for (const auto& [key, value] : placed.values()) fixed.insert(key);
+  for (const std::string& s : sets) {
+    const std::string key = canonical_key(parse_assignment(s, "--set").first);
+    if (key.rfind(camera + ".", 0) == 0) fixed.insert(key.substr(camera.size() + 1));
+  }
+  std::vector<std::string> out;
+  for (const ParamSpec& spec : entry.parameters().specs()) {
+    if (fixed.count(spec.name)) continue;
+    if (spec.type != ParamType::kFloat && spec.type != ParamType::kInt) continue;
+    const double def = spec.type == ParamType::kInt ? double(std::get<int64_t>(spec.default_value))
+                                                    : std::get<double>(spec.default_value);
+    if (def != 0.0) out.push_back(spec.name);
+  }
+  return out;
+}
+
+std::vector<std::string> tune_camera(const Suite& suite, const ScoreOptions& options) {
+  const CameraEntry& entry = find_camera(options.camera, SourceLocation{"occam score"});
+  std::vector<std::string> base = options.sets;
+  base.push_back("impostor.resolution=256");
+  const std::vector<std::string> methods =
+      supported_methods(options.camera, SuiteRunOptions{}.methods);
+  if (methods.empty())
+    throw Error(SourceLocation{"--tune"},
+                fmt::format("camera '{}' runs none of the suite's methods", options.camera));
+  base.push_back("intersect.method=" + methods.front());
+  std::vector<std::string> chosen;
+  double best = mean_coverage(suite, options, base);
+  fmt::print("occam score --tune: {} at its defaults: mean coverage {:.4f}\n", options.camera,
+             best);
+  for (const std::string& name : tunable_parameters(options.camera, options.sets)) {
+    const ParamSpec& spec = *entry.parameters().find(name);
+    const double def = spec.type == ParamType::kInt ? double(std::get<int64_t>(spec.default_value))
+                                                    : std::get<double>(spec.default_value);
+    const std::string key = options.camera + "." + name;
+    std::string kept;
+    for (const double v : {0.5 * def, 2.0 * def}) {
+      const bool in_range = (spec.min_open ? v > spec.min : v >= spec.min) &&
+                            (spec.max_open ? v < spec.max : v <= spec.max);
+      if (!in_range) continue;
+      std::vector<std::string> sets = base;
+      sets.insert(sets.end(), chosen.begin(), chosen.end());
+      sets.push_back(set_text(key, v, spec.type));
+      const double coverage = mean_coverage(suite, options, sets);
+      fmt::print("occam score --tune: {}: mean coverage {:.4f}\n", sets.back(), coverage);
+      if (coverage > best) {
+        best = coverage;
+        kept = sets.back();
+      }
+    }
+    if (!kept.empty()) chosen.push_back(kept);
+  }
+  fmt::print("occam score --tune: chose {}\n", chosen.empty() ? "the defaults" : join(chosen, " "));
+  return chosen;
+}
+
+}  // namespace occam

@@ -1,0 +1,120 @@
+// `occam score` end to end on a shrunken suite: a deliberately poor camera (a pinhole placed on
+// the far side of the object from the mirror, registered from here) ranks last, and two runs
+// from empty caches give the same ranks on coverage.
+#include <unistd.h>
+
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "cameras/pinhole/pinhole.h"
+#include "cameras/registry.h"
+#include "experiment/score.h"
+#include "experiment/score_report.h"
+#include "support/gpu.h"
+
+namespace occam {
+namespace {
+
+// The pinhole's placement, then moved through the object's centre to its far side: it sees
+// the back of what the mirror reflects.
+void place_behind(const ObjectView& view, ParamSet& params) {
+  PinholeCamera<double>::fit_to_object(view, params);
+  params.set("position", 2.0 * view.sphere.center - view.eye);
+}
+
+CameraEntry behind_entry() {
+  CameraEntry e = camera_entry<PinholeCamera>();
+  e.name = "pinhole_behind";
+  e.summary = "a pinhole on the object's far side from the impostor centre (test only)";
+  e.fit_to_object = &place_behind;
+  return e;
+}
+
+class Score : public testing::GpuTest {
+ protected:
+  void SetUp() override {
+    GpuTest::SetUp();
+    register_camera(behind_entry());
+  }
+  void TearDown() override {
+    unregister_camera("pinhole_behind");
+    GpuTest::TearDown();
+  }
+
+  ScoreResult score(const std::string& folder) {
+    ScoreOptions o;
+    o.camera = "pinhole_behind";
+    // Small enough for CI: 24-pixel eyes, two frames, 64-texel impostors, one method.
+    o.sets = {"scene.eye_resolution=24", "scene.eye_path.frames=2", "impostor.resolution=64",
+              "intersect.method=curve"};
+    o.timed = false;
+    o.cache = root_ / folder / "cache";
+    o.out = root_ / folder / "out";
+    return run_score(o);
+  }
+
+  const std::filesystem::path root_ =
+      std::filesystem::temp_directory_path() / ("occam_score_" + std::to_string(::getpid()));
+};
+
+std::vector<std::string> order(const Ranking& r) {
+  std::vector<std::string> names;
+  for (const CameraRank& c : r.cameras) names.push_back(c.camera);
+  return names;
+}
+
+TEST_F(Score, APoorCameraRanksLastAndTwoRunsRankAlike) {
+  std::filesystem::remove_all(root_);
+  const ScoreResult first = score("first");
+  EXPECT_TRUE(first.run.failures.empty()) << first.run.failures.front();
+  ASSERT_EQ(first.ranking.cameras.size(), 4u);
+  EXPECT_EQ(first.ranking.cameras.back().camera, "pinhole_behind");
+  EXPECT_EQ(first.ranking.cameras.back().fronts, 0u);
+  // Every scene was scored for every camera, and the poor camera covers less than the pinhole
+  // at the same resolution and method on each.
+  EXPECT_EQ(first.run.points.size(), first.scenes.size() * 4);
+  for (const SuiteScene& s : first.scenes) {
+    double poor = -1, pinhole = -1;
+    for (const ScorePoint& p : first.run.points) {
+      if (p.scene != s.name) continue;
+      if (p.camera == "pinhole_behind") poor = p.coverage.value_or(0);
+      if (p.camera == "pinhole") pinhole = p.coverage.value_or(0);
+    }
+    EXPECT_LT(poor, pinhole) << s.name;
+  }
+  // Timed, it is on no front either: it answers too little to trade for its speed.
+  RankOptions timed;
+  const Ranking by_time = rank_cameras(first.run.points, first.cameras, timed);
+  EXPECT_EQ(by_time.cameras.back().camera, "pinhole_behind");
+  EXPECT_EQ(by_time.cameras.back().fronts, 0u);
+
+  const ScoreResult second = score("second");  // a fresh cache: everything computed again
+  EXPECT_EQ(second.run.reused, 0u);
+  EXPECT_EQ(order(first.ranking), order(second.ranking));
+  for (size_t i = 0; i < first.ranking.cameras.size(); ++i)
+    EXPECT_EQ(first.ranking.cameras[i].fronts, second.ranking.cameras[i].fronts);
+
+  // A rerun into the same cache computes nothing and writes the score files.
+  const ScoreResult again = score("first");
+  EXPECT_EQ(again.run.computed, 0u);
+  EXPECT_EQ(again.run.reused, first.run.points.size());
+  const auto md = write_score(again, root_ / "first" / "out");
+  EXPECT_TRUE(std::filesystem::exists(md));
+  EXPECT_TRUE(std::filesystem::exists(root_ / "first" / "out" / "score.json"));
+  std::filesystem::remove_all(root_);
+}
+
+TEST(CameraRegistry, ARegisteredCameraIsFoundAndRemovedAgain) {
+  const size_t before = camera_registry().size();
+  register_camera(behind_entry());
+  EXPECT_EQ(find_camera("pinhole_behind").name, "pinhole_behind");
+  EXPECT_THROW(register_camera(behind_entry()), Error);  // a name twice
+  unregister_camera("pinhole_behind");
+  EXPECT_EQ(camera_registry().size(), before);
+  EXPECT_THROW(find_camera("pinhole_behind"), Error);
+  EXPECT_THROW(unregister_camera("pinhole"), Error);  // the listed cameras stay
+}
+
+}  // namespace
+}  // namespace occam
