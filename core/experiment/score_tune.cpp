@@ -60,7 +60,9 @@ std::vector<std::string> tunable_parameters(const std::string& camera,
     if (spec.type != ParamType::kFloat && spec.type != ParamType::kInt) continue;
     const double def = spec.type == ParamType::kInt ? double(std::get<int64_t>(spec.default_value))
                                                     : std::get<double>(spec.default_value);
-    if (def != 0.0) out.push_back(spec.name);
+    // 0 and a default at the end of its range are switches, not sizes (fx = 0: from the field
+    // of view; cx = -1: the image centre).
+    if (def != 0.0 && def != spec.min && def != spec.max) out.push_back(spec.name);
   }
   return out;
 }
@@ -68,13 +70,18 @@ std::vector<std::string> tunable_parameters(const std::string& camera,
 std::vector<std::string> tune_camera(const Suite& suite, const ScoreOptions& options) {
   const CameraEntry& entry = find_camera(options.camera, SourceLocation{"occam score"});
   std::vector<std::string> base = options.sets;
-  base.push_back("impostor.resolution=256");
+  const auto given = [&](const std::string& key) {
+    return std::any_of(options.sets.begin(), options.sets.end(), [&](const std::string& s) {
+      return canonical_key(parse_assignment(s, "--set").first) == key;
+    });
+  };
+  if (!given("impostor.resolution")) base.push_back("impostor.resolution=256");
   const std::vector<std::string> methods =
       supported_methods(options.camera, SuiteRunOptions{}.methods);
   if (methods.empty())
     throw Error(SourceLocation{"--tune"},
                 fmt::format("camera '{}' runs none of the suite's methods", options.camera));
-  base.push_back("intersect.method=" + methods.front());
+  if (!given("intersect.method")) base.push_back("intersect.method=" + methods.front());
   std::vector<std::string> chosen;
   double best = mean_coverage(suite, options, base);
   fmt::print("occam score --tune: {} at its defaults: mean coverage {:.4f}\n", options.camera,

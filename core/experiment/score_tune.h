@@ -1,11 +1,14 @@
 #pragma once
 // `occam score CAMERA --tune`: a small search over the camera's declared parameters before it is
-// scored. One pass of coordinate search: each numeric parameter with a non-zero default that
-// placement does not fit (not the view frame, image size, depth range or what fit_to_object
-// sets) and that --set does not fix tries half and twice its value, within its range; a value
-// is kept when it raises the camera's mean coverage over the suite's scenes. The search runs at
-// impostor resolution 256 and the first of the suite's methods the camera runs, on coverage
-// alone (timing noise cannot pick a value), into the score's cache.
+// scored. One pass of coordinate search over each numeric parameter that placement does not fit
+// (not the view frame, image size, depth range or what fit_to_object sets), that --set does not
+// fix, and whose default is neither 0 nor an end of its range (those are switches: fx = 0 takes
+// the field of view, cx = -1 the image centre): it tries half and twice the declared default,
+// within the range (for a built-in camera the start is that default, not a suite descriptor's
+// value), and keeps a value that raises the camera's mean coverage over the suite's scenes. The
+// search runs at impostor resolution 256 and the first of the suite's methods the camera runs
+// (unless --set gives them), on coverage alone (timing noise cannot pick a value), into the
+// score's cache.
 #include <string>
 #include <vector>
 
