@@ -2,12 +2,14 @@
 
 #include <algorithm>
 
+#include "cameras/registry.h"
 #include "experiment/runner.h"
 #include "experiment/score_tune.h"
 
 namespace occam {
 
 ScoreResult run_score(const ScoreOptions& options) {
+  find_camera(options.camera, SourceLocation{"occam score"});  // a typo fails before any work
   ScoreResult result;
   result.camera = options.camera;
   result.code_version = code_version();

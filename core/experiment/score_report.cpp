@@ -1,5 +1,6 @@
 #include "experiment/score_report.h"
 
+#include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <optional>
@@ -159,6 +160,7 @@ std::filesystem::path write_score(const ScoreResult& r, const std::filesystem::p
   const std::string plot = fmt::format("'{}' '{}/experiments/plot_score.py' '{}' 2>&1", python(),
                                        OCCAM_SOURCE_DIR, out.string());
   std::string md = score_markdown(r);
+  std::fflush(stdout);  // what was printed before stays ahead of the script's lines
   if (std::system(plot.c_str()) == 0)
     md += "\n![coverage against ns per ray, per scene](score_fronts.png)\n";
   else

@@ -91,3 +91,14 @@ occam_cli_test(submit_needs_slurm ON "--slurm is required" submit ${CMAKE_SOURCE
 add_test(NAME cli.sequences
          COMMAND sh -c "'${occam_bin}' run '${CMAKE_SOURCE_DIR}/tests/data/wobbling_object.toml' --results '${scratch}/sequences' --force && /usr/bin/python3 '${CMAKE_CURRENT_SOURCE_DIR}/check_sequences.py' '${scratch}/sequences/wobbling_object' 4")
 set_tests_properties(cli.sequences PROPERTIES TIMEOUT 300)
+
+# occam score refuses a camera it does not know and a --set that would choose the cameras, before
+# any work.
+occam_cli_test(score_unknown_camera ON "occam score: unknown camera 'pinhol'.*did you mean 'pinhole'"
+               score pinhol --cache ${scratch}/score_unknown_camera/cache --out ${scratch}/score_unknown_camera/out)
+occam_cli_test(score_set_camera ON "--set impostor.camera: the score chooses the cameras"
+               score pinhole --set impostor.camera=spoc --cache ${scratch}/score_set_camera/cache
+               --out ${scratch}/score_set_camera/out)
+occam_cli_test(score_no_suite ON "VERSION: no suite version here"
+               score pinhole --suite ${scratch}/score_no_suite --cache ${scratch}/score_no_suite/cache
+               --out ${scratch}/score_no_suite/out)
