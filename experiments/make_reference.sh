@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates results/reference/: each standard experiment's report, table and plots, and the
-# benchmarks' JSON (medians of 3 repetitions). Takes about 15 minutes on 2 cores.
-# With experiment names as arguments, reruns only those (no benchmarks).
+# benchmarks' JSON (medians of 3 repetitions). Takes about 18 minutes on 2 cores.
+# With experiment names as arguments, reruns only those (no benchmarks); `score` is the
+# `occam score pinhole` table (the suite for the built-in cameras, timed and on coverage alone).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake --preset ci >/dev/null  # the build tests/run.sh makes: one folder, no rebuild between them
@@ -9,9 +10,19 @@ cmake --build --preset ci
 out=results/reference
 mkdir -p "$out"
 names=(quickstart methods resolution spoc_occluder spoc_torus spoc_geometry spoc_params
-  graph_occluder graph_torus graph_room tuned view_independence dynamic refraction)
+  graph_occluder graph_torus graph_room tuned view_independence dynamic refraction score)
 [ $# -gt 0 ] && names=("$@")
 for name in "${names[@]}"; do
+  if [ "$name" = score ]; then
+    # The cache keeps points of the same code version: a rerun computes only what changed.
+    build/release/occam score pinhole --cache results/score-cache --out results/score
+    build/release/occam score pinhole --untimed --cache results/score-cache --out results/score-untimed
+    mkdir -p "$out/score/untimed"
+    cp results/score/score.md results/score/score.json results/score/score_fronts.png "$out/score/"
+    cp results/score-untimed/score.md results/score-untimed/score.json "$out/score/untimed/"
+    python3 experiments/score_table.py "$out/score/score.json" >"$out/score/table.md"
+    continue
+  fi
   build/release/occam run "experiments/$name.toml" --results results --force
   mkdir -p "$out/$name"
   cp "results/$name/report.md" "results/$name/results.csv" "$out/$name/"
