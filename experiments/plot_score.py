@@ -45,10 +45,10 @@ def main(out):
     for k in range(len(scenes), rows * columns):
         axes[k // columns][k % columns].axis("off")
     handles, labels = axes[0][0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="upper center", ncol=len(cameras))
+    fig.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 0.965), ncol=len(cameras))
     fig.suptitle(f"occam score {score['camera']} (suite {score['suite_version']}); ringed: on the front",
                  y=0.995, fontsize=11)
-    fig.tight_layout(rect=(0, 0, 1, 0.95))
+    fig.tight_layout(rect=(0, 0, 1, 0.93))
     fig.savefig(os.path.join(out, "score_fronts.png"), dpi=90)
     plt.close(fig)
     print(f"plot_score: wrote {os.path.join(out, 'score_fronts.png')}")

@@ -79,7 +79,9 @@ nlohmann::json score_json(const ScoreResult& r) {
                        {"scenes", c.scenes}});
   nlohmann::json scenes = nlohmann::json::array();
   for (const SuiteScene& s : r.scenes)
-    scenes.push_back({{"name", s.name}, {"file", s.file}, {"question", s.question}});
+    scenes.push_back({{"name", s.name},
+                      {"file", std::filesystem::path(s.file).filename().string()},  // in the suite
+                      {"question", s.question}});
   return {{"camera", r.camera},
           {"suite_version", r.suite_version},
           {"code_version", r.code_version},
