@@ -11,6 +11,7 @@
 #include "cameras/registry.h"
 #include "experiment/score.h"
 #include "experiment/score_report.h"
+#include "experiment/score_tune.h"
 #include "support/gpu.h"
 
 namespace occam {
@@ -114,6 +115,16 @@ TEST(CameraRegistry, ARegisteredCameraIsFoundAndRemovedAgain) {
   EXPECT_EQ(camera_registry().size(), before);
   EXPECT_THROW(find_camera("pinhole_behind"), Error);
   EXPECT_THROW(unregister_camera("pinhole"), Error);  // the listed cameras stay
+}
+
+TEST(ScoreTune, SearchesWhatPlacementLeavesAndSetDoesNotFix) {
+  // The SPOC's own sizes; not its view frame, image, depth range, field of view or the bounding
+  // radius placement fits, nor fx/cx (0 and -1 are switches), nor what --set fixes.
+  EXPECT_EQ(tunable_parameters("spoc", {}),
+            (std::vector<std::string>{"ramp_start", "ramp_end", "displacement", "falloff_radius"}));
+  EXPECT_EQ(tunable_parameters("spoc", {"camera.spoc.displacement=0.3", "spoc.ramp_end=0.5"}),
+            (std::vector<std::string>{"ramp_start", "falloff_radius"}));
+  EXPECT_TRUE(tunable_parameters("pinhole", {}).empty());  // placement fits all it has
 }
 
 }  // namespace
