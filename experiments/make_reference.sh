@@ -11,7 +11,7 @@ out=results/reference
 mkdir -p "$out"
 names=(quickstart methods resolution spoc_occluder spoc_torus spoc_geometry spoc_params
   graph_occluder graph_torus graph_room tuned view_independence dynamic refraction
-  refraction_bounces score)
+  refraction_bounces refraction_face_maps score)
 [ $# -gt 0 ] && names=("$@")
 for name in "${names[@]}"; do
   if [ "$name" = score ]; then

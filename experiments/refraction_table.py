@@ -46,7 +46,8 @@ def main(folder):
     rows.sort(key=lambda r: (r[0]["scene.object"], r[0]["scene.reflector"],
                              -r[0]["scene.eta"], r[0].get("scene.max_bounces", 0),
                              order.get(r[0]["scene.exit"], 9),
-                             r[0].get("scene.face_layer_pairs", 0)))
+                             r[0].get("scene.face_layer_pairs", 0),
+                             r[0].get("scene.face_map_camera", "")))
     print("| glass | index | exit | k | glass px | TIR truth / method / agree | bounces agree "
           "| exit point p50 / p99 | exit dir p50 / p99 (deg) | final hit differs from exact "
           "(share) | final hit dist p50 / p99 | impostor coverage | exit ns/ray | face-map "
@@ -59,8 +60,15 @@ def main(folder):
         maps = ("back_search", "wyman05", "tir_k")
         capture = fmt(r["exit_capture_ms"], 3) if p["scene.exit"] in maps else "-"
         exit_name = p["scene.exit"]
+        notes = []
         if "scene.face_layer_pairs" in p:
-            exit_name += f" ({p['scene.face_layer_pairs']} pair{'s' if p['scene.face_layer_pairs'] > 1 else ''})"
+            pairs = p["scene.face_layer_pairs"]
+            notes.append(f"{pairs} pair{'s' if pairs > 1 else ''}")
+        if p.get("scene.face_map_camera", "pinhole") != "pinhole" or \
+                p.get("scene.face_map_capture", "exact") != "exact":
+            notes.append(f"{p['scene.face_map_camera']} {p['scene.face_map_capture']} maps")
+        if notes:
+            exit_name += f" ({', '.join(notes)})"
         print(f"| {p['scene.reflector']} | {1.0 / p['scene.eta']:.2f} | {exit_name} "
               f"| {p.get('scene.max_bounces', '-')} | {glass} "
               f"| {r['tir_truth']} / {r['tir_method']} / {pct(r['tir_agree'], glass)} "

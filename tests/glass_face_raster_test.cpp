@@ -78,6 +78,31 @@ TEST(FaceMapCamera, AnUnknownCameraIsAnErrorAtTheKey) {
   EXPECT_NO_THROW(check_face_map_camera("graph", "raster", {"glass.toml", 9}));
 }
 
+// A pinhole point whose face maps go through a SPOC keeps the SPOC's keys, and they are part of
+// its scene: two SPOC settings are two ground truths, not one shared.
+TEST(FaceMapCamera, ItsKeysStayWithThePointAndItsScene) {
+  Descriptor d = read_descriptor(std::string(OCCAM_TEST_DATA) + "/sweep_stride.toml");
+  d.axes.clear();
+  const auto set = [&](const std::string& key, const ParamValue& v) {
+    apply_override(d, key, v, {"--set " + key});
+  };
+  set("impostor.camera", std::string("pinhole"));
+  set("scene.rays", std::string("refract"));
+  set("scene.exit", std::string("back_search"));
+  set("scene.face_map_camera", std::string("spoc"));
+  SweepAxis displacement;
+  displacement.keys = {"spoc.displacement"};
+  displacement.where = {"test", 1};
+  for (double v : {0.3, 0.5}) displacement.values.push_back({{v, {"test"}}});
+  d.axes.push_back(displacement);
+  const Plan plan = make_plan(d);
+  ASSERT_EQ(plan.points.size(), 2u);
+  EXPECT_NE(plan.points[0].scene_key, plan.points[1].scene_key);
+  for (const Point& p : plan.points) EXPECT_EQ(p.params.count("spoc.displacement"), 1u);
+  set("scene.exit", std::string("exact"));  // no face maps: the SPOC axis does nothing
+  EXPECT_THROW(make_plan(d), Error);
+}
+
 // Refraction through a glass sphere with the face maps peeled on Vulkan through the point's own
 // SPOC (its bump profile, from the descriptor's SPOC keys): the exits land within a texel of the
 // exact ones, as with exact pinhole maps.

@@ -94,10 +94,14 @@ void check_point_count(const Descriptor& d, size_t max_points) {
                             count, max_points, axes));
 }
 
-// A swept camera key varies only points of that camera; with none, the axis does nothing.
+// A swept camera key varies only points of that camera (or whose face maps it captures); with
+// none, the axis does nothing.
 void check_camera_axes_apply(const Descriptor& d, const Plan& plan) {
   std::set<std::string> cameras;
-  for (const Point& p : plan.points) cameras.insert(p.text("impostor.camera"));
+  for (const Point& p : plan.points) {
+    cameras.insert(p.text("impostor.camera"));
+    if (p.params.count("scene.face_map_camera")) cameras.insert(p.text("scene.face_map_camera"));
+  }
   for (const SweepAxis& a : d.axes)
     for (const std::string& k : a.keys) {
       const std::string section = k.substr(0, k.find('.'));
@@ -366,25 +370,15 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
                       [&](const BoundingSphere& bounds) { return placed_camera(located, bounds); });
     }
     const bool refract = std::get<std::string>(located.at("scene.rays").value) == "refract";
-    if (refract && std::get<std::string>(located.at("scene.exit").value) != "single" &&
-        std::get<std::string>(located.at("scene.reflector").value) == "plane")
-      throw Error(located.at("scene.exit").where,
-                  fmt::format("key 'scene.exit' = \"{}\" follows rays through solid glass, but a "
-                              "plane reflector bounds no solid; expected scene.reflector = "
-                              "\"sphere\", \"torus\" or a closed mesh, or scene.exit = "
-                              "\"single\"",
-                              std::get<std::string>(located.at("scene.exit").value)));
-    if (refract && reads_back_faces(std::get<std::string>(located.at("scene.exit").value)))
-      check_face_map_camera(std::get<std::string>(located.at("scene.face_map_camera").value),
-                            std::get<std::string>(located.at("scene.face_map_capture").value),
-                            located.at("scene.face_map_camera").where);
-    // Camera keys apply only to points of that camera: a pinhole point is not multiplied by SPOC
-    // axes.
+    check_refraction_keys(located);
+    const std::string face_camera = face_map_camera_of(located);
+    // Camera keys apply only to points of that camera (or whose face maps it captures): a
+    // pinhole point is not multiplied by SPOC axes.
     Point p;
     for (const auto& [k, v] : located) {
       const std::string section = k.substr(0, k.find('.'));
       const bool camera_key = !find_section(section);
-      if (camera_key && section != camera) continue;
+      if (camera_key && section != camera && section != face_camera) continue;
       if (section == "shape" && !reads_shape_key(object, k)) continue;
       if (k == "experiment.name" || k == "experiment.description") continue;
       if (k.rfind(kEyePathPrefix, 0) == 0 && !eye_path_key_applies(k, path_kind)) continue;
@@ -426,7 +420,8 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
     // The scene without its eye path and motion (their points share the scene's first capture),
     // with the sizes its object reads.
     p.scene_key = hash_hex(canonical_of(p.params, "scene.", {kEyePathPrefix, kMotionPrefix}) +
-                           canonical_of(p.params, "shape."));
+                           canonical_of(p.params, "shape.") +
+                           (face_camera.empty() ? "" : canonical_of(p.params, face_camera + ".")));
     const bool truth = std::get<bool>(p.params.at("metrics.ground_truth"));
     const bool analytic = p.text("metrics.truth") == "analytic";
     if (truth && analytic && !analytic_object(object, shape))

@@ -39,6 +39,41 @@ void check_face_map_camera(const std::string& camera, const std::string& capture
                                    camera));
 }
 
+namespace {
+
+const std::string& text_at(const std::map<std::string, LocatedValue>& located,
+                           const std::string& key) {
+  return std::get<std::string>(located.at(key).value);
+}
+
+bool reads_face_maps(const std::map<std::string, LocatedValue>& located) {
+  const std::string& exit = text_at(located, "scene.exit");
+  return text_at(located, "scene.rays") == "refract" &&
+         (exit == "back_search" || exit == "wyman05" || exit == "tir_k");
+}
+
+}  // namespace
+
+void check_refraction_keys(const std::map<std::string, LocatedValue>& located) {
+  const std::string& exit = text_at(located, "scene.exit");
+  if (text_at(located, "scene.rays") == "refract" && exit != "single" &&
+      text_at(located, "scene.reflector") == "plane")
+    throw Error(located.at("scene.exit").where,
+                fmt::format("key 'scene.exit' = \"{}\" follows rays through solid glass, but a "
+                            "plane reflector bounds no solid; expected scene.reflector = "
+                            "\"sphere\", \"torus\" or a closed mesh, or scene.exit = "
+                            "\"single\"",
+                            exit));
+  if (reads_face_maps(located))
+    check_face_map_camera(text_at(located, "scene.face_map_camera"),
+                          text_at(located, "scene.face_map_capture"),
+                          located.at("scene.face_map_camera").where);
+}
+
+std::string face_map_camera_of(const std::map<std::string, LocatedValue>& located) {
+  return reads_face_maps(located) ? text_at(located, "scene.face_map_camera") : "";
+}
+
 SolidRefractionParams solid_refraction_params(const Point& p) {
   SolidRefractionParams params;
   params.index = 1.0 / p.number("scene.eta");
@@ -55,7 +90,7 @@ std::vector<std::unique_ptr<GlassFaceMap>> capture_face_maps(const Point& p, con
   const std::string camera = p.text("scene.face_map_camera");
   // back_search and wyman05 read the back faces; tir_k every face of its spans.
   const int layers = method == ExitMethod::kTirK ? 2 * int(p.integer("scene.face_layer_pairs")) : 2;
-  // The point's own keys of that camera (those of its impostor camera, when it is the same one).
+  // The point's keys of that camera (planning keeps them: face_map_camera_of).
   ParamSet camera_params(SourceLocation{"scene.face_map_camera"});
   const std::string prefix = camera + ".";
   for (const auto& [key, value] : p.params)

@@ -2,6 +2,7 @@
 // The refraction stage of a point whose rays refract into solid glass: the exact paths through
 // the glass, the rays the point's exit method sends on, and how far those are from exact.
 // Planned only for points with scene.rays = "refract" (StageCounts::refractions).
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -31,6 +32,14 @@ struct RefractionStage {
 // capture when `capture` is "raster".
 void check_face_map_camera(const std::string& camera, const std::string& capture,
                            const SourceLocation& where);
+
+// Planning's checks of a point's refraction keys, at their places: an exit that follows rays
+// through a plane, the face-map camera.
+void check_refraction_keys(const std::map<std::string, LocatedValue>& located);
+// The camera whose keys a refracted point's face maps read (scene.face_map_camera), or "" for a
+// point that captures none: its keys stay with the point and belong to its scene (they change
+// its ground truth's exit rays).
+std::string face_map_camera_of(const std::map<std::string, LocatedValue>& located);
 
 // The point's index and bounce limit.
 SolidRefractionParams solid_refraction_params(const Point& p);

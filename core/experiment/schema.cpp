@@ -69,8 +69,8 @@ const std::vector<SchemaSection>& experiment_schema() {
             8, 8192},
            {"face_map_camera", ParamType::kString, std::string("pinhole"),
             "back_search, wyman05 and tir_k: the registered camera the face maps are captured "
-            "through, at the eye and fitted to the glass, with the point's keys of that camera "
-            "(its impostor camera's, when it is the same; read only with those exits)"},
+            "through, at the eye and fitted to the glass, with the descriptor's keys of that "
+            "camera ([camera.<name>], sweeps; read only with those exits)"},
            choice("face_map_capture", "exact", {"exact", "raster"},
                   "how the face maps are captured: exact (Embree along each texel's ray) or "
                   "raster (Vulkan, by depth peeling; the camera must declare raster capture)"),
