@@ -137,6 +137,11 @@ class Camera {
     return ProjectivePoint<T>{p->pixel, p->depth, p->depth};
   }
 
+  // Whether the camera's depth is an affine function of w on piece `piece`, so that along a world
+  // line's stretch in the piece it is monotone and follows from the stretch's ends (hierarchical
+  // bounds it so, core/intersect/hierarchical_search.cpp). True where the depth is w.
+  virtual bool depth_affine_in_w(int /*piece*/) const { return caps().depth_is_w; }
+
   // Specialization constants 0, 1, ... for this camera's kernels, such as the sizes of its tables
   // so loops run to known bounds; without them the GLSL defaults (its largest sizes) hold.
   virtual std::vector<uint32_t> shader_constants() const { return {}; }

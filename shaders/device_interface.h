@@ -42,6 +42,22 @@ OCCAM_CONST float kNoSurface = -3.0e38f;
 OCCAM_CONST float kEmptyMin = 3.0e38f;
 OCCAM_CONST float kEmptyMax = -3.0e38f;
 
+// hierarchical's walk of the min-max pyramid (core/intersect/hierarchical_search.cpp):
+// SearchBlock::walk says how a camera's rays are walked. kWalkGrouped: curve's samples in groups
+// (curved rays); kWalkLines: piece by piece along image lines (perspective_dda cameras).
+OCCAM_CONST uint kWalkGrouped = 0u, kWalkLines = 1u;
+// How far inside a tile's ends its probes sit, in pixels along the line (at most a quarter of
+// the tile).
+OCCAM_CONST float kWalkNudgePx = 1.0f / 64.0f;
+// How far past a cell's entry the walk looks up the cell, in pixels along the line: above the
+// float rounding of a pixel position; a texel the line crosses for less is taken with the next.
+OCCAM_CONST float kWalkLookupPx = 1.0e-3f;
+// The relative margin by which a cell must clear the ray's depth interval to be skipped, above
+// the rounding that separates the line's depth from a probe's.
+OCCAM_CONST float kWalkDepthMargin = 1.0e-5f;
+// Cells a walk may test per allowed step (IntersectParams::max_steps) before it gives up.
+OCCAM_CONST int kWalkCellsPerStep = 4;
+
 // The graph camera's table sizes: GraphBlock holds this many nodes and pieces, each piece this
 // many clip planes and chain nodes.
 OCCAM_CONST int kGraphMaxNodes = 16, kGraphMaxPieces = 16, kGraphMaxClips = 8, kGraphMaxChain = 7;
@@ -73,7 +89,7 @@ struct DeviceRay {
 // One ray's answer (storage buffer Outcomes).
 struct PackedOutcome {
   vec4 t_position;           // x t, yzw world position
-  uvec4 texel_reason_steps;  // texel, end reason, steps
+  uvec4 texel_reason_steps;  // texel, end reason, steps, cells (texels and pyramid cells read)
 };
 
 // One level of a depth pyramid (storage buffer PyramidLevels): its cells are
@@ -85,7 +101,7 @@ struct PyramidLevelBlock {
 // intersect.comp's search knobs and target.
 struct SearchBlock {
   uint method, ray_count, width, height;
-  uint levels, max_steps, refine_steps, pad0;
+  uint levels, max_steps, refine_steps, walk;  // kWalkGrouped or kWalkLines
   float stride_px, thickness, pad1, pad2;
   vec4 bounds;     // sphere centre, radius
   vec4 billboard;  // plane normal, offset

@@ -20,5 +20,5 @@ void main() {
   if (i >= search.ray_count) return;
   Outcome o = run_search(search.method, rays[i].origin.xyz, normalize(rays[i].direction.xyz));
   outcomes[i].t_position = vec4(o.t, o.position);
-  outcomes[i].texel_reason_steps = uvec4(o.texel, o.reason, o.steps, 0u);
+  outcomes[i].texel_reason_steps = uvec4(o.texel, o.reason, o.steps, o.cells + o.steps);
 }

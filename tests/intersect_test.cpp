@@ -201,12 +201,26 @@ TEST(Intersect, EndReasonsSayWhyARayStopped) {
   }
 }
 
-// Bounding each group of curve's samples by the pyramid never skips a crossing curve would see,
-// on straight rays (pinhole), curved ones (SPOC, ramp across the object) and polylines (the
-// graph camera's default graph, bent and merged across the object).
+// hierarchical finds every hit curve finds, at the same t within refinement precision: on the
+// pinhole and the graph camera (bent and merged across the object) by walking the pyramid along
+// each projective piece's image line, on the SPOC (curved rays, ramp across the object) by
+// curve's own samples in groups. Where curve steps over a texel the ray passes just behind (a
+// crossing curve never sees), the walk may stop there first: such a hit must be a real crossing,
+// in front of the stored depth just before it and within the thickness behind it at it.
 class HierarchicalAgainstCurve : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(HierarchicalAgainstCurve, NeverMissesAHitCurveFinds) {
+// The ray's gap (ray depth - stored depth) at x, or nothing off the impostor or on an empty texel.
+std::optional<double> gap_at(const Fixture& f, const glm::vec3& x) {
+  const auto p = f.camera_f->project(x);
+  if (!p) return std::nullopt;
+  const int px = int(std::floor(p->pixel.x)), py = int(std::floor(p->pixel.y));
+  if (px < 0 || py < 0 || px >= f.image.width || py >= f.image.height) return std::nullopt;
+  const size_t texel = size_t(py) * size_t(f.image.width) + size_t(px);
+  if (!f.image.covered(texel)) return std::nullopt;
+  return double(p->depth) - double(f.image.depth[texel]);
+}
+
+TEST_P(HierarchicalAgainstCurve, FindsEveryHitCurveFinds) {
   CompareJob job;
   const Scene scene = compare_scene(job);
   ParamSet spoc(SourceLocation{"test"});
@@ -219,21 +233,67 @@ TEST_P(HierarchicalAgainstCurve, NeverMissesAHitCurveFinds) {
   Fixture f(scene.objects[0].mesh, job.reflector.center, 256, GetParam(), spoc);
   const SecondaryRays rays =
       make_secondary_rays(job.reflector, scene.eye, 96, SecondaryKind::kReflect);
+  const IntersectParams params;
   std::vector<RayOutcome> curve(rays.rays.size()), hier(rays.rays.size());
-  intersect_cpu(Method::kCurve, *f.target, {}, rays.rays, curve);
-  intersect_cpu(Method::kHierarchical, *f.target, {}, rays.rays, hier);
-  size_t curve_hits = 0, hier_steps = 0, curve_steps = 0;
+  intersect_cpu(Method::kCurve, *f.target, params, rays.rays, curve);
+  intersect_cpu(Method::kHierarchical, *f.target, params, rays.rays, hier);
+  const bool walks = f.camera_f->caps().perspective_dda;
+  const float thickness = params.thickness * float(f.target->bounds.radius);
+  size_t curve_hits = 0, same = 0, earlier = 0, hier_cells = 0, curve_cells = 0;
+  size_t hier_steps = 0, curve_steps = 0, far_earlier = 0;
   for (size_t i = 0; i < curve.size(); ++i) {
-    curve_hits += curve[i].hit();
+    curve_cells += curve[i].cells;
+    hier_cells += hier[i].cells;
     curve_steps += curve[i].steps;
     hier_steps += hier[i].steps;
-    if (curve[i].hit()) {
-      ASSERT_TRUE(hier[i].hit()) << "ray " << i;
+    if (!curve[i].hit()) continue;
+    ++curve_hits;
+    ASSERT_TRUE(hier[i].hit()) << "ray " << i;
+    if (!walks) {  // the grouped march probes curve's own samples
       EXPECT_EQ(hier[i].t, curve[i].t) << "ray " << i;
+      continue;
     }
+    // Curve's refined crossing lies within one step (1 px of image) over 2^refine_steps of the
+    // true one, and so does the walk's, whose brackets are at most a texel long.
+    const glm::vec3 o(rays.rays[i].origin), d(rays.rays[i].direction);
+    const auto speed = f.camera_f->ray_speed(o + curve[i].t * d, d);
+    ASSERT_TRUE(speed && *speed > 0) << "ray " << i;
+    const float tolerance = 2.0f * params.stride_px / *speed / float(1 << params.refine_steps);
+    if (std::abs(hier[i].t - curve[i].t) <= tolerance) {
+      ++same;
+      continue;
+    }
+    ASSERT_LT(hier[i].t, curve[i].t) << "ray " << i << ": a later hit than curve's";
+    ++earlier;
+    far_earlier += curve[i].t - hier[i].t > params.stride_px / *speed;
+    const auto before = gap_at(f, o + (hier[i].t - tolerance) * d);
+    const auto at = gap_at(f, o + hier[i].t * d);
+    EXPECT_TRUE(!before || *before < 0) << "ray " << i;
+    ASSERT_TRUE(at.has_value()) << "ray " << i;
+    EXPECT_GE(*at, -1e-4 * thickness) << "ray " << i;
+    EXPECT_LE(*at, thickness) << "ray " << i;
   }
   EXPECT_GT(curve_hits, 200u);
-  EXPECT_LT(hier_steps, curve_steps) << "the pyramid should save texel reads";
+  // The grouped march reads the pyramid instead of texels, in fewer steps than curve (not fewer
+  // reads); the walk reads fewer cells than curve reads texels.
+  if (!walks) {
+    EXPECT_LT(hier_steps, curve_steps) << "groups should save steps";
+  } else {
+    EXPECT_LT(hier_cells, curve_cells) << "the walk should read fewer cells than curve texels";
+    // Curve steps over crossings where the ray passes a texel's depth by a hair (gaps of 1e-5):
+    // measured on 37 of 988 hits within one of its steps, on 3 farther back.
+    EXPECT_LE(double(earlier), 0.05 * double(curve_hits));
+    EXPECT_LE(double(far_earlier), 0.005 * double(curve_hits));
+    // O(log N) work: at most 3 log2(256) cells per ray on average.
+    EXPECT_LE(double(hier_cells) / double(curve.size()), 3.0 * 8.0);
+  }
+  RecordProperty("curve_hits", std::to_string(curve_hits));
+  RecordProperty("same_t", std::to_string(same));
+  RecordProperty("earlier_crossing", std::to_string(earlier));
+  RecordProperty("earlier_by_more_than_a_step", std::to_string(far_earlier));
+  RecordProperty("cells_per_ray_hierarchical",
+                 testing::sci(double(hier_cells) / double(curve.size())));
+  RecordProperty("cells_per_ray_curve", testing::sci(double(curve_cells) / double(curve.size())));
 }
 
 INSTANTIATE_TEST_SUITE_P(Cameras, HierarchicalAgainstCurve,

@@ -59,6 +59,10 @@ class GraphCamera final : public FrameCamera<T>, public HasReferencePinhole<T> {
             .lines_image_to_lines = true};
   }
   int capture_passes() const override { return int(frusta_.pieces.size()); }
+  // The root frustum's depth is its z, a multiple of its w; later legs add polyline lengths.
+  bool depth_affine_in_w(int piece) const override {
+    return frusta_.pieces[size_t(piece)].chain_count == 0;
+  }
   std::vector<Vec4<T>> capture_piece_bounds(int piece) const override {
     const PieceBounds<T> b = piece_bounds(frusta_, frusta_.pieces[size_t(piece)]);
     return {b.begin(), b.end()};

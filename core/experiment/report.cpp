@@ -117,6 +117,7 @@ std::filesystem::path write_report(const std::filesystem::path& dir) {
       {"pos. err", "position-error"},
       {"PSNR dB", "image-psnr"},
       {"steps", "steps"},
+      {"cells", "cells"},
       {"ns/ray", "time-per-ray"},
       {"capture ms", "capture-time"},
       {"silhouette samples (useful)", "silhouette-samples"},
@@ -141,19 +142,19 @@ std::filesystem::path write_report(const std::filesystem::path& dir) {
             ? fmt::format("{}, {}", percent(row, "capture.raster_coverage_agreement"),
                           cell(row, "capture.raster_depth_error_p99", "{:.1e}"))
             : "";
-    md += fmt::format(" {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
-                      counted(row, "coverage", "covered", "truth_hits"),
-                      counted(row, "hit_rate", "both_hit", "truth_hits"),
-                      counted(row, "band_coverage", "band_covered", "band_truth_hits"),
-                      counted(row, "hidden_coverage", "hidden_covered", "hidden_truth_hits"),
-                      counted(row, "false_hit_rate", "false_hits", "hits"),
-                      counted(row, "wrong_surface_rate", "wrong_surfaces", "both_hit"),
-                      cell(row, "metrics.position_error_mean"),
-                      no_truth ? "n/a" : cell(row, "metrics.image_psnr_db", "{:.1f}"),
-                      cell(row, "metrics.steps_mean", "{:.1f}"),
-                      cell(row, "metrics.ns_per_ray", "{:.1f}"),
-                      cell(row, "capture.capture_wall_ms", "{:.1f}"), sil,
-                      percent(row, "capture.resolution_lost"), raster);
+    md += fmt::format(
+        " {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+        counted(row, "coverage", "covered", "truth_hits"),
+        counted(row, "hit_rate", "both_hit", "truth_hits"),
+        counted(row, "band_coverage", "band_covered", "band_truth_hits"),
+        counted(row, "hidden_coverage", "hidden_covered", "hidden_truth_hits"),
+        counted(row, "false_hit_rate", "false_hits", "hits"),
+        counted(row, "wrong_surface_rate", "wrong_surfaces", "both_hit"),
+        cell(row, "metrics.position_error_mean"),
+        no_truth ? "n/a" : cell(row, "metrics.image_psnr_db", "{:.1f}"),
+        cell(row, "metrics.steps_mean", "{:.1f}"), cell(row, "metrics.cells_mean", "{:.1f}"),
+        cell(row, "metrics.ns_per_ray", "{:.1f}"), cell(row, "capture.capture_wall_ms", "{:.1f}"),
+        sil, percent(row, "capture.resolution_lost"), raster);
   }
   md += fmt::format(
       "\nEach share is followed by its count over its denominator; band and hidden come from one "

@@ -33,7 +33,7 @@ void unpack_outcomes(const vk::Buffer& buffer, std::span<RayOutcome> out) {
   for (size_t i = 0; i < out.size(); ++i) {
     const glm::vec4 a = v[i].t_position;
     const glm::uvec4 b = v[i].texel_reason_steps;
-    out[i] = {a.x, glm::vec3(a.y, a.z, a.w), b.x, EndReason(b.y), b.z};
+    out[i] = {a.x, glm::vec3(a.y, a.z, a.w), b.x, EndReason(b.y), b.z, b.w};
   }
 }
 
@@ -123,6 +123,7 @@ GpuRunTiming GpuIntersector::run(Method method, const IntersectParams& params,
   block.levels = uint32_t(s.target.pyramid.level_count());
   block.max_steps = uint32_t(params.max_steps);
   block.refine_steps = uint32_t(params.refine_steps);
+  block.walk = s.target.camera.caps().perspective_dda ? device::kWalkLines : device::kWalkGrouped;
   block.stride_px = params.stride_px;
   block.thickness = params.thickness * float(s.target.bounds.radius);
   block.bounds = glm::vec4(glm::vec3(s.target.bounds.center), float(s.target.bounds.radius));

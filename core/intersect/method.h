@@ -63,6 +63,8 @@ struct BasicRayOutcome {
   uint32_t texel = 0;   // impostor texel of the hit (envmap: face * size^2 + texel)
   EndReason reason = EndReason::kLeftImage;
   uint32_t steps = 0;
+  // Texels and pyramid cells read: one per step, plus the cells hierarchical's walk tested.
+  uint32_t cells = 0;
 
   bool hit() const { return reason == EndReason::kHit; }
 };

@@ -43,6 +43,9 @@ nlohmann::json to_json(const MethodMetrics& m) {
           {"steps_mean", m.steps_mean},
           {"steps_p95", m.steps_p95},
           {"steps_max", m.steps_max},
+          {"cells_mean", m.cells_mean},
+          {"cells_p95", m.cells_p95},
+          {"cells_max", m.cells_max},
           {"end_reasons", reasons},
           {"time_ms", m.time_ms},
           {"ns_per_ray", m.ns_per_ray}};

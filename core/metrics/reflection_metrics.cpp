@@ -19,6 +19,16 @@ double angle_deg(const glm::dvec3& a, const glm::dvec3& b) {
   return std::acos(std::clamp(glm::dot(a, b) / (la * lb), -1.0, 1.0)) * 180.0 / std::numbers::pi;
 }
 
+// Mean, 95th percentile and maximum of per-ray counts (steps, cells); zeros for no rays.
+void summarize_counts(const std::vector<double>& counts, double& mean, double& p95, double& max) {
+  if (counts.empty()) return;
+  double sum = 0;
+  for (double c : counts) sum += c;
+  mean = sum / double(counts.size());
+  p95 = quantile(counts, 0.95);
+  max = *std::max_element(counts.begin(), counts.end());
+}
+
 }  // namespace
 
 TexelSource texel_source(const ImpostorImage& image) {
@@ -56,7 +66,7 @@ MethodMetrics evaluate(const ReferenceView& ref, const std::string& method,
   const Camera<double>& camera = *ref.reference.camera;
 
   size_t both = 0;
-  std::vector<double> position_errors, pixel_errors, steps;
+  std::vector<double> position_errors, pixel_errors, steps, cells;
   double t_sum = 0, angle_sum = 0, normal_sum = 0, squared = 0;
   for (size_t i = 0; i < outcomes.size(); ++i) {
     const RayOutcome& o = outcomes[i];
@@ -64,6 +74,7 @@ MethodMetrics evaluate(const ReferenceView& ref, const std::string& method,
     const Ray& ray = ref.rays.rays[i];
     ++m.end_reasons[size_t(o.reason)];
     steps.push_back(o.steps);
+    cells.push_back(o.cells);
     m.hits += o.hit();
     if (o.hit()) m.image[ref.rays.pixel[i]] = texels.colour(o.texel);
     const glm::vec3 d = m.image[ref.rays.pixel[i]] - truth[ref.rays.pixel[i]];
@@ -122,13 +133,8 @@ MethodMetrics evaluate(const ReferenceView& ref, const std::string& method,
   }
   m.image_rmse = outcomes.empty() ? 0.0 : std::sqrt(squared / double(outcomes.size()));
   m.image_psnr_db = m.image_rmse > 0 ? 20.0 * std::log10(1.0 / m.image_rmse) : 99.0;
-  if (!steps.empty()) {
-    double sum = 0;
-    for (double s : steps) sum += s;
-    m.steps_mean = sum / double(steps.size());
-    m.steps_p95 = quantile(steps, 0.95);
-    m.steps_max = *std::max_element(steps.begin(), steps.end());
-  }
+  summarize_counts(steps, m.steps_mean, m.steps_p95, m.steps_max);
+  summarize_counts(cells, m.cells_mean, m.cells_p95, m.cells_max);
   return m;
 }
 

@@ -54,6 +54,7 @@ struct MethodMetrics {
   double pixel_error_mean = 0, pixel_error_p95 = 0;  // reprojected into the reference camera
   double image_rmse = 0, image_psnr_db = 0;
   double steps_mean = 0, steps_p95 = 0, steps_max = 0;
+  double cells_mean = 0, cells_p95 = 0, cells_max = 0;  // texels and pyramid cells read
   std::array<size_t, kEndReasonCount> end_reasons{};
   double time_ms = 0, ns_per_ray = 0;  // intersection only
   std::string timer;                   // "gpu timestamps" or "cpu steady clock"

@@ -157,6 +157,9 @@ vec4 cam_clip_position(vec3 p) { return cam_piece_clip_position(p, 0); }
 #define CAM_PROJECTIVE_PIECES 1
 #define CAM_MAX_SPANS kGraphMaxPieces
 
+// The root frustum's depth is its z, a multiple of its w (Camera::depth_affine_in_w).
+bool cam_depth_affine_in_w(int piece) { return int(cam.pieces[piece].counts.y) == 0; }
+
 // Half-space k of a piece's bounds: its clips, then w > 0 and the guarded image rectangle.
 vec4 graph_bound(int i, int k) {
   int clips = int(cam.pieces[i].counts.x);

@@ -18,6 +18,7 @@ struct Outcome {
   uint texel;
   uint reason;
   uint steps;
+  uint cells;  // pyramid cells tested; the caller adds one texel per step (cpu_intersect.cpp)
 };
 
 vec3 g_origin;
@@ -110,6 +111,7 @@ Outcome new_outcome() {
   o.texel = 0u;
   o.reason = kLeftImage;
   o.steps = 0u;
+  o.cells = 0u;
   return o;
 }
 
@@ -197,6 +199,9 @@ bool cam_project_in_piece(vec3 x, int piece, out vec2 pixel, out float w, out fl
   w = depth;
   return ok;
 }
+
+// Whether depth is affine in w on the piece (Camera::depth_affine_in_w): here it is w.
+bool cam_depth_affine_in_w(int piece) { return true; }
 #endif
 
 // The ray's depth a fraction u along a dda span's image.
@@ -300,64 +305,7 @@ Outcome dda(float t0, float t1) {
   return finish(o, any_domain, false);
 }
 
-float pyramid_box_min(int level, vec2 lo, vec2 hi) {
-  PyramidLevelBlock L = pyramid_levels[level];
-  int x0 = max(0, int(floor(lo.x)) >> level), y0 = max(0, int(floor(lo.y)) >> level);
-  int x1 = min(int(L.width) - 1, int(floor(hi.x)) >> level), y1 = min(int(L.height) - 1, int(floor(hi.y)) >> level);
-  float m = kEmptyMin;
-  for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x) m = min(m, pyramid[L.offset + uint(y) * L.width + uint(x)].x);
-  return m;
-}
-
-// Walks curve's samples, testing groups of 2^level against the pyramid (see cpu_intersect.cpp).
-Outcome hierarchical(float t0, float t1) {
-  Outcome o = new_outcome();
-  int top = min(int(search.levels) - 1, 6);
-  int level = min(3, top);
-  Probe prev = probe(t0);
-  if (enters_through_surface(prev, t0, o)) return o;
-  bool any_domain = prev.in_domain, rejected = false;
-  float t = t0;
-  while (t < t1) {
-    if (o.steps >= search.max_steps) {
-      o.reason = kOutOfSteps;
-      return o;
-    }
-    o.steps++;
-    if (level > 0 && prev.in_domain) {
-      vec2 lo = prev.pixel, hi = prev.pixel;
-      float ray_max = prev.ray_depth, tt = t;
-      bool bounded = true;
-      for (int j = 0; j < (1 << level) && tt < t1; ++j) {
-        tt = min(t1, tt + step_for_pixels(tt, search.stride_px, t1 - t0));
-        vec2 pixel;
-        float depth;
-        if (!cam_project(ray_at(tt), pixel, depth)) {
-          bounded = false;
-          break;
-        }
-        lo = min(lo, pixel);
-        hi = max(hi, pixel);
-        ray_max = max(ray_max, depth);
-      }
-      if (bounded && ray_max < pyramid_box_min(level, lo - 1.0, hi + 1.0)) {
-        prev = probe(tt);
-        any_domain = true;
-        t = tt;
-        level = min(level + 1, top);
-      } else {
-        level--;
-      }
-      continue;
-    }
-    float next = min(t1, t + step_for_pixels(t, search.stride_px, t1 - t0));
-    if (advance(prev, any_domain, rejected, t, next, o)) return o;
-    t = next;
-    level = min(1, top);
-  }
-  return finish(o, any_domain, rejected);
-}
+#include "common/pyramid_walk.glsl"
 
 Outcome run_search(uint method, vec3 origin, vec3 dir) {
   g_origin = origin;

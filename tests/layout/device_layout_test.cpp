@@ -57,7 +57,7 @@ const std::map<std::string, StructLayout>& cpp_layouts() {
        {sizeof(SearchBlock),
         {MEMBER(SearchBlock, method), MEMBER(SearchBlock, ray_count), MEMBER(SearchBlock, width),
          MEMBER(SearchBlock, height), MEMBER(SearchBlock, levels), MEMBER(SearchBlock, max_steps),
-         MEMBER(SearchBlock, refine_steps), MEMBER(SearchBlock, pad0),
+         MEMBER(SearchBlock, refine_steps), MEMBER(SearchBlock, walk),
          MEMBER(SearchBlock, stride_px), MEMBER(SearchBlock, thickness), MEMBER(SearchBlock, pad1),
          MEMBER(SearchBlock, pad2), MEMBER(SearchBlock, bounds), MEMBER(SearchBlock, billboard)}}},
       {"CubeBlock",
