@@ -66,6 +66,7 @@ add_subdirectory(core)
 add_subdirectory(cameras)
 
 add_executable(occam core/cli/main.cpp core/cli/render_command.cpp core/cli/cameras_command.cpp
+                     core/cli/methods_command.cpp
                      core/cli/run_command.cpp core/cli/compare_command.cpp
                      core/cli/cluster_commands.cpp)
 target_link_libraries(occam PRIVATE occam_core CLI11::CLI11)

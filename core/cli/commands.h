@@ -15,6 +15,7 @@ namespace occam::cli {
 
 std::function<int()> add_render_command(CLI::App& app);
 std::function<int()> add_cameras_command(CLI::App& app);
+std::function<int()> add_methods_command(CLI::App& app);
 std::function<int()> add_run_command(CLI::App& app);
 std::function<int()> add_compare_command(CLI::App& app);
 std::function<int()> add_report_command(CLI::App& app);

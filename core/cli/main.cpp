@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   };
   add(occam::cli::add_render_command);
   add(occam::cli::add_cameras_command);
+  add(occam::cli::add_methods_command);
   add(occam::cli::add_run_command);
   add(occam::cli::add_compare_command);
   add(occam::cli::add_report_command);

@@ -3,8 +3,10 @@
 // On cameras whose ray images are lines piece by piece (perspective_dda: the pinhole, the graph
 // camera per frustum) it walks the min-max pyramid along each piece's image line, coarse to fine,
 // as maximum-mipmap and Hi-Z tracing do. At a cell it bounds the ray's depth over the stretch of
-// the line inside the cell; a cell that is empty, or whose [min, max + thickness] that interval
-// cannot meet, is skipped whole, and the walk climbs a level; otherwise it descends. The line is
+// the line inside the cell (exact from the stretch's ends where the depth is affine in w, see
+// Camera::depth_affine_in_w; elsewhere only empty cells are skipped); a cell that is empty, or
+// whose [min, max + thickness] that interval cannot meet, is skipped whole, and the walk climbs a
+// level; otherwise it descends. The line is
 // so cut into tiles (skipped cells and texels) and the march of curve runs over the tiles' ends:
 // a probe just inside each end of every texel and of every skipped cell the ray passes behind,
 // so curve's crossing test sees every texel boundary and every texel's inside, and a crossing

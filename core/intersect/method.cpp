@@ -24,6 +24,35 @@ std::string_view method_name(Method m) {
   return "?";
 }
 
+std::string_view method_description(Method m) {
+  switch (m) {
+    case Method::kBillboard:
+      return "the ray against a plane through the object's centre facing the impostor camera; "
+             "one texel read";
+    case Method::kEnvmap:
+      return "a cube map around the reflector's centre, looked up by direction (no parallax)";
+    case Method::kLinearBinary:
+      return "fixed steps along the ray's bounded stretch, as many as its image's chord needs at "
+             "stride_px, then bisection of the first crossing";
+    case Method::kDda:
+      return "perspective-correct DDA over every texel on the image line of each projective "
+             "piece (perspective_dda cameras only: pinhole, graph)";
+    case Method::kCurve:
+      return "steps of stride_px along the ray's image, by the camera's ray_speed, then bisection "
+             "of the first crossing; any camera";
+    case Method::kHierarchical:
+      return "on perspective_dda cameras (pinhole, graph): walks the min-max pyramid coarse to "
+             "fine along each projective piece's image line, skipping empty cells and cells the "
+             "ray's depth interval cannot meet (on the graph camera's later frusta, whose depth "
+             "is not affine in w, empty cells only), and runs curve's crossing test and "
+             "bisection at the texels; it finds every hit curve finds, at the same t or at a "
+             "crossing curve stepped over. Other cameras (the SPOC, orthographic and any curved-"
+             "ray plugin) fall back to curve's own samples tested in groups against the "
+             "pyramid's min: the hits and t of curve, without O(log N) work";
+  }
+  return "?";
+}
+
 Method parse_method(std::string_view name, const SourceLocation& where) {
   std::vector<std::string> names;
   for (Method m : kAllMethods) {

@@ -27,6 +27,8 @@ inline constexpr std::array kAllMethods = {Method::kBillboard,    Method::kEnvma
                                            Method::kCurve,        Method::kHierarchical};
 
 std::string_view method_name(Method m);
+// What the method does, and on which cameras it takes which path (`occam methods describe`).
+std::string_view method_description(Method m);
 // Parses a method name; an unknown one is an error at `where` listing the known names.
 Method parse_method(std::string_view name, const SourceLocation& where);
 // Whether `m` can run on a camera with `caps` (dda needs perspective_dda), and why not.

@@ -29,6 +29,8 @@ occam_cli_test(resolution_range ON "--resolution" render --resolution 0)
 occam_cli_test(cameras_list OFF "pinhole: .*fov_y_deg.*orthographic: .*view_height" cameras)
 occam_cli_test(cameras_describe OFF "orthographic: parallel projection" cameras describe orthographic)
 occam_cli_test(cameras_describe_unknown ON "unknown camera 'spocc'" cameras describe spocc)
+occam_cli_test(methods_describe OFF "SPOC, orthographic and any curved-ray plugin\\) fall back" methods describe hierarchical)
+occam_cli_test(methods_describe_unknown ON "unknown intersection method 'curv'" methods describe curv)
 occam_cli_test(render_wuson OFF "coverage agreement 99\\.[0-9]+%" render --out ${scratch}/render_wuson/out)
 
 # --set experiment.name must not lead out of the results root (here onto results/bad beside it).
