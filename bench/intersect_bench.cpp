@@ -1,9 +1,15 @@
-// Intersection cost: rays per second for each method x impostor resolution x triangle count, on
-// the CPU and on Vulkan, with Embree tracing the same rays against the real mesh in the same run.
-// The rays are a mirror sphere's reflected rays around a bumpy sphere (the compare scene).
+// Intersection cost: rays per second for each method x impostor camera x impostor resolution x
+// triangle count, on the CPU and on Vulkan, with Embree tracing the same rays against the real
+// mesh in the same run. The rays are a mirror sphere's reflected rays around a bumpy sphere (the
+// compare scene), from an eye of OCCAM_BENCH_EYE pixels square (default 256: about 20k rays; 2048
+// gives over 1M, where one dispatch's fixed cost no longer counts). Counters per row: rays,
+// steps and cells (texels and pyramid cells read) per ray, the impostor's bytes on the device
+// (depths and pyramid) and, for Embree, the bytes its BVH and buffers hold.
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <map>
+#include <span>
 #include <string>
 #include <tuple>
 
@@ -25,7 +31,7 @@ struct Setup {
   ImpostorImage image;
   DepthPyramid pyramid;
   std::unique_ptr<ImpostorTarget> target;
-  std::vector<Ray> rays;
+  std::span<const Ray> rays;  // shared_rays()
   std::unique_ptr<GpuIntersector> gpu;
 };
 
@@ -36,6 +42,43 @@ const char* graph_ops(const std::string& camera) {
              : nullptr;
 }
 
+int eye_resolution() {
+  const char* text = std::getenv("OCCAM_BENCH_EYE");
+  const int value = text ? std::atoi(text) : 256;
+  return value > 0 ? value : 256;
+}
+
+// The bytes the Vulkan search reads: one float depth per texel and a (min, max) per pyramid cell.
+double impostor_bytes(const Setup& s) {
+  return double(s.image.size() * sizeof(float) + s.pyramid.min_max.size() * sizeof(glm::vec2));
+}
+
+// Per-ray means of the last batch's steps and cells, and the impostor's size.
+void set_counters(benchmark::State& state, const Setup& s, const std::vector<RayOutcome>& out) {
+  double steps = 0, cells = 0;
+  for (const RayOutcome& o : out) {
+    steps += o.steps;
+    cells += o.cells;
+  }
+  const double n = double(std::max<size_t>(1, out.size()));
+  state.counters["rays"] = double(out.size());
+  state.counters["steps_per_ray"] = steps / n;
+  state.counters["cells_per_ray"] = cells / n;
+  state.counters["impostor_bytes"] = impostor_bytes(s);
+}
+
+// The compare scene's eye and mirror, around any bench mesh (bounding radius ~1 at the origin):
+// one ray set for every row, so that rows compare the same rays.
+const std::vector<Ray>& shared_rays() {
+  static const std::vector<Ray> rays = [] {
+    const CompareJob job;
+    const Scene aimed = compare_scene(job);
+    return make_secondary_rays(job.reflector, aimed.eye, eye_resolution(), SecondaryKind::kReflect)
+        .rays;
+  }();
+  return rays;
+}
+
 const Setup& setup(size_t triangles, int resolution, const std::string& variant = "pinhole") {
   static std::map<std::tuple<std::string, size_t, int>, std::unique_ptr<Setup>> cache;
   auto& slot = cache[{variant, triangles, resolution}];
@@ -44,9 +87,7 @@ const Setup& setup(size_t triangles, int resolution, const std::string& variant 
   slot = std::make_unique<Setup>();
   const BenchScene& s = bench_scene(triangles);
   const CompareJob job;
-  // The compare scene's eye and mirror, around this mesh (bounding radius ~1 at the origin).
-  Scene aimed = compare_scene(job);
-  slot->rays = make_secondary_rays(job.reflector, aimed.eye, 256, SecondaryKind::kReflect).rays;
+  slot->rays = shared_rays();
   ParamSet params =
       place_camera_at(camera, job.reflector.center, s.scene.bounding_sphere(), resolution);
   if (const char* ops = graph_ops(variant)) params.set("ops", std::string(ops));
@@ -61,7 +102,7 @@ const Setup& setup(size_t triangles, int resolution, const std::string& variant 
   return *slot;
 }
 
-// `camera`: pinhole, graph (its default graph) or graph_bend (see graph_ops).
+// `camera`: pinhole, spoc (its defaults), graph (its default graph) or graph_bend (see graph_ops).
 void BM_Vulkan(benchmark::State& state, Method method, const char* camera = "pinhole") {
   if (!bench_context()) return state.SkipWithError("no Vulkan device");
   const Setup& s = setup(size_t(state.range(0)), int(state.range(1)), camera);
@@ -69,6 +110,7 @@ void BM_Vulkan(benchmark::State& state, Method method, const char* camera = "pin
   s.gpu->run(method, {}, s.rays, out);  // JIT
   for (auto _ : state) state.SetIterationTime(s.gpu->run(method, {}, s.rays, out).submit_ms * 1e-3);
   state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(s.rays.size()));
+  set_counters(state, s, out);
   state.SetLabel(bench_context()->device_name());
 }
 
@@ -78,6 +120,7 @@ void BM_Cpu(benchmark::State& state, Method method, const char* camera = "pinhol
   std::vector<RayOutcome> out(s.rays.size());
   for (auto _ : state) benchmark::DoNotOptimize(intersect_cpu(method, *s.target, {}, s.rays, out));
   state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(s.rays.size()));
+  set_counters(state, s, out);
 }
 
 void BM_EmbreeSameRays(benchmark::State& state) {
@@ -87,6 +130,8 @@ void BM_EmbreeSameRays(benchmark::State& state) {
   std::vector<Hit> hits(s.rays.size());
   for (auto _ : state) b.tracer->trace(s.rays, hits);
   state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(s.rays.size()));
+  state.counters["rays"] = double(s.rays.size());
+  state.counters["bvh_bytes"] = double(b.tracer->device_bytes());
 }
 
 void points(benchmark::internal::Benchmark* b) {
@@ -120,6 +165,23 @@ BENCHMARK_CAPTURE(BM_Cpu, graph_bend_curve, Method::kCurve, "graph_bend")
     ->Apply(points)
     ->UseRealTime();
 BENCHMARK_CAPTURE(BM_Cpu, graph_dda, Method::kDda, "graph")->Apply(points)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Cpu, graph_hierarchical, Method::kHierarchical, "graph")
+    ->Apply(points)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_Vulkan, spoc_hierarchical, Method::kHierarchical, "spoc")
+    ->Apply(points)
+    ->UseManualTime();
+BENCHMARK_CAPTURE(BM_Vulkan, spoc_curve, Method::kCurve, "spoc")->Apply(points)->UseManualTime();
+BENCHMARK_CAPTURE(BM_Vulkan, spoc_linear_binary, Method::kLinearBinary, "spoc")
+    ->Apply(points)
+    ->UseManualTime();
+BENCHMARK_CAPTURE(BM_Vulkan, spoc_billboard, Method::kBillboard, "spoc")
+    ->Apply(points)
+    ->UseManualTime();
+BENCHMARK_CAPTURE(BM_Cpu, spoc_hierarchical, Method::kHierarchical, "spoc")
+    ->Apply(points)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_Cpu, spoc_curve, Method::kCurve, "spoc")->Apply(points)->UseRealTime();
 
 }  // namespace
 }  // namespace occam::bench

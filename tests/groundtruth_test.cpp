@@ -7,6 +7,7 @@
 #include "groundtruth/embree_tracer.h"
 #include "groundtruth/ray_sets.h"
 #include "scene/mesh_import.h"
+#include "scene/procedural.h"
 #include "support/report.h"
 
 namespace occam {
@@ -54,6 +55,22 @@ TEST_P(EmbreeAgainstBruteForce, SameHitsAndDistancesOnTenThousandRays) {
 
 INSTANTIATE_TEST_SUITE_P(RealMeshes, EmbreeAgainstBruteForce,
                          ::testing::Values("assimp:PLY/Wuson.ply", "assimp:OBJ/spider.obj"));
+
+// The memory monitor sees the BVH: more triangles, more bytes, at least the vertex and index
+// data the tracer hands Embree.
+TEST(EmbreeTracer, DeviceBytesGrowWithTheMesh) {
+  size_t last = 0;
+  for (size_t triangles : {2000u, 20000u, 200000u}) {
+    Scene scene;
+    scene.objects.push_back({"ball", make_bumpy_sphere(triangles, 1.0, 0.1)});
+    const EmbreeTracer tracer(scene);
+    const TriangleMesh& mesh = scene.objects[0].mesh;
+    EXPECT_GE(tracer.device_bytes(), mesh.triangles.size() * 12 + mesh.positions.size() * 12);
+    EXPECT_GT(tracer.device_bytes(), last);
+    last = tracer.device_bytes();
+  }
+  RecordProperty("bytes_at_200k_triangles", std::to_string(last));
+}
 
 TEST(EmbreeTracer, MissesReportNoObjectAndInfiniteDistanceNeverLeaks) {
   Scene scene;

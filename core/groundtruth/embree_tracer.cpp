@@ -1,5 +1,7 @@
 #include "groundtruth/embree_tracer.h"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include <embree3/rtcore.h>
@@ -14,9 +16,16 @@ namespace occam {
 struct EmbreeTracer::Impl {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
+  std::atomic<int64_t> bytes{0};  // what Embree's monitor reports the device holds
 };
 
 namespace {
+
+// Embree reports every allocation (bytes > 0) and release (< 0); the tracer keeps the sum.
+bool count_embree_bytes(void* user, ssize_t bytes, bool /*post*/) {
+  static_cast<std::atomic<int64_t>*>(user)->fetch_add(int64_t(bytes));
+  return true;
+}
 
 void report_embree_error(void*, RTCError code, const char* message) {
   // Called on Embree's threads; an exception cannot cross its C frames, so print and carry on.
@@ -32,6 +41,7 @@ EmbreeTracer::EmbreeTracer(const Scene& scene, int threads) : impl_(std::make_un
     throw Error(
         fmt::format("cannot create an Embree device (error {})", int(rtcGetDeviceError(nullptr))));
   rtcSetDeviceErrorFunction(impl_->device, report_embree_error, nullptr);
+  rtcSetDeviceMemoryMonitorFunction(impl_->device, count_embree_bytes, &impl_->bytes);
   impl_->scene = rtcNewScene(impl_->device);
   rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_MEDIUM);
   // Ground truth must not lose hits to fast-math shortcuts near edges.
@@ -54,6 +64,10 @@ EmbreeTracer::EmbreeTracer(const Scene& scene, int threads) : impl_(std::make_un
     rtcReleaseGeometry(geom);
   }
   rtcCommitScene(impl_->scene);
+}
+
+size_t EmbreeTracer::device_bytes() const {
+  return size_t(std::max<int64_t>(0, impl_->bytes));
 }
 
 EmbreeTracer::~EmbreeTracer() {

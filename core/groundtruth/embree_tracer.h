@@ -19,6 +19,8 @@ class EmbreeTracer {
   EmbreeTracer& operator=(const EmbreeTracer&) = delete;
 
   Hit trace(const Ray& ray) const;
+  // Bytes Embree holds for the scene: the BVH, the vertex and index buffers it copied.
+  size_t device_bytes() const;
   // Traces a batch over all cores; hits[i] answers rays[i].
   void trace(std::span<const Ray> rays, std::span<Hit> hits) const;
 
