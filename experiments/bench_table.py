@@ -1,27 +1,91 @@
 #!/usr/bin/env python3
-"""Prints a Google Benchmark JSON file's medians as a Markdown table (items per second).
+"""Prints a Google Benchmark JSON file's medians as Markdown tables.
 
-Usage: bench_table.py results/reference/embree_bench.json
+Usage: bench_table.py results/reference/intersect_bench.json
+
+Every file gets the plain table (median time, items/s). A file from intersect_bench (rows
+BM_EmbreeSameRays/tris:N/res:R beside the methods' rows on the same rays) also gets, per method
+row, its ratio to Embree's rays/s at the same triangle count, its cells and steps per ray and the
+impostor's bytes against the BVH's; then, per method and impostor resolution, the triangle count
+from which it overtakes Embree (the smallest measured count where its rays/s exceed Embree's) and
+how flat its cost is in triangle count (rays/s at the most triangles over rays/s at the fewest).
 """
 import json
+import re
 import sys
+
+ARGS = re.compile(r"^(?P<family>.+?)/tris:(?P<tris>\d+)/res:(?P<res>\d+)")
+
+
+def medians(data):
+    rows = [b for b in data["benchmarks"] if b.get("aggregate_name") == "median"]
+    return rows or [b for b in data["benchmarks"] if b.get("run_type") == "iteration"]
+
+
+def name_of(b):
+    return b["run_name"] if "run_name" in b else b["name"]
+
+
+def plain_table(rows):
+    print("| benchmark | median time | items/s |")
+    print("| --- | --- | --- |")
+    for b in rows:
+        ips = b.get("items_per_second")
+        rate = f"{ips / 1e6:.2f} M/s" if ips else ""
+        print(f"| {name_of(b)} | {b['real_time']:.2f} {b['time_unit']} | {rate} |")
+
+
+def against_embree(rows):
+    embree, methods = {}, {}
+    for b in rows:
+        m = ARGS.match(name_of(b))
+        if not m or not b.get("items_per_second"):
+            continue
+        key = (int(m["tris"]), int(m["res"]))
+        if m["family"] == "BM_EmbreeSameRays":
+            embree[key] = b
+        else:
+            methods.setdefault(m["family"], {})[key] = b
+    if not embree or not methods:
+        return
+    print()
+    print("| method | triangles | resolution | rays/s | x Embree | cells/ray | steps/ray | "
+          "impostor MB | BVH MB |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    for family in sorted(methods):
+        for key in sorted(methods[family]):
+            b, e = methods[family][key], embree.get(key)
+            ratio = f"{b['items_per_second'] / e['items_per_second']:.2f}" if e else ""
+            bvh = f"{e['bvh_bytes'] / 1e6:.1f}" if e and "bvh_bytes" in e else ""
+            cells = f"{b['cells_per_ray']:.1f}" if "cells_per_ray" in b else ""
+            steps = f"{b['steps_per_ray']:.1f}" if "steps_per_ray" in b else ""
+            imp = f"{b['impostor_bytes'] / 1e6:.1f}" if "impostor_bytes" in b else ""
+            print(f"| {family} | {key[0]} | {key[1]} | {b['items_per_second'] / 1e6:.2f} M | "
+                  f"{ratio} | {cells} | {steps} | {imp} | {bvh} |")
+    print()
+    print("| method | resolution | overtakes Embree from (triangles) | rays/s at most over at "
+          "fewest triangles |")
+    print("| --- | --- | --- | --- |")
+    for family in sorted(methods):
+        for res in sorted({k[1] for k in methods[family]}):
+            counts = sorted(k[0] for k in methods[family] if k[1] == res)
+            over = [t for t in counts if (t, res) in embree and
+                    methods[family][(t, res)]["items_per_second"] >
+                    embree[(t, res)]["items_per_second"]]
+            crossover = str(over[0]) if over else f"not up to {counts[-1]}"
+            flat = (methods[family][(counts[-1], res)]["items_per_second"] /
+                    methods[family][(counts[0], res)]["items_per_second"])
+            print(f"| {family} | {res} | {crossover} | {flat:.2f} ({counts[-1]} / {counts[0]}) |")
 
 
 def main(path):
     data = json.load(open(path))
-    rows = [b for b in data["benchmarks"] if b.get("aggregate_name") == "median"]
-    if not rows:
-        rows = [b for b in data["benchmarks"] if b.get("run_type") == "iteration"]
+    rows = medians(data)
     print(f"{data['context'].get('host_name', '?')}, {data['context'].get('num_cpus', '?')} CPUs, "
           f"{data['context'].get('date', '')}")
     print()
-    print("| benchmark | median time | items/s |")
-    print("| --- | --- | --- |")
-    for b in rows:
-        name = b["run_name"] if "run_name" in b else b["name"]
-        ips = b.get("items_per_second")
-        print(f"| {name} | {b['real_time']:.2f} {b['time_unit']} | {ips / 1e6:.2f} M/s |" if ips else
-              f"| {name} | {b['real_time']:.2f} {b['time_unit']} | |")
+    plain_table(rows)
+    against_embree(rows)
 
 
 if __name__ == "__main__":
