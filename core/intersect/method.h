@@ -36,8 +36,12 @@ bool method_supports(Method m, const CameraCaps& caps, std::string* why = nullpt
 
 // The knobs every search method shares (McGuire's, made sweepable).
 struct IntersectParams {
-  float stride_px = 1.0f;   // image-space step for curve, dda and the level-0 steps of hierarchical
-  int max_steps = 1024;     // per ray, all levels counted
+  // Image-space step for curve, dda and the grouped march of hierarchical (its walk of the
+  // pyramid visits texels instead).
+  float stride_px = 1.0f;
+  // Probes per ray, all levels counted; hierarchical's walk also stops after
+  // device::kWalkCellsPerStep times as many pyramid cells.
+  int max_steps = 1024;
   int refine_steps = 8;     // bisection steps after a crossing
   float thickness = 0.05f;  // accepted depth behind a surface, in bounding radii
 };
