@@ -27,6 +27,8 @@ inline constexpr std::array kAllMethods = {Method::kBillboard,    Method::kEnvma
                                            Method::kCurve,        Method::kHierarchical};
 
 std::string_view method_name(Method m);
+// What the method does, and on which cameras it takes which path (`occam methods describe`).
+std::string_view method_description(Method m);
 // Parses a method name; an unknown one is an error at `where` listing the known names.
 Method parse_method(std::string_view name, const SourceLocation& where);
 // Whether `m` can run on a camera with `caps` (dda needs perspective_dda), and why not.
@@ -34,8 +36,12 @@ bool method_supports(Method m, const CameraCaps& caps, std::string* why = nullpt
 
 // The knobs every search method shares (McGuire's, made sweepable).
 struct IntersectParams {
-  float stride_px = 1.0f;   // image-space step for curve, dda and the level-0 steps of hierarchical
-  int max_steps = 1024;     // per ray, all levels counted
+  // Image-space step for curve, dda and the grouped march of hierarchical (its walk of the
+  // pyramid visits texels instead).
+  float stride_px = 1.0f;
+  // Probes per ray, all levels counted; hierarchical's walk also stops after
+  // device::kWalkCellsPerStep times as many pyramid cells.
+  int max_steps = 1024;
   int refine_steps = 8;     // bisection steps after a crossing
   float thickness = 0.05f;  // accepted depth behind a surface, in bounding radii
 };
@@ -63,6 +69,8 @@ struct BasicRayOutcome {
   uint32_t texel = 0;   // impostor texel of the hit (envmap: face * size^2 + texel)
   EndReason reason = EndReason::kLeftImage;
   uint32_t steps = 0;
+  // Texels and pyramid cells read: one per step, plus the cells hierarchical's walk tested.
+  uint32_t cells = 0;
 
   bool hit() const { return reason == EndReason::kHit; }
 };
