@@ -83,6 +83,62 @@ TEST(Exr, WrongChannelSizeIsRejectedAndLeavesNoFile) {
   EXPECT_FALSE(std::filesystem::exists(path));
 }
 
+// A file whose bytes have `name` of `type` inserted as the first attribute of its header, its
+// size field saying `stated` bytes while `value` is what follows.
+std::string with_attribute(const std::filesystem::path& path, const std::string& name,
+                           const std::string& type, int32_t stated, const std::string& value) {
+  ExrImage image;
+  image.width = 4;
+  image.height = 4;
+  image.add_float("Z").floats.assign(16, 1.0f);
+  write_exr(path, image);
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  std::string attribute = name + '\0' + type + '\0' + std::string(4, '\0') + value;
+  std::memcpy(&attribute[name.size() + type.size() + 2], &stated, 4);
+  bytes.insert(8, attribute);  // after the magic number and the version
+  return bytes;
+}
+
+std::string read_error(const std::filesystem::path& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+  try {
+    read_exr(path);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// OpenEXR allocates what a header attribute claims before it finds the file too short: a string
+// of 2 GiB in a file of a few hundred bytes is refused first. Values that do not fill their
+// stated size (a preview, a fixed-size type) are refused too: OpenEXR would read on out of step
+// with the walk.
+TEST(Exr, HeaderAttributesThatClaimMoreThanTheFileAreRefused) {
+  const auto path = temp_path("claims.exr");
+  const std::string text = read_error(
+      path, with_attribute(path, "note", "string", std::numeric_limits<int32_t>::max(), "abcd"));
+  EXPECT_NE(text.find(path.string() + ": EXR header attribute 'note' of type 'string' claims "
+                                      "2147483647 bytes, more than the"),
+            std::string::npos)
+      << text;
+  std::string size(8, '\0');
+  const uint32_t side = 65536;
+  std::memcpy(&size[0], &side, 4);
+  std::memcpy(&size[4], &side, 4);
+  const std::string preview = read_error(path, with_attribute(path, "thumb", "preview", 8, size));
+  EXPECT_NE(preview.find(path.string() + ": EXR header attribute 'thumb' of type 'preview' "
+                                         "claims 4294967296 pixels in 8 bytes"),
+            std::string::npos)
+      << preview;
+  // A fixed-size type with another size would put OpenEXR's reading out of step with the walk.
+  const std::string box = read_error(path, with_attribute(path, "box", "box2i", 4, "abcd"));
+  EXPECT_NE(box.find("attribute 'box' of type 'box2i' holds 4 bytes, expected 16"),
+            std::string::npos)
+      << box;
+  std::filesystem::remove(path);
+}
+
 // Sizes in a file are checked before anything is allocated from them: a header that claims a
 // 20001 x 20001 data window is refused with a message, not attempted.
 TEST(Exr, AHugeDataWindowIsRefusedBeforeAllocation) {
@@ -110,6 +166,34 @@ TEST(Exr, AHugeDataWindowIsRefusedBeforeAllocation) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("over the limit"), std::string::npos) << e.what();
   }
+  std::filesystem::remove(path);
+}
+
+// A caller reading untrusted files sets its own limit: a file over it is an error naming the
+// file and the limit, before its pixels are allocated; one at the limit reads whole.
+TEST(Exr, ACallersValueLimitRefusesLargerFiles) {
+  ExrImage image;
+  image.width = 64;
+  image.height = 32;
+  image.add_float("Z").floats.assign(64 * 32, 2.0f);
+  image.add_uint("id").uints.assign(64 * 32, 7u);
+  const auto path = temp_path("limited.exr");
+  write_exr(path, image);
+  const int64_t values = 64 * 32 * 2;
+  try {
+    read_exr(path, {.max_values = values - 1});
+    ADD_FAILURE() << "a file of " << values << " values was read under a smaller limit";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(path.string()), std::string::npos) << what;
+    EXPECT_NE(what.find("64 x 32 pixels and 2 channels"), std::string::npos) << what;
+    EXPECT_NE(what.find("over the limit of " + std::to_string(values - 1) + " values"),
+              std::string::npos)
+        << what;
+  }
+  const ExrImage back = read_exr(path, {.max_values = values});
+  ASSERT_NE(back.find("id"), nullptr);
+  EXPECT_EQ(back.find("id")->uints, image.channels[1].uints);
   std::filesystem::remove(path);
 }
 

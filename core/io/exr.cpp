@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "io/atomic_file.h"
+#include "io/exr_header_check.h"
 #include "util/error.h"
 
 namespace occam {
@@ -71,25 +72,20 @@ void write_exr(const std::filesystem::path& path, const ExrImage& image) {
   });
 }
 
-ExrImage read_exr(const std::filesystem::path& path) {
+ExrImage read_exr(const std::filesystem::path& path, const ExrReadOptions& options) {
   ensure_threads();
+  check_exr_header(path, options.max_values);
   try {
     Imf::InputFile file(path.string().c_str());
     const Imath::Box2i dw = file.header().dataWindow();
     ExrImage image;
     const int64_t width = int64_t(dw.max.x) - dw.min.x + 1,
                   height = int64_t(dw.max.y) - dw.min.y + 1;
-    // Sizes come from the file: check them before anything is allocated from them.
-    constexpr int64_t kMaxPixels = int64_t(1) << 28;
+    // Checked on the raw header above; again on what OpenEXR read, which is what is allocated.
     int64_t channels = 0;
     for (auto it = file.header().channels().begin(); it != file.header().channels().end(); ++it)
       ++channels;
-    if (width <= 0 || height <= 0 || width > kMaxPixels / height ||
-        width * height * std::max<int64_t>(channels, 1) > kMaxPixels)
-      throw Error(SourceLocation{path.string()},
-                  fmt::format("EXR data window of {} x {} pixels and {} channels is empty or over "
-                              "the limit of {} values",
-                              width, height, channels, kMaxPixels));
+    check_exr_values(path, width, height, channels, options.max_values);
     image.width = int(width);
     image.height = int(height);
     for (auto it = file.header().begin(); it != file.header().end(); ++it)

@@ -28,8 +28,17 @@ struct ExrImage {
   const ExrChannel* find(const std::string& name) const;
 };
 
+struct ExrReadOptions {
+  // The most values (pixels times channels) a file may claim, checked before anything is
+  // allocated from its header. The default takes any image occam writes (2^28 values: 1 GiB of
+  // 32-bit channels); a caller reading untrusted files can ask for less.
+  int64_t max_values = int64_t(1) << 28;
+};
+
 // Writes atomically (a temporary file, then a rename): a kill never leaves a half-written file.
 void write_exr(const std::filesystem::path& path, const ExrImage& image);
-ExrImage read_exr(const std::filesystem::path& path);
+// Throws occam::Error naming the file for an unreadable file, or one whose data window and
+// channels are empty or hold more than options.max_values values.
+ExrImage read_exr(const std::filesystem::path& path, const ExrReadOptions& options = {});
 
 }  // namespace occam
