@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -60,24 +62,37 @@ TEST(IsolatedImport, CrashesHangsAndErrorsBecomeErrorsNamingTheFile) {
             "bad.obj: cannot read mesh: nonsense");
 }
 
-// Inputs on which assimp itself crashed (found by tests/fuzz): now an error, not the end of occam.
+// Inputs on which Debian's assimp itself crashed in the fuzzers (kept in tests/data/assimp_faults
+// with the ones on which it hangs or grows): through the child, an error naming the file, not the
+// end of occam.
 TEST(IsolatedImport, FilesThatCrashedAssimpAreErrors) {
-  const std::filesystem::path dir = std::filesystem::path(OCCAM_TEST_DATA) / "../fuzz/regressions";
   size_t tried = 0;
-  for (const char* format : {"obj", "gltf"})
-    for (const auto& entry :
-         std::filesystem::directory_iterator(dir / ("mesh_" + std::string(format)))) {
-      if (entry.path().filename().string().rfind("crash-", 0) != 0) continue;
-      const auto renamed = std::filesystem::temp_directory_path() /
-                           ("occam_crash_" + std::to_string(::getpid()) + "." + format);
-      std::filesystem::copy_file(entry.path(), renamed,
-                                 std::filesystem::copy_options::overwrite_existing);
-      const std::string e = error_of([&] { load_mesh(renamed.string()); });
-      EXPECT_NE(e.find(renamed.string()), std::string::npos) << e;
-      std::filesystem::remove(renamed);
-      ++tried;
-    }
+  for (const auto& entry : std::filesystem::directory_iterator(
+           std::filesystem::path(OCCAM_TEST_DATA) / "assimp_faults")) {
+    if (entry.path().filename().string().rfind("crash-", 0) != 0) continue;
+    const std::string e = error_of([&] { load_mesh(entry.path().string()); });
+    EXPECT_EQ(e.rfind(entry.path().string() + ": ", 0), 0u) << e;
+    ++tried;
+  }
   EXPECT_GE(tried, 2u);
+}
+
+// The child runs the in-process import a fuzzer calls: both give the same mesh from one file's
+// bytes, and the same as loading the file by name.
+TEST(IsolatedImport, TheChildRunsTheInProcessImport) {
+  const std::filesystem::path path = resolve_mesh_path("assimp:OBJ/box.obj");
+  std::ifstream in(path, std::ios::binary);
+  const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), {});
+  ASSERT_FALSE(bytes.empty()) << path;
+  const MeshLoadOptions options{.normalize_to_unit_sphere = true};
+  const TriangleMesh here = import_mesh_in_process(bytes, "obj", options);
+  const TriangleMesh child = load_mesh_from_memory(bytes, "obj", options);
+  const TriangleMesh by_name = load_mesh(path.string(), options);
+  ASSERT_FALSE(here.triangles.empty());
+  EXPECT_EQ(here.positions, child.positions);
+  EXPECT_EQ(here.triangles, child.triangles);
+  EXPECT_EQ(here.positions, by_name.positions);
+  EXPECT_EQ(here.triangles, by_name.triangles);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <assimp/Importer.hpp>
 
+#include "scene/glb_check.h"
 #include "scene/isolated_import.h"
 #include "util/error.h"
 
@@ -83,19 +84,26 @@ TriangleMesh load_mesh(const std::string& name, const MeshLoadOptions& options,
 TriangleMesh load_mesh_from_memory(std::span<const uint8_t> bytes, const std::string& format,
                                    const MeshLoadOptions& options,
                                    std::vector<std::string>* warnings) {
+  return import_isolated(
+      "<memory>." + format,
+      [&](std::vector<std::string>& notes) {
+        return import_mesh_in_process(bytes, format, options, &notes);
+      },
+      warnings);
+}
+
+TriangleMesh import_mesh_in_process(std::span<const uint8_t> bytes, const std::string& format,
+                                    const MeshLoadOptions& options,
+                                    std::vector<std::string>* warnings) {
   const std::string label = "<memory>." + format;
   if (bytes.size() > kMaxMeshFileBytes)
     throw Error(SourceLocation{label}, "mesh over the size limit");
-  return import_isolated(
-      label,
-      [&](std::vector<std::string>& notes) {
-        Assimp::Importer importer;
-        const aiScene* scene = read_scene(importer, label, [&](unsigned flags) {
-          return importer.ReadFileFromMemory(bytes.data(), bytes.size(), flags, format.c_str());
-        });
-        return mesh_from_scene(scene, label, options, &notes);
-      },
-      warnings);
+  check_glb_structure(bytes, label);
+  Assimp::Importer importer;
+  const aiScene* scene = read_scene(importer, label, [&](unsigned flags) {
+    return importer.ReadFileFromMemory(bytes.data(), bytes.size(), flags, format.c_str());
+  });
+  return mesh_from_scene(scene, label, options, warnings);
 }
 
 namespace {

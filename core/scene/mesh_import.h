@@ -27,5 +27,11 @@ TriangleMesh load_mesh(const std::string& name, const MeshLoadOptions& options =
 TriangleMesh load_mesh_from_memory(std::span<const uint8_t> bytes, const std::string& format,
                                    const MeshLoadOptions& options = {},
                                    std::vector<std::string>* warnings = nullptr);
+// What load_mesh_from_memory's child process runs, run in this process instead: nothing stops
+// assimp crashing, hanging or growing on a malformed file (scene/isolated_import.h). For callers
+// that guard the process themselves, as a fuzzer does with its own time and memory limits.
+TriangleMesh import_mesh_in_process(std::span<const uint8_t> bytes, const std::string& format,
+                                    const MeshLoadOptions& options = {},
+                                    std::vector<std::string>* warnings = nullptr);
 
 }  // namespace occam

@@ -1,0 +1,50 @@
+#include "scene/glb_check.h"
+
+#include <string_view>
+
+#include <fmt/format.h>
+
+#include "util/error.h"
+
+namespace occam {
+namespace {
+
+uint32_t u32_at(std::span<const uint8_t> bytes, size_t at) {
+  return uint32_t(bytes[at]) | uint32_t(bytes[at + 1]) << 8 | uint32_t(bytes[at + 2]) << 16 |
+         uint32_t(bytes[at + 3]) << 24;
+}
+
+}  // namespace
+
+void check_glb_structure(std::span<const uint8_t> bytes, const std::string& label) {
+  constexpr size_t kHeaderBytes = 12, kChunkHeaderBytes = 8;
+  if (bytes.size() < 4 ||
+      std::string_view(reinterpret_cast<const char*>(bytes.data()), 4) != "glTF")
+    return;
+  const auto fail = [&](const std::string& what) {
+    throw Error(SourceLocation{label},
+                fmt::format("binary glTF of {} bytes: {} (expected a well-formed GLB file)",
+                            bytes.size(), what));
+  };
+  if (bytes.size() < kHeaderBytes + kChunkHeaderBytes) fail("the header is cut short");
+  // Lengths are checked against the bytes there are, not the declared total: assimp reads past
+  // a declared length that is too short, and some files (assimp-testmodels' glTF 1.0
+  // BoxTextured.glb) declare one a little longer than themselves.
+  if (u32_at(bytes, 4) == 1) {  // glTF 1.0: one scene (JSON) block after a 20-byte header
+    if (const uint32_t scene = u32_at(bytes, 12); scene > bytes.size() - 20)
+      fail(fmt::format("its scene of {} bytes runs past the end", scene));
+    return;
+  }
+  // glTF 2.0: chunks of (length, type, data) up to the declared length, the first (the JSON)
+  // always read.
+  const uint32_t length = u32_at(bytes, 8);
+  for (size_t at = kHeaderBytes; at == kHeaderBytes || at < length;) {
+    if (bytes.size() - at < kChunkHeaderBytes) return;  // assimp reports a missing chunk
+    const uint32_t chunk = u32_at(bytes, at);
+    if (chunk > bytes.size() - at - kChunkHeaderBytes)
+      fail(fmt::format("the chunk at byte {} claims {} bytes, past the end", at, chunk));
+    at += kChunkHeaderBytes + chunk;
+  }
+}
+
+}  // namespace occam

@@ -1,0 +1,81 @@
+// Binary glTF files whose lengths run past their bytes are refused before assimp allocates from
+// them; well-formed ones pass through to a mesh.
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "support/error_of.h"
+
+#include "scene/glb_check.h"
+#include "scene/mesh_import.h"
+
+namespace occam {
+namespace {
+
+using testing::error_of;
+
+std::vector<uint8_t> bytes_of(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::vector<uint8_t>((std::istreambuf_iterator<char>(in)), {});
+}
+
+void put_u32(std::vector<uint8_t>& bytes, size_t at, uint32_t value) {
+  std::memcpy(bytes.data() + at, &value, 4);  // GLB is little-endian, as this machine
+}
+
+const char* const kModels[] = {"assimp:glTF2/BoxTextured-glTF-Binary/BoxTextured.glb",
+                               "assimp:glTF2/BoxBadNormals-glTF-Binary/BoxBadNormals.glb",
+                               "assimp:glTF/BoxTextured-glTF-Binary/BoxTextured.glb"};
+
+TEST(GlbCheck, WellFormedFilesPassAndLoad) {
+  for (const char* model : kModels) {
+    const std::vector<uint8_t> bytes = bytes_of(resolve_mesh_path(model));
+    ASSERT_GT(bytes.size(), 20u) << model;
+    EXPECT_NO_THROW(check_glb_structure(bytes, model)) << model;
+    if (std::string(model).find("glTF2/") != std::string::npos) {  // no 1.0 GLB from memory
+      EXPECT_FALSE(import_mesh_in_process(bytes, "glb").triangles.empty()) << model;
+    }
+  }
+}
+
+TEST(GlbCheck, ChunksPastTheBytesAreErrorsNamingTheFile) {
+  const std::vector<uint8_t> good = bytes_of(resolve_mesh_path(kModels[0]));
+  std::vector<uint8_t> long_chunk = good, short_total = good;
+  put_u32(long_chunk, 12, uint32_t(0x98078400));  // the JSON chunk's length
+  put_u32(short_total, 8, 4);                     // the first chunk is read all the same
+  put_u32(short_total, 12, uint32_t(good.size()));
+  EXPECT_EQ(error_of([&] { check_glb_structure(long_chunk, "b.glb"); }),
+            "b.glb: binary glTF of " + std::to_string(good.size()) +
+                " bytes: the chunk at byte 12 claims 2550629376 bytes, past the end (expected a "
+                "well-formed GLB file)");
+  const std::string first = error_of([&] { check_glb_structure(short_total, "c.glb"); });
+  EXPECT_NE(first.find("c.glb: binary glTF of"), std::string::npos) << first;
+  EXPECT_NE(first.find("the chunk at byte 12 claims"), std::string::npos) << first;
+  std::vector<uint8_t> v1 = good;
+  put_u32(v1, 4, 1);
+  put_u32(v1, 12, uint32_t(good.size()));
+  EXPECT_NE(error_of([&] { check_glb_structure(v1, "d.glb"); }).find("its scene of"),
+            std::string::npos);
+  // Not GLB at all: left to assimp.
+  EXPECT_NO_THROW(check_glb_structure(std::vector<uint8_t>{'{', '}'}, "e.gltf"));
+}
+
+// The fuzzer's input that claims a 2.5 GiB JSON chunk in 4 KiB: an error before assimp allocates.
+TEST(GlbCheck, TheFuzzersHugeChunkIsAnError) {
+  const std::filesystem::path dir =
+      std::filesystem::path(OCCAM_TEST_DATA) / "../fuzz/regressions/mesh_glb";
+  size_t tried = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().filename().string().rfind("slow-unit-", 0) != 0) continue;
+    const std::string e = error_of([&] { import_mesh_in_process(bytes_of(entry.path()), "glb"); });
+    EXPECT_NE(e.find("<memory>.glb: binary glTF of"), std::string::npos) << e;
+    ++tried;
+  }
+  EXPECT_EQ(tried, 1u);
+}
+
+}  // namespace
+}  // namespace occam
