@@ -10,8 +10,8 @@
 #include <fmt/format.h>
 #include <assimp/Importer.hpp>
 
-#include "scene/glb_check.h"
 #include "scene/isolated_import.h"
+#include "scene/mesh_precheck.h"
 #include "util/error.h"
 
 namespace occam {
@@ -98,7 +98,7 @@ TriangleMesh import_mesh_in_process(std::span<const uint8_t> bytes, const std::s
   const std::string label = "<memory>." + format;
   if (bytes.size() > kMaxMeshFileBytes)
     throw Error(SourceLocation{label}, "mesh over the size limit");
-  check_glb_structure(bytes, label);
+  precheck_mesh_bytes(bytes, label);
   Assimp::Importer importer;
   const aiScene* scene = read_scene(importer, label, [&](unsigned flags) {
     return importer.ReadFileFromMemory(bytes.data(), bytes.size(), flags, format.c_str());

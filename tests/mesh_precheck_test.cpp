@@ -1,5 +1,6 @@
-// Binary glTF files whose lengths run past their bytes are refused before assimp allocates from
-// them; well-formed ones pass through to a mesh.
+// Mesh bytes that would make assimp allocate without bound (GLB chunks past the file) or read
+// forever (a PLY header with no end) are refused before assimp reads them; well-formed files pass
+// through to a mesh.
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -9,8 +10,8 @@
 
 #include "support/error_of.h"
 
-#include "scene/glb_check.h"
 #include "scene/mesh_import.h"
+#include "scene/mesh_precheck.h"
 
 namespace occam {
 namespace {
@@ -30,7 +31,7 @@ const char* const kModels[] = {"assimp:glTF2/BoxTextured-glTF-Binary/BoxTextured
                                "assimp:glTF2/BoxBadNormals-glTF-Binary/BoxBadNormals.glb",
                                "assimp:glTF/BoxTextured-glTF-Binary/BoxTextured.glb"};
 
-TEST(GlbCheck, WellFormedFilesPassAndLoad) {
+TEST(MeshPrecheck, GlbWellFormedFilesPassAndLoad) {
   for (const char* model : kModels) {
     const std::vector<uint8_t> bytes = bytes_of(resolve_mesh_path(model));
     ASSERT_GT(bytes.size(), 20u) << model;
@@ -41,7 +42,7 @@ TEST(GlbCheck, WellFormedFilesPassAndLoad) {
   }
 }
 
-TEST(GlbCheck, ChunksPastTheBytesAreErrorsNamingTheFile) {
+TEST(MeshPrecheck, GlbChunksPastTheBytesAreErrorsNamingTheFile) {
   const std::vector<uint8_t> good = bytes_of(resolve_mesh_path(kModels[0]));
   std::vector<uint8_t> long_chunk = good, short_total = good;
   put_u32(long_chunk, 12, uint32_t(0x98078400));  // the JSON chunk's length
@@ -64,7 +65,7 @@ TEST(GlbCheck, ChunksPastTheBytesAreErrorsNamingTheFile) {
 }
 
 // The fuzzer's input that claims a 2.5 GiB JSON chunk in 4 KiB: an error before assimp allocates.
-TEST(GlbCheck, TheFuzzersHugeChunkIsAnError) {
+TEST(MeshPrecheck, GlbTheFuzzersHugeChunkIsAnError) {
   const std::filesystem::path dir =
       std::filesystem::path(OCCAM_TEST_DATA) / "../fuzz/regressions/mesh_glb";
   size_t tried = 0;
@@ -75,6 +76,42 @@ TEST(GlbCheck, TheFuzzersHugeChunkIsAnError) {
     ++tried;
   }
   EXPECT_EQ(tried, 1u);
+}
+
+TEST(MeshPrecheck, PlyFilesOfAssimpTestModelsPassAndLoad) {
+  size_t tried = 0;
+  for (const auto& entry :
+       std::filesystem::recursive_directory_iterator(resolve_mesh_path("assimp:PLY"))) {
+    if (entry.path().extension() != ".ply") continue;
+    const std::vector<uint8_t> bytes = bytes_of(entry.path());
+    EXPECT_NO_THROW(check_ply_header(bytes, entry.path().string())) << entry.path();
+    ++tried;
+  }
+  EXPECT_GE(tried, 5u);
+  EXPECT_FALSE(import_mesh_in_process(bytes_of(resolve_mesh_path("assimp:PLY/Wuson.ply")), "ply")
+                   .triangles.empty());
+}
+
+// PLY headers on which assimp reads forever (found by the fuzzer): one with no end_header at all,
+// one whose last line reads "seend_header". Both are errors before assimp starts.
+TEST(MeshPrecheck, PlyHeadersWithoutAnEndAreErrors) {
+  const std::filesystem::path dir =
+      std::filesystem::path(OCCAM_TEST_DATA) / "../fuzz/regressions/mesh_ply";
+  size_t tried = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().filename().string().rfind("timeout-", 0) != 0) continue;
+    const std::string e = error_of([&] { import_mesh_in_process(bytes_of(entry.path()), "ply"); });
+    EXPECT_NE(e.find("<memory>.ply: PLY file of"), std::string::npos) << e;
+    EXPECT_NE(e.find("has no end_header line"), std::string::npos) << e;
+    ++tried;
+  }
+  EXPECT_EQ(tried, 2u);
+  const std::string text = "ply\nformat ascii 1.0\nelement vertex 0\nend_header_not\n";
+  const std::vector<uint8_t> bytes(text.begin(), text.end());
+  EXPECT_NE(error_of([&] { check_ply_header(bytes, "x.ply"); }).find("x.ply: PLY file of"),
+            std::string::npos);
+  const std::string ended = "ply\r\nformat ascii 1.0\r\nend_header\r\n";
+  EXPECT_NO_THROW(check_ply_header(std::vector<uint8_t>(ended.begin(), ended.end()), "y.ply"));
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-#include "scene/glb_check.h"
+#include "scene/mesh_precheck.h"
 
 #include <string_view>
 
@@ -14,13 +14,16 @@ uint32_t u32_at(std::span<const uint8_t> bytes, size_t at) {
          uint32_t(bytes[at + 3]) << 24;
 }
 
+bool starts_with(std::span<const uint8_t> bytes, std::string_view prefix) {
+  return bytes.size() >= prefix.size() &&
+         std::string_view(reinterpret_cast<const char*>(bytes.data()), prefix.size()) == prefix;
+}
+
 }  // namespace
 
 void check_glb_structure(std::span<const uint8_t> bytes, const std::string& label) {
   constexpr size_t kHeaderBytes = 12, kChunkHeaderBytes = 8;
-  if (bytes.size() < 4 ||
-      std::string_view(reinterpret_cast<const char*>(bytes.data()), 4) != "glTF")
-    return;
+  if (!starts_with(bytes, "glTF")) return;
   const auto fail = [&](const std::string& what) {
     throw Error(SourceLocation{label},
                 fmt::format("binary glTF of {} bytes: {} (expected a well-formed GLB file)",
@@ -45,6 +48,28 @@ void check_glb_structure(std::span<const uint8_t> bytes, const std::string& labe
       fail(fmt::format("the chunk at byte {} claims {} bytes, past the end", at, chunk));
     at += kChunkHeaderBytes + chunk;
   }
+}
+
+void check_ply_header(std::span<const uint8_t> bytes, const std::string& label) {
+  if (!starts_with(bytes, "ply\n") && !starts_with(bytes, "ply\r")) return;
+  const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  constexpr std::string_view kEnd = "end_header";
+  for (size_t at = text.find(kEnd); at != std::string_view::npos; at = text.find(kEnd, at + 1)) {
+    const bool line_start = text[at - 1] == '\n' || text[at - 1] == '\r';
+    const size_t after = at + kEnd.size();
+    const bool line_end = after == text.size() ||
+                          std::string_view(" \t\r\n").find(text[after]) != std::string_view::npos;
+    if (line_start && line_end) return;
+  }
+  throw Error(SourceLocation{label},
+              fmt::format("PLY file of {} bytes has no end_header line (expected a PLY header "
+                          "ended by end_header)",
+                          bytes.size()));
+}
+
+void precheck_mesh_bytes(std::span<const uint8_t> bytes, const std::string& label) {
+  check_glb_structure(bytes, label);
+  check_ply_header(bytes, label);
 }
 
 }  // namespace occam

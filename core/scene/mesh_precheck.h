@@ -1,0 +1,21 @@
+#pragma once
+// Checks on a mesh file's bytes before assimp reads them, for faults of assimp 5.2 (Debian 12)
+// that tests/fuzz/mesh_fuzz.cpp found and that a look at the structure sees coming: a binary
+// glTF (GLB) chunk is allocated at the length its header claims (a 4 KiB file claimed a 2.5 GiB
+// JSON chunk), and a PLY header with no end_header line is read forever.
+#include <cstdint>
+#include <span>
+#include <string>
+
+namespace occam {
+
+// For bytes that start with GLB's magic "glTF": throws occam::Error at `label` when the header is
+// cut short or a chunk (glTF 2.0) or the scene block (glTF 1.0) claims more bytes than follow it.
+void check_glb_structure(std::span<const uint8_t> bytes, const std::string& label);
+// For bytes that start with PLY's magic line "ply": throws occam::Error at `label` when no line
+// of the file is end_header.
+void check_ply_header(std::span<const uint8_t> bytes, const std::string& label);
+// Both, on bytes of any format; what neither recognizes is left to assimp to read or report.
+void precheck_mesh_bytes(std::span<const uint8_t> bytes, const std::string& label);
+
+}  // namespace occam
