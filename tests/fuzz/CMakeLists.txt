@@ -1,8 +1,9 @@
 # libFuzzer targets (clang, with AddressSanitizer and UndefinedBehaviorSanitizer), built by the
-# `fuzz` preset. Mesh import runs in a child process (scene/isolated_import.h), limited here to
-# 10 s and 2 GiB so that inputs on which assimp hangs or grows end quickly as errors; the
-# per-malloc limit is raised so a child's large allocation is the child's to fail. Each target's CTest entry replays its seeds and its regression inputs once;
-# tests/fuzz/run.sh SECONDS fuzzes them for real.
+# `fuzz` preset. The mesh targets import in this process (scene/mesh_import.h,
+# import_mesh_in_process); the descriptor target loads meshes as occam does, in a child process
+# (scene/isolated_import.h) limited here to 10 s and 2 GiB, with the per-malloc limit raised so a
+# child's large allocation is the child's to fail. Each target's CTest entry replays its seeds and
+# its regression inputs once; tests/fuzz/run.sh fuzzes them for real.
 set(fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(seed_dir ${CMAKE_CURRENT_BINARY_DIR}/seeds)
 set(models /usr/share/assimp/models)
