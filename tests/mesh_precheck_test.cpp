@@ -1,6 +1,6 @@
 // Mesh bytes that would make assimp allocate without bound (GLB chunks past the file) or read
-// forever (a PLY header with no end) are refused before assimp reads them; well-formed files pass
-// through to a mesh.
+// forever (a PLY header with no end), and scenes its post-processing faults on, are refused before
+// assimp gets to them; well-formed files pass through to a mesh.
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -92,8 +92,9 @@ TEST(MeshPrecheck, PlyFilesOfAssimpTestModelsPassAndLoad) {
                    .triangles.empty());
 }
 
-// PLY headers on which assimp reads forever (found by the fuzzer): one with no end_header at all,
-// one whose last line reads "seend_header". Both are errors before assimp starts.
+// PLY headers on which assimp reads forever (found by the fuzzer): with no end_header at all (one
+// whose magic line runs on as "plyglTFformat"), or whose last line reads "seend_header". All are
+// errors before assimp starts.
 TEST(MeshPrecheck, PlyHeadersWithoutAnEndAreErrors) {
   const std::filesystem::path dir =
       std::filesystem::path(OCCAM_TEST_DATA) / "../fuzz/regressions/mesh_ply";
@@ -105,13 +106,29 @@ TEST(MeshPrecheck, PlyHeadersWithoutAnEndAreErrors) {
     EXPECT_NE(e.find("has no end_header line"), std::string::npos) << e;
     ++tried;
   }
-  EXPECT_EQ(tried, 2u);
+  EXPECT_EQ(tried, 3u);
   const std::string text = "ply\nformat ascii 1.0\nelement vertex 0\nend_header_not\n";
   const std::vector<uint8_t> bytes(text.begin(), text.end());
   EXPECT_NE(error_of([&] { check_ply_header(bytes, "x.ply"); }).find("x.ply: PLY file of"),
             std::string::npos);
   const std::string ended = "ply\r\nformat ascii 1.0\r\nend_header\r\n";
   EXPECT_NO_THROW(check_ply_header(std::vector<uint8_t>(ended.begin(), ended.end()), "y.ply"));
+}
+
+// PLY files on which assimp's Triangulate asserted (an abort) and another post-processing step
+// faulted (a bus error), found by the fuzzer: read first and post-processed after, validation
+// sees the scene the steps would get and refuses it.
+TEST(MeshImport, ScenesPostProcessingFaultsOnAreErrors) {
+  const std::filesystem::path dir =
+      std::filesystem::path(OCCAM_TEST_DATA) / "../fuzz/regressions/mesh_ply";
+  size_t tried = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().filename().string().rfind("crash-", 0) != 0) continue;
+    const std::string e = error_of([&] { import_mesh_in_process(bytes_of(entry.path()), "ply"); });
+    EXPECT_EQ(e.rfind("<memory>.ply: cannot read mesh: ", 0), 0u) << e;
+    ++tried;
+  }
+  EXPECT_EQ(tried, 2u);
 }
 
 }  // namespace

@@ -30,15 +30,20 @@ constexpr uintmax_t kMaxMeshFileBytes = uintmax_t(2) << 30;
 constexpr size_t kMaxMeshTriangles = size_t(64) << 20;  // 64M: about 4 GiB as occam holds them
 
 // Reads with one importer setup for files and memory: points and lines cannot be impostored, so
-// they are dropped instead of failing mixed files.
+// they are dropped instead of failing mixed files. The steps run after the read, not within it:
+// within, assimp 5.2 validates the scene as the reader left it and then preprocesses it, so the
+// steps get a scene no one validated, and on some PLY files (found by tests/fuzz) Triangulate
+// aborts on an assertion or another step faults. After it, validation is the first step, on the
+// preprocessed scene, and refuses those.
 const aiScene* read_scene(Assimp::Importer& importer, const std::string& label,
                           const std::function<const aiScene*(unsigned)>& read) {
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
                               aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                         aiProcess_SortByPType | aiProcess_FindInvalidData |
-                         aiProcess_ValidateDataStructure;
-  const aiScene* scene = read(flags);
+  const aiScene* scene = read(0);
+  if (scene && scene->mRootNode && !(scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
+    scene = importer.ApplyPostProcessing(aiProcess_ValidateDataStructure | aiProcess_Triangulate |
+                                         aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
+                                         aiProcess_FindInvalidData);
   if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
     const std::string why = importer.GetErrorString();
     // Points and lines are dropped above, so a point cloud reaches validation with empty meshes.

@@ -1,5 +1,6 @@
 #include "scene/mesh_precheck.h"
 
+#include <cctype>
 #include <string_view>
 
 #include <fmt/format.h>
@@ -51,7 +52,10 @@ void check_glb_structure(std::span<const uint8_t> bytes, const std::string& labe
 }
 
 void check_ply_header(std::span<const uint8_t> bytes, const std::string& label) {
-  if (!starts_with(bytes, "ply\n") && !starts_with(bytes, "ply\r")) return;
+  // assimp's PLY reader takes any file whose first three letters are "ply", in any case.
+  if (bytes.size() < 3 || std::tolower(bytes[0]) != 'p' || std::tolower(bytes[1]) != 'l' ||
+      std::tolower(bytes[2]) != 'y')
+    return;
   const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   constexpr std::string_view kEnd = "end_header";
   for (size_t at = text.find(kEnd); at != std::string_view::npos; at = text.find(kEnd, at + 1)) {

@@ -12,8 +12,8 @@ namespace occam {
 // For bytes that start with GLB's magic "glTF": throws occam::Error at `label` when the header is
 // cut short or a chunk (glTF 2.0) or the scene block (glTF 1.0) claims more bytes than follow it.
 void check_glb_structure(std::span<const uint8_t> bytes, const std::string& label);
-// For bytes that start with PLY's magic line "ply": throws occam::Error at `label` when no line
-// of the file is end_header.
+// For bytes that start with "ply" (in any case, as assimp's PLY reader takes them): throws
+// occam::Error at `label` when no line of the file is end_header.
 void check_ply_header(std::span<const uint8_t> bytes, const std::string& label);
 // Both, on bytes of any format; what neither recognizes is left to assimp to read or report.
 void precheck_mesh_bytes(std::span<const uint8_t> bytes, const std::string& label);
