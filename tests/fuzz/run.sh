@@ -14,8 +14,10 @@
 # process (tests/isolated_import_test.cpp).
 #
 # Limits: every input must finish in 10 s within 2 GiB (-timeout, -rss_limit_mb, -malloc_limit_mb).
-# The descriptor target imports meshes in a child process as occam does, stopped past 10 s and
-# 2 GiB; its per-malloc limit is raised so that a child's large allocation is the child's to fail.
+# The descriptor target has 60 s: planning experiments/refraction.toml (32 points, each eye's view
+# checked through its exit method) takes about 1 s in the release build and over 10 s under the
+# sanitizers. It imports meshes in a child process as occam does, stopped past 10 s and 2 GiB; its
+# per-malloc limit is raised so that a child's large allocation is the child's to fail.
 # The mesh targets run assimp in this process, so they fuzz in a forked job (-fork=1) that
 # records a crash, hang or out-of-memory inside assimp and goes on; their inputs are at most
 # 16 KiB (-max_len), which every seed under /usr/share/assimp/models that fits is.
@@ -40,14 +42,14 @@ for t in "${targets[@]}"; do
   findings=build/fuzz/findings/$t
   mkdir -p "$corpus" "$findings"
   log=build/fuzz/$t.log
-  extra=(-malloc_limit_mb=2048)
+  extra=(-malloc_limit_mb=2048 -timeout=10)
   case "$t" in
-    descriptor) extra=(-malloc_limit_mb=16384) ;;
+    descriptor) extra=(-malloc_limit_mb=16384 -timeout=60) ;;
     mesh_*) extra+=(-fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 -max_len=16384) ;;
   esac
   start=$(date +%s)
   nice -n 19 "build/fuzz/tests/fuzz/${t}_fuzz" "$corpus" "build/fuzz/tests/fuzz/seeds/$t" \
-    "${budget[@]}" "${extra[@]}" -print_final_stats=1 -timeout=10 -rss_limit_mb=2048 \
+    "${budget[@]}" "${extra[@]}" -print_final_stats=1 -rss_limit_mb=2048 \
     -dict=tests/fuzz/dictionary.txt -artifact_prefix="$findings/" \
     >"$log" 2>&1 || true
   seconds=$(($(date +%s) - start))
