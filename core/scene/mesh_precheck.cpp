@@ -1,0 +1,79 @@
+#include "scene/mesh_precheck.h"
+
+#include <cctype>
+#include <string_view>
+
+#include <fmt/format.h>
+
+#include "util/error.h"
+
+namespace occam {
+namespace {
+
+uint32_t u32_at(std::span<const uint8_t> bytes, size_t at) {
+  return uint32_t(bytes[at]) | uint32_t(bytes[at + 1]) << 8 | uint32_t(bytes[at + 2]) << 16 |
+         uint32_t(bytes[at + 3]) << 24;
+}
+
+bool starts_with(std::span<const uint8_t> bytes, std::string_view prefix) {
+  return bytes.size() >= prefix.size() &&
+         std::string_view(reinterpret_cast<const char*>(bytes.data()), prefix.size()) == prefix;
+}
+
+}  // namespace
+
+void check_glb_structure(std::span<const uint8_t> bytes, const std::string& label) {
+  constexpr size_t kHeaderBytes = 12, kChunkHeaderBytes = 8;
+  if (!starts_with(bytes, "glTF")) return;
+  const auto fail = [&](const std::string& what) {
+    throw Error(SourceLocation{label},
+                fmt::format("binary glTF of {} bytes: {} (expected a well-formed GLB file)",
+                            bytes.size(), what));
+  };
+  if (bytes.size() < kHeaderBytes + kChunkHeaderBytes) fail("the header is cut short");
+  // Lengths are checked against the bytes there are, not the declared total: assimp reads past
+  // a declared length that is too short, and some files (assimp-testmodels' glTF 1.0
+  // BoxTextured.glb) declare one a little longer than themselves.
+  if (u32_at(bytes, 4) == 1) {  // glTF 1.0: one scene (JSON) block after a 20-byte header
+    if (const uint32_t scene = u32_at(bytes, 12); scene > bytes.size() - 20)
+      fail(fmt::format("its scene of {} bytes runs past the end", scene));
+    return;
+  }
+  // glTF 2.0: chunks of (length, type, data) up to the declared length, the first (the JSON)
+  // always read.
+  const uint32_t length = u32_at(bytes, 8);
+  for (size_t at = kHeaderBytes; at == kHeaderBytes || at < length;) {
+    if (bytes.size() - at < kChunkHeaderBytes) return;  // assimp reports a missing chunk
+    const uint32_t chunk = u32_at(bytes, at);
+    if (chunk > bytes.size() - at - kChunkHeaderBytes)
+      fail(fmt::format("the chunk at byte {} claims {} bytes, past the end", at, chunk));
+    at += kChunkHeaderBytes + chunk;
+  }
+}
+
+void check_ply_header(std::span<const uint8_t> bytes, const std::string& label) {
+  // assimp's PLY reader takes any file whose first three letters are "ply", in any case.
+  if (bytes.size() < 3 || std::tolower(bytes[0]) != 'p' || std::tolower(bytes[1]) != 'l' ||
+      std::tolower(bytes[2]) != 'y')
+    return;
+  const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  constexpr std::string_view kEnd = "end_header";
+  for (size_t at = text.find(kEnd); at != std::string_view::npos; at = text.find(kEnd, at + 1)) {
+    const bool line_start = text[at - 1] == '\n' || text[at - 1] == '\r';
+    const size_t after = at + kEnd.size();
+    const bool line_end = after == text.size() ||
+                          std::string_view(" \t\r\n").find(text[after]) != std::string_view::npos;
+    if (line_start && line_end) return;
+  }
+  throw Error(SourceLocation{label},
+              fmt::format("PLY file of {} bytes has no end_header line (expected a PLY header "
+                          "ended by end_header)",
+                          bytes.size()));
+}
+
+void precheck_mesh_bytes(std::span<const uint8_t> bytes, const std::string& label) {
+  check_glb_structure(bytes, label);
+  check_ply_header(bytes, label);
+}
+
+}  // namespace occam
