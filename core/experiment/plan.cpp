@@ -219,11 +219,6 @@ void warn_blind_frames(const Point& p, const EmbreeTracer& object,
       p.has_eye_path() ? ", [scene.eye_path]" : ""));
 }
 
-// The exit methods that capture the glass's face maps.
-bool reads_back_faces(const std::string& exit) {
-  return exit == "back_search" || exit == "wyman05" || exit == "tir_k";
-}
-
 // The shape's keys as canonical JSON: objects loaded once per name and shape.
 std::string shape_canonical(const ShapeParams& shape) {
   std::map<std::string, ParamValue> values;
@@ -369,7 +364,6 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
                       planned.bounds, planned.vertices, planned.normals,
                       [&](const BoundingSphere& bounds) { return placed_camera(located, bounds); });
     }
-    const bool refract = std::get<std::string>(located.at("scene.rays").value) == "refract";
     check_refraction_keys(located);
     const std::string face_camera = face_map_camera_of(located);
     // Camera keys apply only to points of that camera (or whose face maps it captures): a
@@ -389,15 +383,7 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
           (k == "impostor.capture_every_k" && (frames.size() == 1 || policy != "every_k")) ||
           (k == "impostor.capture_on_error_texels" && (frames.size() == 1 || policy != "on_error")))
         continue;
-      if ((k == "scene.exit" || k == "scene.max_bounces") && !refract)
-        continue;  // only refracted rays have a way out of the glass
-      if ((k == "scene.back_face_resolution" || k == "scene.face_map_camera" ||
-           k == "scene.face_map_capture") &&
-          (!refract || !reads_back_faces(std::get<std::string>(located.at("scene.exit").value))))
-        continue;
-      if (k == "scene.face_layer_pairs" &&
-          (!refract || std::get<std::string>(located.at("scene.exit").value) != "tir_k"))
-        continue;
+      if (!refraction_key_applies(k, located)) continue;
       if (method == "envmap" && (k == "impostor.capture" || camera_key))
         continue;  // envmap captures its own cube
       p.params[k] = v.value;

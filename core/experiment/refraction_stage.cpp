@@ -54,6 +54,17 @@ bool reads_face_maps(const std::map<std::string, LocatedValue>& located) {
 
 }  // namespace
 
+bool refraction_key_applies(const std::string& key,
+                            const std::map<std::string, LocatedValue>& located) {
+  const bool refract = text_at(located, "scene.rays") == "refract";
+  if (key == "scene.exit" || key == "scene.max_bounces") return refract;
+  if (key == "scene.back_face_resolution" || key == "scene.face_map_camera" ||
+      key == "scene.face_map_capture")
+    return reads_face_maps(located);
+  if (key == "scene.face_layer_pairs") return refract && text_at(located, "scene.exit") == "tir_k";
+  return true;
+}
+
 void check_refraction_keys(const std::map<std::string, LocatedValue>& located) {
   const std::string& exit = text_at(located, "scene.exit");
   if (text_at(located, "scene.rays") == "refract" && exit != "single" &&
@@ -81,11 +92,11 @@ SolidRefractionParams solid_refraction_params(const Point& p) {
   return params;
 }
 
-std::vector<std::unique_ptr<GlassFaceMap>> capture_face_maps(const Point& p, const Reflector& glass,
+std::vector<std::unique_ptr<GlassFaceMap>> capture_face_maps(const Point& p, ExitMethod method,
+                                                             const Reflector& glass,
                                                              const GlassSurface& surface,
                                                              const Eye& eye,
                                                              const vk::Context* context) {
-  const ExitMethod method = parse_exit_method(p.text("scene.exit"), SourceLocation{"scene.exit"});
   const int resolution = int(p.integer("scene.back_face_resolution"));
   const std::string camera = p.text("scene.face_map_camera");
   // back_search and wyman05 read the back faces; tir_k every face of its spans.
@@ -136,7 +147,7 @@ RefractionStage build_refraction_stage(const Point& p, const Reflector& glass, c
       method == ExitMethod::kTirK) {
     start = std::chrono::steady_clock::now();
     const auto surface = glass_of(glass);
-    const auto maps = capture_face_maps(p, glass, *surface, eye, context);
+    const auto maps = capture_face_maps(p, method, glass, *surface, eye, context);
     s.method_capture_ms = ms_since(start);
     start = std::chrono::steady_clock::now();
     if (method == ExitMethod::kBackSearch) {

@@ -36,6 +36,11 @@ void check_face_map_camera(const std::string& camera, const std::string& capture
 // Planning's checks of a point's refraction keys, at their places: an exit that follows rays
 // through a plane, the face-map camera.
 void check_refraction_keys(const std::map<std::string, LocatedValue>& located);
+// Whether the point reads scene key `key` of the refraction stage: the exit keys only for
+// refracted rays, the face-map keys only for exits that read face maps, the span count only for
+// tir_k. Other keys apply.
+bool refraction_key_applies(const std::string& key,
+                            const std::map<std::string, LocatedValue>& located);
 // The camera whose keys a refracted point's face maps read (scene.face_map_camera), or "" for a
 // point that captures none: its keys stay with the point and belong to its scene (they change
 // its ground truth's exit rays).
@@ -47,7 +52,8 @@ SolidRefractionParams solid_refraction_params(const Point& p);
 // The face maps the point's exit method reads (the back faces for back_search and wyman05, the
 // faces of scene.face_layer_pairs spans for tir_k), through scene.face_map_camera, captured
 // exactly or on Vulkan (scene.face_map_capture = "raster": `context` must be given).
-std::vector<std::unique_ptr<GlassFaceMap>> capture_face_maps(const Point& p, const Reflector& glass,
+std::vector<std::unique_ptr<GlassFaceMap>> capture_face_maps(const Point& p, ExitMethod method,
+                                                             const Reflector& glass,
                                                              const GlassSurface& surface,
                                                              const Eye& eye,
                                                              const vk::Context* context);
