@@ -139,7 +139,7 @@ class Camera {
 
   // Whether the camera's depth is an affine function of w on piece `piece`, so that along a world
   // line's stretch in the piece it is monotone and follows from the stretch's ends (hierarchical
-  // bounds it so, core/intersect/hierarchical_search.cpp). True where the depth is w.
+  // bounds it so, shaders/common/pyramid_walk.glsl). True where the depth is w.
   virtual bool depth_affine_in_w(int /*piece*/) const { return caps().depth_is_w; }
 
   // Specialization constants 0, 1, ... for this camera's kernels, such as the sizes of its tables

@@ -42,7 +42,7 @@ OCCAM_CONST float kNoSurface = -3.0e38f;
 OCCAM_CONST float kEmptyMin = 3.0e38f;
 OCCAM_CONST float kEmptyMax = -3.0e38f;
 
-// hierarchical's walk of the min-max pyramid (core/intersect/hierarchical_search.cpp):
+// hierarchical's walk of the min-max pyramid (shaders/common/pyramid_walk.glsl):
 // SearchBlock::walk says how a camera's rays are walked. kWalkGrouped: curve's samples in groups
 // (curved rays); kWalkLines: piece by piece along image lines (perspective_dda cameras).
 OCCAM_CONST uint kWalkGrouped = 0u, kWalkLines = 1u;

@@ -2,7 +2,9 @@
 // Answers a batch of world rays with one impostor, one thread per ray. One SPIR-V per camera.
 #extension GL_GOOGLE_include_directive : require
 #include "device_interface.h"
+#include "device_dialect.h"
 #include "camera.glsl"
+#include "common/single_piece.glsl"
 
 layout(local_size_x = 64) in;
 
@@ -12,6 +14,18 @@ layout(std430, set = 0, binding = kIntersectLevels) readonly buffer PyramidLevel
 layout(std430, set = 0, binding = kIntersectRays) readonly buffer Rays { DeviceRay rays[]; };
 layout(std430, set = 0, binding = kIntersectOutcomes) writeonly buffer Outcomes { PackedOutcome outcomes[]; };
 layout(std140, set = 0, binding = kIntersectSearch) uniform SearchUniform { SearchBlock search; };
+
+// The search's view of the buffers (device_dialect.h).
+float stored_depth(uint texel) { return impostor_depth[texel]; }
+int pyramid_width(int level) { return int(pyramid_levels[level].width); }
+int pyramid_height(int level) { return int(pyramid_levels[level].height); }
+vec2 pyramid_cell(int level, int x, int y) {
+  PyramidLevelBlock l = pyramid_levels[level];
+  return pyramid[l.offset + uint(y) * l.width + uint(x)];
+}
+
+vec3 g_origin;
+vec3 g_dir;
 
 #include "common/impostor_search.glsl"
 

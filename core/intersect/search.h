@@ -1,212 +1,108 @@
 #pragma once
-// The search state the CPU reference's methods share (cpu_intersect.cpp, hierarchical_search.cpp):
-// one ray against one impostor, in the precision T of its camera.
-#include <algorithm>
+// The CPU reference's search: the text the kernels run (shaders/common/impostor_search.glsl and
+// pyramid_walk.glsl), included here in a class template whose `real` is the precision T of its
+// camera, over the same knobs, the same stored depths and the same pyramid cells. What that text
+// calls, this class provides from the C++ camera and impostor.
 #include <array>
-#include <cmath>
+#include <cstdint>
 
 #include "groundtruth/ray.h"
 #include "intersect/impostor_target.h"
 #include "intersect/method.h"
+#include "shaders/device_dialect.h"
 #include "shaders/device_interface.h"
 
-namespace occam::detail {
-
-// The GPU twin's value (finite, as GLSL needs), so both searches compare the same numbers.
-template <typename T>
-constexpr T kNoSurface = T(device::kNoSurface);
-
-// One look at the impostor from a point of the ray.
-template <typename T>
-struct Probe {
-  bool in_domain = false;  // the camera projects the point
-  bool in_image = false;
-  T ray_depth = 0;
-  T gap = kNoSurface<T>;  // ray depth - stored depth: < 0 in front of the surface, >= 0 behind
-  uint32_t texel = 0;
-  Vec2<T> pixel{0};
-};
+namespace occam::device_math {
+using namespace occam::device;  // the constants the text reads (kHit, kWalkNudgePx, ...)
 
 template <typename T>
-class Search {
+class ImpostorSearch {
  public:
-  using Outcome = BasicRayOutcome<T>;
-  Search(const ImpostorTarget& t, const Camera<T>& camera, const IntersectParams& p, const Ray& r)
-      : target_(t),
-        camera_(camera),
-        params_(p),
-        origin_(Vec3<T>(r.origin)),
-        dir_(Vec3<T>(r.direction)),
-        thickness_(p.thickness * T(t.bounds.radius)) {}
+  ImpostorSearch(const ImpostorTarget& target, const Camera<T>& camera,
+                 const IntersectParams& params)
+      : target_(target), camera_(camera) {
+    search.width = uint(target.image.width);
+    search.height = uint(target.image.height);
+    search.levels = uint(target.pyramid.level_count());
+    search.max_steps = uint(params.max_steps);
+    search.refine_steps = uint(params.refine_steps);
+    search.walk = camera.caps().perspective_dda ? kWalkLines : kWalkGrouped;
+    search.stride_px = T(params.stride_px);
+    search.thickness = T(params.thickness) * T(target.bounds.radius);
+    search.bounds = vec4(Vec3<T>(target.bounds.center), T(target.bounds.radius));
+    search.billboard = vec4(Vec3<T>(target.billboard_normal), T(target.billboard_offset));
+  }
 
-  // The answer, with `cells` counting every texel and pyramid cell the search read.
-  Outcome run(Method method);
+  // The answer for one ray (its direction unit), with `cells` counting every texel and pyramid
+  // cell the search read.
+  BasicRayOutcome<T> run(Method method, const Ray& ray) {
+    const Outcome o = run_search(uint(method), vec3(ray.origin), vec3(ray.direction));
+    return {o.t, o.position, o.texel, EndReason(o.reason), o.steps, o.cells + o.steps};
+  }
 
  private:
-  Outcome answer(Method method);
-  Vec3<T> at(T t) const { return origin_ + t * dir_; }
-  Probe<T> probe(T t) const;
-  bool clip(T& t0, T& t1) const;
-  // Bisects [ta, tb] (gap < 0 at ta, >= 0 at tb); accepts the crossing if the gap at the end is
-  // within the thickness, so a jump behind a silhouette is rejected.
-  bool refine(T ta, T tb, Outcome& out);
-  bool crossing(const Probe<T>& a, const Probe<T>& b) const {
-    return a.in_image && b.in_image && a.gap < 0 && b.gap >= 0;
-  }
-  Outcome finish(Outcome out, bool any_domain, bool rejected) const;
+  using real = T;
+  using uint = uint32_t;
+  using vec2 = glm::vec<2, T>;
+  using vec3 = glm::vec<3, T>;
+  using vec4 = glm::vec<4, T>;
+  using ivec2 = glm::ivec2;
 
-  // The state of a march along the ray, and one step of it: probe `to`, and on a crossing from
-  // `from` refine it. True when a hit was accepted (then `out` holds it).
-  struct March {
-    Probe<T> prev;
-    bool any_domain = false, rejected = false;
+  // SearchBlock's knobs (device_interface.h), in T.
+  struct Knobs {
+    uint width, height, levels, max_steps, refine_steps, walk;
+    real stride_px, thickness;
+    vec4 bounds, billboard;
   };
-  // The march's first probe, at the bounding sphere's entry. Nothing lies outside that sphere,
-  // so a ray that enters it already behind its texel's stored depth, within the thickness, met
-  // the surface at the entry: a texel holds one depth for its centre, and on a surface sloping
-  // within the texel the entry point can lie behind it. Marching on would never see a crossing.
-  March start(T t0, Outcome& out) const {
-    March m{probe(t0)};
-    m.any_domain = m.prev.in_domain;
-    if (m.prev.in_image && m.prev.gap >= 0 && m.prev.gap <= thickness_) {
-      out.t = t0;
-      out.position = at(t0);
-      out.texel = m.prev.texel;
-      out.reason = EndReason::kHit;
-      out.steps = 1;
-    }
-    return m;
+
+  // The camera, as the kernels' cam_* functions (shaders/cameras/*.glsl).
+  static constexpr int CAM_MAX_SPANS = Camera<T>::kMaxProjectiveSpans;
+  bool cam_project(vec3 x, vec2& pixel, real& depth) const {
+    const auto p = camera_.project(x);
+    pixel = p ? p->pixel : vec2(0);
+    depth = p ? p->depth : real(0);
+    return p.has_value();
   }
-  bool advance(March& m, T from, T to, Outcome& out);
+  bool cam_ray_speed(vec3 x, vec3 dir, real& speed) const {
+    const auto s = camera_.ray_speed(x, dir);
+    speed = s ? *s : real(0);
+    return s.has_value();
+  }
+  bool cam_project_in_piece(vec3 x, int piece, vec2& pixel, real& w, real& depth) const {
+    const auto p = camera_.project_in_piece(x, piece);
+    pixel = p ? p->pixel : vec2(0);
+    w = p ? p->w : real(0);
+    depth = p ? p->depth : real(0);
+    return p.has_value();
+  }
+  int cam_projective_spans(vec3 origin, vec3 dir, real t0, real t1, vec3* spans) const {
+    std::array<ProjectiveSpan<T>, CAM_MAX_SPANS> pieces;
+    const int count = camera_.projective_spans(origin, dir, t0, t1, pieces);
+    for (int i = 0; i < count; ++i) {
+      const ProjectiveSpan<T>& s = pieces[size_t(i)];
+      spans[i] = vec3(s.t_begin, s.t_end, real(s.piece));
+    }
+    return count;
+  }
+  bool cam_depth_is_w() const { return camera_.caps().depth_is_w; }
+  bool cam_depth_affine_in_w(int piece) const { return camera_.depth_affine_in_w(piece); }
 
-  Outcome billboard();
-  Outcome linear_binary(T t0, T t1);
-  Outcome curve(T t0, T t1);
-  Outcome dda(T t0, T t1);
-  // One span of dda; true when the search ends in it (a hit, or out of steps).
-  bool dda_span(const ProjectiveSpan<T>& span, Outcome& out, bool& any_domain);
-  // Shrinks [t0, t1] to the part inside the camera's domain (a line enters it once, before near,
-  // and leaves once, past far), since dda needs both ends projected; false when none is.
-  bool clip_to_domain(T& t0, T& t1, int piece) const;
-  T step_for_pixels(T t, T pixels, T span) const;
-
-  // hierarchical_search.cpp: the walk of the min-max pyramid on cameras whose ray images are
-  // lines piece by piece (perspective_dda), and the grouped march for the others.
-  Outcome hierarchical(T t0, T t1);
-  struct SpanLine;
-  bool walk_span(const ProjectiveSpan<T>& span, March& m, T& t_last, Outcome& out);
-  bool march_tile(const SpanLine& line, T u0, T u1, March& m, T& t_last, Outcome& out);
-  Outcome grouped_march(T t0, T t1);
-  T box_min_depth(int level, Vec2<T> lo, Vec2<T> hi, Outcome& out) const;
+  // The impostor, as intersect.comp's buffers: an empty texel reads kEmptyDepth.
+  real stored_depth(uint texel) const {
+    return target_.image.covered(texel) ? real(target_.image.depth[texel]) : real(kEmptyDepth);
+  }
+  int pyramid_width(int level) const { return target_.pyramid.levels[size_t(level)].width; }
+  int pyramid_height(int level) const { return target_.pyramid.levels[size_t(level)].height; }
+  vec2 pyramid_cell(int level, int x, int y) const {
+    return vec2(target_.pyramid.cell(level, x, y));
+  }
 
   const ImpostorTarget& target_;
   const Camera<T>& camera_;  // target_'s camera, or its double twin
-  const IntersectParams& params_;
-  Vec3<T> origin_, dir_;
-  T thickness_;
+  Knobs search;
+  vec3 g_origin, g_dir;
+
+#include "shaders/common/impostor_search.glsl"
 };
 
-template <typename T>
-Probe<T> Search<T>::probe(T t) const {
-  Probe<T> p;
-  const auto ip = camera_.project(at(t));
-  if (!ip) return p;
-  p.in_domain = true;
-  p.ray_depth = ip->depth;
-  p.pixel = ip->pixel;
-  const int x = int(std::floor(ip->pixel.x)), y = int(std::floor(ip->pixel.y));
-  if (x < 0 || y < 0 || x >= target_.image.width || y >= target_.image.height) return p;
-  p.in_image = true;
-  p.texel = uint32_t(y * target_.image.width + x);
-  if (target_.image.covered(p.texel)) p.gap = ip->depth - target_.image.depth[p.texel];
-  return p;
-}
-
-template <typename T>
-bool Search<T>::clip(T& t0, T& t1) const {
-  const Vec3<T> oc = origin_ - Vec3<T>(target_.bounds.center);
-  const T b = glm::dot(oc, dir_);
-  const T c = glm::dot(oc, oc) - T(target_.bounds.radius * target_.bounds.radius);
-  const T disc = b * b - c;
-  if (disc < 0) return false;
-  const T s = std::sqrt(disc);
-  t0 = std::max(-b - s, T(1e-5) * T(target_.bounds.radius));
-  t1 = -b + s;
-  return t1 > t0;
-}
-
-template <typename T>
-bool Search<T>::refine(T ta, T tb, Outcome& out) {
-  for (int i = 0; i < params_.refine_steps; ++i) {
-    const T tm = T(0.5) * (ta + tb);
-    const Probe<T> m = probe(tm);
-    ++out.steps;
-    if (m.in_image && m.gap >= 0)
-      tb = tm;
-    else
-      ta = tm;
-  }
-  const Probe<T> end = probe(tb);
-  if (!end.in_image || end.gap < 0 || end.gap > thickness_) return false;
-  out.t = tb;
-  out.position = at(tb);
-  out.texel = end.texel;
-  out.reason = EndReason::kHit;
-  return true;
-}
-
-template <typename T>
-BasicRayOutcome<T> Search<T>::finish(Outcome out, bool any_domain, bool rejected) const {
-  if (out.reason == EndReason::kHit || out.reason == EndReason::kOutOfSteps) return out;
-  out.reason = rejected     ? EndReason::kRejected
-               : any_domain ? EndReason::kLeftImage
-                            : EndReason::kOutsideDomain;
-  return out;
-}
-
-template <typename T>
-bool Search<T>::advance(March& m, T from, T to, Outcome& out) {
-  const Probe<T> cur = probe(to);
-  m.any_domain |= cur.in_domain;
-  if (crossing(m.prev, cur)) {
-    if (refine(from, to, out)) return true;
-    m.rejected = true;
-  }
-  m.prev = cur;
-  return false;
-}
-
-// The t-step that moves the ray's image by about `pixels`, from the camera's analytic speed.
-template <typename T>
-T Search<T>::step_for_pixels(T t, T pixels, T span) const {
-  const auto speed = camera_.ray_speed(at(t), dir_);
-  const T min_step = span * T(1e-5);
-  if (!speed || *speed <= 0) return std::max(min_step, span / T(params_.max_steps));
-  return std::clamp(pixels / *speed, min_step, span);
-}
-
-template <typename T>
-bool Search<T>::clip_to_domain(T& t0, T& t1, int piece) const {
-  const auto inside = [&](T t) { return camera_.project_in_piece(at(t), piece).has_value(); };
-  const bool in0 = inside(t0), in1 = inside(t1);
-  if (in0 && in1) return true;
-  T seed = in0 ? t0 : t1;
-  bool found = in0 || in1;
-  for (int k = 1; k < 16 && !found; ++k) {  // both ends out: look for the part between them
-    seed = t0 + (t1 - t0) * T(k) / T(16.0);
-    found = inside(seed);
-  }
-  if (!found) return false;
-  const auto edge = [&](T in, T out) {
-    for (int i = 0; i < 32; ++i) {
-      const T mid = T(0.5) * (in + out);
-      (inside(mid) ? in : out) = mid;
-    }
-    return in;
-  };
-  if (!in0) t0 = edge(seed, t0);
-  if (!in1) t1 = edge(seed, t1);
-  return true;
-}
-
-}  // namespace occam::detail
+}  // namespace occam::device_math

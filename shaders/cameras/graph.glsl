@@ -3,6 +3,7 @@
 #define OCCAM_CAMERA_GLSL
 
 #include "device_interface.h"
+#include "device_dialect.h"
 
 // The sizes this camera's tables use (GraphCamera::shader_constants): loops run to these known
 // bounds, which the compiler unrolls, and without early exits. On lavapipe that halves the cost
@@ -157,6 +158,8 @@ vec4 cam_clip_position(vec3 p) { return cam_piece_clip_position(p, 0); }
 #define CAM_PROJECTIVE_PIECES 1
 #define CAM_MAX_SPANS kGraphMaxPieces
 
+// Its depth is the path length, not the piece's w (CameraCaps::depth_is_w).
+bool cam_depth_is_w() { return false; }
 // The root frustum's depth is its z, a multiple of its w (Camera::depth_affine_in_w).
 bool cam_depth_affine_in_w(int piece) { return int(cam.pieces[piece].counts.y) == 0; }
 

@@ -1,25 +1,47 @@
-// GPU twin of core/intersect/hierarchical_search.cpp: the walk of the min-max pyramid along the
-// image line of each projective piece of the ray, and the grouped march for curved rays. Keep
-// the two texts in step; read the reasons there.
+// The hierarchical method, in the dialect of device_dialect.h (included by impostor_search.glsl,
+// so compiled for the GPU and included by the CPU reference alike).
+//
+// On cameras whose ray images are lines piece by piece (perspective_dda: the pinhole, the graph
+// camera per frustum; search.walk == kWalkLines) it walks the min-max pyramid along each piece's
+// image line, coarse to fine, as maximum-mipmap and Hi-Z tracing do. At a cell it bounds the
+// ray's depth over the stretch of the line inside the cell (exact from the stretch's ends where
+// the depth is affine in w, see Camera::depth_affine_in_w; elsewhere only empty cells are
+// skipped); a cell that is empty, or whose [min, max + thickness] that interval cannot meet, is
+// skipped whole, and the walk climbs a level; otherwise it descends. The line is so cut into
+// tiles (skipped cells and texels) and the march of curve runs over the tiles' ends: a probe
+// just inside each end of every texel and of every skipped cell the ray passes behind, so
+// curve's crossing test sees every texel boundary and every texel's inside, and a crossing
+// curve accepts, which lies in a texel (gap in [0, thickness]), is found and refined alike.
+//
+// Other cameras (curved rays: the SPOC; the orthographic camera, which declares no projective
+// pieces) get the grouped march: curve's own samples, in groups of 2^level tested against the
+// pyramid's min, so it finds exactly what curve finds, without the O(log N) walk.
 
-// One projective piece's image line: pixel(u) = a + u delta, 1/w and t/w affine in u.
+// One projective piece's image line: pixel(u) = a + u delta, u in [0, 1], along which 1/w and
+// t/w are affine (k and q: their values at the ends).
 struct SpanLine {
   vec2 a, delta;
-  float k0, k1, q0, q1;
+  real k0, k1, q0, q1;
 };
 
-float line_t(SpanLine l, float u) { return mix(l.q0, l.q1, u) / mix(l.k0, l.k1, u); }
+real line_t(SpanLine l, real u) { return mix(l.q0, l.q1, u) / mix(l.k0, l.k1, u); }
+
+// A depth affine in w, from its values at the ends: (w(u) - w(0)) / (w(1) - w(0)) is
+// u k1 / mix(k0, k1, u).
+real line_depth(SpanLine l, real u, real depth_a, real depth_b) {
+  return mix(depth_a, depth_b, u * l.k1 / mix(l.k0, l.k1, u));
+}
 
 // The part [u0, u1] of the line inside [0, width] x [0, height]; false if none.
-bool clip_to_rectangle(vec2 a, vec2 delta, vec2 size, out float u0, out float u1) {
-  u0 = 0.0;
-  u1 = 1.0;
+bool clip_to_rectangle(vec2 a, vec2 delta, vec2 size, OUT(real) u0, OUT(real) u1) {
+  u0 = real(0);
+  u1 = real(1);
   for (int axis = 0; axis < 2; ++axis) {
-    if (delta[axis] == 0.0) {
-      if (a[axis] < 0.0 || a[axis] > size[axis]) return false;
+    if (delta[axis] == real(0)) {
+      if (a[axis] < real(0) || a[axis] > size[axis]) return false;
       continue;
     }
-    float e0 = (0.0 - a[axis]) / delta[axis], e1 = (size[axis] - a[axis]) / delta[axis];
+    real e0 = (real(0) - a[axis]) / delta[axis], e1 = (size[axis] - a[axis]) / delta[axis];
     u0 = max(u0, min(e0, e1));
     u1 = min(u1, max(e0, e1));
   }
@@ -27,17 +49,17 @@ bool clip_to_rectangle(vec2 a, vec2 delta, vec2 size, out float u0, out float u1
 }
 
 // Curve's march over a tile's ends; true when the search ends (a hit, or out of steps).
-bool march_tile(SpanLine l, float u0, float u1, inout Probe prev, inout bool any_domain,
-                inout bool rejected, inout float t_last, inout Outcome o) {
-  float length_px = max(max(abs(l.delta.x), abs(l.delta.y)), 1.0);
-  float inset = min(kWalkNudgePx / length_px, 0.25 * (u1 - u0));
+bool march_tile(SpanLine l, real u0, real u1, INOUT(Probe) prev, INOUT(bool) any_domain,
+                INOUT(bool) rejected, INOUT(real) t_last, INOUT(Outcome) o) {
+  real length_px = max(max(abs(l.delta.x), abs(l.delta.y)), real(1));
+  real inset = min(kWalkNudgePx / length_px, real(0.25) * (u1 - u0));
   for (int k = 0; k < 2; ++k) {
     if (o.steps >= search.max_steps) {
       o.reason = kOutOfSteps;
       return true;
     }
     o.steps++;
-    float t = line_t(l, k == 0 ? u0 + inset : u1 - inset);
+    real t = line_t(l, k == 0 ? u0 + inset : u1 - inset);
     if (advance(prev, any_domain, rejected, t_last, t, o)) return true;
     t_last = t;
   }
@@ -45,23 +67,32 @@ bool march_tile(SpanLine l, float u0, float u1, inout Probe prev, inout bool any
 }
 
 // One projective piece of the ray; true when the search ends in it.
-bool walk_span(vec3 span, inout Probe prev, inout bool any_domain, inout bool rejected,
-               inout float t_last, inout Outcome o) {
-  float ts0 = span.x, ts1 = span.y;
+bool walk_span(vec3 span, INOUT(Probe) prev, INOUT(bool) any_domain, INOUT(bool) rejected,
+               INOUT(real) t_last, INOUT(Outcome) o) {
+  real ts0 = span.x, ts1 = span.y;
   int piece = int(span.z);
   if (!clip_span_to_domain(ts0, ts1, piece)) return false;
   any_domain = true;
   vec2 pa, pb;
-  float wa, wb, da, db;
+  real wa, wb, da, db;
   bool ok_a = cam_project_in_piece(ray_at(ts0), piece, pa, wa, da);
   bool ok_b = cam_project_in_piece(ray_at(ts1), piece, pb, wb, db);
   if (!ok_a || !ok_b) return false;
-  SpanLine l = SpanLine(pa, pb - pa, 1.0 / wa, 1.0 / wb, ts0 / wa, ts1 / wb);
-  float u, u_end;
+  SpanLine l;
+  l.a = pa;
+  l.delta = pb - pa;
+  l.k0 = real(1) / wa;
+  l.k1 = real(1) / wb;
+  l.q0 = ts0 / wa;
+  l.q1 = ts1 / wb;
+  real u, u_end;
   if (!clip_to_rectangle(l.a, l.delta, vec2(search.width, search.height), u, u_end)) return false;
+  // Where the depth is affine in w (1/w is affine in u), it is monotone along the piece and
+  // follows from the ends: the bounds over a cell's stretch are exact. Elsewhere (the graph
+  // camera's later legs, whose depth adds polyline lengths) only empty cells are skipped.
   bool depth_bounds = cam_depth_affine_in_w(piece);
-  float length_px = max(max(abs(l.delta.x), abs(l.delta.y)), 1.0);
-  float nudge = kWalkNudgePx / length_px, lookup = kWalkLookupPx / length_px;
+  real length_px = max(max(abs(l.delta.x), abs(l.delta.y)), real(1));
+  real nudge = kWalkNudgePx / length_px, lookup = kWalkLookupPx / length_px;
   int top = int(search.levels) - 1;
   uint max_cells = uint(kWalkCellsPerStep) * search.max_steps;
   int level = top;
@@ -71,30 +102,32 @@ bool walk_span(vec3 span, inout Probe prev, inout bool any_domain, inout bool re
       return true;
     }
     o.cells++;
-    PyramidLevelBlock L = pyramid_levels[level];
+    // The cell holding the line just past u, and where the line leaves it.
     vec2 p = l.a + (u + lookup) * l.delta;
-    int cx = clamp(int(floor(p.x)) >> level, 0, int(L.width) - 1);
-    int cy = clamp(int(floor(p.y)) >> level, 0, int(L.height) - 1);
-    float u_exit = u_end;
-    float size = float(1 << level);
-    if (l.delta.x != 0.0)
-      u_exit = min(u_exit, (float(cx + (l.delta.x > 0.0 ? 1 : 0)) * size - l.a.x) / l.delta.x);
-    if (l.delta.y != 0.0)
-      u_exit = min(u_exit, (float(cy + (l.delta.y > 0.0 ? 1 : 0)) * size - l.a.y) / l.delta.y);
+    int cx = clamp(int(floor(p.x)) >> level, 0, pyramid_width(level) - 1);
+    int cy = clamp(int(floor(p.y)) >> level, 0, pyramid_height(level) - 1);
+    real u_exit = u_end;
+    real size = real(1 << level);
+    if (l.delta.x != real(0))
+      u_exit = min(u_exit, (real(cx + (l.delta.x > real(0) ? 1 : 0)) * size - l.a.x) / l.delta.x);
+    if (l.delta.y != real(0))
+      u_exit = min(u_exit, (real(cy + (l.delta.y > real(0) ? 1 : 0)) * size - l.a.y) / l.delta.y);
     u_exit = min(u_end, max(u_exit, u + lookup));
-    vec2 cell = pyramid[L.offset + uint(cy) * L.width + uint(cx)];
-    bool in_front = cell.x > cell.y, behind = false;
+    vec2 cell = pyramid_cell(level, cx, cy);
+    bool in_front = cell.x > cell.y, behind = false;  // empty cells lie behind nothing
     if (!in_front && depth_bounds) {
-      float z0 = mix(da, db, u * l.k1 / mix(l.k0, l.k1, u));
-      float z1 = mix(da, db, u_exit * l.k1 / mix(l.k0, l.k1, u_exit));
-      float margin = kWalkDepthMargin * max(z0, z1);
+      real z0 = line_depth(l, u, da, db), z1 = line_depth(l, u_exit, da, db);
+      // Float depths from the line and from a probe's projection differ by rounding.
+      real margin = kWalkDepthMargin * max(z0, z1);
       in_front = max(z0, z1) + margin < cell.x;
       behind = min(z0, z1) - margin > cell.y + search.thickness;
     }
     if (in_front) {
+      // Every point of the stretch is in front of every surface here: curve's samples in it
+      // see gap < 0, so one such sample at its end stands for them all.
       prev.in_domain = true;
       prev.in_image = true;
-      prev.ray_depth = 0.0;
+      prev.ray_depth = real(0);
       prev.gap = kNoSurface;
       prev.texel = 0u;
       prev.pixel = l.a + u_exit * l.delta;
@@ -107,6 +140,8 @@ bool walk_span(vec3 span, inout Probe prev, inout bool any_domain, inout bool re
       level--;
       continue;
     }
+    // A texel, or a cell the ray passes behind (its crossings are rejected, but a texel boundary
+    // at either end may still be a crossing): march over its ends.
     if (march_tile(l, u, u_exit, prev, any_domain, rejected, t_last, o)) return true;
     u = u_exit;
     if (behind) level = min(level + 1, top);
@@ -114,29 +149,32 @@ bool walk_span(vec3 span, inout Probe prev, inout bool any_domain, inout bool re
   return false;
 }
 
-float pyramid_box_min(int level, vec2 lo, vec2 hi, inout Outcome o) {
-  PyramidLevelBlock L = pyramid_levels[level];
+// The least min depth of the level's cells that the pixel box [lo, hi] touches.
+real pyramid_box_min(int level, vec2 lo, vec2 hi, INOUT(Outcome) o) {
   int x0 = max(0, int(floor(lo.x)) >> level), y0 = max(0, int(floor(lo.y)) >> level);
-  int x1 = min(int(L.width) - 1, int(floor(hi.x)) >> level), y1 = min(int(L.height) - 1, int(floor(hi.y)) >> level);
-  float m = kEmptyMin;
+  int x1 = min(pyramid_width(level) - 1, int(floor(hi.x)) >> level);
+  int y1 = min(pyramid_height(level) - 1, int(floor(hi.y)) >> level);
+  real m = kEmptyMin;
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x) {
       o.cells++;
-      m = min(m, pyramid[L.offset + uint(y) * L.width + uint(x)].x);
+      m = min(m, pyramid_cell(level, x, y).x);
     }
   return m;
 }
 
-// Walks curve's samples, testing groups of 2^level against the pyramid (see
-// hierarchical_search.cpp).
-Outcome grouped_march(float t0, float t1) {
+// Walks exactly the samples curve visits, but tests groups of 2^level of them at once against
+// the min-max pyramid, reading texels only where a group may meet a surface. A group is skipped
+// when every sample in it lies in front of every surface in the cells around it, so no crossing
+// curve could see is skipped: it never misses a hit curve finds, and finds it at the same t.
+Outcome grouped_march(real t0, real t1) {
   Outcome o = new_outcome();
   int top = min(int(search.levels) - 1, 6);
   int level = min(3, top);
   Probe prev = probe(t0);
   if (enters_through_surface(prev, t0, o)) return o;
   bool any_domain = prev.in_domain, rejected = false;
-  float t = t0;
+  real t = t0;
   while (t < t1) {
     if (o.steps >= search.max_steps) {
       o.reason = kOutOfSteps;
@@ -145,12 +183,12 @@ Outcome grouped_march(float t0, float t1) {
     o.steps++;
     if (level > 0 && prev.in_domain) {
       vec2 lo = prev.pixel, hi = prev.pixel;
-      float ray_max = prev.ray_depth, tt = t;
+      real ray_max = prev.ray_depth, tt = t;
       bool bounded = true;
       for (int j = 0; j < (1 << level) && tt < t1; ++j) {
         tt = min(t1, tt + step_for_pixels(tt, search.stride_px, t1 - t0));
         vec2 pixel;
-        float depth;
+        real depth;
         if (!cam_project(ray_at(tt), pixel, depth)) {
           bounded = false;
           break;
@@ -159,7 +197,7 @@ Outcome grouped_march(float t0, float t1) {
         hi = max(hi, pixel);
         ray_max = max(ray_max, depth);
       }
-      if (bounded && ray_max < pyramid_box_min(level, lo - 1.0, hi + 1.0, o)) {
+      if (bounded && ray_max < pyramid_box_min(level, lo - real(1), hi + real(1), o)) {
         prev = probe(tt);
         any_domain = true;
         t = tt;
@@ -169,7 +207,8 @@ Outcome grouped_march(float t0, float t1) {
       }
       continue;
     }
-    float next = min(t1, t + step_for_pixels(t, search.stride_px, t1 - t0));
+    // Level 0: one step of curve.
+    real next = min(t1, t + step_for_pixels(t, search.stride_px, t1 - t0));
     if (advance(prev, any_domain, rejected, t, next, o)) return o;
     t = next;
     level = min(1, top);
@@ -177,13 +216,13 @@ Outcome grouped_march(float t0, float t1) {
   return finish(o, any_domain, rejected);
 }
 
-Outcome hierarchical(float t0, float t1) {
+Outcome hierarchical(real t0, real t1) {
   if (search.walk == kWalkGrouped) return grouped_march(t0, t1);
   Outcome o = new_outcome();
   Probe prev = probe(t0);
   if (enters_through_surface(prev, t0, o)) return o;
   bool any_domain = prev.in_domain, rejected = false;
-  float t_last = t0;
+  real t_last = t0;
   vec3 spans[CAM_MAX_SPANS];
   int count = cam_projective_spans(g_origin, g_dir, t0, t1, spans);
   for (int i = 0; i < count; ++i)
