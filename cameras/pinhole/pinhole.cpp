@@ -48,14 +48,19 @@ PinholeCamera<T>::PinholeCamera(const ResolvedParams& p, double focal_scale) : F
   fy_ = T(fy);
   cx_ = T(p.get_float("cx") < 0.0 ? 0.5 * width_ : p.get_float("cx"));
   cy_ = T(p.get_float("cy") < 0.0 ? 0.5 * height_ : p.get_float("cy"));
+  using vec4 = glm::vec<4, T>;
+  math_.cam.eye_near = vec4(frame_.eye, near_);
+  math_.cam.right_far = vec4(frame_.right, far_);
+  math_.cam.down = vec4(frame_.down, T(0));
+  math_.cam.forward = vec4(frame_.forward, T(0));
+  math_.cam.intrinsics = vec4(fx_, fy_, cx_, cy_);
+  math_.cam.image = vec4(T(width_), T(height_), T(0), T(0));
 }
 
 template <typename T>
 std::optional<ImagePoint<T>> PinholeCamera<T>::project(const Vec3<T>& world) const {
-  const Vec3<T> v = frame_.to_view(world);
-  if (!in_depth_range(v.z)) return std::nullopt;  // also rejects NaN
-  const ImagePoint<T> ip{{fx_ * (v.x / v.z) + cx_, fy_ * (v.y / v.z) + cy_}, v.z};
-  if (!is_finite(ip.pixel)) return std::nullopt;
+  ImagePoint<T> ip;
+  if (!math_.ppc_project(world, ip.pixel, ip.depth)) return std::nullopt;
   return ip;
 }
 
@@ -67,7 +72,7 @@ Vec3<T> PinholeCamera<T>::per_depth(const Vec2<T>& pixel) const {
 template <typename T>
 std::optional<Vec3<T>> PinholeCamera<T>::unproject(const Vec2<T>& pixel, T depth) const {
   if (!in_depth_range(depth) || !is_finite(pixel)) return std::nullopt;
-  const Vec3<T> p = frame_.eye + depth * per_depth(pixel);
+  const Vec3<T> p = math_.ppc_unproject(pixel, depth);
   if (!is_finite(p)) return std::nullopt;
   return p;
 }
@@ -87,15 +92,8 @@ PixelRay<T> PinholeCamera<T>::ray(const Vec2<T>& pixel) const {
 
 template <typename T>
 std::optional<T> PinholeCamera<T>::ray_speed(const Vec3<T>& world, const Vec3<T>& direction) const {
-  const Vec3<T> v = frame_.to_view(world);
-  const T len = glm::length(direction);
-  if (!in_depth_range(v.z) || !(len > T(0)) || !std::isfinite(len)) return std::nullopt;
-  const Vec3<T> d = frame_.direction_to_view(direction / len);
-  // d/dt of fx * x / z: the quotient rule, analytic.
-  const T du = fx_ * (d.x * v.z - v.x * d.z) / (v.z * v.z);
-  const T dv = fy_ * (d.y * v.z - v.y * d.z) / (v.z * v.z);
-  const T speed = std::sqrt(du * du + dv * dv);
-  if (!std::isfinite(speed)) return std::nullopt;
+  T speed = 0;
+  if (!math_.ppc_ray_speed(world, direction, speed)) return std::nullopt;
   return speed;
 }
 

@@ -16,6 +16,7 @@
 
 #include "cameras/camera_hooks.h"
 #include "cameras/frame_camera.h"
+#include "cameras/pinhole/pinhole_math.h"
 #include "cameras/std140.h"
 #include "params/param.h"
 
@@ -58,13 +59,16 @@ class PinholeCamera final : public FrameCamera<T> {
   // the block of a camera built on a pinhole, which begins with them.
   template <typename Block>
   void write_pinhole_members(Block& block) const {
-    block.eye_near = block_vec3_w(frame_.eye, near_);
-    block.right_far = block_vec3_w(frame_.right, far_);
-    block.down = block_vec3_w(frame_.down, 0.0);
-    block.forward = block_vec3_w(frame_.forward, 0.0);
-    block.intrinsics = block_vec4(fx_, fy_, cx_, cy_);
-    block.image = block_vec4(width_, height_);
+    const auto& cam = math_.cam;
+    block.eye_near = glm::vec4(cam.eye_near);
+    block.right_far = glm::vec4(cam.right_far);
+    block.down = glm::vec4(cam.down);
+    block.forward = glm::vec4(cam.forward);
+    block.intrinsics = glm::vec4(cam.intrinsics);
+    block.image = glm::vec4(cam.image);
   }
+  // The math the kernels run, over this camera's members in T.
+  const device_math::PinholeMath<T>& math() const { return math_; }
 
  private:
   using FrameCamera<T>::frame_;
@@ -78,6 +82,9 @@ class PinholeCamera final : public FrameCamera<T> {
   Vec3<T> per_depth(const Vec2<T>& pixel) const;
 
   T fx_, fy_, cx_, cy_;
+  // Mutable since the included text's functions, written in GLSL, cannot be const-qualified;
+  // they only read the block.
+  mutable device_math::PinholeMath<T> math_;
 };
 
 extern template class PinholeCamera<float>;

@@ -1,8 +1,10 @@
-// Planar pinhole camera: GPU twin of cameras/pinhole/pinhole.cpp. Depth is view-space z.
+// Planar pinhole camera (cameras/pinhole/pinhole.h): its math is common/pinhole_math.glsl, which
+// the C++ camera runs too. Depth is view-space z.
 #ifndef OCCAM_CAMERA_GLSL
 #define OCCAM_CAMERA_GLSL
 
 #include "device_interface.h"
+#include "device_dialect.h"
 
 layout(std140, set = 0, binding = kCameraBinding) uniform CameraUniform { PinholeBlock cam; };
 
@@ -19,14 +21,7 @@ bool cam_unproject(vec2 pixel, float depth, out vec3 p) {
   return cam_in_depth_range(depth);
 }
 
-bool cam_ray_speed(vec3 p, vec3 dir, out float speed) {
-  vec3 v = cam_to_view(p);
-  speed = 0.0;
-  float len = length(dir);
-  if (!cam_in_depth_range(v.z) || !(len > 0.0)) return false;
-  speed = length(ppc_image_velocity(v, cam_direction_to_view(dir) / len));
-  return true;
-}
+bool cam_ray_speed(vec3 p, vec3 dir, out float speed) { return ppc_ray_speed(p, dir, speed); }
 
 // Linear in p (not via the pixel), so the fixed-function clipper handles triangles that cross
 // the near plane.

@@ -3,6 +3,7 @@
 #define OCCAM_CAMERA_GLSL
 
 #include "device_interface.h"
+#include "device_dialect.h"
 
 layout(std140, set = 0, binding = kCameraBinding) uniform CameraUniform { SpocBlock cam; };
 

@@ -1,19 +1,35 @@
 // The planar pinhole's projection over a camera block that begins with OCCAM_PINHOLE_MEMBERS
-// (device_interface.h): shared by the pinhole and by cameras built on a reference pinhole.
-// Include after the block and common/view_frame.glsl.
-bool ppc_project(vec3 p, out vec2 pixel, out float depth) {
+// (device_interface.h), in the dialect of device_dialect.h: the pinhole's kernels, the kernels of
+// cameras built on a reference pinhole, and the C++ pinhole (cameras/pinhole/pinhole_math.h) all
+// run this text. Include after view_frame.glsl.
+
+// Depth is view-space z; points outside [near, far] (behind the eye, w near 0) have no pixel.
+bool ppc_project(vec3 p, OUT(vec2) pixel, OUT(real) depth) {
   vec3 v = cam_to_view(p);
   depth = v.z;
-  pixel = vec2(0.0);
+  pixel = vec2(0);
   if (!cam_in_depth_range(v.z)) return false;
-  pixel = cam.intrinsics.xy * (v.xy / v.z) + cam.intrinsics.zw;
+  pixel = vec2(cam.intrinsics) * (vec2(v) / v.z) + vec2(cam.intrinsics.z, cam.intrinsics.w);
   return !any(isinf(pixel)) && !any(isnan(pixel));
 }
 
-vec3 ppc_unproject(vec2 pixel, float depth) {
-  vec2 xy = (pixel - cam.intrinsics.zw) / cam.intrinsics.xy;
-  return cam.eye_near.xyz + depth * (xy.x * cam.right_far.xyz + xy.y * cam.down.xyz + cam.forward.xyz);
+vec3 ppc_unproject(vec2 pixel, real depth) {
+  vec2 xy = (pixel - vec2(cam.intrinsics.z, cam.intrinsics.w)) / vec2(cam.intrinsics);
+  return vec3(cam.eye_near) +
+         depth * (xy.x * vec3(cam.right_far) + xy.y * vec3(cam.down) + vec3(cam.forward));
 }
 
 // Image velocity of a point moving with unit direction d (view space), quotient rule.
-vec2 ppc_image_velocity(vec3 v, vec3 d) { return cam.intrinsics.xy * (d.xy * v.z - v.xy * d.z) / (v.z * v.z); }
+vec2 ppc_image_velocity(vec3 v, vec3 d) {
+  return vec2(cam.intrinsics) * (vec2(d) * v.z - vec2(v) * d.z) / (v.z * v.z);
+}
+
+// Pixels per unit of t of the point p moving along dir, analytic.
+bool ppc_ray_speed(vec3 p, vec3 dir, OUT(real) speed) {
+  vec3 v = cam_to_view(p);
+  real len = length(dir);
+  speed = real(0);
+  if (!cam_in_depth_range(v.z) || !(len > real(0))) return false;
+  speed = length(ppc_image_velocity(v, cam_direction_to_view(dir / len)));
+  return !isinf(speed) && !isnan(speed);
+}

@@ -3,6 +3,7 @@
 #define OCCAM_CAMERA_GLSL
 
 #include "cameras/fisheye_block.h"
+#include "device_dialect.h"
 
 layout(std140, set = 0, binding = kCameraBinding) uniform CameraUniform { FisheyeBlock cam; };
 

@@ -1,0 +1,29 @@
+#pragma once
+// The planar pinhole's math, the text its kernels run (shaders/common/view_frame.glsl and
+// pinhole_math.glsl), included here in a class template over the camera's precision: the C++
+// pinhole, and the cameras built on a reference pinhole, call it as the kernels do.
+#include <glm/glm.hpp>
+
+#include "shaders/device_dialect.h"
+#include "shaders/device_interface.h"
+
+namespace occam::device_math {
+
+template <typename T>
+struct PinholeMath {
+  using real = T;
+  using vec2 = glm::vec<2, T>;
+  using vec3 = glm::vec<3, T>;
+  using vec4 = glm::vec<4, T>;
+
+  // device::PinholeBlock's members, in T.
+  struct Block {
+    OCCAM_PINHOLE_MEMBERS
+  };
+  Block cam{};
+
+#include "shaders/common/pinhole_math.glsl"
+#include "shaders/common/view_frame.glsl"
+};
+
+}  // namespace occam::device_math
