@@ -31,7 +31,9 @@ add_custom_command(
   COMMENT "Stamping the code version")
 
 add_library(occam_core STATIC ${core_sources} ${camera_sources} ${source_stamp})
-target_include_directories(occam_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR})
+# shaders/: the texts the C++ includes as well (device_dialect.h) find their own includes there.
+target_include_directories(occam_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}
+                                             ${CMAKE_SOURCE_DIR}/shaders)
 target_compile_definitions(occam_core
   PRIVATE OCCAM_SPIRV_BUILD_DIR="${OCCAM_SPIRV_DIR}" OCCAM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
           OCCAM_VERSION="${PROJECT_VERSION}")

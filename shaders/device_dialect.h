@@ -14,11 +14,20 @@
 
 #ifdef __cplusplus
 #include <cmath>
+#include <cstdint>
 
 #include <glm/glm.hpp>
 
 #define OUT(type) type&
 #define INOUT(type) type&
+// The dialect's type names, in a class that includes a shared text with real = T.
+#define OCCAM_DIALECT_TYPES(T) \
+  using real = T;              \
+  using uint = uint32_t;       \
+  using vec2 = glm::vec<2, T>; \
+  using vec3 = glm::vec<3, T>; \
+  using vec4 = glm::vec<4, T>; \
+  using ivec2 = glm::ivec2;
 
 namespace occam::device_math {
 // The built-ins the shared text calls; GLM gives the GLSL forms for scalars and vectors.

@@ -150,12 +150,14 @@ struct SpocBlock {
 };
 
 // cameras/orthographic.
+#define OCCAM_ORTHOGRAPHIC_MEMBERS                                              \
+  vec4 eye_near;  /* xyz point on the image plane at the image centre, w near */ \
+  vec4 right_far; /* xyz right axis, w far */                                    \
+  vec4 down;      /* xyz image-down axis */                                      \
+  vec4 forward;   /* xyz viewing direction */                                    \
+  vec4 scale;     /* pixels per world unit, width, height */
 struct OrthographicBlock {
-  vec4 eye_near;   // xyz point on the image plane at the image centre, w near
-  vec4 right_far;  // xyz right axis, w far
-  vec4 down;       // xyz image-down axis
-  vec4 forward;    // xyz viewing direction
-  vec4 scale;      // pixels per world unit, width, height
+  OCCAM_ORTHOGRAPHIC_MEMBERS
 };
 
 // cameras/graph: one node of the graph.

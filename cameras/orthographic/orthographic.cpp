@@ -21,15 +21,19 @@ const ParamTable& OrthographicCamera<T>::parameters() {
 template <typename T>
 OrthographicCamera<T>::OrthographicCamera(const ResolvedParams& p)
     : FrameCamera<T>(p),
-      pixels_per_unit_(T(double(p.get_int("height")) / p.get_float("view_height"))) {}
+      pixels_per_unit_(T(double(p.get_int("height")) / p.get_float("view_height"))) {
+  using vec4 = glm::vec<4, T>;
+  math_.cam.eye_near = vec4(frame_.eye, near_);
+  math_.cam.right_far = vec4(frame_.right, far_);
+  math_.cam.down = vec4(frame_.down, T(0));
+  math_.cam.forward = vec4(frame_.forward, T(0));
+  math_.cam.scale = vec4(pixels_per_unit_, T(width_), T(height_), T(0));
+}
 
 template <typename T>
 std::optional<ImagePoint<T>> OrthographicCamera<T>::project(const Vec3<T>& world) const {
-  const Vec3<T> v = frame_.to_view(world);
-  if (!in_depth_range(v.z)) return std::nullopt;
-  const ImagePoint<T> ip{
-      {v.x * pixels_per_unit_ + T(0.5) * width_, v.y * pixels_per_unit_ + T(0.5) * height_}, v.z};
-  if (!is_finite(ip.pixel)) return std::nullopt;
+  ImagePoint<T> ip;
+  if (!math_.cam_project(world, ip.pixel, ip.depth)) return std::nullopt;
   return ip;
 }
 
@@ -41,9 +45,9 @@ Vec3<T> OrthographicCamera<T>::plane_point(const Vec2<T>& pixel) const {
 
 template <typename T>
 std::optional<Vec3<T>> OrthographicCamera<T>::unproject(const Vec2<T>& pixel, T depth) const {
-  if (!in_depth_range(depth) || !is_finite(pixel)) return std::nullopt;
-  const Vec3<T> p = plane_point(pixel) + depth * frame_.forward;
-  if (!is_finite(p)) return std::nullopt;
+  if (!is_finite(pixel)) return std::nullopt;
+  Vec3<T> p;
+  if (!math_.cam_unproject(pixel, depth, p) || !is_finite(p)) return std::nullopt;
   return p;
 }
 
@@ -61,21 +65,20 @@ PixelRay<T> OrthographicCamera<T>::ray(const Vec2<T>& pixel) const {
 template <typename T>
 std::optional<T> OrthographicCamera<T>::ray_speed(const Vec3<T>& world,
                                                   const Vec3<T>& direction) const {
-  const T z = frame_.to_view(world).z;
-  const T len = glm::length(direction);
-  if (!in_depth_range(z) || !(len > T(0)) || !std::isfinite(len)) return std::nullopt;
-  const Vec3<T> d = frame_.direction_to_view(direction / len);
-  return pixels_per_unit_ * std::sqrt(d.x * d.x + d.y * d.y);
+  T speed = 0;
+  if (!math_.cam_ray_speed(world, direction, speed)) return std::nullopt;
+  return speed;
 }
 
 template <typename T>
 std::vector<std::byte> OrthographicCamera<T>::pack_std140() const {
+  const auto& cam = math_.cam;
   device::OrthographicBlock block{};
-  block.eye_near = block_vec3_w(frame_.eye, near_);
-  block.right_far = block_vec3_w(frame_.right, far_);
-  block.down = block_vec3_w(frame_.down, 0.0);
-  block.forward = block_vec3_w(frame_.forward, 0.0);
-  block.scale = block_vec4(pixels_per_unit_, width_, height_);
+  block.eye_near = glm::vec4(cam.eye_near);
+  block.right_far = glm::vec4(cam.right_far);
+  block.down = glm::vec4(cam.down);
+  block.forward = glm::vec4(cam.forward);
+  block.scale = glm::vec4(cam.scale);
   return block_bytes(block);
 }
 

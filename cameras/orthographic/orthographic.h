@@ -11,8 +11,25 @@
 #include "cameras/camera_hooks.h"
 #include "cameras/frame_camera.h"
 #include "params/param.h"
+#include "shaders/device_dialect.h"
+#include "shaders/device_interface.h"
 
 namespace occam {
+namespace device_math {
+
+// The math the camera's kernels run (shaders/cameras/orthographic.glsl), over its block in T.
+template <typename T>
+struct OrthographicMath {
+  OCCAM_DIALECT_TYPES(T)
+  struct Block {
+    OCCAM_ORTHOGRAPHIC_MEMBERS
+  };
+  Block cam{};
+#undef OCCAM_CAMERA_GLSL  // the text's kernel guard: each camera's math includes its own text
+#include "shaders/cameras/orthographic.glsl"
+};
+
+}  // namespace device_math
 
 template <typename T>
 class OrthographicCamera final : public FrameCamera<T> {
@@ -54,6 +71,9 @@ class OrthographicCamera final : public FrameCamera<T> {
   Vec3<T> plane_point(const Vec2<T>& pixel) const;  // the pixel's ray at depth 0
 
   T pixels_per_unit_;
+  // Mutable since the included text's functions, written in GLSL, cannot be const-qualified;
+  // they only read the block.
+  mutable device_math::OrthographicMath<T> math_;
 };
 
 extern template class OrthographicCamera<float>;

@@ -11,10 +11,7 @@ namespace occam::device_math {
 
 template <typename T>
 struct PinholeMath {
-  using real = T;
-  using vec2 = glm::vec<2, T>;
-  using vec3 = glm::vec<3, T>;
-  using vec4 = glm::vec<4, T>;
+  OCCAM_DIALECT_TYPES(T)
 
   // device::PinholeBlock's members, in T.
   struct Block {

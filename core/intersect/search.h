@@ -41,12 +41,7 @@ class ImpostorSearch {
   }
 
  private:
-  using real = T;
-  using uint = uint32_t;
-  using vec2 = glm::vec<2, T>;
-  using vec3 = glm::vec<3, T>;
-  using vec4 = glm::vec<4, T>;
-  using ivec2 = glm::ivec2;
+  OCCAM_DIALECT_TYPES(T)
 
   // SearchBlock's knobs (device_interface.h), in T.
   struct Knobs {
