@@ -143,10 +143,12 @@ struct PinholeBlock {
 };
 
 // cameras/spoc: the reference pinhole, then the distortion.
+#define OCCAM_SPOC_MEMBERS                                                       \
+  OCCAM_PINHOLE_MEMBERS                                                          \
+  vec4 pole; /* pole pixel xy, displacement D (px), falloff radius R (px) */     \
+  vec4 ramp; /* z_s, z_e, profile (0 linear, 1 bump), pole depth */
 struct SpocBlock {
-  OCCAM_PINHOLE_MEMBERS
-  vec4 pole;  // pole pixel xy, displacement D (px), falloff radius R (px)
-  vec4 ramp;  // z_s, z_e, profile (0 linear, 1 bump), pole depth
+  OCCAM_SPOC_MEMBERS
 };
 
 // cameras/orthographic.

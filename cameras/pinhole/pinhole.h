@@ -55,17 +55,18 @@ class PinholeCamera final : public FrameCamera<T> {
   T cx() const { return cx_; }
   T cy() const { return cy_; }
 
-  // Writes the pinhole's members (OCCAM_PINHOLE_MEMBERS) of `block`: a device::PinholeBlock, or
-  // the block of a camera built on a pinhole, which begins with them.
+  // Writes the pinhole's members (OCCAM_PINHOLE_MEMBERS) of `block`: a device::PinholeBlock, the
+  // block of a camera built on a pinhole, which begins with them, or such a block in T.
   template <typename Block>
   void write_pinhole_members(Block& block) const {
+    using Vec4 = decltype(block.eye_near);  // float for the kernels, T for a math class
     const auto& cam = math_.cam;
-    block.eye_near = glm::vec4(cam.eye_near);
-    block.right_far = glm::vec4(cam.right_far);
-    block.down = glm::vec4(cam.down);
-    block.forward = glm::vec4(cam.forward);
-    block.intrinsics = glm::vec4(cam.intrinsics);
-    block.image = glm::vec4(cam.image);
+    block.eye_near = Vec4(cam.eye_near);
+    block.right_far = Vec4(cam.right_far);
+    block.down = Vec4(cam.down);
+    block.forward = Vec4(cam.forward);
+    block.intrinsics = Vec4(cam.intrinsics);
+    block.image = Vec4(cam.image);
   }
   // The math the kernels run, over this camera's members in T.
   const device_math::PinholeMath<T>& math() const { return math_; }

@@ -97,77 +97,42 @@ SpocCamera<T>::SpocCamera(const ResolvedParams& p)
   ramp_end_ = T(z0 + p.get_float("ramp_end") * rb_world);
   displacement_ = T(d * rb_px);
   falloff_ = T(r * rb_px);
+  reference_.write_pinhole_members(math_.cam);
+  using vec4 = glm::vec<4, T>;
+  math_.cam.pole = vec4(pole_, displacement_, falloff_);
+  math_.cam.ramp = vec4(ramp_start_, ramp_end_, T(bump_ ? 1 : 0), pole_depth_);
 }
 
 template <typename T>
 T SpocCamera<T>::ramp(T z) const {
-  return std::clamp((z - ramp_start_) / (ramp_end_ - ramp_start_), T(0), T(1));
-}
-
-template <typename T>
-T SpocCamera<T>::falloff(T r) const {
-  const T x = r / falloff_;
-  if (x >= T(1)) return T(0);
-  return bump_ ? T(4) * x * (T(1) - x) : T(1) - x;
-}
-
-template <typename T>
-T SpocCamera<T>::falloff_derivative(T r) const {
-  const T x = r / falloff_;
-  if (x >= T(1)) return T(0);
-  return bump_ ? T(4) * (T(1) - T(2) * x) / falloff_ : T(-1) / falloff_;
+  return math_.spoc_ramp(z);
 }
 
 template <typename T>
 T SpocCamera<T>::distort(T r, T z) const {
-  return r + displacement_ * ramp(z) * falloff(r);
+  return math_.spoc_distort(r, z);
 }
 
 template <typename T>
 std::optional<T> SpocCamera<T>::undistort(T rp, T z) const {
-  const T g = displacement_ * ramp(z);  // G: the displacement at this depth, pixels
-  if (g == T(0) || rp >= falloff_) return rp;
-  if (!bump_) {
-    const T r = (rp - g) / (T(1) - g / falloff_);
-    if (r < T(0)) return std::nullopt;  // the hole around the pole
-    return r;
-  }
-  // r' = r + G 4 (r/R)(1 - r/R): a quadratic in r; take the root continuous with r = r'.
-  const T b = T(1) + T(4) * g / falloff_;
-  const T disc = b * b - T(16) * g * rp / (falloff_ * falloff_);
-  if (disc < T(0)) return std::nullopt;
-  return T(2) * rp / (b + std::sqrt(disc));
+  T r = 0;
+  if (!math_.spoc_undistort(rp, z, r)) return std::nullopt;
+  return r;
 }
 
 template <typename T>
 std::optional<ImagePoint<T>> SpocCamera<T>::project(const Vec3<T>& world) const {
-  const auto p = reference_.project(world);
-  if (!p) return std::nullopt;
-  const Vec2<T> q = p->pixel - pole_;
-  const T r = glm::length(q);
-  const T g = displacement_ * ramp(p->depth);
-  if (!(r > T(0))) {
-    // At the pole the radial direction is undefined: only an undisplaced pole has an image.
-    if (g != T(0) && !bump_) return std::nullopt;
-    return ImagePoint<T>{pole_, p->depth};
-  }
-  const T rp = distort(r, p->depth);
-  if (rp < T(0)) return std::nullopt;  // inward displacement through the pole
-  const ImagePoint<T> ip{pole_ + q * (rp / r), p->depth};
-  if (!is_finite(ip.pixel)) return std::nullopt;
+  ImagePoint<T> ip;
+  if (!math_.cam_project(world, ip.pixel, ip.depth)) return std::nullopt;
   return ip;
 }
 
 template <typename T>
 std::optional<Vec3<T>> SpocCamera<T>::unproject(const Vec2<T>& pixel, T depth) const {
-  if (!in_depth_range(depth) || !is_finite(pixel)) return std::nullopt;
-  const Vec2<T> q = pixel - pole_;
-  const T rp = glm::length(q);
-  // The pole pixel itself has a preimage only where nothing is displaced radially there.
-  if (rp == T(0) && displacement_ * ramp(depth) != T(0) && !bump_) return std::nullopt;
-  const auto r = undistort(rp, depth);
-  if (!r) return std::nullopt;
-  return reference_.unproject(rp > T(0) ? pole_ + q * (*r / rp) : pole_, depth);
+  if (!is_finite(pixel)) return std::nullopt;
+  Vec3<T> p;
+  if (!math_.cam_unproject(pixel, depth, p) || !is_finite(p)) return std::nullopt;
+  return p;
 }
 
 template <typename T>
@@ -185,46 +150,18 @@ PixelRay<T> SpocCamera<T>::ray(const Vec2<T>& pixel) const {
 
 template <typename T>
 std::optional<T> SpocCamera<T>::ray_speed(const Vec3<T>& world, const Vec3<T>& direction) const {
-  const auto p = reference_.project(world);
-  const T len = glm::length(direction);
-  if (!p || !(len > T(0)) || !std::isfinite(len)) return std::nullopt;
-  const Vec3<T> d = direction / len;
-  const Vec3<T> v = reference_.frame().to_view(world);
-  const Vec3<T> dv = reference_.frame().direction_to_view(d);
-  // The reference pinhole's image velocity (quotient rule) and the depth's rate.
-  const Vec2<T> dp{reference_.fx() * (dv.x * v.z - v.x * dv.z) / (v.z * v.z),
-                   reference_.fy() * (dv.y * v.z - v.y * dv.z) / (v.z * v.z)};
-  const T dz = dv.z;
-  const T g = ramp(p->depth);
-  const T dg =
-      (p->depth > ramp_start_ && p->depth < ramp_end_) ? T(1) / (ramp_end_ - ramp_start_) : T(0);
-  const Vec2<T> q = p->pixel - pole_;
-  const T r = glm::length(q);
-  Vec2<T> velocity;
-  if (!(r > T(0))) {
-    if (displacement_ * g != T(0) && !bump_) return std::nullopt;
-    velocity =
-        (T(1) + displacement_ * g * falloff_derivative(T(0))) * dp;  // the map is a scaling there
-  } else {
-    const Vec2<T> e = q / r;
-    const T dr = glm::dot(e, dp);
-    const T rp = distort(r, p->depth);
-    if (rp < T(0)) return std::nullopt;
-    const T drp = dr * (T(1) + displacement_ * g * falloff_derivative(r)) +
-                  displacement_ * falloff(r) * dg * dz;
-    velocity = drp * e + rp * (dp - e * dr) / r;
-  }
-  const T speed = glm::length(velocity);
-  if (!std::isfinite(speed)) return std::nullopt;
+  T speed = 0;
+  if (!math_.cam_ray_speed(world, direction, speed)) return std::nullopt;
   return speed;
 }
 
 template <typename T>
 std::vector<std::byte> SpocCamera<T>::pack_std140() const {
+  const auto& cam = math_.cam;
   device::SpocBlock block{};
   reference_.write_pinhole_members(block);
-  block.pole = block_vec4(pole_.x, pole_.y, displacement_, falloff_);
-  block.ramp = block_vec4(ramp_start_, ramp_end_, bump_ ? 1.0 : 0.0, pole_depth_);
+  block.pole = glm::vec4(cam.pole);
+  block.ramp = glm::vec4(cam.ramp);
   return block_bytes(block);
 }
 

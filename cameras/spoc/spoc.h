@@ -29,8 +29,25 @@
 #include "cameras/frame_camera.h"
 #include "cameras/pinhole/pinhole.h"
 #include "cameras/reference_pinhole.h"
+#include "shaders/device_dialect.h"
+#include "shaders/device_interface.h"
 
 namespace occam {
+namespace device_math {
+
+// The math the camera's kernels run (shaders/cameras/spoc.glsl), over its block in T.
+template <typename T>
+struct SpocMath {
+  OCCAM_DIALECT_TYPES(T)
+  struct Block {
+    OCCAM_SPOC_MEMBERS
+  };
+  Block cam{};
+#undef OCCAM_CAMERA_GLSL  // the text's kernel guard: each camera's math includes its own text
+#include "shaders/cameras/spoc.glsl"
+};
+
+}  // namespace device_math
 
 template <typename T>
 class SpocCamera final : public FrameCamera<T>, public HasReferencePinhole<T> {
@@ -81,9 +98,6 @@ class SpocCamera final : public FrameCamera<T>, public HasReferencePinhole<T> {
  private:
   using FrameCamera<T>::in_depth_range;
 
-  T falloff(T r) const;             // f(r)
-  T falloff_derivative(T r) const;  // f'(r)
-
   PinholeCamera<T> reference_;
   T fov_scale_;
   Vec2<T> pole_;             // pole pixel in the reference image
@@ -92,6 +106,9 @@ class SpocCamera final : public FrameCamera<T>, public HasReferencePinhole<T> {
   T displacement_;           // D in pixels
   T falloff_;                // R in pixels
   bool bump_;
+  // Mutable since the included text's functions, written in GLSL, cannot be const-qualified;
+  // they only read the block.
+  mutable device_math::SpocMath<T> math_;
 };
 
 extern template class SpocCamera<float>;
