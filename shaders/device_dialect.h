@@ -5,10 +5,10 @@
 //
 // The subset: scalars are `real`, `int`, `uint`, `bool`; vectors `vec2`, `vec3`, `vec4`,
 // `ivec2`; floating literals are written `real(0.5)` (a bare 0.5 is a double in C++); out and
-// inout parameters are OUT(type) and INOUT(type); structs are built field by field (no
-// constructors); the built-ins are those below. The kernel reads its buffers only through
-// accessor functions (stored_depth, pyramid_width, pyramid_height, pyramid_cell), which each side
-// defines over its own storage.
+// inout parameters are OUT(type) and INOUT(type), an out array OUT_ARRAY(type, name, size); structs
+// are built field by field (no constructors); the built-ins are those below. The kernel reads its
+// buffers only through accessor functions (stored_depth, pyramid_width, pyramid_height,
+// pyramid_cell), which each side defines over its own storage.
 #ifndef OCCAM_DEVICE_DIALECT_H
 #define OCCAM_DEVICE_DIALECT_H
 
@@ -18,8 +18,11 @@
 
 #include <glm/glm.hpp>
 
+#include "shaders/device_interface.h"
+
 #define OUT(type) type&
 #define INOUT(type) type&
+#define OUT_ARRAY(type, name, size) type name[size]  // decays to a pointer the callee writes
 // The dialect's type names, in a class that includes a shared text with real = T.
 #define OCCAM_DIALECT_TYPES(T) \
   using real = T;              \
@@ -30,6 +33,7 @@
   using ivec2 = glm::ivec2;
 
 namespace occam::device_math {
+using namespace occam::device;  // the constants the texts read (kHit, kWalkNudgePx, ...)
 // The built-ins the shared text calls; GLM gives the GLSL forms for scalars and vectors.
 using glm::abs;
 using glm::any;
@@ -43,12 +47,14 @@ using glm::length;
 using glm::max;
 using glm::min;
 using glm::mix;
+using glm::normalize;
 using std::sqrt;
 }  // namespace occam::device_math
 #else
 #define real float
 #define OUT(type) out type
 #define INOUT(type) inout type
+#define OUT_ARRAY(type, name, size) out type name[size]
 #endif
 
 #endif

@@ -5,17 +5,25 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <cstring>
+
 #include "cameras/registry.h"
 #include "capture/raster_capture.h"
+#include "shaders/device_dialect.h"
 
 namespace occam {
+namespace device_math {
 
-int cube_face(const glm::vec3& d) {
-  const glm::vec3 a = glm::abs(d);
-  if (a.x >= a.y && a.x >= a.z) return d.x >= 0 ? 0 : 1;
-  if (a.y >= a.z) return d.y >= 0 ? 2 : 3;
-  return d.z >= 0 ? 4 : 5;
-}
+// The kernel's lookup (shaders/common/cube_lookup.glsl) over the map's block and depths.
+struct CubeLookup {
+  OCCAM_DIALECT_TYPES(float)
+  const device::CubeBlock& cube;
+  const std::vector<float>& depths;
+  real face_depth(uint texel) const { return depths[texel]; }
+#include "shaders/common/cube_lookup.glsl"
+};
+
+}  // namespace device_math
 
 glm::dvec3 cube_face_axis(int face) {
   static const glm::dvec3 axes[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
@@ -45,7 +53,19 @@ EnvironmentMap::EnvironmentMap(const vk::Context& context, const Scene& scene,
     CaptureTiming timing;
     faces_[size_t(f)] = capture.capture(scene, *cameras_[size_t(f)], &timing);
     capture_ms_ += timing.submit_ms;
+    // The face's axes, from the block its pinhole gives the kernels.
+    device::PinholeBlock face_block;
+    const std::vector<std::byte> bytes = cameras_[size_t(f)]->pack_std140();
+    std::memcpy(&face_block, bytes.data(), sizeof face_block);
+    cube_.right[f] = face_block.right_far;
+    cube_.down[f] = face_block.down;
+    cube_.forward[f] = face_block.forward;
+    const ImpostorImage& face = faces_[size_t(f)];
+    for (size_t i = 0; i < face.size(); ++i)
+      face_depths_.push_back(face.covered(i) ? face.depth[i] : device::kEmptyDepth);
   }
+  cube_.centre_resolution = glm::vec4(centre_, float(resolution_));
+  for (int f = 0; f < 6; ++f) cube_.right[f].w = cube_.down[f].w = cube_.forward[f].w = 0;
 }
 
 std::unique_ptr<EnvironmentMap> reflector_environment_map(const vk::Context& context,
@@ -57,33 +77,10 @@ std::unique_ptr<EnvironmentMap> reflector_environment_map(const vk::Context& con
 }
 
 RayOutcome EnvironmentMap::lookup(const Ray& ray) const {
-  RayOutcome out;
-  out.steps = 1;
-  const glm::vec3 d = glm::normalize(glm::vec3(ray.direction));
-  const int f = cube_face(d);
-  const Camera<float>& cam = *cameras_[size_t(f)];
-  // A point along the direction from the centre, one unit past near so it is in the domain.
-  const auto ip = cam.project(centre_ + (cam.near_depth() + 1.0f) * d /
-                                            glm::dot(d, glm::vec3(cube_face_axis(f))));
-  if (!ip) {
-    out.reason = EndReason::kOutsideDomain;
-    return out;
-  }
-  const int x = std::clamp(int(ip->pixel.x), 0, resolution_ - 1),
-            y = std::clamp(int(ip->pixel.y), 0, resolution_ - 1);
-  const uint32_t texel = uint32_t(y * resolution_ + x);
-  const ImpostorImage& face = faces_[size_t(f)];
-  if (!face.covered(texel)) {
-    out.reason = EndReason::kLeftImage;
-    return out;
-  }
-  // Stored depth is z along the face axis; the looked-up point lies along d from the centre.
-  const float distance = face.depth[texel] / glm::dot(d, glm::vec3(cube_face_axis(f)));
-  out.position = centre_ + distance * d;
-  out.t = glm::length(out.position - glm::vec3(ray.origin));
-  out.texel = uint32_t(f) * uint32_t(resolution_ * resolution_) + texel;
-  out.reason = EndReason::kHit;
-  return out;
+  device_math::CubeLookup cube{cube_, face_depths_};
+  const device_math::CubeLookup::CubeAnswer a =
+      cube.cube_lookup(glm::vec3(ray.origin), glm::normalize(glm::vec3(ray.direction)));
+  return {a.t, a.position, a.texel, EndReason(a.reason), 1};
 }
 
 double EnvironmentMap::lookup(std::span<const Ray> rays, std::span<RayOutcome> out) const {

@@ -12,6 +12,7 @@
 #include "impostor/impostor_image.h"
 #include "intersect/method.h"
 #include "scene/scene.h"
+#include "shaders/device_interface.h"
 
 namespace occam {
 namespace vk {
@@ -37,12 +38,19 @@ class EnvironmentMap {
   uint32_t object(uint32_t id) const;
   double capture_ms() const { return capture_ms_; }
 
+  // What the lookup reads, as envmap.comp's buffers hold it: the cube's block (ray_count 0) and
+  // every face's depths, face after face (kEmptyDepth where empty).
+  const device::CubeBlock& cube_block() const { return cube_; }
+  const std::vector<float>& face_depths() const { return face_depths_; }
+
  private:
   glm::vec3 centre_;
   int resolution_;
   std::array<ImpostorImage, 6> faces_;
   std::array<std::unique_ptr<Camera<float>>, 6> cameras_;
   double capture_ms_ = 0;
+  device::CubeBlock cube_{};
+  std::vector<float> face_depths_;
 };
 
 // The baseline as the experiments use it: centred on the scene's first reflector, faces at half
@@ -52,8 +60,7 @@ std::unique_ptr<EnvironmentMap> reflector_environment_map(const vk::Context& con
                                                           const Scene& scene,
                                                           int impostor_resolution);
 
-// Face order +x, -x, +y, -y, +z, -z: the face whose axis is the direction's largest component.
-int cube_face(const glm::vec3& direction);
+// Face order +x, -x, +y, -y, +z, -z (shaders/common/cube_lookup.glsl's cube_face).
 glm::dvec3 cube_face_axis(int face);
 glm::dvec3 cube_face_up(int face);
 

@@ -5,7 +5,6 @@
 #include <functional>
 #include <initializer_list>
 
-#include "cameras/pinhole/pinhole.h"
 #include "intersect/environment_map.h"
 #include "shaders/device_interface.h"
 #include "vk/buffer.h"
@@ -157,21 +156,9 @@ struct GpuEnvironmentMap::Impl {
 
 GpuEnvironmentMap::GpuEnvironmentMap(const vk::Context& context, const EnvironmentMap& map)
     : impl_(std::make_unique<Impl>(context)) {
-  std::vector<float> depth;
-  CubeBlock block{};
-  block.centre_resolution = glm::vec4(map.centre(), float(map.resolution()));
-  for (int f = 0; f < 6; ++f) {
-    const ImpostorImage& face = map.face(f);
-    for (size_t i = 0; i < face.size(); ++i)
-      depth.push_back(face.covered(i) ? face.depth[i] : device::kEmptyDepth);
-    const auto& frame = dynamic_cast<const PinholeCamera<float>&>(map.face_camera(f)).frame();
-    block.right[f] = glm::vec4(frame.right, 0);
-    block.down[f] = glm::vec4(frame.down, 0);
-    block.forward[f] = glm::vec4(frame.forward, 0);
-  }
-  impl_->depth = vk::Buffer::storage_from(context, std::span<const float>(depth));
+  impl_->depth = vk::Buffer::storage_from(context, std::span<const float>(map.face_depths()));
   impl_->cube = vk::Buffer::uniform(context, sizeof(CubeBlock));
-  impl_->cube.write(&block, sizeof block);
+  impl_->cube.write(&map.cube_block(), sizeof(CubeBlock));
 }
 
 GpuEnvironmentMap::~GpuEnvironmentMap() = default;

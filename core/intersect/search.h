@@ -13,7 +13,6 @@
 #include "shaders/device_interface.h"
 
 namespace occam::device_math {
-using namespace occam::device;  // the constants the text reads (kHit, kWalkNudgePx, ...)
 
 template <typename T>
 class ImpostorSearch {

@@ -1,16 +1,22 @@
 #pragma once
-// The colour a surface sample gets, shared by ground truth and capture so that images compare.
-// shaders/common/shading.glsl is its GPU twin; keep the two in step.
-#include <cmath>
-
+// The colour a surface sample gets, shared by ground truth and capture so that images compare:
+// the capture kernel's text (shaders/common/shading.glsl), included here in float.
 #include <glm/glm.hpp>
 
+#include "shaders/device_dialect.h"
+
 namespace occam {
+namespace device_math {
+
+struct Shading {
+  OCCAM_DIALECT_TYPES(float)
+#include "shaders/common/shading.glsl"
+};
+
+}  // namespace device_math
 
 inline glm::vec3 shade(const glm::vec3& albedo, const glm::vec3& normal) {
-  const glm::vec3 light = glm::normalize(glm::vec3(0.4f, 0.8f, 0.45f));
-  // Two-sided: mesh winding from files is not reliable.
-  return albedo * (0.25f + 0.75f * std::abs(glm::dot(normal, light)));
+  return device_math::Shading().shade(albedo, normal);
 }
 
 }  // namespace occam
