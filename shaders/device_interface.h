@@ -143,16 +143,16 @@ struct PinholeBlock {
 };
 
 // cameras/spoc: the reference pinhole, then the distortion.
-#define OCCAM_SPOC_MEMBERS                                                       \
-  OCCAM_PINHOLE_MEMBERS                                                          \
-  vec4 pole; /* pole pixel xy, displacement D (px), falloff radius R (px) */     \
+#define OCCAM_SPOC_MEMBERS                                                   \
+  OCCAM_PINHOLE_MEMBERS                                                      \
+  vec4 pole; /* pole pixel xy, displacement D (px), falloff radius R (px) */ \
   vec4 ramp; /* z_s, z_e, profile (0 linear, 1 bump), pole depth */
 struct SpocBlock {
   OCCAM_SPOC_MEMBERS
 };
 
 // cameras/orthographic.
-#define OCCAM_ORTHOGRAPHIC_MEMBERS                                              \
+#define OCCAM_ORTHOGRAPHIC_MEMBERS                                               \
   vec4 eye_near;  /* xyz point on the image plane at the image centre, w near */ \
   vec4 right_far; /* xyz right axis, w far */                                    \
   vec4 down;      /* xyz image-down axis */                                      \
@@ -163,27 +163,33 @@ struct OrthographicBlock {
 };
 
 // cameras/graph: one node of the graph.
+#define OCCAM_GRAPH_NODE_MEMBERS                                                    \
+  vec4 eye_exit;   /* xyz eye, w exit (0 none, 1 continue into child 0, 2 split) */ \
+  vec4 entry;      /* bend and merge nodes begin where dot(n, x) + w >= 0 */        \
+  vec4 exit_plane; /* continue: the child's entry; split: child 0 where >= 0 */     \
+  vec4 links;      /* child 0, child 1, has entry */
 struct GraphNodeBlock {
-  vec4 eye_exit;    // xyz eye, w exit (0 none, 1 continue into child 0, 2 split)
-  vec4 entry;       // bend and merge nodes begin where dot(n, x) + w >= 0
-  vec4 exit_plane;  // continue: the child's entry; split: child 0 where it is >= 0
-  vec4 links;       // child 0, child 1, has entry
+  OCCAM_GRAPH_NODE_MEMBERS
 };
 
 // cameras/graph: one frustum (piece).
+#define OCCAM_GRAPH_PIECE_MEMBERS                              \
+  vec4 rows[3]; /* world -> (u w, v w, w) of the root image */ \
+  vec4 counts;  /* clip count, chain count, node */            \
+  vec4 clips[kGraphMaxClips];                                  \
+  vec4 chain[(kGraphMaxChain + 3) / 4]; /* nodes with an entry along the path, deepest first */
 struct GraphPieceBlock {
-  vec4 rows[3];  // world -> (u w, v w, w) of the root image
-  vec4 counts;   // clip count, chain count, node
-  vec4 clips[kGraphMaxClips];
-  vec4 chain[(kGraphMaxChain + 3) / 4];  // nodes with an entry along the path, deepest first
+  OCCAM_GRAPH_PIECE_MEMBERS
 };
 
 // cameras/graph: the root pinhole, the counts, then fixed-size node and piece tables.
-struct GraphBlock {
-  OCCAM_PINHOLE_MEMBERS
-  vec4 counts;  // nodes, pieces, guard band in pixels
-  GraphNodeBlock nodes[kGraphMaxNodes];
+#define OCCAM_GRAPH_MEMBERS                              \
+  OCCAM_PINHOLE_MEMBERS                                  \
+  vec4 counts; /* nodes, pieces, guard band in pixels */ \
+  GraphNodeBlock nodes[kGraphMaxNodes];                  \
   GraphPieceBlock pieces[kGraphMaxPieces];
+struct GraphBlock {
+  OCCAM_GRAPH_MEMBERS
 };
 
 #ifdef __cplusplus

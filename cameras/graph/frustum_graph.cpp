@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "cameras/graph/graph_math.h"
 #include "math/halfspaces.h"
 #include "util/suggest.h"
 
@@ -274,10 +275,10 @@ struct Builder {
     return piece;
   }
 
-  // Every half-space bounding a piece, the image rectangle's included, within a box past far.
-  std::vector<Plane> bounds_of(const GraphPiece<double>& p) const {
-    const PieceBounds<double> bounds = piece_bounds(out.frusta, p);
-    std::vector<Plane> b(bounds.begin(), bounds.end());
+  // Every half-space bounding piece i (the camera's own, graph_bound), within a box past far.
+  std::vector<Plane> bounds_of(device_math::GraphMath<double>& math, int i) const {
+    std::vector<Plane> b;
+    for (int k = 0; k < math.graph_bound_count(i); ++k) b.push_back(math.graph_bound(i, k));
     const glm::dvec3 c0 = out.frusta.root_eye;
     const double box = box_size();
     for (int axis = 0; axis < 3; ++axis) {
@@ -319,9 +320,10 @@ struct Builder {
   void check_overlaps() const {
     const auto& pieces = out.frusta.pieces;
     const double box = box_size();
+    auto math = make_graph_math(out.frusta, root);
     for (size_t i = 0; i < pieces.size(); ++i)
       for (size_t j = i + 1; j < pieces.size(); ++j) {
-        const auto a = bounds_of(pieces[i]), b = bounds_of(pieces[j]);
+        const auto a = bounds_of(math, int(i)), b = bounds_of(math, int(j));
         const auto x = common_interior_point(a, b, box, 1e-7 * box);
         if (!x) continue;
         const glm::dvec3 local =

@@ -75,87 +75,54 @@ GraphCamera<T>::GraphCamera(const ResolvedParams& p) : FrameCamera<T>(p), root_(
   } catch (const Error& e) {
     p.fail("ops", e.what());
   }
-}
-
-template <typename T>
-bool GraphCamera<T>::in_image(const Vec2<T>& pixel) const {
-  const T g = frusta_.guard_px;
-  return pixel.x >= -g && pixel.y >= -g && pixel.x <= T(this->width_) + g &&
-         pixel.y <= T(this->height_) + g;  // false for NaN
-}
-
-template <typename T>
-std::optional<std::pair<const GraphPiece<T>*, T>> GraphCamera<T>::locate(
-    const Vec3<T>& world) const {
-  if (!is_finite(world)) return std::nullopt;
-  const int i = locate_piece(frusta_, world);
-  if (i < 0) return std::nullopt;
-  const GraphPiece<T>& piece = frusta_.pieces[size_t(i)];
-  const auto depth = piece_depth(frusta_, piece, world);
-  if (!depth || !this->in_depth_range(*depth)) return std::nullopt;
-  return std::pair{&piece, *depth};
+  math_ = make_graph_math(frusta_, root_);
 }
 
 template <typename T>
 std::optional<ImagePoint<T>> GraphCamera<T>::project(const Vec3<T>& world) const {
-  const auto at = locate(world);
-  if (!at) return std::nullopt;
-  const Vec3<T> h = homogeneous_image(*at->first, world);
-  const ImagePoint<T> ip{{h.x / h.z, h.y / h.z}, at->second};
-  if (!is_finite(ip.pixel)) return std::nullopt;
+  ImagePoint<T> ip;
+  if (!math_.cam_project(world, ip.pixel, ip.depth)) return std::nullopt;
   return ip;
 }
 
 template <typename T>
 PixelRay<T> GraphCamera<T>::ray(const Vec2<T>& pixel) const {
-  if (!in_image(pixel)) return PixelRay<T>::none(this->near_, this->far_);
+  const T g = frusta_.guard_px;
+  if (!(pixel.x >= -g && pixel.y >= -g && pixel.x <= T(this->width_) + g &&
+        pixel.y <= T(this->height_) + g))  // false for NaN
+    return PixelRay<T>::none(this->near_, this->far_);
   return walk_graph_ray(frusta_, root_.ray(pixel).segments[0]);
 }
 
 template <typename T>
 std::optional<Vec3<T>> GraphCamera<T>::unproject(const Vec2<T>& pixel, T depth) const {
-  if (!this->in_depth_range(depth)) return std::nullopt;
-  const PixelRay<T> r = ray(pixel);
-  for (int k = 0; k < r.segment_count; ++k) {
-    const RaySegment<T>& s = r.segments[size_t(k)];
-    if (depth > s.depth_end && k + 1 < r.segment_count) continue;
-    const Vec3<T> x = s.at(depth);
-    if (!is_finite(x)) return std::nullopt;
-    return x;
-  }
-  return std::nullopt;
+  Vec3<T> p;
+  if (!math_.cam_unproject(pixel, depth, p)) return std::nullopt;
+  return p;
 }
 
 template <typename T>
 std::optional<T> GraphCamera<T>::ray_speed(const Vec3<T>& world, const Vec3<T>& direction) const {
-  const T len = glm::length(direction);
-  const auto at = locate(world);
-  if (!at || !(len > T(0)) || !std::isfinite(len)) return std::nullopt;
-  const GraphPiece<T>& piece = *at->first;
-  const Vec3<T> h = homogeneous_image(piece, world);
-  const Vec3<T> d = direction / len;
-  const Vec3<T> dh{glm::dot(Vec3<T>(piece.rows[0]), d), glm::dot(Vec3<T>(piece.rows[1]), d),
-                   glm::dot(Vec3<T>(piece.rows[2]), d)};
-  // The quotient rule on u = h.x / h.z, v = h.y / h.z: one projective map per frustum.
-  const Vec2<T> velocity{(dh.x * h.z - h.x * dh.z) / (h.z * h.z),
-                         (dh.y * h.z - h.y * dh.z) / (h.z * h.z)};
-  const T speed = glm::length(velocity);
-  if (!std::isfinite(speed)) return std::nullopt;
+  T speed = 0;
+  if (!math_.cam_ray_speed(world, direction, speed)) return std::nullopt;
   return speed;
+}
+
+template <typename T>
+std::vector<Vec4<T>> GraphCamera<T>::capture_piece_bounds(int piece) const {
+  std::vector<Vec4<T>> planes;
+  for (int k = 0; k < math_.graph_bound_count(piece); ++k)
+    planes.push_back(math_.graph_bound(piece, k));
+  return planes;
 }
 
 template <typename T>
 std::vector<uint32_t> GraphCamera<T>::shader_constants() const {
   // graph.glsl's loop bounds: frusta, and the most clip planes and chain nodes of any of them.
-  uint32_t clips = 0, chain = 0;
-  for (const GraphPiece<T>& p : frusta_.pieces) {
-    clips = std::max(clips, uint32_t(p.clip_count));
-    chain = std::max(chain, uint32_t(p.chain_count));
-  }
   std::vector<uint32_t> constants(device::kGraphConstantCount);
-  constants[device::kGraphPiecesConstant] = uint32_t(frusta_.pieces.size());
-  constants[device::kGraphClipsConstant] = clips;
-  constants[device::kGraphChainConstant] = chain;
+  constants[device::kGraphPiecesConstant] = uint32_t(math_.kGraphPieces);
+  constants[device::kGraphClipsConstant] = uint32_t(math_.kGraphClips);
+  constants[device::kGraphChainConstant] = uint32_t(math_.kGraphChain);
   return constants;
 }
 
@@ -163,53 +130,25 @@ template <typename T>
 int GraphCamera<T>::projective_spans(
     const Vec3<T>& origin, const Vec3<T>& dir, T t0, T t1,
     std::array<ProjectiveSpan<T>, Camera<T>::kMaxProjectiveSpans>& out) const {
-  // Frusta are convex and disjoint, so the ray meets each in at most one interval.
-  int n = 0;
-  for (size_t i = 0; i < frusta_.pieces.size() && n < int(out.size()); ++i) {
-    const ProjectiveSpan<T> span = clip_to_piece(frusta_, int(i), origin, dir, t0, t1);
-    if (span.t_end > span.t_begin) out[size_t(n++)] = span;
-  }
-  std::sort(out.begin(), out.begin() + n,
-            [](const auto& a, const auto& b) { return a.t_begin < b.t_begin; });
+  static_assert(Camera<T>::kMaxProjectiveSpans >= device_math::GraphMath<T>::CAM_MAX_SPANS);
+  Vec3<T> spans[device_math::GraphMath<T>::CAM_MAX_SPANS];
+  const int n = math_.cam_projective_spans(origin, dir, t0, t1, spans);
+  for (int i = 0; i < n; ++i) out[size_t(i)] = {spans[i].x, spans[i].y, int(spans[i].z)};
   return n;
 }
 
 template <typename T>
 std::optional<ProjectivePoint<T>> GraphCamera<T>::project_in_piece(const Vec3<T>& world,
                                                                    int piece) const {
-  const GraphPiece<T>& p = frusta_.pieces[size_t(piece)];
-  const Vec3<T> h = homogeneous_image(p, world);
-  const auto depth = piece_depth(frusta_, p, world);
-  if (!(h.z > T(0)) || !depth) return std::nullopt;
-  const ProjectivePoint<T> q{{h.x / h.z, h.y / h.z}, h.z, *depth};
-  if (!is_finite(q.pixel)) return std::nullopt;
+  ProjectivePoint<T> q;
+  if (!math_.cam_project_in_piece(world, piece, q.pixel, q.w, q.depth)) return std::nullopt;
   return q;
 }
 
 template <typename T>
 std::vector<std::byte> GraphCamera<T>::pack_std140() const {
-  // Unused node and piece slots stay zero.
-  const auto plane = [](const Vec4<T>& v) { return block_vec4(v.x, v.y, v.z, v.w); };
-  auto block = std::make_unique<device::GraphBlock>();
-  root_.write_pinhole_members(*block);
-  block->counts =
-      block_vec4(double(frusta_.nodes.size()), double(frusta_.pieces.size()), frusta_.guard_px);
-  for (size_t i = 0; i < frusta_.nodes.size(); ++i) {
-    const GraphNode<T>& n = frusta_.nodes[i];
-    device::GraphNodeBlock& b = block->nodes[i];
-    b.eye_exit = block_vec3_w(n.eye, double(int(n.exit)));
-    b.entry = plane(n.entry);
-    b.exit_plane = plane(n.exit_plane);
-    b.links = block_vec4(n.child[0], n.child[1], n.has_entry ? 1.0 : 0.0);
-  }
-  for (size_t i = 0; i < frusta_.pieces.size(); ++i) {
-    const GraphPiece<T>& p = frusta_.pieces[i];
-    device::GraphPieceBlock& b = block->pieces[i];
-    for (size_t k = 0; k < p.rows.size(); ++k) b.rows[k] = plane(p.rows[k]);
-    b.counts = block_vec4(p.clip_count, p.chain_count, p.node);
-    for (size_t k = 0; k < p.clips.size(); ++k) b.clips[k] = plane(p.clips[k]);
-    for (int k = 0; k < p.chain_count; ++k) b.chain[k / 4][k % 4] = float(p.chain[size_t(k)]);
-  }
+  auto block = std::make_unique<device::GraphBlock>();  // 4.7 KB
+  write_graph_block(frusta_, root_, *block);
   return block_bytes(*block);
 }
 

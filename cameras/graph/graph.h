@@ -26,6 +26,7 @@
 
 #include "cameras/frame_camera.h"
 #include "cameras/graph/graph_frusta.h"
+#include "cameras/graph/graph_math.h"
 #include "cameras/pinhole/pinhole.h"
 #include "cameras/reference_pinhole.h"
 
@@ -60,13 +61,8 @@ class GraphCamera final : public FrameCamera<T>, public HasReferencePinhole<T> {
   }
   int capture_passes() const override { return int(frusta_.pieces.size()); }
   // The root frustum's depth is its z, a multiple of its w; later legs add polyline lengths.
-  bool depth_affine_in_w(int piece) const override {
-    return frusta_.pieces[size_t(piece)].chain_count == 0;
-  }
-  std::vector<Vec4<T>> capture_piece_bounds(int piece) const override {
-    const PieceBounds<T> b = piece_bounds(frusta_, frusta_.pieces[size_t(piece)]);
-    return {b.begin(), b.end()};
-  }
+  bool depth_affine_in_w(int piece) const override { return math_.cam_depth_affine_in_w(piece); }
+  std::vector<Vec4<T>> capture_piece_bounds(int piece) const override;
 
   std::optional<ImagePoint<T>> project(const Vec3<T>& world) const override;
   std::optional<Vec3<T>> unproject(const Vec2<T>& pixel, T depth) const override;
@@ -83,15 +79,14 @@ class GraphCamera final : public FrameCamera<T>, public HasReferencePinhole<T> {
   const PinholeCamera<T>& reference() const override { return root_; }
   const GraphFrusta<T>& frusta() const { return frusta_; }
   // The frustum holding a point (-1: none), for tests and reports.
-  int frustum_of(const Vec3<T>& world) const { return locate_piece(frusta_, world); }
+  int frustum_of(const Vec3<T>& world) const { return math_.graph_locate(world); }
 
  private:
-  bool in_image(const Vec2<T>& pixel) const;
-  // The frustum holding `world` and the depth there; empty outside the domain.
-  std::optional<std::pair<const GraphPiece<T>*, T>> locate(const Vec3<T>& world) const;
-
   PinholeCamera<T> root_;
   GraphFrusta<T> frusta_;
+  // Mutable since the included text's functions, written in GLSL, cannot be const-qualified;
+  // they only read the block.
+  mutable device_math::GraphMath<T> math_;
 };
 
 extern template class GraphCamera<float>;

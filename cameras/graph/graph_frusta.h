@@ -2,7 +2,8 @@
 // The frusta of a graph camera as its queries read them, in float or double: the nodes of the
 // graph (an eye each, an entry plane for bend and merge nodes, and how each one ends) and the
 // pieces (one frustum per root-to-node path: a projective matrix to the root image and the planes
-// that bound it). frustum_graph.cpp builds and validates them; this file answers queries.
+// that bound it). frustum_graph.cpp builds and validates them; the queries the kernels answer
+// are shaders/cameras/graph.glsl (graph_math.h); the pixel ray's polyline is walked here.
 //
 // Planes are vec4 forms (n, w): a point x is on the inside when dot(n, x) + w >= 0.
 #include <algorithm>
@@ -57,103 +58,6 @@ struct GraphFrusta {
 template <typename T>
 T plane_value(const Vec4<T>& plane, const Vec3<T>& x) {
   return glm::dot(Vec3<T>(plane), x) + plane.w;
-}
-
-template <typename T>
-Vec3<T> homogeneous_image(const GraphPiece<T>& piece, const Vec3<T>& x) {
-  return {plane_value(piece.rows[0], x), plane_value(piece.rows[1], x),
-          plane_value(piece.rows[2], x)};
-}
-
-// Rounding tolerance of inside tests, in world units, at a point `distance` from the root eye.
-template <typename T>
-T inside_tolerance(T distance) {
-  return T(32) * std::numeric_limits<T>::epsilon() * (distance + T(1));
-}
-
-// `tol` is inside_tolerance at x, which the caller computes once for all pieces.
-template <typename T>
-bool piece_contains(const GraphFrusta<T>& g, const GraphPiece<T>& piece, const Vec3<T>& x, T tol) {
-  const Vec3<T> h = homogeneous_image(piece, x);
-  if (!(h.z > T(0))) return false;
-  const T u = h.x / h.z, v = h.y / h.z;
-  const T band = g.guard_px + T(32) * std::numeric_limits<T>::epsilon() * T(g.width + g.height);
-  if (!(u >= -band && v >= -band && u <= T(g.width) + band && v <= T(g.height) + band))
-    return false;
-  for (int i = 0; i < piece.clip_count; ++i)
-    if (!(plane_value(piece.clips[i], x) >= -tol)) return false;
-  return true;
-}
-
-// Every half-space bounding a piece: its clip planes, w > 0 and the guarded image rectangle.
-// Fixed capacity, so per-ray callers allocate nothing.
-template <typename T>
-struct PieceBounds {
-  std::array<Vec4<T>, GraphPiece<T>::kMaxClips + 5> planes{};
-  int count = 0;
-  const Vec4<T>* begin() const { return planes.data(); }
-  const Vec4<T>* end() const { return planes.data() + count; }
-};
-
-template <typename T>
-PieceBounds<T> piece_bounds(const GraphFrusta<T>& g, const GraphPiece<T>& p) {
-  PieceBounds<T> b;
-  for (int i = 0; i < p.clip_count; ++i) b.planes[size_t(b.count++)] = p.clips[size_t(i)];
-  const T band = g.guard_px, w = T(g.width), h = T(g.height);
-  for (const Vec4<T>& plane :
-       {p.rows[2], p.rows[0] + band * p.rows[2], (w + band) * p.rows[2] - p.rows[0],
-        p.rows[1] + band * p.rows[2], (h + band) * p.rows[2] - p.rows[1]})
-    b.planes[size_t(b.count++)] = plane;
-  return b;
-}
-
-// The interval of t in [t0, t1] for which origin + t dir lies in the piece (Cyrus-Beck
-// against its bounding planes); empty when t_end <= t_begin.
-template <typename T>
-ProjectiveSpan<T> clip_to_piece(const GraphFrusta<T>& g, int piece, const Vec3<T>& origin,
-                                const Vec3<T>& dir, T t0, T t1) {
-  ProjectiveSpan<T> span{t0, t1, piece};
-  for (const Vec4<T>& plane : piece_bounds(g, g.pieces[size_t(piece)])) {
-    const T at0 = plane_value(plane, origin), rate = glm::dot(Vec3<T>(plane), dir);
-    if (rate == T(0)) {
-      if (at0 < T(0)) span.t_end = span.t_begin;
-      continue;
-    }
-    const T cross = -at0 / rate;
-    if (rate > T(0))
-      span.t_begin = std::max(span.t_begin, cross);
-    else
-      span.t_end = std::min(span.t_end, cross);
-  }
-  return span;
-}
-
-// The first piece holding x (pieces are ordered parents first, so points on a bend plane go to
-// the frustum in front of it; both give the same image there); -1 outside every frustum.
-template <typename T>
-int locate_piece(const GraphFrusta<T>& g, const Vec3<T>& x) {
-  const T tol = inside_tolerance(glm::length(x - g.root_eye));
-  for (size_t i = 0; i < g.pieces.size(); ++i)
-    if (piece_contains(g, g.pieces[i], x, tol)) return int(i);
-  return -1;
-}
-
-// Depth of x in a piece: the polyline's length back to the root, where the root leg counts z.
-template <typename T>
-std::optional<T> piece_depth(const GraphFrusta<T>& g, const GraphPiece<T>& piece, Vec3<T> x) {
-  T depth = 0;
-  for (int i = 0; i < piece.chain_count; ++i) {
-    const GraphNode<T>& n = g.nodes[size_t(piece.chain[i])];
-    const Vec3<T> normal(n.entry);
-    const T along = glm::dot(normal, x - n.eye);
-    if (!(along > T(0))) return std::nullopt;
-    const Vec3<T> q = n.eye + (x - n.eye) * (-plane_value(n.entry, n.eye) / along);
-    depth += glm::length(x - q);
-    x = q;
-  }
-  depth += glm::dot(g.root_forward, x - g.root_eye);
-  if (!std::isfinite(depth)) return std::nullopt;
-  return depth;
 }
 
 // The pixel's polyline, starting from the root pinhole's straight ray (`root`). Follows `path`

@@ -65,11 +65,6 @@ std::optional<ImagePoint<T>> PinholeCamera<T>::project(const Vec3<T>& world) con
 }
 
 template <typename T>
-Vec3<T> PinholeCamera<T>::per_depth(const Vec2<T>& pixel) const {
-  return frame_.direction_to_world({(pixel.x - cx_) / fx_, (pixel.y - cy_) / fy_, T(1)});
-}
-
-template <typename T>
 std::optional<Vec3<T>> PinholeCamera<T>::unproject(const Vec2<T>& pixel, T depth) const {
   if (!in_depth_range(depth) || !is_finite(pixel)) return std::nullopt;
   const Vec3<T> p = math_.ppc_unproject(pixel, depth);
@@ -83,7 +78,7 @@ PixelRay<T> PinholeCamera<T>::ray(const Vec2<T>& pixel) const {
   r.depth_begin = near_;
   r.depth_end = far_;
   if (!is_finite(pixel)) return PixelRay<T>::none(near_, far_);
-  const Vec3<T> d = per_depth(pixel);
+  const Vec3<T> d = math_.ppc_per_depth(pixel);
   if (!is_finite(d)) return PixelRay<T>::none(near_, far_);
   r.segments[0] = {frame_.eye, d, near_, far_};
   r.segment_count = 1;

@@ -79,9 +79,6 @@ class PinholeCamera final : public FrameCamera<T> {
   using FrameCamera<T>::far_;
   using FrameCamera<T>::in_depth_range;
 
-  // World direction of the pixel's ray, scaled to advance one unit of z.
-  Vec3<T> per_depth(const Vec2<T>& pixel) const;
-
   T fx_, fy_, cx_, cy_;
   // Mutable since the included text's functions, written in GLSL, cannot be const-qualified;
   // they only read the block.

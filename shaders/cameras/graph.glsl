@@ -1,7 +1,11 @@
-// Graph camera: GPU twin of cameras/graph (graph.h has the model, graph_frusta.h the queries).
+// Graph camera (cameras/graph: graph.h has the model, frustum_graph.cpp builds the frusta), in
+// the dialect of device_dialect.h: its kernels compile this text and the C++ camera includes it
+// (GraphMath), so its queries are written once. What only the kernels run sits outside
+// __cplusplus.
 #ifndef OCCAM_CAMERA_GLSL
 #define OCCAM_CAMERA_GLSL
 
+#ifndef __cplusplus
 #include "device_interface.h"
 #include "device_dialect.h"
 
@@ -20,34 +24,44 @@ layout(std140, set = 0, binding = kCameraBinding) uniform CameraUniform { GraphB
 // planes clip, and the fragment stage computes the polyline depth.
 #define CAM_CAPTURE_PIECES 1
 
+// Perspective DDA runs frustum by frustum (see Camera::projective_spans).
+#define CAM_PROJECTIVE_PIECES 1
+#define CAM_MAX_SPANS kGraphMaxPieces
+
+// The unit roundoff of the arithmetic (C++: of real).
+float graph_epsilon() { return 1.1920929e-7; }
+#endif
+
 #include "common/view_frame.glsl"
 #include "common/pinhole_math.glsl"
 
-const float kGraphEpsilon = 1.1920929e-7;
+real graph_plane(vec4 plane, vec3 x) { return dot(vec3(plane), x) + plane.w; }
 
-float graph_plane(vec4 plane, vec3 x) { return dot(plane.xyz, x) + plane.w; }
-
+// World point -> (u w, v w, w) of the root image, through piece i's projective map.
 vec3 graph_image_h(int i, vec3 x) {
   return vec3(graph_plane(cam.pieces[i].rows[0], x), graph_plane(cam.pieces[i].rows[1], x),
               graph_plane(cam.pieces[i].rows[2], x));
 }
 
-bool graph_in_image(vec2 pixel, float band) {
+bool graph_in_image(vec2 pixel, real band) {
   return pixel.x >= -band && pixel.y >= -band && pixel.x <= cam.image.x + band &&
          pixel.y <= cam.image.y + band;  // false for NaN
 }
 
-bool graph_contains(int i, vec3 x, float tol) {
+// Whether piece i holds x, within `tol` (world units) of its clip planes.
+bool graph_contains(int i, vec3 x, real tol) {
   vec3 h = graph_image_h(i, x);
-  bool inside = h.z > 0.0 &&
-      graph_in_image(h.xy / h.z, cam.counts.z + 32.0 * kGraphEpsilon * (cam.image.x + cam.image.y));
+  real band = cam.counts.z + real(32) * graph_epsilon() * (cam.image.x + cam.image.y);
+  bool inside = h.z > real(0) && graph_in_image(vec2(h) / h.z, band);
   for (int k = 0; k < kGraphClips; ++k)
     inside = inside && graph_plane(cam.pieces[i].clips[k], x) >= -tol;
   return inside;
 }
 
+// The first piece holding x (pieces are ordered parents first, so points on a bend plane go to
+// the frustum in front of it; both give the same image there); -1 outside every frustum.
 int graph_locate(vec3 x) {
-  float tol = 32.0 * kGraphEpsilon * (length(x - cam.eye_near.xyz) + 1.0);
+  real tol = real(32) * graph_epsilon() * (length(x - vec3(cam.eye_near)) + real(1));
   int found = -1;
   for (int i = 0; i < kGraphPieces; ++i)
     if (found < 0 && graph_contains(i, x, tol)) found = i;
@@ -55,108 +69,97 @@ int graph_locate(vec3 x) {
 }
 
 // The polyline's length back to the root (the root leg in z); false where the chain breaks.
-bool graph_depth(int i, vec3 x, out float depth) {
-  depth = 0.0;
+bool graph_depth(int i, vec3 x, OUT(real) depth) {
+  depth = real(0);
   int n = int(cam.pieces[i].counts.y);
   for (int k = 0; k < kGraphChain; ++k) {
     if (k >= n) break;
     int j = int(cam.pieces[i].chain[k / 4][k % 4]);
-    vec3 e = cam.nodes[j].eye_exit.xyz;
+    vec3 e = vec3(cam.nodes[j].eye_exit);
     vec4 entry = cam.nodes[j].entry;
-    float along = dot(entry.xyz, x - e);
-    if (!(along > 0.0)) return false;
+    real along = dot(vec3(entry), x - e);
+    if (!(along > real(0))) return false;
     vec3 q = e + (x - e) * (-graph_plane(entry, e) / along);
     depth += length(x - q);
     x = q;
   }
-  depth += dot(cam.forward.xyz, x - cam.eye_near.xyz);
-  return true;
+  depth += dot(vec3(cam.forward), x - vec3(cam.eye_near));
+  return !isinf(depth) && !isnan(depth);
 }
 
-bool cam_project(vec3 p, out vec2 pixel, out float depth) {
-  pixel = vec2(0.0);
-  depth = 0.0;
+bool cam_project(vec3 p, OUT(vec2) pixel, OUT(real) depth) {
+  pixel = vec2(0);
+  depth = real(0);
   int i = graph_locate(p);
   if (i < 0 || !graph_depth(i, p, depth) || !cam_in_depth_range(depth)) return false;
   vec3 h = graph_image_h(i, p);
-  pixel = h.xy / h.z;
-  return true;
+  pixel = vec2(h) / h.z;
+  return !any(isinf(pixel)) && !any(isnan(pixel));
 }
 
-bool cam_unproject(vec2 pixel, float depth, out vec3 p) {
-  p = vec3(0.0);
+// Follows the pixel's polyline from the root pinhole's ray: at a split node the side its
+// direction points to, at a bend or merge node across the exit plane into the child's leg.
+bool cam_unproject(vec2 pixel, real depth, OUT(vec3) p) {
+  p = vec3(0);
   if (!cam_in_depth_range(depth) || !graph_in_image(pixel, cam.counts.z)) return false;
-  vec3 origin = cam.eye_near.xyz;
-  vec3 per_depth = ppc_unproject(pixel, 1.0) - origin;
-  float begin = cam.eye_near.w;  // where the current leg starts, in depth
+  vec3 origin = vec3(cam.eye_near);
+  vec3 per_depth = ppc_per_depth(pixel);  // not unproject minus the eye, which cancels far out
+  real begin = cam.eye_near.w;  // where the current leg starts, in depth
   int node = 0;
   for (int step = 0; step < 2 * kGraphMaxNodes; ++step) {
     int exit = int(cam.nodes[node].eye_exit.w);
     vec4 plane = cam.nodes[node].exit_plane;
     vec4 links = cam.nodes[node].links;
     if (exit == 2) {
-      node = int(dot(plane.xyz, per_depth) >= 0.0 ? links.x : links.y);
+      node = int(dot(vec3(plane), per_depth) >= real(0) ? links.x : links.y);
       continue;
     }
     if (exit != 1) break;
-    float rate = dot(plane.xyz, per_depth);
+    real rate = dot(vec3(plane), per_depth);
     // As walk_graph_ray (cameras/graph/graph_frusta.h): never step back behind the leg's start,
     // which rounding can put past the plane's crossing (NaN also reads as the start).
-    float raw = -graph_plane(plane, origin) / rate;
-    float cross = raw > begin ? raw : begin;
-    if (!(rate > 0.0) || !(cross < cam.right_far.w) || depth <= cross) break;
+    real raw = -graph_plane(plane, origin) / rate;
+    real cross = raw > begin ? raw : begin;
+    if (!(rate > real(0)) || !(cross < cam.right_far.w) || depth <= cross) break;
     vec3 q = origin + cross * per_depth;
-    vec3 d = q - cam.nodes[int(links.x)].eye_exit.xyz;
-    float len = length(d);
-    if (!(len > 0.0)) break;
+    vec3 d = q - vec3(cam.nodes[int(links.x)].eye_exit);
+    real len = length(d);
+    if (!(len > real(0))) break;
     per_depth = d / len;
     origin = q - cross * per_depth;
     begin = cross;
     node = int(links.x);
   }
   p = origin + depth * per_depth;
-  return true;
+  return !any(isinf(p)) && !any(isnan(p));
 }
 
-bool cam_ray_speed(vec3 p, vec3 dir, out float speed) {
-  speed = 0.0;
-  float len = length(dir);
+// The quotient rule on u = h.x / h.z, v = h.y / h.z: one projective map per frustum.
+bool cam_ray_speed(vec3 p, vec3 dir, OUT(real) speed) {
+  speed = real(0);
+  real len = length(dir);
   int i = graph_locate(p);
-  float depth;
-  if (i < 0 || !(len > 0.0) || !graph_depth(i, p, depth) || !cam_in_depth_range(depth))
+  real depth;
+  if (i < 0 || !(len > real(0)) || isinf(len) || !graph_depth(i, p, depth) ||
+      !cam_in_depth_range(depth))
     return false;
   vec3 h = graph_image_h(i, p);
   vec3 d = dir / len;
-  vec3 dh = vec3(dot(cam.pieces[i].rows[0].xyz, d), dot(cam.pieces[i].rows[1].xyz, d),
-                 dot(cam.pieces[i].rows[2].xyz, d));
-  speed = length((dh.xy * h.z - h.xy * dh.z) / (h.z * h.z));
-  return true;
+  vec3 dh = vec3(dot(vec3(cam.pieces[i].rows[0]), d), dot(vec3(cam.pieces[i].rows[1]), d),
+                 dot(vec3(cam.pieces[i].rows[2]), d));
+  speed = length((vec2(dh) * h.z - vec2(h) * dh.z) / (h.z * h.z));
+  return !isinf(speed) && !isnan(speed);
 }
 
-float cam_depth(vec3 p) {
+real cam_depth(vec3 p) {
   vec2 pixel;
-  float depth;
+  real depth;
   return cam_project(p, pixel, depth) ? depth : cam.right_far.w;
 }
 
-vec4 cam_piece_clip_position(vec3 p, int piece) {
-  vec3 h = graph_image_h(piece, p);
-  return vec4(2.0 * h.xy / cam.image.xy - h.z, 0.5 * h.z, h.z);
-}
-
-float cam_piece_clip_distance(vec3 p, int piece, int k) {
-  return k < int(cam.pieces[piece].counts.x) ? graph_plane(cam.pieces[piece].clips[k], p) : 1.0;
-}
-
-bool cam_piece_depth(vec3 p, int piece, out float depth) {
+bool cam_piece_depth(vec3 p, int piece, OUT(real) depth) {
   return graph_depth(piece, p, depth) && cam_in_depth_range(depth);
 }
-
-vec4 cam_clip_position(vec3 p) { return cam_piece_clip_position(p, 0); }
-
-// Perspective DDA runs frustum by frustum (see Camera::projective_spans).
-#define CAM_PROJECTIVE_PIECES 1
-#define CAM_MAX_SPANS kGraphMaxPieces
 
 // Its depth is the path length, not the piece's w (CameraCaps::depth_is_w).
 bool cam_depth_is_w() { return false; }
@@ -168,7 +171,7 @@ vec4 graph_bound(int i, int k) {
   int clips = int(cam.pieces[i].counts.x);
   if (k < clips) return cam.pieces[i].clips[k];
   vec4 r0 = cam.pieces[i].rows[0], r1 = cam.pieces[i].rows[1], r2 = cam.pieces[i].rows[2];
-  float band = cam.counts.z;
+  real band = cam.counts.z;
   k -= clips;
   if (k == 0) return r2;
   if (k == 1) return r0 + band * r2;
@@ -176,20 +179,24 @@ vec4 graph_bound(int i, int k) {
   if (k == 3) return r1 + band * r2;
   return (cam.image.y + band) * r2 - r1;
 }
+int graph_bound_count(int i) { return int(cam.pieces[i].counts.x) + 5; }
 
-int cam_projective_spans(vec3 origin, vec3 dir, float t0, float t1, out vec3 spans[CAM_MAX_SPANS]) {
+// The stretches of origin + t dir, t in [t0, t1], inside each frustum (Cyrus-Beck against its
+// bounds), in order of t; frusta are convex and disjoint, so the ray meets each at most once.
+int cam_projective_spans(vec3 origin, vec3 dir, real t0, real t1,
+                         OUT_ARRAY(vec3, spans, CAM_MAX_SPANS)) {
   int count = 0;
   for (int i = 0; i < int(cam.counts.y); ++i) {
     vec2 span = vec2(t0, t1);
-    for (int k = 0; k < int(cam.pieces[i].counts.x) + 5; ++k) {
+    for (int k = 0; k < graph_bound_count(i); ++k) {
       vec4 plane = graph_bound(i, k);
-      float at0 = graph_plane(plane, origin), rate = dot(plane.xyz, dir);
-      if (rate == 0.0) {
-        if (at0 < 0.0) span.y = span.x;
+      real at0 = graph_plane(plane, origin), rate = dot(vec3(plane), dir);
+      if (rate == real(0)) {
+        if (at0 < real(0)) span.y = span.x;
         continue;
       }
-      float cross = -at0 / rate;
-      if (rate > 0.0)
+      real cross = -at0 / rate;
+      if (rate > real(0))
         span.x = max(span.x, cross);
       else
         span.y = min(span.y, cross);
@@ -198,18 +205,32 @@ int cam_projective_spans(vec3 origin, vec3 dir, float t0, float t1, out vec3 spa
     // Insertion by start: frusta are disjoint, so spans never overlap.
     int j = count++;
     for (; j > 0 && spans[j - 1].x > span.x; --j) spans[j] = spans[j - 1];
-    spans[j] = vec3(span, float(i));
+    spans[j] = vec3(span, real(i));
   }
   return count;
 }
 
-bool cam_project_in_piece(vec3 x, int piece, out vec2 pixel, out float w, out float depth) {
+bool cam_project_in_piece(vec3 x, int piece, OUT(vec2) pixel, OUT(real) w, OUT(real) depth) {
   vec3 h = graph_image_h(piece, x);
-  pixel = vec2(0.0);
+  pixel = vec2(0);
   w = h.z;
-  if (!(h.z > 0.0) || !graph_depth(piece, x, depth)) return false;
-  pixel = h.xy / h.z;
-  return true;
+  depth = real(0);
+  if (!(h.z > real(0)) || !graph_depth(piece, x, depth)) return false;
+  pixel = vec2(h) / h.z;
+  return !any(isinf(pixel)) && !any(isnan(pixel));
 }
+
+#ifndef __cplusplus
+vec4 cam_piece_clip_position(vec3 p, int piece) {
+  vec3 h = graph_image_h(piece, p);
+  return vec4(2.0 * h.xy / cam.image.xy - h.z, 0.5 * h.z, h.z);
+}
+
+float cam_piece_clip_distance(vec3 p, int piece, int k) {
+  return k < int(cam.pieces[piece].counts.x) ? graph_plane(cam.pieces[piece].clips[k], p) : 1.0;
+}
+
+vec4 cam_clip_position(vec3 p) { return cam_piece_clip_position(p, 0); }
+#endif
 
 #endif

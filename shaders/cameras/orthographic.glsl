@@ -33,7 +33,7 @@ bool cam_unproject(vec2 pixel, real depth, OUT(vec3) p) {
 bool cam_ray_speed(vec3 p, vec3 dir, OUT(real) speed) {
   real len = length(dir);
   speed = real(0);
-  if (!cam_in_depth_range(cam_to_view(p).z) || !(len > real(0))) return false;
+  if (!cam_in_depth_range(cam_to_view(p).z) || !(len > real(0)) || isinf(len)) return false;
   speed = cam.scale.x * length(vec2(cam_direction_to_view(dir / len)));
   return !isinf(speed) && !isnan(speed);
 }

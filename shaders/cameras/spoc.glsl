@@ -99,7 +99,7 @@ bool cam_ray_speed(vec3 p, vec3 dir, OUT(real) speed) {
   vec2 ppc;
   real z;
   real len = length(dir);
-  if (!ppc_project(p, ppc, z) || !(len > real(0))) return false;
+  if (!ppc_project(p, ppc, z) || !(len > real(0)) || isinf(len)) return false;
   vec3 v = cam_to_view(p);
   vec3 dv = cam_direction_to_view(dir / len);
   vec2 dp = ppc_image_velocity(v, dv);

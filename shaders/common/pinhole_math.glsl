@@ -13,11 +13,13 @@ bool ppc_project(vec3 p, OUT(vec2) pixel, OUT(real) depth) {
   return !any(isinf(pixel)) && !any(isnan(pixel));
 }
 
-vec3 ppc_unproject(vec2 pixel, real depth) {
+// World direction of the pixel's ray, scaled to advance one unit of z.
+vec3 ppc_per_depth(vec2 pixel) {
   vec2 xy = (pixel - vec2(cam.intrinsics.z, cam.intrinsics.w)) / vec2(cam.intrinsics);
-  return vec3(cam.eye_near) +
-         depth * (xy.x * vec3(cam.right_far) + xy.y * vec3(cam.down) + vec3(cam.forward));
+  return xy.x * vec3(cam.right_far) + xy.y * vec3(cam.down) + vec3(cam.forward);
 }
+
+vec3 ppc_unproject(vec2 pixel, real depth) { return vec3(cam.eye_near) + depth * ppc_per_depth(pixel); }
 
 // Image velocity of a point moving with unit direction d (view space), quotient rule.
 vec2 ppc_image_velocity(vec3 v, vec3 d) {
@@ -29,7 +31,7 @@ bool ppc_ray_speed(vec3 p, vec3 dir, OUT(real) speed) {
   vec3 v = cam_to_view(p);
   real len = length(dir);
   speed = real(0);
-  if (!cam_in_depth_range(v.z) || !(len > real(0))) return false;
+  if (!cam_in_depth_range(v.z) || !(len > real(0)) || isinf(len)) return false;
   speed = length(ppc_image_velocity(v, cam_direction_to_view(dir / len)));
   return !isinf(speed) && !isnan(speed);
 }

@@ -1,0 +1,82 @@
+#pragma once
+// The graph camera's queries, the text its kernels run (shaders/cameras/graph.glsl), included
+// here in a class template over the camera's precision, and the one function that fills its
+// block, for the kernels (float) and for this class (T) alike.
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+
+#include "cameras/graph/graph_frusta.h"
+#include "cameras/pinhole/pinhole.h"
+#include "shaders/device_dialect.h"
+#include "shaders/device_interface.h"
+
+namespace occam {
+namespace device_math {
+
+template <typename T>
+struct GraphMath {
+  OCCAM_DIALECT_TYPES(T)
+  // device::GraphBlock and its tables, in T.
+  struct GraphNodeBlock {
+    OCCAM_GRAPH_NODE_MEMBERS
+  };
+  struct GraphPieceBlock {
+    OCCAM_GRAPH_PIECE_MEMBERS
+  };
+  struct Block {
+    OCCAM_GRAPH_MEMBERS
+  };
+  Block cam{};
+  // The kernels' specialization constants (GraphCamera::shader_constants).
+  int kGraphPieces = 0, kGraphClips = 0, kGraphChain = 0;
+  static constexpr int CAM_MAX_SPANS = kGraphMaxPieces;
+  real graph_epsilon() const { return std::numeric_limits<T>::epsilon(); }
+
+#undef OCCAM_CAMERA_GLSL  // the text's kernel guard: each camera's math includes its own text
+#include "shaders/cameras/graph.glsl"
+};
+
+}  // namespace device_math
+
+// Fills a GraphBlock (device::GraphBlock for the kernels, GraphMath<T>::Block): the root
+// pinhole's members, the counts, and the node and piece tables (unused slots stay zero).
+template <typename T, typename Block>
+void write_graph_block(const GraphFrusta<T>& g, const PinholeCamera<T>& root, Block& block) {
+  using V = decltype(block.counts);
+  using S = typename V::value_type;
+  const auto plane = [](const Vec4<T>& v) { return V(v); };
+  root.write_pinhole_members(block);
+  block.counts = V(S(g.nodes.size()), S(g.pieces.size()), S(g.guard_px), S(0));
+  for (size_t i = 0; i < g.nodes.size(); ++i) {
+    const GraphNode<T>& n = g.nodes[i];
+    auto& b = block.nodes[i];
+    b.eye_exit = V(Vec3<S>(n.eye), S(int(n.exit)));
+    b.entry = plane(n.entry);
+    b.exit_plane = plane(n.exit_plane);
+    b.links = V(S(n.child[0]), S(n.child[1]), S(n.has_entry ? 1 : 0), S(0));
+  }
+  for (size_t i = 0; i < g.pieces.size(); ++i) {
+    const GraphPiece<T>& p = g.pieces[i];
+    auto& b = block.pieces[i];
+    for (size_t k = 0; k < p.rows.size(); ++k) b.rows[k] = plane(p.rows[k]);
+    b.counts = V(S(p.clip_count), S(p.chain_count), S(p.node), S(0));
+    for (size_t k = 0; k < p.clips.size(); ++k) b.clips[k] = plane(p.clips[k]);
+    for (int k = 0; k < p.chain_count; ++k) b.chain[k / 4][k % 4] = S(p.chain[size_t(k)]);
+  }
+}
+
+// The queries over `g`: its block in T, and the loop bounds the kernels get as constants.
+template <typename T>
+device_math::GraphMath<T> make_graph_math(const GraphFrusta<T>& g, const PinholeCamera<T>& root) {
+  device_math::GraphMath<T> m;
+  write_graph_block(g, root, m.cam);
+  m.kGraphPieces = int(g.pieces.size());
+  for (const GraphPiece<T>& p : g.pieces) {
+    m.kGraphClips = std::max(m.kGraphClips, p.clip_count);
+    m.kGraphChain = std::max(m.kGraphChain, p.chain_count);
+  }
+  return m;
+}
+
+}  // namespace occam
