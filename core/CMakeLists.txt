@@ -6,7 +6,8 @@ file(GLOB_RECURSE core_sources CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/impostor/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/intersect/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/reflect/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/metrics/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/experiment/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cluster/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/experiment/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/store/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/cluster/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/precision/*.cpp)
 file(GLOB_RECURSE camera_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cameras/*.cpp)
 

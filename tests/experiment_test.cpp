@@ -11,6 +11,8 @@
 #include "experiment/descriptor.h"
 #include "experiment/plan.h"
 #include "experiment/runner.h"
+#include "store/columns.h"
+#include "store/store_layout.h"
 #include "support/gpu.h"
 
 namespace occam {
@@ -166,17 +168,29 @@ TEST_F(Experiment, RunWritesTheStoreAndCountsStages) {
   EXPECT_EQ(first.ran.captures, 2u);
   EXPECT_EQ(first.ran.ground_truths, 1u);
   EXPECT_EQ(first.ran.refractions, 0u);
-  std::ifstream manifest(first.dir / "manifest.json");
+  std::ifstream manifest(first.dir / store::kManifestFile);
   const nlohmann::json m = nlohmann::json::parse(manifest);
   EXPECT_EQ(m["stage_runs"]["capture"], 2);
   EXPECT_FALSE(m["git_revision"].get<std::string>().empty());
   for (const Point& p : plan.points) {
-    EXPECT_TRUE(std::filesystem::exists(first.dir / p.id / "params.json"));
-    EXPECT_TRUE(std::filesystem::exists(first.dir / p.id / "metrics.json"));
+    EXPECT_TRUE(std::filesystem::exists(store::point_dir(first.dir, p.id) / store::kParamsFile));
+    EXPECT_TRUE(std::filesystem::exists(store::point_dir(first.dir, p.id) / store::kMetricsFile));
   }
-  std::ifstream csv(first.dir / "results.csv");
-  const size_t lines = size_t(std::count(std::istreambuf_iterator<char>(csv), {}, '\n'));
+  EXPECT_EQ(m[store::kSchemaVersionKey], store::kSchemaVersion);
+  std::ifstream csv(first.dir / store::kResultsCsv);
+  std::string header;
+  std::getline(csv, header);
+  const size_t lines = 1 + size_t(std::count(std::istreambuf_iterator<char>(csv), {}, '\n'));
   EXPECT_EQ(lines, 1u + 16u);
+  // columns.json lists the header as written, each column with the kind the schema gives it.
+  std::ifstream columns_file(first.dir / store::kColumnsFile);
+  const nlohmann::json columns = nlohmann::json::parse(columns_file);
+  std::string listed;
+  for (const nlohmann::json& c : columns["tables"][store::kResultsCsv]) {
+    listed += (listed.empty() ? "" : ",") + c["name"].get<std::string>();
+    EXPECT_EQ(c["kind"], column_kind_name(find_column(c["name"].get<std::string>())->kind));
+  }
+  EXPECT_EQ(listed, header);
   // A rerun finds everything finished and computes nothing.
   const RunSummary second = run_experiment(d, plan, options);
   EXPECT_EQ(second.computed, 0u);
@@ -208,7 +222,7 @@ TEST_F(Experiment, EveryReflectorShapeSeesTheObjectAndABlindEyeIsNamed) {
   const RunSummary run = run_experiment(d, seeing, options);
   ASSERT_EQ(run.failed, 0u);
   for (const Point& p : seeing.points) {
-    std::ifstream in(run.dir / p.id / "metrics.json");
+    std::ifstream in(store::point_dir(run.dir, p.id) / store::kMetricsFile);
     const nlohmann::json m = nlohmann::json::parse(in)["metrics"];
     EXPECT_GT(m["truth_hits"].get<size_t>(), 20u) << p.text("scene.reflector");
     EXPECT_TRUE(m["coverage"].is_number()) << p.text("scene.reflector");
@@ -221,7 +235,7 @@ TEST_F(Experiment, EveryReflectorShapeSeesTheObjectAndABlindEyeIsNamed) {
   EXPECT_NE(blind.warnings[0].find("--set scene.reflector: the plane reflector"), std::string::npos)
       << blind.warnings[0];
   const RunSummary blind_run = run_experiment(d, blind, options);
-  std::ifstream in(blind_run.dir / blind.points[0].id / "metrics.json");
+  std::ifstream in(store::point_dir(blind_run.dir, blind.points[0].id) / store::kMetricsFile);
   const nlohmann::json m = nlohmann::json::parse(in)["metrics"];
   EXPECT_EQ(m["truth_hits"], 0);
   EXPECT_EQ(m["band_truth_hits"], 0);
@@ -246,7 +260,7 @@ TEST_F(Experiment, EveryCameraOfASceneHasTheSameDenominators) {
   EXPECT_EQ(run.ran.references, 1u);
   std::vector<nlohmann::json> metrics, references;
   for (const Point& p : plan.points) {
-    std::ifstream in(run.dir / p.id / "metrics.json");
+    std::ifstream in(store::point_dir(run.dir, p.id) / store::kMetricsFile);
     const nlohmann::json j = nlohmann::json::parse(in);
     metrics.push_back(j["metrics"]);
     references.push_back(j["reference"]);

@@ -14,6 +14,7 @@
 #include "experiment/plan.h"
 #include "experiment/runner.h"
 #include "metrics/eye_angle_curve.h"
+#include "store/store_layout.h"
 #include "support/error_of.h"
 #include "support/gpu.h"
 #include "support/same_tables.h"
@@ -143,12 +144,12 @@ TEST_F(EyePathRun, OneCaptureServesEveryFrameAndRerunsAgree) {
   EXPECT_EQ(run.ran.ground_truths, 4u);
   EXPECT_EQ(run.ran.references, 4u);
   EXPECT_EQ(run.ran.intersections, 8u);
-  std::ifstream manifest_file(run.dir / "manifest.json");
+  std::ifstream manifest_file(run.dir / store::kManifestFile);
   const nlohmann::json manifest = nlohmann::json::parse(manifest_file);
   EXPECT_EQ(manifest["stage_runs"]["capture"], 2);
   EXPECT_EQ(manifest["stage_runs"]["intersection"], 8);
   for (const Point& p : plan.points) {
-    std::ifstream in(run.dir / p.id / "metrics.json");
+    std::ifstream in(store::point_dir(run.dir, p.id) / store::kMetricsFile);
     const nlohmann::json m = nlohmann::json::parse(in);
     ASSERT_EQ(m["frames"].size(), 4u) << p.id;
     EXPECT_EQ(m["metrics"], [&] {  // the point's own metrics are its first frame's

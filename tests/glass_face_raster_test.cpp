@@ -17,6 +17,7 @@
 #include "reflect/reflector_setup.h"
 #include "reflect/refraction_rays.h"
 #include "render/placement.h"
+#include "store/store_layout.h"
 #include "support/gpu.h"
 
 namespace occam {
@@ -129,7 +130,7 @@ TEST_F(GlassFaceRaster, AnExperimentsFaceMapsThroughItsSpoc) {
       std::filesystem::temp_directory_path() / ("occam_face_raster_" + std::to_string(::getpid()));
   const RunSummary run = run_experiment(d, plan, options);
   ASSERT_EQ(run.failed, 0u);
-  std::ifstream in(run.dir / plan.points[0].id / "metrics.json");
+  std::ifstream in(store::point_dir(run.dir, plan.points[0].id) / store::kMetricsFile);
   const nlohmann::json r = nlohmann::json::parse(in).at("refraction");
   EXPECT_GT(r["compared"].get<size_t>(), 500u);
   EXPECT_EQ(r["bounce_agree"], r["bounce_compared"]);

@@ -12,6 +12,7 @@
 #include "experiment/plan.h"
 #include "experiment/runner.h"
 #include "reflect/reflector_setup.h"
+#include "store/store_layout.h"
 #include "support/gpu.h"
 
 namespace occam {
@@ -83,7 +84,7 @@ TEST_F(MeshReflectorExperiment, AMirrorCubeAndAGlassWuson) {
   options.results_root = std::filesystem::temp_directory_path() /
                          ("occam_mesh_reflector_" + std::to_string(::getpid()));
   const auto metrics = [&](const RunSummary& run, const Point& p) {
-    std::ifstream in(run.dir / p.id / "metrics.json");
+    std::ifstream in(store::point_dir(run.dir, p.id) / store::kMetricsFile);
     return nlohmann::json::parse(in);
   };
   const RunSummary mirrored = run_experiment(d, mirror, options);

@@ -18,6 +18,7 @@
 #include "experiment/plan.h"
 #include "experiment/runner.h"
 #include "render/placement.h"
+#include "store/store_layout.h"
 #include "support/gpu.h"
 #include "support/same_tables.h"
 
@@ -133,11 +134,11 @@ TEST_F(MotionRun, ErrorBuildsUpBetweenCapturesAndRerunsAgree) {
   ASSERT_EQ(run.failed, 0u);
   EXPECT_EQ(run.ran.captures, 6u);
   EXPECT_EQ(run.ran.scenes, 6u);
-  std::ifstream manifest_file(run.dir / "manifest.json");
+  std::ifstream manifest_file(run.dir / store::kManifestFile);
   EXPECT_EQ(nlohmann::json::parse(manifest_file)["stage_runs"]["capture"], 6);
   std::map<std::string, nlohmann::json> by_policy;
   for (const Point& p : plan.points) {
-    std::ifstream in(run.dir / p.id / "metrics.json");
+    std::ifstream in(store::point_dir(run.dir, p.id) / store::kMetricsFile);
     by_policy[policy_of(p)] = nlohmann::json::parse(in);
     // Each frame's images for a person to look at.
     for (const char* frame : {"000", "005"})

@@ -23,6 +23,7 @@
 #include "reflect/wyman05_exit.h"
 #include "render/placement.h"
 #include "scene/procedural.h"
+#include "store/store_layout.h"
 #include "support/gpu.h"
 
 namespace occam {
@@ -222,7 +223,7 @@ TEST_F(RefractionExperiment, RunRecordsEachExitMethodAgainstTheExactPath) {
   ASSERT_EQ(run.failed, 0u);
   EXPECT_EQ(run.ran.refractions, 3u);
   for (const Point& p : plan.points) {
-    std::ifstream in(run.dir / p.id / "metrics.json");
+    std::ifstream in(store::point_dir(run.dir, p.id) / store::kMetricsFile);
     const nlohmann::json j = nlohmann::json::parse(in);
     const nlohmann::json& r = j.at("refraction");
     const std::string exit = p.text("scene.exit");

@@ -15,6 +15,7 @@
 #include "experiment/runner.h"
 #include "scene/procedural.h"
 #include "scene/wobble.h"
+#include "store/store_layout.h"
 #include "support/gpu.h"
 
 namespace occam {
@@ -114,7 +115,7 @@ TEST_F(MotionWobbleRun, EveryFrameRebuildsItsBvhAndAStaleImpostorLosesCoverage) 
   EXPECT_EQ(run.ran.scenes, 4u);
   std::map<std::string, nlohmann::json> by_policy;
   for (const Point& p : plan.points) {
-    std::ifstream in(run.dir / p.id / "metrics.json");
+    std::ifstream in(store::point_dir(run.dir, p.id) / store::kMetricsFile);
     by_policy[p.text("impostor.capture_policy")] = nlohmann::json::parse(in);
   }
   const nlohmann::json& every = by_policy.at("every_frame");

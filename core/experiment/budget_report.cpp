@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "store/columns.h"
+
 namespace occam {
 namespace {
 
@@ -17,10 +19,11 @@ std::string text(const nlohmann::json& row, const std::string& key) {
 
 // every_k with its k, on_error with its threshold.
 std::string policy_label(const nlohmann::json& row) {
-  const std::string policy = text(row, "budget.policy");
-  if (policy == "every_k") return "every_k, k = " + number(row, "budget.every_k", "{:.0f}");
+  const std::string policy = text(row, column::kBudgetPolicy.name);
+  if (policy == "every_k")
+    return "every_k, k = " + number(row, column::kBudgetEveryK.name, "{:.0f}");
   if (policy == "on_error")
-    return "on_error, > " + number(row, "budget.on_error_texels", "{:g}") + " texels";
+    return "on_error, > " + number(row, column::kBudgetOnErrorTexels.name, "{:g}") + " texels";
   return policy;
 }
 
@@ -30,20 +33,22 @@ std::string budget_section(const std::vector<nlohmann::json>& rows,
                            const std::filesystem::path& dir) {
   std::string table;
   for (const nlohmann::json& row : rows) {
-    if (!row.contains("budget.frames")) continue;
+    if (!row.contains(column::kBudgetFrames.name)) continue;
     table += fmt::format(
-        "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", text(row, "point"),
-        text(row, "param.scene.object"), text(row, "param.scene.motion.kind"),
-        text(row, "param.impostor.camera"), policy_label(row),
-        number(row, "budget.captures", "{:.0f}") + " / " + number(row, "budget.frames", "{:.0f}"),
-        number(row, "budget.capture_ms_per_frame", "{:.2f}"),
-        number(row, "budget.coverage_mean", "{:.2f}%", 100.0),
-        number(row, "budget.coverage_worst", "{:.2f}%", 100.0),
-        number(row, "budget.position_error_mean", "{:.4f}"),
-        number(row, "budget.position_error_worst", "{:.4f}"),
-        number(row, "budget.exact_ms_per_frame", "{:.2f}"),
-        std::filesystem::exists(dir / "sequences" / (text(row, "point") + ".png"))
-            ? "[frames](sequences/" + text(row, "point") + ".png)"
+        "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+        text(row, column::kPoint.name), text(row, parameter_column("scene.object")),
+        text(row, parameter_column("scene.motion.kind")),
+        text(row, parameter_column("impostor.camera")), policy_label(row),
+        number(row, column::kBudgetCaptures.name, "{:.0f}") + " / " +
+            number(row, column::kBudgetFrames.name, "{:.0f}"),
+        number(row, column::kBudgetCaptureMsPerFrame.name, "{:.2f}"),
+        number(row, column::kBudgetCoverageMean.name, "{:.2f}%", 100.0),
+        number(row, column::kBudgetCoverageWorst.name, "{:.2f}%", 100.0),
+        number(row, column::kBudgetPositionErrorMean.name, "{:.4f}"),
+        number(row, column::kBudgetPositionErrorWorst.name, "{:.4f}"),
+        number(row, column::kBudgetExactMsPerFrame.name, "{:.2f}"),
+        std::filesystem::exists(dir / "sequences" / (text(row, column::kPoint.name) + ".png"))
+            ? "[frames](sequences/" + text(row, column::kPoint.name) + ".png)"
             : "");
   }
   if (table.empty()) return "";

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "store/columns.h"
+
 namespace occam {
 namespace {
 
@@ -17,10 +19,10 @@ std::string number(const nlohmann::json& row, const std::string& key, const char
 
 // The angle a curve first drops by, or "none up to <max>°" when it never does.
 std::string drop(const nlohmann::json& row, const std::string& key) {
-  if (!row.contains("view.coverage_at_placement")) return "n/a";  // no ground-truth hits
+  if (!row.contains(column::kViewCoverageAtPlacement.name)) return "n/a";  // no ground-truth hits
   if (row.contains(key) && row[key].is_number())
     return fmt::format("{:.1f}°", row[key].get<double>());
-  return fmt::format("none up to {}°", number(row, "view.max_angle_deg", "{:.0f}"));
+  return fmt::format("none up to {}°", number(row, column::kViewMaxAngleDeg.name, "{:.0f}"));
 }
 
 }  // namespace
@@ -29,18 +31,22 @@ std::string eye_angle_section(const std::vector<nlohmann::json>& rows,
                               const std::filesystem::path& dir) {
   std::string table;
   for (const nlohmann::json& row : rows) {
-    if (!row.contains("view.frames")) continue;
+    if (!row.contains(column::kViewFrames.name)) continue;
     table += fmt::format(
-        "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", text(row, "point"),
-        text(row, "param.scene.object"), text(row, "param.impostor.camera"),
-        text(row, "param.intersect.method"), number(row, "view.frames", "{:.0f}"),
-        number(row, "view.max_angle_deg", "{:.1f}°"),
-        row.contains("view.coverage_at_placement")
-            ? fmt::format("{:.2f}%", 100.0 * row["view.coverage_at_placement"].get<double>())
+        "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", text(row, column::kPoint.name),
+        text(row, parameter_column("scene.object")), text(row, parameter_column("impostor.camera")),
+        text(row, parameter_column("intersect.method")),
+        number(row, column::kViewFrames.name, "{:.0f}"),
+        number(row, column::kViewMaxAngleDeg.name, "{:.1f}°"),
+        row.contains(column::kViewCoverageAtPlacement.name)
+            ? fmt::format("{:.2f}%",
+                          100.0 * row[column::kViewCoverageAtPlacement.name].get<double>())
             : "n/a",
-        drop(row, "view.coverage_drop_1pt_deg"), drop(row, "view.coverage_drop_5pt_deg"),
-        row.contains("view.coverage_min") && row["view.coverage_min"].is_number()
-            ? fmt::format("{:.2f}%", 100.0 * row["view.coverage_min"].get<double>())
+        drop(row, column::kViewCoverageDrop1ptDeg.name),
+        drop(row, column::kViewCoverageDrop5ptDeg.name),
+        row.contains(column::kViewCoverageMin.name) &&
+                row[column::kViewCoverageMin.name].is_number()
+            ? fmt::format("{:.2f}%", 100.0 * row[column::kViewCoverageMin.name].get<double>())
             : "n/a");
   }
   if (table.empty()) return "";

@@ -9,6 +9,7 @@
 #include "experiment/point_state.h"
 #include "experiment/result_table.h"
 #include "io/atomic_file.h"
+#include "store/store_layout.h"
 
 namespace occam {
 namespace {
@@ -17,8 +18,8 @@ namespace {
 // adds its stage runs and point counts.
 void merge_manifests(const std::filesystem::path& dir, size_t points) {
   std::vector<std::filesystem::path> files;
-  if (std::filesystem::is_directory(dir / "shards"))
-    for (const auto& e : std::filesystem::directory_iterator(dir / "shards"))
+  if (std::filesystem::is_directory(dir / store::kShardsFolder))
+    for (const auto& e : std::filesystem::directory_iterator(dir / store::kShardsFolder))
       if (e.path().extension() == ".json") files.push_back(e.path());
   if (files.empty()) return;  // a whole run's manifest.json stays as it is
   std::sort(files.begin(), files.end());
@@ -44,12 +45,13 @@ void merge_manifests(const std::filesystem::path& dir, size_t points) {
   if (merged.is_null()) return;
   merged["points"] = points;
   merged["shards"] = names;
-  write_text_atomically(dir / "manifest.json", merged.dump(2) + "\n");
+  write_text_atomically(dir / store::kManifestFile, merged.dump(2) + "\n");
 }
 
 }  // namespace
 
 MergeSummary merge_results(const std::filesystem::path& dir) {
+  store::check_schema_version(dir);  // before its plan.json, which another schema may spell apart
   const Plan plan = read_plan_file(dir);
   MergeSummary summary;
   summary.points = plan.points.size();

@@ -12,6 +12,7 @@ struct MergeSummary {
   std::vector<std::string> unfinished;  // ids of points neither finished nor failed
 };
 
+// Throws an Error for a store of another schema version (store/store_layout.h), before writing.
 MergeSummary merge_results(const std::filesystem::path& dir);
 
 }  // namespace occam

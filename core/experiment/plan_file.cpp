@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.h"
+#include "store/store_layout.h"
 #include "util/error.h"
 
 namespace occam {
@@ -30,11 +31,11 @@ void write_plan_file(const std::filesystem::path& dir, const Plan& plan) {
                       {"frames", frames}});
   }
   // Concurrent shards write the same content; the rename keeps any reader from a torn file.
-  write_text_atomically(dir / "plan.json", nlohmann::json{{"points", points}}.dump(1) + "\n");
+  write_text_atomically(dir / store::kPlanFile, nlohmann::json{{"points", points}}.dump(1) + "\n");
 }
 
 Plan read_plan_file(const std::filesystem::path& dir) {
-  const std::filesystem::path path = dir / "plan.json";
+  const std::filesystem::path path = dir / store::kPlanFile;
   std::ifstream in(path);
   if (!in)
     throw Error(SourceLocation{path.string()},

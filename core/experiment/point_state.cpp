@@ -5,11 +5,12 @@
 #include <nlohmann/json.hpp>
 
 #include "experiment/runner.h"
+#include "store/store_layout.h"
 
 namespace occam {
 
 bool point_finished(const std::filesystem::path& dir, const std::string& version) {
-  std::ifstream in(dir / "metrics.json");
+  std::ifstream in(dir / store::kMetricsFile);
   if (!in) return false;
   try {
     return nlohmann::json::parse(in).value("code_version", "") == version;
@@ -20,7 +21,7 @@ bool point_finished(const std::filesystem::path& dir, const std::string& version
 
 PointStatus point_status(const std::filesystem::path& dir, const std::string& version) {
   if (point_finished(dir, version)) return {PointState::kFinished, ""};
-  if (std::ifstream in(dir / "error.json"); in) {
+  if (std::ifstream in(dir / store::kErrorFile); in) {
     std::string message = "(error.json unreadable)";
     try {
       message = nlohmann::json::parse(in).value("error", "");
@@ -28,14 +29,16 @@ PointStatus point_status(const std::filesystem::path& dir, const std::string& ve
     }
     return {PointState::kFailed, message.substr(0, message.find('\n'))};
   }
-  if (std::filesystem::exists(dir / "params.json")) return {PointState::kStarted, ""};
+  if (std::filesystem::exists(dir / store::kParamsFile)) return {PointState::kStarted, ""};
   return {PointState::kMissing, ""};
 }
 
 std::vector<PointStatus> store_status(const std::filesystem::path& dir, const Plan& plan) {
+  store::check_schema_version(dir);
   const std::string version = code_version();
   std::vector<PointStatus> status;
-  for (const Point& p : plan.points) status.push_back(point_status(dir / p.id, version));
+  for (const Point& p : plan.points)
+    status.push_back(point_status(store::point_dir(dir, p.id), version));
   return status;
 }
 

@@ -23,6 +23,7 @@ bool point_finished(const std::filesystem::path& point_dir, const std::string& c
 PointStatus point_status(const std::filesystem::path& point_dir, const std::string& code_version);
 
 // Every point of the plan in results folder `dir`, in plan order, against this code version.
+// Throws an Error for a store of another schema version (store/store_layout.h).
 std::vector<PointStatus> store_status(const std::filesystem::path& dir, const Plan& plan);
 
 }  // namespace occam

@@ -13,6 +13,8 @@
 #include "experiment/budget_report.h"
 #include "experiment/eye_angle_report.h"
 #include "io/atomic_file.h"
+#include "store/columns.h"
+#include "store/store_layout.h"
 #include "util/error.h"
 
 namespace occam {
@@ -39,33 +41,33 @@ std::string percent(const nlohmann::json& row, const std::string& key) {
 }
 
 // "97.12% (1234/1270)": a share with the counts it was taken over.
-std::string counted(const nlohmann::json& row, const std::string& share, const std::string& count,
-                    const std::string& denominator) {
-  const std::string p = percent(row, "metrics." + share);
-  if (!row.contains("metrics." + count) || !row.contains("metrics." + denominator)) return p;
-  return fmt::format("{} ({}/{})", p, cell(row, "metrics." + count),
-                     cell(row, "metrics." + denominator));
+std::string counted(const nlohmann::json& row, const Column& share, const Column& count,
+                    const Column& denominator) {
+  const std::string p = percent(row, share.name);
+  if (!row.contains(count.name) || !row.contains(denominator.name)) return p;
+  return fmt::format("{} ({}/{})", p, cell(row, count.name), cell(row, denominator.name));
 }
 
 }  // namespace
 
 std::filesystem::path write_report(const std::filesystem::path& dir) {
-  std::ifstream in(dir / "results.jsonl");
+  store::check_schema_version(dir);
+  std::ifstream in(dir / store::kResultsJsonl);
   if (!in)
-    throw Error(SourceLocation{(dir / "results.jsonl").string()},
+    throw Error(SourceLocation{(dir / store::kResultsJsonl).string()},
                 "no results here: run the experiment first");
   std::vector<nlohmann::json> rows;
   for (std::string line; std::getline(in, line);)
     if (!line.empty()) rows.push_back(nlohmann::json::parse(line));
   nlohmann::json manifest;
-  if (std::ifstream m(dir / "manifest.json"); m) manifest = nlohmann::json::parse(m);
+  if (std::ifstream m(dir / store::kManifestFile); m) manifest = nlohmann::json::parse(m);
 
   // The parameters that vary are the ones worth a column.
   // (at least two distinct values among the rows that have the key).
   std::map<std::string, std::set<std::string>> seen_values;
   for (const auto& row : rows)
     for (auto it = row.begin(); it != row.end(); ++it)
-      if (it.key().rfind("param.", 0) == 0) seen_values[it.key()].insert(it->dump());
+      if (is_parameter_column(it.key())) seen_values[it.key()].insert(it->dump());
   std::set<std::string> varying;
   for (const auto& [key, values] : seen_values)
     if (values.size() > 1) varying.insert(key);
@@ -89,9 +91,10 @@ std::filesystem::path write_report(const std::filesystem::path& dir) {
   md += "## Error against run time\n\n![error against run time](error_vs_time.png)\n\n";
   for (const std::string& key : varying) {
     // experiments/plot_results.py names it so.
-    std::string file = "axis_" + key.substr(6) + ".png";
+    const std::string name(parameter_key(key));
+    std::string file = "axis_" + name + ".png";
     std::replace(file.begin(), file.end() - 4, '.', '_');
-    if (std::filesystem::exists(dir / file)) md += fmt::format("![{}]({})\n", key.substr(6), file);
+    if (std::filesystem::exists(dir / file)) md += fmt::format("![{}]({})\n", name, file);
   }
   if (plot_status != 0)
     md += "\n(plots: experiments/plot_results.py failed; is python3-matplotlib installed?)\n";
@@ -106,7 +109,7 @@ std::filesystem::path write_report(const std::filesystem::path& dir) {
     return fmt::format("[{}]({}#{})", title, docs.string(), anchor);
   };
   md += "\n## Results\n\n| point | status |";
-  for (const std::string& key : varying) md += " " + key.substr(6) + " |";
+  for (const std::string& key : varying) md += " " + std::string(parameter_key(key)) + " |";
   const std::pair<const char*, const char*> headers[] = {
       {"coverage", "coverage"},
       {"hit rate", "hit-rate"},
@@ -129,38 +132,39 @@ std::filesystem::path write_report(const std::filesystem::path& dir) {
   md += "\n";
   for (const auto& row : rows) {
     // A point whose reflector shows the eye nothing of the object measured nothing: say so.
-    const bool no_truth = row.contains("metrics.truth_hits") && row["metrics.truth_hits"] == 0;
-    md += fmt::format("| {} | {} |", cell(row, "point"),
-                      no_truth ? "ok, no ground-truth hits" : cell(row, "status"));
+    using namespace column;
+    const bool no_truth = row.contains(kMetricsTruthHits.name) && row[kMetricsTruthHits.name] == 0;
+    md += fmt::format("| {} | {} |", cell(row, kPoint.name),
+                      no_truth ? "ok, no ground-truth hits" : cell(row, kStatus.name));
     for (const std::string& key : varying) md += " " + cell(row, key, "{:.4g}") + " |";
-    const std::string sil = row.contains("capture.silhouette_samples")
-                                ? fmt::format("{} ({})", cell(row, "capture.silhouette_samples"),
-                                              cell(row, "capture.silhouette_samples_useful"))
+    const std::string sil = row.contains(kCaptureSilhouetteSamples.name)
+                                ? fmt::format("{} ({})", cell(row, kCaptureSilhouetteSamples.name),
+                                              cell(row, kCaptureSilhouetteSamplesUseful.name))
                                 : "";
     const std::string raster =
-        row.contains("capture.raster_coverage_agreement")
-            ? fmt::format("{}, {}", percent(row, "capture.raster_coverage_agreement"),
-                          cell(row, "capture.raster_depth_error_p99", "{:.1e}"))
+        row.contains(kCaptureRasterCoverageAgreement.name)
+            ? fmt::format("{}, {}", percent(row, kCaptureRasterCoverageAgreement.name),
+                          cell(row, kCaptureRasterDepthErrorP99.name, "{:.1e}"))
             : "";
     md += fmt::format(
         " {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
-        counted(row, "coverage", "covered", "truth_hits"),
-        counted(row, "hit_rate", "both_hit", "truth_hits"),
-        counted(row, "band_coverage", "band_covered", "band_truth_hits"),
-        counted(row, "hidden_coverage", "hidden_covered", "hidden_truth_hits"),
-        counted(row, "false_hit_rate", "false_hits", "hits"),
-        counted(row, "wrong_surface_rate", "wrong_surfaces", "both_hit"),
-        cell(row, "metrics.position_error_mean"),
-        no_truth ? "n/a" : cell(row, "metrics.image_psnr_db", "{:.1f}"),
-        cell(row, "metrics.steps_mean", "{:.1f}"), cell(row, "metrics.cells_mean", "{:.1f}"),
-        cell(row, "metrics.ns_per_ray", "{:.1f}"), cell(row, "capture.capture_wall_ms", "{:.1f}"),
-        sil, percent(row, "capture.resolution_lost"), raster);
+        counted(row, kMetricsCoverage, kMetricsCovered, kMetricsTruthHits),
+        counted(row, kMetricsHitRate, kMetricsBothHit, kMetricsTruthHits),
+        counted(row, kMetricsBandCoverage, kMetricsBandCovered, kMetricsBandTruthHits),
+        counted(row, kMetricsHiddenCoverage, kMetricsHiddenCovered, kMetricsHiddenTruthHits),
+        counted(row, kMetricsFalseHitRate, kMetricsFalseHits, kMetricsHits),
+        counted(row, kMetricsWrongSurfaceRate, kMetricsWrongSurfaces, kMetricsBothHit),
+        cell(row, kMetricsPositionErrorMean.name),
+        no_truth ? "n/a" : cell(row, kMetricsImagePsnrDb.name, "{:.1f}"),
+        cell(row, kMetricsStepsMean.name, "{:.1f}"), cell(row, kMetricsCellsMean.name, "{:.1f}"),
+        cell(row, kMetricsNsPerRay.name, "{:.1f}"), cell(row, kCaptureCaptureWallMs.name, "{:.1f}"),
+        sil, percent(row, kCaptureResolutionLost.name), raster);
   }
   md += fmt::format(
       "\nEach share is followed by its count over its denominator; band and hidden come from one "
       "reference per scene (the pinhole at the impostor centre), the same for every row of that "
-      "scene. Definitions: [{}]({}). All numbers: `results.csv`, `results.jsonl`.\n",
-      "docs/metrics.md", docs.string());
+      "scene. Definitions: [{}]({}). All numbers: `{}`, `{}`.\n",
+      "docs/metrics.md", docs.string(), store::kResultsCsv, store::kResultsJsonl);
 
   md += eye_angle_section(rows, dir);
   md += budget_section(rows, dir);
@@ -169,8 +173,9 @@ std::filesystem::path write_report(const std::filesystem::path& dir) {
       "error |\n|---|---|---|---|\n";
   size_t shown = 0;
   for (const auto& row : rows) {
-    const std::string id = cell(row, "point");
-    if (!std::filesystem::exists(dir / id / "reflection.png") || ++shown > 16) continue;
+    const std::string id = cell(row, column::kPoint.name);
+    if (!std::filesystem::exists(store::point_dir(dir, id) / "reflection.png") || ++shown > 16)
+      continue;
     md += fmt::format(
         "| {0} | ![]({0}/reflection.png) | ![]({0}/truth.png) | ![]({0}/error.png) |\n", id);
   }

@@ -6,7 +6,8 @@
 
 namespace occam {
 
-// Returns the path of report.md. Throws an Error if the folder holds no results.jsonl.
+// Returns the path of report.md. Throws an Error if the folder holds no results.jsonl or is a
+// store of another schema version (store/store_layout.h).
 std::filesystem::path write_report(const std::filesystem::path& dir);
 
 }  // namespace occam

@@ -8,6 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.h"
+#include "store/columns.h"
+#include "store/store_layout.h"
+#include "util/error.h"
 
 namespace occam {
 namespace {
@@ -44,12 +47,21 @@ void flatten(const nlohmann::json& j, const std::string& prefix, nlohmann::json&
   }
 }
 
-// One table as CSV and JSON lines: `columns` first, then every other key of the rows, sorted.
-void write_table(const std::filesystem::path& csv_path, const std::filesystem::path& jsonl_path,
-                 std::vector<std::string> columns, const std::set<std::string>& more,
-                 const std::vector<nlohmann::json>& rows) {
-  for (const std::string& key : more)
-    if (std::find(columns.begin(), columns.end(), key) == columns.end()) columns.push_back(key);
+// A field of a point's file without a column would reach the tables with no unit or kind.
+void require_column(const std::string& name, const std::filesystem::path& file) {
+  if (!find_column(name))
+    throw Error(SourceLocation{file.string()},
+                fmt::format("field '{}' is no column of the results schema; add it with its unit "
+                            "and kind to core/store/column_list.h",
+                            name));
+}
+
+// One table as CSV and JSON lines, in the order of `columns`; returns its header for
+// columns.json, each column with its unit and kind.
+nlohmann::json write_table(const std::filesystem::path& csv_path,
+                           const std::filesystem::path& jsonl_path,
+                           const std::vector<std::string>& columns,
+                           const std::vector<nlohmann::json>& rows) {
   std::string csv, jsonl;
   for (size_t c = 0; c < columns.size(); ++c) csv += (c ? "," : "") + columns[c];
   csv += "\n";
@@ -62,75 +74,97 @@ void write_table(const std::filesystem::path& csv_path, const std::filesystem::p
   }
   write_text_atomically(csv_path, csv);
   write_text_atomically(jsonl_path, jsonl);
+  nlohmann::json described = nlohmann::json::array();
+  for (const std::string& name : columns) {
+    const Column c = *find_column(name);  // every row's field was required to be one
+    described.push_back({{"name", name}, {"unit", c.unit}, {"kind", column_kind_name(c.kind)}});
+  }
+  return described;
 }
 
 // frames.csv, frames.jsonl: one row per frame of each eye path, with its point's parameters.
-void write_frame_tables(const std::filesystem::path& dir, const std::vector<nlohmann::json>& rows,
-                        const std::vector<nlohmann::json>& frame_lists) {
+// Returns their entry of columns.json, null without frames.
+nlohmann::json write_frame_tables(const std::filesystem::path& dir,
+                                  const std::vector<nlohmann::json>& rows,
+                                  const std::vector<nlohmann::json>& frame_lists) {
   std::vector<nlohmann::json> frames;
   std::set<std::string> keys;
   for (size_t i = 0; i < rows.size(); ++i)
     for (const nlohmann::json& f : frame_lists[i]) {
-      nlohmann::json row = {{"point", rows[i]["point"]}};
+      nlohmann::json row = {{column::kPoint.name, rows[i][column::kPoint.name]}};
       for (auto it = rows[i].begin(); it != rows[i].end(); ++it)
-        if (it.key().rfind("param.", 0) == 0) row[it.key()] = *it;
+        if (is_parameter_column(it.key())) row[it.key()] = *it;
       nlohmann::json flat;
       flatten(f, "metrics", flat);
       for (auto it = flat.begin(); it != flat.end(); ++it) row[it.key()] = *it;
       for (auto it = row.begin(); it != row.end(); ++it) keys.insert(it.key());
       frames.push_back(std::move(row));
     }
-  if (frames.empty()) return;
-  write_table(dir / "frames.csv", dir / "frames.jsonl",
-              {"point", "metrics.frame", "metrics.eye_angle_deg", "metrics.eye_distance_ratio"},
-              keys, frames);
+  if (frames.empty()) return nullptr;
+  return write_table(dir / store::kFramesCsv, dir / store::kFramesJsonl, frames_header(keys),
+                     frames);
+}
+
+// columns.json without the tables' headers ("tables"): the schema version, every named column
+// and every family of columns with its unit and kind.
+nlohmann::json schema_json() {
+  const auto described = [](const char* unit, ColumnKind kind) {
+    return nlohmann::json{{"unit", unit}, {"kind", column_kind_name(kind)}};
+  };
+  nlohmann::json named, families;
+  for (const Column& c : kNamedColumns) named[c.name] = described(c.unit, c.kind);
+  for (const ColumnFamily& f : kColumnFamilies) families[f.prefix] = described(f.unit, f.kind);
+  return {{store::kSchemaVersionKey, store::kSchemaVersion},
+          {"columns", std::move(named)},
+          {"families", std::move(families)}};
 }
 
 }  // namespace
-
-const std::vector<std::string>& timing_columns() {
-  static const std::vector<std::string> columns = {
-      "metrics.time_ms",          "metrics.ns_per_ray",     "capture.capture_ms",
-      "capture.capture_wall_ms",  "capture.subdivide_ms",   "metrics.capture_ms",
-      "metrics.exact_bvh_ms",     "metrics.exact_trace_ms", "budget.capture_ms_per_frame",
-      "budget.exact_ms_per_frame"};  // the last five: per frame (frames.csv) and per policy
-  return columns;
-}
 
 void write_result_tables(const std::filesystem::path& dir, const Plan& plan) {
   std::vector<nlohmann::json> rows, frame_lists;
   std::set<std::string> param_keys, value_keys;
   for (const Point& p : plan.points) {
-    nlohmann::json row = {{"point", p.id}};
+    nlohmann::json row = {{column::kPoint.name, p.id}};
     const nlohmann::json params = nlohmann::json::parse(p.canonical);  // outlives the loop over it
     for (const auto& [k, v] : params.items()) {
-      row["param." + k] = v;
-      param_keys.insert("param." + k);
+      row[parameter_column(k)] = v;
+      param_keys.insert(parameter_column(k));
     }
-    const nlohmann::json metrics = read_json(dir / p.id / "metrics.json");
-    const nlohmann::json error = read_json(dir / p.id / "error.json");
-    row["status"] = !metrics.is_null() ? "ok" : !error.is_null() ? "failed" : "missing";
-    if (!error.is_null()) row["error"] = error.value("error", "");
+    const std::filesystem::path metrics_file = store::point_dir(dir, p.id) / store::kMetricsFile;
+    const nlohmann::json metrics = read_json(metrics_file);
+    const nlohmann::json error = read_json(store::point_dir(dir, p.id) / store::kErrorFile);
+    row[column::kStatus.name] = !metrics.is_null() ? store::kStatusOk
+                                : !error.is_null() ? store::kStatusFailed
+                                                   : store::kStatusMissing;
+    if (!error.is_null()) row[column::kError.name] = error.value("error", "");
     frame_lists.push_back(!metrics.is_null() && metrics.contains("frames")
                               ? metrics["frames"]
                               : nlohmann::json::array());
+    for (const nlohmann::json& frame : frame_lists.back()) {
+      nlohmann::json flat;
+      flatten(frame, "metrics", flat);  // as frames.csv names them
+      for (auto it = flat.begin(); it != flat.end(); ++it) require_column(it.key(), metrics_file);
+    }
     if (!metrics.is_null()) {
       nlohmann::json flat;
       flatten(metrics, "", flat);
       for (auto it = flat.begin(); it != flat.end(); ++it) {
         if (it.key() == "point" || it.key() == "code_version" || it->is_array()) continue;
+        require_column(it.key(), metrics_file);
         row[it.key()] = *it;
         value_keys.insert(it.key());
       }
     }
     rows.push_back(std::move(row));
   }
-  std::vector<std::string> columns = {"point", "status"};
-  columns.insert(columns.end(), param_keys.begin(), param_keys.end());
-  columns.insert(columns.end(), value_keys.begin(), value_keys.end());
-  columns.push_back("error");
-  write_table(dir / "results.csv", dir / "results.jsonl", columns, {}, rows);
-  write_frame_tables(dir, rows, frame_lists);
+  nlohmann::json columns = schema_json();
+  nlohmann::json& tables = columns["tables"];
+  tables[store::kResultsCsv] = write_table(dir / store::kResultsCsv, dir / store::kResultsJsonl,
+                                           results_header(param_keys, value_keys), rows);
+  if (nlohmann::json frames = write_frame_tables(dir, rows, frame_lists); !frames.is_null())
+    tables[store::kFramesCsv] = std::move(frames);
+  write_text_atomically(dir / store::kColumnsFile, columns.dump(1) + "\n");
 }
 
 }  // namespace occam

@@ -27,6 +27,7 @@
 #include "metrics/ray_records.h"
 #include "metrics/reflection_images.h"
 #include "metrics/visibility.h"
+#include "store/store_layout.h"
 #include "util/build_info.h"
 #include "vk/context.h"
 
@@ -306,6 +307,7 @@ RunSummary run_experiment(const Descriptor& d, const Plan& whole, const RunOptio
   RunSummary summary;
   summary.points = plan.points.size();
   summary.dir = options.results_root / checked_experiment_name(d.name, SourceLocation{d.file});
+  store::check_schema_version(summary.dir);  // before anything is written there
   std::filesystem::create_directories(summary.dir);
   write_plan_file(summary.dir, whole);  // what status, merge and a resubmission compare against
   const std::string version = code_version();
@@ -316,7 +318,7 @@ RunSummary run_experiment(const Descriptor& d, const Plan& whole, const RunOptio
   size_t done = 0;
   for (const Point& p : plan.points) {
     ++done;
-    const std::filesystem::path dir = summary.dir / p.id;
+    const std::filesystem::path dir = store::point_dir(summary.dir, p.id);
     if (!options.force && point_finished(dir, version)) {
       ++summary.skipped;
       continue;
@@ -324,16 +326,16 @@ RunSummary run_experiment(const Descriptor& d, const Plan& whole, const RunOptio
     if (!context) context = std::make_unique<vk::Context>();
     const auto t0 = Clock::now();
     nlohmann::json params = nlohmann::json::parse(p.canonical);
-    write_text_atomically(dir / "params.json", params.dump(2) + "\n");
+    write_text_atomically(dir / store::kParamsFile, params.dump(2) + "\n");
     try {
       const nlohmann::json result = compute_point(*context, p, caches, summary.ran, dir);
       std::error_code ignored;
-      std::filesystem::remove(dir / "error.json", ignored);
-      write_text_atomically(dir / "metrics.json", result.dump(2) + "\n");
+      std::filesystem::remove(dir / store::kErrorFile, ignored);
+      write_text_atomically(dir / store::kMetricsFile, result.dump(2) + "\n");
       ++summary.computed;
     } catch (const std::exception& e) {
       ++summary.failed;
-      write_text_atomically(dir / "error.json",
+      write_text_atomically(dir / store::kErrorFile,
                             nlohmann::json{{"point", p.id}, {"error", e.what()}}.dump(2) + "\n");
       fmt::print(stderr, "{}point {} failed: {}\n", terminal ? "\n" : "", p.id, e.what());
       if (options.fail_fast) throw;
@@ -355,6 +357,7 @@ RunSummary run_experiment(const Descriptor& d, const Plan& whole, const RunOptio
 
   if (!options.shard) write_result_tables(summary.dir, plan);  // shards leave them to merge
   const nlohmann::json manifest = {
+      {store::kSchemaVersionKey, store::kSchemaVersion},
       {"experiment", d.name},
       {"descriptor_file", d.file},
       {"descriptor", d.text},

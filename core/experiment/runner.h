@@ -1,8 +1,8 @@
 #pragma once
 // Runs a plan: computes the points that are missing, each stage once per key, and writes the
-// store: results/<experiment>/{manifest.json, results.csv, results.jsonl, <point-id>/...}.
-// A rerun skips finished points of the same code version; a failed point is recorded and the
-// sweep goes on.
+// store, results/<experiment>/ (store/store_layout.h). A rerun skips finished points of the same
+// code version; a failed point is recorded and the sweep goes on; a store of another schema
+// version is refused before anything is written.
 #include <filesystem>
 #include <optional>
 #include <string>

@@ -12,6 +12,7 @@
 #include "experiment/runner.h"
 #include "intersect/method.h"
 #include "params/value_parse.h"
+#include "store/store_layout.h"
 #include "util/error.h"
 #include "util/suggest.h"
 
@@ -184,11 +185,12 @@ SuiteRun run_suite(const Suite& suite, const SuiteRunOptions& options) {
     run.ran.ground_truths += s.ran.ground_truths;
     run.ran.intersections += s.ran.intersections;
     for (const Point& p : plan.points) {
-      const std::filesystem::path metrics = s.dir / p.id / "metrics.json";
+      const std::filesystem::path metrics = store::point_dir(s.dir, p.id) / store::kMetricsFile;
       if (!std::filesystem::exists(metrics)) {
-        run.failures.push_back(fmt::format("{}: point {} ({} {}) failed; see {}", scene.name, p.id,
-                                           p.text("impostor.camera"), p.text("intersect.method"),
-                                           (s.dir / p.id / "error.json").string()));
+        run.failures.push_back(
+            fmt::format("{}: point {} ({} {}) failed; see {}", scene.name, p.id,
+                        p.text("impostor.camera"), p.text("intersect.method"),
+                        (store::point_dir(s.dir, p.id) / store::kErrorFile).string()));
         continue;
       }
       ScorePoint sp = score_point_of(read_text(metrics));

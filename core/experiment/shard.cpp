@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "store/store_layout.h"
 #include "util/error.h"
 
 namespace occam {
@@ -123,8 +124,9 @@ std::string describe_shards(const Plan& plan, size_t count) {
 }
 
 std::filesystem::path manifest_path(const std::optional<Shard>& shard) {
-  if (!shard) return "manifest.json";
-  return std::filesystem::path("shards") / fmt::format("{}-of-{}.json", shard->index, shard->count);
+  if (!shard) return store::kManifestFile;
+  return std::filesystem::path(store::kShardsFolder) /
+         fmt::format("{}-of-{}.json", shard->index, shard->count);
 }
 
 }  // namespace occam

@@ -1,6 +1,6 @@
 #pragma once
 // A rerun reproduces a run: results.jsonl and frames.jsonl agree row by row in every column
-// that does not measure time (experiment/result_table.h, timing_columns).
+// that does not measure time (ColumnKind::kTiming, store/columns.h).
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -9,8 +9,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "experiment/result_table.h"
 #include "experiment/runner.h"
+#include "store/columns.h"
+#include "store/store_layout.h"
 
 namespace occam::testing {
 
@@ -18,16 +19,21 @@ inline std::vector<nlohmann::json> deterministic_rows(const std::filesystem::pat
   std::vector<nlohmann::json> rows;
   std::ifstream in(file);
   for (std::string line; std::getline(in, line);) {
-    nlohmann::json row = nlohmann::json::parse(line);
-    for (const std::string& column : timing_columns()) row.erase(column);
-    rows.push_back(std::move(row));
+    const nlohmann::json row = nlohmann::json::parse(line);
+    nlohmann::json kept;
+    for (auto it = row.begin(); it != row.end(); ++it) {
+      const std::optional<Column> column = find_column(it.key());
+      EXPECT_TRUE(column) << it.key() << " of " << file;
+      if (column && column->kind != ColumnKind::kTiming) kept[it.key()] = *it;
+    }
+    rows.push_back(std::move(kept));
   }
   return rows;
 }
 
 inline void expect_same_tables(const std::filesystem::path& first, const RunSummary& rerun) {
   ASSERT_EQ(rerun.failed, 0u);
-  for (const char* table : {"results.jsonl", "frames.jsonl"}) {
+  for (const char* table : {store::kResultsJsonl, store::kFramesJsonl}) {
     const auto a = deterministic_rows(first / table), b = deterministic_rows(rerun.dir / table);
     ASSERT_FALSE(a.empty()) << table;
     ASSERT_EQ(a.size(), b.size()) << table;

@@ -1,0 +1,68 @@
+#include "store/columns.h"
+
+#include <algorithm>
+
+namespace occam {
+namespace {
+
+bool starts_with(std::string_view s, std::string_view prefix) {
+  return s.substr(0, prefix.size()) == prefix;
+}
+
+}  // namespace
+
+const char* column_kind_name(ColumnKind kind) {
+  switch (kind) {
+    case ColumnKind::kRecord:
+      return "record";
+    case ColumnKind::kParameter:
+      return "parameter";
+    case ColumnKind::kMetric:
+      return "metric";
+    case ColumnKind::kTiming:
+      return "timing";
+  }
+  return "?";
+}
+
+std::string parameter_column(std::string_view key) {
+  return kParameterColumns.prefix + std::string(key);
+}
+
+bool is_parameter_column(std::string_view name) {
+  return starts_with(name, kParameterColumns.prefix);
+}
+
+std::string_view parameter_key(std::string_view name) {
+  return is_parameter_column(name) ? name.substr(std::string_view(kParameterColumns.prefix).size())
+                                   : name;
+}
+
+std::optional<Column> find_column(std::string_view name) {
+  for (const Column& c : kNamedColumns)
+    if (name == c.name) return c;
+  for (const ColumnFamily& f : kColumnFamilies)
+    if (starts_with(name, f.prefix) && name.size() > std::string_view(f.prefix).size())
+      return Column{f.prefix, f.unit, f.kind};
+  return std::nullopt;
+}
+
+std::vector<std::string> results_header(const std::set<std::string>& parameters,
+                                        const std::set<std::string>& values) {
+  std::vector<std::string> header = {column::kPoint.name, column::kStatus.name};
+  header.insert(header.end(), parameters.begin(), parameters.end());
+  header.insert(header.end(), values.begin(), values.end());
+  header.push_back(column::kError.name);
+  return header;
+}
+
+std::vector<std::string> frames_header(const std::set<std::string>& columns) {
+  std::vector<std::string> header = {column::kPoint.name, column::kMetricsFrame.name,
+                                     column::kMetricsEyeAngleDeg.name,
+                                     column::kMetricsEyeDistanceRatio.name};
+  for (const std::string& c : columns)
+    if (std::find(header.begin(), header.end(), c) == header.end()) header.push_back(c);
+  return header;
+}
+
+}  // namespace occam

@@ -1,0 +1,78 @@
+#pragma once
+// The columns of results.csv and frames.csv: each column's name, unit and kind, and the order the
+// tables put them in. The rows come from the points' files (core/experiment/result_table.cpp);
+// columns.json beside the tables holds this schema, every named column and family with its unit
+// and kind, and each table's header, for readers outside occam (experiments/plot_results.py,
+// tests/cli/same_results.py).
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace occam {
+
+enum class ColumnKind {
+  kRecord,     // what the row is: point, status, error
+  kParameter,  // a descriptor key of the point, "param.<key>"
+  kMetric,     // a measured value that depends only on the inputs
+  kTiming,     // a measured time: depends on the machine's load, not on the inputs
+};
+
+// "record", "parameter", "metric", "timing": as columns.json writes it.
+const char* column_kind_name(ColumnKind kind);
+
+struct Column {
+  const char* name;
+  const char* unit;
+  ColumnKind kind;
+};
+
+namespace column {
+#define OCCAM_COLUMN(constant, name, unit, kind) \
+  inline constexpr Column constant{name, unit, ColumnKind::kind};
+#include "store/column_list.h"
+#undef OCCAM_COLUMN
+}  // namespace column
+
+// Every named column, in the order of store/column_list.h.
+inline constexpr Column kNamedColumns[] = {
+#define OCCAM_COLUMN(constant, name, unit, kind) column::constant,
+#include "store/column_list.h"
+#undef OCCAM_COLUMN
+};
+
+// Families of columns named by a prefix: "param.<key>" for each descriptor key of a point (its
+// unit in the key's documentation: core/experiment/schema.cpp, or the camera's table, `occam
+// cameras describe`), "reference.camera_params.<key>" for each parameter of the reference camera
+// (core/experiment/runner.cpp, reference_json).
+struct ColumnFamily {
+  const char* prefix;
+  const char* unit;
+  ColumnKind kind;
+};
+inline constexpr ColumnFamily kParameterColumns{"param.", "", ColumnKind::kParameter};
+inline constexpr ColumnFamily kReferenceCameraColumns{"reference.camera_params.", "",
+                                                      ColumnKind::kMetric};
+inline constexpr ColumnFamily kColumnFamilies[] = {kParameterColumns, kReferenceCameraColumns};
+
+// "param.scene.object" for the descriptor key "scene.object".
+std::string parameter_column(std::string_view key);
+bool is_parameter_column(std::string_view name);
+// "scene.object" for "param.scene.object"; the name itself when it is no parameter column.
+std::string_view parameter_key(std::string_view name);
+
+// The column `name` is, named or of a family (whose column carries the family's prefix as its
+// name); none when the schema has no such column.
+std::optional<Column> find_column(std::string_view name);
+
+// results.csv's header: point, status, the parameter columns, the value columns (both sorted by
+// name), error.
+std::vector<std::string> results_header(const std::set<std::string>& parameters,
+                                        const std::set<std::string>& values);
+
+// frames.csv's header: point, frame, eye angle and eye distance ratio first, then every other
+// of `columns` sorted by name.
+std::vector<std::string> frames_header(const std::set<std::string>& columns);
+
+}  // namespace occam
