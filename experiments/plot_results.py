@@ -2,7 +2,9 @@
 """Plots for an occam experiment report: error against run time with the Pareto front marked,
 one plot per swept parameter, for eye paths the error against eye angle, and for moving
 objects the error frame by frame under each capture policy, and for points with frames an
-animated strip of each frame's reflection, truth and error (experiments/sequences.py). Reads <results>/results.jsonl, writes PNGs beside it.
+animated strip of each frame's reflection, truth and error (experiments/sequences.py). Reads
+<results>/results.jsonl and frames.jsonl by the columns their columns.json lists
+(core/store/columns.h), writes PNGs beside them.
 
 Usage: plot_results.py results/<experiment>
 """
@@ -20,8 +22,47 @@ import matplotlib.pyplot as plt  # noqa: E402
 from sequences import write_sequences  # noqa: E402
 
 
+class Schema:
+    """The columns of a results folder, from its columns.json: every column occam names and every
+    family of columns (a prefix: the descriptor's parameters), each with its unit and kind."""
+
+    def __init__(self, folder):
+        self.path = os.path.join(folder, "columns.json")
+        try:
+            with open(self.path) as f:
+                doc = json.load(f)
+        except OSError as e:
+            sys.exit(f"{self.path}: {e.strerror}; `occam merge` writes it again")
+        self.columns = doc["columns"]
+        self.families = doc["families"]
+        self.parameter_prefix = next(p for p, f in self.families.items() if f["kind"] == "parameter")
+
+    def __getitem__(self, name):
+        """`name`, once the schema says it has such a column: a plot of a column occam renamed
+        stops here with both names, not as an empty chart."""
+        if name not in self.columns and not any(name.startswith(p) for p in self.families):
+            sys.exit(f"{self.path}: no column '{name}' (the plots read it; "
+                     f"experiments/plot_results.py and core/store/column_list.h disagree)")
+        return name
+
+    def param(self, key):
+        """The column of the descriptor key `key`."""
+        return self.parameter_prefix + key
+
+    def is_param(self, name):
+        return name.startswith(self.parameter_prefix)
+
+    def titled(self, name, title):
+        """An axis title with the column's unit, as columns.json gives it."""
+        unit = self.columns[self[name]]["unit"]
+        return f"{title} ({unit})" if unit else title
+
+
+S = None  # the folder's Schema, read by main
+
+
 def label(row):
-    return f"{row.get('param.impostor.camera', '?')}/{row.get('param.intersect.method', '?')}"
+    return f"{row.get(S.param('impostor.camera'), '?')}/{row.get(S.param('intersect.method'), '?')}"
 
 
 def pareto(points):
@@ -59,8 +100,8 @@ def frames_by_point(folder, kind_key):
         if not line.strip():
             continue
         f = json.loads(line)
-        if f.get("metrics.coverage") is not None and kind_key in f:
-            by_point.setdefault(f["point"], []).append(f)
+        if f.get(S["metrics.coverage"]) is not None and kind_key in f:
+            by_point.setdefault(f[S["point"]], []).append(f)
     return by_point
 
 
@@ -68,33 +109,35 @@ def eye_angle_plot(folder, points):
     """Coverage, band coverage, position error and PSNR against the eye's angle from the eye the
     impostor was placed for: every point of an eye path on one chart, Pasman's model beside the
     position error. Reads frames.jsonl; returns the file written, or None."""
-    by_point = frames_by_point(folder, "param.scene.eye_path.kind")
+    by_point = frames_by_point(folder, S.param("scene.eye_path.kind"))
     if not by_point:
         return None
     frames = [f for rows in by_point.values() for f in rows]
     # A dolly keeps the angle at 0: its curves run against the eye's distance instead.
-    by_angle = any(f["metrics.eye_angle_deg"] > 1e-9 for f in frames)
-    x_key = "metrics.eye_angle_deg" if by_angle else "metrics.eye_distance_ratio"
-    objects = sorted({f.get("param.scene.object", "") for f in frames})
-    cameras = sorted({f.get("param.impostor.camera", "") for f in frames})
+    angle, ratio = S["metrics.eye_angle_deg"], S["metrics.eye_distance_ratio"]
+    obj_key, camera_key = S.param("scene.object"), S.param("impostor.camera")
+    by_angle = any(f[angle] > 1e-9 for f in frames)
+    x_key = angle if by_angle else ratio
+    objects = sorted({f.get(obj_key, "") for f in frames})
+    cameras = sorted({f.get(camera_key, "") for f in frames})
     colours = {c: f"C{i}" for i, c in enumerate(cameras)}
     styles = ["-", "--", ":", "-."]
-    panels = [("metrics.coverage", "coverage"), ("metrics.band_coverage", "band coverage"),
-              ("metrics.position_error_mean", "mean position error (bounding radii)"),
-              ("metrics.image_psnr_db", "reflection PSNR (dB)")]
+    panels = [(S["metrics.coverage"], "coverage"), (S["metrics.band_coverage"], "band coverage"),
+              (S["metrics.position_error_mean"], S.titled("metrics.position_error_mean", "mean position error")),
+              (S["metrics.image_psnr_db"], S.titled("metrics.image_psnr_db", "reflection PSNR"))]
     fig, axes = plt.subplots(2, 2, figsize=(12, 8.5))
-    order = lambda item: (item[1][0].get("param.scene.object", ""), item[1][0].get("param.impostor.camera", ""), item[0])
+    order = lambda item: (item[1][0].get(obj_key, ""), item[1][0].get(camera_key, ""), item[0])
     for point, rows in sorted(by_point.items(), key=order):
         rows.sort(key=lambda f: f[x_key])
         r0 = rows[0]
-        obj = r0.get("param.scene.object", "")
-        name = f"{r0.get('param.impostor.camera', '?')}/{r0.get('param.intersect.method', '?')}"
+        obj = r0.get(obj_key, "")
+        name = label(r0)
         if len(objects) > 1:
             name += f" on {obj.split('/')[-1].split(':')[-1]}"
         for ax, (key, title) in zip(axes.flat, panels):
             pts = [(f[x_key], f.get(key)) for f in rows if f.get(key) is not None]
             ax.plot([p[0] for p in pts], [p[1] for p in pts], marker="o", ms=3,
-                    color=colours[r0.get("param.impostor.camera", "")],
+                    color=colours[r0.get(camera_key, "")],
                     ls=styles[objects.index(obj) % len(styles)], label=f"{name} ({point[:6]})")
     for ax, (key, title) in zip(axes.flat, panels):
         ax.set_xlabel("eye angle from the placement eye (deg)" if by_angle
@@ -103,9 +146,10 @@ def eye_angle_plot(folder, points):
         ax.grid(True, alpha=0.3)
     axes[0][0].legend(fontsize=7)
     if by_angle:
-        models = sorted({(p["view.bounding_radius"], p["view.centre_distance"]) for p in points
-                         if p.get("view.bounding_radius") and p.get("view.centre_distance")})
-        top = max(f["metrics.eye_angle_deg"] for f in frames)
+        radius, distance = S["view.bounding_radius"], S["view.centre_distance"]
+        models = sorted({(p[radius], p[distance]) for p in points
+                         if p.get(radius) and p.get(distance)})
+        top = max(f[angle] for f in frames)
         twin = axes[1][0].twinx()
         for r, d in models:
             xs = [top * i / 100.0 for i in range(101)]
@@ -118,11 +162,11 @@ def eye_angle_plot(folder, points):
 
 
 def policy(row):
-    p = row.get("param.impostor.capture_policy", "once")
+    p = row.get(S.param("impostor.capture_policy"), "once")
     if p == "every_k":
-        return f"every_k, k={row.get('param.impostor.capture_every_k')}"
+        return f"every_k, k={row.get(S.param('impostor.capture_every_k'))}"
     if p == "on_error":
-        return f"on_error, >{row.get('param.impostor.capture_on_error_texels')} texels"
+        return f"on_error, >{row.get(S.param('impostor.capture_on_error_texels'))} texels"
     return p
 
 
@@ -130,19 +174,20 @@ def budget_plot(folder):
     """Coverage and position error frame by frame for each point of a moving object, the frames
     that captured marked: how error builds up between captures under each policy. Reads
     frames.jsonl; returns the file written, or None."""
-    by_point = frames_by_point(folder, "param.scene.motion.kind")
+    by_point = frames_by_point(folder, S.param("scene.motion.kind"))
     if not by_point:
         return None
+    frame, recaptured = S["metrics.frame"], S["metrics.recaptured"]
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
     for point, rows in sorted(by_point.items(), key=lambda item: (label(item[1][0]), policy(item[1][0]))):
-        rows.sort(key=lambda f: f["metrics.frame"])
-        obj = rows[0].get("param.scene.object", "").split("/")[-1].split(":")[-1]
+        rows.sort(key=lambda f: f[frame])
+        obj = rows[0].get(S.param("scene.object"), "").split("/")[-1].split(":")[-1]
         name = f"{label(rows[0])} on {obj}, {policy(rows[0])}"
-        for ax, key in zip(axes, ["metrics.coverage", "metrics.position_error_mean"]):
-            line, = ax.plot([f["metrics.frame"] for f in rows], [f[key] for f in rows], "-", label=name)
-            shot = [f for f in rows if f.get("metrics.recaptured")]
-            ax.plot([f["metrics.frame"] for f in shot], [f[key] for f in shot], "o", color=line.get_color(), ms=4)
-    for ax, title in zip(axes, ["coverage", "mean position error (bounding radii)"]):
+        for ax, key in zip(axes, [S["metrics.coverage"], S["metrics.position_error_mean"]]):
+            line, = ax.plot([f[frame] for f in rows], [f[key] for f in rows], "-", label=name)
+            shot = [f for f in rows if f.get(recaptured)]
+            ax.plot([f[frame] for f in shot], [f[key] for f in shot], "o", color=line.get_color(), ms=4)
+    for ax, title in zip(axes, ["coverage", S.titled("metrics.position_error_mean", "mean position error")]):
         ax.set_xlabel("frame (dots: the impostor was captured at this frame)")
         ax.set_ylabel(title)
         ax.grid(True, alpha=0.3)
@@ -152,18 +197,22 @@ def budget_plot(folder):
 
 
 def main(folder):
+    global S
+    S = Schema(folder)
     rows = [json.loads(line) for line in open(os.path.join(folder, "results.jsonl")) if line.strip()]
+    coverage, band_coverage = S["metrics.coverage"], S["metrics.band_coverage"]
     # Points with no ground-truth hits have no coverage (null): nothing to plot for them.
-    rows = [r for r in rows if r.get("status") == "ok" and r.get("metrics.coverage") is not None]
+    rows = [r for r in rows if r.get(S["status"]) == "ok" and r.get(coverage) is not None]
     if not rows:
         print("plot_results: no finished points with ground truth; no plots")
         return
     written = []
     # Error against run time, two errors: the reflection image's RMSE against the ground-truth
     # image (what a viewer sees), and the position error of the hits (what a renderer relies on).
-    xs = [max(r.get("metrics.ns_per_ray", 0.0), 1e-3) for r in rows]
-    errors = [("image RMSE vs ground truth", [r.get("metrics.image_rmse", 0.0) for r in rows], "linear"),
-              ("mean position error (bounding radii)", [max(r.get("metrics.position_error_mean", 0.0), 1e-7) for r in rows], "log")]
+    xs = [max(r.get(S["metrics.ns_per_ray"], 0.0), 1e-3) for r in rows]
+    errors = [("image RMSE vs ground truth", [r.get(S["metrics.image_rmse"], 0.0) for r in rows], "linear"),
+              (S.titled("metrics.position_error_mean", "mean position error"),
+               [max(r.get(S["metrics.position_error_mean"], 0.0), 1e-7) for r in rows], "log")]
     groups = sorted({label(r) for r in rows})
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.5))
     for ax, (title, ys, scale) in zip(axes, errors):
@@ -174,32 +223,32 @@ def main(folder):
         ax.plot([xs[i] for i in front], [ys[i] for i in front], "k--", lw=1, label="Pareto front")
         ax.set_xscale("log")
         ax.set_yscale(scale)
-        ax.set_xlabel("intersection time per ray (ns)")
+        ax.set_xlabel(S.titled("metrics.ns_per_ray", "intersection time per ray"))
         ax.set_ylabel(title)
         ax.grid(True, alpha=0.3)
     axes[0].legend(fontsize=7)
     fig.suptitle("error against run time")
     written.append(save(fig, folder, "error_vs_time.png", 110))
     # One plot per parameter that varies across the points.
-    keys = {k for r in rows for k in r if k.startswith("param.")}
+    keys = {k for r in rows for k in r if S.is_param(k)}
     params = [k for k in keys
               if len({json.dumps(r[k]) for r in rows if k in r}) > 1
               and all(isinstance(r[k], (int, float)) and not isinstance(r[k], bool) for r in rows if k in r)]
     for key in sorted(params):
         fig, ax = plt.subplots(figsize=(6, 4))
         for g in groups:
-            band = lambda r: nan if r.get("metrics.band_coverage") is None else r["metrics.band_coverage"]
-            pts = sorted((r[key], r["metrics.coverage"], band(r)) for r in rows
+            band = lambda r: nan if r.get(band_coverage) is None else r[band_coverage]
+            pts = sorted((r[key], r[coverage], band(r)) for r in rows
                          if label(r) == g and key in r)
             if not pts:
                 continue
             ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", label=f"{g} coverage")
             ax.plot([p[0] for p in pts], [p[2] for p in pts], "x:", label=f"{g} band")
-        ax.set_xlabel(key[len("param."):])
+        ax.set_xlabel(key[len(S.parameter_prefix):])
         ax.set_ylabel("coverage")
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=7)
-        name = save(fig, folder, "axis_" + key[len("param."):].replace(".", "_") + ".png", 110)
+        name = save(fig, folder, "axis_" + key[len(S.parameter_prefix):].replace(".", "_") + ".png", 110)
         written.append(name)
     for extra in (eye_angle_plot(folder, rows), budget_plot(folder)):
         if extra:

@@ -104,3 +104,8 @@ occam_cli_test(score_set_camera ON "--set impostor.camera: the score chooses the
 occam_cli_test(score_no_suite ON "VERSION: no suite version here"
                score pinhole --suite ${scratch}/score_no_suite --cache ${scratch}/score_no_suite/cache
                --out ${scratch}/score_no_suite/out)
+
+# The plot script finds its columns, units and parameters in columns.json (core/store/columns.h).
+add_test(NAME cli.plot_reads_columns
+         COMMAND sh -c "'${occam_bin}' run '${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml' --results '${scratch}/plot_columns' --force && /usr/bin/python3 '${CMAKE_CURRENT_SOURCE_DIR}/check_plot_columns.py' '${CMAKE_SOURCE_DIR}/experiments/plot_results.py' '${scratch}/plot_columns/sweep_stride'")
+set_tests_properties(cli.plot_reads_columns PROPERTIES TIMEOUT 300)

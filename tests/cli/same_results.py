@@ -1,17 +1,21 @@
 #!/usr/bin/env python3
-"""Two results.csv files hold the same rows in every column that does not measure time.
+"""Two results.csv files hold the same rows in every column that does not measure time, as the
+columns.json beside each says (kind "timing", core/store/columns.h).
 
 usage: same_results.py A.csv B.csv ROWS
 """
 import csv
+import json
+import os
 import sys
-
-TIMING = {"metrics.time_ms", "metrics.ns_per_ray", "capture.capture_ms", "capture.capture_wall_ms",
-          "capture.subdivide_ms"}
 
 
 def load(path):
-    return [{k: v for k, v in r.items() if k not in TIMING} for r in csv.DictReader(open(path))]
+    with open(os.path.join(os.path.dirname(path), "columns.json")) as f:
+        columns = json.load(f)["tables"][os.path.basename(path)]
+    timing = {c["name"] for c in columns if c["kind"] == "timing"}
+    assert timing, f"{path}: columns.json names no timing column"
+    return [{k: v for k, v in r.items() if k not in timing} for r in csv.DictReader(open(path))]
 
 
 a, b, rows = load(sys.argv[1]), load(sys.argv[2]), int(sys.argv[3])
