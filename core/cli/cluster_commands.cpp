@@ -17,6 +17,7 @@
 #include "experiment/shard.h"
 #include "io/atomic_file.h"
 #include "params/value_parse.h"
+#include "store/store_layout.h"
 #include "util/error.h"
 
 namespace occam::cli {
@@ -58,6 +59,7 @@ void print_ids(const char* what, const std::vector<std::string>& ids) {
 
 // `occam status`: the store's view of every point, and the scheduler's of the tasks.
 int print_status(const std::filesystem::path& dir) {
+  store::check_schema_version(dir);  // before its plan.json, which another schema may spell apart
   const Plan plan = read_plan_file(dir);
   const std::vector<PointStatus> status = store_status(dir, plan);
   const std::vector<ArrayRecord> arrays = read_array_records(dir);

@@ -3,13 +3,6 @@
 #include <algorithm>
 
 namespace occam {
-namespace {
-
-bool starts_with(std::string_view s, std::string_view prefix) {
-  return s.substr(0, prefix.size()) == prefix;
-}
-
-}  // namespace
 
 const char* column_kind_name(ColumnKind kind) {
   switch (kind) {
@@ -30,7 +23,7 @@ std::string parameter_column(std::string_view key) {
 }
 
 bool is_parameter_column(std::string_view name) {
-  return starts_with(name, kParameterColumns.prefix);
+  return name.starts_with(kParameterColumns.prefix);
 }
 
 std::string_view parameter_key(std::string_view name) {
@@ -42,7 +35,7 @@ std::optional<Column> find_column(std::string_view name) {
   for (const Column& c : kNamedColumns)
     if (name == c.name) return c;
   for (const ColumnFamily& f : kColumnFamilies)
-    if (starts_with(name, f.prefix) && name.size() > std::string_view(f.prefix).size())
+    if (name.starts_with(f.prefix) && name.size() > std::string_view(f.prefix).size())
       return Column{f.prefix, f.unit, f.kind};
   return std::nullopt;
 }

@@ -109,3 +109,13 @@ occam_cli_test(score_no_suite ON "VERSION: no suite version here"
 add_test(NAME cli.plot_reads_columns
          COMMAND sh -c "'${occam_bin}' run '${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml' --results '${scratch}/plot_columns' --force && /usr/bin/python3 '${CMAKE_CURRENT_SOURCE_DIR}/check_plot_columns.py' '${CMAKE_SOURCE_DIR}/experiments/plot_results.py' '${scratch}/plot_columns/sweep_stride'")
 set_tests_properties(cli.plot_reads_columns PROPERTIES TIMEOUT 300)
+
+# A results folder of another schema version (core/store/store_layout.h) is refused by name,
+# and nothing in it is written.
+file(WRITE ${scratch}/run_foreign_schema/results/bad/manifest.json "{\"schema_version\": 2}\n")
+occam_cli_test(run_foreign_schema ON "results/bad/manifest.json: results store of schema version 2, expected 1"
+               run ${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml --set experiment.name=bad --force
+               --results ${scratch}/run_foreign_schema/results)
+file(WRITE ${scratch}/status_foreign_schema/results/bad/manifest.json "{\"schema_version\": 2}\n")
+occam_cli_test(status_foreign_schema ON "results/bad/manifest.json: results store of schema version 2, expected 1"
+               status ${scratch}/status_foreign_schema/results/bad)
