@@ -1,8 +1,9 @@
 #include "experiment/result_table.h"
 
-#include <algorithm>
 #include <fstream>
 #include <set>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -82,20 +83,19 @@ nlohmann::json write_table(const std::filesystem::path& csv_path,
   return described;
 }
 
-// frames.csv, frames.jsonl: one row per frame of each eye path, with its point's parameters.
-// Returns their entry of columns.json, null without frames.
+// frames.csv, frames.jsonl: one row per frame of each eye path, with its point's parameters;
+// `frame_lists[i]` holds the flattened frames of the point of `rows[i]`. Returns their entry of
+// columns.json, null without frames.
 nlohmann::json write_frame_tables(const std::filesystem::path& dir,
                                   const std::vector<nlohmann::json>& rows,
-                                  const std::vector<nlohmann::json>& frame_lists) {
+                                  const std::vector<std::vector<nlohmann::json>>& frame_lists) {
   std::vector<nlohmann::json> frames;
   std::set<std::string> keys;
   for (size_t i = 0; i < rows.size(); ++i)
-    for (const nlohmann::json& f : frame_lists[i]) {
+    for (const nlohmann::json& flat : frame_lists[i]) {
       nlohmann::json row = {{column::kPoint.name, rows[i][column::kPoint.name]}};
       for (auto it = rows[i].begin(); it != rows[i].end(); ++it)
         if (is_parameter_column(it.key())) row[it.key()] = *it;
-      nlohmann::json flat;
-      flatten(f, "metrics", flat);
       for (auto it = flat.begin(); it != flat.end(); ++it) row[it.key()] = *it;
       for (auto it = row.begin(); it != row.end(); ++it) keys.insert(it.key());
       frames.push_back(std::move(row));
@@ -122,7 +122,8 @@ nlohmann::json schema_json() {
 }  // namespace
 
 void write_result_tables(const std::filesystem::path& dir, const Plan& plan) {
-  std::vector<nlohmann::json> rows, frame_lists;
+  std::vector<nlohmann::json> rows;
+  std::vector<std::vector<nlohmann::json>> frame_lists;
   std::set<std::string> param_keys, value_keys;
   for (const Point& p : plan.points) {
     nlohmann::json row = {{column::kPoint.name, p.id}};
@@ -138,14 +139,14 @@ void write_result_tables(const std::filesystem::path& dir, const Plan& plan) {
                                 : !error.is_null() ? store::kStatusFailed
                                                    : store::kStatusMissing;
     if (!error.is_null()) row[column::kError.name] = error.value("error", "");
-    frame_lists.push_back(!metrics.is_null() && metrics.contains("frames")
-                              ? metrics["frames"]
-                              : nlohmann::json::array());
-    for (const nlohmann::json& frame : frame_lists.back()) {
-      nlohmann::json flat;
-      flatten(frame, "metrics", flat);  // as frames.csv names them
-      for (auto it = flat.begin(); it != flat.end(); ++it) require_column(it.key(), metrics_file);
-    }
+    frame_lists.emplace_back();
+    if (!metrics.is_null() && metrics.contains("frames"))
+      for (const nlohmann::json& frame : metrics["frames"]) {
+        nlohmann::json flat;
+        flatten(frame, "metrics", flat);  // as frames.csv names them
+        for (auto it = flat.begin(); it != flat.end(); ++it) require_column(it.key(), metrics_file);
+        frame_lists.back().push_back(std::move(flat));
+      }
     if (!metrics.is_null()) {
       nlohmann::json flat;
       flatten(metrics, "", flat);
