@@ -14,8 +14,7 @@
 #include <tuple>
 
 #include "bench_scenes.h"
-#include "capture/raster_capture.h"
-#include "impostor/depth_pyramid.h"
+#include "impostor/impostor.h"
 #include "intersect/cpu_intersect.h"
 #include "intersect/gpu_intersect.h"
 #include "reflect/secondary_rays.h"
@@ -27,10 +26,7 @@ namespace {
 
 // Everything one benchmark point needs, cached by (camera, triangles, resolution).
 struct Setup {
-  std::unique_ptr<Camera<float>> camera;
-  ImpostorImage image;
-  DepthPyramid pyramid;
-  std::unique_ptr<ImpostorTarget> target;
+  Impostor impostor;
   std::span<const Ray> rays;  // shared_rays()
   std::unique_ptr<GpuIntersector> gpu;
 };
@@ -50,7 +46,8 @@ int eye_resolution() {
 
 // The bytes the Vulkan search reads: one float depth per texel and a (min, max) per pyramid cell.
 double impostor_bytes(const Setup& s) {
-  return double(s.image.size() * sizeof(float) + s.pyramid.min_max.size() * sizeof(glm::vec2));
+  return double(s.impostor.image().size() * sizeof(float) +
+                s.impostor.pyramid().min_max.size() * sizeof(glm::vec2));
 }
 
 // Per-ray means of the last batch's steps and cells, and the impostor's size.
@@ -84,21 +81,14 @@ const Setup& setup(size_t triangles, int resolution, const std::string& variant 
   auto& slot = cache[{variant, triangles, resolution}];
   const std::string camera = variant.rfind("graph", 0) == 0 ? "graph" : variant;
   if (slot) return *slot;
-  slot = std::make_unique<Setup>();
   const BenchScene& s = bench_scene(triangles);
   const CompareJob job;
-  slot->rays = shared_rays();
-  ParamSet params =
-      place_camera_at(camera, job.reflector.center, s.scene.bounding_sphere(), resolution);
-  if (const char* ops = graph_ops(variant)) params.set("ops", std::string(ops));
-  slot->camera = make_camera<float>(camera, params);
-  RasterCapture capture(*bench_context(), camera, resolution, resolution);
-  slot->image = capture.capture(s.scene, *slot->camera);
-  slot->pyramid = DepthPyramid(slot->image);
-  slot->target = std::make_unique<ImpostorTarget>(
-      ImpostorTarget{slot->image, slot->pyramid, *slot->camera, s.scene.bounding_sphere()});
-  set_billboard_plane(*slot->target);
-  slot->gpu = std::make_unique<GpuIntersector>(*bench_context(), *slot->target);
+  ImpostorDescription description(camera, s.scene.bounding_sphere(),
+                                  ImpostorPlacement::at(job.reflector.center), resolution);
+  if (const char* ops = graph_ops(variant)) description.camera_params.set("ops", std::string(ops));
+  slot = std::make_unique<Setup>(
+      Setup{capture_impostor(description, s.scene, {bench_context()}), shared_rays()});
+  slot->gpu = std::make_unique<GpuIntersector>(*bench_context(), slot->impostor.target());
   return *slot;
 }
 
@@ -118,7 +108,8 @@ void BM_Cpu(benchmark::State& state, Method method, const char* camera = "pinhol
   if (!bench_context()) return state.SkipWithError("no Vulkan device (capture)");
   const Setup& s = setup(size_t(state.range(0)), int(state.range(1)), camera);
   std::vector<RayOutcome> out(s.rays.size());
-  for (auto _ : state) benchmark::DoNotOptimize(intersect_cpu(method, *s.target, {}, s.rays, out));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(intersect_cpu(method, s.impostor.target(), {}, s.rays, out));
   state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(s.rays.size()));
   set_counters(state, s, out);
 }

@@ -9,12 +9,11 @@
 
 #include "cameras/pinhole/pinhole.h"
 #include "cameras/registry.h"
-#include "capture/exact_capture.h"
 #include "groundtruth/embree_tracer.h"
+#include "impostor/impostor.h"
 #include "intersect/cpu_intersect.h"
 #include "intersect/environment_map.h"
 #include "render/compare_job.h"
-#include "render/placement.h"
 #include "scene/procedural.h"
 #include "support/gpu.h"
 #include "support/report.h"
@@ -22,30 +21,33 @@
 namespace occam {
 namespace {
 
-// A scene of one mesh, its exact impostor from `eye`, and what the search methods read.
+Scene one_object(TriangleMesh mesh) {
+  Scene scene;
+  scene.objects.push_back({"object", std::move(mesh)});
+  return scene;
+}
+
+ImpostorDescription exact_description(const std::string& camera, const Scene& scene,
+                                      const glm::dvec3& eye, int resolution,
+                                      const ParamSet& overrides) {
+  ImpostorDescription d(camera, scene.bounding_sphere(), ImpostorPlacement::at(eye), resolution,
+                        CapturePath::kExact);
+  d.camera_params = overrides;
+  return d;
+}
+
+// A scene of one mesh and its exact impostor from `eye`.
 struct Fixture {
   Scene scene;
   std::unique_ptr<EmbreeTracer> tracer;
-  std::unique_ptr<Camera<float>> camera_f;
-  std::unique_ptr<Camera<double>> camera_d;
-  ImpostorImage image;
-  DepthPyramid pyramid;
-  std::unique_ptr<ImpostorTarget> target;
+  Impostor impostor;
 
   Fixture(TriangleMesh mesh, const glm::dvec3& eye, int resolution,
-          const std::string& camera = "pinhole", const ParamSet& overrides = {}) {
-    scene.objects.push_back({"object", std::move(mesh)});
-    tracer = std::make_unique<EmbreeTracer>(scene);
-    ParamSet p = place_camera_at(camera, eye, scene.bounding_sphere(), resolution);
-    for (const auto& [k, v] : overrides.values()) p.set(k, v.value, v.where);
-    camera_f = make_camera<float>(camera, p);
-    camera_d = make_camera<double>(camera, p);
-    image = exact_capture(scene, *tracer, *camera_d);
-    pyramid = DepthPyramid(image);
-    target = std::make_unique<ImpostorTarget>(
-        ImpostorTarget{image, pyramid, *camera_f, scene.bounding_sphere()});
-    set_billboard_plane(*target);
-  }
+          const std::string& camera = "pinhole", const ParamSet& overrides = {})
+      : scene(one_object(std::move(mesh))),
+        tracer(std::make_unique<EmbreeTracer>(scene)),
+        impostor(capture_impostor(exact_description(camera, scene, eye, resolution, overrides),
+                                  scene, {.tracer = tracer.get()})) {}
 };
 
 constexpr Method kSearchMethods[] = {Method::kLinearBinary, Method::kDda, Method::kCurve,
@@ -55,13 +57,14 @@ TEST(Intersect, RaysFromTheImpostorCentreFindWhatTheImpostorHolds) {
   // A convex object seen from the impostor's own centre of projection: every ray through a texel
   // centre must hit, within one texel footprint of the true point.
   Fixture f(make_sphere(1.0, 96, 48), {0.3, 0.2, 3.0}, 128);
-  const auto& pin = dynamic_cast<const PinholeCamera<double>&>(*f.camera_d);
+  const auto& pin = dynamic_cast<const PinholeCamera<double>&>(f.impostor.camera_d());
   std::vector<Ray> rays;
   std::vector<size_t> texels;
-  for (size_t t = 0; t < f.image.size(); ++t) {
-    if (!f.image.covered(t)) continue;
+  for (size_t t = 0; t < f.impostor.image().size(); ++t) {
+    if (!f.impostor.image().covered(t)) continue;
     const glm::dvec2 pixel(double(t % 128) + 0.5, double(t / 128) + 0.5);
-    rays.push_back({pin.frame().eye, glm::normalize(f.camera_d->ray(pixel).segments[0].per_depth)});
+    rays.push_back(
+        {pin.frame().eye, glm::normalize(f.impostor.camera_d().ray(pixel).segments[0].per_depth)});
     texels.push_back(t);
   }
   ASSERT_GT(rays.size(), 2000u);
@@ -69,7 +72,7 @@ TEST(Intersect, RaysFromTheImpostorCentreFindWhatTheImpostorHolds) {
   params.refine_steps = 16;
   for (Method m : kSearchMethods) {
     std::vector<RayOutcome> out(rays.size());
-    intersect_cpu(m, *f.target, params, rays, out);
+    intersect_cpu(m, f.impostor.target(), params, rays, out);
     size_t hits = 0;
     double worst_in_footprints = 0;
     for (size_t i = 0; i < rays.size(); ++i) {
@@ -99,7 +102,7 @@ TEST(Intersect, StartingAtTheBoundingSphereLosesNoHit) {
     job.mesh = object;
     const Scene scene = compare_scene(job);
     Fixture f(scene.objects[0].mesh, job.reflector.center, 256);
-    ImpostorTarget padded = *f.target;
+    ImpostorTarget padded = f.impostor.target();
     padded.bounds.radius *= 1.3;  // as if two specks stood outside the object
     const SecondaryRays rays =
         make_secondary_rays(job.reflector, scene.eye, 96, SecondaryKind::kReflect);
@@ -107,7 +110,7 @@ TEST(Intersect, StartingAtTheBoundingSphereLosesNoHit) {
     // linear_binary divide the clipped span, which the padding lengthens).
     for (Method m : {Method::kCurve, Method::kHierarchical}) {
       std::vector<RayOutcome> tight(rays.rays.size()), loose(rays.rays.size());
-      intersect_cpu(m, *f.target, {}, rays.rays, tight);
+      intersect_cpu(m, f.impostor.target(), {}, rays.rays, tight);
       intersect_cpu(m, padded, {}, rays.rays, loose);
       const auto hits = [](const std::vector<RayOutcome>& v) {
         return double(
@@ -131,14 +134,14 @@ TEST(Intersect, DdaSearchesSpansThatStartOutsideTheDomain) {
   job.mesh = "procedural:sphere";
   const Scene scene = compare_scene(job);
   Fixture f(scene.objects[0].mesh, job.reflector.center, 256);
-  ImpostorTarget padded = *f.target;
+  ImpostorTarget padded = f.impostor.target();
   padded.bounds.radius *= 1.3;  // the march now starts in front of near for most rays
   const SecondaryRays rays =
       make_secondary_rays(job.reflector, scene.eye, 96, SecondaryKind::kReflect);
   IntersectParams params;
   params.max_steps = 1 << 16;  // spans from near the near plane image far outside the picture
   std::vector<RayOutcome> tight(rays.rays.size()), loose(rays.rays.size());
-  intersect_cpu(Method::kDda, *f.target, params, rays.rays, tight);
+  intersect_cpu(Method::kDda, f.impostor.target(), params, rays.rays, tight);
   intersect_cpu(Method::kDda, padded, params, rays.rays, loose);
   const auto hits = [](const std::vector<RayOutcome>& v) {
     return double(std::count_if(v.begin(), v.end(), [](const RayOutcome& o) { return o.hit(); }));
@@ -161,7 +164,7 @@ TEST(Intersect, BillboardReproducesTheRayQuadIntersection) {
     const glm::dvec3 target(0.75 * u(rng), 0.75 * u(rng), 0.0);
     const Ray ray{origin, glm::normalize(target - origin)};
     const Hit truth = f.tracer->trace(ray);
-    const RayOutcome o = intersect_cpu(Method::kBillboard, *f.target, {}, ray);
+    const RayOutcome o = intersect_cpu(Method::kBillboard, f.impostor.target(), {}, ray);
     truth_hits += truth.hit();
     if (!truth.hit() || !o.hit()) continue;
     ++hits;
@@ -188,15 +191,17 @@ TEST(Intersect, EndReasonsSayWhyARayStopped) {
   const Ray aside{{5, 5, 5}, {1, 0, 0}};     // never meets the bounding sphere
   const Ray through{{0, 0, 2}, {0, 0, -1}};  // hits
   for (Method m : kSearchMethods) {
-    EXPECT_EQ(intersect_cpu(m, *f.target, {}, aside).reason, EndReason::kMissedBounds)
+    EXPECT_EQ(intersect_cpu(m, f.impostor.target(), {}, aside).reason, EndReason::kMissedBounds)
         << method_name(m);
-    EXPECT_NE(intersect_cpu(m, *f.target, {}, away).reason, EndReason::kHit) << method_name(m);
-    EXPECT_EQ(intersect_cpu(m, *f.target, {}, through).reason, EndReason::kHit) << method_name(m);
+    EXPECT_NE(intersect_cpu(m, f.impostor.target(), {}, away).reason, EndReason::kHit)
+        << method_name(m);
+    EXPECT_EQ(intersect_cpu(m, f.impostor.target(), {}, through).reason, EndReason::kHit)
+        << method_name(m);
     if (m == Method::kLinearBinary) continue;  // its step count is fixed up front, never exhausted
     IntersectParams starved;
     starved.max_steps = 1;
     const Ray across{{-3.0, 0.2, 0.0}, {1, 0, 0}};  // its image crosses the impostor: many steps
-    EXPECT_EQ(intersect_cpu(m, *f.target, starved, across).reason, EndReason::kOutOfSteps)
+    EXPECT_EQ(intersect_cpu(m, f.impostor.target(), starved, across).reason, EndReason::kOutOfSteps)
         << method_name(m);
   }
 }
@@ -211,13 +216,14 @@ class HierarchicalAgainstCurve : public ::testing::TestWithParam<std::string> {}
 
 // The ray's gap (ray depth - stored depth) at x, or nothing off the impostor or on an empty texel.
 std::optional<double> gap_at(const Fixture& f, const glm::vec3& x) {
-  const auto p = f.camera_f->project(x);
+  const auto p = f.impostor.camera_f().project(x);
   if (!p) return std::nullopt;
   const int px = int(std::floor(p->pixel.x)), py = int(std::floor(p->pixel.y));
-  if (px < 0 || py < 0 || px >= f.image.width || py >= f.image.height) return std::nullopt;
-  const size_t texel = size_t(py) * size_t(f.image.width) + size_t(px);
-  if (!f.image.covered(texel)) return std::nullopt;
-  return double(p->depth) - double(f.image.depth[texel]);
+  if (px < 0 || py < 0 || px >= f.impostor.image().width || py >= f.impostor.image().height)
+    return std::nullopt;
+  const size_t texel = size_t(py) * size_t(f.impostor.image().width) + size_t(px);
+  if (!f.impostor.image().covered(texel)) return std::nullopt;
+  return double(p->depth) - double(f.impostor.image().depth[texel]);
 }
 
 TEST_P(HierarchicalAgainstCurve, FindsEveryHitCurveFinds) {
@@ -235,10 +241,10 @@ TEST_P(HierarchicalAgainstCurve, FindsEveryHitCurveFinds) {
       make_secondary_rays(job.reflector, scene.eye, 96, SecondaryKind::kReflect);
   const IntersectParams params;
   std::vector<RayOutcome> curve(rays.rays.size()), hier(rays.rays.size());
-  intersect_cpu(Method::kCurve, *f.target, params, rays.rays, curve);
-  intersect_cpu(Method::kHierarchical, *f.target, params, rays.rays, hier);
-  const bool walks = f.camera_f->caps().perspective_dda;
-  const float thickness = params.thickness * float(f.target->bounds.radius);
+  intersect_cpu(Method::kCurve, f.impostor.target(), params, rays.rays, curve);
+  intersect_cpu(Method::kHierarchical, f.impostor.target(), params, rays.rays, hier);
+  const bool walks = f.impostor.camera_f().caps().perspective_dda;
+  const float thickness = params.thickness * float(f.impostor.target().bounds.radius);
   size_t curve_hits = 0, same = 0, earlier = 0, hier_cells = 0, curve_cells = 0;
   size_t hier_steps = 0, curve_steps = 0, far_earlier = 0;
   for (size_t i = 0; i < curve.size(); ++i) {
@@ -256,7 +262,7 @@ TEST_P(HierarchicalAgainstCurve, FindsEveryHitCurveFinds) {
     // Curve's refined crossing lies within one step (1 px of image) over 2^refine_steps of the
     // true one, and so does the walk's, whose brackets are at most a texel long.
     const glm::vec3 o(rays.rays[i].origin), d(rays.rays[i].direction);
-    const auto speed = f.camera_f->ray_speed(o + curve[i].t * d, d);
+    const auto speed = f.impostor.camera_f().ray_speed(o + curve[i].t * d, d);
     ASSERT_TRUE(speed && *speed > 0) << "ray " << i;
     const float tolerance = 2.0f * params.stride_px / *speed / float(1 << params.refine_steps);
     if (std::abs(hier[i].t - curve[i].t) <= tolerance) {
@@ -307,12 +313,12 @@ TEST_P(DdaAgainstCurve, AnswersWhatCurveAnswers) {
   CompareJob job;
   const Scene scene = compare_scene(job);
   Fixture f(scene.objects[0].mesh, job.reflector.center, 256, GetParam());
-  ASSERT_TRUE(method_supports(Method::kDda, f.camera_f->caps()));
+  ASSERT_TRUE(method_supports(Method::kDda, f.impostor.camera_f().caps()));
   const SecondaryRays rays =
       make_secondary_rays(job.reflector, scene.eye, 96, SecondaryKind::kReflect);
   std::vector<RayOutcome> curve(rays.rays.size()), dda(rays.rays.size());
-  intersect_cpu(Method::kCurve, *f.target, {}, rays.rays, curve);
-  intersect_cpu(Method::kDda, *f.target, {}, rays.rays, dda);
+  intersect_cpu(Method::kCurve, f.impostor.target(), {}, rays.rays, curve);
+  intersect_cpu(Method::kDda, f.impostor.target(), {}, rays.rays, dda);
   size_t both = 0, either = 0, multi_span = 0, only_dda = 0, only_curve = 0;
   std::vector<double> diffs;
   for (size_t i = 0; i < rays.rays.size(); ++i) {
@@ -324,8 +330,8 @@ TEST_P(DdaAgainstCurve, AnswersWhatCurveAnswers) {
       diffs.push_back(glm::length(curve[i].position - dda[i].position));
       std::array<ProjectiveSpan<float>, Camera<float>::kMaxProjectiveSpans> spans;
       const Ray& r = rays.rays[i];
-      multi_span += f.camera_f->projective_spans(glm::vec3(r.origin), glm::vec3(r.direction), 0.0f,
-                                                 10.0f, spans) > 1;
+      multi_span += f.impostor.camera_f().projective_spans(
+                        glm::vec3(r.origin), glm::vec3(r.direction), 0.0f, 10.0f, spans) > 1;
     }
   }
   ASSERT_GT(either, 200u);

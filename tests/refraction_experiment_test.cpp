@@ -8,20 +8,17 @@
 #include <unistd.h>
 #include <nlohmann/json.hpp>
 
-#include "cameras/registry.h"
-#include "capture/exact_capture.h"
 #include "experiment/descriptor.h"
 #include "experiment/plan.h"
 #include "experiment/runner.h"
-#include "impostor/depth_pyramid.h"
+#include "groundtruth/embree_tracer.h"
+#include "impostor/impostor.h"
 #include "intersect/cpu_intersect.h"
-#include "intersect/impostor_target.h"
 #include "reflect/back_search_exit.h"
 #include "reflect/reflector_setup.h"
 #include "reflect/refraction_rays.h"
 #include "reflect/tir_k_exit.h"
 #include "reflect/wyman05_exit.h"
-#include "render/placement.h"
 #include "scene/procedural.h"
 #include "support/gpu.h"
 
@@ -100,20 +97,17 @@ TEST(RefractionRays, IndexOneExitRaysAreAnsweredAsTheStraightRays) {
     EXPECT_LT(glm::distance(exit.rays[i].direction, d), 1e-12);
     straight.push_back({exit.rays[i].origin, d});
   }
-  ParamSet p = place_camera_at("pinhole", glass.center, scene.bounding_sphere(), 96);
-  const auto camera_f = make_camera<float>("pinhole", p);
-  const auto camera_d = make_camera<double>("pinhole", p);
-  const ImpostorImage image = exact_capture(scene, tracer, *camera_d);
-  const DepthPyramid pyramid(image);
-  ImpostorTarget target{image, pyramid, *camera_f, scene.bounding_sphere()};
-  set_billboard_plane(target);
+  const Impostor impostor = capture_impostor(
+      ImpostorDescription("pinhole", scene.bounding_sphere(), ImpostorPlacement::at(glass.center),
+                          96, CapturePath::kExact),
+      scene, {.tracer = &tracer});
   size_t methods = 0;
   for (Method m : kAllMethods) {
-    if (m == Method::kEnvmap || !method_supports(m, camera_f->caps())) continue;
+    if (m == Method::kEnvmap || !method_supports(m, impostor.camera_f().caps())) continue;
     ++methods;
     std::vector<RayOutcome> a(exit.rays.size()), b(straight.size());
-    intersect_cpu(m, target, {}, exit.rays, a);
-    intersect_cpu(m, target, {}, straight, b);
+    intersect_cpu(m, impostor.target(), {}, exit.rays, a);
+    intersect_cpu(m, impostor.target(), {}, straight, b);
     size_t hits = 0;
     for (size_t i = 0; i < a.size(); ++i) {
       ASSERT_EQ(a[i].reason, b[i].reason) << method_name(m) << " ray " << i;

@@ -154,7 +154,8 @@ FrameResult compute_frame(const vk::Context& ctx, const Point& p, const Frame& f
   const double r = scene.bounds.radius;
   const ReferenceView ref{
       truth->rays, truth->truth, scene.scene, *reference, r, hit_tolerance_world(p, *reference, r)};
-  const TexelSource texels = capture ? texel_source(capture->image) : texel_source(*envmap->map);
+  const TexelSource texels =
+      capture ? texel_source(capture->impostor.image()) : texel_source(*envmap->map);
   MethodMetrics m = evaluate(ref, p.text("intersect.method"), result.run.outcomes, texels);
   m.time_ms = result.run.time_ms;
   m.timer = result.run.timer;
@@ -278,7 +279,7 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
     }
     if (capture->silhouettes) {
       size_t useful = 0;
-      std::vector<uint8_t> touched(capture->image.size(), 0);
+      std::vector<uint8_t> touched(capture->impostor.image().size(), 0);
       for (const RayOutcome& o : first_outcomes)
         if (o.hit() && o.texel < touched.size()) touched[o.texel] = 1;
       for (size_t t = 0; t < touched.size(); ++t)
@@ -286,7 +287,7 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
       c["silhouette_samples"] = capture->silhouettes->count;
       c["silhouette_samples_useful"] = useful;
       c["silhouette_samples_per_1k_texels"] =
-          1000.0 * double(capture->silhouettes->count) / double(capture->image.size());
+          1000.0 * double(capture->silhouettes->count) / double(capture->impostor.image().size());
     }
     out["capture"] = c;
   }

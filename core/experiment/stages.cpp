@@ -8,14 +8,12 @@
 #include <fmt/format.h>
 
 #include "cameras/reference_pinhole.h"
-#include "cameras/registry.h"
 #include "capture/exact_capture.h"
 #include "experiment/refraction_stage.h"
 #include "groundtruth/analytic_tracer.h"
 #include "intersect/cpu_intersect.h"
 #include "metrics/visibility.h"
 #include "reflect/reflector_setup.h"
-#include "render/placement.h"
 #include "scene/object_source.h"
 #include "scene/wobble.h"
 
@@ -165,61 +163,66 @@ double hit_tolerance_world(const Point& p, const ReferenceSet& reference, double
   return p.number("metrics.hit_tolerance") * unit;
 }
 
+namespace {
+
+// The point's impostor: its camera at the reflector's centre, with the point's keys of that
+// camera ([camera.<name>]) over the placement's values.
+ImpostorDescription point_impostor(const Point& p, const SceneStage& s) {
+  ImpostorDescription d(
+      p.text("impostor.camera"), s.bounds, ImpostorPlacement::at(s.scene.reflectors[0].center),
+      int(p.integer("impostor.resolution")),
+      p.text("impostor.capture") == "exact" ? CapturePath::kExact : CapturePath::kRaster);
+  const std::string prefix = d.camera + ".";
+  for (const auto& [k, v] : p.params)
+    if (k.rfind(prefix, 0) == 0) d.camera_params.set(k.substr(prefix.size()), v, SourceLocation{k});
+  return d;
+}
+
+// Which samples of the impostor can a pinhole at the same centre not see? Those hidden from it.
+SilhouetteSamples silhouette_samples(const Impostor& impostor, const SceneStage& s) {
+  const ImpostorImage& image = impostor.image();
+  const glm::dvec3 centre = s.scene.reflectors[0].center;
+  std::vector<glm::dvec3> samples;
+  std::vector<size_t> texels;
+  for (size_t t = 0; t < image.size(); ++t) {
+    if (!image.covered(t)) continue;
+    const glm::dvec2 pixel(double(t % size_t(image.width)) + 0.5,
+                           double(t / size_t(image.width)) + 0.5);
+    if (const auto x = impostor.camera_d().unproject(pixel, image.depth[t])) {
+      samples.push_back(*x);
+      texels.push_back(t);
+    }
+  }
+  const std::vector<double> first = first_surface_from(*s.tracer, centre, samples);
+  SilhouetteSamples sil;
+  sil.mask.assign(image.size(), 0);
+  for (size_t k = 0; k < samples.size(); ++k) {
+    const bool hidden =
+        blocked(first[k], glm::distance(samples[k], centre), kVisibilityEps * s.bounds.radius);
+    sil.mask[texels[k]] = hidden;
+    sil.count += hidden;
+  }
+  return sil;
+}
+
+}  // namespace
+
 std::unique_ptr<CaptureStage> build_capture_stage(const vk::Context& context, const SceneStage& s,
                                                   const Point& p) {
-  auto c = std::make_unique<CaptureStage>();
-  const std::string camera = p.text("impostor.camera");
-  const int res = int(p.integer("impostor.resolution"));
-  ParamSet params = place_camera_at(camera, s.scene.reflectors[0].center, s.bounds, res);
-  const std::string prefix = camera + ".";
-  for (const auto& [k, v] : p.params)
-    if (k.rfind(prefix, 0) == 0) params.set(k.substr(prefix.size()), v, SourceLocation{k});
-  c->camera_f = make_camera<float>(camera, params);
-  c->camera_d = make_camera<double>(camera, params);
-  if (p.text("impostor.capture") == "exact") {
-    const auto start = std::chrono::steady_clock::now();
-    c->image = exact_capture(s.scene, *s.tracer, *c->camera_d);
-    c->timing.wall_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    c->timing.submit_ms = c->timing.wall_ms;  // no GPU: the trace is the capture
-  } else {
-    // Kernels are the model's (Camera::name()); a registered entry may wrap one under its own name.
-    RasterCapture raster(context, c->camera_f->name(), c->camera_f->width(), c->camera_f->height());
-    raster.capture(s.scene, *c->camera_f);  // the first draw pays the shader JIT
-    c->image = raster.capture(s.scene, *c->camera_f, &c->timing);
-    if (p.flag("metrics.capture_error"))  // an exact capture costs seconds for curved rays
-      c->raster_vs_exact = compare(c->image, exact_capture(s.scene, *s.tracer, *c->camera_d));
-  }
-  c->pyramid = DepthPyramid(c->image);
-  c->target = std::make_unique<ImpostorTarget>(
-      ImpostorTarget{c->image, c->pyramid, *c->camera_f, s.bounds});
-  set_billboard_plane(*c->target);
-  c->gpu = std::make_unique<GpuIntersector>(context, *c->target);
-  const auto* with_ref_f = dynamic_cast<const HasReferencePinhole<float>*>(c->camera_f.get());
-  if (with_ref_f) {
-    c->resolution_lost = with_ref_f->resolution_lost();
-    // Which samples can a pinhole at the same centre not see? Those hidden from the centre.
-    const glm::dvec3 centre = s.scene.reflectors[0].center;
-    std::vector<glm::dvec3> samples;
-    std::vector<size_t> texels;
-    for (size_t t = 0; t < c->image.size(); ++t) {
-      if (!c->image.covered(t)) continue;
-      const glm::dvec2 pixel(double(t % size_t(res)) + 0.5, double(t / size_t(res)) + 0.5);
-      if (const auto x = c->camera_d->unproject(pixel, c->image.depth[t])) {
-        samples.push_back(*x);
-        texels.push_back(t);
-      }
-    }
-    const std::vector<double> first = first_surface_from(*s.tracer, centre, samples);
-    SilhouetteSamples sil;
-    sil.mask.assign(c->image.size(), 0);
-    for (size_t k = 0; k < samples.size(); ++k) {
-      const bool hidden =
-          blocked(first[k], glm::distance(samples[k], centre), kVisibilityEps * s.bounds.radius);
-      sil.mask[texels[k]] = hidden;
-      sil.count += hidden;
-    }
-    c->silhouettes = std::move(sil);
+  const ImpostorDescription description = point_impostor(p, s);
+  CaptureTiming timing;
+  Impostor impostor = capture_impostor(description, s.scene, {&context, s.tracer.get()}, &timing);
+  auto c = std::make_unique<CaptureStage>(CaptureStage{std::move(impostor), timing});
+  const Impostor& captured = c->impostor;
+  // A raster capture is measured against Embree; an exact capture costs seconds for curved rays.
+  if (description.capture == CapturePath::kRaster && p.flag("metrics.capture_error"))
+    c->raster_vs_exact =
+        compare(captured.image(), exact_capture(s.scene, *s.tracer, captured.camera_d()));
+  c->gpu = std::make_unique<GpuIntersector>(context, captured.target());
+  const auto* with_ref = dynamic_cast<const HasReferencePinhole<float>*>(&captured.camera_f());
+  if (with_ref) {
+    c->resolution_lost = with_ref->resolution_lost();
+    c->silhouettes = silhouette_samples(captured, s);
   }
   return c;
 }
@@ -254,13 +257,13 @@ MethodRun run_method(const Point& p, const TruthStage& t, CaptureStage* capture,
     }
   } else {
     std::string why;
-    if (!method_supports(method, capture->camera_f->caps(), &why))
+    if (!method_supports(method, capture->impostor.camera_f().caps(), &why))
       throw Error(SourceLocation{"intersect.method"}, why);
     if (gpu) {
       capture->gpu->run(method, params, rays, run.outcomes);  // JIT
       run.time_ms = capture->gpu->run(method, params, rays, run.outcomes).submit_ms;
     } else {
-      run.time_ms = intersect_cpu(method, *capture->target, params, rays, run.outcomes);
+      run.time_ms = intersect_cpu(method, capture->impostor.target(), params, rays, run.outcomes);
     }
   }
   run.timer = gpu ? "vulkan submit-to-fence" : "cpu steady clock";

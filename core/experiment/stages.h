@@ -9,10 +9,9 @@
 #include "capture/raster_capture.h"
 #include "experiment/plan.h"
 #include "groundtruth/embree_tracer.h"
-#include "impostor/depth_pyramid.h"
+#include "impostor/impostor.h"
 #include "intersect/environment_map.h"
 #include "intersect/gpu_intersect.h"
-#include "intersect/impostor_target.h"
 #include "metrics/reference_set.h"
 #include "metrics/reflection_metrics.h"
 #include "reflect/refraction_rays.h"
@@ -49,11 +48,7 @@ struct SilhouetteSamples {
 };
 
 struct CaptureStage {
-  std::unique_ptr<Camera<float>> camera_f;
-  std::unique_ptr<Camera<double>> camera_d;
-  ImpostorImage image;
-  DepthPyramid pyramid;
-  std::unique_ptr<ImpostorTarget> target;
+  Impostor impostor;
   CaptureTiming timing;
   std::unique_ptr<GpuIntersector> gpu;
   std::optional<SilhouetteSamples> silhouettes;

@@ -8,8 +8,9 @@
 #include <fmt/format.h>
 
 #include "cameras/registry.h"
-#include "capture/exact_capture.h"
+#include "groundtruth/embree_tracer.h"
 #include "groundtruth/ray_sets.h"
+#include "impostor/impostor.h"
 #include "intersect/cpu_intersect.h"
 #include "precision/stiff_cases.h"
 #include "scene/object_source.h"
@@ -101,19 +102,18 @@ std::vector<MethodPrecisionRow> measure_method_precision_table(const MethodTable
     const BoundingSphere bounds = scene.bounding_sphere();
     for (const CameraEntry& entry : camera_registry()) {
       for (const NamedParams& set : precision_parameter_sets(entry)) {
-        const ParamSet params = precision_placement(entry, bounds, c.resolution, set.params);
-        const auto cam_d = make_camera<double>(entry, params);
-        const auto cam_f = make_camera<float>(entry, params);
-        const ImpostorImage image = exact_capture(scene, tracer, *cam_d);
-        const DepthPyramid pyramid(image);
-        ImpostorTarget target{image, pyramid, *cam_f, bounds};
-        set_billboard_plane(target);
+        ImpostorDescription description(std::string(entry.name), bounds,
+                                        ImpostorPlacement::toward(kPrecisionFromDirection),
+                                        c.resolution, CapturePath::kExact);
+        description.camera_params = set.params;
+        const Impostor impostor = capture_impostor(description, scene, {.tracer = &tracer});
         // The impostor's pixel at the object's centre, in world units.
         const double texel = 2.0 * ObjectView::kMargin * bounds.radius / c.resolution;
         for (Method m : kAllMethods) {
-          if (m == Method::kEnvmap || !method_supports(m, cam_f->caps())) continue;
+          if (m == Method::kEnvmap || !method_supports(m, impostor.camera_f().caps())) continue;
           rows.push_back({std::string(entry.name), set.name, std::string(method_name(m)), c.axis,
-                          c.value, compare(m, target, *cam_d, c.rays, texel)});
+                          c.value,
+                          compare(m, impostor.target(), impostor.camera_d(), c.rays, texel)});
         }
       }
     }

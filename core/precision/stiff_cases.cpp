@@ -13,7 +13,6 @@ namespace occam {
 namespace {
 
 constexpr int kResolution = 256;
-const glm::dvec3 kFromDirection = glm::normalize(glm::dvec3(0.3, 0.4, 1.0));
 
 struct Placed {
   ParamSet params;
@@ -143,13 +142,14 @@ std::vector<NamedParams> precision_parameter_sets(const CameraEntry& camera) {
 
 ParamSet precision_placement(const CameraEntry& camera, const BoundingSphere& sphere,
                              int resolution, const ParamSet& overrides) {
-  ParamSet params = place_camera(camera, sphere, kFromDirection, resolution);
+  ParamSet params = place_camera(camera, sphere, kPrecisionFromDirection, resolution);
   for (const auto& [key, v] : overrides.values()) params.set(key, v.value, v.where);
   return params;
 }
 
 glm::dvec3 precision_camera_position(const BoundingSphere& sphere) {
-  return sphere.center + kFromDirection * (3.0 * sphere.radius);  // place_camera's distance
+  return sphere.center +
+         kPrecisionFromDirection * (3.0 * sphere.radius);  // place_camera's distance
 }
 
 std::vector<StiffCase> stiff_cases(const CameraEntry& camera, const ParamSet& overrides,

@@ -4,11 +4,10 @@
 #include <nlohmann/json.hpp>
 
 #include "cameras/registry.h"
-#include "capture/exact_capture.h"
 #include "capture/impostor_compare.h"
 #include "capture/raster_capture.h"
 #include "groundtruth/embree_tracer.h"
-#include "impostor/depth_pyramid.h"
+#include "impostor/impostor.h"
 #include "intersect/cpu_intersect.h"
 #include "intersect/environment_map.h"
 #include "intersect/gpu_intersect.h"
@@ -18,7 +17,6 @@
 #include "metrics/metrics_json.h"
 #include "metrics/reflection_images.h"
 #include "reflect/reflector_setup.h"
-#include "render/placement.h"
 #include "scene/object_source.h"
 #include "util/build_info.h"
 #include "vk/context.h"
@@ -44,104 +42,17 @@ TwinAgreement twin_agreement(Method m, std::span<const RayOutcome> gpu,
   return a;
 }
 
-}  // namespace
-
-Scene compare_scene(const CompareJob& job) {
-  Scene scene;
-  TriangleMesh mesh = load_object(job.mesh, SourceLocation{"--mesh"});
-  scene.objects.push_back({job.mesh, std::move(mesh), glm::vec3(0.8f, 0.75f, 0.6f)});
-  scene.reflectors.push_back(job.reflector);
-  scene.eye = job.eye;
-  scene.eye.look_at = specular_point(job.reflector, job.eye.position, glm::dvec3(0.0));
-  return scene;
-}
-
-CompareResult run_compare_job(const vk::Context& context, const CompareJob& job) {
-  find_camera(job.camera, SourceLocation{"--camera"});
-  const Scene scene = compare_scene(job);
-  const BoundingSphere bounds = scene.bounding_sphere();
-  ParamSet params =
-      place_camera_at(job.camera, scene.reflectors[0].center, bounds, job.impostor_resolution);
-  for (const auto& [key, value] : job.camera_params.values())
-    params.set(key, value.value, value.where);
-  const auto camera_f = make_camera<float>(job.camera, params);
-  const auto camera_d = make_camera<double>(job.camera, params);
-
-  CompareResult result;
-  const EmbreeTracer tracer(scene);
-  RasterCapture raster(context, job.camera, camera_f->width(), camera_f->height());
-  raster.capture(scene, *camera_f);  // first draw pays the shader JIT
-  CaptureTiming capture_timing;
-  ImpostorImage impostor = raster.capture(scene, *camera_f, &capture_timing);
-  result.capture_ms = capture_timing.submit_ms;
-  if (job.exact_impostor) impostor = exact_capture(scene, tracer, *camera_d);
-  const DepthPyramid pyramid(impostor);
-  ImpostorTarget target{impostor, pyramid, *camera_f, bounds};
-  set_billboard_plane(target);
-
-  const SecondaryRays rays =
-      make_secondary_rays(scene.reflectors[0], scene.eye, job.eye_resolution, job.kind);
-  std::vector<Hit> truth(rays.rays.size());
-  tracer.trace(rays.rays, truth);
-  ReferenceOptions reference_options;  // the experiment defaults (experiment/schema.cpp)
-  reference_options.resolution = job.impostor_resolution;
-  const ReferenceSet reference = build_reference_set(
-      scene, tracer, bounds, scene.reflectors[0].center, rays, truth, reference_options);
-  const ReferenceView ref{rays,      truth,         scene,
-                          reference, bounds.radius, 2.0 * reference.texel_footprint};
-  result.rays = rays.rays.size();
-
-  std::unique_ptr<EnvironmentMap> envmap;
-  std::unique_ptr<GpuEnvironmentMap> gpu_envmap;
-  GpuIntersector gpu(context, target);
-  const TexelSource impostor_texels = texel_source(impostor);
-  std::vector<RayOutcome> gpu_out(rays.rays.size()), cpu_out(rays.rays.size());
-  for (Method m : job.methods) {
-    if (!method_supports(m, camera_f->caps())) continue;  // listed in the note of the table
-    TexelSource texels = impostor_texels;
-    GpuRunTiming gpu_timing;
-    double cpu_ms = 0;
-    if (m == Method::kEnvmap) {
-      if (!envmap) {
-        envmap = reflector_environment_map(context, scene, job.impostor_resolution);
-        gpu_envmap = std::make_unique<GpuEnvironmentMap>(context, *envmap);
-        gpu_envmap->run(rays.rays, gpu_out);  // JIT
-        result.envmap_capture_ms = envmap->capture_ms();
-      }
-      texels = texel_source(*envmap);
-      gpu_timing = gpu_envmap->run(rays.rays, gpu_out);
-      cpu_ms = envmap->lookup(rays.rays, cpu_out);
-    } else {
-      gpu.run(m, job.params, rays.rays, gpu_out);  // JIT
-      gpu_timing = gpu.run(m, job.params, rays.rays, gpu_out);
-      cpu_ms = intersect_cpu(m, target, job.params, rays.rays, cpu_out);
-    }
-    MethodMetrics g = evaluate(ref, std::string(method_name(m)), gpu_out, texels);
-    g.timer = "vulkan submit-to-fence";
-    g.time_ms = gpu_timing.submit_ms;
-    MethodMetrics c = evaluate(ref, std::string(method_name(m)), cpu_out, texels);
-    c.timer = "cpu steady clock";
-    c.time_ms = cpu_ms;
-    for (MethodMetrics* mm : {&g, &c})
-      mm->ns_per_ray = rays.rays.empty() ? 0 : 1e6 * mm->time_ms / double(rays.rays.size());
-    result.twins.push_back(twin_agreement(m, gpu_out, cpu_out));
-    result.gpu.push_back(std::move(g));
-    result.cpu.push_back(std::move(c));
-  }
-  if (!result.gpu.empty()) {
-    result.truth_hits = result.gpu[0].truth_hits;
-    result.hidden_truth_hits = result.gpu[0].hidden_truth_hits;
-    result.band_truth_hits = result.gpu[0].band_truth_hits;
-  }
-
-  // Outputs.
+// The reflection images, table.md, table.csv and metrics.json of a finished comparison.
+void write_compare_outputs(const vk::Context& context, const CompareJob& job,
+                           const Impostor& impostor, const ReferenceView& ref,
+                           CompareResult& result) {
   std::map<std::string, std::string> meta = build_metadata();
   meta["occam.mesh"] = job.mesh;
   meta["occam.camera"] = job.camera;
-  for (const auto& [key, value] : params.values())
+  for (const auto& [key, value] : impostor.camera_params().values())
     meta["occam.camera." + key] = to_text(value.value);
   const std::filesystem::path out = job.out_dir;
-  const int w = rays.width, h = rays.height;
+  const int w = ref.rays.width, h = ref.rays.height;
   write_reflection_images(out / "truth", w, h, truth_image(ref), nullptr, meta);
   for (const MethodMetrics& g : result.gpu) {
     meta["occam.method"] = g.method;
@@ -152,8 +63,8 @@ CompareResult run_compare_job(const vk::Context& context, const CompareJob& job)
   std::string md = fmt::format(
       "{} secondary rays from a {} reflector, {} hit the object in the ground truth ({} in the "
       "impostor's silhouette "
-      "band, {} hidden from the impostor camera). Impostor: {} {}x{}, {} capture {:.2f} ms (submit "
-      "to fence).\n\n"
+      "band, {} hidden from the impostor camera). Impostor: {} {}x{}, {} capture {:.2f} ms "
+      "({}).\n\n"
       "| method | timer | coverage | band | hidden | false hits | wrong surface | pos. err mean | "
       "p95 | PSNR dB | "
       "steps mean | p95 | cells mean | p95 | ns/ray "
@@ -163,8 +74,9 @@ CompareResult run_compare_job(const vk::Context& context, const CompareJob& job)
       : job.reflector.shape == ReflectorShape::kPlane ? "plane"
                                                       : "mesh",
       result.truth_hits, result.band_truth_hits, result.hidden_truth_hits, job.camera,
-      camera_f->width(), camera_f->height(), job.exact_impostor ? "exact" : "raster",
-      result.capture_ms);
+      impostor.camera_f().width(), impostor.camera_f().height(),
+      job.exact_impostor ? "exact" : "raster", result.capture_ms,
+      job.exact_impostor ? "Embree trace" : "submit to fence");
   std::string csv =
       "method,timer,coverage,band_coverage,hidden_coverage,false_hit_rate,wrong_surface_rate,"
       "position_error_mean,"
@@ -212,6 +124,94 @@ CompareResult run_compare_job(const vk::Context& context, const CompareJob& job)
                               {"vulkan_device", context.device_name()},
                               {"git_revision", git_revision()}};
   write_text_atomically(result.metrics_json, doc.dump(2) + "\n");
+}
+
+}  // namespace
+
+Scene compare_scene(const CompareJob& job) {
+  Scene scene;
+  TriangleMesh mesh = load_object(job.mesh, SourceLocation{"--mesh"});
+  scene.objects.push_back({job.mesh, std::move(mesh), glm::vec3(0.8f, 0.75f, 0.6f)});
+  scene.reflectors.push_back(job.reflector);
+  scene.eye = job.eye;
+  scene.eye.look_at = specular_point(job.reflector, job.eye.position, glm::dvec3(0.0));
+  return scene;
+}
+
+CompareResult run_compare_job(const vk::Context& context, const CompareJob& job) {
+  const SourceLocation camera_where{"--camera"};
+  find_camera(job.camera, camera_where);  // an unknown name fails before any work
+  const Scene scene = compare_scene(job);
+  const BoundingSphere bounds = scene.bounding_sphere();
+  CompareResult result;
+  const EmbreeTracer tracer(scene);
+  ImpostorDescription description(
+      job.camera, bounds, ImpostorPlacement::at(scene.reflectors[0].center),
+      job.impostor_resolution, job.exact_impostor ? CapturePath::kExact : CapturePath::kRaster);
+  description.camera_params = job.camera_params;
+  description.camera_where = camera_where;
+  CaptureTiming capture_timing;
+  const Impostor impostor =
+      capture_impostor(description, scene, {&context, &tracer}, &capture_timing);
+  result.capture_ms = capture_timing.submit_ms;
+
+  const SecondaryRays rays =
+      make_secondary_rays(scene.reflectors[0], scene.eye, job.eye_resolution, job.kind);
+  std::vector<Hit> truth(rays.rays.size());
+  tracer.trace(rays.rays, truth);
+  ReferenceOptions reference_options;  // the experiment defaults (experiment/schema.cpp)
+  reference_options.resolution = job.impostor_resolution;
+  const ReferenceSet reference = build_reference_set(
+      scene, tracer, bounds, scene.reflectors[0].center, rays, truth, reference_options);
+  const ReferenceView ref{rays,      truth,         scene,
+                          reference, bounds.radius, 2.0 * reference.texel_footprint};
+  result.rays = rays.rays.size();
+
+  std::unique_ptr<EnvironmentMap> envmap;
+  std::unique_ptr<GpuEnvironmentMap> gpu_envmap;
+  GpuIntersector gpu(context, impostor.target());
+  const TexelSource impostor_texels = texel_source(impostor.image());
+  std::vector<RayOutcome> gpu_out(rays.rays.size()), cpu_out(rays.rays.size());
+  for (Method m : job.methods) {
+    if (!method_supports(m, impostor.camera_f().caps()))
+      continue;  // listed in the note of the table
+    TexelSource texels = impostor_texels;
+    GpuRunTiming gpu_timing;
+    double cpu_ms = 0;
+    if (m == Method::kEnvmap) {
+      if (!envmap) {
+        envmap = reflector_environment_map(context, scene, job.impostor_resolution);
+        gpu_envmap = std::make_unique<GpuEnvironmentMap>(context, *envmap);
+        gpu_envmap->run(rays.rays, gpu_out);  // JIT
+        result.envmap_capture_ms = envmap->capture_ms();
+      }
+      texels = texel_source(*envmap);
+      gpu_timing = gpu_envmap->run(rays.rays, gpu_out);
+      cpu_ms = envmap->lookup(rays.rays, cpu_out);
+    } else {
+      gpu.run(m, job.params, rays.rays, gpu_out);  // JIT
+      gpu_timing = gpu.run(m, job.params, rays.rays, gpu_out);
+      cpu_ms = intersect_cpu(m, impostor.target(), job.params, rays.rays, cpu_out);
+    }
+    MethodMetrics g = evaluate(ref, std::string(method_name(m)), gpu_out, texels);
+    g.timer = "vulkan submit-to-fence";
+    g.time_ms = gpu_timing.submit_ms;
+    MethodMetrics c = evaluate(ref, std::string(method_name(m)), cpu_out, texels);
+    c.timer = "cpu steady clock";
+    c.time_ms = cpu_ms;
+    for (MethodMetrics* mm : {&g, &c})
+      mm->ns_per_ray = rays.rays.empty() ? 0 : 1e6 * mm->time_ms / double(rays.rays.size());
+    result.twins.push_back(twin_agreement(m, gpu_out, cpu_out));
+    result.gpu.push_back(std::move(g));
+    result.cpu.push_back(std::move(c));
+  }
+  if (!result.gpu.empty()) {
+    result.truth_hits = result.gpu[0].truth_hits;
+    result.hidden_truth_hits = result.gpu[0].hidden_truth_hits;
+    result.band_truth_hits = result.gpu[0].band_truth_hits;
+  }
+
+  write_compare_outputs(context, job, impostor, ref, result);
   return result;
 }
 

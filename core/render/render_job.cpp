@@ -7,12 +7,11 @@
 
 #include "cameras/registry.h"
 #include "capture/exact_capture.h"
-#include "capture/raster_capture.h"
 #include "groundtruth/embree_tracer.h"
+#include "impostor/impostor.h"
 #include "io/atomic_file.h"
 #include "io/impostor_io.h"
 #include "io/png.h"
-#include "render/placement.h"
 #include "scene/mesh_import.h"
 #include "util/build_info.h"
 #include "vk/context.h"
@@ -24,72 +23,41 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-}  // namespace
-
-RenderResult run_render_job(const vk::Context& context, const RenderJob& job) {
-  find_camera(job.camera, job.camera_where);  // an unknown name fails before any work
-  Scene scene;
-  scene.objects.push_back({job.mesh, load_mesh(job.mesh), glm::vec3(0.8f, 0.75f, 0.6f)});
-
-  // The user's values win over the placement's.
-  ParamSet params =
-      place_camera(job.camera, scene.bounding_sphere(), job.view_from, job.resolution);
-  for (const auto& [key, value] : job.camera_params.values())
-    params.set(key, value.value, value.where);
-  const auto camera_f = make_camera<float>(job.camera, params, job.camera_where);
-  const auto camera_d = make_camera<double>(job.camera, params, job.camera_where);
-
-  RenderResult result;
-  result.triangles = scene.triangle_count();
-  result.width = camera_f->width();
-  result.height = camera_f->height();
-  RasterCapture raster(context, job.camera, camera_f->width(), camera_f->height());
-  raster.capture(scene, *camera_f);  // first draw pays lavapipe's shader JIT; time the second
-  CaptureTiming timing;
-  const ImpostorImage rastered = raster.capture(scene, *camera_f, &timing);
-  result.raster_capture_ms = timing.submit_ms;
-  result.raster_wall_ms = timing.wall_ms;
-  result.triangles_drawn = timing.triangles_drawn;
-  result.triangles_dropped = timing.triangles_dropped;
-  result.subdivide_ms = timing.subdivide_ms;
-
-  auto t0 = std::chrono::steady_clock::now();
-  const EmbreeTracer tracer(scene);
-  result.embree_build_ms = ms_since(t0);
-  t0 = std::chrono::steady_clock::now();
-  const ImpostorImage exact = exact_capture(scene, tracer, *camera_d);
-  result.exact_ms = ms_since(t0);
-  result.agreement = compare(rastered, exact);
-
+// The two captures as EXR and PNG previews, and their relative depth error as a PNG.
+void write_render_images(const vk::Context& context, const RenderJob& job, const Impostor& impostor,
+                         const ImpostorImage& exact, RenderResult& result) {
   std::map<std::string, std::string> meta = build_metadata();
   meta["occam.mesh"] = job.mesh;
   meta["occam.camera"] = job.camera;
-  for (const auto& [key, value] : params.values())
+  for (const auto& [key, value] : impostor.camera_params().values())
     meta["occam.camera." + key] = to_text(value.value);
   meta["occam.vulkan_device"] = context.driver_version();
   const std::filesystem::path out = job.out_dir;
   result.raster_exr = out / "raster.exr";
   result.exact_exr = out / "exact.exr";
   meta["occam.capture"] = "raster";
-  write_impostor_exr(result.raster_exr, rastered, meta);
+  write_impostor_exr(result.raster_exr, impostor.image(), meta);
   meta["occam.capture"] = "exact (embree)";
   write_impostor_exr(result.exact_exr, exact, meta);
-  write_impostor_previews(out / "raster", rastered);
+  write_impostor_previews(out / "raster", impostor.image());
   write_impostor_previews(out / "exact", exact);
   // Error map: relative depth error on a log scale from 1e-7 to 1e-2.
   std::vector<float> log_error(exact.size(), std::numeric_limits<float>::quiet_NaN());
   for (size_t i = 0; i < exact.size(); ++i)
-    if (rastered.covered(i) && exact.covered(i))
+    if (impostor.image().covered(i) && exact.covered(i))
       log_error[i] = std::log10(std::max(1e-7f, result.agreement.relative_error[i]));
   write_png_false_colour(out / "depth_error.png", exact.width, exact.height, log_error, -7.0f,
                          -2.0f);
+}
 
+// metrics.json: how the two captures agree and what each cost.
+void write_render_metrics(const vk::Context& context, const RenderJob& job, RenderResult& result) {
   const ImpostorAgreement& a = result.agreement;
   nlohmann::json metrics = {
       {"mesh", job.mesh},
       {"camera", job.camera},
-      {"width", exact.width},
-      {"height", exact.height},
+      {"width", result.width},
+      {"height", result.height},
       {"triangles", result.triangles},
       {"raster_covered", a.covered},
       {"exact_covered", a.reference_covered},
@@ -111,8 +79,44 @@ RenderResult run_render_job(const vk::Context& context, const RenderJob& job) {
       {"vulkan_device", context.device_name()},
       {"git_revision", git_revision()},
   };
-  result.metrics_json = out / "metrics.json";
+  result.metrics_json = job.out_dir / "metrics.json";
   write_text_atomically(result.metrics_json, metrics.dump(2) + "\n");
+}
+
+}  // namespace
+
+RenderResult run_render_job(const vk::Context& context, const RenderJob& job) {
+  find_camera(job.camera, job.camera_where);  // an unknown name fails before any work
+  Scene scene;
+  scene.objects.push_back({job.mesh, load_mesh(job.mesh), glm::vec3(0.8f, 0.75f, 0.6f)});
+
+  RenderResult result;
+  result.triangles = scene.triangle_count();
+  CaptureTiming timing;
+  ImpostorDescription description(job.camera, scene.bounding_sphere(),
+                                  ImpostorPlacement::toward(job.view_from), job.resolution);
+  description.camera_params = job.camera_params;  // the user's values win over the placement's
+  description.camera_where = job.camera_where;
+  const Impostor impostor = capture_impostor(description, scene, {&context}, &timing);
+  const ImpostorImage& rastered = impostor.image();
+  result.width = rastered.width;
+  result.height = rastered.height;
+  result.raster_capture_ms = timing.submit_ms;
+  result.raster_wall_ms = timing.wall_ms;
+  result.triangles_drawn = timing.triangles_drawn;
+  result.triangles_dropped = timing.triangles_dropped;
+  result.subdivide_ms = timing.subdivide_ms;
+
+  auto t0 = std::chrono::steady_clock::now();
+  const EmbreeTracer tracer(scene);
+  result.embree_build_ms = ms_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  const ImpostorImage exact = exact_capture(scene, tracer, impostor.camera_d());
+  result.exact_ms = ms_since(t0);
+  result.agreement = compare(rastered, exact);
+
+  write_render_images(context, job, impostor, exact, result);
+  write_render_metrics(context, job, result);
   return result;
 }
 
