@@ -18,9 +18,9 @@ using testing::sphere_at;
 
 // One back-face map texel's footprint at `point`.
 double texel_tolerance(const GlassFaceMap& map, const glm::dvec3& point) {
-  const auto ip = map.camera_d->project(point);
-  const auto a = map.camera_d->unproject(ip->pixel, ip->depth);
-  const auto b = map.camera_d->unproject(ip->pixel + glm::dvec2(1, 0), ip->depth);
+  const auto ip = map.camera_d().project(point);
+  const auto a = map.camera_d().unproject(ip->pixel, ip->depth);
+  const auto b = map.camera_d().unproject(ip->pixel + glm::dvec2(1, 0), ip->depth);
   return glm::distance(*a, *b);
 }
 using testing::SphereExit;
@@ -60,10 +60,10 @@ TEST(BackSearchExit, GlassSphereExitsWithinATexelOfTheClosedForm) {
       const SphereExit e =
           closed_form_exit(g.c, g.radius, index, exact.entry_point, eye_ray.direction);
       const glm::dvec3 found = exits.rays.surface_point[i];
-      const auto ip = g.map->camera_d->project(e.point);
+      const auto ip = g.map->camera_d().project(e.point);
       ASSERT_TRUE(ip.has_value());
-      const auto a = g.map->camera_d->unproject(ip->pixel, ip->depth);
-      const auto b = g.map->camera_d->unproject(ip->pixel + glm::dvec2(1, 0), ip->depth);
+      const auto a = g.map->camera_d().unproject(ip->pixel, ip->depth);
+      const auto b = g.map->camera_d().unproject(ip->pixel + glm::dvec2(1, 0), ip->depth);
       within += glm::distance(found, e.point) <= glm::distance(*a, *b);
       if (index == 1.0) {  // the straight path: on the eye ray's line, along its direction
         const glm::dvec3 v = exits.rays.rays[i].origin - eye_ray.origin;

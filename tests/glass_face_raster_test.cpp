@@ -45,15 +45,15 @@ TEST_F(GlassFaceRaster, EveryPeeledLayerIsTheExactCrossing) {
     for (int layer = 0; layer < layers; ++layer) {
       SCOPED_TRACE("layer " + std::to_string(layer));
       const auto exact = capture_glass_faces(*glass, bounds, eye, resolution, layer, entry.name);
-      const ImpostorImage& r = peeled[size_t(layer)]->image;
-      const ImpostorAgreement a = compare(r, exact->image);
+      const ImpostorImage& r = peeled[size_t(layer)]->image();
+      const ImpostorAgreement a = compare(r, exact->image());
       ASSERT_GT(a.reference_covered, layer < 2 ? 2000u : 150u);
       EXPECT_GT(a.coverage_agreement, subdivided ? 0.98 : 0.995);
       EXPECT_LT(a.both_p99, subdivided ? 5e-2 : 1e-3);
       size_t outward = 0;
       for (size_t t = 0; t < r.size(); ++t)
-        outward += r.covered(t) && exact->image.covered(t) &&
-                   glm::dot(glm::vec3(r.normal[t]), glm::vec3(exact->image.normal[t])) > 0.0f;
+        outward += r.covered(t) && exact->image().covered(t) &&
+                   glm::dot(glm::vec3(r.normal[t]), glm::vec3(exact->image().normal[t])) > 0.0f;
       EXPECT_GT(double(outward), 0.99 * double(a.both_covered));
     }
   }

@@ -31,9 +31,9 @@ Eye eye_at(const glm::dvec3& position, const glm::dvec3& look_at, double fov_y_d
 
 // One face-map texel's footprint at `point`.
 double texel_footprint(const GlassFaceMap& map, const glm::dvec3& point) {
-  const auto ip = map.camera_d->project(point);
-  const auto a = map.camera_d->unproject(ip->pixel, ip->depth);
-  const auto b = map.camera_d->unproject(ip->pixel + glm::dvec2(1, 0), ip->depth);
+  const auto ip = map.camera_d().project(point);
+  const auto a = map.camera_d().unproject(ip->pixel, ip->depth);
+  const auto b = map.camera_d().unproject(ip->pixel + glm::dvec2(1, 0), ip->depth);
   return glm::distance(*a, *b);
 }
 

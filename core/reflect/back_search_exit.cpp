@@ -19,11 +19,12 @@ ExitRays back_search_exit_rays(const GlassSurface& glass, const GlassFaceMap& ba
   return image_space_exit_rays(
       glass, eye, resolution, index, 0, [&](const InsideRay& r) -> std::optional<ExitEstimate> {
         const double gap = 1e-5 * std::max(1.0, glm::length(r.from));
-        const RayOutcome found = intersect_cpu(Method::kLinearBinary, *back.target, params,
+        const RayOutcome found = intersect_cpu(Method::kLinearBinary, back.target(), params,
                                                Ray{r.from + gap * r.direction, r.direction});
-        if (!found.hit() || !back.image.covered(found.texel)) return std::nullopt;
-        return ExitEstimate{glm::dvec3(found.position),
-                            glm::normalize(glm::dvec3(glm::vec3(back.image.normal[found.texel])))};
+        if (!found.hit() || !back.image().covered(found.texel)) return std::nullopt;
+        return ExitEstimate{
+            glm::dvec3(found.position),
+            glm::normalize(glm::dvec3(glm::vec3(back.image().normal[found.texel])))};
       });
 }
 

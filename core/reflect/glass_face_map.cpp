@@ -4,33 +4,21 @@
 
 #include <fmt/format.h>
 
-#include "cameras/registry.h"
 #include "capture/exact_capture.h"
-#include "render/placement.h"
 #include "util/error.h"
 
 namespace occam {
 
-std::unique_ptr<GlassFaceMap> placed_glass_face_map(std::string_view camera,
-                                                    const BoundingSphere& bounds,
-                                                    const glm::dvec3& eye, int resolution,
-                                                    const ParamSet& camera_params) {
-  auto m = std::make_unique<GlassFaceMap>();
-  ParamSet params = place_camera_at(camera, eye, bounds, resolution);
-  for (const auto& [key, value] : camera_params.values()) params.set(key, value.value, value.where);
-  m->camera_f = make_camera<float>(camera, params);
-  m->camera_d = make_camera<double>(camera, params);
-  m->image = ImpostorImage(m->camera_d->width(), m->camera_d->height());
-  return m;
+ImpostorDescription glass_face_description(std::string_view camera, const BoundingSphere& bounds,
+                                           const glm::dvec3& eye, int resolution,
+                                           const ParamSet& camera_params) {
+  ImpostorDescription d(std::string(camera), bounds, ImpostorPlacement::at(eye), resolution);
+  d.camera_params = camera_params;
+  return d;
 }
 
-void finish_glass_face_map(GlassFaceMap& m, const BoundingSphere& bounds) {
-  m.pyramid = DepthPyramid(m.image);
-  // The search clips rays to the bounds: a margin lets a ray reach past a face that lies on them
-  // (a sphere's), so its crossing is seen.
-  m.target = std::make_unique<ImpostorTarget>(ImpostorTarget{
-      m.image, m.pyramid, *m.camera_f, BoundingSphere{bounds.center, 1.1 * bounds.radius}});
-  set_billboard_plane(*m.target);
+BoundingSphere glass_face_search_bounds(const BoundingSphere& bounds) {
+  return {bounds.center, 1.1 * bounds.radius};
 }
 
 std::unique_ptr<GlassFaceMap> capture_glass_faces(const GlassSurface& glass,
@@ -39,16 +27,19 @@ std::unique_ptr<GlassFaceMap> capture_glass_faces(const GlassSurface& glass,
                                                   std::string_view camera,
                                                   const ParamSet& camera_params) {
   if (layer < 0) throw Error(fmt::format("glass face layer {} (expected >= 0)", layer));
-  auto m = placed_glass_face_map(camera, bounds, eye, resolution, camera_params);
+  ImpostorCameras cameras = place_impostor_cameras(
+      glass_face_description(camera, bounds, eye, resolution, camera_params));
+  const Camera<double>& camera_d = *cameras.d;
+  ImpostorImage image(camera_d.width(), camera_d.height());
   // Crossings up to `layer`, and the exit after it when it enters.
   const int wanted = layer + 1 + (layer % 2 == 0 ? 1 : 0);
-  tbb::parallel_for(size_t(0), m->image.size(), [&](size_t t) {
-    const glm::dvec2 pixel(double(t % size_t(m->image.width)) + 0.5,
-                           double(t / size_t(m->image.width)) + 0.5);
+  tbb::parallel_for(size_t(0), image.size(), [&](size_t t) {
+    const glm::dvec2 pixel(double(t % size_t(image.width)) + 0.5,
+                           double(t / size_t(image.width)) + 0.5);
     int crossings = 0;
     double held_depth = 0.0;
     glm::dvec3 held_normal(0.0);
-    for (const RaySegment<double>& seg : traceable_pieces(*m->camera_d, pixel, 256)) {
+    for (const RaySegment<double>& seg : traceable_pieces(camera_d, pixel, 256)) {
       // t in units of depth: the segment's direction advances one unit of depth.
       const Ray piece{seg.at(seg.depth_begin), seg.per_depth, 0.0, seg.depth_end - seg.depth_begin};
       const double gap = 1e-6 * std::max(piece.t_max, 1e-9);
@@ -67,13 +58,13 @@ std::unique_ptr<GlassFaceMap> capture_glass_faces(const GlassSurface& glass,
       if (crossings == wanted) break;
     }
     if (crossings < wanted) return;
-    m->image.depth[t] = float(held_depth);
-    m->image.normal[t] = glm::vec4(glm::vec3(glm::normalize(held_normal)), 0.0f);
-    m->image.colour[t] = glm::vec4(1.0f);
-    m->image.object[t] = 1;
+    image.depth[t] = float(held_depth);
+    image.normal[t] = glm::vec4(glm::vec3(glm::normalize(held_normal)), 0.0f);
+    image.colour[t] = glm::vec4(1.0f);
+    image.object[t] = 1;
   });
-  finish_glass_face_map(*m, bounds);
-  return m;
+  return std::make_unique<GlassFaceMap>(std::move(cameras), std::move(image),
+                                        glass_face_search_bounds(bounds));
 }
 
 }  // namespace occam

@@ -8,13 +8,9 @@
 #include <memory>
 #include <string_view>
 
-#include "cameras/camera.h"
-#include "impostor/depth_pyramid.h"
-#include "impostor/impostor_image.h"
-#include "intersect/impostor_target.h"
+#include "impostor/impostor.h"
 #include "params/param.h"
 #include "reflect/glass_surface.h"
-#include "scene/scene.h"
 
 namespace occam {
 
@@ -22,13 +18,8 @@ namespace occam {
 // (k+1)th crossing (depth peeling, for solids the eye sees through more than once).
 enum GlassLayer : int { kFrontFaces = 0, kBackFaces = 1 };
 
-struct GlassFaceMap {
-  std::unique_ptr<Camera<float>> camera_f;
-  std::unique_ptr<Camera<double>> camera_d;
-  ImpostorImage image;  // normal: outward, unit
-  DepthPyramid pyramid;
-  std::unique_ptr<ImpostorTarget> target;
-};
+// A face map is an impostor of the glass whose image holds one crossing (normal: outward, unit).
+using GlassFaceMap = Impostor;
 
 // `camera` at `eye` fitted to the glass's `bounds`, `resolution` texels a side, holding crossing
 // `layer` (>= 0) where the texel's ray enters and leaves the glass that often: an entering
@@ -40,12 +31,12 @@ std::unique_ptr<GlassFaceMap> capture_glass_faces(const GlassSurface& glass,
                                                   std::string_view camera = "pinhole",
                                                   const ParamSet& camera_params = {});
 
-// What both captures share: the camera placed, an empty image of its size.
-std::unique_ptr<GlassFaceMap> placed_glass_face_map(std::string_view camera,
-                                                    const BoundingSphere& bounds,
-                                                    const glm::dvec3& eye, int resolution,
-                                                    const ParamSet& camera_params);
-// Once the image is filled: its pyramid and the search target over it.
-void finish_glass_face_map(GlassFaceMap& map, const BoundingSphere& bounds);
+// What both captures share: the map's camera, placed at the eye and fitted to the glass.
+ImpostorDescription glass_face_description(std::string_view camera, const BoundingSphere& bounds,
+                                           const glm::dvec3& eye, int resolution,
+                                           const ParamSet& camera_params);
+// The bounds a map's search clips rays to: the glass's with a margin, so that a ray reaches past
+// a face that lies on them (a sphere's) and its crossing is seen.
+BoundingSphere glass_face_search_bounds(const BoundingSphere& bounds);
 
 }  // namespace occam

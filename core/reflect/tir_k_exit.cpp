@@ -26,7 +26,7 @@ struct Sample {
 class SpanMarch {
  public:
   explicit SpanMarch(std::span<const GlassFaceMap* const> layers)
-      : layers_(layers.begin(), layers.end()), bounds_(layers.front()->target->bounds) {
+      : layers_(layers.begin(), layers.end()), bounds_(layers.front()->target().bounds) {
     if (layers_.size() < 2 || layers_.size() % 2 != 0)
       throw Error(fmt::format("tir_k needs an even number of face maps, 2 at least; got {}",
                               layers_.size()));
@@ -34,7 +34,7 @@ class SpanMarch {
     // hide between. (Read off the image, not the camera, which may be singular at the centre, as
     // a SPOC is at its pole.)
     const GlassFaceMap& first = *layers_.front();
-    step_ = bounds_.radius / double(std::max(first.image.width, first.image.height));
+    step_ = bounds_.radius / double(std::max(first.image().width, first.image().height));
   }
 
   // Where the ray from `from` along unit `d` leaves the span it is in: the crossing point and
@@ -63,21 +63,21 @@ class SpanMarch {
 
  private:
   double depth(size_t layer, uint32_t texel) const {
-    return double(layers_[layer]->image.depth[texel]);
+    return double(layers_[layer]->image().depth[texel]);
   }
 
   Sample sample(const glm::dvec3& p) const {
     Sample s;
     const GlassFaceMap& first = *layers_.front();
-    const auto ip = first.camera_d->project(p);
+    const auto ip = first.camera_d().project(p);
     if (!ip) return s;
     const int x = int(std::floor(ip->pixel.x)), y = int(std::floor(ip->pixel.y));
-    if (x < 0 || y < 0 || x >= first.image.width || y >= first.image.height) return s;
-    s.texel = uint32_t(y * first.image.width + x);
+    if (x < 0 || y < 0 || x >= first.image().width || y >= first.image().height) return s;
+    s.texel = uint32_t(y * first.image().width + x);
     s.depth = ip->depth;
     for (size_t j = 0; 2 * j + 1 < layers_.size(); ++j) {
       // A span is held where both its faces are; later spans never are where this one is not.
-      if (!layers_[2 * j + 1]->image.covered(s.texel)) break;
+      if (!layers_[2 * j + 1]->image().covered(s.texel)) break;
       s.span = int(j);
       if (s.depth < depth(2 * j, s.texel)) {
         s.side = Side::kBefore;
@@ -113,7 +113,7 @@ class SpanMarch {
     const size_t span = size_t(inside.span);
     uint32_t texel = outside.texel;
     size_t face = 0;
-    if (outside.side != Side::kOff && layers_[2 * span + 1]->image.covered(texel)) {
+    if (outside.side != Side::kOff && layers_[2 * span + 1]->image().covered(texel)) {
       face = outside.depth < depth(2 * span, texel) ? 2 * span : 2 * span + 1;
     } else {
       // Off the span at its silhouette: the face nearer in depth at the last inside texel.
@@ -122,7 +122,7 @@ class SpanMarch {
       const double to_back = depth(2 * span + 1, texel) - inside.depth;
       face = to_front < to_back ? 2 * span : 2 * span + 1;
     }
-    const glm::dvec3 n = glm::dvec3(glm::vec3(layers_[face]->image.normal[texel]));
+    const glm::dvec3 n = glm::dvec3(glm::vec3(layers_[face]->image().normal[texel]));
     if (!(glm::length(n) > 0.0)) return std::nullopt;
     return ExitEstimate{from + 0.5 * (t_in + t_out) * d, glm::normalize(n)};
   }

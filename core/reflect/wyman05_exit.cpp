@@ -11,15 +11,15 @@ namespace {
 // The back-face point on the map's ray through the texel under `p`, at the depth the texel
 // holds, with its normal; none off the map or where it holds no glass.
 std::optional<ExitEstimate> back_face_under(const GlassFaceMap& map, const glm::dvec3& p) {
-  const auto ip = map.camera_d->project(p);
+  const auto ip = map.camera_d().project(p);
   if (!ip) return std::nullopt;
   const int x = int(std::floor(ip->pixel.x)), y = int(std::floor(ip->pixel.y));
-  if (x < 0 || y < 0 || x >= map.image.width || y >= map.image.height) return std::nullopt;
-  const uint32_t texel = uint32_t(y * map.image.width + x);
-  if (!map.image.covered(texel)) return std::nullopt;
-  const auto back = map.camera_d->unproject(ip->pixel, double(map.image.depth[texel]));
+  if (x < 0 || y < 0 || x >= map.image().width || y >= map.image().height) return std::nullopt;
+  const uint32_t texel = uint32_t(y * map.image().width + x);
+  if (!map.image().covered(texel)) return std::nullopt;
+  const auto back = map.camera_d().unproject(ip->pixel, double(map.image().depth[texel]));
   if (!back) return std::nullopt;
-  return ExitEstimate{*back, glm::normalize(glm::dvec3(glm::vec3(map.image.normal[texel])))};
+  return ExitEstimate{*back, glm::normalize(glm::dvec3(glm::vec3(map.image().normal[texel])))};
 }
 
 }  // namespace
