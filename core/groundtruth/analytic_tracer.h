@@ -7,7 +7,7 @@
 
 #include <glm/glm.hpp>
 
-#include "groundtruth/ray.h"
+#include "math/ray.h"
 #include "scene/analytic_primitive.h"
 
 namespace occam {

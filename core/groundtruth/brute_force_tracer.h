@@ -1,7 +1,7 @@
 #pragma once
 // A float64 closest-hit tracer that tests every triangle. Slow on purpose: it is the independent
 // check of Embree on small scenes.
-#include "groundtruth/ray.h"
+#include "math/ray.h"
 #include "scene/scene.h"
 
 namespace occam {

@@ -5,7 +5,7 @@
 #include <span>
 #include <string>
 
-#include "groundtruth/ray.h"
+#include "math/ray.h"
 #include "scene/scene.h"
 
 namespace occam {

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "groundtruth/ray.h"
+#include "math/ray.h"
 #include "scene/scene.h"
 
 namespace occam {

@@ -3,9 +3,9 @@
 // GPU, so the two differ only by arithmetic order.
 #include <span>
 
-#include "groundtruth/ray.h"
 #include "intersect/impostor_target.h"
 #include "intersect/method.h"
+#include "math/ray.h"
 
 namespace occam {
 

@@ -8,9 +8,9 @@
 #include <span>
 
 #include "cameras/camera.h"
-#include "groundtruth/ray.h"
 #include "impostor/impostor_image.h"
 #include "intersect/method.h"
+#include "math/ray.h"
 #include "scene/scene.h"
 #include "shaders/device_interface.h"
 

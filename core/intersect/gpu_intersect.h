@@ -4,9 +4,9 @@
 #include <memory>
 #include <span>
 
-#include "groundtruth/ray.h"
 #include "intersect/impostor_target.h"
 #include "intersect/method.h"
+#include "math/ray.h"
 
 namespace occam {
 namespace vk {

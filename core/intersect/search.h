@@ -6,9 +6,9 @@
 #include <array>
 #include <cstdint>
 
-#include "groundtruth/ray.h"
 #include "intersect/impostor_target.h"
 #include "intersect/method.h"
+#include "math/ray.h"
 #include "shaders/device_dialect.h"
 #include "shaders/device_interface.h"
 

@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "cameras/camera.h"
-#include "groundtruth/ray.h"
 #include "impostor/impostor_image.h"
 #include "intersect/method.h"
+#include "math/ray.h"
 #include "metrics/reference_set.h"
 #include "reflect/secondary_rays.h"
 #include "scene/scene.h"

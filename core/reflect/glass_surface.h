@@ -6,7 +6,7 @@
 #include <optional>
 #include <vector>
 
-#include "groundtruth/ray.h"
+#include "math/ray.h"
 #include "scene/analytic_primitive.h"
 #include "scene/triangle_mesh.h"
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "cameras/camera.h"
-#include "groundtruth/ray.h"
+#include "math/ray.h"
 #include "scene/scene.h"
 
 namespace occam {

@@ -7,7 +7,7 @@
 #include <optional>
 #include <string_view>
 
-#include "groundtruth/ray.h"
+#include "math/ray.h"
 #include "reflect/glass_surface.h"
 
 namespace occam {

@@ -1,5 +1,6 @@
 #pragma once
-// Rays and hits for the exact tracers (Embree and the float64 brute force).
+// A world ray, which every search method, metric and tracer takes, and the hit the exact tracers
+// (Embree and the float64 brute force) answer it with.
 #include <cstdint>
 #include <limits>
 
