@@ -37,8 +37,10 @@ using namespace occam::device;  // the constants the texts read (kHit, kWalkNudg
 // The built-ins the shared text calls; GLM gives the GLSL forms for scalars and vectors.
 using glm::abs;
 using glm::any;
+using glm::atan;
 using glm::ceil;
 using glm::clamp;
+using glm::cos;
 using glm::dot;
 using glm::floor;
 using glm::isinf;
@@ -48,6 +50,7 @@ using glm::max;
 using glm::min;
 using glm::mix;
 using glm::normalize;
+using glm::sin;
 using std::sqrt;
 }  // namespace occam::device_math
 #else

@@ -6,17 +6,35 @@
 // ray shape is what tests/raster_capture_test.cpp holds it to. It is not in the registry: the
 // suites run it through tests/support/test_cameras.h.
 //
+// It is also the smallest whole camera: this header (parameters, placement, capabilities, the
+// pixel ray) and its math and block, written once in tests/shaders/cameras/fisheye.glsl
+// (docs/adding-a-camera.md).
+//
 // Stored depth: distance from the eye, monotone along every ray.
 //
 // Domain: distance in [near, far] and an angle off the axis of at most fov_deg / 2. The image
 // circle of that angle spans the image height, so pixels outside it (the corners and the sides
 // of a wide image) are holes: PixelRay::none.
+#include <cmath>
+#include <numbers>
 #include <string_view>
 
 #include "cameras/camera_hooks.h"
 #include "cameras/frame_camera.h"
+#include "cameras/std140.h"
+#include "shaders/device_dialect.h"
 
 namespace occam {
+namespace device_math {
+
+template <typename T>
+struct FisheyeMath {
+  OCCAM_DIALECT_TYPES(T)
+#undef OCCAM_CAMERA_GLSL  // the text's kernel guard: each camera's math includes its own text
+#include "shaders/cameras/fisheye.glsl"
+};
+
+}  // namespace device_math
 
 template <typename T>
 class FisheyeCamera final : public FrameCamera<T> {
@@ -24,11 +42,38 @@ class FisheyeCamera final : public FrameCamera<T> {
   static constexpr std::string_view kName = "fisheye";
   static constexpr std::string_view kSummary =
       "equidistant fisheye (test only): straight rays, curved images of lines";
-  static const ParamTable& parameters();
-  // Placement: the sphere's silhouette, with its margin, fills the image circle.
-  static void fit_to_object(const ObjectView& view, ParamSet& params);
 
-  explicit FisheyeCamera(const ResolvedParams& params);
+  static const ParamTable& parameters() {
+    static const ParamTable table = [] {
+      std::vector<ParamSpec> specs = view_frame_specs();
+      specs.push_back({.name = "fov_deg",
+                       .type = ParamType::kFloat,
+                       .default_value = 180.0,
+                       .doc = "field of view across the image circle, whose diameter is the height",
+                       .min = 0.0,
+                       .max = 180.0,
+                       .min_open = true});
+      for (ParamSpec& s : image_specs(0.01, 0.0, true)) specs.push_back(std::move(s));
+      return ParamTable(std::move(specs));
+    }();
+    return table;
+  }
+
+  // Placement: the sphere's silhouette, with its margin, fills the image circle.
+  static void fit_to_object(const ObjectView& view, ParamSet& params) {
+    params.set("fov_deg", 2.0 * view.half_angle() * 180.0 / std::numbers::pi);
+  }
+
+  explicit FisheyeCamera(const ResolvedParams& p) : FrameCamera<T>(p) {
+    const double half = 0.5 * p.get_float("fov_deg") * std::numbers::pi / 180.0;
+    using vec4 = glm::vec<4, T>;
+    math_.cam.eye_near = vec4(frame_.eye, near_);
+    math_.cam.right_far = vec4(frame_.right, far_);
+    math_.cam.down = vec4(frame_.down, T(0));
+    math_.cam.forward = vec4(frame_.forward, T(0));
+    math_.cam.lens = vec4(T(0.5 * height_ / half), T(half), T(0.5 * width_), T(0.5 * height_));
+    math_.cam.image = vec4(T(width_), T(height_), T(0), T(0));
+  }
 
   std::string_view name() const override { return kName; }
   CameraCaps caps() const override {
@@ -40,11 +85,36 @@ class FisheyeCamera final : public FrameCamera<T> {
             .lines_image_to_lines = false};
   }
 
-  std::optional<ImagePoint<T>> project(const Vec3<T>& world) const override;
-  std::optional<Vec3<T>> unproject(const Vec2<T>& pixel, T depth) const override;
-  PixelRay<T> ray(const Vec2<T>& pixel) const override;
-  std::optional<T> ray_speed(const Vec3<T>& world, const Vec3<T>& direction) const override;
-  std::vector<std::byte> pack_std140() const override;
+  std::optional<ImagePoint<T>> project(const Vec3<T>& world) const override {
+    ImagePoint<T> ip;
+    if (!math_.cam_project(world, ip.pixel, ip.depth)) return std::nullopt;
+    return ip;
+  }
+  std::optional<Vec3<T>> unproject(const Vec2<T>& pixel, T depth) const override {
+    Vec3<T> p;
+    if (!is_finite(pixel) || !math_.cam_unproject(pixel, depth, p)) return std::nullopt;
+    return p;
+  }
+  PixelRay<T> ray(const Vec2<T>& pixel) const override {
+    Vec3<T> d;
+    if (!is_finite(pixel) || !math_.fisheye_direction(pixel, d))
+      return PixelRay<T>::none(near_, far_);  // outside the image circle
+    PixelRay<T> r;
+    r.depth_begin = near_;
+    r.depth_end = far_;
+    r.segments[0] = {frame_.eye, d, near_, far_};
+    r.segment_count = 1;
+    return r;
+  }
+  std::optional<T> ray_speed(const Vec3<T>& world, const Vec3<T>& direction) const override {
+    T speed = 0;
+    if (!math_.cam_ray_speed(world, direction, speed)) return std::nullopt;
+    return speed;
+  }
+  std::vector<std::byte> pack_std140() const override {
+    return block_bytes(
+        cast_block<typename device_math::FisheyeMath<float>::FisheyeBlock>(math_.cam));
+  }
 
  private:
   using FrameCamera<T>::frame_;
@@ -52,17 +122,10 @@ class FisheyeCamera final : public FrameCamera<T> {
   using FrameCamera<T>::height_;
   using FrameCamera<T>::near_;
   using FrameCamera<T>::far_;
-  using FrameCamera<T>::in_depth_range;
 
-  // The unit world direction of the pixel's ray; empty outside the image circle.
-  std::optional<Vec3<T>> direction(const Vec2<T>& pixel) const;
-
-  T focal_;      // pixels per radian off the axis
-  T max_angle_;  // fov / 2, radians
-  Vec2<T> centre_;
+  // Mutable since the included text's functions, written in GLSL, cannot be const-qualified;
+  // they only read the block.
+  mutable device_math::FisheyeMath<T> math_;
 };
-
-extern template class FisheyeCamera<float>;
-extern template class FisheyeCamera<double>;
 
 }  // namespace occam

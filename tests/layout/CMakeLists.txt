@@ -2,7 +2,7 @@
 # needs spirv-cross and the compiled kernels but no Vulkan device. It builds the test-only
 # cameras too, to check the blocks they write.
 find_program(SPIRV_CROSS spirv-cross REQUIRED)
-add_executable(occam_layout_test device_layout_test.cpp ../cameras/fisheye.cpp)
+add_executable(occam_layout_test device_layout_test.cpp)
 target_include_directories(occam_layout_test PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_link_libraries(occam_layout_test PRIVATE occam_core GTest::gtest_main
                                                 nlohmann_json::nlohmann_json)

@@ -1,7 +1,8 @@
-// Holds the C++ side of every block in shaders/device_interface.h (and the test fisheye's
-// tests/shaders/cameras/fisheye_block.h) to the layout glslang gave it: each compiled kernel's
-// reflection (spirv-cross --reflect) against offsetof and sizeof. A member reordered, added,
-// removed or retyped on one side, or a block declared outside the shared header, fails here.
+// Holds the C++ side of every block in shaders/device_interface.h (and the test fisheye's, which
+// its shader text declares: tests/shaders/cameras/fisheye.glsl) to the layout glslang gave it: each
+// compiled kernel's reflection (spirv-cross --reflect) against offsetof and sizeof. A member
+// reordered, added, removed or retyped on one side, or a block declared outside the shared header,
+// fails here.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,9 +14,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cameras/fisheye.h"
 #include "render/placement.h"
 #include "shaders/camera_case.h"
-#include "shaders/cameras/fisheye_block.h"
 #include "shaders/device_interface.h"
 #include "support/test_cameras.h"
 #include "util/process.h"
@@ -24,6 +25,7 @@ namespace occam::device {
 namespace {
 
 using nlohmann::json;
+using FisheyeBlock = device_math::FisheyeMath<float>::FisheyeBlock;
 
 struct MemberLayout {
   std::string name;
