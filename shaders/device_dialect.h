@@ -1,14 +1,17 @@
 // The dialect of the device math that both sides compile: the common subset of GLSL 4.50 and
-// C++20 in which shaders/common/impostor_search.glsl and pyramid_walk.glsl are written once.
-// glslang compiles them into the kernels; the CPU reference includes them inside a class
-// template over GLM (core/intersect/search.h), whose `real` is float or double.
+// C++20 in which the search (shaders/common/impostor_search.glsl, pyramid_walk.glsl), every
+// camera's math (shaders/cameras/<name>.glsl, common/view_frame.glsl, pinhole_math.glsl), the
+// environment map's lookup (common/cube_lookup.glsl) and the shading (common/shading.glsl) are
+// written once. glslang compiles them into the kernels; the C++ includes each inside a class
+// whose `real` is float or double (core/intersect/search.h, the cameras' math classes).
 //
 // The subset: scalars are `real`, `int`, `uint`, `bool`; vectors `vec2`, `vec3`, `vec4`,
 // `ivec2`; floating literals are written `real(0.5)` (a bare 0.5 is a double in C++); out and
 // inout parameters are OUT(type) and INOUT(type), an out array OUT_ARRAY(type, name, size); structs
-// are built field by field (no constructors); the built-ins are those below. The kernel reads its
-// buffers only through accessor functions (stored_depth, pyramid_width, pyramid_height,
-// pyramid_cell), which each side defines over its own storage.
+// are built field by field (no constructors); the built-ins are those below; what only the
+// kernels run (bindings, clip positions) sits in #ifndef __cplusplus. A text reads buffers only
+// through accessor functions (stored_depth, pyramid_cell, face_depth, ...), which each side
+// defines over its own storage.
 #ifndef OCCAM_DEVICE_DIALECT_H
 #define OCCAM_DEVICE_DIALECT_H
 
@@ -54,7 +57,9 @@ using glm::sin;
 using std::sqrt;
 }  // namespace occam::device_math
 #else
+#ifndef real
 #define real float
+#endif
 #define OUT(type) out type
 #define INOUT(type) inout type
 #define OUT_ARRAY(type, name, size) out type name[size]

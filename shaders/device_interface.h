@@ -18,11 +18,15 @@
 
 namespace occam::device {
 using uint = uint32_t;
+using real = float;  // the kernels' scalar (device_dialect.h)
 using vec4 = glm::vec4;
 using uvec4 = glm::uvec4;
 #define OCCAM_CONST inline constexpr
 #else
 #define OCCAM_CONST const
+#ifndef real
+#define real float
+#endif
 #endif
 
 // Search methods (occam::Method); SearchBlock::method holds one.
@@ -101,13 +105,16 @@ struct PyramidLevelBlock {
   uint width, height, offset, pad;
 };
 
-// intersect.comp's search knobs and target.
+// intersect.comp's search knobs and target (filled by fill_search_block,
+// core/intersect/search_block.h, for the kernels and for the CPU reference in its precision).
+#define OCCAM_SEARCH_MEMBERS                                                  \
+  uint method, ray_count, width, height;                                      \
+  uint levels, max_steps, refine_steps, walk; /* kWalkGrouped or kWalkLines */ \
+  real stride_px, thickness, pad1, pad2;                                      \
+  vec4 bounds;    /* sphere centre, radius */                                 \
+  vec4 billboard; /* plane normal, offset */
 struct SearchBlock {
-  uint method, ray_count, width, height;
-  uint levels, max_steps, refine_steps, walk;  // kWalkGrouped or kWalkLines
-  float stride_px, thickness, pad1, pad2;
-  vec4 bounds;     // sphere centre, radius
-  vec4 billboard;  // plane normal, offset
+  OCCAM_SEARCH_MEMBERS
 };
 
 // envmap.comp's cube: six 90-degree pinhole faces around one centre.

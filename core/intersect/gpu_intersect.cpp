@@ -6,6 +6,7 @@
 #include <initializer_list>
 
 #include "intersect/environment_map.h"
+#include "intersect/search_block.h"
 #include "shaders/device_interface.h"
 #include "vk/buffer.h"
 #include "vk/compute_kernel.h"
@@ -117,16 +118,7 @@ GpuRunTiming GpuIntersector::run(Method method, const IntersectParams& params,
   SearchBlock block{};
   block.method = uint32_t(method);
   block.ray_count = uint32_t(rays.size());
-  block.width = uint32_t(s.target.image.width);
-  block.height = uint32_t(s.target.image.height);
-  block.levels = uint32_t(s.target.pyramid.level_count());
-  block.max_steps = uint32_t(params.max_steps);
-  block.refine_steps = uint32_t(params.refine_steps);
-  block.walk = s.target.camera.caps().perspective_dda ? device::kWalkLines : device::kWalkGrouped;
-  block.stride_px = params.stride_px;
-  block.thickness = params.thickness * float(s.target.bounds.radius);
-  block.bounds = glm::vec4(glm::vec3(s.target.bounds.center), float(s.target.bounds.radius));
-  block.billboard = glm::vec4(s.target.billboard_normal, s.target.billboard_offset);
+  fill_search_block(s.target, params, block);
   s.search.write(&block, sizeof block);
   return dispatch(
       s.context, s.kernel,

@@ -8,6 +8,7 @@
 
 #include "intersect/impostor_target.h"
 #include "intersect/method.h"
+#include "intersect/search_block.h"
 #include "math/ray.h"
 #include "shaders/device_dialect.h"
 #include "shaders/device_interface.h"
@@ -20,16 +21,7 @@ class ImpostorSearch {
   ImpostorSearch(const ImpostorTarget& target, const Camera<T>& camera,
                  const IntersectParams& params)
       : target_(target), camera_(camera) {
-    search.width = uint(target.image.width);
-    search.height = uint(target.image.height);
-    search.levels = uint(target.pyramid.level_count());
-    search.max_steps = uint(params.max_steps);
-    search.refine_steps = uint(params.refine_steps);
-    search.walk = camera.caps().perspective_dda ? kWalkLines : kWalkGrouped;
-    search.stride_px = T(params.stride_px);
-    search.thickness = T(params.thickness) * T(target.bounds.radius);
-    search.bounds = vec4(Vec3<T>(target.bounds.center), T(target.bounds.radius));
-    search.billboard = vec4(Vec3<T>(target.billboard_normal), T(target.billboard_offset));
+    fill_search_block(target, params, search);
   }
 
   // The answer for one ray (its direction unit), with `cells` counting every texel and pyramid
@@ -42,11 +34,9 @@ class ImpostorSearch {
  private:
   OCCAM_DIALECT_TYPES(T)
 
-  // SearchBlock's knobs (device_interface.h), in T.
+  // SearchBlock (device_interface.h), in T.
   struct Knobs {
-    uint width, height, levels, max_steps, refine_steps, walk;
-    real stride_px, thickness;
-    vec4 bounds, billboard;
+    OCCAM_SEARCH_MEMBERS
   };
 
   // The camera, as the kernels' cam_* functions (shaders/cameras/*.glsl).

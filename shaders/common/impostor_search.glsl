@@ -318,5 +318,8 @@ Outcome run_search(uint method, vec3 origin, vec3 dir) {
   if (method == kLinearBinary) return linear_binary(t0, t1);
   if (method == kCurve) return curve(t0, t1);
   if (method == kDda) return dda(t0, t1);
-  return hierarchical(t0, t1);
+  if (method == kHierarchical) return hierarchical(t0, t1);
+  Outcome o = new_outcome();  // no such method: the hosts refuse it before a search starts
+  o.reason = kRejected;
+  return o;
 }
