@@ -5,13 +5,18 @@
 #include "cli/commands.h"
 
 namespace occam::cli {
+
+void print_param_rows(const std::vector<ParamSpec>& specs) {
+  for (const ParamSpec& s : specs)
+    fmt::print("  {:<12} {:<7} default {:<16} {} ({})\n", s.name, type_name(s.type),
+               to_string(s.default_value), s.doc, s.expected());
+}
+
 namespace {
 
 void print_camera(const CameraEntry& e) {
   fmt::print("{}: {}\n", e.name, e.summary);
-  for (const ParamSpec& s : e.parameters().specs())
-    fmt::print("  {:<12} {:<7} default {:<16} {} ({})\n", s.name, type_name(s.type),
-               to_string(s.default_value), s.doc, s.expected());
+  print_param_rows(e.parameters().specs());
 }
 
 }  // namespace

@@ -24,6 +24,10 @@ std::function<int()> add_status_command(CLI::App& app);
 std::function<int()> add_merge_command(CLI::App& app);
 std::function<int()> add_score_command(CLI::App& app);
 
+// One line per parameter (name, type, default, doc, expected values), as `occam cameras describe`
+// and `occam methods describe` list them.
+void print_param_rows(const std::vector<ParamSpec>& specs);
+
 // A descriptor with its --set overrides applied, as `run` and `submit` read it.
 Descriptor read_descriptor_with_sets(const std::string& file, const std::vector<std::string>& sets);
 

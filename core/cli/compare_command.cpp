@@ -1,7 +1,10 @@
+#include <type_traits>
+
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
+#include "intersect/intersect_params.h"
 #include "params/value_parse.h"
 #include "reflect/reflector_setup.h"
 #include "render/compare_job.h"
@@ -42,16 +45,20 @@ std::function<int()> add_compare_command(CLI::App& app) {
       ->check(CLI::Range(1.0, 170.0))
       ->capture_default_str();
   cmd->add_option("--methods", *methods, "methods to run (default: all)");
-  cmd->add_option("--stride", job->params.stride_px, "image-space step in pixels")
-      ->check(CLI::Range(0.05, 64.0))
-      ->capture_default_str();
-  cmd->add_option("--thickness", job->params.thickness,
-                  "accepted depth behind a surface, bounding radii")
-      ->check(CLI::Range(0.0, 10.0))
-      ->capture_default_str();
-  cmd->add_option("--max-steps", job->params.max_steps, "steps per ray")
-      ->check(CLI::Range(1, 1 << 20))
-      ->capture_default_str();
+  for (const IntersectKnob& knob : kIntersectKnobs) {
+    if (*knob.compare_flag == '\0') continue;
+    std::visit(
+        [&](auto member) {
+          auto& field = job->params.*member;
+          // An integer knob's range in integers, so its help reads [1 - 1048576].
+          using Bound = std::conditional_t<std::is_integral_v<std::decay_t<decltype(field)>>,
+                                           int64_t, double>;
+          cmd->add_option(knob.compare_flag, field, knob.doc)
+              ->check(CLI::Range(Bound(knob.min), Bound(knob.max)))
+              ->capture_default_str();
+        },
+        knob.member);
+  }
   cmd->add_flag("--exact-impostor", job->exact_impostor,
                 "answer from the Embree-captured impostor");
   cmd->add_option("--set", *sets, "impostor camera parameter override, key=value (repeatable)");

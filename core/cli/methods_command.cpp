@@ -2,22 +2,42 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
+#include "intersect/intersect_params.h"
 #include "intersect/method.h"
 
 namespace occam::cli {
+namespace {
+
+// The method's description, then the [intersect] knobs it reads with their defaults and ranges.
+void print_method(Method m) {
+  fmt::print("{}: {}\n", method_name(m), method_description(m));
+  std::vector<ParamSpec> knobs;
+  for (const IntersectKnob& knob : knobs_read_by(m)) knobs.push_back(knob_spec(knob));
+  if (knobs.empty()) {
+    fmt::print("  reads no [intersect] knobs\n");
+    return;
+  }
+  fmt::print("  reads [intersect]:\n");
+  print_param_rows(knobs);
+}
+
+}  // namespace
 
 std::function<int()> add_methods_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("methods", "List the intersection methods and what each does");
-  auto* describe = cmd->add_subcommand("describe", "Print one intersection method's description");
+  auto* describe = cmd->add_subcommand(
+      "describe", "Print one intersection method's description and the knobs it reads");
   auto name = std::make_shared<std::string>();
   describe->add_option("name", *name, "method name")->required();
   return [=]() {
     if (describe->parsed()) {
-      const Method m = parse_method(*name, SourceLocation{"occam methods describe"});
-      fmt::print("{}: {}\n", method_name(m), method_description(m));
+      print_method(parse_method(*name, SourceLocation{"occam methods describe"}));
       return 0;
     }
-    for (Method m : kAllMethods) fmt::print("{}: {}\n\n", method_name(m), method_description(m));
+    for (Method m : kAllMethods) {
+      print_method(m);
+      fmt::print("\n");
+    }
     return 0;
   };
 }

@@ -1,5 +1,6 @@
 #include "experiment/schema.h"
 
+#include "intersect/intersect_params.h"
 #include "intersect/method.h"
 #include "scene/object_source.h"
 #include "scene/shape_parameters.h"
@@ -19,6 +20,16 @@ std::vector<std::string> method_names() {
   std::vector<std::string> names;
   for (Method m : kAllMethods) names.emplace_back(method_name(m));
   return names;
+}
+
+// The method, the device, then every knob of intersect/intersect_params.h.
+ParamTable intersect_table() {
+  std::vector<ParamSpec> specs = {
+      choice("method", "curve", method_names(), "intersection method"),
+      choice("device", "vulkan", {"vulkan", "cpu"}, "where the method runs"),
+  };
+  for (ParamSpec& knob : intersect_knob_specs()) specs.push_back(std::move(knob));
+  return ParamTable(std::move(specs));
 }
 
 }  // namespace
@@ -151,16 +162,7 @@ const std::vector<SchemaSection>& experiment_schema() {
             "since the last capture, texels, past which a frame captures again",
             0.0, 1e6},
        })},
-      {"intersect",
-       ParamTable({
-           choice("method", "curve", method_names(), "intersection method"),
-           choice("device", "vulkan", {"vulkan", "cpu"}, "where the method runs"),
-           {"stride_px", ParamType::kFloat, 1.0, "image-space step, pixels", 0.05, 64.0},
-           {"thickness", ParamType::kFloat, 0.05, "accepted depth behind a surface, bounding radii",
-            0.0, 10.0},
-           {"max_steps", ParamType::kInt, int64_t(1024), "steps per ray", 1, 1 << 20},
-           {"refine_steps", ParamType::kInt, int64_t(8), "bisection steps after a crossing", 0, 64},
-       })},
+      {"intersect", intersect_table()},
       {"metrics",
        ParamTable({
            {"ground_truth", ParamType::kBool, true,

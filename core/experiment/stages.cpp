@@ -12,6 +12,7 @@
 #include "experiment/refraction_stage.h"
 #include "groundtruth/analytic_tracer.h"
 #include "intersect/cpu_intersect.h"
+#include "intersect/intersect_params.h"
 #include "metrics/visibility.h"
 #include "reflect/reflector_setup.h"
 #include "scene/object_source.h"
@@ -243,11 +244,8 @@ MethodRun run_method(const Point& p, const TruthStage& t, CaptureStage* capture,
   const Method method =
       parse_method(p.text("intersect.method"), SourceLocation{"intersect.method"});
   const bool gpu = p.text("intersect.device") == "vulkan";
-  IntersectParams params;
-  params.stride_px = float(p.number("intersect.stride_px"));
-  params.thickness = float(p.number("intersect.thickness"));
-  params.max_steps = int(p.integer("intersect.max_steps"));
-  params.refine_steps = int(p.integer("intersect.refine_steps"));
+  const IntersectParams params = intersect_params_from(
+      [&](const std::string& name) -> const ParamValue& { return p.at("intersect." + name); });
   if (method == Method::kEnvmap) {
     if (gpu) {
       envmap->gpu->run(rays, run.outcomes);  // JIT

@@ -6,6 +6,7 @@
 
 #include "groundtruth/ray.h"
 #include "intersect/impostor_target.h"
+#include "intersect/intersect_params.h"
 #include "intersect/method.h"
 
 namespace occam {

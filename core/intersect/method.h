@@ -34,18 +34,6 @@ Method parse_method(std::string_view name, const SourceLocation& where);
 // Whether `m` can run on a camera with `caps` (dda needs perspective_dda), and why not.
 bool method_supports(Method m, const CameraCaps& caps, std::string* why = nullptr);
 
-// The knobs every search method shares (McGuire's, made sweepable).
-struct IntersectParams {
-  // Image-space step for curve, dda and the grouped march of hierarchical (its walk of the
-  // pyramid visits texels instead).
-  float stride_px = 1.0f;
-  // Probes per ray, all levels counted; hierarchical's walk also stops after
-  // device::kWalkCellsPerStep times as many pyramid cells.
-  int max_steps = 1024;
-  int refine_steps = 8;     // bisection steps after a crossing
-  float thickness = 0.05f;  // accepted depth behind a surface, in bounding radii
-};
-
 // Why a ray's search stopped; the kernels write the same numbers (shaders/device_interface.h).
 enum class EndReason : uint32_t {
   kHit = device::kHit,

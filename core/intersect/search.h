@@ -8,6 +8,7 @@
 
 #include "groundtruth/ray.h"
 #include "intersect/impostor_target.h"
+#include "intersect/intersect_params.h"
 #include "intersect/method.h"
 #include "shaders/device_dialect.h"
 #include "shaders/device_interface.h"

@@ -3,6 +3,7 @@
 // exactly (the eye sees its front surface), and the refracted ray is searched against the
 // glass's back-face map by the impostor search (intersect/cpu_intersect.h); it leaves there with
 // the map's normal, or total internal reflection ends it (no bounces are followed).
+#include "intersect/intersect_params.h"
 #include "intersect/method.h"
 #include "reflect/glass_face_map.h"
 #include "reflect/refraction_rays.h"

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "intersect/intersect_params.h"
 #include "intersect/method.h"
 #include "metrics/reflection_metrics.h"
 #include "params/param.h"
