@@ -4,6 +4,7 @@
 #include <span>
 
 #include "intersect/impostor_target.h"
+#include "intersect/intersect_params.h"
 #include "intersect/method.h"
 #include "math/ray.h"
 

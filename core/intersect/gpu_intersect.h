@@ -5,6 +5,7 @@
 #include <span>
 
 #include "intersect/impostor_target.h"
+#include "intersect/intersect_params.h"
 #include "intersect/method.h"
 #include "math/ray.h"
 

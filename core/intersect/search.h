@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "intersect/impostor_target.h"
+#include "intersect/intersect_params.h"
 #include "intersect/method.h"
 #include "intersect/search_block.h"
 #include "math/ray.h"
