@@ -5,7 +5,7 @@
 #include <cstdint>
 
 #include "intersect/impostor_target.h"
-#include "intersect/method.h"
+#include "intersect/intersect_params.h"
 #include "shaders/device_interface.h"
 
 namespace occam {
