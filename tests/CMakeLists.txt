@@ -22,6 +22,9 @@ add_test(NAME build.source_stamp
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/source_stamp
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/build/source_stamp_test.cmake)
 
+# The C++ follows the committed .clang-format.
+add_test(NAME build.clang_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh)
+
 # metrics.json against an independent numpy recomputation from the points' own per-ray files.
 add_test(NAME metrics.crosscheck
          COMMAND sh -c "'$<TARGET_FILE:occam>' run '${CMAKE_CURRENT_SOURCE_DIR}/data/same_reference.toml' --results '${CMAKE_CURRENT_BINARY_DIR}/crosscheck' --force && /usr/bin/python3 '${CMAKE_CURRENT_SOURCE_DIR}/metrics_crosscheck.py' '${CMAKE_CURRENT_BINARY_DIR}/crosscheck/same_reference'")

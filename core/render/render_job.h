@@ -27,7 +27,8 @@ struct RenderResult {
   size_t triangles = 0;
   int width = 0, height = 0;
   double raster_capture_ms = 0, raster_wall_ms = 0, exact_ms = 0, embree_build_ms = 0;
-  size_t triangles_drawn = 0, triangles_dropped = 0;  // after adaptive subdivision (non-linear cameras)
+  size_t triangles_drawn = 0,
+         triangles_dropped = 0;  // after adaptive subdivision (non-linear cameras)
   double subdivide_ms = 0;
   std::filesystem::path raster_exr, exact_exr, metrics_json;
 };
