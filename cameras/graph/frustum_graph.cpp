@@ -90,7 +90,8 @@ struct Builder {
 
   // The pixel's straight piece inside the last node of `path`.
   RaySegment<double> segment_in(const glm::dvec2& pixel, const std::vector<int>& path) const {
-    const PixelRay<double> r = walk_graph_ray(out.frusta, root.ray(pixel).segments[0], &path);
+    auto math = make_graph_math(out.frusta, root);
+    const PixelRay<double> r = walk_graph_ray(math, root.ray(pixel).segments[0], &path);
     return r.segments[size_t(r.segment_count - 1)];
   }
 

@@ -91,7 +91,7 @@ PixelRay<T> GraphCamera<T>::ray(const Vec2<T>& pixel) const {
   if (!(pixel.x >= -g && pixel.y >= -g && pixel.x <= T(this->width_) + g &&
         pixel.y <= T(this->height_) + g))  // false for NaN
     return PixelRay<T>::none(this->near_, this->far_);
-  return walk_graph_ray(frusta_, root_.ray(pixel).segments[0]);
+  return walk_graph_ray(math_, root_.ray(pixel).segments[0]);
 }
 
 template <typename T>

@@ -3,7 +3,7 @@
 // graph (an eye each, an entry plane for bend and merge nodes, and how each one ends) and the
 // pieces (one frustum per root-to-node path: a projective matrix to the root image and the planes
 // that bound it). frustum_graph.cpp builds and validates them; the queries the kernels answer
-// are shaders/cameras/graph.glsl (graph_math.h); the pixel ray's polyline is walked here.
+// are shaders/cameras/graph.glsl (graph_math.h), which walks the pixel ray's polyline too.
 //
 // Planes are vec4 forms (n, w): a point x is on the inside when dot(n, x) + w >= 0.
 #include <algorithm>
@@ -58,57 +58,6 @@ struct GraphFrusta {
 template <typename T>
 T plane_value(const Vec4<T>& plane, const Vec3<T>& x) {
   return glm::dot(Vec3<T>(plane), x) + plane.w;
-}
-
-// The pixel's polyline, starting from the root pinhole's straight ray (`root`). Follows `path`
-// (root first) when given and stops in its last node; otherwise picks split sides by direction.
-template <typename T>
-PixelRay<T> walk_graph_ray(const GraphFrusta<T>& g, const RaySegment<T>& root,
-                           const std::vector<int>* path = nullptr) {
-  PixelRay<T> ray;
-  ray.depth_begin = g.near;
-  ray.depth_end = g.far;
-  Vec3<T> origin = root.origin, per_depth = root.per_depth;
-  T begin = g.near;
-  int node = 0;
-  size_t step = 0;
-  const auto finish = [&](T end) {
-    ray.segments[size_t(ray.segment_count++)] = {origin, per_depth, begin, end};
-  };
-  while (true) {
-    const GraphNode<T>& n = g.nodes[size_t(node)];
-    const bool stop_here = path && step + 1 >= path->size();
-    if (n.exit == GraphExit::kSplit && !stop_here) {
-      int side = glm::dot(Vec3<T>(n.exit_plane), per_depth) >= T(0) ? 0 : 1;
-      if (path) side = (*path)[step + 1] == n.child[0] ? 0 : 1;
-      node = n.child[size_t(side)];
-      ++step;
-      continue;
-    }
-    if (n.exit == GraphExit::kContinue && !stop_here &&
-        ray.segment_count + 1 < PixelRay<T>::kMaxSegments) {
-      const T rate = glm::dot(Vec3<T>(n.exit_plane), per_depth);
-      // Validation makes every ray cross beyond its entry; rounding may not, so never step back.
-      const T cross = std::max(begin, -plane_value(n.exit_plane, origin) / rate);
-      if (rate > T(0) && std::isfinite(cross) && cross < g.far) {
-        if (cross > begin) finish(cross);
-        const Vec3<T> q = origin + cross * per_depth;
-        const GraphNode<T>& child = g.nodes[size_t(n.child[0])];
-        const Vec3<T> d = q - child.eye;
-        const T len = glm::length(d);
-        if (len > T(0) && std::isfinite(len)) {
-          per_depth = d / len;
-          origin = q - cross * per_depth;
-          begin = cross;
-          node = n.child[0];
-          ++step;
-          continue;
-        }
-      }
-    }
-    finish(g.far);
-    return ray;
-  }
 }
 
 template <typename T>

@@ -5,11 +5,14 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "cameras/graph/graph_frusta.h"
 #include "cameras/pinhole/pinhole.h"
 #include "shaders/device_dialect.h"
 #include "shaders/device_interface.h"
+#include "util/error.h"
 
 namespace occam {
 namespace device_math {
@@ -70,6 +73,10 @@ void write_graph_block(const GraphFrusta<T>& g, const PinholeCamera<T>& root, Bl
 template <typename T>
 device_math::GraphMath<T> make_graph_math(const GraphFrusta<T>& g, const PinholeCamera<T>& root) {
   device_math::GraphMath<T> m;
+  if (g.nodes.size() > size_t(device::kGraphMaxNodes) ||
+      g.pieces.size() > size_t(device::kGraphMaxPieces))
+    throw Error("a graph camera has at most " + std::to_string(device::kGraphMaxNodes) +
+                " nodes and " + std::to_string(device::kGraphMaxPieces) + " frusta");
   write_graph_block(g, root, m.cam);
   m.kGraphPieces = int(g.pieces.size());
   for (const GraphPiece<T>& p : g.pieces) {
@@ -77,6 +84,34 @@ device_math::GraphMath<T> make_graph_math(const GraphFrusta<T>& g, const Pinhole
     m.kGraphChain = std::max(m.kGraphChain, p.chain_count);
   }
   return m;
+}
+
+// The pixel's polyline from the root pinhole's straight ray (`root`), every leg of it, by the
+// text's graph_step. Follows `path` (root first) when given and stops in its last node;
+// otherwise picks split sides by direction.
+template <typename T>
+PixelRay<T> walk_graph_ray(device_math::GraphMath<T>& math, const RaySegment<T>& root,
+                           const std::vector<int>* path = nullptr) {
+  const T near = math.cam.eye_near.w, far = math.cam.right_far.w;
+  PixelRay<T> ray;
+  ray.depth_begin = near;
+  ray.depth_end = far;
+  Vec3<T> origin = root.origin, per_depth = root.per_depth;
+  T begin = near;
+  int node = 0;
+  for (size_t step = 0; step < 2 * device::kGraphMaxNodes && (!path || step + 1 < path->size());
+       ++step) {
+    if (ray.segment_count + 1 >= PixelRay<T>::kMaxSegments) break;
+    const int side = path ? ((*path)[step + 1] == int(math.cam.nodes[node].links.x) ? 0 : 1) : -1;
+    const Vec3<T> leg_origin = origin, leg_per_depth = per_depth;
+    const T leg_begin = begin;
+    const int moved = math.graph_step(node, origin, per_depth, begin, side);
+    if (moved == 0) break;
+    if (moved == 2 && begin > leg_begin)
+      ray.segments[size_t(ray.segment_count++)] = {leg_origin, leg_per_depth, leg_begin, begin};
+  }
+  ray.segments[size_t(ray.segment_count++)] = {origin, per_depth, begin, far};
+  return ray;
 }
 
 }  // namespace occam

@@ -97,38 +97,59 @@ bool cam_project(vec3 p, OUT(vec2) pixel, OUT(real) depth) {
   return !any(isinf(pixel)) && !any(isnan(pixel));
 }
 
-// Follows the pixel's polyline from the root pinhole's ray: at a split node the side its
-// direction points to, at a bend or merge node across the exit plane into the child's leg.
+// One step along a pixel's polyline at `node`, whose leg is origin + depth per_depth from depth
+// `begin`: a split passes to the child the leg's direction points to (or to child `side`, 0 or
+// 1, when the caller gives one); a bend or merge passes to the child's leg from where this leg
+// crosses the exit plane, never behind the leg's start (rounding can put the crossing there; NaN
+// also reads as the start). Returns 0 where the polyline ends in this node (nothing changed), 1
+// after a split, 2 after a new leg (which begins at the new `begin`).
+int graph_step(INOUT(int) node, INOUT(vec3) origin, INOUT(vec3) per_depth, INOUT(real) begin,
+               int side) {
+  int exit = int(cam.nodes[node].eye_exit.w);
+  vec4 plane = cam.nodes[node].exit_plane;
+  vec4 links = cam.nodes[node].links;
+  if (exit == 2) {
+    bool first = side < 0 ? dot(vec3(plane), per_depth) >= real(0) : side == 0;
+    node = int(first ? links.x : links.y);
+    return 1;
+  }
+  if (exit != 1) return 0;
+  real rate = dot(vec3(plane), per_depth);
+  real raw = -graph_plane(plane, origin) / rate;
+  real cross = raw > begin ? raw : begin;
+  if (!(rate > real(0)) || !(cross < cam.right_far.w)) return 0;
+  vec3 q = origin + cross * per_depth;
+  vec3 d = q - vec3(cam.nodes[int(links.x)].eye_exit);
+  real len = length(d);
+  if (!(len > real(0)) || isinf(len)) return 0;
+  per_depth = d / len;
+  origin = q - cross * per_depth;
+  begin = cross;
+  node = int(links.x);
+  return 2;
+}
+
+// Follows the pixel's polyline from the root pinhole's ray to the leg that holds `depth`.
 bool cam_unproject(vec2 pixel, real depth, OUT(vec3) p) {
   p = vec3(0);
   if (!cam_in_depth_range(depth) || !graph_in_image(pixel, cam.counts.z)) return false;
   vec3 origin = vec3(cam.eye_near);
   vec3 per_depth = ppc_per_depth(pixel);  // not unproject minus the eye, which cancels far out
-  real begin = cam.eye_near.w;  // where the current leg starts, in depth
+  real begin = cam.eye_near.w;
   int node = 0;
   for (int step = 0; step < 2 * kGraphMaxNodes; ++step) {
-    int exit = int(cam.nodes[node].eye_exit.w);
-    vec4 plane = cam.nodes[node].exit_plane;
-    vec4 links = cam.nodes[node].links;
-    if (exit == 2) {
-      node = int(dot(vec3(plane), per_depth) >= real(0) ? links.x : links.y);
-      continue;
+    int node_was = node;
+    vec3 origin_was = origin, per_depth_was = per_depth;
+    real begin_was = begin;
+    int moved = graph_step(node, origin, per_depth, begin, -1);
+    if (moved == 0) break;
+    if (moved == 2 && depth <= begin) {  // depth lies on the leg before the crossing
+      node = node_was;
+      origin = origin_was;
+      per_depth = per_depth_was;
+      begin = begin_was;
+      break;
     }
-    if (exit != 1) break;
-    real rate = dot(vec3(plane), per_depth);
-    // As walk_graph_ray (cameras/graph/graph_frusta.h): never step back behind the leg's start,
-    // which rounding can put past the plane's crossing (NaN also reads as the start).
-    real raw = -graph_plane(plane, origin) / rate;
-    real cross = raw > begin ? raw : begin;
-    if (!(rate > real(0)) || !(cross < cam.right_far.w) || depth <= cross) break;
-    vec3 q = origin + cross * per_depth;
-    vec3 d = q - vec3(cam.nodes[int(links.x)].eye_exit);
-    real len = length(d);
-    if (!(len > real(0))) break;
-    per_depth = d / len;
-    origin = q - cross * per_depth;
-    begin = cross;
-    node = int(links.x);
   }
   p = origin + depth * per_depth;
   return !any(isinf(p)) && !any(isnan(p));
