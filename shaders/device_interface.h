@@ -107,12 +107,13 @@ struct PyramidLevelBlock {
 
 // intersect.comp's search knobs and target (filled by fill_search_block,
 // core/intersect/search_block.h, for the kernels and for the CPU reference in its precision).
-#define OCCAM_SEARCH_MEMBERS                                                   \
-  uint method, ray_count, width, height;                                       \
-  uint levels, max_steps, refine_steps, walk; /* kWalkGrouped or kWalkLines */ \
-  real stride_px, thickness, pad1, pad2;                                       \
-  vec4 bounds;    /* sphere centre, radius */                                  \
-  vec4 billboard; /* plane normal, offset */
+#define OCCAM_SEARCH_MEMBERS                                                    \
+  uint method, ray_count, width, height;                                        \
+  uint levels, max_steps, refine_steps, walk; /* kWalkGrouped or kWalkLines */  \
+  real stride_px, thickness;                                                    \
+  uint depth_is_w, pad; /* CameraCaps::depth_is_w: the stored depth is the w */ \
+  vec4 bounds;          /* sphere centre, radius */                             \
+  vec4 billboard;       /* plane normal, offset */
 struct SearchBlock {
   OCCAM_SEARCH_MEMBERS
 };

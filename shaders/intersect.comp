@@ -4,7 +4,6 @@
 #include "device_interface.h"
 #include "device_dialect.h"
 #include "camera.glsl"
-#include "common/single_piece.glsl"
 
 layout(local_size_x = 64) in;
 
@@ -27,6 +26,7 @@ vec2 pyramid_cell(int level, int x, int y) {
 vec3 g_origin;
 vec3 g_dir;
 
+#include "common/single_piece.glsl"
 #include "common/impostor_search.glsl"
 
 void main() {

@@ -69,7 +69,6 @@ class ImpostorSearch {
     }
     return count;
   }
-  bool cam_depth_is_w() const { return camera_.caps().depth_is_w; }
   bool cam_depth_affine_in_w(int piece) const { return camera_.depth_affine_in_w(piece); }
 
   // The impostor, as intersect.comp's buffers: an empty texel reads kEmptyDepth.

@@ -182,8 +182,6 @@ bool cam_piece_depth(vec3 p, int piece, OUT(real) depth) {
   return graph_depth(piece, p, depth) && cam_in_depth_range(depth);
 }
 
-// Its depth is the path length, not the piece's w (CameraCaps::depth_is_w).
-bool cam_depth_is_w() { return false; }
 // The root frustum's depth is its z, a multiple of its w (Camera::depth_affine_in_w).
 bool cam_depth_affine_in_w(int piece) { return int(cam.pieces[piece].counts.y) == 0; }
 

@@ -2,7 +2,7 @@
 // intersect.comp compiles this text for the GPU, and the CPU reference includes it in a class
 // template over GLM (core/intersect/search.h), once in float and once in double. What it calls
 // and reads, each side provides: the camera (cam_project, cam_ray_speed, cam_project_in_piece,
-// cam_projective_spans, cam_depth_is_w, cam_depth_affine_in_w, CAM_MAX_SPANS), the knobs
+// cam_projective_spans, cam_depth_affine_in_w, CAM_MAX_SPANS), the knobs
 // (`search`, laid out as device_interface.h's SearchBlock), the ray (g_origin, g_dir) and the
 // stored depths and pyramid (stored_depth, pyramid_width, pyramid_height, pyramid_cell).
 
@@ -200,7 +200,7 @@ Outcome curve(real t0, real t1) {
 // The ray's depth a fraction u along a dda span's image, where 1/w is mix(k0, k1, u) and t/w is
 // mix(q0, q1, u).
 real dda_depth_at(real u, real k0, real k1, real q0, real q1, int piece) {
-  if (cam_depth_is_w()) return real(1) / mix(k0, k1, u);
+  if (search.depth_is_w != 0u) return real(1) / mix(k0, k1, u);
   vec2 pixel;
   real w, depth;
   if (!cam_project_in_piece(ray_at(mix(q0, q1, u) / mix(k0, k1, u)), piece, pixel, w, depth))
