@@ -28,6 +28,18 @@ class FrameCamera : public Camera<T> {
 
   bool in_depth_range(T depth) const { return depth >= near_ && depth <= far_; }  // false for NaN
 
+  // The block members every frame camera's math reads (common/view_frame.glsl): eye and near,
+  // right and far, down, forward, in the block's own precision.
+  template <typename Block>
+  void write_frame_members(Block& block) const {
+    using V = decltype(block.eye_near);
+    using S = typename V::value_type;
+    block.eye_near = V(glm::vec<3, S>(frame_.eye), S(near_));
+    block.right_far = V(glm::vec<3, S>(frame_.right), S(far_));
+    block.down = V(glm::vec<3, S>(frame_.down), S(0));
+    block.forward = V(glm::vec<3, S>(frame_.forward), S(0));
+  }
+
   ViewFrame<T> frame_;
   int width_, height_;
   T near_, far_;

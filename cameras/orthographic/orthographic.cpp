@@ -23,10 +23,7 @@ OrthographicCamera<T>::OrthographicCamera(const ResolvedParams& p)
     : FrameCamera<T>(p),
       pixels_per_unit_(T(double(p.get_int("height")) / p.get_float("view_height"))) {
   using vec4 = glm::vec<4, T>;
-  math_.cam.eye_near = vec4(frame_.eye, near_);
-  math_.cam.right_far = vec4(frame_.right, far_);
-  math_.cam.down = vec4(frame_.down, T(0));
-  math_.cam.forward = vec4(frame_.forward, T(0));
+  this->write_frame_members(math_.cam);
   math_.cam.scale = vec4(pixels_per_unit_, T(width_), T(height_), T(0));
 }
 

@@ -49,10 +49,7 @@ PinholeCamera<T>::PinholeCamera(const ResolvedParams& p, double focal_scale) : F
   cx_ = T(p.get_float("cx") < 0.0 ? 0.5 * width_ : p.get_float("cx"));
   cy_ = T(p.get_float("cy") < 0.0 ? 0.5 * height_ : p.get_float("cy"));
   using vec4 = glm::vec<4, T>;
-  math_.cam.eye_near = vec4(frame_.eye, near_);
-  math_.cam.right_far = vec4(frame_.right, far_);
-  math_.cam.down = vec4(frame_.down, T(0));
-  math_.cam.forward = vec4(frame_.forward, T(0));
+  this->write_frame_members(math_.cam);
   math_.cam.intrinsics = vec4(fx_, fy_, cx_, cy_);
   math_.cam.image = vec4(T(width_), T(height_), T(0), T(0));
 }

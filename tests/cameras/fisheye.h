@@ -67,10 +67,7 @@ class FisheyeCamera final : public FrameCamera<T> {
   explicit FisheyeCamera(const ResolvedParams& p) : FrameCamera<T>(p) {
     const double half = 0.5 * p.get_float("fov_deg") * std::numbers::pi / 180.0;
     using vec4 = glm::vec<4, T>;
-    math_.cam.eye_near = vec4(frame_.eye, near_);
-    math_.cam.right_far = vec4(frame_.right, far_);
-    math_.cam.down = vec4(frame_.down, T(0));
-    math_.cam.forward = vec4(frame_.forward, T(0));
+    this->write_frame_members(math_.cam);
     math_.cam.lens = vec4(T(0.5 * height_ / half), T(half), T(0.5 * width_), T(0.5 * height_));
     math_.cam.image = vec4(T(width_), T(height_), T(0), T(0));
   }
