@@ -7,7 +7,7 @@
 #include "cameras/registry.h"
 #include "groundtruth/embree_tracer.h"
 #include "groundtruth/ray_sets.h"
-#include "render/placement.h"
+#include "impostor/placement.h"
 #include "scene/procedural.h"
 #include "vk/context.h"
 

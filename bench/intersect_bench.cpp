@@ -17,8 +17,8 @@
 #include "impostor/impostor.h"
 #include "intersect/cpu_intersect.h"
 #include "intersect/gpu_intersect.h"
+#include "jobs/compare_job.h"
 #include "reflect/secondary_rays.h"
-#include "render/compare_job.h"
 #include "vk/context.h"
 
 namespace occam::bench {

@@ -3,7 +3,7 @@ file(GLOB_RECURSE core_sources CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/groundtruth/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/vk/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/params/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/capture/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/jobs/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/refract/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/impostor/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/intersect/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/reflect/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/metrics/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/experiment/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/store/*.cpp

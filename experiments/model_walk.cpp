@@ -13,7 +13,7 @@
 
 #include "cameras/registry.h"
 #include "capture/raster_capture.h"
-#include "render/placement.h"
+#include "impostor/placement.h"
 #include "scene/mesh_import.h"
 #include "util/error.h"
 #include "vk/context.h"

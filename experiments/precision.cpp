@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
       "do not edit. Two tables: the cameras' own arithmetic, and each search method's.\n\n"
       "## Cameras\n\n"
       "Every camera the registry lists, with its defaults and each parameter set its contract "
-      "suite runs, is placed on an object as an impostor is (`render/placement.cpp`), then "
+      "suite runs, is placed on an object as an impostor is (`impostor/placement.cpp`), then "
       "pushed along one stiff axis at a time. On {} world points per case (seed 12111) it "
       "projects each point in float and in double and compares: the pixel (px), the depth and "
       "the unprojected position (relative; position against the point's distance from the "

@@ -7,7 +7,7 @@
 
 #include "cameras/registry.h"
 #include "capture/adaptive_subdivision.h"
-#include "render/placement.h"
+#include "impostor/placement.h"
 #include "scene/mesh_import.h"
 #include "scene/procedural.h"
 #include "support/report.h"

@@ -1,4 +1,4 @@
-// The image-space exits (reflect/back_search_exit.h, reflect/wyman05_exit.h) on a glass sphere
+// The image-space exits (refract/back_search_exit.h, refract/wyman05_exit.h) on a glass sphere
 // against the closed form.
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "reflect/back_search_exit.h"
-#include "reflect/wyman05_exit.h"
+#include "refract/back_search_exit.h"
+#include "refract/wyman05_exit.h"
 #include "support/glass_sphere.h"
 
 namespace occam {
@@ -43,7 +43,7 @@ struct GlassSphereScene {
   std::unique_ptr<Camera<double>> camera = eye_camera(eye, resolution);
 };
 
-// The back-face map searched along the refracted ray (reflect/back_search_exit.h): on a glass
+// The back-face map searched along the refracted ray (refract/back_search_exit.h): on a glass
 // sphere its exit points lie within one texel footprint of the closed form for 99% of rays, and
 // at index 1 its rays stay on the eye rays.
 TEST(BackSearchExit, GlassSphereExitsWithinATexelOfTheClosedForm) {

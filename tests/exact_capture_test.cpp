@@ -6,7 +6,7 @@
 
 #include "cameras/registry.h"
 #include "capture/exact_capture.h"
-#include "render/placement.h"
+#include "impostor/placement.h"
 #include "scene/procedural.h"
 
 namespace occam {

@@ -1,5 +1,5 @@
-// The glass's face maps by depth peeling on Vulkan (reflect/glass_face_raster.h) against their
-// exact capture (reflect/glass_face_map.h), through every registered camera with raster capture.
+// The glass's face maps by depth peeling on Vulkan (refract/glass_face_raster.h) against their
+// exact capture (refract/glass_face_map.h), through every registered camera with raster capture.
 #include <unistd.h>
 
 #include <filesystem>
@@ -8,15 +8,15 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "capture/impostor_compare.h"
 #include "experiment/descriptor.h"
 #include "experiment/plan.h"
 #include "experiment/refraction_stage.h"
 #include "experiment/runner.h"
-#include "reflect/glass_face_raster.h"
+#include "impostor/placement.h"
+#include "metrics/impostor_compare.h"
 #include "reflect/reflector_setup.h"
-#include "reflect/refraction_rays.h"
-#include "render/placement.h"
+#include "refract/glass_face_raster.h"
+#include "refract/refraction_rays.h"
 #include "store/store_layout.h"
 #include "support/gpu.h"
 
@@ -70,13 +70,13 @@ TEST_F(GlassFaceRaster, NoLayerIsRefused) {
 
 TEST(FaceMapCamera, AnUnknownCameraIsAnErrorAtTheKey) {
   try {
-    check_face_map_camera("spocc", "raster", {"glass.toml", 9});
+    check_face_map_camera("spocc", CapturePath::kRaster, {"glass.toml", 9});
     FAIL() << "accepted an unknown camera";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("glass.toml:9"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("unknown camera 'spocc'"), std::string::npos) << e.what();
   }
-  EXPECT_NO_THROW(check_face_map_camera("graph", "raster", {"glass.toml", 9}));
+  EXPECT_NO_THROW(check_face_map_camera("graph", CapturePath::kRaster, {"glass.toml", 9}));
 }
 
 // A pinhole point whose face maps go through a SPOC keeps the SPOC's keys, and they are part of

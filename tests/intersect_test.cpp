@@ -13,7 +13,7 @@
 #include "impostor/impostor.h"
 #include "intersect/cpu_intersect.h"
 #include "intersect/environment_map.h"
-#include "render/compare_job.h"
+#include "jobs/compare_job.h"
 #include "scene/procedural.h"
 #include "support/gpu.h"
 #include "support/report.h"

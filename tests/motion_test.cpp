@@ -17,7 +17,7 @@
 #include "experiment/motion.h"
 #include "experiment/plan.h"
 #include "experiment/runner.h"
-#include "render/placement.h"
+#include "impostor/placement.h"
 #include "store/store_layout.h"
 #include "support/gpu.h"
 #include "support/same_tables.h"
@@ -70,11 +70,11 @@ TEST(Motion, OnErrorCapturesWhenTheEstimatePassesTheThreshold) {
 }
 
 TEST(Motion, CaptureFramesFollowThePolicy) {
-  EXPECT_EQ(capture_frame_of(5, "once", 4), 0u);
-  EXPECT_EQ(capture_frame_of(5, "every_frame", 4), 5u);
-  EXPECT_EQ(capture_frame_of(5, "every_k", 2), 4u);
-  EXPECT_EQ(capture_frame_of(3, "every_k", 4), 0u);
-  EXPECT_EQ(capture_frame_of(4, "every_k", 4), 4u);
+  EXPECT_EQ(capture_frame_of(5, CapturePolicy::kOnce, 4), 0u);
+  EXPECT_EQ(capture_frame_of(5, CapturePolicy::kEveryFrame, 4), 5u);
+  EXPECT_EQ(capture_frame_of(5, CapturePolicy::kEveryK, 2), 4u);
+  EXPECT_EQ(capture_frame_of(3, CapturePolicy::kEveryK, 4), 0u);
+  EXPECT_EQ(capture_frame_of(4, CapturePolicy::kEveryK, 4), 4u);
 }
 
 TEST(Motion, EachPolicyCapturesAtItsFramesAndPoliciesShareCaptures) {

@@ -3,9 +3,9 @@
 
 #include "cameras/registry.h"
 #include "capture/exact_capture.h"
-#include "capture/impostor_compare.h"
 #include "capture/raster_capture.h"
-#include "render/placement.h"
+#include "impostor/placement.h"
+#include "metrics/impostor_compare.h"
 #include "scene/mesh_import.h"
 #include "scene/procedural.h"
 #include "support/gpu.h"

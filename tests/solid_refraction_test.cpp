@@ -1,4 +1,4 @@
-// The exact path through solid glass (reflect/solid_refraction.h): the glass sphere against its
+// The exact path through solid glass (refract/solid_refraction.h): the glass sphere against its
 // closed form, index 1 against the straight path, and the stiff cases (critical angle, grazing
 // entry, the centre, total internal reflection up to the bounce limit), each ending with a
 // stated reason and no NaN.
@@ -12,7 +12,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "groundtruth/embree_tracer.h"
-#include "reflect/solid_refraction.h"
+#include "refract/solid_refraction.h"
 #include "scene/procedural.h"
 #include "scene/scene.h"
 #include "support/glass_sphere.h"

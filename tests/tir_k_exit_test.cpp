@@ -1,4 +1,4 @@
-// The tir_k exit (reflect/tir_k_exit.h): on a glass sphere its exits lie within a texel of the
+// The tir_k exit (refract/tir_k_exit.h): on a glass sphere its exits lie within a texel of the
 // closed form; in a glass cube, where most paths reflect totally off the side faces, it takes as
 // many internal reflections as the exact path on nearly every pixel, and the one-interface
 // back search does not.
@@ -8,9 +8,9 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "reflect/back_search_exit.h"
 #include "reflect/reflector_setup.h"
-#include "reflect/tir_k_exit.h"
+#include "refract/back_search_exit.h"
+#include "refract/tir_k_exit.h"
 #include "scene/procedural.h"
 #include "support/glass_sphere.h"
 

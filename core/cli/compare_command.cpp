@@ -5,9 +5,9 @@
 
 #include "cli/commands.h"
 #include "intersect/intersect_params.h"
+#include "jobs/compare_job.h"
 #include "params/value_parse.h"
 #include "reflect/reflector_setup.h"
-#include "render/compare_job.h"
 #include "vk/context.h"
 
 namespace occam::cli {

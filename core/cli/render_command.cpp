@@ -2,8 +2,8 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
+#include "jobs/render_job.h"
 #include "params/value_parse.h"
-#include "render/render_job.h"
 #include "vk/context.h"
 
 namespace occam::cli {

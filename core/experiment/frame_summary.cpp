@@ -55,15 +55,15 @@ nlohmann::json budget_summary(const Point& p, const nlohmann::json& frames) {
     worst_error = std::max(worst_error, f["position_error_mean"].get<double>());
   }
   const double n = double(std::max<size_t>(frames.size(), 1));
-  const std::string policy =
-      p.params.count("impostor.capture_policy") ? p.text("impostor.capture_policy") : "once";
-  nlohmann::json b = {{"policy", policy},
+  const CapturePolicy policy = p.settings.impostor.capture_policy;
+  nlohmann::json b = {{"policy", capture_policy_name(policy)},
                       {"frames", frames.size()},
                       {"captures", captures},
                       {"capture_ms_per_frame", capture_ms / n},
                       {"exact_ms_per_frame", exact_ms / n}};
-  if (policy == "every_k") b["every_k"] = p.integer("impostor.capture_every_k");
-  if (policy == "on_error") b["on_error_texels"] = p.number("impostor.capture_on_error_texels");
+  if (policy == CapturePolicy::kEveryK) b["every_k"] = p.settings.impostor.capture_every_k;
+  if (policy == CapturePolicy::kOnError)
+    b["on_error_texels"] = p.settings.impostor.capture_on_error_texels;
   if (scored == 0) return b;  // shares of nothing: left out, not 0
   b["coverage_mean"] = coverage / double(scored);
   b["coverage_worst"] = worst_coverage;

@@ -83,9 +83,9 @@ Wobble motion_wobble(const std::map<std::string, LocatedValue>& located) {
   return {number("amplitude"), number("wavenumber"), number("rate")};
 }
 
-size_t capture_frame_of(size_t f, const std::string& policy, size_t every_k) {
-  if (policy == "every_frame") return f;
-  if (policy == "every_k") return every_k == 0 ? 0 : f - f % every_k;
+size_t capture_frame_of(size_t f, CapturePolicy policy, size_t every_k) {
+  if (policy == CapturePolicy::kEveryFrame) return f;
+  if (policy == CapturePolicy::kEveryK) return every_k == 0 ? 0 : f - f % every_k;
   return 0;  // once
 }
 

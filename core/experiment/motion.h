@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "experiment/point_settings.h"
 #include "params/param.h"
 #include "scene/wobble.h"
 
@@ -33,6 +34,6 @@ Wobble motion_wobble(const std::map<std::string, LocatedValue>& located);
 // The frame whose capture answers frame `f` under the point's capture policy: 0 (once), f
 // (every_frame), or the last multiple of k (every_k). on_error starts at 0 and is set by the plan
 // from its estimate (experiment/capture_estimate.h).
-size_t capture_frame_of(size_t f, const std::string& policy, size_t every_k);
+size_t capture_frame_of(size_t f, CapturePolicy policy, size_t every_k);
 
 }  // namespace occam

@@ -11,13 +11,13 @@
 #include "cameras/registry.h"
 #include "experiment/capture_estimate.h"
 #include "experiment/motion.h"
+#include "experiment/point_rays.h"
 #include "experiment/refraction_stage.h"
 #include "experiment/schema.h"
 #include "experiment/shape_keys.h"
-#include "experiment/stages.h"
+#include "impostor/placement.h"
 #include "intersect/method.h"
 #include "reflect/reflector_setup.h"
-#include "render/placement.h"
 #include "scene/object_source.h"
 #include "scene/wobble.h"
 #include "util/suggest.h"
@@ -42,6 +42,12 @@ std::string canonical_of(const std::map<std::string, ParamValue>& params,
   return s + "}";
 }
 
+std::map<std::string, ParamValue> values_of(const std::map<std::string, LocatedValue>& located) {
+  std::map<std::string, ParamValue> values;
+  for (const auto& [k, v] : located) values[k] = v.value;
+  return values;
+}
+
 double memory_budget_mib() {
   const char* v = std::getenv("OCCAM_MEMORY_BUDGET_MIB");
   return v ? std::atof(v) : 1024.0;
@@ -50,13 +56,13 @@ double memory_budget_mib() {
 // What would otherwise fail after the captures: a method the camera cannot run, and a camera
 // (as placed, with the user's parameters) whose image holds no vertex of the object.
 void check_method_and_view(const std::map<std::string, LocatedValue>& located,
-                           const Camera<double>& camera, const std::vector<glm::dvec3>& vertices) {
-  const LocatedValue& method_value = located.at("intersect.method");
-  const Method method = parse_method(std::get<std::string>(method_value.value), method_value.where);
+                           const PointSettings& settings, const Camera<double>& camera,
+                           const std::vector<glm::dvec3>& vertices) {
+  const Method method = settings.intersect.method;
   if (method == Method::kEnvmap) return;  // its own cube map, not this camera
   std::string why;
   if (!method_supports(method, camera.caps(), &why))
-    throw Error(method_value.where,
+    throw Error(located.at("intersect.method").where,
                 fmt::format("key 'intersect.method' = \"{}\" cannot run on camera '{}': {}; "
                             "expected another method (see occam cameras describe {})",
                             method_name(method), camera.name(), why, camera.name()));
@@ -99,8 +105,8 @@ void check_point_count(const Descriptor& d, size_t max_points) {
 void check_camera_axes_apply(const Descriptor& d, const Plan& plan) {
   std::set<std::string> cameras;
   for (const Point& p : plan.points) {
-    cameras.insert(p.text("impostor.camera"));
-    if (p.params.count("scene.face_map_camera")) cameras.insert(p.text("scene.face_map_camera"));
+    cameras.insert(p.settings.impostor.camera);
+    if (p.settings.scene.reads_face_maps()) cameras.insert(p.settings.scene.face_map_camera);
   }
   for (const SweepAxis& a : d.axes)
     for (const std::string& k : a.keys) {
@@ -117,6 +123,7 @@ void check_camera_axes_apply(const Descriptor& d, const Plan& plan) {
 // The point's frames: its eye path's eyes and its motion's poses, frame by frame (either may
 // have one frame, held for all), each with the frame its capture policy captures it at.
 std::vector<Frame> point_frames(const std::map<std::string, LocatedValue>& located,
+                                const ImpostorSettings& impostor,
                                 const std::set<std::string>& given) {
   std::vector<Frame> frames = eye_path_frames(located, given);
   const std::vector<glm::dmat4> poses = motion_poses(located, given);
@@ -126,14 +133,13 @@ std::vector<Frame> point_frames(const std::map<std::string, LocatedValue>& locat
                             "many, frame by frame",
                             poses.size(), frames.size()));
   if (frames.size() == 1) frames.resize(poses.size(), frames[0]);
-  const std::string policy = std::get<std::string>(located.at("impostor.capture_policy").value);
-  const size_t k = size_t(std::get<int64_t>(located.at("impostor.capture_every_k").value));
   const Wobble wobble = motion_wobble(located);
   for (size_t f = 0; f < frames.size(); ++f) {
     frames[f].pose = poses[poses.size() == 1 ? 0 : f];
     frames[f].wobble = wobble;
     frames[f].wobble_frame = wobble.amplitude != 0.0 ? f : 0;
-    frames[f].capture_frame = capture_frame_of(f, policy, k);
+    frames[f].capture_frame =
+        capture_frame_of(f, impostor.capture_policy, size_t(impostor.capture_every_k));
   }
   return frames;
 }
@@ -141,11 +147,11 @@ std::vector<Frame> point_frames(const std::map<std::string, LocatedValue>& locat
 // The point's impostor camera as a capture of the object bounded by `bounds` places it: at the
 // reflector centre, fitted to the sphere, with the point's own camera keys.
 std::unique_ptr<Camera<double>> placed_camera(const std::map<std::string, LocatedValue>& located,
+                                              const PointSettings& settings,
                                               const BoundingSphere& bounds) {
-  const std::string camera = std::get<std::string>(located.at("impostor.camera").value);
-  ParamSet params =
-      place_camera_at(camera, std::get<glm::dvec3>(located.at("scene.reflector_center").value),
-                      bounds, int(std::get<int64_t>(located.at("impostor.resolution").value)));
+  const std::string& camera = settings.impostor.camera;
+  ParamSet params = place_camera_at(camera, settings.scene.reflector_center, bounds,
+                                    settings.impostor.resolution);
   for (const auto& [k, v] : located)
     if (k.rfind(camera + ".", 0) == 0) params.set(k.substr(camera.size() + 1), v.value, v.where);
   return make_camera<double>(camera, params, located.at("impostor.camera").where);
@@ -162,9 +168,9 @@ std::string pose_json(const glm::dmat4& m) {
 // reference, and the capture (or cube map) of its capture frame's pose. Frames, and points, that
 // share a key share the stage; without an eye path or motion the keys are the scene's.
 void key_frames(Point& p, std::vector<Frame> frames, const std::string& camera, bool envmap) {
-  const bool truth = p.flag("metrics.ground_truth");
-  const bool analytic = p.text("metrics.truth") == "analytic";
-  const std::string res = std::to_string(p.integer("impostor.resolution"));
+  const bool truth = p.settings.metrics.ground_truth;
+  const bool analytic = p.settings.metrics.truth == Truth::kAnalytic;
+  const std::string res = std::to_string(p.settings.impostor.resolution);
   std::map<std::string, ParamValue> capture;  // what a capture depends on besides the scene
   for (const auto& [k, v] : p.params)
     if ((k.rfind("impostor.", 0) == 0 && k.rfind("impostor.capture_", 0) != 0) ||
@@ -214,7 +220,7 @@ void warn_blind_frames(const Point& p, const EmbreeTracer& object,
       "reflected rays meets the object, so points {} and the others of this scene get no "
       "ground-truth hits there (expected scene.eye{} or scene.reflector_center placed so the "
       "object appears in the reflector)",
-      located.at("scene.reflector").where.str(), p.text("scene.reflector"),
+      located.at("scene.reflector").where.str(), p.settings.scene.reflector,
       value_json(p.at("scene.reflector_center")), join(blind, ", "), p.id,
       p.has_eye_path() ? ", [scene.eye_path]" : ""));
 }
@@ -261,7 +267,7 @@ StageCounts count_stages(const std::vector<Point>& points) {
     for (const Frame& f : p.frames) {
       scenes.insert(f.scene_key);  // a moved object is a scene of its own (a BVH rebuilt)
       if (!f.truth_key.empty() && truths.insert(f.truth_key).second)
-        c.refractions += p.text("scene.rays") == "refract";
+        c.refractions += p.settings.scene.refracts();
       if (!f.reference_key.empty()) references.insert(f.reference_key);
       if (!f.capture_key.empty()) captures.insert(f.capture_key);
       if (!f.envmap_key.empty()) envmaps.insert(f.envmap_key);
@@ -317,24 +323,22 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
             return motion_key_applies(key, std::get<std::string>(row[k].value));
           });
   for (auto& located : expanded) {
-    check_reflector(std::get<std::string>(located.at("scene.reflector").value),
-                    located.at("scene.reflector").where);
+    PointSettings settings = read_point_settings(values_of(located));
+    check_reflector(settings.scene.reflector, located.at("scene.reflector").where);
     if (!eye_given) {
-      const LocatedValue& reflector = located.at("scene.reflector");
-      const bool refract = std::get<std::string>(located.at("scene.rays").value) == "refract";
-      located["scene.eye"] = {
-          refract ? default_refraction_eye() : default_eye(std::get<std::string>(reflector.value)),
-          reflector.where};
+      settings.scene.eye = settings.scene.refracts() ? default_refraction_eye()
+                                                     : default_eye(settings.scene.reflector);
+      located["scene.eye"] = {settings.scene.eye, located.at("scene.reflector").where};
     }
-    std::vector<Frame> frames = point_frames(located, motion_given);
+    std::vector<Frame> frames = point_frames(located, settings.impostor, motion_given);
     const std::string path_kind = std::get<std::string>(located.at("scene.eye_path.kind").value);
     const std::string motion_kind = std::get<std::string>(located.at("scene.motion.kind").value);
     const bool moving = motion_kind != "none";
-    const std::string policy = std::get<std::string>(located.at("impostor.capture_policy").value);
-    const std::string camera = std::get<std::string>(located.at("impostor.camera").value);
+    const CapturePolicy policy = settings.impostor.capture_policy;
+    const std::string& camera = settings.impostor.camera;
     find_camera(camera, located.at("impostor.camera").where);
-    const std::string method = std::get<std::string>(located.at("intersect.method").value);
-    const std::string object = std::get<std::string>(located.at("scene.object").value);
+    const bool envmap = settings.intersect.method == Method::kEnvmap;
+    const std::string& object = settings.scene.object;
     check_object(object, located.at("scene.object").where);
     const ShapeParams shape = shape_of(located, object);
     const std::string object_key = object + shape_canonical(shape);
@@ -357,15 +361,17 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
                                std::move(sample), std::move(sample_normals)};
       }
       const PlannedObject& planned = objects[object_key];
-      check_method_and_view(located, *placed_camera(located, planned.bounds), planned.vertices);
-      if (policy == "on_error")
-        plan_on_error(frames,
-                      std::get<double>(located.at("impostor.capture_on_error_texels").value),
-                      planned.bounds, planned.vertices, planned.normals,
-                      [&](const BoundingSphere& bounds) { return placed_camera(located, bounds); });
+      check_method_and_view(located, settings, *placed_camera(located, settings, planned.bounds),
+                            planned.vertices);
+      if (policy == CapturePolicy::kOnError)
+        plan_on_error(frames, settings.impostor.capture_on_error_texels, planned.bounds,
+                      planned.vertices, planned.normals, [&](const BoundingSphere& bounds) {
+                        return placed_camera(located, settings, bounds);
+                      });
     }
-    check_refraction_keys(located);
-    const std::string face_camera = face_map_camera_of(located);
+    check_refraction_keys(located, settings.scene);
+    const std::string face_camera =
+        settings.scene.reads_face_maps() ? settings.scene.face_map_camera : "";
     // Camera keys apply only to points of that camera (or whose face maps it captures): a
     // pinhole point is not multiplied by SPOC axes.
     Point p;
@@ -380,16 +386,20 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
       // A capture policy means something only over several frames, k only for every_k, the
       // threshold only for on_error.
       if ((k == "impostor.capture_policy" && frames.size() == 1) ||
-          (k == "impostor.capture_every_k" && (frames.size() == 1 || policy != "every_k")) ||
-          (k == "impostor.capture_on_error_texels" && (frames.size() == 1 || policy != "on_error")))
+          (k == "impostor.capture_every_k" &&
+           (frames.size() == 1 || policy != CapturePolicy::kEveryK)) ||
+          (k == "impostor.capture_on_error_texels" &&
+           (frames.size() == 1 || policy != CapturePolicy::kOnError)))
         continue;
-      if (!refraction_key_applies(k, located)) continue;
-      if (method == "envmap" && (k == "impostor.capture" || camera_key))
+      if (!refraction_key_applies(k, settings.scene)) continue;
+      if (envmap && (k == "impostor.capture" || camera_key))
         continue;  // envmap captures its own cube
       p.params[k] = v.value;
     }
-    if (method == "envmap") p.params["impostor.camera"] = std::string("cube");  // its own six faces
-    const int64_t res = std::get<int64_t>(p.params.at("impostor.resolution"));
+    // The label of its camera: envmap's own six faces.
+    if (envmap) p.params["impostor.camera"] = std::string("cube");
+    p.settings = read_point_settings(p.params);
+    const int64_t res = p.settings.impostor.resolution;
     const double mib = double(res) * double(res) * 64.0 / (1 << 20);
     if (mib > memory_budget_mib())
       throw Error(
@@ -408,20 +418,20 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
     p.scene_key = hash_hex(canonical_of(p.params, "scene.", {kEyePathPrefix, kMotionPrefix}) +
                            canonical_of(p.params, "shape.") +
                            (face_camera.empty() ? "" : canonical_of(p.params, face_camera + ".")));
-    const bool truth = std::get<bool>(p.params.at("metrics.ground_truth"));
-    const bool analytic = p.text("metrics.truth") == "analytic";
+    const bool truth = settings.metrics.ground_truth;
+    const bool analytic = settings.metrics.truth == Truth::kAnalytic;
     if (truth && analytic && !analytic_object(object, shape))
       throw Error(located.at("metrics.truth").where,
                   fmt::format("key 'metrics.truth' = \"analytic\" needs a procedural object "
                               "with a closed form (procedural:<{}>), not {}; expected truth = "
                               "\"embree\"",
-                              join(analytic_object_names(), "|"), quoted(p.text("scene.object"))));
+                              join(analytic_object_names(), "|"), quoted(object)));
     if (truth && analytic && moving)
       throw Error(located.at("metrics.truth").where,
                   "key 'metrics.truth' = \"analytic\" traces the object where it was made; "
                   "[scene.motion] moves it, so expected truth = \"embree\" (traced on the moved "
                   "object)");
-    key_frames(p, std::move(frames), camera, method == "envmap");
+    key_frames(p, std::move(frames), camera, envmap);
     if (scenes.insert(p.scene_key + canonical_of(p.params, kEyePathPrefix)).second)
       warn_blind_frames(p, *objects.at(object_key).tracer, located, plan.warnings);
     plan.points.push_back(std::move(p));
@@ -453,8 +463,8 @@ std::string describe(const Plan& plan, const Descriptor& d) {
         : captures.size() == 1
             ? fmt::format(" ({} frames, one capture)", p.frames.size())
             : fmt::format(" ({} frames, {} captures)", p.frames.size(), captures.size());
-    s += fmt::format("  {} {} {}{}{}\n", p.id, p.text("impostor.camera"),
-                     p.text("intersect.method"), varying, frames);
+    s += fmt::format("  {} {} {}{}{}\n", p.id, p.settings.impostor.camera,
+                     method_name(p.settings.intersect.method), varying, frames);
   }
   return s;
 }

@@ -8,6 +8,7 @@
 
 #include "experiment/descriptor.h"
 #include "experiment/eye_path.h"
+#include "experiment/point_settings.h"
 #include "groundtruth/embree_tracer.h"
 #include "math/bounds.h"
 
@@ -17,7 +18,8 @@ struct Point {
   std::string id;         // 16 hex digits of the canonical parameters' hash
   std::string canonical;  // canonical JSON of params (sorted keys)
   std::map<std::string, ParamValue>
-      params;  // schema defaults + base + axis values; camera keys of its camera only
+      params;              // schema defaults + base + axis values; camera keys of its camera only
+  PointSettings settings;  // the sections' keys of params, typed (read_point_settings)
   // Stage keys: points that share a key share that stage's output. The capture and cube map
   // keys are the first frame's.
   std::string scene_key, capture_key, envmap_key;

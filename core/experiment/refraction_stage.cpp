@@ -8,12 +8,12 @@
 #include <nlohmann/json.hpp>
 
 #include "cameras/registry.h"
-#include "render/placement.h"
+#include "impostor/placement.h"
 
-#include "reflect/back_search_exit.h"
-#include "reflect/glass_face_raster.h"
-#include "reflect/tir_k_exit.h"
-#include "reflect/wyman05_exit.h"
+#include "refract/back_search_exit.h"
+#include "refract/glass_face_raster.h"
+#include "refract/tir_k_exit.h"
+#include "refract/wyman05_exit.h"
 
 namespace occam {
 namespace {
@@ -25,10 +25,10 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-void check_face_map_camera(const std::string& camera, const std::string& capture,
+void check_face_map_camera(const std::string& camera, CapturePath capture,
                            const SourceLocation& where) {
   const CameraEntry& entry = find_camera(camera, where);
-  if (capture != "raster") return;
+  if (capture != CapturePath::kRaster) return;
   const BoundingSphere unit{{0, 0, 0}, 1.0};
   if (!make_camera<float>(entry, place_camera_at(camera, {0, 0, 4}, unit, 16))
            ->caps()
@@ -39,56 +39,33 @@ void check_face_map_camera(const std::string& camera, const std::string& capture
                                    camera));
 }
 
-namespace {
-
-const std::string& text_at(const std::map<std::string, LocatedValue>& located,
-                           const std::string& key) {
-  return std::get<std::string>(located.at(key).value);
-}
-
-bool reads_face_maps(const std::map<std::string, LocatedValue>& located) {
-  const std::string& exit = text_at(located, "scene.exit");
-  return text_at(located, "scene.rays") == "refract" &&
-         (exit == "back_search" || exit == "wyman05" || exit == "tir_k");
-}
-
-}  // namespace
-
-bool refraction_key_applies(const std::string& key,
-                            const std::map<std::string, LocatedValue>& located) {
-  const bool refract = text_at(located, "scene.rays") == "refract";
-  if (key == "scene.exit" || key == "scene.max_bounces") return refract;
+bool refraction_key_applies(const std::string& key, const SceneSettings& scene) {
+  if (key == "scene.exit" || key == "scene.max_bounces") return scene.refracts();
   if (key == "scene.back_face_resolution" || key == "scene.face_map_camera" ||
       key == "scene.face_map_capture")
-    return reads_face_maps(located);
-  if (key == "scene.face_layer_pairs") return refract && text_at(located, "scene.exit") == "tir_k";
+    return scene.reads_face_maps();
+  if (key == "scene.face_layer_pairs") return scene.refracts() && scene.exit == ExitMethod::kTirK;
   return true;
 }
 
-void check_refraction_keys(const std::map<std::string, LocatedValue>& located) {
-  const std::string& exit = text_at(located, "scene.exit");
-  if (text_at(located, "scene.rays") == "refract" && exit != "single" &&
-      text_at(located, "scene.reflector") == "plane")
+void check_refraction_keys(const std::map<std::string, LocatedValue>& located,
+                           const SceneSettings& scene) {
+  if (scene.refracts() && scene.exit != ExitMethod::kSingle && scene.reflector == "plane")
     throw Error(located.at("scene.exit").where,
                 fmt::format("key 'scene.exit' = \"{}\" follows rays through solid glass, but a "
                             "plane reflector bounds no solid; expected scene.reflector = "
                             "\"sphere\", \"torus\" or a closed mesh, or scene.exit = "
                             "\"single\"",
-                            exit));
-  if (reads_face_maps(located))
-    check_face_map_camera(text_at(located, "scene.face_map_camera"),
-                          text_at(located, "scene.face_map_capture"),
+                            exit_method_name(scene.exit)));
+  if (scene.reads_face_maps())
+    check_face_map_camera(scene.face_map_camera, scene.face_map_capture,
                           located.at("scene.face_map_camera").where);
-}
-
-std::string face_map_camera_of(const std::map<std::string, LocatedValue>& located) {
-  return reads_face_maps(located) ? text_at(located, "scene.face_map_camera") : "";
 }
 
 SolidRefractionParams solid_refraction_params(const Point& p) {
   SolidRefractionParams params;
-  params.index = 1.0 / p.number("scene.eta");
-  params.max_bounces = int(p.integer("scene.max_bounces"));
+  params.index = 1.0 / p.settings.scene.eta;
+  params.max_bounces = p.settings.scene.max_bounces;
   return params;
 }
 
@@ -97,17 +74,18 @@ std::vector<std::unique_ptr<GlassFaceMap>> capture_face_maps(const Point& p, Exi
                                                              const GlassSurface& surface,
                                                              const Eye& eye,
                                                              const vk::Context* context) {
-  const int resolution = int(p.integer("scene.back_face_resolution"));
-  const std::string camera = p.text("scene.face_map_camera");
+  const SceneSettings& scene = p.settings.scene;
+  const int resolution = scene.back_face_resolution;
+  const std::string& camera = scene.face_map_camera;
   // back_search and wyman05 read the back faces; tir_k every face of its spans.
-  const int layers = method == ExitMethod::kTirK ? 2 * int(p.integer("scene.face_layer_pairs")) : 2;
+  const int layers = method == ExitMethod::kTirK ? 2 * scene.face_layer_pairs : 2;
   // The point's keys of that camera (planning keeps them: face_map_camera_of).
   ParamSet camera_params(SourceLocation{"scene.face_map_camera"});
   const std::string prefix = camera + ".";
   for (const auto& [key, value] : p.params)
     if (key.rfind(prefix, 0) == 0) camera_params.set(key.substr(prefix.size()), value);
   std::vector<std::unique_ptr<GlassFaceMap>> maps;
-  if (p.text("scene.face_map_capture") == "raster") {
+  if (scene.face_map_capture == CapturePath::kRaster) {
     if (!context) throw Error("raster face maps need a Vulkan context");
     maps = raster_glass_faces(*context, glass_mesh(glass), glass_bounds(glass), eye.position,
                               resolution, layers, camera, camera_params);
@@ -124,11 +102,11 @@ RefractionStage build_refraction_stage(const Point& p, const Reflector& glass, c
                                        const EmbreeTracer& object, int resolution,
                                        const vk::Context* context) {
   RefractionStage s;
-  const ExitMethod method = parse_exit_method(p.text("scene.exit"), SourceLocation{"scene.exit"});
+  const ExitMethod method = p.settings.scene.exit;
   auto start = std::chrono::steady_clock::now();
   if (method == ExitMethod::kSingle) {
     s.exit.rays =
-        make_secondary_rays(glass, eye, resolution, SecondaryKind::kRefract, p.number("scene.eta"));
+        make_secondary_rays(glass, eye, resolution, SecondaryKind::kRefract, p.settings.scene.eta);
     s.exit.bounces.assign(s.exit.rays.rays.size(), 0);  // bent once, reflected never
     s.method_ms = ms_since(start);
   }

@@ -12,8 +12,8 @@
 
 #include "experiment/plan.h"
 #include "groundtruth/embree_tracer.h"
-#include "reflect/glass_face_map.h"
-#include "reflect/refraction_rays.h"
+#include "refract/glass_face_map.h"
+#include "refract/refraction_rays.h"
 
 namespace occam {
 namespace vk {
@@ -29,22 +29,18 @@ struct RefractionStage {
 };
 
 // Fails, located at `where`, for a face-map camera that is not registered, or that cannot raster
-// capture when `capture` is "raster".
-void check_face_map_camera(const std::string& camera, const std::string& capture,
+// capture when `capture` is kRaster.
+void check_face_map_camera(const std::string& camera, CapturePath capture,
                            const SourceLocation& where);
 
 // Planning's checks of a point's refraction keys, at their places: an exit that follows rays
 // through a plane, the face-map camera.
-void check_refraction_keys(const std::map<std::string, LocatedValue>& located);
+void check_refraction_keys(const std::map<std::string, LocatedValue>& located,
+                           const SceneSettings& scene);
 // Whether the point reads scene key `key` of the refraction stage: the exit keys only for
-// refracted rays, the face-map keys only for exits that read face maps, the span count only for
-// tir_k. Other keys apply.
-bool refraction_key_applies(const std::string& key,
-                            const std::map<std::string, LocatedValue>& located);
-// The camera whose keys a refracted point's face maps read (scene.face_map_camera), or "" for a
-// point that captures none: its keys stay with the point and belong to its scene (they change
-// its ground truth's exit rays).
-std::string face_map_camera_of(const std::map<std::string, LocatedValue>& located);
+// refracted rays, the face-map keys only for exits that read face maps (whose camera's keys then
+// stay with the point and belong to its scene), the span count only for tir_k. Other keys apply.
+bool refraction_key_applies(const std::string& key, const SceneSettings& scene);
 
 // The point's index and bounce limit.
 SolidRefractionParams solid_refraction_params(const Point& p);

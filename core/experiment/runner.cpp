@@ -80,8 +80,8 @@ nlohmann::json reference_json(const ReferenceSet& reference, const Point& p, dou
       {"hidden_truth_hits", reference.hidden_truth_hits},
       {"visibility_eps", kVisibilityEps},
       {"texel_footprint", reference.texel_footprint},
-      {"hit_tolerance", p.number("metrics.hit_tolerance")},
-      {"hit_tolerance_unit", p.text("metrics.hit_tolerance_unit")},
+      {"hit_tolerance", p.settings.metrics.hit_tolerance},
+      {"hit_tolerance_unit", tolerance_unit_name(p.settings.metrics.hit_tolerance_unit)},
       {"hit_tolerance_bounding_radii", bounding_radius > 0 ? tolerance / bounding_radius : 0.0}};
 }
 
@@ -140,12 +140,12 @@ FrameResult compute_frame(const vk::Context& ctx, const Point& p, const Frame& f
   if (!truth) {
     truth = build_truth_stage(scene, p, frame.eye, &ctx);
     ran.ground_truths += !frame.truth_key.empty();
-    ran.refractions += p.text("scene.rays") == "refract";
+    ran.refractions += p.settings.scene.refracts();
   }
   result.truth = truth.get();
   result.run = run_method(p, *truth, capture, envmap);
   ++ran.intersections;
-  if (!p.flag("metrics.ground_truth")) return result;
+  if (!p.settings.metrics.ground_truth) return result;
   auto& reference = caches.references[frame.reference_key];
   if (!reference) {
     reference = build_reference_stage(scene, *truth, p);
@@ -157,7 +157,8 @@ FrameResult compute_frame(const vk::Context& ctx, const Point& p, const Frame& f
       truth->rays, truth->truth, scene.scene, *reference, r, hit_tolerance_world(p, *reference, r)};
   const TexelSource texels =
       capture ? texel_source(capture->impostor.image()) : texel_source(*envmap->map);
-  MethodMetrics m = evaluate(ref, p.text("intersect.method"), result.run.outcomes, texels);
+  MethodMetrics m = evaluate(ref, std::string(method_name(p.settings.intersect.method)),
+                             result.run.outcomes, texels);
   m.time_ms = result.run.time_ms;
   m.timer = result.run.timer;
   m.ns_per_ray = result.run.outcomes.empty()
@@ -218,7 +219,7 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
     FrameResult r = compute_frame(ctx, p, frame, scene, capture, envmap, caches, ran);
     nlohmann::json metrics = r.metrics ? to_json(*r.metrics) : run_json(r.run);
     if (several) frames.push_back(frame_json(frame, f, metrics, capture_ms, scene, *r.truth));
-    if (several && r.metrics && p.flag("outputs.images")) {
+    if (several && r.metrics && p.settings.outputs.images) {
       // The sequence a person looks at (experiments/plot_results.py animates it).
       const double radius = scene.bounds.radius;
       const ReferenceView ref{r.truth->rays, r.truth->truth,
@@ -228,7 +229,7 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
                             r.truth->rays.height, r.metrics->image, truth_image(ref),
                             r.metrics->position_error);
     }
-    if (several && p.params.count("impostor.capture_on_error_texels"))
+    if (several && p.settings.impostor.capture_policy == CapturePolicy::kOnError)
       frames.back()["capture_motion_texels"] =
           frame.capture_motion_texels ? nlohmann::json(*frame.capture_motion_texels) : nullptr;
     if (f != 0) continue;
@@ -246,7 +247,7 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
     const double radius = scene.bounds.radius;
     out["reference"] =
         reference_json(*r.reference, p, hit_tolerance_world(p, *r.reference, radius), radius);
-    if (p.flag("outputs.images")) {
+    if (p.settings.outputs.images) {
       std::map<std::string, std::string> meta = build_metadata();
       meta["occam.point_id"] = p.id;
       meta["occam.params"] = p.canonical;
@@ -346,7 +347,7 @@ RunSummary run_experiment(const Descriptor& d, const Plan& whole, const RunOptio
         elapsed / double(summary.computed + summary.failed) * double(plan.points.size() - done);
     const std::string line =
         fmt::format("[{}/{}] {} {} {} ({:.1f} s, ETA {:.0f} s)", done, plan.points.size(), p.id,
-                    p.text("impostor.camera"), p.text("intersect.method"),
+                    p.settings.impostor.camera, method_name(p.settings.intersect.method),
                     std::chrono::duration<double>(Clock::now() - t0).count(), eta);
     if (terminal)
       fmt::print("\r{:<100}", line);

@@ -189,16 +189,16 @@ SuiteRun run_suite(const Suite& suite, const SuiteRunOptions& options) {
       if (!std::filesystem::exists(metrics)) {
         run.failures.push_back(
             fmt::format("{}: point {} ({} {}) failed; see {}", scene.name, p.id,
-                        p.text("impostor.camera"), p.text("intersect.method"),
+                        p.settings.impostor.camera, method_name(p.settings.intersect.method),
                         (store::point_dir(s.dir, p.id) / store::kErrorFile).string()));
         continue;
       }
       ScorePoint sp = score_point_of(read_text(metrics));
       sp.scene = scene.name;
-      sp.camera = p.text("impostor.camera");
-      sp.method = p.text("intersect.method");
+      sp.camera = p.settings.impostor.camera;
+      sp.method = method_name(p.settings.intersect.method);
       sp.point = p.id;
-      sp.resolution = p.integer("impostor.resolution");
+      sp.resolution = p.settings.impostor.resolution;
       run.points.push_back(std::move(sp));
     }
   }

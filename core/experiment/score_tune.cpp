@@ -6,8 +6,8 @@
 #include <fmt/format.h>
 
 #include "cameras/registry.h"
+#include "impostor/placement.h"
 #include "params/value_parse.h"
-#include "render/placement.h"
 #include "util/error.h"
 #include "util/suggest.h"
 

@@ -38,7 +38,7 @@ ShapeParams shape_of(const std::map<std::string, LocatedValue>& located,
 
 void check_shape_keys_apply(const Descriptor& d, const Plan& plan) {
   std::set<std::string> objects;
-  for (const Point& p : plan.points) objects.insert(p.text("scene.object"));
+  for (const Point& p : plan.points) objects.insert(p.settings.scene.object);
   for (const SchemaSection& section : experiment_schema()) {
     if (section.name != "shape") continue;
     for (const ParamSpec& spec : section.table.specs()) {

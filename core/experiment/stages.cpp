@@ -38,7 +38,7 @@ ShapeParams point_shape(const Point& p) {
 
 std::unique_ptr<SceneStage> build_scene_stage(const Point& p) {
   auto s = std::make_unique<SceneStage>();
-  const std::string object = p.text("scene.object");
+  const std::string& object = p.settings.scene.object;
   TriangleMesh mesh = load_object(object, SourceLocation{"scene.object"}, nullptr, point_shape(p));
   s->scene.objects.push_back({object, std::move(mesh), glm::vec3(0.8f, 0.75f, 0.6f)});
   place_reflector_and_eye(p, s->scene);
@@ -64,62 +64,14 @@ std::unique_ptr<SceneStage> moved_scene_stage(const SceneStage& base, const Fram
   return s;
 }
 
-namespace {
-
-// The rays whose hits are the point's ground truth: reflected, bent once, or leaving the glass
-// on the exact paths (what any exit method is measured against; no face map is captured).
-SecondaryRays truth_rays(const Point& p, const Reflector& reflector, const Eye& eye, int resolution,
-                         const EmbreeTracer& object) {
-  if (p.text("scene.rays") != "refract")
-    return make_secondary_rays(reflector, eye, resolution, SecondaryKind::kReflect);
-  if (p.text("scene.exit") == "single" || reflector.shape == ReflectorShape::kPlane)
-    return make_secondary_rays(reflector, eye, resolution, SecondaryKind::kRefract,
-                               p.number("scene.eta"));
-  return exact_exit_rays(trace_refraction_paths(reflector, eye, resolution,
-                                                solid_refraction_params(p),
-                                                [&](const Ray& r) { return object.trace(r); }))
-      .rays;
-}
-
-}  // namespace
-
-Eye aimed_eye(const Point& p, const Reflector& reflector, const glm::dvec3& position) {
-  Eye eye;
-  eye.position = position;
-  eye.fov_y_deg = p.number("scene.eye_fov_y_deg");
-  // Refracted rays look through the glass's centre; reflected ones at the specular point.
-  eye.look_at = p.text("scene.rays") == "refract"
-                    ? reflector.center
-                    : specular_point(reflector, position, glm::dvec3(0.0));
-  return eye;
-}
-
-void place_reflector_and_eye(const Point& p, Scene& scene) {
-  scene.reflectors = {make_reflector(p.text("scene.reflector"),
-                                     std::get<glm::dvec3>(p.at("scene.reflector_center")),
-                                     p.number("scene.reflector_radius"))};
-  scene.eye = aimed_eye(p, scene.reflectors[0], std::get<glm::dvec3>(p.at("scene.eye")));
-}
-
-double share_of_rays_hitting(const Point& p, const glm::dvec3& eye, const EmbreeTracer& object) {
-  Scene scene;
-  place_reflector_and_eye(p, scene);
-  const SecondaryRays rays =
-      truth_rays(p, scene.reflectors[0], aimed_eye(p, scene.reflectors[0], eye), 32, object);
-  std::vector<Hit> hits(rays.rays.size());
-  object.trace(rays.rays, hits);
-  const auto hit = std::count_if(hits.begin(), hits.end(), [](const Hit& h) { return h.hit(); });
-  return double(hit) / double(32 * 32);
-}
-
 std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& p,
                                               const glm::dvec3& eye, const vk::Context* context) {
   auto t = std::make_unique<TruthStage>();
   const Reflector& reflector = s.scene.reflectors[0];
   const Eye framed = aimed_eye(p, reflector, eye);
-  const int resolution = int(p.integer("scene.eye_resolution"));
+  const int resolution = p.settings.scene.eye_resolution;
   std::optional<RefractionStage> refraction;
-  if (p.text("scene.rays") == "refract") {
+  if (p.settings.scene.refracts()) {
     refraction = build_refraction_stage(p, reflector, framed, *s.tracer, resolution, context);
     t->exact_ms = refraction->exact_ms;
     t->exit_method_ms = refraction->method_ms;
@@ -133,16 +85,16 @@ std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& 
     s.tracer->trace(t->rays.rays, hits);
     t->exit = compare_exits(refraction->exit, hits, *refraction->exact);
   }
-  if (!p.flag("metrics.ground_truth")) return t;
+  if (!p.settings.metrics.ground_truth) return t;
   t->truth.resize(t->rays.rays.size());
-  if (p.text("metrics.truth") == "embree") {
+  if (p.settings.metrics.truth == Truth::kEmbree) {
     const auto start = std::chrono::steady_clock::now();
     s.tracer->trace(t->rays.rays, t->truth);
     t->trace_ms = milliseconds_since(start);
     return t;
   }
   const std::vector<AnalyticPrimitive> shapes =
-      analytic_shapes(p.text("scene.object"), point_shape(p));
+      analytic_shapes(p.settings.scene.object, point_shape(p));
   tbb::parallel_for(size_t(0), t->rays.rays.size(),
                     [&](size_t i) { t->truth[i] = trace_analytic(shapes, t->rays.rays[i]); });
   return t;
@@ -151,17 +103,18 @@ std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& 
 std::unique_ptr<ReferenceSet> build_reference_stage(const SceneStage& s, const TruthStage& t,
                                                     const Point& p) {
   ReferenceOptions options;
-  options.resolution = int(p.integer("impostor.resolution"));
-  options.band_px = int(p.integer("metrics.band_px"));
-  options.depth_jump = p.number("metrics.band_depth_jump");
+  options.resolution = p.settings.impostor.resolution;
+  options.band_px = p.settings.metrics.band_px;
+  options.depth_jump = p.settings.metrics.band_depth_jump;
   return std::make_unique<ReferenceSet>(build_reference_set(
       s.scene, *s.tracer, s.bounds, s.scene.reflectors[0].center, t.rays, t.truth, options));
 }
 
 double hit_tolerance_world(const Point& p, const ReferenceSet& reference, double bounding_radius) {
-  const double unit = p.text("metrics.hit_tolerance_unit") == "texels" ? reference.texel_footprint
-                                                                       : bounding_radius;
-  return p.number("metrics.hit_tolerance") * unit;
+  const MetricsSettings& m = p.settings.metrics;
+  const double unit =
+      m.hit_tolerance_unit == ToleranceUnit::kTexels ? reference.texel_footprint : bounding_radius;
+  return m.hit_tolerance * unit;
 }
 
 namespace {
@@ -169,10 +122,10 @@ namespace {
 // The point's impostor: its camera at the reflector's centre, with the point's keys of that
 // camera ([camera.<name>]) over the placement's values.
 ImpostorDescription point_impostor(const Point& p, const SceneStage& s) {
-  ImpostorDescription d(
-      p.text("impostor.camera"), s.bounds, ImpostorPlacement::at(s.scene.reflectors[0].center),
-      int(p.integer("impostor.resolution")),
-      p.text("impostor.capture") == "exact" ? CapturePath::kExact : CapturePath::kRaster);
+  const ImpostorSettings& impostor = p.settings.impostor;
+  ImpostorDescription d(impostor.camera, s.bounds,
+                        ImpostorPlacement::at(s.scene.reflectors[0].center), impostor.resolution,
+                        impostor.capture);
   const std::string prefix = d.camera + ".";
   for (const auto& [k, v] : p.params)
     if (k.rfind(prefix, 0) == 0) d.camera_params.set(k.substr(prefix.size()), v, SourceLocation{k});
@@ -216,7 +169,7 @@ std::unique_ptr<CaptureStage> build_capture_stage(const vk::Context& context, co
   auto c = std::make_unique<CaptureStage>(CaptureStage{std::move(impostor), timing});
   const Impostor& captured = c->impostor;
   // A raster capture is measured against Embree; an exact capture costs seconds for curved rays.
-  if (description.capture == CapturePath::kRaster && p.flag("metrics.capture_error"))
+  if (description.capture == CapturePath::kRaster && p.settings.metrics.capture_error)
     c->raster_vs_exact =
         compare(captured.image(), exact_capture(s.scene, *s.tracer, captured.camera_d()));
   c->gpu = std::make_unique<GpuIntersector>(context, captured.target());
@@ -231,7 +184,7 @@ std::unique_ptr<CaptureStage> build_capture_stage(const vk::Context& context, co
 std::unique_ptr<EnvmapStage> build_envmap_stage(const vk::Context& context, const SceneStage& s,
                                                 const Point& p) {
   auto e = std::make_unique<EnvmapStage>();
-  e->map = reflector_environment_map(context, s.scene, int(p.integer("impostor.resolution")));
+  e->map = reflector_environment_map(context, s.scene, p.settings.impostor.resolution);
   e->gpu = std::make_unique<GpuEnvironmentMap>(context, *e->map);
   return e;
 }
@@ -241,11 +194,9 @@ MethodRun run_method(const Point& p, const TruthStage& t, CaptureStage* capture,
   MethodRun run;
   const std::span<const Ray> rays = t.rays.rays;
   run.outcomes.resize(rays.size());
-  const Method method =
-      parse_method(p.text("intersect.method"), SourceLocation{"intersect.method"});
-  const bool gpu = p.text("intersect.device") == "vulkan";
-  const IntersectParams params = intersect_params_from(
-      [&](const std::string& name) -> const ParamValue& { return p.at("intersect." + name); });
+  const Method method = p.settings.intersect.method;
+  const bool gpu = p.settings.intersect.device == Device::kVulkan;
+  const IntersectParams& params = p.settings.intersect.knobs;
   if (method == Method::kEnvmap) {
     if (gpu) {
       envmap->gpu->run(rays, run.outcomes);  // JIT

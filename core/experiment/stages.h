@@ -5,17 +5,18 @@
 #include <optional>
 #include <vector>
 
-#include "capture/impostor_compare.h"
 #include "capture/raster_capture.h"
 #include "experiment/plan.h"
+#include "experiment/point_rays.h"
 #include "groundtruth/embree_tracer.h"
 #include "impostor/impostor.h"
 #include "intersect/environment_map.h"
 #include "intersect/gpu_intersect.h"
+#include "metrics/impostor_compare.h"
 #include "metrics/reference_set.h"
 #include "metrics/reflection_metrics.h"
-#include "reflect/refraction_rays.h"
 #include "reflect/secondary_rays.h"
+#include "refract/refraction_rays.h"
 #include "scene/shape_parameters.h"
 
 namespace occam {
@@ -68,13 +69,6 @@ std::unique_ptr<SceneStage> build_scene_stage(const Point& p);
 // The scene of `base` with its objects where `frame` has them ([scene.motion]: wobbled, then
 // moved by its pose), bounded and traced anew (the BVH rebuilt and timed).
 std::unique_ptr<SceneStage> moved_scene_stage(const SceneStage& base, const Frame& frame);
-// The point's reflector, and its eye (scene.eye) aimed at the specular point, into `scene`.
-void place_reflector_and_eye(const Point& p, Scene& scene);
-// The point's eye at `position` aimed at the specular point of `reflector`.
-Eye aimed_eye(const Point& p, const Reflector& reflector, const glm::dvec3& position);
-// The share of a 32x32 sample of the secondary rays of an eye at `eye` that hit the object
-// (traced by `object`): 0 means the reflector shows that eye nothing of it.
-double share_of_rays_hitting(const Point& p, const glm::dvec3& eye, const EmbreeTracer& object);
 // The secondary rays and ground truth of the point's frame with its eye at `eye`; `context`
 // captures raster face maps for refracted rays (experiment/refraction_stage.h).
 std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& p,

@@ -3,7 +3,7 @@
 // and the Vulkan kernels run) and in double (the exact capture and the precision twin), the
 // captured image, its depth pyramid, and the ImpostorTarget view over them with the bounds rays
 // are clipped to and the billboard plane. capture_impostor builds one from an
-// ImpostorDescription; a caller that fills the image itself (reflect/glass_face_map.h) places
+// ImpostorDescription; a caller that fills the image itself (refract/glass_face_map.h) places
 // the cameras with place_impostor_cameras and hands the image over.
 #include <memory>
 #include <optional>
@@ -31,7 +31,7 @@ enum class CapturePath {
 };
 
 // Where the impostor camera stands, aimed at the object's centre and fitted to its bounds
-// (render/placement.h): at a point (a reflector's centre), or `distance` bounding radii from the
+// (impostor/placement.h): at a point (a reflector's centre), or `distance` bounding radii from the
 // centre along a direction.
 struct ImpostorPlacement {
   static ImpostorPlacement at(const glm::dvec3& eye) { return {eye}; }

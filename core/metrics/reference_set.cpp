@@ -4,9 +4,9 @@
 
 #include "cameras/registry.h"
 #include "capture/exact_capture.h"
+#include "impostor/placement.h"
 #include "metrics/silhouette_band.h"
 #include "metrics/visibility.h"
-#include "render/placement.h"
 
 namespace occam {
 namespace {

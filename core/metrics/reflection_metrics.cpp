@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "capture/impostor_compare.h"
 #include "intersect/environment_map.h"
+#include "metrics/impostor_compare.h"
 #include "scene/shading.h"
 
 namespace occam {

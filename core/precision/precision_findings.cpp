@@ -17,7 +17,7 @@ const std::map<std::string, std::string>& causes() {
        "eye: near 1e-4 fails for every camera, and a far plane at 1e6 fails where the image "
        "position depends on absolute lateral offsets (orthographic). Fix: camera-relative "
        "coordinates (subtract the eye in double before rounding). Placement never asks for it: "
-       "it puts near at 1e-3 bounding radii or more (render/placement.cpp), where the budget "
+       "it puts near at 1e-3 bounding radii or more (impostor/placement.cpp), where the budget "
        "holds."},
       {"offset, not rebased",
        "The same rounding at the object's distance from the origin: at 1e4 the pixel error "

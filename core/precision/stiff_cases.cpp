@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 
 #include "cameras/spoc/spoc.h"
-#include "render/placement.h"
+#include "impostor/placement.h"
 
 namespace occam {
 namespace {

@@ -23,7 +23,7 @@ struct StiffCase {
 // contract suite runs.
 std::vector<NamedParams> precision_parameter_sets(const CameraEntry& camera);
 
-// The side of the object both tables place every camera on (render/placement.h).
+// The side of the object both tables place every camera on (impostor/placement.h).
 inline const glm::dvec3 kPrecisionFromDirection = glm::normalize(glm::dvec3(0.3, 0.4, 1.0));
 
 // The camera placed on `sphere` as the tables place it (from one fixed side, at `resolution`),

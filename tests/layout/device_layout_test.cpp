@@ -15,7 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cameras/fisheye.h"
-#include "render/placement.h"
+#include "impostor/placement.h"
 #include "shaders/camera_case.h"
 #include "shaders/device_interface.h"
 #include "support/test_cameras.h"

@@ -1,4 +1,4 @@
-#include "reflect/glass_surface.h"
+#include "refract/glass_surface.h"
 
 #include "groundtruth/analytic_tracer.h"
 #include "groundtruth/embree_tracer.h"

@@ -1,4 +1,4 @@
-#include "reflect/solid_refraction.h"
+#include "refract/solid_refraction.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "reflect/image_space_exit.h"
+#include "refract/image_space_exit.h"
 
 #include <tbb/parallel_for.h>
 

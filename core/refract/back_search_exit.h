@@ -5,8 +5,8 @@
 // the map's normal, or total internal reflection ends it (no bounces are followed).
 #include "intersect/intersect_params.h"
 #include "intersect/method.h"
-#include "reflect/glass_face_map.h"
-#include "reflect/refraction_rays.h"
+#include "refract/glass_face_map.h"
+#include "refract/refraction_rays.h"
 
 namespace occam {
 

@@ -1,4 +1,4 @@
-#include "capture/impostor_compare.h"
+#include "metrics/impostor_compare.h"
 
 #include <algorithm>
 #include <cmath>

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "reflect/secondary_rays.h"
-#include "reflect/solid_refraction.h"
+#include "refract/solid_refraction.h"
 #include "util/error.h"
 
 namespace occam {
@@ -15,11 +15,11 @@ namespace occam {
 // How a method finds where the refracted ray leaves the glass.
 enum class ExitMethod {
   kSingle,      // no exit surface: bent once at the entry, as if the glass were infinitely thick
-  kExact,       // the exact path through the glass (reflect/solid_refraction.h)
-  kBackSearch,  // the refracted ray searched against the back-face map (reflect/back_search_exit.h)
-  kWyman05,     // Wyman 2005's distance blend on the back-face map (reflect/wyman05_exit.h)
+  kExact,       // the exact path through the glass (refract/solid_refraction.h)
+  kBackSearch,  // the refracted ray searched against the back-face map (refract/back_search_exit.h)
+  kWyman05,     // Wyman 2005's distance blend on the back-face map (refract/wyman05_exit.h)
   kTirK,        // front and back maps, up to scene.max_bounces internal reflections
-                // (Davis & Wyman 2007; reflect/tir_k_exit.h)
+                // (Davis & Wyman 2007; refract/tir_k_exit.h)
 };
 inline constexpr ExitMethod kAllExitMethods[] = {ExitMethod::kSingle, ExitMethod::kExact,
                                                  ExitMethod::kBackSearch, ExitMethod::kWyman05,

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <string>
 
-#include "capture/impostor_compare.h"
+#include "metrics/impostor_compare.h"
 #include "params/param.h"
 
 namespace occam {

@@ -9,8 +9,8 @@
 // captured) finds no span to march and sends no ray.
 #include <span>
 
-#include "reflect/glass_face_map.h"
-#include "reflect/refraction_rays.h"
+#include "refract/glass_face_map.h"
+#include "refract/refraction_rays.h"
 
 namespace occam {
 

@@ -6,8 +6,8 @@
 #include <functional>
 #include <optional>
 
-#include "reflect/glass_face_map.h"
-#include "reflect/refraction_rays.h"
+#include "refract/glass_face_map.h"
+#include "refract/refraction_rays.h"
 
 namespace occam {
 

@@ -1,4 +1,4 @@
-#include "reflect/glass_face_raster.h"
+#include "refract/glass_face_raster.h"
 
 #include <fmt/format.h>
 

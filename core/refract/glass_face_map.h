@@ -3,14 +3,14 @@
 // camera at the eye, the depth and outward normal of the first surface its ray crosses (the
 // front faces), the second (the back faces, where a ray that entered the glass first leaves it)
 // or a later one. Captured exactly here, through any registered camera; on Vulkan by depth
-// peeling in reflect/glass_face_raster.h. The impostor search methods read a map as they read
+// peeling in refract/glass_face_raster.h. The impostor search methods read a map as they read
 // any impostor.
 #include <memory>
 #include <string_view>
 
 #include "impostor/impostor.h"
 #include "params/param.h"
-#include "reflect/glass_surface.h"
+#include "refract/glass_surface.h"
 
 namespace occam {
 

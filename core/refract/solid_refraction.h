@@ -8,7 +8,7 @@
 #include <string_view>
 
 #include "math/ray.h"
-#include "reflect/glass_surface.h"
+#include "refract/glass_surface.h"
 
 namespace occam {
 

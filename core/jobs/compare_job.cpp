@@ -1,10 +1,9 @@
-#include "render/compare_job.h"
+#include "jobs/compare_job.h"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "cameras/registry.h"
-#include "capture/impostor_compare.h"
 #include "capture/raster_capture.h"
 #include "groundtruth/embree_tracer.h"
 #include "impostor/impostor.h"
@@ -14,6 +13,7 @@
 #include "io/atomic_file.h"
 #include "io/exr.h"
 #include "io/png.h"
+#include "metrics/impostor_compare.h"
 #include "metrics/metrics_json.h"
 #include "metrics/reflection_images.h"
 #include "reflect/reflector_setup.h"

@@ -1,4 +1,4 @@
-#include "reflect/refraction_rays.h"
+#include "refract/refraction_rays.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "render/placement.h"
+#include "impostor/placement.h"
 
 #include <cmath>
 

@@ -5,9 +5,9 @@
 // inward normal: d = (r / i) d_V + (1 - r / i) d_N, with i and r the angles of incidence and
 // refraction. The paper precomputes d_N per vertex; here it is traced exactly at the entry point,
 // which leaves the blend as the method's only approximation. It leaves with the back-face map's
-// normal where the estimated point projects (reflect/image_space_exit.h).
-#include "reflect/glass_face_map.h"
-#include "reflect/refraction_rays.h"
+// normal where the estimated point projects (refract/image_space_exit.h).
+#include "refract/glass_face_map.h"
+#include "refract/refraction_rays.h"
 
 namespace occam {
 

@@ -1,9 +1,9 @@
-#include "reflect/wyman05_exit.h"
+#include "refract/wyman05_exit.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "reflect/image_space_exit.h"
+#include "refract/image_space_exit.h"
 
 namespace occam {
 namespace {

@@ -1,4 +1,4 @@
-#include "reflect/tir_k_exit.h"
+#include "refract/tir_k_exit.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "reflect/image_space_exit.h"
+#include "refract/image_space_exit.h"
 #include "util/error.h"
 
 namespace occam {

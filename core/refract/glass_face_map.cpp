@@ -1,4 +1,4 @@
-#include "reflect/glass_face_map.h"
+#include "refract/glass_face_map.h"
 
 #include <tbb/parallel_for.h>
 

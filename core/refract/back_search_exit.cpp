@@ -1,7 +1,7 @@
-#include "reflect/back_search_exit.h"
+#include "refract/back_search_exit.h"
 
 #include "intersect/cpu_intersect.h"
-#include "reflect/image_space_exit.h"
+#include "refract/image_space_exit.h"
 
 namespace occam {
 

@@ -1,4 +1,4 @@
-#include "render/render_job.h"
+#include "jobs/render_job.h"
 
 #include <chrono>
 

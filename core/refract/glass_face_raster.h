@@ -1,13 +1,13 @@
 #pragma once
 // The glass's face maps captured on Vulkan through any registered camera with raster capture, by
 // depth peeling (capture/raster_capture.h): crossing 0 is the nearest surface per texel, each
-// next crossing the nearest behind the last. The exact capture (reflect/glass_face_map.h) is its
+// next crossing the nearest behind the last. The exact capture (refract/glass_face_map.h) is its
 // CPU twin.
 #include <memory>
 #include <string_view>
 #include <vector>
 
-#include "reflect/glass_face_map.h"
+#include "refract/glass_face_map.h"
 #include "scene/triangle_mesh.h"
 
 namespace occam {

@@ -1,0 +1,117 @@
+#pragma once
+// The typed settings of an experiment point, section by section. Each member is one descriptor
+// key ("<section>.<member>"), defined once in point_settings.cpp with its doc and range; its
+// default is the initialiser here. The stages read these fields; the schema's tables for these
+// sections are made from the same definitions (experiment/schema.h).
+#include <array>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <string_view>
+
+#include <glm/glm.hpp>
+
+#include "impostor/impostor.h"
+#include "intersect/intersect_params.h"
+#include "intersect/method.h"
+#include "params/field_table.h"
+#include "reflect/secondary_rays.h"
+#include "refract/refraction_rays.h"
+
+namespace occam {
+
+struct ExperimentSettings {
+  std::string name;
+  int64_t seed = 12111;
+  std::string description;
+};
+
+struct SceneSettings {
+  std::string object = "assimp:PLY/Wuson.ply";
+  std::string reflector = "sphere";
+  glm::dvec3 reflector_center{2.2, 0.0, 0.0};
+  double reflector_radius = 0.8;
+  glm::dvec3 eye{0.8, 1.5, 2.0};
+  double eye_fov_y_deg = 12.0;
+  int eye_resolution = 256;
+  SecondaryKind rays = SecondaryKind::kReflect;
+  double eta = 1.0 / 1.5;
+  ExitMethod exit = ExitMethod::kSingle;
+  int back_face_resolution = 256;
+  std::string face_map_camera = "pinhole";
+  CapturePath face_map_capture = CapturePath::kExact;
+  int face_layer_pairs = 1;
+  int max_bounces = 4;
+
+  bool refracts() const { return rays == SecondaryKind::kRefract; }
+  // The exits that search face maps of the glass (back_search, wyman05, tir_k).
+  bool reads_face_maps() const {
+    return refracts() && (exit == ExitMethod::kBackSearch || exit == ExitMethod::kWyman05 ||
+                          exit == ExitMethod::kTirK);
+  }
+};
+
+// When a point with several frames captures again.
+enum class CapturePolicy { kOnce, kEveryFrame, kEveryK, kOnError };
+inline constexpr std::array kAllCapturePolicies = {CapturePolicy::kOnce, CapturePolicy::kEveryFrame,
+                                                   CapturePolicy::kEveryK, CapturePolicy::kOnError};
+std::string_view capture_policy_name(CapturePolicy policy);
+
+struct ImpostorSettings {
+  std::string camera = "pinhole";  // a registered camera's name (cameras/registry.h)
+  int resolution = 256;
+  CapturePath capture = CapturePath::kRaster;
+  CapturePolicy capture_policy = CapturePolicy::kOnce;
+  int capture_every_k = 4;
+  double capture_on_error_texels = 2.0;
+};
+
+enum class Device { kVulkan, kCpu };
+
+struct IntersectSettings {
+  Method method = Method::kCurve;
+  Device device = Device::kVulkan;
+  IntersectParams knobs;  // every key of kIntersectKnobs
+};
+
+enum class Truth { kEmbree, kAnalytic };
+enum class ToleranceUnit { kTexels, kBoundingRadii };
+std::string_view tolerance_unit_name(ToleranceUnit unit);
+
+struct MetricsSettings {
+  bool ground_truth = true;
+  Truth truth = Truth::kEmbree;
+  int band_px = 2;
+  double band_depth_jump = 0.1;
+  double hit_tolerance = 2.0;
+  ToleranceUnit hit_tolerance_unit = ToleranceUnit::kTexels;
+  bool capture_error = true;
+};
+
+struct OutputSettings {
+  bool images = true;
+};
+
+struct PointSettings {
+  ExperimentSettings experiment;
+  SceneSettings scene;
+  ImpostorSettings impostor;
+  IntersectSettings intersect;
+  MetricsSettings metrics;
+  OutputSettings outputs;
+};
+
+// Each section's keys (bare names) with their docs, ranges and members.
+const FieldTable<ExperimentSettings>& experiment_fields();
+const FieldTable<SceneSettings>& scene_fields();
+const FieldTable<ImpostorSettings>& impostor_fields();
+const FieldTable<MetricsSettings>& metrics_fields();
+const FieldTable<OutputSettings>& output_fields();
+// [intersect]: the method, the device, then every knob of intersect/intersect_params.h.
+std::vector<ParamSpec> intersect_specs();
+
+// The settings of a point's checked values ("<section>.<key>"); a key planning left out of the
+// point, because it does not apply there, keeps its default.
+PointSettings read_point_settings(const std::map<std::string, ParamValue>& params);
+
+}  // namespace occam
