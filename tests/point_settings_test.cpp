@@ -95,6 +95,49 @@ TEST(PointSettings, EveryTypedKeyReachesItsField) {
   EXPECT_EQ(s.experiment.seed, 7);
 }
 
+TEST(PointSettings, EyePathAndMotionKeysReachTheirFields) {
+  const Plan plan = make_plan(parse_descriptor(R"(
+[experiment]
+name = "typed_frames"
+[scene]
+object = "procedural:sphere"
+[scene.eye_path]
+kind = "dolly"
+frames = 3
+from_scale = 0.9
+to_scale = 1.25
+[scene.motion]
+kind = "wobble"
+frames = 3
+amplitude = 0.02
+wavenumber = 4.0
+rate = 0.5
+[impostor]
+resolution = 32
+capture_policy = "every_k"
+capture_every_k = 2
+)",
+                                               "typed_frames.toml"));
+  ASSERT_EQ(plan.points.size(), 1u);
+  const PointSettings& s = plan.points[0].settings;
+  EXPECT_EQ(s.eye_path.kind, EyePathKind::kDolly);
+  EXPECT_EQ(s.eye_path.frames, 3);
+  EXPECT_DOUBLE_EQ(s.eye_path.from_scale, 0.9);
+  EXPECT_DOUBLE_EQ(s.eye_path.to_scale, 1.25);
+  EXPECT_EQ(s.motion.kind, MotionKind::kWobble);
+  EXPECT_DOUBLE_EQ(s.motion.amplitude, 0.02);
+  EXPECT_DOUBLE_EQ(s.motion.wavenumber, 4.0);
+  EXPECT_DOUBLE_EQ(s.motion.rate, 0.5);
+  EXPECT_EQ(s.impostor.capture_policy, CapturePolicy::kEveryK);
+  EXPECT_EQ(s.impostor.capture_every_k, 2);
+  // The frames planning made from them: a dolly of three eyes, every other frame captured.
+  ASSERT_EQ(plan.points[0].frames.size(), 3u);
+  EXPECT_NEAR(plan.points[0].frames[2].distance_ratio, 1.25, 1e-12);
+  EXPECT_EQ(plan.points[0].frames[1].capture_frame, 0u);
+  EXPECT_EQ(plan.points[0].frames[2].capture_frame, 2u);
+  EXPECT_DOUBLE_EQ(plan.points[0].frames[1].wobble.amplitude, 0.02);
+}
+
 TEST(PointSettings, AKeyLeftOutOfThePointKeepsItsDefault) {
   // One frame: planning drops the capture policy's keys, and reflected rays drop the exit's.
   std::map<std::string, ParamValue> params = {{"scene.rays", std::string("reflect")},

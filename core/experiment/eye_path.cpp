@@ -125,17 +125,14 @@ std::string eye_positions_text(const toml::node& node, const std::string& file) 
 }
 
 std::vector<Frame> eye_path_frames(const std::map<std::string, LocatedValue>& located,
+                                   const PointSettings& settings,
                                    const std::set<std::string>& given) {
-  const auto value = [&](const std::string& name) -> const LocatedValue& {
-    return located.at(kEyePathPrefix + name);
+  const auto where = [&](const std::string& name) -> const SourceLocation& {
+    return located.at(kEyePathPrefix + name).where;
   };
-  const auto number = [&](const std::string& name) {
-    const ParamValue& v = value(name).value;
-    if (const auto* i = std::get_if<int64_t>(&v)) return double(*i);
-    return std::get<double>(v);
-  };
-  const LocatedValue& kind_value = value("kind");
-  const std::string kind = std::get<std::string>(kind_value.value);
+  const EyePathSettings& path = settings.eye_path;
+  const SourceLocation& kind_where = where("kind");
+  const std::string kind(eye_path_kind_name(path.kind));
   for (const std::string& key : given) {
     if (key.rfind(kEyePathPrefix, 0) != 0 || key == std::string(kEyePathPrefix) + "kind") continue;
     if (eye_path_key_applies(key, kind)) continue;
@@ -143,43 +140,46 @@ std::vector<Frame> eye_path_frames(const std::map<std::string, LocatedValue>& lo
     throw Error(located.at(key).where,
                 fmt::format("key '{}' of [scene.eye_path] is read by kind = {}, but this point's "
                             "kind is \"{}\" ({}); expected the key dropped or kind set",
-                            name, kinds_reading(name), kind, kind_value.where.str()));
+                            name, kinds_reading(name), kind, kind_where.str()));
   }
-  const glm::dvec3 placed = std::get<glm::dvec3>(located.at("scene.eye").value);
-  const glm::dvec3 centre = std::get<glm::dvec3>(located.at("scene.reflector_center").value);
+  const glm::dvec3 placed = settings.scene.eye;
+  const glm::dvec3 centre = settings.scene.reflector_center;
   std::vector<glm::dvec3> eyes;
-  const size_t n = size_t(std::get<int64_t>(value("frames").value));
-  if (kind == "none") {
-    eyes = {placed};
-  } else if (kind == "orbit") {
-    const glm::dvec3 axis =
-        orbit_axis(std::get<glm::dvec3>(value("axis").value), placed - centre, value("axis").where);
-    for (size_t i = 0; i < n; ++i)
-      eyes.push_back(centre + rotated(placed - centre, axis,
-                                      step(number("from_deg"), number("to_deg"), i, n)));
-  } else if (kind == "dolly") {
-    for (size_t i = 0; i < n; ++i)
-      eyes.push_back(centre +
-                     step(number("from_scale"), number("to_scale"), i, n) * (placed - centre));
-  } else if (kind == "line") {
-    if (!given.count(std::string(kEyePathPrefix) + "end"))
-      throw Error(kind_value.where,
-                  "[scene.eye_path] kind = \"line\" needs key 'end', the last eye (the first is "
-                  "scene.eye)");
-    const glm::dvec3 end = std::get<glm::dvec3>(value("end").value);
-    for (size_t i = 0; i < n; ++i) eyes.push_back(placed + step(0.0, 1.0, i, n) * (end - placed));
-  } else {  // list
-    if (!given.count(std::string(kEyePathPrefix) + "positions"))
-      throw Error(kind_value.where,
-                  "[scene.eye_path] kind = \"list\" needs key 'positions', the eyes as "
-                  "[[x, y, z], ...]");
-    eyes = parse_eye_positions(std::get<std::string>(value("positions").value),
-                               value("positions").where);
+  const size_t n = size_t(path.frames);
+  switch (path.kind) {
+    case EyePathKind::kNone:
+      eyes = {placed};
+      break;
+    case EyePathKind::kOrbit: {
+      const glm::dvec3 axis = orbit_axis(path.axis, placed - centre, where("axis"));
+      for (size_t i = 0; i < n; ++i)
+        eyes.push_back(centre +
+                       rotated(placed - centre, axis, step(path.from_deg, path.to_deg, i, n)));
+      break;
+    }
+    case EyePathKind::kDolly:
+      for (size_t i = 0; i < n; ++i)
+        eyes.push_back(centre + step(path.from_scale, path.to_scale, i, n) * (placed - centre));
+      break;
+    case EyePathKind::kLine:
+      if (!given.count(std::string(kEyePathPrefix) + "end"))
+        throw Error(kind_where,
+                    "[scene.eye_path] kind = \"line\" needs key 'end', the last eye (the first "
+                    "is scene.eye)");
+      for (size_t i = 0; i < n; ++i)
+        eyes.push_back(placed + step(0.0, 1.0, i, n) * (path.end - placed));
+      break;
+    case EyePathKind::kList:
+      if (!given.count(std::string(kEyePathPrefix) + "positions"))
+        throw Error(kind_where,
+                    "[scene.eye_path] kind = \"list\" needs key 'positions', the eyes as "
+                    "[[x, y, z], ...]");
+      eyes = parse_eye_positions(path.positions, where("positions"));
+      break;
   }
 
   const Reflector reflector =
-      make_reflector(std::get<std::string>(located.at("scene.reflector").value), centre,
-                     std::get<double>(located.at("scene.reflector_radius").value),
+      make_reflector(settings.scene.reflector, centre, settings.scene.reflector_radius,
                      located.at("scene.reflector").where);
   const double placed_distance = glm::length(placed - centre);
   std::vector<Frame> frames;
@@ -189,7 +189,7 @@ std::vector<Frame> eye_path_frames(const std::map<std::string, LocatedValue>& lo
     const glm::dvec3 offset = f.eye - centre;
     const double length = glm::length(offset);
     if (!(length > 0) || !(placed_distance > 0) || !std::isfinite(length))
-      throw Error(kind == "none" ? located.at("scene.eye").where : kind_value.where,
+      throw Error(path.kind == EyePathKind::kNone ? located.at("scene.eye").where : kind_where,
                   fmt::format("frame {}'s eye {} lies on the reflector centre; expected eyes "
                               "outside the reflector",
                               i, to_string(f.eye)));
@@ -199,8 +199,8 @@ std::vector<Frame> eye_path_frames(const std::map<std::string, LocatedValue>& lo
     try {
       specular_point(reflector, f.eye, glm::dvec3(0.0));  // the eye's look-at: it must exist
     } catch (const Error& e) {
-      if (kind == "none") throw;
-      throw Error(kind_value.where,
+      if (path.kind == EyePathKind::kNone) throw;
+      throw Error(kind_where,
                   fmt::format("[scene.eye_path] frame {} puts the eye at {}, where it cannot "
                               "look at the object in the reflector ({}); expected a path that "
                               "stays outside the reflector and off the line behind it",

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "experiment/frame.h"
+#include "experiment/point_settings.h"
 #include "params/param.h"
 
 namespace toml {
@@ -21,10 +22,12 @@ namespace occam {
 
 inline constexpr const char* kEyePathPrefix = "scene.eye_path.";
 
-// The frames of one point from its values (schema defaults filled in); `given` holds the keys the
+// The frames of one point from its values (schema defaults filled in; `located` gives their
+// places, `settings` the same values typed); `given` holds the keys the
 // descriptor or --set gave, so a key of another kind is an error at its place. Without a path:
 // one frame at scene.eye. Each eye must have a specular point on the reflector.
 std::vector<Frame> eye_path_frames(const std::map<std::string, LocatedValue>& located,
+                                   const PointSettings& settings,
                                    const std::set<std::string>& given);
 
 // Whether a path key is part of the point: kind always when there is a path, the others when they

@@ -20,7 +20,7 @@ nlohmann::json view_summary(const Point& p, const nlohmann::json& frames, double
   const auto angle_json = [](std::optional<double> a) {
     return a ? nlohmann::json(*a) : nlohmann::json();  // null: it never falls that far
   };
-  nlohmann::json v = {{"kind", p.text("scene.eye_path.kind")},
+  nlohmann::json v = {{"kind", eye_path_kind_name(p.settings.eye_path.kind)},
                       {"frames", frames.size()},
                       {"max_angle_deg", max_angle},
                       {"centre_distance", centre_distance},

@@ -39,12 +39,10 @@ bool motion_key_applies(const std::string& key, const std::string& kind) {
 }
 
 std::vector<glm::dmat4> motion_poses(const std::map<std::string, LocatedValue>& located,
+                                     const MotionSettings& motion,
                                      const std::set<std::string>& given) {
-  const auto value = [&](const std::string& name) -> const LocatedValue& {
-    return located.at(kMotionPrefix + name);
-  };
-  const LocatedValue& kind_value = value("kind");
-  const std::string kind = std::get<std::string>(kind_value.value);
+  const SourceLocation& kind_where = located.at(std::string(kMotionPrefix) + "kind").where;
+  const std::string kind(motion_kind_name(motion.kind));
   for (const std::string& key : given)
     if (key.rfind(kMotionPrefix, 0) == 0 && key != std::string(kMotionPrefix) + "kind" &&
         !motion_key_applies(key, kind)) {
@@ -52,18 +50,18 @@ std::vector<glm::dmat4> motion_poses(const std::map<std::string, LocatedValue>& 
       throw Error(located.at(key).where,
                   fmt::format("key '{}' of [scene.motion] is read by {}, but this point's kind "
                               "is \"{}\" ({}); expected the key dropped or kind set",
-                              name, kinds_reading(name), kind, kind_value.where.str()));
+                              name, kinds_reading(name), kind, kind_where.str()));
     }
-  if (kind == "none") return {glm::dmat4(1.0)};
-  const size_t n = size_t(std::get<int64_t>(value("frames").value));
-  if (kind == "wobble") return std::vector<glm::dmat4>(n, glm::dmat4(1.0));
-  const glm::dvec3 axis = std::get<glm::dvec3>(value("axis").value);
-  const double degrees = std::get<double>(value("rotate_deg").value);
+  if (motion.kind == MotionKind::kNone) return {glm::dmat4(1.0)};
+  const size_t n = size_t(motion.frames);
+  if (motion.kind == MotionKind::kWobble) return std::vector<glm::dmat4>(n, glm::dmat4(1.0));
+  const glm::dvec3 axis = motion.axis;
+  const double degrees = motion.rotate_deg;
   if (degrees != 0.0 && !(glm::length(axis) > 1e-12))
-    throw Error(value("axis").where,
+    throw Error(located.at(std::string(kMotionPrefix) + "axis").where,
                 "key 'axis' of [scene.motion] is zero; expected the direction the object turns "
                 "about, for example [0, 1, 0]");
-  const glm::dvec3 translate = std::get<glm::dvec3>(value("translate").value);
+  const glm::dvec3 translate = motion.translate;
   std::vector<glm::dmat4> poses;
   for (size_t i = 0; i < n; ++i) {
     const double t = n == 1 ? 0.0 : double(i) / double(n - 1);
@@ -74,13 +72,9 @@ std::vector<glm::dmat4> motion_poses(const std::map<std::string, LocatedValue>& 
   return poses;
 }
 
-Wobble motion_wobble(const std::map<std::string, LocatedValue>& located) {
-  if (std::get<std::string>(located.at(std::string(kMotionPrefix) + "kind").value) != "wobble")
-    return {};
-  const auto number = [&](const std::string& name) {
-    return std::get<double>(located.at(kMotionPrefix + name).value);
-  };
-  return {number("amplitude"), number("wavenumber"), number("rate")};
+Wobble motion_wobble(const MotionSettings& motion) {
+  if (motion.kind != MotionKind::kWobble) return {};
+  return {motion.amplitude, motion.wavenumber, motion.rate};
 }
 
 size_t capture_frame_of(size_t f, CapturePolicy policy, size_t every_k) {

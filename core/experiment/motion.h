@@ -26,10 +26,11 @@ bool motion_key_applies(const std::string& key, const std::string& kind);
 // wobble); `given` holds the keys the descriptor or --set gave, so a motion key its kind does not
 // read is an error at its place.
 std::vector<glm::dmat4> motion_poses(const std::map<std::string, LocatedValue>& located,
+                                     const MotionSettings& motion,
                                      const std::set<std::string>& given);
 
 // The ripple of kind = "wobble" (amplitude 0 for other kinds).
-Wobble motion_wobble(const std::map<std::string, LocatedValue>& located);
+Wobble motion_wobble(const MotionSettings& motion);
 
 // The frame whose capture answers frame `f` under the point's capture policy: 0 (once), f
 // (every_frame), or the last multiple of k (every_k). on_error starts at 0 and is set by the plan

@@ -123,17 +123,17 @@ void check_camera_axes_apply(const Descriptor& d, const Plan& plan) {
 // The point's frames: its eye path's eyes and its motion's poses, frame by frame (either may
 // have one frame, held for all), each with the frame its capture policy captures it at.
 std::vector<Frame> point_frames(const std::map<std::string, LocatedValue>& located,
-                                const ImpostorSettings& impostor,
-                                const std::set<std::string>& given) {
-  std::vector<Frame> frames = eye_path_frames(located, given);
-  const std::vector<glm::dmat4> poses = motion_poses(located, given);
+                                const PointSettings& settings, const std::set<std::string>& given) {
+  std::vector<Frame> frames = eye_path_frames(located, settings, given);
+  const std::vector<glm::dmat4> poses = motion_poses(located, settings.motion, given);
   if (frames.size() > 1 && poses.size() > 1 && frames.size() != poses.size())
     throw Error(located.at("scene.motion.frames").where,
                 fmt::format("[scene.motion] has {} frames and [scene.eye_path] {}; expected as "
                             "many, frame by frame",
                             poses.size(), frames.size()));
   if (frames.size() == 1) frames.resize(poses.size(), frames[0]);
-  const Wobble wobble = motion_wobble(located);
+  const Wobble wobble = motion_wobble(settings.motion);
+  const ImpostorSettings& impostor = settings.impostor;
   for (size_t f = 0; f < frames.size(); ++f) {
     frames[f].pose = poses[poses.size() == 1 ? 0 : f];
     frames[f].wobble = wobble;
@@ -330,10 +330,10 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
                                                      : default_eye(settings.scene.reflector);
       located["scene.eye"] = {settings.scene.eye, located.at("scene.reflector").where};
     }
-    std::vector<Frame> frames = point_frames(located, settings.impostor, motion_given);
-    const std::string path_kind = std::get<std::string>(located.at("scene.eye_path.kind").value);
-    const std::string motion_kind = std::get<std::string>(located.at("scene.motion.kind").value);
-    const bool moving = motion_kind != "none";
+    std::vector<Frame> frames = point_frames(located, settings, motion_given);
+    const std::string path_kind(eye_path_kind_name(settings.eye_path.kind));
+    const std::string motion_kind(motion_kind_name(settings.motion.kind));
+    const bool moving = settings.motion.kind != MotionKind::kNone;
     const CapturePolicy policy = settings.impostor.capture_policy;
     const std::string& camera = settings.impostor.camera;
     find_camera(camera, located.at("impostor.camera").where);

@@ -124,6 +124,91 @@ const FieldTable<SceneSettings>& scene_fields() {
   return fields;
 }
 
+std::string_view eye_path_kind_name(EyePathKind kind) {
+  switch (kind) {
+    case EyePathKind::kNone:
+      return "none";
+    case EyePathKind::kOrbit:
+      return "orbit";
+    case EyePathKind::kDolly:
+      return "dolly";
+    case EyePathKind::kLine:
+      return "line";
+    case EyePathKind::kList:
+      return "list";
+  }
+  return "none";
+}
+
+const FieldTable<EyePathSettings>& eye_path_fields() {
+  using S = EyePathSettings;
+  static const FieldTable<S> fields = {
+      choice("kind", &S::kind,
+             std::array{EyePathKind::kNone, EyePathKind::kOrbit, EyePathKind::kDolly,
+                        EyePathKind::kLine, EyePathKind::kList},
+             eye_path_kind_name,
+             "how the eye moves over the point's frames; the impostor is placed for scene.eye "
+             "and captured once for all of them"),
+      field("frames", &S::frames, "frames of an orbit, dolly or line, first and last included",
+            between(1, 1024)),
+      field("from_deg", &S::from_deg, "orbit: first angle about the axis, degrees (0 is scene.eye)",
+            between(-360.0, 360.0)),
+      field("to_deg", &S::to_deg, "orbit: last angle about the axis, degrees",
+            between(-360.0, 360.0)),
+      field("axis", &S::axis,
+            "orbit: the axis through the reflector centre; [0, 0, 0]: the one perpendicular to "
+            "scene.eye's offset nearest to world up, so the orbit's angle is the eye angle"),
+      field("from_scale", &S::from_scale,
+            "dolly: first eye distance from the reflector centre, in multiples of scene.eye's",
+            above(0.0, 100.0)),
+      field("to_scale", &S::to_scale, "dolly: last eye distance, in the same multiples",
+            above(0.0, 100.0)),
+      field("end", &S::end, "line: the last eye (the first is scene.eye); required for a line"),
+      field("positions", &S::positions,
+            "list: the eyes, [[x, y, z], ...] (or the text \"[x, y, z], [x, y, z]\"); required "
+            "for a list"),
+  };
+  return fields;
+}
+
+std::string_view motion_kind_name(MotionKind kind) {
+  switch (kind) {
+    case MotionKind::kNone:
+      return "none";
+    case MotionKind::kRigid:
+      return "rigid";
+    case MotionKind::kWobble:
+      return "wobble";
+  }
+  return "none";
+}
+
+const FieldTable<MotionSettings>& motion_fields() {
+  using S = MotionSettings;
+  static const FieldTable<S> fields = {
+      choice("kind", &S::kind,
+             std::array{MotionKind::kNone, MotionKind::kRigid, MotionKind::kWobble},
+             motion_kind_name,
+             "rigid: the object turns and moves over the point's frames; wobble: its surface "
+             "ripples along its normals (time is the frame index); each frame's ground truth is "
+             "traced on the moved object"),
+      field("frames", &S::frames, "frames, first and last included", between(1, 1024)),
+      field("translate", &S::translate,
+            "the object's displacement at the last frame, bounding radii"),
+      field("axis", &S::axis, "the axis through the object's centre it turns about"),
+      field("rotate_deg", &S::rotate_deg, "the object's turn at the last frame, degrees",
+            between(-3600.0, 3600.0)),
+      field("amplitude", &S::amplitude,
+            "wobble: the ripple's amplitude along the normals, bounding radii", between(0.0, 1.0)),
+      field("wavenumber", &S::wavenumber,
+            "wobble: the ripple's wavenumber along y, radians per bounding radius",
+            between(0.0, 1000.0)),
+      field("rate", &S::rate, "wobble: the ripple's phase step, radians per frame",
+            between(-100.0, 100.0)),
+  };
+  return fields;
+}
+
 const FieldTable<ImpostorSettings>& impostor_fields() {
   using S = ImpostorSettings;
   static const FieldTable<S> fields = {
@@ -204,6 +289,8 @@ PointSettings read_point_settings(const std::map<std::string, ParamValue>& param
   PointSettings s;
   s.experiment = read_section(experiment_fields(), params, "experiment.");
   s.scene = read_section(scene_fields(), params, "scene.");
+  s.eye_path = read_section(eye_path_fields(), params, "scene.eye_path.");
+  s.motion = read_section(motion_fields(), params, "scene.motion.");
   s.impostor = read_section(impostor_fields(), params, "impostor.");
   s.metrics = read_section(metrics_fields(), params, "metrics.");
   s.outputs = read_section(output_fields(), params, "outputs.");

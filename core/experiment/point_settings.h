@@ -51,6 +51,33 @@ struct SceneSettings {
   }
 };
 
+// How the eye moves over a point's frames ([scene.eye_path], experiment/eye_path.h).
+enum class EyePathKind { kNone, kOrbit, kDolly, kLine, kList };
+std::string_view eye_path_kind_name(EyePathKind kind);
+
+struct EyePathSettings {
+  EyePathKind kind = EyePathKind::kNone;
+  int frames = 16;
+  double from_deg = 0.0, to_deg = 90.0;
+  glm::dvec3 axis{0.0};
+  double from_scale = 0.75, to_scale = 1.5;
+  glm::dvec3 end{0.0};
+  std::string positions;  // "[x, y, z], ..." (parse_eye_positions)
+};
+
+// How the object moves over a point's frames ([scene.motion], experiment/motion.h).
+enum class MotionKind { kNone, kRigid, kWobble };
+std::string_view motion_kind_name(MotionKind kind);
+
+struct MotionSettings {
+  MotionKind kind = MotionKind::kNone;
+  int frames = 16;
+  glm::dvec3 translate{0.0};
+  glm::dvec3 axis{0.0, 1.0, 0.0};
+  double rotate_deg = 0.0;
+  double amplitude = 0.05, wavenumber = 6.0, rate = 0.3;
+};
+
 // When a point with several frames captures again.
 enum class CapturePolicy { kOnce, kEveryFrame, kEveryK, kOnError };
 inline constexpr std::array kAllCapturePolicies = {CapturePolicy::kOnce, CapturePolicy::kEveryFrame,
@@ -95,6 +122,8 @@ struct OutputSettings {
 struct PointSettings {
   ExperimentSettings experiment;
   SceneSettings scene;
+  EyePathSettings eye_path;  // [scene.eye_path]
+  MotionSettings motion;     // [scene.motion]
   ImpostorSettings impostor;
   IntersectSettings intersect;
   MetricsSettings metrics;
@@ -104,6 +133,8 @@ struct PointSettings {
 // Each section's keys (bare names) with their docs, ranges and members.
 const FieldTable<ExperimentSettings>& experiment_fields();
 const FieldTable<SceneSettings>& scene_fields();
+const FieldTable<EyePathSettings>& eye_path_fields();
+const FieldTable<MotionSettings>& motion_fields();
 const FieldTable<ImpostorSettings>& impostor_fields();
 const FieldTable<MetricsSettings>& metrics_fields();
 const FieldTable<OutputSettings>& output_fields();
