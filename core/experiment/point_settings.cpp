@@ -6,22 +6,31 @@
 namespace occam {
 namespace {
 
-std::string_view secondary_kind_name(SecondaryKind kind) {
-  return kind == SecondaryKind::kRefract ? "refract" : "reflect";
-}
-constexpr std::array kAllSecondaryKinds = {SecondaryKind::kReflect, SecondaryKind::kRefract};
-
-std::string_view capture_path_name(CapturePath path) {
-  return path == CapturePath::kExact ? "exact" : "raster";
-}
-
-std::string_view device_name(Device device) {
-  return device == Device::kCpu ? "cpu" : "vulkan";
-}
-
-std::string_view truth_name(Truth truth) {
-  return truth == Truth::kAnalytic ? "analytic" : "embree";
-}
+// Each enum's spelling in descriptors (tables of static storage: choice() keeps references).
+constexpr NameTable<SecondaryKind, 2> kSecondaryKinds = {
+    {{SecondaryKind::kReflect, "reflect"}, {SecondaryKind::kRefract, "refract"}}};
+constexpr NameTable<CapturePath, 2> kCapturePaths = {
+    {{CapturePath::kRaster, "raster"}, {CapturePath::kExact, "exact"}}};
+// The face maps list exact first: their default.
+constexpr NameTable<CapturePath, 2> kFaceMapCaptures = {
+    {{CapturePath::kExact, "exact"}, {CapturePath::kRaster, "raster"}}};
+constexpr NameTable<Device, 2> kDevices = {{{Device::kVulkan, "vulkan"}, {Device::kCpu, "cpu"}}};
+constexpr NameTable<Truth, 2> kTruths = {
+    {{Truth::kEmbree, "embree"}, {Truth::kAnalytic, "analytic"}}};
+constexpr NameTable<ToleranceUnit, 2> kToleranceUnits = {
+    {{ToleranceUnit::kTexels, "texels"}, {ToleranceUnit::kBoundingRadii, "bounding_radii"}}};
+constexpr NameTable<CapturePolicy, 4> kCapturePolicies = {
+    {{CapturePolicy::kOnce, "once"},
+     {CapturePolicy::kEveryFrame, "every_frame"},
+     {CapturePolicy::kEveryK, "every_k"},
+     {CapturePolicy::kOnError, "on_error"}}};
+constexpr NameTable<EyePathKind, 5> kEyePathKinds = {{{EyePathKind::kNone, "none"},
+                                                      {EyePathKind::kOrbit, "orbit"},
+                                                      {EyePathKind::kDolly, "dolly"},
+                                                      {EyePathKind::kLine, "line"},
+                                                      {EyePathKind::kList, "list"}}};
+constexpr NameTable<MotionKind, 3> kMotionKinds = {
+    {{MotionKind::kNone, "none"}, {MotionKind::kRigid, "rigid"}, {MotionKind::kWobble, "wobble"}}};
 
 // The section's values from a point's "<prefix><key>" entries.
 template <class S>
@@ -43,21 +52,11 @@ const ParamValue& knob_default(const std::string& name) {
 }  // namespace
 
 std::string_view capture_policy_name(CapturePolicy policy) {
-  switch (policy) {
-    case CapturePolicy::kOnce:
-      return "once";
-    case CapturePolicy::kEveryFrame:
-      return "every_frame";
-    case CapturePolicy::kEveryK:
-      return "every_k";
-    case CapturePolicy::kOnError:
-      return "on_error";
-  }
-  return "once";
+  return name_in(kCapturePolicies, policy);
 }
 
 std::string_view tolerance_unit_name(ToleranceUnit unit) {
-  return unit == ToleranceUnit::kBoundingRadii ? "bounding_radii" : "texels";
+  return name_in(kToleranceUnits, unit);
 }
 
 const FieldTable<ExperimentSettings>& experiment_fields() {
@@ -90,7 +89,7 @@ const FieldTable<SceneSettings>& scene_fields() {
             "the sphere; for refract rays one beyond the glass, reflect/reflector_setup.h)"),
       field("eye_fov_y_deg", &S::eye_fov_y_deg, "eye field of view, degrees", above(0.0, 179.0)),
       field("eye_resolution", &S::eye_resolution, "eye image width and height", between(8, 4096)),
-      choice("rays", &S::rays, kAllSecondaryKinds, secondary_kind_name, "secondary ray type"),
+      choice("rays", &S::rays, kSecondaryKinds, "secondary ray type"),
       field("eta", &S::eta, "relative index of refraction for refract rays", above(0.0, 10.0)),
       choice("exit", &S::exit, kAllExitMethods, exit_method_name,
              "where refract rays leave the glass: single bends them once at the entry (no exit "
@@ -107,8 +106,7 @@ const FieldTable<SceneSettings>& scene_fields() {
             "back_search, wyman05 and tir_k: the registered camera the face maps are captured "
             "through, at the eye and fitted to the glass, with the descriptor's keys of that "
             "camera ([camera.<name>], sweeps; read only with those exits)"),
-      choice("face_map_capture", &S::face_map_capture,
-             std::array{CapturePath::kExact, CapturePath::kRaster}, capture_path_name,
+      choice("face_map_capture", &S::face_map_capture, kFaceMapCaptures,
              "how the face maps are captured: exact (Embree along each texel's ray) or raster "
              "(Vulkan, by depth peeling; the camera must declare raster capture)"),
       field("face_layer_pairs", &S::face_layer_pairs,
@@ -125,28 +123,13 @@ const FieldTable<SceneSettings>& scene_fields() {
 }
 
 std::string_view eye_path_kind_name(EyePathKind kind) {
-  switch (kind) {
-    case EyePathKind::kNone:
-      return "none";
-    case EyePathKind::kOrbit:
-      return "orbit";
-    case EyePathKind::kDolly:
-      return "dolly";
-    case EyePathKind::kLine:
-      return "line";
-    case EyePathKind::kList:
-      return "list";
-  }
-  return "none";
+  return name_in(kEyePathKinds, kind);
 }
 
 const FieldTable<EyePathSettings>& eye_path_fields() {
   using S = EyePathSettings;
   static const FieldTable<S> fields = {
-      choice("kind", &S::kind,
-             std::array{EyePathKind::kNone, EyePathKind::kOrbit, EyePathKind::kDolly,
-                        EyePathKind::kLine, EyePathKind::kList},
-             eye_path_kind_name,
+      choice("kind", &S::kind, kEyePathKinds,
              "how the eye moves over the point's frames; the impostor is placed for scene.eye "
              "and captured once for all of them"),
       field("frames", &S::frames, "frames of an orbit, dolly or line, first and last included",
@@ -172,23 +155,13 @@ const FieldTable<EyePathSettings>& eye_path_fields() {
 }
 
 std::string_view motion_kind_name(MotionKind kind) {
-  switch (kind) {
-    case MotionKind::kNone:
-      return "none";
-    case MotionKind::kRigid:
-      return "rigid";
-    case MotionKind::kWobble:
-      return "wobble";
-  }
-  return "none";
+  return name_in(kMotionKinds, kind);
 }
 
 const FieldTable<MotionSettings>& motion_fields() {
   using S = MotionSettings;
   static const FieldTable<S> fields = {
-      choice("kind", &S::kind,
-             std::array{MotionKind::kNone, MotionKind::kRigid, MotionKind::kWobble},
-             motion_kind_name,
+      choice("kind", &S::kind, kMotionKinds,
              "rigid: the object turns and moves over the point's frames; wobble: its surface "
              "ripples along its normals (time is the frame index); each frame's ground truth is "
              "traced on the moved object"),
@@ -214,9 +187,8 @@ const FieldTable<ImpostorSettings>& impostor_fields() {
   static const FieldTable<S> fields = {
       field("camera", &S::camera, "camera model (see occam cameras)"),
       field("resolution", &S::resolution, "impostor width and height", between(8, 8192)),
-      choice("capture", &S::capture, std::array{CapturePath::kRaster, CapturePath::kExact},
-             capture_path_name, "raster on Vulkan, or exact through Embree"),
-      choice("capture_policy", &S::capture_policy, kAllCapturePolicies, capture_policy_name,
+      choice("capture", &S::capture, kCapturePaths, "raster on Vulkan, or exact through Embree"),
+      choice("capture_policy", &S::capture_policy, kCapturePolicies,
              "when a point with several frames captures again: at its first frame only, at "
              "every frame, every capture_every_k frames, or when the object has moved more "
              "than capture_on_error_texels in the impostor since its last capture"),
@@ -237,8 +209,7 @@ const FieldTable<IntersectSettings>& intersect_selection_fields() {
   using S = IntersectSettings;
   static const FieldTable<S> fields = {
       choice("method", &S::method, kAllMethods, method_name, "intersection method"),
-      choice("device", &S::device, std::array{Device::kVulkan, Device::kCpu}, device_name,
-             "where the method runs"),
+      choice("device", &S::device, kDevices, "where the method runs"),
   };
   return fields;
 }
@@ -256,7 +227,7 @@ const FieldTable<MetricsSettings>& metrics_fields() {
   static const FieldTable<S> fields = {
       field("ground_truth", &S::ground_truth,
             "trace Embree ground truth; without it only hits and time are recorded"),
-      choice("truth", &S::truth, std::array{Truth::kEmbree, Truth::kAnalytic}, truth_name,
+      choice("truth", &S::truth, kTruths,
              "ground truth: Embree on the object's mesh, or the exact surfaces a procedural "
              "object tessellates (closed forms in double)"),
       field("band_px", &S::band_px, "half width of the silhouette band, reference texels",
@@ -268,8 +239,7 @@ const FieldTable<MetricsSettings>& metrics_fields() {
       field("hit_tolerance", &S::hit_tolerance,
             "a hit counts as covered within this distance of the truth (docs/metrics.md)",
             above(0.0, 1e6)),
-      choice("hit_tolerance_unit", &S::hit_tolerance_unit,
-             std::array{ToleranceUnit::kTexels, ToleranceUnit::kBoundingRadii}, tolerance_unit_name,
+      choice("hit_tolerance_unit", &S::hit_tolerance_unit, kToleranceUnits,
              "texels: reference pinhole texel footprints at the object's centre"),
       field("capture_error", &S::capture_error,
             "also capture exactly through Embree to measure the raster capture's error"),

@@ -80,8 +80,6 @@ struct MotionSettings {
 
 // When a point with several frames captures again.
 enum class CapturePolicy { kOnce, kEveryFrame, kEveryK, kOnError };
-inline constexpr std::array kAllCapturePolicies = {CapturePolicy::kOnce, CapturePolicy::kEveryFrame,
-                                                   CapturePolicy::kEveryK, CapturePolicy::kOnError};
 std::string_view capture_policy_name(CapturePolicy policy);
 
 struct ImpostorSettings {

@@ -3,12 +3,14 @@
 // type comes from the member's, its default from the member's initialiser in S, and a key that
 // names one of a set of choices is stored as the member's enum, so code reads fields, never keys.
 // The same table gives the ParamTable that checks a descriptor's keys (params/param.h).
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <iterator>
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -95,6 +97,26 @@ Field<S> choice(std::string name, E S::*member, const Values& values, NameOf nam
       if (name_of(value) == text) s.*member = value;
   };
   return {std::move(spec), std::move(store)};
+}
+
+// An enum's values with their spelling in descriptors, in the order messages list them.
+template <class E, size_t N>
+using NameTable = std::array<std::pair<E, std::string_view>, N>;
+
+template <class E, size_t N>
+std::string_view name_in(const NameTable<E, N>& names, E value) {
+  for (const auto& [v, name] : names)
+    if (v == value) return name;
+  return names[0].second;
+}
+
+// A key that names one of `names`' values, stored as the enum.
+template <class S, class E, size_t N>
+Field<S> choice(std::string name, E S::*member, const NameTable<E, N>& names, std::string doc) {
+  std::array<E, N> values;
+  for (size_t i = 0; i < N; ++i) values[i] = names[i].first;
+  return choice(
+      std::move(name), member, values, [&names](E v) { return name_in(names, v); }, std::move(doc));
 }
 
 template <class S>
