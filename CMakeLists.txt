@@ -59,6 +59,7 @@ if(OCCAM_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(core/util/runtime_files.cmake)
 include(shaders/compile_shaders.cmake)
 
 add_subdirectory(shaders)

@@ -35,11 +35,9 @@ add_library(occam_core STATIC ${core_sources} ${camera_sources} ${source_stamp})
 # shaders/: the texts the C++ includes as well (device_dialect.h) find their own includes there.
 target_include_directories(occam_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}
                                              ${CMAKE_SOURCE_DIR}/shaders)
-target_compile_definitions(occam_core
-  PRIVATE OCCAM_SPIRV_BUILD_DIR="${OCCAM_SPIRV_DIR}" OCCAM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-          OCCAM_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(occam_core PRIVATE OCCAM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(occam_core
   PUBLIC Vulkan::Vulkan glm::glm fmt::fmt
   PRIVATE embree TBB::tbb OpenEXR::OpenEXR PNG::PNG assimp::assimp tomlplusplus::tomlplusplus
           nlohmann_json::nlohmann_json Eigen3::Eigen Threads::Threads)
-add_dependencies(occam_core occam_shaders)
+add_dependencies(occam_core occam_shaders occam_runtime_files)

@@ -1,7 +1,8 @@
 # Compiles GLSL to SPIR-V at build time and validates it with spirv-val. A shader error fails the
 # build with glslangValidator's "ERROR: <file>:<line>: ..." message. Include changes are tracked
-# through glslangValidator's --depfile.
-set(OCCAM_SPIRV_DIR ${CMAKE_BINARY_DIR}/spirv)
+# through glslangValidator's --depfile. The SPIR-V is part of the run-time data folder
+# (core/util/runtime_files.cmake).
+set(OCCAM_SPIRV_DIR ${OCCAM_DATA_BUILD_DIR}/spirv)
 set(OCCAM_SHADER_SOURCE_DIR ${CMAKE_SOURCE_DIR}/shaders)
 set_property(GLOBAL PROPERTY OCCAM_SPIRV_OUTPUTS "")
 

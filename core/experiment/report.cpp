@@ -16,6 +16,7 @@
 #include "store/columns.h"
 #include "store/store_layout.h"
 #include "util/error.h"
+#include "util/runtime_files.h"
 
 namespace occam {
 namespace {
@@ -72,8 +73,9 @@ std::filesystem::path write_report(const std::filesystem::path& dir) {
   for (const auto& [key, values] : seen_values)
     if (values.size() > 1) varying.insert(key);
 
-  const std::string plot_command = fmt::format("'{}' '{}/experiments/plot_results.py' '{}' 2>&1",
-                                               python(), OCCAM_SOURCE_DIR, dir.string());
+  const std::string plot_command =
+      fmt::format("'{}' '{}' '{}' 2>&1", python(),
+                  runtime_file("experiments/plot_results.py").string(), dir.string());
   const int plot_status = std::system(plot_command.c_str());
 
   std::string md = fmt::format("# {}\n\n", manifest.value("experiment", dir.filename().string()));
@@ -101,7 +103,7 @@ std::filesystem::path write_report(const std::filesystem::path& dir) {
 
   // Each measure's header links to its definition; the folder may be anywhere.
   std::error_code ec;
-  std::filesystem::path docs = std::filesystem::path(OCCAM_SOURCE_DIR) / "docs" / "metrics.md";
+  std::filesystem::path docs = runtime_file("docs/metrics.md");
   if (const auto rel = std::filesystem::relative(docs, std::filesystem::absolute(dir), ec);
       !ec && !rel.empty())
     docs = rel;

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.h"
+#include "util/runtime_files.h"
 #include "util/suggest.h"
 
 namespace occam {
@@ -159,8 +160,9 @@ std::string score_markdown(const ScoreResult& r) {
 std::filesystem::path write_score(const ScoreResult& r, const std::filesystem::path& out) {
   std::filesystem::create_directories(out);
   write_text_atomically(out / "score.json", score_json(r).dump(2) + "\n");
-  const std::string plot = fmt::format("'{}' '{}/experiments/plot_score.py' '{}' 2>&1", python(),
-                                       OCCAM_SOURCE_DIR, out.string());
+  const std::string plot =
+      fmt::format("'{}' '{}' '{}' 2>&1", python(),
+                  runtime_file("experiments/plot_score.py").string(), out.string());
   std::string md = score_markdown(r);
   std::fflush(stdout);  // what was printed before stays ahead of the script's lines
   if (std::system(plot.c_str()) == 0)

@@ -14,6 +14,7 @@
 #include "params/value_parse.h"
 #include "store/store_layout.h"
 #include "util/error.h"
+#include "util/runtime_files.h"
 #include "util/suggest.h"
 
 namespace occam {
@@ -100,7 +101,7 @@ std::vector<std::string> supported_methods(const std::string& camera,
 }
 
 std::filesystem::path default_suite_dir() {
-  return std::filesystem::path(OCCAM_SOURCE_DIR) / "experiments" / "suite";
+  return runtime_file("experiments/suite");
 }
 
 Suite read_suite(const std::filesystem::path& dir) {

@@ -24,7 +24,7 @@ struct Suite {
   std::vector<SuiteScene> scenes;
 };
 
-// The suite in the source tree that built this binary.
+// experiments/suite/ in the run-time data folder (util/runtime_files.h).
 std::filesystem::path default_suite_dir();
 // VERSION and every *.toml in `dir`, in name order; a folder without them is an error.
 Suite read_suite(const std::filesystem::path& dir);

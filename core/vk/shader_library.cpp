@@ -5,17 +5,14 @@
 
 #include <fmt/format.h>
 
+#include "util/runtime_files.h"
 #include "vk/check.h"
-
-#ifndef OCCAM_SPIRV_BUILD_DIR
-#error "OCCAM_SPIRV_BUILD_DIR must be defined by the build"
-#endif
 
 namespace occam::vk {
 
 std::filesystem::path spirv_directory() {
   if (const char* dir = std::getenv("OCCAM_SPIRV_DIR")) return dir;
-  return OCCAM_SPIRV_BUILD_DIR;
+  return runtime_file("spirv");
 }
 
 bool spirv_exists(const std::string& name) {

@@ -10,7 +10,8 @@
 
 namespace occam::vk {
 
-// OCCAM_SPIRV_DIR in the environment, else the build tree's folder.
+// OCCAM_SPIRV_DIR in the environment, else spirv/ in the run-time data folder
+// (util/runtime_files.h).
 std::filesystem::path spirv_directory();
 bool spirv_exists(const std::string& name);
 std::vector<uint32_t> load_spirv(const std::string& name);
