@@ -72,6 +72,7 @@ add_executable(occam core/cli/main.cpp core/cli/render_command.cpp core/cli/came
                      core/cli/cluster_commands.cpp core/cli/score_command.cpp)
 target_link_libraries(occam PRIVATE occam_core CLI11::CLI11)
 add_dependencies(occam occam_shaders)
+install(TARGETS occam RUNTIME DESTINATION bin)
 add_subdirectory(experiments)
 
 if(OCCAM_FUZZ)

@@ -8,14 +8,14 @@ foreach(path ${camera_sources})
 endforeach()
 set(OCCAM_CAMERA_SHADERS ${OCCAM_CAMERA_SHADERS} PARENT_SCOPE)
 
-set(camera_kernels capture.vert capture.frag intersect.comp ../tests/shaders/camera_contract.comp)
+set(camera_kernels capture.vert capture.frag intersect.comp)
 foreach(camera ${OCCAM_CAMERA_SHADERS})
   foreach(kernel ${camera_kernels})
-    get_filename_component(kernel_name ${kernel} NAME)
-    occam_add_shader(${kernel} NAME ${kernel_name} CAMERA ${camera})
+    occam_add_shader(${kernel} NAME ${kernel} CAMERA ${camera} INSTALL)
   endforeach()
+  occam_add_shader(../tests/shaders/camera_contract.comp NAME camera_contract.comp CAMERA ${camera})
 endforeach()
-occam_add_shader(envmap.comp NAME envmap.comp)
+occam_add_shader(envmap.comp NAME envmap.comp INSTALL)
 
 # Test-only cameras (tests/cameras/, GLSL in tests/shaders/cameras/) get the kernels their
 # suites run: raster capture and the contract.

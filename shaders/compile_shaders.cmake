@@ -6,12 +6,13 @@ set(OCCAM_SPIRV_DIR ${OCCAM_DATA_BUILD_DIR}/spirv)
 set(OCCAM_SHADER_SOURCE_DIR ${CMAKE_SOURCE_DIR}/shaders)
 set_property(GLOBAL PROPERTY OCCAM_SPIRV_OUTPUTS "")
 
-# occam_add_shader(<source> NAME <spirv name> [CAMERA <camera> [CAMERA_ROOT <dir>]])
+# occam_add_shader(<source> NAME <spirv name> [CAMERA <camera> [CAMERA_ROOT <dir>]] [INSTALL])
 # With CAMERA, the kernel's `#include "camera.glsl"` resolves to shaders/cameras/<camera>.glsl
 # (or <dir>/cameras/<camera>.glsl, for test-only cameras) and the output is <name>.<camera>.spv:
-# one SPIR-V per kernel x camera.
+# one SPIR-V per kernel x camera. INSTALL: `cmake --install` puts it in the installed data folder
+# (the kernels occam runs; the tests' own stay in the build tree).
 function(occam_add_shader source)
-  cmake_parse_arguments(ARG "" "NAME;CAMERA;CAMERA_ROOT" "" ${ARGN})
+  cmake_parse_arguments(ARG "INSTALL" "NAME;CAMERA;CAMERA_ROOT" "" ${ARGN})
   set(include_args -I${OCCAM_SHADER_SOURCE_DIR})
   if(ARG_CAMERA_ROOT)
     list(APPEND include_args -I${ARG_CAMERA_ROOT})
@@ -36,4 +37,7 @@ function(occam_add_shader source)
     COMMENT "GLSL ${source} -> ${output_name}"
     VERBATIM)
   set_property(GLOBAL APPEND PROPERTY OCCAM_SPIRV_OUTPUTS ${output})
+  if(ARG_INSTALL)
+    install(FILES ${output} DESTINATION ${OCCAM_DATA_INSTALL_DIR}/spirv)
+  endif()
 endfunction()

@@ -83,6 +83,12 @@ set_tests_properties(cli.resume_after_kill PROPERTIES TIMEOUT 300)
 add_test(NAME cli.quickstart_dry_run COMMAND ${occam_bin} run ${CMAKE_SOURCE_DIR}/experiments/quickstart.toml --dry-run)
 set_tests_properties(cli.quickstart_dry_run PROPERTIES PASS_REGULAR_EXPRESSION "capture 2, envmap capture 1")
 
+# The installed tree runs from anywhere, without the source tree (core/util/runtime_files.h).
+add_test(NAME cli.installed_run
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/installed_run.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR}
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tests/data/installed_run.toml)
+set_tests_properties(cli.installed_run PROPERTIES TIMEOUT 120)
+
 # Two `run --shard` processes at once into one folder, then `occam merge`: the whole run's table.
 add_test(NAME cli.shards_concurrent
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shards_concurrent.sh ${occam_bin} ${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml
