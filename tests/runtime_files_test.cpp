@@ -8,22 +8,15 @@
 #include <string>
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include "util/error.h"
+#include "support/error_of.h"
+#include "support/scratch_folder.h"
 #include "util/runtime_files.h"
 
 namespace occam {
 namespace {
 
-std::string error_of(const auto& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::error_of;
 
 // Sets OCCAM_DATA_DIR (or clears it) for one test and puts back what was there.
 class DataDirOverride {
@@ -48,19 +41,7 @@ class DataDirOverride {
   std::optional<std::string> old_;
 };
 
-class RuntimeFilesTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    root_ = std::filesystem::temp_directory_path() /
-            ("occam_runtime_files_" +
-             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-             std::to_string(::getpid()));
-    std::filesystem::remove_all(root_);
-    std::filesystem::create_directories(root_);
-  }
-  void TearDown() override { std::filesystem::remove_all(root_); }
-  std::filesystem::path root_;
-};
+using RuntimeFilesTest = testing::ScratchFolderTest;
 
 TEST_F(RuntimeFilesTest, BuildTreeLayoutIsTheExecutablesOwnFolder) {
   std::filesystem::create_directories(root_ / "build/share/occam");

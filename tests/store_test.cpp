@@ -8,7 +8,6 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include "experiment/descriptor.h"
@@ -22,6 +21,7 @@
 #include "intersect/method.h"
 #include "store/columns.h"
 #include "store/store_layout.h"
+#include "support/scratch_folder.h"
 #include "util/error.h"
 
 namespace occam {
@@ -29,20 +29,7 @@ namespace {
 
 const std::string kSweep = std::string(OCCAM_TEST_DATA) + "/sweep_stride.toml";
 
-// A fresh folder for one test, removed with it.
-class StoreTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    root_ = std::filesystem::temp_directory_path() /
-            ("occam_store_" +
-             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-             std::to_string(::getpid()));
-    std::filesystem::remove_all(root_);
-    std::filesystem::create_directories(root_);
-  }
-  void TearDown() override { std::filesystem::remove_all(root_); }
-  std::filesystem::path root_;
-};
+using StoreTest = testing::ScratchFolderTest;
 
 std::string read_text(const std::filesystem::path& file) {
   std::ifstream in(file);
