@@ -1,7 +1,6 @@
 #include "experiment/report.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <set>
@@ -12,6 +11,7 @@
 
 #include "experiment/budget_report.h"
 #include "experiment/eye_angle_report.h"
+#include "experiment/plot_script.h"
 #include "io/atomic_file.h"
 #include "store/columns.h"
 #include "store/store_layout.h"
@@ -20,12 +20,6 @@
 
 namespace occam {
 namespace {
-
-std::string python() {
-  // Debian's interpreter carries python3-matplotlib; another python3 on PATH may not.
-  if (std::filesystem::exists("/usr/bin/python3")) return "/usr/bin/python3";
-  return "python3";
-}
 
 std::string cell(const nlohmann::json& row, const std::string& key, const char* format = "{:.4f}") {
   if (!row.contains(key) || row[key].is_null()) return "";
@@ -73,10 +67,7 @@ std::filesystem::path write_report(const std::filesystem::path& dir) {
   for (const auto& [key, values] : seen_values)
     if (values.size() > 1) varying.insert(key);
 
-  const std::string plot_command =
-      fmt::format("'{}' '{}' '{}' 2>&1", python(),
-                  runtime_file("experiments/plot_results.py").string(), dir.string());
-  const int plot_status = std::system(plot_command.c_str());
+  const bool plotted = run_plot_script("plot_results.py", dir);
 
   std::string md = fmt::format("# {}\n\n", manifest.value("experiment", dir.filename().string()));
   md += fmt::format("Code `{}`, Vulkan device `{}`, {}.\n\n", manifest.value("code_version", "?"),
@@ -98,7 +89,7 @@ std::filesystem::path write_report(const std::filesystem::path& dir) {
     std::replace(file.begin(), file.end() - 4, '.', '_');
     if (std::filesystem::exists(dir / file)) md += fmt::format("![{}]({})\n", name, file);
   }
-  if (plot_status != 0)
+  if (!plotted)
     md += "\n(plots: experiments/plot_results.py failed; is python3-matplotlib installed?)\n";
 
   // Each measure's header links to its definition; the folder may be anywhere.

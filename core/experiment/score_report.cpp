@@ -1,15 +1,13 @@
 #include "experiment/score_report.h"
 
-#include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <optional>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "experiment/plot_script.h"
 #include "io/atomic_file.h"
-#include "util/runtime_files.h"
 #include "util/suggest.h"
 
 namespace occam {
@@ -43,11 +41,6 @@ std::map<std::pair<std::string, std::string>, size_t> best_points(const ScoreRes
     if (ci > cb || (ci == cb && pts[i].ns_per_ray < b.ns_per_ray)) it->second = i;
   }
   return best;
-}
-
-std::string python() {
-  // Debian's interpreter carries python3-matplotlib; another python3 on PATH may not.
-  return std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
 }
 
 nlohmann::json score_json(const ScoreResult& r) {
@@ -160,12 +153,8 @@ std::string score_markdown(const ScoreResult& r) {
 std::filesystem::path write_score(const ScoreResult& r, const std::filesystem::path& out) {
   std::filesystem::create_directories(out);
   write_text_atomically(out / "score.json", score_json(r).dump(2) + "\n");
-  const std::string plot =
-      fmt::format("'{}' '{}' '{}' 2>&1", python(),
-                  runtime_file("experiments/plot_score.py").string(), out.string());
   std::string md = score_markdown(r);
-  std::fflush(stdout);  // what was printed before stays ahead of the script's lines
-  if (std::system(plot.c_str()) == 0)
+  if (run_plot_script("plot_score.py", out))
     md += "\n![coverage against ns per ray, per scene](score_fronts.png)\n";
   else
     md += "\n(plots: experiments/plot_score.py failed; is python3-matplotlib installed?)\n";
