@@ -73,7 +73,9 @@ grep -q "3 of 3 shards to run, in 2 array(s) (MaxArraySize 2)" "$scratch/split.l
 [ "$(grep -c "^submitted job array" "$scratch/split.log")" -eq 2 ]
 grep -q "(--array=0, shards 2 to 2)" "$scratch/split.log"
 slurm_wait 300
-"$occam" merge "$scratch/split/sweep_stride" | grep -q "16 finished, 0 failed, 0 missing"
+# Into a file, as above: `| grep -q` would close the pipe on occam's report lines after the match.
+"$occam" merge "$scratch/split/sweep_stride" > "$scratch/split_merge.log"
+grep -q "16 finished, 0 failed, 0 missing" "$scratch/split_merge.log"
 /usr/bin/python3 - "$scratch/split/sweep_stride/shards" <<'PY'
 import json, pathlib, sys
 runs = {f.name: json.load(open(f)) for f in pathlib.Path(sys.argv[1]).glob("*.json")}
