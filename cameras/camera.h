@@ -33,6 +33,9 @@ struct CameraCaps {
   // draws triangles as they are; without it capture subdivides them first. A ray-shape flag does
   // not say this: a fisheye has straight rays, yet curved images of straight edges.
   bool lines_image_to_lines = false;
+  // stretch_bound bounds every stretch of a world ray conservatively (the SPOC), so hierarchical
+  // walks curved rays stretch by stretch; without it they get the grouped march.
+  bool stretch_bound = false;
 };
 
 template <typename T>
@@ -90,6 +93,15 @@ struct ProjectivePoint {
   T depth;
 };
 
+// A conservative bound over a stretch of a world ray (Camera::stretch_bound): every point of the
+// stretch that projects has its pixel in [pixel_lo, pixel_hi] and its depth in
+// [depth_lo, depth_hi].
+template <typename T>
+struct StretchBound {
+  Vec2<T> pixel_lo, pixel_hi;
+  T depth_lo, depth_hi;
+};
+
 template <typename T>
 class Camera {
  public:
@@ -141,6 +153,17 @@ class Camera {
   // line's stretch in the piece it is monotone and follows from the stretch's ends (hierarchical
   // bounds it so, shaders/common/pyramid_walk.glsl). True where the depth is w.
   virtual bool depth_affine_in_w(int /*piece*/) const { return caps().depth_is_w; }
+
+  // For cameras with caps().stretch_bound: a conservative bound over origin + t dir, t in
+  // [t0, t1] (hierarchical skips a stretch whose bound shows it cannot meet the surface,
+  // shaders/common/stretch_walk.glsl); empty when no point of it projects. The default bounds
+  // nothing: the whole plane and every depth.
+  virtual std::optional<StretchBound<T>> stretch_bound(const Vec3<T>& /*origin*/,
+                                                       const Vec3<T>& /*dir*/, T /*t0*/,
+                                                       T /*t1*/) const {
+    const T big = T(3.0e38);  // finite in float too
+    return StretchBound<T>{Vec2<T>(-big), Vec2<T>(big), -big, big};
+  }
 
   // Specialization constants 0, 1, ... for this camera's kernels, such as the sizes of its tables
   // so loops run to known bounds; without them the GLSL defaults (its largest sizes) hold.

@@ -48,8 +48,10 @@ OCCAM_CONST float kEmptyMax = -3.0e38f;
 
 // hierarchical's walk of the min-max pyramid (shaders/common/pyramid_walk.glsl):
 // SearchBlock::walk says how a camera's rays are walked. kWalkGrouped: curve's samples in groups
-// (curved rays); kWalkLines: piece by piece along image lines (perspective_dda cameras).
-OCCAM_CONST uint kWalkGrouped = 0u, kWalkLines = 1u;
+// (curved rays without a stretch bound); kWalkLines: piece by piece along image lines
+// (perspective_dda cameras); kWalkStretches: stretch by stretch through the camera's
+// cam_stretch_bound (CameraCaps::stretch_bound, shaders/common/stretch_walk.glsl).
+OCCAM_CONST uint kWalkGrouped = 0u, kWalkLines = 1u, kWalkStretches = 2u;
 // How far inside a tile's ends its probes sit, in pixels along the line (at most a quarter of
 // the tile).
 OCCAM_CONST float kWalkNudgePx = 1.0f / 64.0f;
@@ -59,6 +61,15 @@ OCCAM_CONST float kWalkLookupPx = 1.0e-3f;
 // The relative margin by which a cell must clear the ray's depth interval to be skipped, above
 // the rounding that separates the line's depth from a probe's.
 OCCAM_CONST float kWalkDepthMargin = 1.0e-5f;
+// The stretch walk marches curve's steps over a stretch whose image box is at most this wide, in
+// pixels, or no longer than this share of the ray's bounded span (where the bound cannot shrink:
+// a ray whose image jumps across a SPOC's hole).
+OCCAM_CONST float kStretchFinestPx = 2.0f;
+OCCAM_CONST float kStretchFinestShare = 1.0f / 65536.0f;
+// How far a camera's stretch bound reaches past its computed box, in pixels and as a share of the
+// box's coordinates: above the float rounding that separates it from a probe's projection.
+OCCAM_CONST float kStretchMarginPx = 1.0e-3f;
+OCCAM_CONST float kStretchMarginRelative = 1.0e-5f;
 // Cells a walk may test per allowed step (IntersectParams::max_steps) before it gives up.
 OCCAM_CONST int kWalkCellsPerStep = 4;
 
@@ -107,12 +118,12 @@ struct PyramidLevelBlock {
 
 // intersect.comp's search knobs and target (filled by fill_search_block,
 // core/intersect/search_block.h, for the kernels and for the CPU reference in its precision).
-#define OCCAM_SEARCH_MEMBERS                                                    \
-  uint method, ray_count, width, height;                                        \
-  uint levels, max_steps, refine_steps, walk; /* kWalkGrouped or kWalkLines */  \
-  real stride_px, thickness;                                                    \
-  uint depth_is_w, pad; /* CameraCaps::depth_is_w: the stored depth is the w */ \
-  vec4 bounds;          /* sphere centre, radius */                             \
+#define OCCAM_SEARCH_MEMBERS                                                       \
+  uint method, ray_count, width, height;                                           \
+  uint levels, max_steps, refine_steps, walk; /* kWalkGrouped, Lines, Stretches */ \
+  real stride_px, thickness;                                                       \
+  uint depth_is_w, pad; /* CameraCaps::depth_is_w: the stored depth is the w */    \
+  vec4 bounds;          /* sphere centre, radius */                                \
   vec4 billboard;       /* plane normal, offset */
 struct SearchBlock {
   OCCAM_SEARCH_MEMBERS

@@ -27,6 +27,7 @@ vec3 g_origin;
 vec3 g_dir;
 
 #include "common/single_piece.glsl"
+#include "common/unbounded_stretch.glsl"
 #include "common/impostor_search.glsl"
 
 void main() {

@@ -2,6 +2,7 @@
 // and at each parameter set it declares (contract_parameter_sets): a camera added to the registry
 // is covered here with no edit. CPU double is the reference; CPU float and the GLSL twin on Vulkan
 // are held to it with stated bounds.
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -335,6 +336,113 @@ TEST_P(CameraContract, HugeDepthRangeStaysFiniteAndAccurate) {
     }
     EXPECT_GE(answered, kCheckedShare * double(grid.size())) << depth;
   }
+}
+
+// A stretch [t0, t1] of a world ray, for the stretch-bound check.
+struct Stretch {
+  glm::dvec3 origin, dir;
+  double t0, t1;
+  bool stiff;
+};
+
+// Random stretches, long and short, of three kinds of rays: random ones; stiff ones nearly along
+// a pixel's ray (the image barely moves while the depth sweeps, so a curved ray bends most);
+// and stiff ones through the image centre (where the suite's SPOC has its pole).
+std::vector<Stretch> stretches(const Camera<double>& cam, size_t n, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const glm::dvec2 size(cam.width(), cam.height()), centre = 0.5 * size;
+  auto depth = [&] { return cam.near_depth() * std::pow(40.0 / cam.near_depth(), u(rng)); };
+  auto random_dir = [&] {
+    return glm::normalize(glm::dvec3(normal(rng), normal(rng), normal(rng)));
+  };
+  std::vector<Stretch> out;
+  for (size_t attempt = 0; out.size() < n && attempt < 100 * n; ++attempt) {
+    const int kind = int(attempt % 3);
+    const glm::dvec2 pixel = glm::dvec2(u(rng), u(rng)) * size;
+    const double d = depth();
+    const auto x = cam.unproject(pixel, d);
+    if (!x) continue;
+    glm::dvec3 dir = random_dir();
+    if (kind == 1) {
+      const auto further = cam.unproject(pixel, 1.5 * d);
+      if (!further || glm::length(*further - *x) == 0.0) continue;
+      dir = glm::normalize(glm::normalize(*further - *x) + 1e-3 * random_dir());
+    } else if (kind == 2) {
+      // Beside a hole there (a linear SPOC's), the ray passes it and its image jumps across.
+      const glm::dvec2 near_centre = centre + 60.0 * glm::dvec2(u(rng) - 0.5, u(rng) - 0.5);
+      const auto target = cam.unproject(near_centre, depth());
+      if (!target || glm::length(*target - *x) == 0.0) continue;
+      dir = glm::normalize(*target - *x);
+    }
+    // The stretch lies on [x - reach dir, x + reach dir], about twice the depth's span.
+    const double reach = 2.0 * d + 1.0;
+    const double share = std::pow(1e-4, u(rng)), start = u(rng) * (1.0 - share);
+    out.push_back(
+        {*x - reach * dir, dir, 2.0 * reach * start, 2.0 * reach * (start + share), kind != 0});
+  }
+  return out;
+}
+
+// The worst excess, in pixels and relative depth, of a densely sampled point of each stretch
+// beyond the camera's bound, in precision T; 0 when every point lies inside.
+template <typename T>
+glm::dvec2 worst_bound_excess(const Camera<T>& cam, const std::vector<Stretch>& all) {
+  glm::dvec2 worst(0.0);
+  for (const Stretch& s : all) {
+    const Vec3<T> origin(s.origin), dir(s.dir);
+    const auto bound = cam.stretch_bound(origin, dir, T(s.t0), T(s.t1));
+    for (int k = 0; k <= 400; ++k) {
+      const T t = T(s.t0 + (s.t1 - s.t0) * k / 400.0);
+      const auto p = cam.project(origin + t * dir);
+      if (!p) continue;
+      EXPECT_TRUE(bound) << "a point projects, yet the bound says none does";
+      if (!bound) return glm::dvec2(1e30);
+      const glm::dvec2 px(p->pixel);
+      const glm::dvec2 below = glm::dvec2(bound->pixel_lo) - px,
+                       above = px - glm::dvec2(bound->pixel_hi);
+      worst.x = std::max({worst.x, below.x, below.y, above.x, above.y});
+      const double depth_out = std::max(double(bound->depth_lo) - double(p->depth),
+                                        double(p->depth) - double(bound->depth_hi));
+      worst.y = std::max(worst.y, depth_out / double(p->depth));
+    }
+  }
+  return worst;
+}
+
+// A camera that bounds stretches of a ray (stretch_bound, which hierarchical's stretch walk
+// trusts to skip them) must contain every point of a stretch that projects, in double and in
+// float, and its box must shrink with the stretch (a bound of the whole plane is no use).
+TEST_P(CameraContract, StretchBoundContainsTheRay) {
+  if (!cam_d->caps().stretch_bound) GTEST_SKIP() << "the camera bounds no stretches";
+  const std::vector<Stretch> all = stretches(*cam_d, 1500, 7);
+  ASSERT_EQ(all.size(), 1500u);
+  const glm::dvec2 excess_d = worst_bound_excess(*cam_d, all);
+  const glm::dvec2 excess_f = worst_bound_excess(*cam_f, all);
+  EXPECT_LE(excess_d.x, 0.0);
+  EXPECT_LE(excess_d.y, 0.0);
+  EXPECT_LE(excess_f.x, 0.0);
+  EXPECT_LE(excess_f.y, 0.0);
+  // Tightness: on random rays, short stretches (image chord up to a few pixels) get a box about
+  // as wide as their image.
+  std::vector<double> ratios;
+  for (const Stretch& s : all) {
+    const auto a = cam_d->project(s.origin + s.t0 * s.dir),
+               b = cam_d->project(s.origin + s.t1 * s.dir);
+    const auto bound = cam_d->stretch_bound(s.origin, s.dir, s.t0, s.t1);
+    if (s.stiff || !a || !b || !bound) continue;
+    const double chord = glm::length(b->pixel - a->pixel);
+    if (chord > 4.0) continue;
+    const glm::dvec2 box = bound->pixel_hi - bound->pixel_lo;
+    ratios.push_back(std::max(box.x, box.y) / (chord + 0.1));
+  }
+  ASSERT_GT(ratios.size(), 50u);
+  std::nth_element(ratios.begin(), ratios.begin() + ratios.size() / 2, ratios.end());
+  const double median = ratios[ratios.size() / 2];
+  EXPECT_LT(median, 4.0);
+  RecordProperty("worst_excess_px_float", testing::sci(excess_f.x));
+  RecordProperty("median_box_over_chord", testing::sci(median));
 }
 
 // The GLSL twin: camera_contract.comp.<camera> runs cam_project, cam_unproject and cam_ray_speed

@@ -208,10 +208,12 @@ TEST(Intersect, EndReasonsSayWhyARayStopped) {
 
 // hierarchical finds every hit curve finds, at the same t within refinement precision: on the
 // pinhole and the graph camera (bent and merged across the object) by walking the pyramid along
-// each projective piece's image line, on the SPOC (curved rays, ramp across the object) by
-// curve's own samples in groups. Where curve steps over a texel the ray passes just behind (a
-// crossing curve never sees), the walk may stop there first: such a hit must be a real crossing,
-// in front of the stored depth just before it and within the thickness behind it at it.
+// each projective piece's image line, on the SPOC (curved rays, ramp across the object) stretch
+// by stretch through its stretch bound, and on the orthographic camera (no projective pieces,
+// no stretch bound) by curve's own samples in groups. Where curve steps over a texel the ray passes
+// just behind (a crossing curve never sees), the walk may stop there first: such a hit must be a
+// real crossing, in front of the stored depth just before it and within the thickness behind it at
+// it.
 class HierarchicalAgainstCurve : public ::testing::TestWithParam<std::string> {};
 
 // The ray's gap (ray depth - stored depth) at x, or nothing off the impostor or on an empty texel.
@@ -243,7 +245,7 @@ TEST_P(HierarchicalAgainstCurve, FindsEveryHitCurveFinds) {
   std::vector<RayOutcome> curve(rays.rays.size()), hier(rays.rays.size());
   intersect_cpu(Method::kCurve, f.impostor.target(), params, rays.rays, curve);
   intersect_cpu(Method::kHierarchical, f.impostor.target(), params, rays.rays, hier);
-  const bool walks = f.impostor.camera_f().caps().perspective_dda;
+  const bool walks = hierarchical_walk(f.impostor.camera_f().caps()) != device::kWalkGrouped;
   const float thickness = params.thickness * float(f.impostor.target().bounds.radius);
   size_t curve_hits = 0, same = 0, earlier = 0, hier_cells = 0, curve_cells = 0;
   size_t hier_steps = 0, curve_steps = 0, far_earlier = 0;
@@ -287,9 +289,13 @@ TEST_P(HierarchicalAgainstCurve, FindsEveryHitCurveFinds) {
   } else {
     EXPECT_LT(hier_cells, curve_cells) << "the walk should read fewer cells than curve texels";
     // Curve steps over crossings where the ray passes a texel's depth by a hair (gaps of 1e-5):
-    // measured on 37 of 988 hits within one of its steps, on 3 farther back.
-    EXPECT_LE(double(earlier), 0.05 * double(curve_hits));
-    EXPECT_LE(double(far_earlier), 0.005 * double(curve_hits));
+    // measured on the pinhole on 37 of 988 hits within one of its steps, on 3 farther back; on
+    // the SPOC, whose stretch walk probes both ends of every texel near the surface, on 91 of
+    // 974 and 14 farther back (each checked above as a real crossing).
+    const bool stretches =
+        hierarchical_walk(f.impostor.camera_f().caps()) == device::kWalkStretches;
+    EXPECT_LE(double(earlier), (stretches ? 0.12 : 0.05) * double(curve_hits));
+    EXPECT_LE(double(far_earlier), (stretches ? 0.02 : 0.005) * double(curve_hits));
     // O(log N) work: at most 3 log2(256) cells per ray on average.
     EXPECT_LE(double(hier_cells) / double(curve.size()), 3.0 * 8.0);
   }
@@ -303,7 +309,7 @@ TEST_P(HierarchicalAgainstCurve, FindsEveryHitCurveFinds) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Cameras, HierarchicalAgainstCurve,
-                         ::testing::Values("pinhole", "spoc", "graph"));
+                         ::testing::Values("pinhole", "spoc", "graph", "orthographic"));
 
 // dda runs frustum by frustum on the graph camera (each stretch of a ray inside one frustum is a
 // line in the image) and must answer what curve answers, as it does on the pinhole.

@@ -156,6 +156,15 @@ std::optional<T> SpocCamera<T>::ray_speed(const Vec3<T>& world, const Vec3<T>& d
 }
 
 template <typename T>
+std::optional<StretchBound<T>> SpocCamera<T>::stretch_bound(const Vec3<T>& origin,
+                                                            const Vec3<T>& dir, T t0, T t1) const {
+  glm::vec<4, T> box;
+  Vec2<T> depth;
+  if (!math_.cam_stretch_bound(origin, dir, t0, t1, box, depth)) return std::nullopt;
+  return StretchBound<T>{{box.x, box.y}, {box.z, box.w}, depth.x, depth.y};
+}
+
+template <typename T>
 std::vector<std::byte> SpocCamera<T>::pack_std140() const {
   const auto& cam = math_.cam;
   device::SpocBlock block{};

@@ -75,13 +75,18 @@ class SpocCamera final : public FrameCamera<T>, public HasReferencePinhole<T> {
             .piecewise_linear_rays = false,
             .perspective_dda = false,
             .raster_capture = true,
-            .lines_image_to_lines = false};
+            .lines_image_to_lines = false,
+            .stretch_bound = true};
   }
 
   std::optional<ImagePoint<T>> project(const Vec3<T>& world) const override;
   std::optional<Vec3<T>> unproject(const Vec2<T>& pixel, T depth) const override;
   PixelRay<T> ray(const Vec2<T>& pixel) const override;
   std::optional<T> ray_speed(const Vec3<T>& world, const Vec3<T>& direction) const override;
+  // From the reference pinhole and the radial map's range over the stretch (cam_stretch_bound in
+  // shaders/cameras/spoc.glsl says how).
+  std::optional<StretchBound<T>> stretch_bound(const Vec3<T>& origin, const Vec3<T>& dir, T t0,
+                                               T t1) const override;
   std::vector<std::byte> pack_std140() const override;
 
   const PinholeCamera<T>& reference() const override { return reference_; }

@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include "cameras/registry.h"
 #include "cli/commands.h"
 #include "intersect/intersect_params.h"
 #include "intersect/method.h"
@@ -11,6 +12,12 @@ namespace {
 // The method's description, then the [intersect] knobs it reads with their defaults and ranges.
 void print_method(Method m) {
   fmt::print("{}: {}\n", method_name(m), method_description(m));
+  if (m == Method::kHierarchical) {
+    fmt::print("  on the registered cameras:\n");
+    for (const CameraEntry& e : camera_registry())
+      fmt::print("    {}: {}\n", e.name,
+                 hierarchical_walk_name(hierarchical_walk(make_camera<double>(e, {})->caps())));
+  }
   std::vector<ParamSpec> knobs;
   for (const IntersectKnob& knob : knobs_read_by(m)) knobs.push_back(knob_spec(knob));
   if (knobs.empty()) {

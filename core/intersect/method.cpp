@@ -46,9 +46,13 @@ std::string_view method_description(Method m) {
              "ray's depth interval cannot meet (on the graph camera's later frusta, whose depth "
              "is not affine in w, empty cells only), and runs curve's crossing test and "
              "bisection at the texels; it finds every hit curve finds, at the same t or at a "
-             "crossing curve stepped over. Other cameras (the SPOC, orthographic and any curved-"
-             "ray plugin) fall back to curve's own samples tested in groups against the "
-             "pyramid's min: the hits and t of curve, without O(log N) work";
+             "crossing curve stepped over. On cameras that bound a ray's stretches (stretch_bound: "
+             "the SPOC) it walks the ray stretch by stretch, coarse to fine, skipping every "
+             "stretch whose image box and depth interval cannot meet the pyramid's min-max under "
+             "it, and runs curve's steps over the finest; same hits. Cameras with neither (the "
+             "orthographic camera and any curved-ray plugin without the hook) fall back to "
+             "curve's own samples tested in groups against the pyramid's min: the hits and t of "
+             "curve, without O(log N) work";
   }
   return "?";
 }
@@ -72,6 +76,22 @@ bool method_supports(Method m, const CameraCaps& caps, std::string* why) {
     return false;
   }
   return true;
+}
+
+uint32_t hierarchical_walk(const CameraCaps& caps) {
+  if (caps.perspective_dda) return device::kWalkLines;
+  return caps.stretch_bound ? device::kWalkStretches : device::kWalkGrouped;
+}
+
+std::string_view hierarchical_walk_name(uint32_t walk) {
+  switch (walk) {
+    case device::kWalkLines:
+      return "the pyramid along image lines";
+    case device::kWalkStretches:
+      return "the pyramid stretch by stretch (stretch_bound)";
+    default:
+      return "falls back to the grouped march";
+  }
 }
 
 std::string_view end_reason_name(EndReason r) {

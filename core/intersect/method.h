@@ -34,6 +34,12 @@ Method parse_method(std::string_view name, const SourceLocation& where);
 // Whether `m` can run on a camera with `caps` (dda needs perspective_dda), and why not.
 bool method_supports(Method m, const CameraCaps& caps, std::string* why = nullptr);
 
+// How hierarchical walks a camera's rays (SearchBlock::walk): kWalkLines on perspective_dda
+// cameras, kWalkStretches on cameras with stretch_bound, else the fallback kWalkGrouped.
+uint32_t hierarchical_walk(const CameraCaps& caps);
+// The walk in words, for `occam methods describe`.
+std::string_view hierarchical_walk_name(uint32_t walk);
+
 // Why a ray's search stopped; the kernels write the same numbers (shaders/device_interface.h).
 enum class EndReason : uint32_t {
   kHit = device::kHit,

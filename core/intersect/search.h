@@ -70,6 +70,12 @@ class ImpostorSearch {
     return count;
   }
   bool cam_depth_affine_in_w(int piece) const { return camera_.depth_affine_in_w(piece); }
+  bool cam_stretch_bound(vec3 origin, vec3 dir, real t0, real t1, vec4& box, vec2& depth) const {
+    const auto b = camera_.stretch_bound(origin, dir, t0, t1);
+    box = b ? vec4(b->pixel_lo, b->pixel_hi) : vec4(0);
+    depth = b ? vec2(b->depth_lo, b->depth_hi) : vec2(0);
+    return b.has_value();
+  }
 
   // The impostor, as intersect.comp's buffers: an empty texel reads kEmptyDepth.
   real stored_depth(uint texel) const {

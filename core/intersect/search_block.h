@@ -6,6 +6,7 @@
 
 #include "intersect/impostor_target.h"
 #include "intersect/intersect_params.h"
+#include "intersect/method.h"
 #include "shaders/device_interface.h"
 
 namespace occam {
@@ -19,8 +20,9 @@ void fill_search_block(const ImpostorTarget& target, const IntersectParams& para
   b.levels = uint32_t(target.pyramid.level_count());
   b.max_steps = uint32_t(params.max_steps);
   b.refine_steps = uint32_t(params.refine_steps);
-  b.walk = target.camera.caps().perspective_dda ? device::kWalkLines : device::kWalkGrouped;
-  b.depth_is_w = target.camera.caps().depth_is_w ? 1u : 0u;
+  const CameraCaps caps = target.camera.caps();
+  b.walk = hierarchical_walk(caps);
+  b.depth_is_w = caps.depth_is_w ? 1u : 0u;
   b.stride_px = S(params.stride_px);
   b.thickness = S(params.thickness) * S(target.bounds.radius);
   b.bounds = V(glm::vec<3, S>(target.bounds.center), S(target.bounds.radius));

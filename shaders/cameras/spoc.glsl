@@ -124,6 +124,94 @@ bool cam_ray_speed(vec3 p, vec3 dir, OUT(real) speed) {
   return !isinf(speed) && !isnan(speed);
 }
 
+// hierarchical walks this camera's rays stretch by stretch (common/stretch_walk.glsl).
+#define CAM_STRETCH_BOUND 1
+
+// The displaced radius r' = r + D g f(r) over pinhole radii [r_lo, r_hi] and ramp values
+// [g_lo, g_hi], clamped at 0 (below it nothing projects): r' increases with r at every g in
+// [0, 1] (the fold-free bounds of cameras/spoc/spoc.h) and is affine in g, so its least value
+// lies at r_lo and its greatest at r_hi, each at one end of the g interval.
+vec2 spoc_radius_range(real r_lo, real r_hi, real g_lo, real g_hi) {
+  real d = cam.pole.z, f_lo = spoc_falloff(r_lo), f_hi = spoc_falloff(r_hi);
+  real lo = r_lo + min(d * g_lo * f_lo, d * g_hi * f_lo);
+  real hi = r_hi + max(d * g_lo * f_hi, d * g_hi * f_hi);
+  return vec2(max(lo, real(0)), max(hi, real(0)));
+}
+
+// The box of the sector around the pole with radii [rho.x, rho.y] over the directions from the
+// pole to the reference image's segment [a, b]: less than a half-turn, swept from a to b, unless
+// the segment passes (nearly) through the pole, where the whole disc is taken.
+vec4 spoc_sector_box(vec2 a, vec2 b, vec2 rho) {
+  vec2 pole = vec2(cam.pole);
+  vec2 qa = a - pole, qb = b - pole;
+  real la = length(qa), lb = length(qb);
+  real turn = qa.x * qb.y - qa.y * qb.x;  // la lb sin(angle from qa to qb)
+  vec4 disc = vec4(pole.x - rho.y, pole.y - rho.y, pole.x + rho.y, pole.y + rho.y);
+  if (!(la > real(0)) || !(lb > real(0))) return disc;
+  if (dot(qa, qb) <= real(0) && abs(turn) <= real(1e-3) * la * lb) return disc;
+  vec2 ea = qa / la, eb = qb / lb;
+  vec2 lo = min(min(rho.x * ea, rho.y * ea), min(rho.x * eb, rho.y * eb));
+  vec2 hi = max(max(rho.x * ea, rho.y * ea), max(rho.x * eb, rho.y * eb));
+  // The arc reaches rho.y along each axis direction it contains.
+  real side = turn >= real(0) ? real(1) : real(-1);
+  for (int k = 0; k < 4; ++k) {
+    vec2 u = vec2(real(0));
+    u[k % 2] = k < 2 ? real(1) : real(-1);
+    if (side * (ea.x * u.y - ea.y * u.x) >= real(0) && side * (u.x * eb.y - u.y * eb.x) >= real(0)) {
+      lo = min(lo, rho.y * u);
+      hi = max(hi, rho.y * u);
+    }
+  }
+  return vec4(pole.x + lo.x, pole.y + lo.y, pole.x + hi.x, pole.y + hi.y);
+}
+
+// The reference pinhole's pixel of a view-space point in front of the eye (no range test).
+vec2 spoc_reference_pixel(vec3 v) {
+  return vec2(cam.intrinsics) * (vec2(v) / v.z) + vec2(cam.intrinsics.z, cam.intrinsics.w);
+}
+
+// A conservative bound over the stretch t in [t0, t1] of origin + t dir: every point of it that
+// projects has its pixel in box (xy least, zw greatest) and its depth in depth; false when none
+// projects. The depth, the reference pinhole's z, is affine in t, so the stretch is clipped to
+// [near, far] exactly and the depths span its ends'. The reference pinhole images the clipped
+// stretch to the segment [a, b]; the radial map keeps each point's direction from the pole and
+// moves its radius r, within [distance from the pole to [a, b], the farther end's], to r' within
+// spoc_radius_range at the ramp values of the depth interval (g is monotone in z). The image so
+// lies in the sector spoc_sector_box bounds, which the margins widen past float rounding.
+bool cam_stretch_bound(vec3 origin, vec3 dir, real t0, real t1, OUT(vec4) box, OUT(vec2) depth) {
+  box = vec4(real(0));
+  depth = vec2(real(0));
+  real z_origin = cam_to_view(origin).z, z_rate = dot(dir, vec3(cam.forward));
+  real near = cam.eye_near.w, far = cam.right_far.w;
+  if (z_rate != real(0)) {
+    real ta = (near - z_origin) / z_rate, tb = (far - z_origin) / z_rate;
+    t0 = max(t0, min(ta, tb));
+    t1 = min(t1, max(ta, tb));
+  } else if (!cam_in_depth_range(z_origin)) {
+    return false;
+  }
+  if (!(t1 >= t0)) return false;
+  vec3 va = cam_to_view(origin + t0 * dir), vb = cam_to_view(origin + t1 * dir);
+  real z_lo = max(near, min(va.z, vb.z)), z_hi = min(far, max(va.z, vb.z));
+  real z_margin = kStretchMarginRelative * z_hi;
+  depth = vec2(z_lo - z_margin, z_hi + z_margin);
+  real unbounded = real(3.0e38);
+  box = vec4(-unbounded, -unbounded, unbounded, unbounded);  // if rounding leaves no finite box
+  if (!(min(va.z, vb.z) > real(0))) return true;
+  vec2 a = spoc_reference_pixel(va), b = spoc_reference_pixel(vb);
+  vec2 pole = vec2(cam.pole), ab = b - a;
+  real len2 = dot(ab, ab);
+  real s = len2 > real(0) ? clamp(dot(pole - a, ab) / len2, real(0), real(1)) : real(0);
+  real r_lo = length(a + s * ab - pole), r_hi = max(length(a - pole), length(b - pole));
+  vec2 rho = spoc_radius_range(r_lo, r_hi, spoc_ramp(depth.x), spoc_ramp(depth.y));
+  vec4 sector = spoc_sector_box(a, b, rho);
+  real scale = max(max(abs(sector.x), abs(sector.y)), max(abs(sector.z), abs(sector.w)));
+  real margin = kStretchMarginPx + kStretchMarginRelative * scale;
+  vec4 padded = sector + vec4(-margin, -margin, margin, margin);
+  if (!any(isinf(padded)) && !any(isnan(padded))) box = padded;
+  return true;
+}
+
 #ifndef __cplusplus
 // Per-vertex projection; the capture subdivides triangles beforehand so that linear
 // rasterization between projected vertices stays within the stated error.

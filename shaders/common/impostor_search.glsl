@@ -2,7 +2,7 @@
 // intersect.comp compiles this text for the GPU, and the CPU reference includes it in a class
 // template over GLM (core/intersect/search.h), once in float and once in double. What it calls
 // and reads, each side provides: the camera (cam_project, cam_ray_speed, cam_project_in_piece,
-// cam_projective_spans, cam_depth_affine_in_w, CAM_MAX_SPANS), the knobs
+// cam_projective_spans, cam_depth_affine_in_w, CAM_MAX_SPANS, cam_stretch_bound), the knobs
 // (`search`, laid out as device_interface.h's SearchBlock), the ray (g_origin, g_dir) and the
 // stored depths and pyramid (stored_depth, pyramid_width, pyramid_height, pyramid_cell).
 
@@ -76,10 +76,10 @@ Outcome finish(Outcome o, bool any_domain, bool rejected) {
   return o;
 }
 
-// One step of a march: probe `to`, refine a crossing from `from`. True when a hit was accepted.
-bool advance(INOUT(Probe) prev, INOUT(bool) any_domain, INOUT(bool) rejected, real from, real to,
-             INOUT(Outcome) o) {
-  Probe cur = probe(to);
+// One step of a march to `to`, probed as `cur`: refine a crossing from `from`. True when a hit
+// was accepted.
+bool advance_to(Probe cur, INOUT(Probe) prev, INOUT(bool) any_domain, INOUT(bool) rejected,
+                real from, real to, INOUT(Outcome) o) {
   any_domain = any_domain || cur.in_domain;
   if (crossing(prev, cur)) {
     if (refine(from, to, o)) return true;
@@ -87,6 +87,12 @@ bool advance(INOUT(Probe) prev, INOUT(bool) any_domain, INOUT(bool) rejected, re
   }
   prev = cur;
   return false;
+}
+
+// One step of a march: probe `to`, refine a crossing from `from`. True when a hit was accepted.
+bool advance(INOUT(Probe) prev, INOUT(bool) any_domain, INOUT(bool) rejected, real from, real to,
+             INOUT(Outcome) o) {
+  return advance_to(probe(to), prev, any_domain, rejected, from, to, o);
 }
 
 // The first probe of a march, at the bounding sphere's entry. Nothing lies outside that sphere,

@@ -13,9 +13,11 @@
 // curve's crossing test sees every texel boundary and every texel's inside, and a crossing
 // curve accepts, which lies in a texel (gap in [0, thickness]), is found and refined alike.
 //
-// Other cameras (curved rays: the SPOC; the orthographic camera, which declares no projective
-// pieces) get the grouped march: curve's own samples, in groups of 2^level tested against the
-// pyramid's min, so it finds exactly what curve finds, without the O(log N) walk.
+// Cameras that bound stretches of a ray (CameraCaps::stretch_bound: the SPOC) are walked
+// stretch by stretch (stretch_walk.glsl). Others (the orthographic camera, which declares no
+// projective pieces, and curved-ray cameras without a bound) get the grouped march: curve's own
+// samples, in groups of 2^level tested against the pyramid's min, so it finds exactly what curve
+// finds, without the O(log N) walk.
 
 // One projective piece's image line: pixel(u) = a + u delta, u in [0, 1], along which 1/w and
 // t/w are affine (k and q: their values at the ends).
@@ -149,16 +151,22 @@ bool walk_span(vec3 span, INOUT(Probe) prev, INOUT(bool) any_domain, INOUT(bool)
   return false;
 }
 
-// The least min depth of the level's cells that the pixel box [lo, hi] touches.
-real pyramid_box_min(int level, vec2 lo, vec2 hi, INOUT(Outcome) o) {
+// The least min and greatest max depth of the level's cells that the pixel box [lo, hi] touches
+// (kEmptyMin and kEmptyMax where it touches none, or only empty cells).
+vec2 pyramid_box_range(int level, vec2 lo, vec2 hi, INOUT(Outcome) o) {
+  // Clamped first, so a box far off the image converts to int without overflow.
+  vec2 size = vec2(real(search.width), real(search.height));
+  lo = clamp(lo, vec2(real(-1)), size + real(1));
+  hi = clamp(hi, vec2(real(-1)), size + real(1));
   int x0 = max(0, int(floor(lo.x)) >> level), y0 = max(0, int(floor(lo.y)) >> level);
   int x1 = min(pyramid_width(level) - 1, int(floor(hi.x)) >> level);
   int y1 = min(pyramid_height(level) - 1, int(floor(hi.y)) >> level);
-  real m = kEmptyMin;
+  vec2 m = vec2(kEmptyMin, kEmptyMax);
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x) {
       o.cells++;
-      m = min(m, pyramid_cell(level, x, y).x);
+      vec2 cell = pyramid_cell(level, x, y);
+      m = vec2(min(m.x, cell.x), max(m.y, cell.y));
     }
   return m;
 }
@@ -197,7 +205,7 @@ Outcome grouped_march(real t0, real t1) {
         hi = max(hi, pixel);
         ray_max = max(ray_max, depth);
       }
-      if (bounded && ray_max < pyramid_box_min(level, lo - real(1), hi + real(1), o)) {
+      if (bounded && ray_max < pyramid_box_range(level, lo - real(1), hi + real(1), o).x) {
         prev = probe(tt);
         any_domain = true;
         t = tt;
@@ -216,8 +224,11 @@ Outcome grouped_march(real t0, real t1) {
   return finish(o, any_domain, rejected);
 }
 
+#include "stretch_walk.glsl"
+
 Outcome hierarchical(real t0, real t1) {
   if (search.walk == kWalkGrouped) return grouped_march(t0, t1);
+  if (search.walk == kWalkStretches) return stretch_walk(t0, t1);
   Outcome o = new_outcome();
   Probe prev = probe(t0);
   if (enters_through_surface(prev, t0, o)) return o;
