@@ -49,7 +49,8 @@ std::string_view method_description(Method m) {
              "crossing curve stepped over. On cameras that bound a ray's stretches (stretch_bound: "
              "the SPOC) it walks the ray stretch by stretch, coarse to fine, skipping every "
              "stretch whose image box and depth interval cannot meet the pyramid's min-max under "
-             "it, and runs curve's steps over the finest; same hits. Cameras with neither (the "
+             "it, and runs curve's steps over the finest, probing both ends of every texel there; "
+             "the same guarantee. Cameras with neither (the "
              "orthographic camera and any curved-ray plugin without the hook) fall back to "
              "curve's own samples tested in groups against the pyramid's min: the hits and t of "
              "curve, without O(log N) work";
