@@ -1,7 +1,7 @@
 // The camera contract, run on every registered camera (and the test-only ones), at its defaults
 // and at each parameter set it declares (contract_parameter_sets): a camera added to the registry
-// is covered here with no edit. CPU double is the reference; CPU float and the GLSL twin on Vulkan
-// are held to it with stated bounds.
+// is covered here with no edit. CPU double is the reference; CPU float is held to it with stated
+// bounds here, and the GLSL twin on Vulkan in camera_contract_gpu_test.cpp.
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -9,71 +9,31 @@
 #include <gtest/gtest.h>
 
 #include "cameras/registry.h"
-#include "support/camera_kernel.h"
-#include "support/gpu.h"
+#include "support/contract_cases.h"
 #include "support/report.h"
 #include "support/test_cameras.h"
-#include "vk/shader_library.h"
 
 namespace occam {
 
 namespace {
 
-// One camera at one parameter set: its defaults (set "") or one it declares.
-struct ContractCase {
-  CameraEntry entry;
-  std::string set;
-  ParamSet overrides;
-};
-
-std::string case_name(const ContractCase& c) {
-  return c.set.empty() ? std::string(c.entry.name) : std::string(c.entry.name) + "_" + c.set;
-}
-
-// Test names and failure messages show the case's name, not its bytes.
-void PrintTo(const ContractCase& c, std::ostream* os) {
-  *os << case_name(c);
-}
-
-std::vector<ContractCase> contract_cases() {
-  std::vector<ContractCase> cases;
-  for (const CameraEntry& e : testing::suite_cameras()) {
-    cases.push_back({e, "", {}});
-    if (e.contract_parameter_sets)
-      for (NamedParams& s : e.contract_parameter_sets())
-        cases.push_back({e, std::move(s.name), std::move(s.params)});
-  }
-  return cases;
-}
+using testing::contract_cases;
+using testing::ContractCase;
+using testing::param_name;
+using testing::probe_pixel;
+using testing::Sample;
+using testing::samples;
+using testing::test_params;
 
 // Bounds the suite asserts (the note on the camera-contract issue quotes them).
 constexpr double kDoubleRoundTrip =
     1e-9;  // relative: pixel error / image size, depth error / depth
 constexpr double kFloatRoundTripPx = 5e-3;  // pixels, over depths near..far = 0.5..1000
 constexpr double kFloatRoundTripDepth = 2e-6;
-constexpr double kGpuPx = 5e-3;  // GLSL float against C++ double
-constexpr double kGpuDepth = 2e-6;
 // Holes are allowed, but tests that skip them must still check this share of their pixels, so
 // a camera that calls every pixel a hole fails. The fisheye's image circle covers 59% of a
 // 320x240 image and 11 of the 25 pixels of the grid below.
 constexpr double kCheckedShare = 0.4;
-
-// The camera's defaults, the frame and image the suite sets where the table declares them, and
-// the case's overrides.
-ParamSet test_params(const ContractCase& c, double near_depth = 0.5, double far_depth = 1000.0) {
-  ParamSet p(SourceLocation{"camera_contract_test"});
-  auto put = [&](const char* key, ParamValue v) {
-    if (c.entry.parameters().find(key)) p.set(key, std::move(v));
-  };
-  put("position", glm::dvec3(0.3, -0.2, 5.0));
-  put("look_at", glm::dvec3(0.0, 0.1, 0.0));
-  put("width", int64_t(320));
-  put("height", int64_t(240));
-  put("near", near_depth);
-  put("far", far_depth);
-  for (const auto& [key, value] : c.overrides.values()) p.set(key, value.value, value.where);
-  return p;
-}
 
 // A hole pixel must be one: no depth of it, from near to far, has a preimage.
 void expect_no_preimage(const Camera<double>& cam, const glm::dvec2& pixel) {
@@ -85,19 +45,6 @@ void expect_no_preimage(const Camera<double>& cam, const glm::dvec2& pixel) {
   }
 }
 
-// A pixel whose ray starts at near: the image centre unless it is a hole (a SPOC's pole).
-glm::dvec2 probe_pixel(const Camera<double>& cam) {
-  const glm::dvec2 size(cam.width(), cam.height());
-  for (const glm::dvec2 at : {glm::dvec2(0.5, 0.5), glm::dvec2(0.25, 0.5), glm::dvec2(0.75, 0.5),
-                              glm::dvec2(0.5, 0.25), glm::dvec2(0.5, 0.75)}) {
-    const glm::dvec2 pixel = at * size;
-    if (cam.unproject(pixel, cam.near_depth()) && cam.unproject(pixel, cam.near_depth() + 1.0))
-      return pixel;
-  }
-  ADD_FAILURE() << "no probe pixel has a ray from near";
-  return 0.5 * size;
-}
-
 // The pixels of a 5x5 grid over the image, its corners included. It stays off the centre lines,
 // where a graph camera's split seam lies: a pixel on the seam belongs to two frusta, whose
 // polylines differ, so float and double may take different ones.
@@ -106,23 +53,6 @@ std::vector<glm::dvec2> grid_pixels(const Camera<double>& cam) {
   for (double v : {0.0, 0.2, 0.47, 0.73, 1.0})
     for (double u : {0.0, 0.2, 0.47, 0.73, 1.0})
       out.push_back({0.5 + u * (cam.width() - 1.0), 0.5 + v * (cam.height() - 1.0)});
-  return out;
-}
-
-struct Sample {
-  glm::dvec2 pixel;
-  double depth;
-};
-
-std::vector<Sample> samples(const Camera<double>& cam, size_t n, uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  const double lo = std::max(cam.near_depth(), 1e-6), hi = cam.far_depth();
-  std::vector<Sample> out(n);
-  for (Sample& s : out) {
-    s.pixel = {u(rng) * cam.width(), u(rng) * cam.height()};
-    s.depth = lo * std::pow(hi / lo, u(rng));  // log-uniform: every decade gets samples
-  }
   return out;
 }
 
@@ -445,88 +375,7 @@ TEST_P(CameraContract, StretchBoundContainsTheRay) {
   RecordProperty("median_box_over_chord", testing::sci(median));
 }
 
-// The GLSL twin: camera_contract.comp.<camera> runs cam_project, cam_unproject and cam_ray_speed
-// over the same cases on Vulkan.
-class CameraContractGpu : public testing::GpuTest,
-                          public ::testing::WithParamInterface<ContractCase> {};
-
-TEST_P(CameraContractGpu, ShaderAgreesWithCppDouble) {
-  const CameraEntry& entry = GetParam().entry;
-  const std::string kernel_name = "camera_contract.comp." + std::string(entry.name);
-  ASSERT_TRUE(vk::spirv_exists(kernel_name)) << "add shaders/cameras/" << entry.name << ".glsl";
-  const auto cam_d = make_camera<double>(entry, test_params(GetParam()));
-  const auto cam_f = make_camera<float>(entry, test_params(GetParam()));
-
-  std::vector<device::CameraCase> cases;
-  std::mt19937 rng(7);
-  std::normal_distribution<double> n(0.0, 1.0);
-  for (const Sample& s : samples(*cam_d, 2048, 7)) {
-    const auto x = cam_d->unproject(s.pixel, s.depth);
-    if (!x) continue;
-    const glm::dvec3 dir(n(rng), n(rng), n(rng));
-    cases.push_back({glm::vec4(glm::vec3(*x), 0),
-                     glm::vec4(float(s.pixel.x), float(s.pixel.y), float(s.depth), 0),
-                     glm::vec4(glm::vec3(dir), 0)});
-  }
-  // Domain edges: behind the camera and past far must come back empty on the GPU too.
-  const glm::dvec2 probe = probe_pixel(*cam_d);
-  const glm::vec2 probe_f(probe);
-  const glm::dvec3 x0 = *cam_d->unproject(probe, cam_d->near_depth());
-  const glm::dvec3 ahead = *cam_d->unproject(probe, cam_d->near_depth() + 1) - x0;
-  cases.push_back({glm::vec4(glm::vec3(x0 - 3.0 * ahead), 0), glm::vec4(probe_f, -1, 0),
-                   glm::vec4(1, 0, 0, 0)});
-  cases.push_back({glm::vec4(glm::vec3(x0 + 5000.0 * ahead), 0), glm::vec4(probe_f, 5000, 0),
-                   glm::vec4(1, 0, 0, 0)});
-
-  const std::vector<device::CameraAnswer> answers =
-      testing::run_camera_kernel(context(), *cam_f, cases);
-
-  double worst_px = 0, worst_depth = 0, worst_point = 0, worst_speed = 0;
-  size_t domain_disagreements = 0;
-  for (size_t i = 0; i < cases.size(); ++i) {
-    const device::CameraCase& c = cases[i];
-    const device::CameraAnswer& a = answers[i];
-    const auto p = cam_d->project(glm::dvec3(glm::vec3(c.world)));
-    if (bool(p) != (a.projected.w == 1.0f)) {
-      ++domain_disagreements;
-      continue;
-    }
-    if (p) {
-      worst_px = std::max(worst_px, glm::length(glm::dvec2(a.projected) - p->pixel));
-      worst_depth = std::max(worst_depth, std::abs(a.projected.z - p->depth) / p->depth);
-    }
-    const auto x = cam_d->unproject(glm::dvec2(c.pixel_depth), c.pixel_depth.z);
-    domain_disagreements += bool(x) != (a.unprojected.w == 1.0f);
-    if (x && a.unprojected.w == 1.0f)
-      worst_point = std::max(worst_point, glm::length(glm::dvec3(a.unprojected) - *x) /
-                                              std::max(1.0, glm::length(*x)));
-    const auto speed =
-        cam_d->ray_speed(glm::dvec3(glm::vec3(c.world)), glm::dvec3(glm::vec3(c.direction)));
-    domain_disagreements += bool(speed) != (a.speed.w == 1.0f);
-    if (speed && a.speed.w == 1.0f)
-      worst_speed = std::max(worst_speed, std::abs(a.speed.x - *speed) / std::max(1.0, *speed));
-  }
-  // The last two cases sit well outside the domain, so domain answers must agree exactly; the
-  // random cases sit inside it.
-  EXPECT_EQ(domain_disagreements, 0u);
-  EXPECT_EQ(answers[cases.size() - 1].projected.w, 0.0f);
-  EXPECT_EQ(answers[cases.size() - 2].projected.w, 0.0f);
-  EXPECT_LT(worst_px, kGpuPx);
-  EXPECT_LT(worst_depth, kGpuDepth);
-  EXPECT_LT(worst_point, kGpuDepth);
-  EXPECT_LT(worst_speed, 1e-4);
-  RecordProperty("worst_px", testing::sci(worst_px));
-  RecordProperty("worst_depth_relative", testing::sci(worst_depth));
-  RecordProperty("worst_speed_relative", testing::sci(worst_speed));
-}
-
-std::string param_name(const ::testing::TestParamInfo<ContractCase>& info) {
-  return case_name(info.param);
-}
-
 INSTANTIATE_TEST_SUITE_P(Registry, CameraContract, ::testing::ValuesIn(contract_cases()),
-                         param_name);
-INSTANTIATE_TEST_SUITE_P(Registry, CameraContractGpu, ::testing::ValuesIn(contract_cases()),
                          param_name);
 
 }  // namespace
