@@ -8,7 +8,8 @@
 #include "groundtruth/embree_tracer.h"
 #include "groundtruth/ray_sets.h"
 #include "impostor/placement.h"
-#include "scene/procedural.h"
+#include "scene/object_source.h"
+#include "scene/uniform_subdivision.h"
 #include "vk/context.h"
 
 namespace occam::bench {
@@ -25,18 +26,26 @@ inline vk::Context* bench_context() {
   return c.get();
 }
 
-// A bumpy sphere of at least `triangles` triangles with its Embree BVH.
+// The real mesh the benchmarks scale: Debian's assimp test model Wuson (3,732 triangles), at
+// bounding radius 1 about the origin.
+constexpr const char* kBenchMesh = "assimp:PLY/Wuson.ply";
+
+// The bench mesh uniformly subdivided (scene/uniform_subdivision.h: the same surface, no
+// smoothing) to at least `triangles` triangles, with its Embree BVH. The count is the base
+// count times a square, so rows report the actual count beside the requested one.
 struct BenchScene {
   Scene scene;
   std::unique_ptr<EmbreeTracer> tracer;
 };
 
 inline const BenchScene& bench_scene(size_t triangles) {
+  static const TriangleMesh base = load_object(kBenchMesh, SourceLocation{"bench_scenes.h"});
   static std::map<size_t, std::unique_ptr<BenchScene>> cache;
   auto& slot = cache[triangles];
   if (!slot) {
     slot = std::make_unique<BenchScene>();
-    slot->scene.objects.push_back({"bumpy_sphere", make_bumpy_sphere(triangles, 1.0, 0.1)});
+    const int splits = splits_for_triangles(base.triangle_count(), triangles);
+    slot->scene.objects.push_back({"wuson", subdivide_uniform(base, splits)});
     slot->tracer = std::make_unique<EmbreeTracer>(slot->scene);
   }
   return *slot;

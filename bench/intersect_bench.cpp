@@ -1,10 +1,12 @@
 // Intersection cost: rays per second for each method x impostor camera x impostor resolution x
 // triangle count, on the CPU and on Vulkan, with Embree tracing the same rays against the real
-// mesh in the same run. The rays are a mirror sphere's reflected rays around a bumpy sphere (the
-// compare scene), from an eye of OCCAM_BENCH_EYE pixels square (default 256: about 20k rays; 2048
-// gives over 1M, where one dispatch's fixed cost no longer counts). Counters per row: rays,
-// steps and cells (texels and pyramid cells read) per ray, the impostor's bytes on the device
-// (depths and pyramid) and, for Embree, the bytes its BVH and buffers hold.
+// mesh in the same run. The mesh is a real one uniformly subdivided to each triangle count
+// (bench_scenes.h: the same surface at every count, not copies). The rays are the compare scene's
+// mirror sphere's reflected rays around it, from an eye of OCCAM_BENCH_EYE pixels square (default
+// 256: about 20k rays; 2048 gives over 1M, where one dispatch's fixed cost no longer counts).
+// Counters per row: rays, the mesh's actual triangle count, steps and cells (texels and pyramid
+// cells read) per ray, the impostor's bytes on the device (depths and pyramid) and, for Embree,
+// the bytes its BVH and buffers hold.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -50,7 +52,8 @@ double impostor_bytes(const Setup& s) {
                 s.impostor.pyramid().min_max.size() * sizeof(glm::vec2));
 }
 
-// Per-ray means of the last batch's steps and cells, and the impostor's size.
+// Per-ray means of the last batch's steps and cells, the impostor's size and the mesh's actual
+// triangle count.
 void set_counters(benchmark::State& state, const Setup& s, const std::vector<RayOutcome>& out) {
   double steps = 0, cells = 0;
   for (const RayOutcome& o : out) {
@@ -62,6 +65,7 @@ void set_counters(benchmark::State& state, const Setup& s, const std::vector<Ray
   state.counters["steps_per_ray"] = steps / n;
   state.counters["cells_per_ray"] = cells / n;
   state.counters["impostor_bytes"] = impostor_bytes(s);
+  state.counters["triangles"] = double(bench_scene(size_t(state.range(0))).scene.triangle_count());
 }
 
 // The compare scene's eye and mirror, around any bench mesh (bounding radius ~1 at the origin):
@@ -123,10 +127,11 @@ void BM_EmbreeSameRays(benchmark::State& state) {
   state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(s.rays.size()));
   state.counters["rays"] = double(s.rays.size());
   state.counters["bvh_bytes"] = double(b.tracer->device_bytes());
+  state.counters["triangles"] = double(b.scene.triangle_count());
 }
 
 void points(benchmark::internal::Benchmark* b) {
-  for (int64_t tris : {10000, 100000, 1000000})
+  for (int64_t tris : {10000, 100000, 1000000, 10000000})
     for (int64_t res : {256, 512, 1024, 2048}) b->Args({tris, res});
   b->ArgNames({"tris", "res"})->Unit(benchmark::kMillisecond);
 }

@@ -9,6 +9,8 @@ row, its ratio to Embree's rays/s at the same triangle count, its cells and step
 impostor's bytes against the BVH's; then, per method and impostor resolution, the triangle count
 from which it overtakes Embree (the smallest measured count where its rays/s exceed Embree's) and
 how flat its cost is in triangle count (rays/s at the most triangles over rays/s at the fewest).
+Triangle counts are the mesh's actual ones (the rows' `triangles` counter) where the file has them,
+else the requested `tris` argument.
 """
 import json
 import re
@@ -33,6 +35,11 @@ def plain_table(rows):
         ips = b.get("items_per_second")
         rate = f"{ips / 1e6:.2f} M/s" if ips else ""
         print(f"| {name_of(b)} | {b['real_time']:.2f} {b['time_unit']} | {rate} |")
+
+
+def triangles(b, requested):
+    """The row's actual triangle count, or the requested one where the row does not say."""
+    return int(b["triangles"]) if "triangles" in b else requested
 
 
 def against_embree(rows):
@@ -60,8 +67,9 @@ def against_embree(rows):
             cells = f"{b['cells_per_ray']:.1f}" if "cells_per_ray" in b else ""
             steps = f"{b['steps_per_ray']:.1f}" if "steps_per_ray" in b else ""
             imp = f"{b['impostor_bytes'] / 1e6:.1f}" if "impostor_bytes" in b else ""
-            print(f"| {family} | {key[0]} | {key[1]} | {b['items_per_second'] / 1e6:.2f} M | "
-                  f"{ratio} | {cells} | {steps} | {imp} | {bvh} |")
+            print(f"| {family} | {triangles(b, key[0])} | {key[1]} | "
+                  f"{b['items_per_second'] / 1e6:.2f} M | {ratio} | {cells} | {steps} | {imp} | "
+                  f"{bvh} |")
     print()
     print("| method | resolution | overtakes Embree from (triangles) | rays/s at most over at "
           "fewest triangles |")
@@ -72,10 +80,14 @@ def against_embree(rows):
             over = [t for t in counts if (t, res) in embree and
                     methods[family][(t, res)]["items_per_second"] >
                     embree[(t, res)]["items_per_second"]]
-            crossover = str(over[0]) if over else f"not up to {counts[-1]}"
-            flat = (methods[family][(counts[-1], res)]["items_per_second"] /
-                    methods[family][(counts[0], res)]["items_per_second"])
-            print(f"| {family} | {res} | {crossover} | {flat:.2f} ({counts[-1]} / {counts[0]}) |")
+            rows_at = {t: methods[family][(t, res)] for t in counts}
+            crossover = (str(triangles(rows_at[over[0]], over[0])) if over else
+                         f"not up to {triangles(rows_at[counts[-1]], counts[-1])}")
+            flat = (rows_at[counts[-1]]["items_per_second"] /
+                    rows_at[counts[0]]["items_per_second"])
+            print(f"| {family} | {res} | {crossover} | {flat:.2f} "
+                  f"({triangles(rows_at[counts[-1]], counts[-1])} / "
+                  f"{triangles(rows_at[counts[0]], counts[0])}) |")
 
 
 def main(path):
