@@ -1,12 +1,12 @@
 // Intersection cost: rays per second for each method x impostor camera x impostor resolution x
 // triangle count, on the CPU and on Vulkan, with Embree tracing the same rays against the real
 // mesh in the same run. The mesh is a real one uniformly subdivided to each triangle count
-// (bench_scenes.h: the same surface at every count, not copies). The rays are the compare scene's
-// mirror sphere's reflected rays around it, from an eye of OCCAM_BENCH_EYE pixels square (default
-// 256: about 20k rays; 2048 gives over 1M, where one dispatch's fixed cost no longer counts).
-// Counters per row: rays, the mesh's actual triangle count, steps and cells (texels and pyramid
-// cells read) per ray, the impostor's bytes on the device (depths and pyramid) and, for Embree,
-// the bytes its BVH and buffers hold.
+// (bench_scenes.h: the same surface at every count, not copies) and its impostors are captured
+// exactly through Embree. The rays are the compare scene's mirror sphere's reflected rays around
+// it, from an eye of OCCAM_BENCH_EYE pixels square (default 256: about 20k rays; 2048 gives over
+// 1M, where one dispatch's fixed cost no longer counts). Counters per row: rays, the mesh's actual
+// triangle count, steps and cells (texels and pyramid cells read) per ray, the impostor's bytes on
+// the device (depths and pyramid) and, for Embree, the bytes its BVH and buffers hold.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -81,18 +81,23 @@ const std::vector<Ray>& shared_rays() {
 }
 
 const Setup& setup(size_t triangles, int resolution, const std::string& variant = "pinhole") {
+  // The context first, so that it outlives the cached intersectors (statics end in reverse).
+  vk::Context* context = bench_context();
   static std::map<std::tuple<std::string, size_t, int>, std::unique_ptr<Setup>> cache;
   auto& slot = cache[{variant, triangles, resolution}];
   const std::string camera = variant.rfind("graph", 0) == 0 ? "graph" : variant;
   if (slot) return *slot;
   const BenchScene& s = bench_scene(triangles);
   const CompareJob job;
+  // Captured exactly (Embree): the same impostor of the same surface at every triangle count,
+  // and no raster buffer limit (lavapipe's 128 MiB storage buffers stop at about 8M triangles).
   ImpostorDescription description(camera, s.scene.bounding_sphere(),
-                                  ImpostorPlacement::at(job.reflector.center), resolution);
+                                  ImpostorPlacement::at(job.reflector.center), resolution,
+                                  CapturePath::kExact);
   if (const char* ops = graph_ops(variant)) description.camera_params.set("ops", std::string(ops));
   slot = std::make_unique<Setup>(
-      Setup{capture_impostor(description, s.scene, {bench_context()}), shared_rays()});
-  slot->gpu = std::make_unique<GpuIntersector>(*bench_context(), slot->impostor.target());
+      Setup{capture_impostor(description, s.scene, {context, s.tracer.get()}), shared_rays()});
+  if (context) slot->gpu = std::make_unique<GpuIntersector>(*context, slot->impostor.target());
   return *slot;
 }
 
@@ -109,7 +114,6 @@ void BM_Vulkan(benchmark::State& state, Method method, const char* camera = "pin
 }
 
 void BM_Cpu(benchmark::State& state, Method method, const char* camera = "pinhole") {
-  if (!bench_context()) return state.SkipWithError("no Vulkan device (capture)");
   const Setup& s = setup(size_t(state.range(0)), int(state.range(1)), camera);
   std::vector<RayOutcome> out(s.rays.size());
   for (auto _ : state)
@@ -119,7 +123,6 @@ void BM_Cpu(benchmark::State& state, Method method, const char* camera = "pinhol
 }
 
 void BM_EmbreeSameRays(benchmark::State& state) {
-  if (!bench_context()) return state.SkipWithError("no Vulkan device (capture)");
   const BenchScene& b = bench_scene(size_t(state.range(0)));
   const Setup& s = setup(size_t(state.range(0)), int(state.range(1)));
   std::vector<Hit> hits(s.rays.size());
