@@ -15,13 +15,8 @@
 namespace occam {
 namespace {
 
-using testing::contract_cases;
-using testing::ContractCase;
-using testing::param_name;
-using testing::probe_pixel;
-using testing::Sample;
-using testing::samples;
-using testing::test_params;
+// The contract's cases and helpers (support/contract_cases.h).
+using namespace testing;
 
 // Bounds the twin is held to (the note on the camera-contract issue quotes them).
 constexpr double kGpuPx = 5e-3;  // GLSL float against C++ double

@@ -17,13 +17,8 @@ namespace occam {
 
 namespace {
 
-using testing::contract_cases;
-using testing::ContractCase;
-using testing::param_name;
-using testing::probe_pixel;
-using testing::Sample;
-using testing::samples;
-using testing::test_params;
+// The contract's cases and helpers (support/contract_cases.h).
+using namespace testing;
 
 // Bounds the suite asserts (the note on the camera-contract issue quotes them).
 constexpr double kDoubleRoundTrip =
