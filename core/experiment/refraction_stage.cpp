@@ -79,7 +79,7 @@ std::vector<std::unique_ptr<GlassFaceMap>> capture_face_maps(const Point& p, Exi
   const std::string& camera = scene.face_map_camera;
   // back_search and wyman05 read the back faces; tir_k every face of its spans.
   const int layers = method == ExitMethod::kTirK ? 2 * scene.face_layer_pairs : 2;
-  // The point's keys of that camera (planning keeps them: face_map_camera_of).
+  // The point's keys of that camera (planning keeps them: SceneSettings::reads_face_maps).
   ParamSet camera_params(SourceLocation{"scene.face_map_camera"});
   const std::string prefix = camera + ".";
   for (const auto& [key, value] : p.params)
