@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "experiment/plot_script.h"
 #include "support/error_of.h"
 #include "support/scratch_folder.h"
 #include "util/runtime_files.h"
@@ -97,6 +98,16 @@ TEST(RuntimeFiles, BuildFillsTheFolderBesideItsPrograms) {
        {"experiments/plot_results.py", "experiments/plot_score.py", "experiments/sequences.py",
         "experiments/suite/VERSION", "docs/metrics.md", "spirv/envmap.comp.spv"})
     EXPECT_TRUE(std::filesystem::is_regular_file(dir / file)) << dir / file;
+}
+
+// A data folder without the plot script (a broken install) costs the plots, which the report
+// then says failed, not the report of what was computed.
+TEST_F(RuntimeFilesTest, AMissingPlotScriptFailsThePlotsNotTheCaller) {
+  std::filesystem::create_directories(root_ / "data");
+  DataDirOverride data(std::string((root_ / "data").string()));
+  bool plotted = true;
+  EXPECT_NO_THROW(plotted = run_plot_script("plot_results.py", root_));
+  EXPECT_FALSE(plotted);
 }
 
 }  // namespace

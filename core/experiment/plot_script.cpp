@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "util/error.h"
 #include "util/runtime_files.h"
 
 namespace occam {
@@ -18,7 +19,14 @@ std::string python() {
 }  // namespace
 
 bool run_plot_script(const std::string& script, const std::filesystem::path& folder) {
-  const std::filesystem::path path = runtime_file(std::filesystem::path("experiments") / script);
+  std::filesystem::path path;
+  try {
+    path = runtime_file(std::filesystem::path("experiments") / script);
+  } catch (const Error& e) {
+    // A broken install costs the plots, not the report of what was computed.
+    fmt::print(stderr, "plots: {}\n", e.what());
+    return false;
+  }
   const std::string command =
       fmt::format("'{}' '{}' '{}' 2>&1", python(), path.string(), folder.string());
   std::fflush(stdout);  // what was printed before stays ahead of the script's lines

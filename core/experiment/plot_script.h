@@ -7,7 +7,7 @@
 namespace occam {
 
 // Runs experiments/<script> on `folder`, its output on stdout after what was printed before;
-// true when it exits 0. An Error when the data folder lacks the script.
+// true when it exits 0; false, with the reason on stderr, when the data folder lacks the script.
 bool run_plot_script(const std::string& script, const std::filesystem::path& folder);
 
 }  // namespace occam

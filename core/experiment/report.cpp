@@ -94,7 +94,11 @@ std::filesystem::path write_report(const std::filesystem::path& dir) {
 
   // Each measure's header links to its definition; the folder may be anywhere.
   std::error_code ec;
-  std::filesystem::path docs = runtime_file("docs/metrics.md");
+  std::filesystem::path docs = "metrics.md";  // a broken install: the links name the file
+  try {
+    docs = runtime_file("docs/metrics.md");
+  } catch (const Error&) {
+  }
   if (const auto rel = std::filesystem::relative(docs, std::filesystem::absolute(dir), ec);
       !ec && !rel.empty())
     docs = rel;
