@@ -254,9 +254,7 @@ const ParamValue& Point::at(const std::string& key) const {
 }
 
 double Point::number(const std::string& key) const {
-  const ParamValue& v = at(key);
-  if (const auto* i = std::get_if<int64_t>(&v)) return double(*i);
-  return std::get<double>(v);
+  return number_of(at(key));
 }
 
 StageCounts count_stages(const std::vector<Point>& points) {

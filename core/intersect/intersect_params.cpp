@@ -54,10 +54,9 @@ IntersectParams intersect_params_from(
     std::visit(
         [&](auto member) {
           auto& field = params.*member;
-          if constexpr (std::is_same_v<std::decay_t<decltype(field)>, float>) {
-            const auto* i = std::get_if<int64_t>(&value);
-            field = float(i ? double(*i) : std::get<double>(value));
-          } else
+          if constexpr (std::is_same_v<std::decay_t<decltype(field)>, float>)
+            field = float(number_of(value));
+          else
             field = int(std::get<int64_t>(value));
         },
         knob.member);

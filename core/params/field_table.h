@@ -41,16 +41,6 @@ struct Field {
 template <class S>
 using FieldTable = std::vector<Field<S>>;
 
-namespace detail {
-
-// A number key's value: resolution keeps an integer written for a number key as an integer.
-inline double as_double(const ParamValue& v) {
-  if (const auto* i = std::get_if<int64_t>(&v)) return double(*i);
-  return std::get<double>(v);
-}
-
-}  // namespace detail
-
 // A key whose value is the member itself: bool, int or int64_t (an integer key), double (a
 // number), std::string or glm::dvec3.
 template <class S, class M>
@@ -70,7 +60,7 @@ Field<S> field(std::string name, M S::*member, std::string doc, Range range = {}
   } else if constexpr (std::is_same_v<M, double>) {
     spec.type = ParamType::kFloat;
     spec.default_value = initial;
-    store = [member](S& s, const ParamValue& v) { s.*member = detail::as_double(v); };
+    store = [member](S& s, const ParamValue& v) { s.*member = number_of(v); };
   } else if constexpr (std::is_same_v<M, std::string>) {
     spec.default_value = initial;
     store = [member](S& s, const ParamValue& v) { s.*member = std::get<std::string>(v); };

@@ -25,6 +25,11 @@ const char* type_name(ParamType t) {
   return "?";
 }
 
+double number_of(const ParamValue& value) {
+  if (const auto* i = std::get_if<int64_t>(&value)) return double(*i);
+  return std::get<double>(value);
+}
+
 std::string to_text(const ParamValue& v) {
   if (const auto* s = std::get_if<std::string>(&v)) return *s;
   return to_string(v);

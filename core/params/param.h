@@ -23,6 +23,8 @@ using ParamValue = std::variant<bool, int64_t, double, std::string, glm::dvec3>;
 std::string to_string(const ParamValue& value);
 // As to_string, but a string is its bare text: for attributes that are not JSON (EXR headers).
 std::string to_text(const ParamValue& value);
+// A number key's value as a double: one written as an integer ("eta = 1") may be held as one.
+double number_of(const ParamValue& value);
 
 struct ParamSpec {
   std::string name;

@@ -48,9 +48,7 @@ const ParamValue& ShapeParams::at(const std::string& key) const {
 }
 
 double ShapeParams::number(const std::string& key) const {
-  const ParamValue& v = at(key);
-  if (const auto* i = std::get_if<int64_t>(&v)) return double(*i);
-  return std::get<double>(v);
+  return number_of(at(key));
 }
 
 int64_t ShapeParams::integer(const std::string& key) const {
