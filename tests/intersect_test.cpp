@@ -16,39 +16,13 @@
 #include "jobs/compare_job.h"
 #include "scene/procedural.h"
 #include "support/gpu.h"
+#include "support/impostor_fixture.h"
 #include "support/report.h"
 
 namespace occam {
 namespace {
 
-Scene one_object(TriangleMesh mesh) {
-  Scene scene;
-  scene.objects.push_back({"object", std::move(mesh)});
-  return scene;
-}
-
-ImpostorDescription exact_description(const std::string& camera, const Scene& scene,
-                                      const glm::dvec3& eye, int resolution,
-                                      const ParamSet& overrides) {
-  ImpostorDescription d(camera, scene.bounding_sphere(), ImpostorPlacement::at(eye), resolution,
-                        CapturePath::kExact);
-  d.camera_params = overrides;
-  return d;
-}
-
-// A scene of one mesh and its exact impostor from `eye`.
-struct Fixture {
-  Scene scene;
-  std::unique_ptr<EmbreeTracer> tracer;
-  Impostor impostor;
-
-  Fixture(TriangleMesh mesh, const glm::dvec3& eye, int resolution,
-          const std::string& camera = "pinhole", const ParamSet& overrides = {})
-      : scene(one_object(std::move(mesh))),
-        tracer(std::make_unique<EmbreeTracer>(scene)),
-        impostor(capture_impostor(exact_description(camera, scene, eye, resolution, overrides),
-                                  scene, {.tracer = tracer.get()})) {}
-};
+using testing::Fixture;
 
 constexpr Method kSearchMethods[] = {Method::kLinearBinary, Method::kDda, Method::kCurve,
                                      Method::kHierarchical};
@@ -205,157 +179,6 @@ TEST(Intersect, EndReasonsSayWhyARayStopped) {
         << method_name(m);
   }
 }
-
-// hierarchical finds every hit curve finds, at the same t within refinement precision: on the
-// pinhole and the graph camera (bent and merged across the object) by walking the pyramid along
-// each projective piece's image line, on the SPOC (curved rays, ramp across the object) stretch
-// by stretch through its stretch bound, and on the orthographic camera (no projective pieces,
-// no stretch bound) by curve's own samples in groups. Where curve steps over a texel the ray passes
-// just behind (a crossing curve never sees), the walk may stop there first: such a hit must be a
-// real crossing, in front of the stored depth just before it and within the thickness behind it at
-// it.
-class HierarchicalAgainstCurve : public ::testing::TestWithParam<std::string> {};
-
-// The ray's gap (ray depth - stored depth) at x, or nothing off the impostor or on an empty texel.
-std::optional<double> gap_at(const Fixture& f, const glm::vec3& x) {
-  const auto p = f.impostor.camera_f().project(x);
-  if (!p) return std::nullopt;
-  const int px = int(std::floor(p->pixel.x)), py = int(std::floor(p->pixel.y));
-  if (px < 0 || py < 0 || px >= f.impostor.image().width || py >= f.impostor.image().height)
-    return std::nullopt;
-  const size_t texel = size_t(py) * size_t(f.impostor.image().width) + size_t(px);
-  if (!f.impostor.image().covered(texel)) return std::nullopt;
-  return double(p->depth) - double(f.impostor.image().depth[texel]);
-}
-
-TEST_P(HierarchicalAgainstCurve, FindsEveryHitCurveFinds) {
-  CompareJob job;
-  const Scene scene = compare_scene(job);
-  ParamSet spoc(SourceLocation{"test"});
-  if (GetParam() == "spoc") {
-    spoc.set("profile", std::string("bump"));
-    spoc.set("displacement", 0.5);
-    spoc.set("ramp_start", -0.3);
-    spoc.set("ramp_end", 0.3);
-  }
-  Fixture f(scene.objects[0].mesh, job.reflector.center, 256, GetParam(), spoc);
-  const SecondaryRays rays =
-      make_secondary_rays(job.reflector, scene.eye, 96, SecondaryKind::kReflect);
-  const IntersectParams params;
-  std::vector<RayOutcome> curve(rays.rays.size()), hier(rays.rays.size());
-  intersect_cpu(Method::kCurve, f.impostor.target(), params, rays.rays, curve);
-  intersect_cpu(Method::kHierarchical, f.impostor.target(), params, rays.rays, hier);
-  const bool walks = hierarchical_walk(f.impostor.camera_f().caps()) != device::kWalkGrouped;
-  const float thickness = params.thickness * float(f.impostor.target().bounds.radius);
-  size_t curve_hits = 0, same = 0, earlier = 0, hier_cells = 0, curve_cells = 0;
-  size_t hier_steps = 0, curve_steps = 0, far_earlier = 0;
-  for (size_t i = 0; i < curve.size(); ++i) {
-    curve_cells += curve[i].cells;
-    hier_cells += hier[i].cells;
-    curve_steps += curve[i].steps;
-    hier_steps += hier[i].steps;
-    if (!curve[i].hit()) continue;
-    ++curve_hits;
-    ASSERT_TRUE(hier[i].hit()) << "ray " << i;
-    if (!walks) {  // the grouped march probes curve's own samples
-      EXPECT_EQ(hier[i].t, curve[i].t) << "ray " << i;
-      continue;
-    }
-    // Curve's refined crossing lies within one step (1 px of image) over 2^refine_steps of the
-    // true one, and so does the walk's, whose brackets are at most a texel long.
-    const glm::vec3 o(rays.rays[i].origin), d(rays.rays[i].direction);
-    const auto speed = f.impostor.camera_f().ray_speed(o + curve[i].t * d, d);
-    ASSERT_TRUE(speed && *speed > 0) << "ray " << i;
-    const float tolerance = 2.0f * params.stride_px / *speed / float(1 << params.refine_steps);
-    if (std::abs(hier[i].t - curve[i].t) <= tolerance) {
-      ++same;
-      continue;
-    }
-    ASSERT_LT(hier[i].t, curve[i].t) << "ray " << i << ": a later hit than curve's";
-    ++earlier;
-    far_earlier += curve[i].t - hier[i].t > params.stride_px / *speed;
-    const auto before = gap_at(f, o + (hier[i].t - tolerance) * d);
-    const auto at = gap_at(f, o + hier[i].t * d);
-    EXPECT_TRUE(!before || *before < 0) << "ray " << i;
-    ASSERT_TRUE(at.has_value()) << "ray " << i;
-    EXPECT_GE(*at, -1e-4 * thickness) << "ray " << i;
-    EXPECT_LE(*at, thickness) << "ray " << i;
-  }
-  EXPECT_GT(curve_hits, 200u);
-  // The grouped march reads the pyramid instead of texels, in fewer steps than curve (not fewer
-  // reads); the walk reads fewer cells than curve reads texels.
-  if (!walks) {
-    EXPECT_LT(hier_steps, curve_steps) << "groups should save steps";
-  } else {
-    EXPECT_LT(hier_cells, curve_cells) << "the walk should read fewer cells than curve texels";
-    // Curve steps over crossings where the ray passes a texel's depth by a hair (gaps of 1e-5):
-    // measured on the pinhole on 37 of 988 hits within one of its steps, on 3 farther back; on
-    // the SPOC, whose stretch walk probes both ends of every texel near the surface, on 91 of
-    // 974 and 14 farther back (each checked above as a real crossing).
-    const bool stretches =
-        hierarchical_walk(f.impostor.camera_f().caps()) == device::kWalkStretches;
-    EXPECT_LE(double(earlier), (stretches ? 0.12 : 0.05) * double(curve_hits));
-    EXPECT_LE(double(far_earlier), (stretches ? 0.02 : 0.005) * double(curve_hits));
-    // O(log N) work: at most 3 log2(256) cells per ray on average.
-    EXPECT_LE(double(hier_cells) / double(curve.size()), 3.0 * 8.0);
-  }
-  RecordProperty("curve_hits", std::to_string(curve_hits));
-  RecordProperty("same_t", std::to_string(same));
-  RecordProperty("earlier_crossing", std::to_string(earlier));
-  RecordProperty("earlier_by_more_than_a_step", std::to_string(far_earlier));
-  RecordProperty("cells_per_ray_hierarchical",
-                 testing::sci(double(hier_cells) / double(curve.size())));
-  RecordProperty("cells_per_ray_curve", testing::sci(double(curve_cells) / double(curve.size())));
-}
-
-INSTANTIATE_TEST_SUITE_P(Cameras, HierarchicalAgainstCurve,
-                         ::testing::Values("pinhole", "spoc", "graph", "orthographic"));
-
-// dda runs frustum by frustum on the graph camera (each stretch of a ray inside one frustum is a
-// line in the image) and must answer what curve answers, as it does on the pinhole.
-class DdaAgainstCurve : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(DdaAgainstCurve, AnswersWhatCurveAnswers) {
-  CompareJob job;
-  const Scene scene = compare_scene(job);
-  Fixture f(scene.objects[0].mesh, job.reflector.center, 256, GetParam());
-  ASSERT_TRUE(method_supports(Method::kDda, f.impostor.camera_f().caps()));
-  const SecondaryRays rays =
-      make_secondary_rays(job.reflector, scene.eye, 96, SecondaryKind::kReflect);
-  std::vector<RayOutcome> curve(rays.rays.size()), dda(rays.rays.size());
-  intersect_cpu(Method::kCurve, f.impostor.target(), {}, rays.rays, curve);
-  intersect_cpu(Method::kDda, f.impostor.target(), {}, rays.rays, dda);
-  size_t both = 0, either = 0, multi_span = 0, only_dda = 0, only_curve = 0;
-  std::vector<double> diffs;
-  for (size_t i = 0; i < rays.rays.size(); ++i) {
-    either += curve[i].hit() || dda[i].hit();
-    only_dda += dda[i].hit() && !curve[i].hit();
-    only_curve += curve[i].hit() && !dda[i].hit();
-    if (curve[i].hit() && dda[i].hit()) {
-      ++both;
-      diffs.push_back(glm::length(curve[i].position - dda[i].position));
-      std::array<ProjectiveSpan<float>, Camera<float>::kMaxProjectiveSpans> spans;
-      const Ray& r = rays.rays[i];
-      multi_span += f.impostor.camera_f().projective_spans(
-                        glm::vec3(r.origin), glm::vec3(r.direction), 0.0f, 10.0f, spans) > 1;
-    }
-  }
-  ASSERT_GT(either, 200u);
-  // The methods part at silhouettes, where one steps into a texel the other bisects past: 96.9%
-  // agree on the pinhole and 97.1% on the graph camera.
-  EXPECT_GT(double(both) / double(either), 0.96);
-  if (GetParam() == "graph") {
-    EXPECT_GT(multi_span, 20u) << "rays should cross from frustum to frustum";
-  }
-  RecordProperty("only_dda", std::to_string(only_dda));
-  RecordProperty("only_curve", std::to_string(only_curve));
-  std::sort(diffs.begin(), diffs.end());
-  EXPECT_LT(diffs[diffs.size() / 2], 0.01);  // bounding radii
-  RecordProperty("hit_agreement", testing::sci(double(both) / double(either)));
-  RecordProperty("median_position_diff", testing::sci(diffs[diffs.size() / 2]));
-}
-
-INSTANTIATE_TEST_SUITE_P(Cameras, DdaAgainstCurve, ::testing::Values("pinhole", "graph"));
 
 class IntersectGpu : public testing::GpuTest {};
 

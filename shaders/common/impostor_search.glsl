@@ -89,6 +89,47 @@ bool advance_to(Probe cur, INOUT(Probe) prev, INOUT(bool) any_domain, INOUT(bool
   return false;
 }
 
+// Whether the ray reaches the stored depth of a's texel past probe a (at ta, in front of it)
+// before its image leaves that texel, on the way to b (at tb, in another texel): a crossing in
+// the sliver of the texel that no probe landed in. The texel holds one depth and the ray's depth
+// is monotone, so none lies there unless the ray is behind that depth at b. Then bisection keeps
+// ta in the texel and in front, and accepts the end tb it narrows to where it is within the
+// thickness behind that depth. True when a hit was accepted.
+bool crossing_before_exit(Probe a, Probe b, real ta, real tb, INOUT(Outcome) o) {
+  if (!a.in_image || a.gap == kNoSurface || !(a.gap < real(0))) return false;
+  if (b.in_image && b.texel == a.texel) return false;
+  real stored = a.ray_depth - a.gap;
+  if (b.in_domain && b.ray_depth < stored) return false;
+  for (uint i = 0u; i < search.refine_steps; ++i) {
+    real tm = real(0.5) * (ta + tb);
+    Probe m = probe(tm);
+    o.steps++;
+    if (m.in_image && m.texel == a.texel && m.gap < real(0)) ta = tm;
+    else tb = tm;
+  }
+  Probe e = probe(tb);
+  real gap = e.in_domain ? e.ray_depth - stored : kNoSurface;
+  if (gap < real(0) || gap > search.thickness) return false;
+  o.t = tb;
+  o.position = ray_at(tb);
+  o.texel = a.texel;
+  o.reason = kHit;
+  return true;
+}
+
+// advance_to for the walks, whose probes sit a nudge inside texel ends: it also sees a crossing
+// in the sliver of the texel it leaves.
+bool advance_seeing_slivers_to(Probe cur, INOUT(Probe) prev, INOUT(bool) any_domain,
+                               INOUT(bool) rejected, real from, real to, INOUT(Outcome) o) {
+  if (crossing_before_exit(prev, cur, from, to, o)) return true;
+  return advance_to(cur, prev, any_domain, rejected, from, to, o);
+}
+
+bool advance_seeing_slivers(INOUT(Probe) prev, INOUT(bool) any_domain, INOUT(bool) rejected,
+                            real from, real to, INOUT(Outcome) o) {
+  return advance_seeing_slivers_to(probe(to), prev, any_domain, rejected, from, to, o);
+}
+
 // One step of a march: probe `to`, refine a crossing from `from`. True when a hit was accepted.
 bool advance(INOUT(Probe) prev, INOUT(bool) any_domain, INOUT(bool) rejected, real from, real to,
              INOUT(Outcome) o) {

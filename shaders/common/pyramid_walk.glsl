@@ -11,7 +11,8 @@
 // tiles (skipped cells and texels) and the march of curve runs over the tiles' ends: a probe
 // just inside each end of every texel and of every skipped cell the ray passes behind, so
 // curve's crossing test sees every texel boundary and every texel's inside, and a crossing
-// curve accepts, which lies in a texel (gap in [0, thickness]), is found and refined alike.
+// curve accepts, which lies in a texel (gap in [0, thickness]), is found and refined alike; one
+// past a texel's last probe, before its exit, is found by crossing_before_exit.
 //
 // Cameras that bound stretches of a ray (CameraCaps::stretch_bound: the SPOC) are walked
 // stretch by stretch (stretch_walk.glsl). Others (the orthographic camera, which declares no
@@ -62,7 +63,7 @@ bool march_tile(SpanLine l, real u0, real u1, INOUT(Probe) prev, INOUT(bool) any
     }
     o.steps++;
     real t = line_t(l, k == 0 ? u0 + inset : u1 - inset);
-    if (advance(prev, any_domain, rejected, t_last, t, o)) return true;
+    if (advance_seeing_slivers(prev, any_domain, rejected, t_last, t, o)) return true;
     t_last = t;
   }
   return false;

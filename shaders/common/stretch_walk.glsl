@@ -36,7 +36,8 @@ bool changes_texel(Probe a, Probe b) {
 // monotone), so probes at both ends of every texel see every crossing in it: where a step leaves
 // a texel, two more probes sit just either side of where its image does (kWalkNudgePx), for each
 // texel it leaves, as the line walk probes each texel's ends; a ray that passes just behind a
-// texel's depth at its end is not stepped over.
+// texel's depth at its end is not stepped over, nor one that reaches it between the last probe
+// and the exit (crossing_before_exit).
 bool march_stretch(real t_end, real span, INOUT(real) t, INOUT(Probe) prev,
                    INOUT(bool) any_domain, INOUT(bool) rejected, INOUT(Outcome) o) {
   while (t < t_end) {
@@ -59,11 +60,11 @@ bool march_stretch(real t_end, real span, INOUT(real) t, INOUT(Probe) prev,
       real inset = kWalkNudgePx / max(max(abs(delta.x), abs(delta.y)), real(kWalkNudgePx));
       real t_in = mix(from, next, max(s - inset, real(0.5) * s));
       real t_out = mix(from, next, min(s + inset, real(0.5) * (s + real(1))));
-      if (advance(prev, any_domain, rejected, from, t_in, o)) return true;
-      if (advance(prev, any_domain, rejected, t_in, t_out, o)) return true;
+      if (advance_seeing_slivers(prev, any_domain, rejected, from, t_in, o)) return true;
+      if (advance_seeing_slivers(prev, any_domain, rejected, t_in, t_out, o)) return true;
       from = t_out;
     }
-    if (advance_to(cur, prev, any_domain, rejected, from, next, o)) return true;
+    if (advance_seeing_slivers_to(cur, prev, any_domain, rejected, from, next, o)) return true;
     t = next;
   }
   return false;
