@@ -78,6 +78,40 @@ TEST(MeshPrecheck, GlbTheFuzzersHugeChunkIsAnError) {
   EXPECT_EQ(tried, 1u);
 }
 
+// The fuzzer's inputs that are neither GLB nor JSON, on which assimp's glTF readers read past the
+// buffer's end: an error before assimp reads them, as a .glb and as a .gltf.
+TEST(MeshPrecheck, GltfThatIsNeitherGlbNorJsonIsAnError) {
+  const std::filesystem::path dir =
+      std::filesystem::path(OCCAM_TEST_DATA) / "../fuzz/regressions/mesh_glb";
+  size_t tried = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().filename().string().rfind("not-json-", 0) != 0) continue;
+    const std::vector<uint8_t> bytes = bytes_of(entry.path());
+    EXPECT_EQ(error_of([&] { import_mesh_in_process(bytes, "glb"); }),
+              "<memory>.glb: not a binary glTF: expected the 4 bytes \"glTF\" at its start (a "
+              "glTF in JSON is a .gltf file)");
+    EXPECT_EQ(error_of([&] { import_mesh_in_process(bytes, "gltf"); }),
+              "<memory>.gltf: not a glTF in JSON: expected '{' at byte 0 (a glTF file is a JSON "
+              "object)");
+    ++tried;
+  }
+  EXPECT_EQ(tried, 3u);
+  // JSON may open after a byte order mark and whitespace; every glTF of assimp-testmodels does.
+  const std::string spaced = "\xEF\xBB\xBF \r\n\t{}";
+  EXPECT_NO_THROW(
+      check_gltf_signature(std::vector<uint8_t>(spaced.begin(), spaced.end()), "gltf", "a.gltf"));
+  EXPECT_NO_THROW(check_gltf_signature(std::vector<uint8_t>{'x'}, "obj", "a.obj"));
+  EXPECT_NE(error_of([&] {
+              check_gltf_signature(std::vector<uint8_t>{}, "gltf", "e.gltf");
+            }).find("expected '{' at byte 0"),
+            std::string::npos);
+  for (const std::filesystem::directory_entry& entry :
+       std::filesystem::recursive_directory_iterator(resolve_mesh_path("assimp:glTF2"))) {
+    if (entry.path().extension() != ".gltf") continue;
+    EXPECT_NO_THROW(check_gltf_signature(bytes_of(entry.path()), "gltf", entry.path().string()));
+  }
+}
+
 TEST(MeshPrecheck, PlyFilesOfAssimpTestModelsPassAndLoad) {
   size_t tried = 0;
   for (const auto& entry :

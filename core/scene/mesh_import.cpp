@@ -52,7 +52,8 @@ const aiScene* read_scene(Assimp::Importer& importer, const std::string& label,
                 no_faces ? "cannot read mesh: it holds points or lines but no triangles (expected "
                            "a triangle mesh; assimp: " +
                                why + ")"
-                         : fmt::format("cannot read mesh: {}", why));
+                         : fmt::format("cannot read mesh: {}",
+                                       why.empty() ? "assimp gave no reason" : why));
   }
   return scene;
 }
@@ -103,7 +104,7 @@ TriangleMesh import_mesh_in_process(std::span<const uint8_t> bytes, const std::s
   const std::string label = "<memory>." + format;
   if (bytes.size() > kMaxMeshFileBytes)
     throw Error(SourceLocation{label}, "mesh over the size limit");
-  precheck_mesh_bytes(bytes, label);
+  precheck_mesh_bytes(bytes, format, label);
   Assimp::Importer importer;
   const aiScene* scene = read_scene(importer, label, [&](unsigned flags) {
     return importer.ReadFileFromMemory(bytes.data(), bytes.size(), flags, format.c_str());

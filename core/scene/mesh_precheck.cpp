@@ -71,7 +71,30 @@ void check_ply_header(std::span<const uint8_t> bytes, const std::string& label) 
                           bytes.size()));
 }
 
-void precheck_mesh_bytes(std::span<const uint8_t> bytes, const std::string& label) {
+void check_gltf_signature(std::span<const uint8_t> bytes, const std::string& format,
+                          const std::string& label) {
+  if (format == "glb") {
+    if (!starts_with(bytes, "glTF"))
+      throw Error(SourceLocation{label},
+                  "not a binary glTF: expected the 4 bytes \"glTF\" at its start (a glTF in JSON "
+                  "is a .gltf file)");
+    return;
+  }
+  if (format != "gltf") return;
+  size_t at = starts_with(bytes, "\xEF\xBB\xBF") ? 3 : 0;
+  while (at < bytes.size() &&
+         std::string_view(" \t\r\n").find(char(bytes[at])) != std::string_view::npos)
+    ++at;
+  if (at == bytes.size() || bytes[at] != '{')
+    throw Error(SourceLocation{label},
+                fmt::format("not a glTF in JSON: expected '{{' at byte {} (a glTF file is a JSON "
+                            "object)",
+                            at));
+}
+
+void precheck_mesh_bytes(std::span<const uint8_t> bytes, const std::string& format,
+                         const std::string& label) {
+  check_gltf_signature(bytes, format, label);
   check_glb_structure(bytes, label);
   check_ply_header(bytes, label);
 }

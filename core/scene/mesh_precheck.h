@@ -2,7 +2,8 @@
 // Checks on a mesh file's bytes before assimp reads them, for faults of assimp 5.2 (Debian 12)
 // that tests/fuzz/mesh_fuzz.cpp found and that a look at the structure sees coming: a binary
 // glTF (GLB) chunk is allocated at the length its header claims (a 4 KiB file claimed a 2.5 GiB
-// JSON chunk), and a PLY header with no end_header line is read forever.
+// JSON chunk), a glTF that is not JSON is read past its end, and a PLY header with no end_header
+// line is read forever.
 #include <cstdint>
 #include <span>
 #include <string>
@@ -15,7 +16,14 @@ void check_glb_structure(std::span<const uint8_t> bytes, const std::string& labe
 // For bytes that start with "ply" (in any case, as assimp's PLY reader takes them): throws
 // occam::Error at `label` when no line of the file is end_header.
 void check_ply_header(std::span<const uint8_t> bytes, const std::string& label);
-// Both, on bytes of any format; what neither recognizes is left to assimp to read or report.
-void precheck_mesh_bytes(std::span<const uint8_t> bytes, const std::string& label);
+// For bytes read as `format` "glb" or "gltf": throws occam::Error at `label` unless they start
+// as that format must, with GLB's magic "glTF" or, for JSON, with '{' (after whitespace or a
+// UTF-8 byte order mark). assimp 5.2's glTF readers take anything else as JSON and read past the
+// end of the buffer (tests/fuzz found it); other formats pass.
+void check_gltf_signature(std::span<const uint8_t> bytes, const std::string& format,
+                          const std::string& label);
+// All three, on bytes read as `format`; what none recognizes is left to assimp to read or report.
+void precheck_mesh_bytes(std::span<const uint8_t> bytes, const std::string& format,
+                         const std::string& label);
 
 }  // namespace occam
