@@ -154,7 +154,8 @@ TEST(Intersect, BillboardReproducesTheRayQuadIntersection) {
 TEST(Intersect, DdaIsDeclaredForPerspectiveCamerasOnly) {
   std::string why;
   EXPECT_TRUE(method_supports(Method::kDda, make_camera<float>("pinhole", {})->caps()));
-  EXPECT_FALSE(method_supports(Method::kDda, make_camera<float>("orthographic", {})->caps(), &why));
+  EXPECT_TRUE(method_supports(Method::kDda, make_camera<float>("orthographic", {})->caps()));
+  EXPECT_FALSE(method_supports(Method::kDda, make_camera<float>("spoc", {})->caps(), &why));
   EXPECT_NE(why.find("perspective_dda"), std::string::npos);
   EXPECT_THROW(parse_method("lienar_binary", SourceLocation{"test"}), Error);
 }
@@ -302,8 +303,8 @@ TEST_F(IntersectGpu, CpuAndVulkanTwinsAgree) {
     }
 }
 
-// The cameras without dda, each method but envmap (which has no impostor camera), and the SPOC's
-// bump profile beside its linear default.
+// The cameras beside the pinhole, each method each runs but envmap (which has no impostor
+// camera), and the SPOC's bump profile beside its linear default.
 TEST_F(IntersectGpu, CpuAndVulkanTwinsAgreeOnTheSpocAndOrthographicCameras) {
   ParamSet bump(SourceLocation{"intersect_test"});
   bump.set("profile", std::string("bump"));
@@ -319,6 +320,8 @@ TEST_F(IntersectGpu, CpuAndVulkanTwinsAgreeOnTheSpocAndOrthographicCameras) {
     job.camera_params = params;
     job.methods = {Method::kBillboard, Method::kLinearBinary, Method::kCurve,
                    Method::kHierarchical};
+    if (method_supports(Method::kDda, make_camera<float>(camera, params)->caps()))
+      job.methods.push_back(Method::kDda);  // the orthographic camera: one piece, w = 1
     const CompareResult r = compare_twins(context(), job, tag);
     ASSERT_EQ(r.twins.size(), job.methods.size());
     expect_twins_agree(r);

@@ -13,6 +13,7 @@
 #include "jobs/compare_job.h"
 #include "support/impostor_fixture.h"
 #include "support/report.h"
+#include "support/test_cameras.h"
 
 namespace occam {
 namespace {
@@ -20,13 +21,13 @@ namespace {
 using testing::Fixture;
 
 // hierarchical finds every hit curve finds, at the same t within refinement precision: on the
-// pinhole and the graph camera (bent and merged across the object) by walking the pyramid along
-// each projective piece's image line, on the SPOC (curved rays, ramp across the object) stretch
-// by stretch through its stretch bound, and on the orthographic camera (no projective pieces,
-// no stretch bound) by curve's own samples in groups. Where curve steps over a texel the ray passes
-// just behind (a crossing curve never sees), the walk may stop there first: such a hit must be a
-// real crossing, in front of the stored depth just before it and within the thickness behind it at
-// it.
+// pinhole, the orthographic camera and the graph camera (bent and merged across the object) by
+// walking the pyramid along each projective piece's image line, on the SPOC (curved rays, ramp
+// across the object) stretch by stretch through its stretch bound, and on the fisheye (no
+// projective pieces, no stretch bound) by curve's own samples in groups. Where curve steps over a
+// texel the ray passes just behind (a crossing curve never sees), the walk may stop there first:
+// such a hit must be a real crossing, in front of the stored depth just before it and within the
+// thickness behind it at it.
 struct WalkCase {
   std::string name, camera;
   ParamSet params;
@@ -48,14 +49,18 @@ std::vector<WalkCase> walk_cases() {
   ParamSet hole;
   for (NamedParams& s : find_camera("spoc").contract_parameter_sets())
     if (s.name == "linear_hole") hole = std::move(s.params);
-  return {{"pinhole", "pinhole", {}},
-          {"spoc_bump", "spoc", bump},
-          {"spoc_linear_hole", "spoc", hole},
-          {"graph", "graph", {}},
-          {"orthographic", "orthographic", {}}};
+  return {{"pinhole", "pinhole", {}},           {"spoc_bump", "spoc", bump},
+          {"spoc_linear_hole", "spoc", hole},   {"graph", "graph", {}},
+          {"orthographic", "orthographic", {}}, {"fisheye", "fisheye", {}}};
 }
 
-class HierarchicalAgainstCurve : public ::testing::TestWithParam<WalkCase> {};
+// The fisheye (a test camera: straight rays with curved images, neither projective pieces nor a
+// stretch bound) is registered for the suite, so its impostor is captured as a plugin's would be.
+class HierarchicalAgainstCurve : public ::testing::TestWithParam<WalkCase> {
+ protected:
+  static void SetUpTestSuite() { register_camera(camera_entry<FisheyeCamera>()); }
+  static void TearDownTestSuite() { unregister_camera("fisheye"); }
+};
 
 // The ray's gap (ray depth - stored depth) at x, or nothing off the impostor or on an empty texel.
 std::optional<double> gap_at(const Fixture& f, const glm::vec3& x) {
@@ -199,7 +204,8 @@ TEST_P(DdaAgainstCurve, AnswersWhatCurveAnswers) {
   RecordProperty("median_position_diff", testing::sci(diffs[diffs.size() / 2]));
 }
 
-INSTANTIATE_TEST_SUITE_P(Cameras, DdaAgainstCurve, ::testing::Values("pinhole", "graph"));
+INSTANTIATE_TEST_SUITE_P(Cameras, DdaAgainstCurve,
+                         ::testing::Values("pinhole", "orthographic", "graph"));
 
 // Rays that cross the linear SPOC's hole (the line from its centre of projection through the
 // pole, where no pixel has a preimage): a stretch across it has an image box that cannot shrink,

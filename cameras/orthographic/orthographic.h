@@ -49,7 +49,7 @@ class OrthographicCamera final : public FrameCamera<T> {
   CameraCaps caps() const override {
     return {.linear_rays = true,
             .piecewise_linear_rays = true,
-            .perspective_dda = false,
+            .perspective_dda = true,
             .raster_capture = true,
             .lines_image_to_lines = true};
   }
@@ -58,6 +58,10 @@ class OrthographicCamera final : public FrameCamera<T> {
   std::optional<Vec3<T>> unproject(const Vec2<T>& pixel, T depth) const override;
   PixelRay<T> ray(const Vec2<T>& pixel) const override;
   std::optional<T> ray_speed(const Vec3<T>& world, const Vec3<T>& direction) const override;
+  // One projective piece, with w = 1 (cam_project_in_piece in the camera's text).
+  std::optional<ProjectivePoint<T>> project_in_piece(const Vec3<T>& world,
+                                                     int piece) const override;
+  bool depth_affine_in_w(int piece) const override { return math_.cam_depth_affine_in_w(piece); }
   std::vector<std::byte> pack_std140() const override;
 
  private:

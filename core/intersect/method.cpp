@@ -36,25 +36,24 @@ std::string_view method_description(Method m) {
              "stride_px, then bisection of the first crossing";
     case Method::kDda:
       return "perspective-correct DDA over every texel on the image line of each projective "
-             "piece (perspective_dda cameras only: pinhole, graph)";
+             "piece (perspective_dda cameras only: pinhole, orthographic, graph)";
     case Method::kCurve:
       return "steps of stride_px along the ray's image, by the camera's ray_speed, then bisection "
              "of the first crossing; any camera";
     case Method::kHierarchical:
-      return "on perspective_dda cameras (pinhole, graph): walks the min-max pyramid coarse to "
-             "fine along each projective piece's image line, skipping empty cells and cells the "
-             "ray's depth interval cannot meet (on the graph camera's later frusta, whose depth "
-             "is not affine in w, empty cells only), and runs curve's crossing test and "
-             "bisection at the texels, and at each texel's exit the test for a crossing past "
-             "its last probe; it finds every hit curve finds, at the same t or at a "
-             "crossing curve stepped over. On cameras that bound a ray's stretches (stretch_bound: "
-             "the SPOC) it walks the ray stretch by stretch, coarse to fine, skipping every "
-             "stretch whose image box and depth interval cannot meet the pyramid's min-max under "
-             "it, and runs curve's steps over the finest, probing both ends of every texel there; "
-             "the same guarantee. Cameras with neither (the "
-             "orthographic camera and any curved-ray plugin without the hook) fall back to "
-             "curve's own samples tested in groups against the pyramid's min: the hits and t of "
-             "curve, without O(log N) work";
+      return "on perspective_dda cameras (pinhole, orthographic, graph): walks the min-max pyramid"
+             " coarse to fine along each projective piece's image line, skipping empty cells and "
+             "cells the ray's depth interval cannot meet (on the graph camera's later frusta, "
+             "whose depth is not affine in w, empty cells only), and runs curve's crossing test "
+             "and bisection at the texels, and at each texel's exit the test for a crossing past "
+             "its last probe; it finds every hit curve finds, at the same t or at a crossing curve"
+             " stepped over. On cameras that bound a ray's stretches (stretch_bound: the SPOC) it "
+             "walks the ray stretch by stretch, coarse to fine, skipping every stretch whose image"
+             " box and depth interval cannot meet the pyramid's min-max under it, and runs curve's"
+             " steps over the finest, probing both ends of every texel there; the same guarantee. "
+             "Cameras with neither (a curved-ray plugin without the hook, such as a fisheye) fall "
+             "back to curve's own samples tested in groups against the pyramid's min: the hits and"
+             " t of curve, without O(log N) work";
   }
   return "?";
 }

@@ -26,6 +26,7 @@ layout(std140, set = 0, binding = kCameraBinding) uniform CameraUniform { GraphB
 
 // Perspective DDA runs frustum by frustum (see Camera::projective_spans).
 #define CAM_PROJECTIVE_PIECES 1
+#define CAM_PIECE_MAP 1
 #define CAM_MAX_SPANS kGraphMaxPieces
 
 // The unit roundoff of the arithmetic (C++: of real).

@@ -9,6 +9,9 @@
 #include "device_dialect.h"
 
 layout(std140, set = 0, binding = kCameraBinding) uniform CameraUniform { OrthographicBlock cam; };
+
+// One projective piece whose w is 1 (common/single_piece.glsl takes the depth for w).
+#define CAM_PIECE_MAP 1
 #endif
 
 #include "common/view_frame.glsl"
@@ -37,6 +40,15 @@ bool cam_ray_speed(vec3 p, vec3 dir, OUT(real) speed) {
   speed = cam.scale.x * length(vec2(cam_direction_to_view(dir / len)));
   return !isinf(speed) && !isnan(speed);
 }
+
+// The projection is affine, so a world line's image is a line along which t and the depth are
+// affine: a projective map with w = 1, over which dda and the line walk run as on the pinhole.
+bool cam_project_in_piece(vec3 p, int /*piece*/, OUT(vec2) pixel, OUT(real) w, OUT(real) depth) {
+  w = real(1);
+  return cam_project(p, pixel, depth);
+}
+
+bool cam_depth_affine_in_w(int /*piece*/) { return true; }
 
 #ifndef __cplusplus
 vec4 cam_clip_position(vec3 p) {

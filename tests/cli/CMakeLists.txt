@@ -29,7 +29,7 @@ occam_cli_test(resolution_range ON "--resolution" render --resolution 0)
 occam_cli_test(cameras_list OFF "pinhole: .*fov_y_deg.*orthographic: .*view_height" cameras)
 occam_cli_test(cameras_describe OFF "orthographic: parallel projection" cameras describe orthographic)
 occam_cli_test(cameras_describe_unknown ON "unknown camera 'spocc'" cameras describe spocc)
-occam_cli_test(methods_describe OFF "orthographic: falls back to the grouped march.*spoc: the pyramid stretch by stretch" methods describe hierarchical)
+occam_cli_test(methods_describe OFF "orthographic: the pyramid along image lines.*spoc: the pyramid stretch by stretch" methods describe hierarchical)
 # Each method lists the [intersect] knobs it reads, with the schema's defaults and ranges.
 occam_cli_test(methods_describe_knobs OFF "curve: .*reads \\[intersect\\]:.*stride_px +float +default 1 +image-space step, pixels \\(a number in \\[0\\.05, 64\\]\\).*thickness +float +default 0\\.05 .*\\(a number in \\[0, 10\\]\\).*max_steps +int +default 1024 .*\\(an integer in \\[1, 1048576\\]\\).*refine_steps +int +default 8 .*\\(an integer in \\[0, 64\\]\\)"
                methods describe curve)
