@@ -77,6 +77,31 @@ TEST(IsolatedImport, FilesThatCrashedAssimpAreErrors) {
   EXPECT_GE(tried, 2u);
 }
 
+// A binary glTF from the fuzzer on which assimp asks for 64 GiB at once: it catches the failed
+// allocation, and the error says what it means.
+TEST(IsolatedImport, AnAllocationAssimpCannotMakeIsAnError) {
+  const std::filesystem::path file = std::filesystem::path(OCCAM_TEST_DATA) / "assimp_faults" /
+                                     "oom-3aa97f8ba281a3e5c0eeb67f6caf767b8a362262.glb";
+  EXPECT_EQ(error_of([&] { load_mesh(file.string()); }),
+            file.string() +
+                ": cannot read mesh: the file asks for more memory than there is "
+                "(std::bad_alloc)");
+}
+
+// A .gltf or .glb file that is neither JSON nor GLB is refused before assimp reads it by name
+// too (tests/fuzz/regressions/mesh_glb has the fuzzer's inputs), and so is an empty one.
+TEST(IsolatedImport, AGltfFileThatIsNotGltfIsAnError) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("occam_not_gltf_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  for (const char* name : {"a.gltf", "b.GLB", "empty.gltf"}) {
+    std::ofstream(dir / name, std::ios::binary) << (name[0] == 'e' ? "" : "pmetrics]ra");
+    const std::string e = error_of([&] { load_mesh((dir / name).string()); });
+    EXPECT_EQ(e.rfind((dir / name).string() + ": not a ", 0), 0u) << e;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 // The child runs the in-process import a fuzzer calls: both give the same mesh from one file's
 // bytes, and the same as loading the file by name.
 TEST(IsolatedImport, TheChildRunsTheInProcessImport) {

@@ -1,8 +1,10 @@
 #include "scene/mesh_import.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <functional>
 
 #include <assimp/postprocess.h>
@@ -45,21 +47,37 @@ const aiScene* read_scene(Assimp::Importer& importer, const std::string& label,
                                          aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
                                          aiProcess_FindInvalidData);
   if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
-    const std::string why = importer.GetErrorString();
+    std::string why = importer.GetErrorString();
+    if (why.empty()) why = "assimp gave no reason";
+    // assimp catches a failed allocation and reports only its type.
+    if (why == "std::bad_alloc")
+      why = "the file asks for more memory than there is (std::bad_alloc)";
     // Points and lines are dropped above, so a point cloud reaches validation with empty meshes.
     const bool no_faces = why.find("no faces") != std::string::npos;
     throw Error(SourceLocation{label},
                 no_faces ? "cannot read mesh: it holds points or lines but no triangles (expected "
                            "a triangle mesh; assimp: " +
                                why + ")"
-                         : fmt::format("cannot read mesh: {}",
-                                       why.empty() ? "assimp gave no reason" : why));
+                         : fmt::format("cannot read mesh: {}", why));
   }
   return scene;
 }
 
 TriangleMesh mesh_from_scene(const aiScene* scene, const std::string& label,
                              const MeshLoadOptions& options, std::vector<std::string>* warnings);
+
+// check_gltf_signature on a glTF file's first bytes: enough to pass the whitespace before '{'.
+void check_gltf_file_signature(const std::filesystem::path& path) {
+  std::string format = path.extension().string();
+  std::transform(format.begin(), format.end(), format.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  if (format != ".glb" && format != ".gltf") return;
+  std::ifstream in(path, std::ios::binary);
+  std::vector<uint8_t> head(size_t(64) << 10);
+  in.read(reinterpret_cast<char*>(head.data()), std::streamsize(head.size()));
+  head.resize(size_t(in.gcount()));
+  check_gltf_signature(head, format.substr(1), path.string());
+}
 
 }  // namespace
 
@@ -75,6 +93,7 @@ TriangleMesh load_mesh(const std::string& name, const MeshLoadOptions& options,
     throw Error(
         SourceLocation{path.string()},
         fmt::format("mesh file of {} bytes is over the {} byte limit", bytes, kMaxMeshFileBytes));
+  check_gltf_file_signature(path);
   return import_isolated(
       path.string(),
       [&](std::vector<std::string>& notes) {

@@ -19,7 +19,8 @@ void check_ply_header(std::span<const uint8_t> bytes, const std::string& label);
 // For bytes read as `format` "glb" or "gltf": throws occam::Error at `label` unless they start
 // as that format must, with GLB's magic "glTF" or, for JSON, with '{' (after whitespace or a
 // UTF-8 byte order mark). assimp 5.2's glTF readers take anything else as JSON and read past the
-// end of the buffer (tests/fuzz found it); other formats pass.
+// end of the buffer (tests/fuzz found it); other formats pass. load_mesh checks a file's first
+// bytes so too.
 void check_gltf_signature(std::span<const uint8_t> bytes, const std::string& format,
                           const std::string& label);
 // All three, on bytes read as `format`; what none recognizes is left to assimp to read or report.
