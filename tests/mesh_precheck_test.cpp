@@ -1,6 +1,7 @@
 // Mesh bytes that would make assimp allocate without bound (GLB chunks past the file) or read
 // forever (a PLY header with no end), and scenes its post-processing faults on, are refused before
 // assimp gets to them; well-formed files pass through to a mesh.
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -21,6 +22,17 @@ using testing::error_of;
 std::vector<uint8_t> bytes_of(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   return std::vector<uint8_t>((std::istreambuf_iterator<char>(in)), {});
+}
+
+// The regression inputs of fuzz target `target` whose names start with `prefix`, sorted.
+std::vector<std::filesystem::path> regression_inputs(const std::string& target,
+                                                     const std::string& prefix) {
+  std::vector<std::filesystem::path> found;
+  for (const auto& entry : std::filesystem::directory_iterator(
+           std::filesystem::path(OCCAM_TEST_DATA) / "../fuzz/regressions" / target))
+    if (entry.path().filename().string().rfind(prefix, 0) == 0) found.push_back(entry.path());
+  std::sort(found.begin(), found.end());
+  return found;
 }
 
 void put_u32(std::vector<uint8_t>& bytes, size_t at, uint32_t value) {
@@ -66,36 +78,28 @@ TEST(MeshPrecheck, GlbChunksPastTheBytesAreErrorsNamingTheFile) {
 
 // The fuzzer's input that claims a 2.5 GiB JSON chunk in 4 KiB: an error before assimp allocates.
 TEST(MeshPrecheck, GlbTheFuzzersHugeChunkIsAnError) {
-  const std::filesystem::path dir =
-      std::filesystem::path(OCCAM_TEST_DATA) / "../fuzz/regressions/mesh_glb";
-  size_t tried = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    if (entry.path().filename().string().rfind("slow-unit-", 0) != 0) continue;
-    const std::string e = error_of([&] { import_mesh_in_process(bytes_of(entry.path()), "glb"); });
+  const std::vector<std::filesystem::path> inputs = regression_inputs("mesh_glb", "slow-unit-");
+  EXPECT_EQ(inputs.size(), 1u);
+  for (const std::filesystem::path& input : inputs) {
+    const std::string e = error_of([&] { import_mesh_in_process(bytes_of(input), "glb"); });
     EXPECT_NE(e.find("<memory>.glb: binary glTF of"), std::string::npos) << e;
-    ++tried;
   }
-  EXPECT_EQ(tried, 1u);
 }
 
 // The fuzzer's inputs that are neither GLB nor JSON, on which assimp's glTF readers read past the
 // buffer's end: an error before assimp reads them, as a .glb and as a .gltf.
 TEST(MeshPrecheck, GltfThatIsNeitherGlbNorJsonIsAnError) {
-  const std::filesystem::path dir =
-      std::filesystem::path(OCCAM_TEST_DATA) / "../fuzz/regressions/mesh_glb";
-  size_t tried = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    if (entry.path().filename().string().rfind("not-json-", 0) != 0) continue;
-    const std::vector<uint8_t> bytes = bytes_of(entry.path());
+  const std::vector<std::filesystem::path> inputs = regression_inputs("mesh_glb", "not-json-");
+  EXPECT_EQ(inputs.size(), 3u);
+  for (const std::filesystem::path& input : inputs) {
+    const std::vector<uint8_t> bytes = bytes_of(input);
     EXPECT_EQ(error_of([&] { import_mesh_in_process(bytes, "glb"); }),
               "<memory>.glb: not a binary glTF: expected the 4 bytes \"glTF\" at its start (a "
               "glTF in JSON is a .gltf file)");
     EXPECT_EQ(error_of([&] { import_mesh_in_process(bytes, "gltf"); }),
               "<memory>.gltf: not a glTF in JSON: expected '{' at byte 0 (a glTF file is a JSON "
               "object)");
-    ++tried;
   }
-  EXPECT_EQ(tried, 3u);
   // JSON may open after a byte order mark and whitespace; every glTF of assimp-testmodels does.
   const std::string spaced = "\xEF\xBB\xBF \r\n\t{}";
   EXPECT_NO_THROW(
@@ -130,17 +134,13 @@ TEST(MeshPrecheck, PlyFilesOfAssimpTestModelsPassAndLoad) {
 // whose magic line runs on as "plyglTFformat"), or whose last line reads "seend_header". All are
 // errors before assimp starts.
 TEST(MeshPrecheck, PlyHeadersWithoutAnEndAreErrors) {
-  const std::filesystem::path dir =
-      std::filesystem::path(OCCAM_TEST_DATA) / "../fuzz/regressions/mesh_ply";
-  size_t tried = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    if (entry.path().filename().string().rfind("timeout-", 0) != 0) continue;
-    const std::string e = error_of([&] { import_mesh_in_process(bytes_of(entry.path()), "ply"); });
+  const std::vector<std::filesystem::path> inputs = regression_inputs("mesh_ply", "timeout-");
+  EXPECT_EQ(inputs.size(), 3u);
+  for (const std::filesystem::path& input : inputs) {
+    const std::string e = error_of([&] { import_mesh_in_process(bytes_of(input), "ply"); });
     EXPECT_NE(e.find("<memory>.ply: PLY file of"), std::string::npos) << e;
     EXPECT_NE(e.find("has no end_header line"), std::string::npos) << e;
-    ++tried;
   }
-  EXPECT_EQ(tried, 3u);
   const std::string text = "ply\nformat ascii 1.0\nelement vertex 0\nend_header_not\n";
   const std::vector<uint8_t> bytes(text.begin(), text.end());
   EXPECT_NE(error_of([&] { check_ply_header(bytes, "x.ply"); }).find("x.ply: PLY file of"),
@@ -153,16 +153,12 @@ TEST(MeshPrecheck, PlyHeadersWithoutAnEndAreErrors) {
 // faulted (a bus error), found by the fuzzer: read first and post-processed after, validation
 // sees the scene the steps would get and refuses it.
 TEST(MeshImport, ScenesPostProcessingFaultsOnAreErrors) {
-  const std::filesystem::path dir =
-      std::filesystem::path(OCCAM_TEST_DATA) / "../fuzz/regressions/mesh_ply";
-  size_t tried = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    if (entry.path().filename().string().rfind("crash-", 0) != 0) continue;
-    const std::string e = error_of([&] { import_mesh_in_process(bytes_of(entry.path()), "ply"); });
+  const std::vector<std::filesystem::path> inputs = regression_inputs("mesh_ply", "crash-");
+  EXPECT_EQ(inputs.size(), 2u);
+  for (const std::filesystem::path& input : inputs) {
+    const std::string e = error_of([&] { import_mesh_in_process(bytes_of(input), "ply"); });
     EXPECT_EQ(e.rfind("<memory>.ply: cannot read mesh: ", 0), 0u) << e;
-    ++tried;
   }
-  EXPECT_EQ(tried, 2u);
 }
 
 }  // namespace

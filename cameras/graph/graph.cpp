@@ -140,9 +140,7 @@ int GraphCamera<T>::projective_spans(
 template <typename T>
 std::optional<ProjectivePoint<T>> GraphCamera<T>::project_in_piece(const Vec3<T>& world,
                                                                    int piece) const {
-  ProjectivePoint<T> q;
-  if (!math_.cam_project_in_piece(world, piece, q.pixel, q.w, q.depth)) return std::nullopt;
-  return q;
+  return this->project_in_piece_by(math_, world, piece);
 }
 
 template <typename T>

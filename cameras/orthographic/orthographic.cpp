@@ -70,9 +70,7 @@ std::optional<T> OrthographicCamera<T>::ray_speed(const Vec3<T>& world,
 template <typename T>
 std::optional<ProjectivePoint<T>> OrthographicCamera<T>::project_in_piece(const Vec3<T>& world,
                                                                           int piece) const {
-  ProjectivePoint<T> q;
-  if (!math_.cam_project_in_piece(world, piece, q.pixel, q.w, q.depth)) return std::nullopt;
-  return q;
+  return this->project_in_piece_by(math_, world, piece);
 }
 
 template <typename T>
