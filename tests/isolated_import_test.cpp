@@ -1,8 +1,10 @@
 // Mesh import in a child process: a crash, a hang or an error in the reader ends as an Error
 // naming the file, and a good import comes back whole.
 #include <signal.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <vector>
@@ -78,14 +80,21 @@ TEST(IsolatedImport, FilesThatCrashedAssimpAreErrors) {
 }
 
 // A binary glTF from the fuzzer on which assimp asks for 64 GiB at once: it catches the failed
-// allocation, and the error says what it means.
+// allocation, and the error says what it means. The child's address space is held to 16 GiB (it
+// inherits the limit), so the allocation fails on any machine.
 TEST(IsolatedImport, AnAllocationAssimpCannotMakeIsAnError) {
   const std::filesystem::path file = std::filesystem::path(OCCAM_TEST_DATA) / "assimp_faults" /
                                      "oom-3aa97f8ba281a3e5c0eeb67f6caf767b8a362262.glb";
-  EXPECT_EQ(error_of([&] { load_mesh(file.string()); }),
-            file.string() +
-                ": cannot read mesh: the file asks for more memory than there is "
-                "(std::bad_alloc)");
+  rlimit before{};
+  ASSERT_EQ(::getrlimit(RLIMIT_AS, &before), 0);
+  rlimit held = before;
+  held.rlim_cur = std::min<rlim_t>(before.rlim_cur, rlim_t(16) << 30);
+  ASSERT_EQ(::setrlimit(RLIMIT_AS, &held), 0);
+  const std::string e = error_of([&] { load_mesh(file.string()); });
+  ASSERT_EQ(::setrlimit(RLIMIT_AS, &before), 0);
+  EXPECT_EQ(e, file.string() +
+                   ": cannot read mesh: the mesh reader (assimp) ran out of memory on this file "
+                   "(std::bad_alloc); expected a well-formed mesh file");
 }
 
 // A .gltf or .glb file that is neither JSON nor GLB is refused before assimp reads it by name

@@ -100,7 +100,7 @@ TEST(MeshPrecheck, GltfThatIsNeitherGlbNorJsonIsAnError) {
               "<memory>.gltf: not a glTF in JSON: expected '{' at byte 0 (a glTF file is a JSON "
               "object)");
   }
-  // JSON may open after a byte order mark and whitespace; every glTF of assimp-testmodels does.
+  // JSON may open after a byte order mark and whitespace; the format is taken in any case.
   const std::string spaced = "\xEF\xBB\xBF \r\n\t{}";
   EXPECT_NO_THROW(
       check_gltf_signature(std::vector<uint8_t>(spaced.begin(), spaced.end()), "gltf", "a.gltf"));
@@ -109,11 +109,23 @@ TEST(MeshPrecheck, GltfThatIsNeitherGlbNorJsonIsAnError) {
               check_gltf_signature(std::vector<uint8_t>{}, "gltf", "e.gltf");
             }).find("expected '{' at byte 0"),
             std::string::npos);
-  for (const std::filesystem::directory_entry& entry :
-       std::filesystem::recursive_directory_iterator(resolve_mesh_path("assimp:glTF2"))) {
-    if (entry.path().extension() != ".gltf") continue;
-    EXPECT_NO_THROW(check_gltf_signature(bytes_of(entry.path()), "gltf", entry.path().string()));
-  }
+  EXPECT_NE(error_of([&] {
+              check_gltf_signature(std::vector<uint8_t>{'{'}, "GLB", "f.GLB");
+            }).find("not a binary glTF"),
+            std::string::npos);
+  // Every glTF 1.0 and 2.0 file of assimp-testmodels passes.
+  size_t gltf = 0, glb = 0;
+  for (const char* folder : {"assimp:glTF", "assimp:glTF2"})
+    for (const std::filesystem::directory_entry& entry :
+         std::filesystem::recursive_directory_iterator(resolve_mesh_path(folder))) {
+      const std::string ext = entry.path().extension().string();
+      if (ext != ".gltf" && ext != ".glb") continue;
+      (ext == ".gltf" ? gltf : glb)++;
+      EXPECT_NO_THROW(
+          check_gltf_signature(bytes_of(entry.path()), ext.substr(1), entry.path().string()));
+    }
+  EXPECT_EQ(gltf, 48u);
+  EXPECT_EQ(glb, 5u);
 }
 
 TEST(MeshPrecheck, PlyFilesOfAssimpTestModelsPassAndLoad) {

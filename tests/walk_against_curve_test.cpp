@@ -78,6 +78,7 @@ TEST_P(HierarchicalAgainstCurve, FindsEveryHitCurveFinds) {
   CompareJob job;
   const Scene scene = compare_scene(job);
   const WalkCase& c = GetParam();
+  ASSERT_TRUE(c.camera != "spoc" || !c.params.values().empty()) << "a SPOC set is gone";
   Fixture f(scene.objects[0].mesh, job.reflector.center, 256, c.camera, c.params);
   const SecondaryRays rays =
       make_secondary_rays(job.reflector, scene.eye, 96, SecondaryKind::kReflect);
@@ -217,6 +218,7 @@ TEST(HierarchicalAcrossTheHole, FindsEveryHitCurveFinds) {
   const std::vector<WalkCase> cases = walk_cases();
   const WalkCase& c = *std::find_if(cases.begin(), cases.end(),
                                     [](const auto& w) { return w.name == "spoc_linear_hole"; });
+  ASSERT_FALSE(c.params.values().empty()) << "the SPOC's linear_hole set is gone";
   Fixture f(scene.objects[0].mesh, job.reflector.center, 256, c.camera, c.params);
   const BoundingSphere bounds = scene.bounding_sphere();
   const glm::dvec3 to_eye = glm::normalize(job.reflector.center - bounds.center);
@@ -249,6 +251,46 @@ TEST(HierarchicalAcrossTheHole, FindsEveryHitCurveFinds) {
   EXPECT_LE(hier_gave_up, curve_gave_up);
   RecordProperty("hits", fmt::format("{} (curve {})", hier_hits, curve_hits));
   RecordProperty("most_steps", std::to_string(most_steps));
+}
+
+// Two squares facing the eye, the left one at depth 5 and the right one at depth 6: a ray that
+// reaches the left square's depth 1/256 px before its image leaves the square's last texel crosses
+// the impostor's surface there, in a sliver no probe of the walk lands in, and then passes in
+// front of the right square's texels, which the walk skips whole. hierarchical must stop at that
+// crossing; curve, whose samples are 1 px apart, steps over it.
+TEST(HierarchicalOnADepthStep, FindsTheCrossingBeforeATexelsExit) {
+  TriangleMesh step;
+  step.positions = {{-1, -1, 0}, {0, -1, 0},  {0, 1, 0},  {-1, 1, 0},
+                    {0, -1, -1}, {1, -1, -1}, {1, 1, -1}, {0, 1, -1}};
+  step.triangles = {{0, 1, 2}, {0, 2, 3}, {4, 5, 6}, {4, 6, 7}};
+  Fixture f(std::move(step), {0.0, 0.0, 5.0}, 128);
+  const Camera<double>& cam = f.impostor.camera_d();
+  const ImpostorImage& image = f.impostor.image();
+  const int row = image.height / 2;
+  // The left square's last texel on the row, and its stored depth.
+  int last = -1;
+  for (int x = 0; x + 1 < image.width; ++x) {
+    const size_t here = size_t(row) * size_t(image.width) + size_t(x);
+    if (image.covered(here) && image.covered(here + 1) &&
+        image.depth[here + 1] > image.depth[here] + 0.5f)
+      last = x;
+  }
+  ASSERT_GE(last, 0) << "no depth step on the row";
+  const size_t texel = size_t(row) * size_t(image.width) + size_t(last);
+  const double stored = image.depth[texel], y = row + 0.5;
+  const auto crossing = cam.unproject({last + 1 - 1.0 / 256, y}, stored);
+  const auto from = cam.unproject({last - 2.0, y}, stored - 0.02);
+  const auto to = cam.unproject({last + 4.0, y}, stored + 0.02);
+  ASSERT_TRUE(crossing && from && to);
+  const glm::dvec3 dir = glm::normalize(*to - *from);
+  const Ray ray{*crossing - 2.0 * dir, dir};
+  const RayOutcome hier = intersect_cpu(Method::kHierarchical, f.impostor.target(), {}, ray);
+  const RayOutcome curve = intersect_cpu(Method::kCurve, f.impostor.target(), {}, ray);
+  ASSERT_TRUE(hier.hit()) << end_reason_name(hier.reason);
+  EXPECT_NEAR(hier.t, 2.0, 1e-3);
+  EXPECT_EQ(hier.texel, uint32_t(texel));
+  EXPECT_TRUE(!curve.hit() || curve.t > 2.01)
+      << "curve should step over the sliver (else the case tests nothing)";
 }
 
 }  // namespace

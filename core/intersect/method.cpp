@@ -73,7 +73,8 @@ bool method_supports(Method m, const CameraCaps& caps, std::string* why) {
     if (why)
       *why =
           "dda needs a camera under which world lines image to lines, piece by piece, with "
-          "1/w affine along them (perspective_dda), like the pinhole or the graph camera";
+          "1/w affine along them (perspective_dda), like the pinhole, orthographic or graph "
+          "camera";
     return false;
   }
   return true;

@@ -51,7 +51,9 @@ const aiScene* read_scene(Assimp::Importer& importer, const std::string& label,
     if (why.empty()) why = "assimp gave no reason";
     // assimp catches a failed allocation and reports only its type.
     if (why == "std::bad_alloc")
-      why = "the file asks for more memory than there is (std::bad_alloc)";
+      why =
+          "the mesh reader (assimp) ran out of memory on this file (std::bad_alloc); expected a "
+          "well-formed mesh file";
     // Points and lines are dropped above, so a point cloud reaches validation with empty meshes.
     const bool no_faces = why.find("no faces") != std::string::npos;
     throw Error(SourceLocation{label},
@@ -73,9 +75,16 @@ void check_gltf_file_signature(const std::filesystem::path& path) {
                  [](unsigned char c) { return char(std::tolower(c)); });
   if (format != ".glb" && format != ".gltf") return;
   std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(SourceLocation{path.string()}, "cannot open the mesh file");
   std::vector<uint8_t> head(size_t(64) << 10);
   in.read(reinterpret_cast<char*>(head.data()), std::streamsize(head.size()));
   head.resize(size_t(in.gcount()));
+  // Whitespace all the way past what was read is left to assimp to judge.
+  const bool more = head.size() == size_t(64) << 10 && in.peek() != EOF;
+  const bool blank = std::all_of(head.begin(), head.end(), [](uint8_t c) {
+    return c == ' ' || c == '\t' || c == '\r' || c == '\n';
+  });
+  if (more && blank) return;
   check_gltf_signature(head, format.substr(1), path.string());
 }
 

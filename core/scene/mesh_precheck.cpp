@@ -1,5 +1,6 @@
 #include "scene/mesh_precheck.h"
 
+#include <algorithm>
 #include <cctype>
 #include <string_view>
 
@@ -71,8 +72,11 @@ void check_ply_header(std::span<const uint8_t> bytes, const std::string& label) 
                           bytes.size()));
 }
 
-void check_gltf_signature(std::span<const uint8_t> bytes, const std::string& format,
+void check_gltf_signature(std::span<const uint8_t> bytes, const std::string& format_given,
                           const std::string& label) {
+  std::string format = format_given;  // assimp takes its format hint in any case
+  std::transform(format.begin(), format.end(), format.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
   if (format == "glb") {
     if (!starts_with(bytes, "glTF"))
       throw Error(SourceLocation{label},

@@ -92,14 +92,14 @@ bool advance_to(Probe cur, INOUT(Probe) prev, INOUT(bool) any_domain, INOUT(bool
 // Whether the ray reaches the stored depth of a's texel past probe a (at ta, in front of it)
 // before its image leaves that texel, on the way to b (at tb, in another texel): a crossing in
 // the sliver of the texel that no probe landed in. The texel holds one depth and the ray's depth
-// is monotone, so none lies there unless the ray is behind that depth at b. Then bisection keeps
-// ta in the texel and in front, and accepts the end tb it narrows to where it is within the
-// thickness behind that depth. True when a hit was accepted.
+// along a piece is monotone (convex on the graph camera's later legs), so none lies there unless
+// the ray is behind that depth at b. Then bisection keeps ta in the texel and in front; the end
+// tb it narrows to is accepted only where it is still in the texel, within the thickness behind
+// its depth, as refine accepts. True when a hit was accepted.
 bool crossing_before_exit(Probe a, Probe b, real ta, real tb, INOUT(Outcome) o) {
   if (!a.in_image || a.gap == kNoSurface || !(a.gap < real(0))) return false;
   if (b.in_image && b.texel == a.texel) return false;
-  real stored = a.ray_depth - a.gap;
-  if (b.in_domain && b.ray_depth < stored) return false;
+  if (b.in_domain && b.ray_depth < a.ray_depth - a.gap) return false;
   for (uint i = 0u; i < search.refine_steps; ++i) {
     real tm = real(0.5) * (ta + tb);
     Probe m = probe(tm);
@@ -108,8 +108,8 @@ bool crossing_before_exit(Probe a, Probe b, real ta, real tb, INOUT(Outcome) o) 
     else tb = tm;
   }
   Probe e = probe(tb);
-  real gap = e.in_domain ? e.ray_depth - stored : kNoSurface;
-  if (gap < real(0) || gap > search.thickness) return false;
+  if (!e.in_image || e.texel != a.texel || e.gap < real(0) || e.gap > search.thickness)
+    return false;
   o.t = tb;
   o.position = ray_at(tb);
   o.texel = a.texel;

@@ -1,9 +1,10 @@
 // The hierarchical method, in the dialect of device_dialect.h (included by impostor_search.glsl,
 // so compiled for the GPU and included by the CPU reference alike).
 //
-// On cameras whose ray images are lines piece by piece (perspective_dda: the pinhole, the graph
-// camera per frustum; search.walk == kWalkLines) it walks the min-max pyramid along each piece's
-// image line, coarse to fine, as maximum-mipmap and Hi-Z tracing do. At a cell it bounds the
+// On cameras whose ray images are lines piece by piece (perspective_dda: the pinhole, the
+// orthographic camera, the graph camera per frustum; search.walk == kWalkLines) it walks the
+// min-max pyramid along each piece's image line, coarse to fine, as maximum-mipmap and Hi-Z
+// tracing do. At a cell it bounds the
 // ray's depth over the stretch of the line inside the cell (exact from the stretch's ends where
 // the depth is affine in w, see Camera::depth_affine_in_w; elsewhere only empty cells are
 // skipped); a cell that is empty, or whose [min, max + thickness] that interval cannot meet, is
@@ -15,10 +16,9 @@
 // past a texel's last probe, before its exit, is found by crossing_before_exit.
 //
 // Cameras that bound stretches of a ray (CameraCaps::stretch_bound: the SPOC) are walked
-// stretch by stretch (stretch_walk.glsl). Others (the orthographic camera, which declares no
-// projective pieces, and curved-ray cameras without a bound) get the grouped march: curve's own
-// samples, in groups of 2^level tested against the pyramid's min, so it finds exactly what curve
-// finds, without the O(log N) walk.
+// stretch by stretch (stretch_walk.glsl). Others (curved ray images without a bound, such as a
+// fisheye's) get the grouped march: curve's own samples, in groups of 2^level tested against the
+// pyramid's min, so it finds exactly what curve finds, without the O(log N) walk.
 
 // One projective piece's image line: pixel(u) = a + u delta, u in [0, 1], along which 1/w and
 // t/w are affine (k and q: their values at the ends).
@@ -67,6 +67,18 @@ bool march_tile(SpanLine l, real u0, real u1, INOUT(Probe) prev, INOUT(bool) any
     t_last = t;
   }
   return false;
+}
+
+// Whether the ray meets the depth of the last probe's texel between that probe and u_past, just
+// past the texel's end u. The probe at u_past is made only where the line's depth at u, z_at_u
+// (an upper bound where the line does not give the depth), can reach that depth.
+bool sliver_before(SpanLine l, real u_past, real z_at_u, Probe prev, real t_last,
+                   INOUT(Outcome) o) {
+  if (!prev.in_image || prev.gap == kNoSurface || !(prev.gap < real(0))) return false;
+  real stored = prev.ray_depth - prev.gap;
+  if (z_at_u + kWalkDepthMargin * abs(z_at_u) < stored) return false;
+  real t_past = line_t(l, u_past);
+  return crossing_before_exit(prev, probe(t_past), t_last, t_past, o);
 }
 
 // One projective piece of the ray; true when the search ends in it.
@@ -126,8 +138,11 @@ bool walk_span(vec3 span, INOUT(Probe) prev, INOUT(bool) any_domain, INOUT(bool)
       behind = min(z0, z1) - margin > cell.y + search.thickness;
     }
     if (in_front) {
-      // Every point of the stretch is in front of every surface here: curve's samples in it
-      // see gap < 0, so one such sample at its end stands for them all.
+      // The texel of the last probe ends at u: first the sliver past that probe, then every
+      // point of the stretch is in front of every surface here: curve's samples in it see
+      // gap < 0, so one such sample at its end stands for them all.
+      real z_at_u = depth_bounds ? line_depth(l, u, da, db) : real(kEmptyMin);
+      if (sliver_before(l, min(u_exit, u + nudge), z_at_u, prev, t_last, o)) return true;
       prev.in_domain = true;
       prev.in_image = true;
       prev.ray_depth = real(0);
@@ -149,7 +164,10 @@ bool walk_span(vec3 span, INOUT(Probe) prev, INOUT(bool) any_domain, INOUT(bool)
     u = u_exit;
     if (behind) level = min(level + 1, top);
   }
-  return false;
+  // The sliver of the last texel, up to the span's end (curve's last sample, at the bounding
+  // sphere's exit) or just past the image's edge.
+  real z_at_end = depth_bounds ? line_depth(l, u_end, da, db) : real(kEmptyMin);
+  return sliver_before(l, min(real(1), u_end + nudge), z_at_end, prev, t_last, o);
 }
 
 // The least min and greatest max depth of the level's cells that the pixel box [lo, hi] touches
