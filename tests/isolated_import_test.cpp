@@ -97,13 +97,13 @@ TEST(IsolatedImport, AnAllocationAssimpCannotMakeIsAnError) {
                    "(std::bad_alloc); expected a well-formed mesh file");
 }
 
-// A .gltf or .glb file that is neither JSON nor GLB is refused before assimp reads it by name
-// too (tests/fuzz/regressions/mesh_glb has the fuzzer's inputs), and so is an empty one.
-TEST(IsolatedImport, AGltfFileThatIsNotGltfIsAnError) {
+// A .gltf, .glb or .ply file that does not start as its format must is refused before assimp reads
+// it by name too (tests/fuzz/regressions/mesh_glb has the fuzzer's inputs), and so is an empty one.
+TEST(IsolatedImport, AFileThatDoesNotStartAsItsFormatIsAnError) {
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("occam_not_gltf_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  for (const char* name : {"a.gltf", "b.GLB", "empty.gltf"}) {
+  for (const char* name : {"a.gltf", "b.GLB", "c.ply", "empty.gltf"}) {
     std::ofstream(dir / name, std::ios::binary) << (name[0] == 'e' ? "" : "pmetrics]ra");
     const std::string e = error_of([&] { load_mesh((dir / name).string()); });
     EXPECT_EQ(e.rfind((dir / name).string() + ": not a ", 0), 0u) << e;

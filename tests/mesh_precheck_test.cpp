@@ -103,14 +103,14 @@ TEST(MeshPrecheck, GltfThatIsNeitherGlbNorJsonIsAnError) {
   // JSON may open after a byte order mark and whitespace; the format is taken in any case.
   const std::string spaced = "\xEF\xBB\xBF \r\n\t{}";
   EXPECT_NO_THROW(
-      check_gltf_signature(std::vector<uint8_t>(spaced.begin(), spaced.end()), "gltf", "a.gltf"));
-  EXPECT_NO_THROW(check_gltf_signature(std::vector<uint8_t>{'x'}, "obj", "a.obj"));
+      check_format_signature(std::vector<uint8_t>(spaced.begin(), spaced.end()), "gltf", "a.gltf"));
+  EXPECT_NO_THROW(check_format_signature(std::vector<uint8_t>{'x'}, "obj", "a.obj"));
   EXPECT_NE(error_of([&] {
-              check_gltf_signature(std::vector<uint8_t>{}, "gltf", "e.gltf");
+              check_format_signature(std::vector<uint8_t>{}, "gltf", "e.gltf");
             }).find("expected '{' at byte 0"),
             std::string::npos);
   EXPECT_NE(error_of([&] {
-              check_gltf_signature(std::vector<uint8_t>{'{'}, "GLB", "f.GLB");
+              check_format_signature(std::vector<uint8_t>{'{'}, "GLB", "f.GLB");
             }).find("not a binary glTF"),
             std::string::npos);
   // Every glTF 1.0 and 2.0 file of assimp-testmodels passes.
@@ -122,7 +122,7 @@ TEST(MeshPrecheck, GltfThatIsNeitherGlbNorJsonIsAnError) {
       if (ext != ".gltf" && ext != ".glb") continue;
       (ext == ".gltf" ? gltf : glb)++;
       EXPECT_NO_THROW(
-          check_gltf_signature(bytes_of(entry.path()), ext.substr(1), entry.path().string()));
+          check_format_signature(bytes_of(entry.path()), ext.substr(1), entry.path().string()));
     }
   EXPECT_EQ(gltf, 48u);
   EXPECT_EQ(glb, 5u);
@@ -159,6 +159,24 @@ TEST(MeshPrecheck, PlyHeadersWithoutAnEndAreErrors) {
             std::string::npos);
   const std::string ended = "ply\r\nformat ascii 1.0\r\nend_header\r\n";
   EXPECT_NO_THROW(check_ply_header(std::vector<uint8_t>(ended.begin(), ended.end()), "y.ply"));
+}
+
+// The fuzzer's .ply that opens with NUL bytes before "ply": assimp's PLY reader takes it and reads
+// on past 10 s. A .ply must start with "ply" (every PLY of assimp-testmodels does); so must a file
+// loaded by name.
+TEST(MeshPrecheck, PlyThatDoesNotStartWithPlyIsAnError) {
+  const std::vector<std::filesystem::path> inputs = regression_inputs("mesh_ply", "not-ply-");
+  EXPECT_EQ(inputs.size(), 1u);
+  for (const std::filesystem::path& input : inputs)
+    EXPECT_EQ(error_of([&] { import_mesh_in_process(bytes_of(input), "ply"); }),
+              "<memory>.ply: not a PLY file: expected the 3 letters \"ply\" at its start");
+  const std::string upper = "PLY\nformat ascii 1.0\nend_header\n";
+  EXPECT_NO_THROW(
+      check_format_signature(std::vector<uint8_t>(upper.begin(), upper.end()), "PLY", "u.PLY"));
+  EXPECT_NE(error_of([&] {
+              check_format_signature(std::vector<uint8_t>{'p', 'l'}, "ply", "s.ply");
+            }).find("not a PLY file"),
+            std::string::npos);
 }
 
 // PLY files on which assimp's Triangulate asserted (an abort) and another post-processing step

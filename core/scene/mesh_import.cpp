@@ -68,12 +68,12 @@ const aiScene* read_scene(Assimp::Importer& importer, const std::string& label,
 TriangleMesh mesh_from_scene(const aiScene* scene, const std::string& label,
                              const MeshLoadOptions& options, std::vector<std::string>* warnings);
 
-// check_gltf_signature on a glTF file's first bytes: enough to pass the whitespace before '{'.
-void check_gltf_file_signature(const std::filesystem::path& path) {
+// check_format_signature on a file's first bytes: enough to pass a glTF's whitespace before '{'.
+void check_file_signature(const std::filesystem::path& path) {
   std::string format = path.extension().string();
   std::transform(format.begin(), format.end(), format.begin(),
                  [](unsigned char c) { return char(std::tolower(c)); });
-  if (format != ".glb" && format != ".gltf") return;
+  if (format != ".glb" && format != ".gltf" && format != ".ply") return;
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(SourceLocation{path.string()}, "cannot open the mesh file");
   std::vector<uint8_t> head(size_t(64) << 10);
@@ -85,7 +85,7 @@ void check_gltf_file_signature(const std::filesystem::path& path) {
     return c == ' ' || c == '\t' || c == '\r' || c == '\n';
   });
   if (more && blank) return;
-  check_gltf_signature(head, format.substr(1), path.string());
+  check_format_signature(head, format.substr(1), path.string());
 }
 
 }  // namespace
@@ -102,7 +102,7 @@ TriangleMesh load_mesh(const std::string& name, const MeshLoadOptions& options,
     throw Error(
         SourceLocation{path.string()},
         fmt::format("mesh file of {} bytes is over the {} byte limit", bytes, kMaxMeshFileBytes));
-  check_gltf_file_signature(path);
+  check_file_signature(path);
   return import_isolated(
       path.string(),
       [&](std::vector<std::string>& notes) {

@@ -21,6 +21,12 @@ bool starts_with(std::span<const uint8_t> bytes, std::string_view prefix) {
          std::string_view(reinterpret_cast<const char*>(bytes.data()), prefix.size()) == prefix;
 }
 
+// assimp's PLY reader takes any file whose first three letters are "ply", in any case.
+bool starts_as_ply(std::span<const uint8_t> bytes) {
+  return bytes.size() >= 3 && std::tolower(bytes[0]) == 'p' && std::tolower(bytes[1]) == 'l' &&
+         std::tolower(bytes[2]) == 'y';
+}
+
 }  // namespace
 
 void check_glb_structure(std::span<const uint8_t> bytes, const std::string& label) {
@@ -53,10 +59,7 @@ void check_glb_structure(std::span<const uint8_t> bytes, const std::string& labe
 }
 
 void check_ply_header(std::span<const uint8_t> bytes, const std::string& label) {
-  // assimp's PLY reader takes any file whose first three letters are "ply", in any case.
-  if (bytes.size() < 3 || std::tolower(bytes[0]) != 'p' || std::tolower(bytes[1]) != 'l' ||
-      std::tolower(bytes[2]) != 'y')
-    return;
+  if (!starts_as_ply(bytes)) return;
   const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   constexpr std::string_view kEnd = "end_header";
   for (size_t at = text.find(kEnd); at != std::string_view::npos; at = text.find(kEnd, at + 1)) {
@@ -72,8 +75,8 @@ void check_ply_header(std::span<const uint8_t> bytes, const std::string& label) 
                           bytes.size()));
 }
 
-void check_gltf_signature(std::span<const uint8_t> bytes, const std::string& format_given,
-                          const std::string& label) {
+void check_format_signature(std::span<const uint8_t> bytes, const std::string& format_given,
+                            const std::string& label) {
   std::string format = format_given;  // assimp takes its format hint in any case
   std::transform(format.begin(), format.end(), format.begin(),
                  [](unsigned char c) { return char(std::tolower(c)); });
@@ -82,6 +85,12 @@ void check_gltf_signature(std::span<const uint8_t> bytes, const std::string& for
       throw Error(SourceLocation{label},
                   "not a binary glTF: expected the 4 bytes \"glTF\" at its start (a glTF in JSON "
                   "is a .gltf file)");
+    return;
+  }
+  if (format == "ply") {
+    if (!starts_as_ply(bytes))
+      throw Error(SourceLocation{label},
+                  "not a PLY file: expected the 3 letters \"ply\" at its start");
     return;
   }
   if (format != "gltf") return;
@@ -98,7 +107,7 @@ void check_gltf_signature(std::span<const uint8_t> bytes, const std::string& for
 
 void precheck_mesh_bytes(std::span<const uint8_t> bytes, const std::string& format,
                          const std::string& label) {
-  check_gltf_signature(bytes, format, label);
+  check_format_signature(bytes, format, label);
   check_glb_structure(bytes, label);
   check_ply_header(bytes, label);
 }

@@ -16,13 +16,14 @@ void check_glb_structure(std::span<const uint8_t> bytes, const std::string& labe
 // For bytes that start with "ply" (in any case, as assimp's PLY reader takes them): throws
 // occam::Error at `label` when no line of the file is end_header.
 void check_ply_header(std::span<const uint8_t> bytes, const std::string& label);
-// For bytes read as `format` "glb" or "gltf": throws occam::Error at `label` unless they start
-// as that format must, with GLB's magic "glTF" or, for JSON, with '{' (after whitespace or a
-// UTF-8 byte order mark). assimp 5.2's glTF readers take anything else as JSON and read past the
-// end of the buffer (tests/fuzz found it); other formats pass. load_mesh checks a file's first
-// bytes so too.
-void check_gltf_signature(std::span<const uint8_t> bytes, const std::string& format,
-                          const std::string& label);
+// For bytes read as `format` "glb", "gltf" or "ply" (in any case): throws occam::Error at
+// `label` unless they start as that format must: with GLB's magic "glTF", with '{' for glTF's
+// JSON (after whitespace or a UTF-8 byte order mark), with "ply" for PLY. assimp 5.2's glTF
+// readers take anything else as JSON and read past the end of the buffer, and its PLY reader
+// reads a ".ply" that starts otherwise on and on (tests/fuzz found both); other formats pass.
+// load_mesh checks a file's first bytes so too.
+void check_format_signature(std::span<const uint8_t> bytes, const std::string& format,
+                            const std::string& label);
 // All three, on bytes read as `format`; what none recognizes is left to assimp to read or report.
 void precheck_mesh_bytes(std::span<const uint8_t> bytes, const std::string& format,
                          const std::string& label);
