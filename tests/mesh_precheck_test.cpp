@@ -86,6 +86,32 @@ TEST(MeshPrecheck, GlbTheFuzzersHugeChunkIsAnError) {
   }
 }
 
+// The fuzzer's binary glTFs on which assimp's JSON reading runs past the buffer: a version it
+// does not know (1024, 65280) and a glTF 1.0 scene of no bytes. Refused before assimp reads them,
+// and a first chunk that is not JSON too.
+TEST(MeshPrecheck, GlbWhoseJsonDoesNotOpenAnObjectIsAnError) {
+  const std::vector<std::filesystem::path> inputs = regression_inputs("mesh_glb", "bad-json-");
+  EXPECT_EQ(inputs.size(), 3u);
+  std::vector<std::string> reasons;
+  for (const std::filesystem::path& input : inputs) {
+    const std::string e = error_of([&] { import_mesh_in_process(bytes_of(input), "glb"); });
+    EXPECT_EQ(e.rfind("<memory>.glb: binary glTF of ", 0), 0u) << e;
+    reasons.push_back(e.substr(e.find(": ", e.find("bytes")) + 2));
+  }
+  std::sort(reasons.begin(), reasons.end());
+  EXPECT_EQ(reasons, (std::vector<std::string>{
+                         "its JSON of 0 bytes at byte 20 does not open an object (expected a "
+                         "well-formed GLB file)",
+                         "version 1024, where GLB has 1 or 2 (expected a well-formed GLB file)",
+                         "version 65280, where GLB has 1 or 2 (expected a well-formed GLB file)"}));
+  std::vector<uint8_t> binary_first = bytes_of(resolve_mesh_path(kModels[0]));
+  put_u32(binary_first, 16, 0x004E4942);  // "BIN\0"
+  EXPECT_NE(error_of([&] {
+              check_glb_structure(binary_first, "b.glb");
+            }).find("its first chunk is not JSON"),
+            std::string::npos);
+}
+
 // The fuzzer's inputs that are neither GLB nor JSON, on which assimp's glTF readers read past the
 // buffer's end: an error before assimp reads them, as a .glb and as a .gltf.
 TEST(MeshPrecheck, GltfThatIsNeitherGlbNorJsonIsAnError) {

@@ -41,19 +41,31 @@ void check_glb_structure(std::span<const uint8_t> bytes, const std::string& labe
   // Lengths are checked against the bytes there are, not the declared total: assimp reads past
   // a declared length that is too short, and some files (assimp-testmodels' glTF 1.0
   // BoxTextured.glb) declare one a little longer than themselves.
-  if (u32_at(bytes, 4) == 1) {  // glTF 1.0: one scene (JSON) block after a 20-byte header
-    if (const uint32_t scene = u32_at(bytes, 12); scene > bytes.size() - 20)
+  // assimp reads the JSON part through to a terminator it does not have unless the part opens
+  // an object, and takes any version for one of the two it knows.
+  const auto expect_json = [&](size_t at, uint32_t part) {
+    if (part < 2 || bytes[at] != '{')
+      fail(fmt::format("its JSON of {} bytes at byte {} does not open an object", part, at));
+  };
+  const uint32_t version = u32_at(bytes, 4);
+  if (version == 1) {  // glTF 1.0: one scene (JSON) block after a 20-byte header
+    const uint32_t scene = u32_at(bytes, 12);
+    if (scene > bytes.size() - 20)
       fail(fmt::format("its scene of {} bytes runs past the end", scene));
+    expect_json(20, scene);
     return;
   }
+  if (version != 2) fail(fmt::format("version {}, where GLB has 1 or 2", version));
   // glTF 2.0: chunks of (length, type, data) up to the declared length, the first (the JSON)
   // always read.
+  if (u32_at(bytes, 16) != 0x4E4F534Au) fail("its first chunk is not JSON");
   const uint32_t length = u32_at(bytes, 8);
   for (size_t at = kHeaderBytes; at == kHeaderBytes || at < length;) {
     if (bytes.size() - at < kChunkHeaderBytes) return;  // assimp reports a missing chunk
     const uint32_t chunk = u32_at(bytes, at);
     if (chunk > bytes.size() - at - kChunkHeaderBytes)
       fail(fmt::format("the chunk at byte {} claims {} bytes, past the end", at, chunk));
+    if (at == kHeaderBytes) expect_json(at + kChunkHeaderBytes, chunk);
     at += kChunkHeaderBytes + chunk;
   }
 }

@@ -11,7 +11,9 @@
 namespace occam {
 
 // For bytes that start with GLB's magic "glTF": throws occam::Error at `label` when the header is
-// cut short or a chunk (glTF 2.0) or the scene block (glTF 1.0) claims more bytes than follow it.
+// cut short, the version is neither 1 nor 2, a chunk (glTF 2.0) or the scene block (glTF 1.0)
+// claims more bytes than follow it, or the JSON part (the first chunk, or the scene) is not JSON
+// that opens an object.
 void check_glb_structure(std::span<const uint8_t> bytes, const std::string& label);
 // For bytes that start with "ply" (in any case, as assimp's PLY reader takes them): throws
 // occam::Error at `label` when no line of the file is end_header.
