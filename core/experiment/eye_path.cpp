@@ -142,6 +142,12 @@ std::vector<Frame> eye_path_frames(const std::map<std::string, LocatedValue>& lo
                             "kind is \"{}\" ({}); expected the key dropped or kind set",
                             name, kinds_reading(name), kind, kind_where.str()));
   }
+  // A kind that cannot go without one of its keys names it at the kind's line.
+  const auto require = [&](const char* kind_name, const std::string& key, const char* what) {
+    if (!given.count(kEyePathPrefix + key))
+      throw Error(kind_where, fmt::format("[scene.eye_path] kind = \"{}\" needs key '{}', {}",
+                                          kind_name, key, what));
+  };
   const glm::dvec3 placed = settings.scene.eye;
   const glm::dvec3 centre = settings.scene.reflector_center;
   std::vector<glm::dvec3> eyes;
@@ -162,18 +168,12 @@ std::vector<Frame> eye_path_frames(const std::map<std::string, LocatedValue>& lo
         eyes.push_back(centre + step(path.from_scale, path.to_scale, i, n) * (placed - centre));
       break;
     case EyePathKind::kLine:
-      if (!given.count(std::string(kEyePathPrefix) + "end"))
-        throw Error(kind_where,
-                    "[scene.eye_path] kind = \"line\" needs key 'end', the last eye (the first "
-                    "is scene.eye)");
+      require("line", "end", "the last eye (the first is scene.eye)");
       for (size_t i = 0; i < n; ++i)
         eyes.push_back(placed + step(0.0, 1.0, i, n) * (path.end - placed));
       break;
     case EyePathKind::kList:
-      if (!given.count(std::string(kEyePathPrefix) + "positions"))
-        throw Error(kind_where,
-                    "[scene.eye_path] kind = \"list\" needs key 'positions', the eyes as "
-                    "[[x, y, z], ...]");
+      require("list", "positions", "the eyes as [[x, y, z], ...]");
       eyes = parse_eye_positions(path.positions, where("positions"));
       break;
   }

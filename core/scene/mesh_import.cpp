@@ -1,10 +1,8 @@
 #include "scene/mesh_import.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <functional>
 
 #include <assimp/postprocess.h>
@@ -67,26 +65,6 @@ const aiScene* read_scene(Assimp::Importer& importer, const std::string& label,
 
 TriangleMesh mesh_from_scene(const aiScene* scene, const std::string& label,
                              const MeshLoadOptions& options, std::vector<std::string>* warnings);
-
-// check_format_signature on a file's first bytes: enough to pass a glTF's whitespace before '{'.
-void check_file_signature(const std::filesystem::path& path) {
-  std::string format = path.extension().string();
-  std::transform(format.begin(), format.end(), format.begin(),
-                 [](unsigned char c) { return char(std::tolower(c)); });
-  if (format != ".glb" && format != ".gltf" && format != ".ply") return;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(SourceLocation{path.string()}, "cannot open the mesh file");
-  std::vector<uint8_t> head(size_t(64) << 10);
-  in.read(reinterpret_cast<char*>(head.data()), std::streamsize(head.size()));
-  head.resize(size_t(in.gcount()));
-  // Whitespace all the way past what was read is left to assimp to judge.
-  const bool more = head.size() == size_t(64) << 10 && in.peek() != EOF;
-  const bool blank = std::all_of(head.begin(), head.end(), [](uint8_t c) {
-    return c == ' ' || c == '\t' || c == '\r' || c == '\n';
-  });
-  if (more && blank) return;
-  check_format_signature(head, format.substr(1), path.string());
-}
 
 }  // namespace
 

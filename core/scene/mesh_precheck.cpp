@@ -1,12 +1,14 @@
 #include "scene/mesh_precheck.h"
 
-#include <algorithm>
 #include <cctype>
+#include <fstream>
 #include <string_view>
+#include <vector>
 
 #include <fmt/format.h>
 
 #include "util/error.h"
+#include "util/suggest.h"
 
 namespace occam {
 namespace {
@@ -19,6 +21,15 @@ uint32_t u32_at(std::span<const uint8_t> bytes, size_t at) {
 bool starts_with(std::span<const uint8_t> bytes, std::string_view prefix) {
   return bytes.size() >= prefix.size() &&
          std::string_view(reinterpret_cast<const char*>(bytes.data()), prefix.size()) == prefix;
+}
+
+// Where a glTF's JSON may open: past a UTF-8 byte order mark and whitespace.
+size_t json_start(std::span<const uint8_t> bytes) {
+  size_t at = starts_with(bytes, "\xEF\xBB\xBF") ? 3 : 0;
+  while (at < bytes.size() &&
+         std::string_view(" \t\r\n").find(char(bytes[at])) != std::string_view::npos)
+    ++at;
+  return at;
 }
 
 // assimp's PLY reader takes any file whose first three letters are "ply", in any case.
@@ -89,9 +100,7 @@ void check_ply_header(std::span<const uint8_t> bytes, const std::string& label) 
 
 void check_format_signature(std::span<const uint8_t> bytes, const std::string& format_given,
                             const std::string& label) {
-  std::string format = format_given;  // assimp takes its format hint in any case
-  std::transform(format.begin(), format.end(), format.begin(),
-                 [](unsigned char c) { return char(std::tolower(c)); });
+  const std::string format = lowercase(format_given);  // assimp takes its hint in any case
   if (format == "glb") {
     if (!starts_with(bytes, "glTF"))
       throw Error(SourceLocation{label},
@@ -106,15 +115,26 @@ void check_format_signature(std::span<const uint8_t> bytes, const std::string& f
     return;
   }
   if (format != "gltf") return;
-  size_t at = starts_with(bytes, "\xEF\xBB\xBF") ? 3 : 0;
-  while (at < bytes.size() &&
-         std::string_view(" \t\r\n").find(char(bytes[at])) != std::string_view::npos)
-    ++at;
+  const size_t at = json_start(bytes);
   if (at == bytes.size() || bytes[at] != '{')
     throw Error(SourceLocation{label},
                 fmt::format("not a glTF in JSON: expected '{{' at byte {} (a glTF file is a JSON "
                             "object)",
                             at));
+}
+
+void check_file_signature(const std::filesystem::path& path) {
+  const std::string format = lowercase(path.extension().string());
+  if (format != ".glb" && format != ".gltf" && format != ".ply") return;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(SourceLocation{path.string()}, "cannot open the mesh file");
+  constexpr size_t kHeadBytes = size_t(64) << 10;  // enough to pass a glTF's whitespace
+  std::vector<uint8_t> head(kHeadBytes);
+  in.read(reinterpret_cast<char*>(head.data()), std::streamsize(head.size()));
+  head.resize(size_t(in.gcount()));
+  // Whitespace all the way past what was read is left to assimp to judge.
+  if (head.size() == kHeadBytes && in.peek() != EOF && json_start(head) == head.size()) return;
+  check_format_signature(head, format.substr(1), path.string());
 }
 
 void precheck_mesh_bytes(std::span<const uint8_t> bytes, const std::string& format,

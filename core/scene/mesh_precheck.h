@@ -5,6 +5,7 @@
 // JSON chunk), a glTF that is not JSON is read past its end, and a PLY header with no end_header
 // line is read forever.
 #include <cstdint>
+#include <filesystem>
 #include <span>
 #include <string>
 
@@ -23,9 +24,13 @@ void check_ply_header(std::span<const uint8_t> bytes, const std::string& label);
 // JSON (after whitespace or a UTF-8 byte order mark), with "ply" for PLY. assimp 5.2's glTF
 // readers take anything else as JSON and read past the end of the buffer, and its PLY reader
 // reads a ".ply" that starts otherwise on and on (tests/fuzz found both); other formats pass.
-// load_mesh checks a file's first bytes so too.
+// load_mesh checks a file's first bytes so too (check_file_signature).
 void check_format_signature(std::span<const uint8_t> bytes, const std::string& format,
                             const std::string& label);
+// check_format_signature on the first 64 KiB of a .glb, .gltf or .ply file (its extension, in
+// any case, names the format), for load_mesh; throws occam::Error at the path when it cannot be
+// opened. A file whose first 64 KiB are all whitespace is left to assimp.
+void check_file_signature(const std::filesystem::path& path);
 // All three, on bytes read as `format`; what none recognizes is left to assimp to read or report.
 void precheck_mesh_bytes(std::span<const uint8_t> bytes, const std::string& format,
                          const std::string& label);

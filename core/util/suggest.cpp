@@ -1,8 +1,9 @@
 #include "util/suggest.h"
 
-#include <fmt/format.h>
-
 #include <algorithm>
+#include <cctype>
+
+#include <fmt/format.h>
 
 namespace occam {
 
@@ -16,6 +17,12 @@ std::string trim(const std::string& text) {
   const size_t b = text.find_first_not_of(" \t\r\n");
   if (b == std::string::npos) return "";
   return text.substr(b, text.find_last_not_of(" \t\r\n") - b + 1);
+}
+
+std::string lowercase(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  return text;
 }
 
 std::string quoted(const std::string& text, size_t max_chars) {

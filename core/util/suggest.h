@@ -9,6 +9,8 @@ namespace occam {
 std::string join(const std::vector<std::string>& items, const std::string& separator);
 // Without leading and trailing spaces, tabs and line breaks.
 std::string trim(const std::string& text);
+// The text with ASCII letters in lower case.
+std::string lowercase(std::string text);
 // The text in double quotes for a message: control characters escaped (\t, \n, \xNN) and
 // anything past `max_chars` cut with "..." and the full length, so one line stays one line.
 std::string quoted(const std::string& text, size_t max_chars = 80);

@@ -1,7 +1,6 @@
 #include "vk/context.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cstdlib>
 #include <cstring>
 #include <optional>
@@ -10,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "util/suggest.h"
 #include "vk/check.h"
 
 namespace occam::vk {
@@ -23,12 +23,6 @@ VKAPI_ATTR VkBool32 VKAPI_CALL debug_callback(VkDebugUtilsMessageSeverityFlagBit
                                               void* user) {
   static_cast<Context*>(user)->on_message(data && data->pMessage ? data->pMessage : "(no text)");
   return VK_FALSE;
-}
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return char(std::tolower(c)); });
-  return s;
 }
 
 bool env_flag(const char* name) {
@@ -165,7 +159,7 @@ std::vector<std::string> device_names(VkInstance instance) {
 size_t choose_device(const std::vector<std::string>& names, const std::string& wanted) {
   const auto find = [&](const std::string& needle) -> std::optional<size_t> {
     for (size_t i = 0; i < names.size(); ++i)
-      if (lower(names[i]).find(lower(needle)) != std::string::npos) return i;
+      if (lowercase(names[i]).find(lowercase(needle)) != std::string::npos) return i;
     return std::nullopt;
   };
   if (wanted.empty()) return find("llvmpipe").value_or(0);
