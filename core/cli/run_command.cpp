@@ -26,6 +26,11 @@ std::function<int()> add_run_command(CLI::App& app) {
   cmd->add_flag("--dry-run", *dry_run, "print the points and the stages that would run, and stop");
   cmd->add_flag("--force", options->force, "recompute points that are already finished");
   cmd->add_flag("--fail-fast", options->fail_fast, "stop at the first failed point");
+  cmd->add_option("--timing-batch-ms", options->timing.min_batch_ms,
+                  "time each method per ray over batches of at least this many milliseconds "
+                  "(docs/metrics.md, time per ray)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10000.0));
   cmd->add_option("--shard", *shard,
                   "run only shard I of N (0 <= I < N), as a cluster's array task does; "
                   "`occam merge` then writes the tables");

@@ -119,6 +119,7 @@ std::filesystem::path write_report(const std::filesystem::path& dir) {
       {"steps", "steps"},
       {"cells", "cells"},
       {"ns/ray", "time-per-ray"},
+      {"x exact (Embree)", "exact-trace-and-speedup"},
       {"capture ms", "capture-time"},
       {"silhouette samples (useful)", "silhouette-samples"},
       {"resolution lost", "resolution-lost"},
@@ -144,7 +145,7 @@ std::filesystem::path write_report(const std::filesystem::path& dir) {
                           cell(row, kCaptureRasterDepthErrorP99.name, "{:.1e}"))
             : "";
     md += fmt::format(
-        " {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+        " {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
         counted(row, kMetricsCoverage, kMetricsCovered, kMetricsTruthHits),
         counted(row, kMetricsHitRate, kMetricsBothHit, kMetricsTruthHits),
         counted(row, kMetricsBandCoverage, kMetricsBandCovered, kMetricsBandTruthHits),
@@ -154,8 +155,10 @@ std::filesystem::path write_report(const std::filesystem::path& dir) {
         cell(row, kMetricsPositionErrorMean.name),
         no_truth ? "n/a" : cell(row, kMetricsImagePsnrDb.name, "{:.1f}"),
         cell(row, kMetricsStepsMean.name, "{:.1f}"), cell(row, kMetricsCellsMean.name, "{:.1f}"),
-        cell(row, kMetricsNsPerRay.name, "{:.1f}"), cell(row, kCaptureCaptureWallMs.name, "{:.1f}"),
-        sil, percent(row, kCaptureResolutionLost.name), raster);
+        cell(row, kMetricsNsPerRay.name, "{:.1f}"),
+        cell(row, kMetricsSpeedupVsExact.name, "{:.2f}"),
+        cell(row, kCaptureCaptureWallMs.name, "{:.1f}"), sil,
+        percent(row, kCaptureResolutionLost.name), raster);
   }
   md += fmt::format(
       "\nEach share is followed by its count over its denominator; band and hidden come from one "

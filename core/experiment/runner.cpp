@@ -94,14 +94,45 @@ struct Caches {
   std::map<std::string, std::unique_ptr<EnvmapStage>> envmaps;
 };
 
-// What a run gives without ground truth: counts and time, no shares.
-nlohmann::json run_json(const MethodRun& run) {
+// A frame's costs per ray: its method's and the exact trace's on its rays.
+struct FrameCosts {
+  std::optional<MarginalCost> method, exact;
+};
+
+// The method's times: one call's, and per ray its marginal cost against the exact trace's.
+void set_timing(MethodMetrics& m, const MethodRun& run, const FrameCosts& costs) {
+  m.time_ms = run.time_ms;
+  m.timer = run.timer;
+  m.ns_per_ray = run.outcomes.empty() ? 0 : 1e6 * run.time_ms / double(run.outcomes.size());
+  if (costs.method) {
+    m.ns_per_ray = costs.method->ns_per_ray;
+    m.submit_ms = costs.method->submit_ms;
+    m.timed_rays = costs.method->largest_batch;
+  }
+  if (costs.method && costs.exact && m.ns_per_ray > 0)
+    m.speedup_vs_exact = costs.exact->ns_per_ray / m.ns_per_ray;
+}
+
+// What a run gives without ground truth: counts and times, no shares.
+nlohmann::json run_json(const MethodRun& run, const FrameCosts& costs) {
+  MethodMetrics m;
+  set_timing(m, run, costs);
   size_t hits = 0;
   for (const RayOutcome& o : run.outcomes) hits += o.hit();
-  return {{"rays", run.outcomes.size()},
-          {"hits", hits},
-          {"time_ms", run.time_ms},
-          {"timer", run.timer}};
+  nlohmann::json j = to_json(m);
+  nlohmann::json out = {{"rays", run.outcomes.size()}, {"hits", hits}};
+  for (const char* key :
+       {"time_ms", "ns_per_ray", "submit_ms", "timed_rays", "speedup_vs_exact", "timer"})
+    out[key] = j[key];
+  return out;
+}
+
+// The exact trace's cost per ray on the point's rays (Embree on every core).
+nlohmann::json exact_json(const MarginalCost& cost) {
+  return {{"ns_per_ray", cost.ns_per_ray},
+          {"submit_ms", cost.submit_ms},
+          {"timed_rays", cost.largest_batch},
+          {"timer", "cpu steady clock"}};
 }
 
 // One frame of an eye path or a motion: where its eye is, which capture answered it, what that
@@ -115,6 +146,10 @@ nlohmann::json frame_json(const Frame& frame, size_t index, nlohmann::json metri
   metrics["capture_frame"] = frame.capture_frame;
   metrics["recaptured"] = frame.capture_frame == index;
   metrics["capture_ms"] = frame.capture_frame == index ? capture_ms : 0.0;
+  // What the frame costs a renderer that recaptures when this frame did: capture and search.
+  metrics["frame_ms"] =
+      metrics["capture_ms"].get<double>() +
+      1e-6 * metrics["ns_per_ray"].get<double>() * double(metrics["rays"].get<size_t>());
   metrics["exact_bvh_ms"] = scene.bvh_ms;
   metrics["exact_trace_ms"] = truth.trace_ms;
   return metrics;
@@ -124,14 +159,18 @@ nlohmann::json frame_json(const Frame& frame, size_t index, nlohmann::json metri
 // method's run and, with ground truth, the metrics (null without).
 struct FrameResult {
   MethodRun run;
+  FrameCosts costs;
   std::optional<MethodMetrics> metrics;
   const TruthStage* truth = nullptr;
   const ReferenceSet* reference = nullptr;
 };
 
+// The point's method on one frame. The first frame of a point is timed per ray (`timing`), and
+// so is the exact trace of its rays; later frames carry the first frame's costs (`first`).
 FrameResult compute_frame(const vk::Context& ctx, const Point& p, const Frame& frame,
                           const SceneStage& scene, CaptureStage* capture, EnvmapStage* envmap,
-                          Caches& caches, StageCounts& ran) {
+                          Caches& caches, StageCounts& ran, const MarginalCostOptions& timing,
+                          const FrameCosts* first) {
   FrameResult result;
   // Without ground truth the rays are still the frame's own, shared by the scene's points.
   auto& truth =
@@ -143,7 +182,10 @@ FrameResult compute_frame(const vk::Context& ctx, const Point& p, const Frame& f
     ran.refractions += p.settings.scene.refracts();
   }
   result.truth = truth.get();
-  result.run = run_method(p, *truth, capture, envmap);
+  result.run = run_method(p, *truth, capture, envmap, first ? nullptr : &timing);
+  if (!first && !truth->exact_cost && scene.tracer)
+    truth->exact_cost = exact_trace_cost(scene, *truth, timing);
+  result.costs = first ? *first : FrameCosts{result.run.cost, truth->exact_cost};
   ++ran.intersections;
   if (!p.settings.metrics.ground_truth) return result;
   auto& reference = caches.references[frame.reference_key];
@@ -159,11 +201,7 @@ FrameResult compute_frame(const vk::Context& ctx, const Point& p, const Frame& f
       capture ? texel_source(capture->impostor.image()) : texel_source(*envmap->map);
   MethodMetrics m = evaluate(ref, std::string(method_name(p.settings.intersect.method)),
                              result.run.outcomes, texels);
-  m.time_ms = result.run.time_ms;
-  m.timer = result.run.timer;
-  m.ns_per_ray = result.run.outcomes.empty()
-                     ? 0
-                     : 1e6 * result.run.time_ms / double(result.run.outcomes.size());
+  set_timing(m, result.run, result.costs);
   result.metrics = std::move(m);
   return result;
 }
@@ -185,11 +223,13 @@ SceneStage& scene_of(const Point& p, const Frame& frame, Caches& caches, StageCo
 }
 
 nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& caches,
-                             StageCounts& ran, const std::filesystem::path& dir) {
+                             StageCounts& ran, const std::filesystem::path& dir,
+                             const MarginalCostOptions& timing) {
   nlohmann::json out = {{"point", p.id}, {"code_version", code_version()}};
   nlohmann::json frames = nlohmann::json::array();
   std::vector<RayOutcome> first_outcomes;  // the first frame's: silhouette samples used
   CaptureStage* first_capture = nullptr;
+  FrameCosts first_costs;  // the first frame's, which later frames carry
   const bool several = p.has_eye_path() || p.has_motion();
   for (size_t f = 0; f < p.frames.size(); ++f) {
     const Frame& frame = p.frames[f];
@@ -216,8 +256,10 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
       capture_ms = envmap->map->capture_ms();
     }
     SceneStage& scene = scene_of(p, frame, caches, ran);
-    FrameResult r = compute_frame(ctx, p, frame, scene, capture, envmap, caches, ran);
-    nlohmann::json metrics = r.metrics ? to_json(*r.metrics) : run_json(r.run);
+    FrameResult r = compute_frame(ctx, p, frame, scene, capture, envmap, caches, ran, timing,
+                                  f == 0 ? nullptr : &first_costs);
+    if (f == 0) first_costs = r.costs;
+    nlohmann::json metrics = r.metrics ? to_json(*r.metrics) : run_json(r.run, r.costs);
     if (several) frames.push_back(frame_json(frame, f, metrics, capture_ms, scene, *r.truth));
     if (several && r.metrics && p.settings.outputs.images) {
       // The sequence a person looks at (experiments/plot_results.py animates it).
@@ -236,6 +278,7 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
     // The point's own metrics, images and ray records are its first frame's.
     first_capture = capture;
     out["metrics"] = std::move(metrics);
+    if (r.costs.exact) out["exact"] = exact_json(*r.costs.exact);
     if (r.truth->exit) {
       out["refraction"] = exit_agreement_json(*r.truth->exit);
       out["refraction"]["exact_ms"] = r.truth->exact_ms;
@@ -274,6 +317,10 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
                         {"triangles_drawn", capture->timing.triangles_drawn},
                         {"triangles_dropped", capture->timing.triangles_dropped},
                         {"resolution_lost", capture->resolution_lost}};
+    // The capture's whole cost spread over the rays it answers in a frame.
+    c["capture_ns_per_ray"] = first_outcomes.empty()
+                                  ? 0.0
+                                  : 1e6 * capture->timing.wall_ms / double(first_outcomes.size());
     if (capture->raster_vs_exact) {
       c["raster_coverage_agreement"] = capture->raster_vs_exact->coverage_agreement;
       c["raster_depth_error_median"] = capture->raster_vs_exact->both_median;
@@ -330,7 +377,8 @@ RunSummary run_experiment(const Descriptor& d, const Plan& whole, const RunOptio
     nlohmann::json params = nlohmann::json::parse(p.canonical);
     write_text_atomically(dir / store::kParamsFile, params.dump(2) + "\n");
     try {
-      const nlohmann::json result = compute_point(*context, p, caches, summary.ran, dir);
+      const nlohmann::json result =
+          compute_point(*context, p, caches, summary.ran, dir, options.timing);
       std::error_code ignored;
       std::filesystem::remove(dir / store::kErrorFile, ignored);
       write_text_atomically(dir / store::kMetricsFile, result.dump(2) + "\n");

@@ -10,6 +10,7 @@
 #include "experiment/descriptor.h"
 #include "experiment/plan.h"
 #include "experiment/shard.h"
+#include "intersect/marginal_cost.h"
 
 namespace occam {
 
@@ -19,6 +20,8 @@ struct RunOptions {
   bool fail_fast = false;  // stop at the first failed point
   // Run only this shard's points; its manifest goes to shards/, the tables to `occam merge`.
   std::optional<Shard> shard;
+  // How a point's method and the exact trace are timed per ray (docs/metrics.md, time per ray).
+  MarginalCostOptions timing;
 };
 
 struct RunSummary {

@@ -190,33 +190,62 @@ std::unique_ptr<EnvmapStage> build_envmap_stage(const vk::Context& context, cons
 }
 
 MethodRun run_method(const Point& p, const TruthStage& t, CaptureStage* capture,
-                     EnvmapStage* envmap) {
+                     EnvmapStage* envmap, const MarginalCostOptions* timing) {
   MethodRun run;
   const std::span<const Ray> rays = t.rays.rays;
   run.outcomes.resize(rays.size());
   const Method method = p.settings.intersect.method;
   const bool gpu = p.settings.intersect.device == Device::kVulkan;
   const IntersectParams& params = p.settings.intersect.knobs;
-  if (method == Method::kEnvmap) {
-    if (gpu) {
-      envmap->gpu->run(rays, run.outcomes);  // JIT
-      run.time_ms = envmap->gpu->run(rays, run.outcomes).submit_ms;
-    } else {
-      run.time_ms = envmap->map->lookup(rays, run.outcomes);
-    }
-  } else {
+  if (method != Method::kEnvmap) {
     std::string why;
     if (!method_supports(method, capture->impostor.camera_f().caps(), &why))
       throw Error(SourceLocation{"intersect.method"}, why);
-    if (gpu) {
-      capture->gpu->run(method, params, rays, run.outcomes);  // JIT
-      run.time_ms = capture->gpu->run(method, params, rays, run.outcomes).submit_ms;
-    } else {
-      run.time_ms = intersect_cpu(method, capture->impostor.target(), params, rays, run.outcomes);
-    }
   }
+  // One call of the method on `batch`, timed by its own timer (milliseconds).
+  const auto answer = [&](std::span<const Ray> batch, std::span<RayOutcome> out) -> double {
+    if (method == Method::kEnvmap)
+      return gpu ? envmap->gpu->run(batch, out).submit_ms : envmap->map->lookup(batch, out);
+    return gpu ? capture->gpu->run(method, params, batch, out).submit_ms
+               : intersect_cpu(method, capture->impostor.target(), params, batch, out);
+  };
+  answer(rays, run.outcomes);  // the kernel's JIT, the first touch of the impostor
+  run.time_ms = answer(rays, run.outcomes);
   run.timer = gpu ? "vulkan submit-to-fence" : "cpu steady clock";
+  if (timing) {
+    std::vector<Ray> batch;
+    std::vector<RayOutcome> out;
+    run.cost = measure_marginal_cost(
+        rays.size(),
+        [&](size_t copies) {
+          if (batch.size() != copies * rays.size()) {
+            batch = replicated(rays, copies);
+            out.resize(batch.size());
+          }
+          return answer(batch, out);
+        },
+        *timing);
+  }
   return run;
+}
+
+MarginalCost exact_trace_cost(const SceneStage& s, const TruthStage& t,
+                              const MarginalCostOptions& timing) {
+  const std::span<const Ray> rays = t.rays.rays;
+  std::vector<Ray> batch;
+  std::vector<Hit> hits;
+  return measure_marginal_cost(
+      rays.size(),
+      [&](size_t copies) {
+        if (batch.size() != copies * rays.size()) {
+          batch = replicated(rays, copies);
+          hits.resize(batch.size());
+        }
+        const auto start = std::chrono::steady_clock::now();
+        s.tracer->trace(batch, hits);
+        return milliseconds_since(start);
+      },
+      timing);
 }
 
 }  // namespace occam

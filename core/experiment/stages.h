@@ -12,6 +12,7 @@
 #include "impostor/impostor.h"
 #include "intersect/environment_map.h"
 #include "intersect/gpu_intersect.h"
+#include "intersect/marginal_cost.h"
 #include "metrics/impostor_compare.h"
 #include "metrics/reference_set.h"
 #include "metrics/reflection_metrics.h"
@@ -38,6 +39,8 @@ struct TruthStage {
   std::optional<ExitAgreement> exit;  // refracted rays: the exit method against the exact path
   // Refracted rays, wall clock (core/experiment/refraction_stage.h).
   double exact_ms = 0, exit_method_ms = 0, exit_capture_ms = 0;
+  // Tracing these rays exactly, per ray: measured once, by the first point timed on them.
+  std::optional<MarginalCost> exact_cost;
 };
 
 // SPOC-style cameras: texels whose sample is hidden from the impostor centre, which a pinhole there
@@ -85,11 +88,18 @@ std::unique_ptr<EnvmapStage> build_envmap_stage(const vk::Context& context, cons
 
 struct MethodRun {
   std::vector<RayOutcome> outcomes;
-  double time_ms = 0;
+  double time_ms = 0;  // one call on the point's rays
   std::string timer;
+  std::optional<MarginalCost> cost;  // per ray, fitted over batch sizes (with `timing`)
 };
 
+// The point's method on the frame's rays: its answers, one call's time and, with `timing`, its
+// marginal cost per ray (intersect/marginal_cost.h).
 MethodRun run_method(const Point& p, const TruthStage& rays, CaptureStage* capture,
-                     EnvmapStage* envmap);
+                     EnvmapStage* envmap, const MarginalCostOptions* timing);
+// What tracing the frame's rays exactly costs per ray: Embree on the scene's BVH, on every core,
+// timed as run_method times a method.
+MarginalCost exact_trace_cost(const SceneStage& s, const TruthStage& t,
+                              const MarginalCostOptions& timing);
 
 }  // namespace occam

@@ -48,7 +48,10 @@ nlohmann::json to_json(const MethodMetrics& m) {
           {"cells_max", m.cells_max},
           {"end_reasons", reasons},
           {"time_ms", m.time_ms},
-          {"ns_per_ray", m.ns_per_ray}};
+          {"ns_per_ray", m.ns_per_ray},
+          {"submit_ms", m.submit_ms},
+          {"timed_rays", m.timed_rays},
+          {"speedup_vs_exact", share(m.speedup_vs_exact, m.speedup_vs_exact > 0)}};
 }
 
 }  // namespace occam

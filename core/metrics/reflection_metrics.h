@@ -56,9 +56,14 @@ struct MethodMetrics {
   double steps_mean = 0, steps_p95 = 0, steps_max = 0;
   double cells_mean = 0, cells_p95 = 0, cells_max = 0;  // texels and pyramid cells read
   std::array<size_t, kEndReasonCount> end_reasons{};
-  double time_ms = 0, ns_per_ray = 0;  // intersection only
-  std::string timer;                   // "gpu timestamps" or "cpu steady clock"
-  std::vector<glm::vec3> image;        // the reflection image (eye resolution), black where missed
+  // The intersection only: one call's time on the rays, and per ray the slope of time against
+  // batch size (intersect/marginal_cost.h) with the fixed part apart, each by `timer`.
+  double time_ms = 0, ns_per_ray = 0, submit_ms = 0;
+  size_t timed_rays = 0;  // rays in the largest batch the slope was fitted over; 0: one call
+  // Tracing the same rays exactly (Embree) per ray, over ns_per_ray; 0 where not measured.
+  double speedup_vs_exact = 0;
+  std::string timer;             // "vulkan submit-to-fence" or "cpu steady clock"
+  std::vector<glm::vec3> image;  // the reflection image (eye resolution), black where missed
   // Per eye pixel, bounding radii; kNoPositionError where the truth and the method did not both
   // hit.
   std::vector<float> position_error;

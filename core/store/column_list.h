@@ -46,11 +46,14 @@ OCCAM_COLUMN(kMetricsPixelErrorP95, "metrics.pixel_error_p95", "reference pixels
 OCCAM_COLUMN(kMetricsPositionErrorMean, "metrics.position_error_mean", "bounding radii", kMetric)
 OCCAM_COLUMN(kMetricsPositionErrorP95, "metrics.position_error_p95", "bounding radii", kMetric)
 OCCAM_COLUMN(kMetricsRays, "metrics.rays", "rays", kMetric)
+OCCAM_COLUMN(kMetricsSpeedupVsExact, "metrics.speedup_vs_exact", "ratio", kTiming)
 OCCAM_COLUMN(kMetricsStepsMax, "metrics.steps_max", "count per ray", kMetric)
 OCCAM_COLUMN(kMetricsStepsMean, "metrics.steps_mean", "count per ray", kMetric)
 OCCAM_COLUMN(kMetricsStepsP95, "metrics.steps_p95", "count per ray", kMetric)
+OCCAM_COLUMN(kMetricsSubmitMs, "metrics.submit_ms", "ms", kTiming)
 OCCAM_COLUMN(kMetricsTErrorMean, "metrics.t_error_mean", "bounding radii", kMetric)
 OCCAM_COLUMN(kMetricsTimeMs, "metrics.time_ms", "ms", kTiming)
+OCCAM_COLUMN(kMetricsTimedRays, "metrics.timed_rays", "rays (replicated)", kTiming)
 OCCAM_COLUMN(kMetricsTimer, "metrics.timer", "", kMetric)
 OCCAM_COLUMN(kMetricsTruthHits, "metrics.truth_hits", "rays", kMetric)
 OCCAM_COLUMN(kMetricsWrongSurfaceRate, "metrics.wrong_surface_rate", "fraction", kMetric)
@@ -67,10 +70,12 @@ OCCAM_COLUMN(kMetricsEye, "metrics.eye", "world units (x, y, z)", kMetric)
 OCCAM_COLUMN(kMetricsEyeAngleDeg, "metrics.eye_angle_deg", "degrees", kMetric)
 OCCAM_COLUMN(kMetricsEyeDistanceRatio, "metrics.eye_distance_ratio", "ratio", kMetric)
 OCCAM_COLUMN(kMetricsFrame, "metrics.frame", "frame index", kMetric)
+OCCAM_COLUMN(kMetricsFrameMs, "metrics.frame_ms", "ms", kTiming)
 OCCAM_COLUMN(kMetricsRecaptured, "metrics.recaptured", "true/false", kMetric)
 
 // The point's first capture (core/experiment/runner.cpp).
 OCCAM_COLUMN(kCaptureCaptureMs, "capture.capture_ms", "ms", kTiming)
+OCCAM_COLUMN(kCaptureCaptureNsPerRay, "capture.capture_ns_per_ray", "ns", kTiming)
 OCCAM_COLUMN(kCaptureCaptureWallMs, "capture.capture_wall_ms", "ms", kTiming)
 OCCAM_COLUMN(kCaptureRasterCoverageAgreement, "capture.raster_coverage_agreement", "fraction",
              kMetric)
@@ -87,6 +92,13 @@ OCCAM_COLUMN(kCaptureSilhouetteSamplesUseful, "capture.silhouette_samples_useful
 OCCAM_COLUMN(kCaptureSubdivideMs, "capture.subdivide_ms", "ms", kTiming)
 OCCAM_COLUMN(kCaptureTrianglesDrawn, "capture.triangles_drawn", "triangles", kMetric)
 OCCAM_COLUMN(kCaptureTrianglesDropped, "capture.triangles_dropped", "triangles", kMetric)
+
+// Tracing the point's rays exactly (Embree, every core), timed as its method is
+// (core/experiment/runner.cpp, exact_json).
+OCCAM_COLUMN(kExactNsPerRay, "exact.ns_per_ray", "ns", kTiming)
+OCCAM_COLUMN(kExactSubmitMs, "exact.submit_ms", "ms", kTiming)
+OCCAM_COLUMN(kExactTimedRays, "exact.timed_rays", "rays (replicated)", kTiming)
+OCCAM_COLUMN(kExactTimer, "exact.timer", "", kMetric)
 
 // What every point of the scene was scored against (docs/metrics.md, The reference).
 OCCAM_COLUMN(kReferenceBandDepthJump, "reference.band_depth_jump", "bounding radii", kMetric)

@@ -1,0 +1,84 @@
+#include "intersect/marginal_cost.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace occam {
+namespace {
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+// A call's time as measured: a clock that reads a negative or non-finite span counts as zero.
+double checked_ms(double ms) {
+  return std::isfinite(ms) && ms > 0 ? ms : 0.0;
+}
+
+}  // namespace
+
+CostLine fit_cost_line(std::span<const double> rays, std::span<const double> ms) {
+  const size_t n = std::min(rays.size(), ms.size());
+  if (n == 0) return {};
+  double mean_n = 0, mean_t = 0;
+  for (size_t i = 0; i < n; ++i) {
+    mean_n += rays[i] / double(n);
+    mean_t += ms[i] / double(n);
+  }
+  double snn = 0, snt = 0;
+  for (size_t i = 0; i < n; ++i) {
+    snn += (rays[i] - mean_n) * (rays[i] - mean_n);
+    snt += (rays[i] - mean_n) * (ms[i] - mean_t);
+  }
+  if (!(snn > 0)) return {mean_n > 0 ? 1e6 * mean_t / mean_n : 0.0, 0.0};
+  const double slope_ms = snt / snn;
+  return {1e6 * slope_ms, mean_t - slope_ms * mean_n};
+}
+
+MarginalCost measure_marginal_cost(size_t rays, const std::function<double(size_t copies)>& run,
+                                   const MarginalCostOptions& options) {
+  MarginalCost cost;
+  if (rays == 0) return cost;
+  constexpr size_t kSizes[] = {1, 2, 4};  // multiples of the first size long enough to time
+  const size_t max_copies = std::max<size_t>(1, options.max_rays / rays / kSizes[2]);
+  size_t copies = 1;
+  double ms = checked_ms(run(copies));
+  ++cost.runs;
+  while (ms < options.min_batch_ms && copies < max_copies) {
+    // Towards the size that takes min_batch_ms, by at least doubling and at most 16x a step.
+    const double factor = ms > 0 ? std::clamp(1.25 * options.min_batch_ms / ms, 2.0, 16.0) : 16.0;
+    copies = std::min(max_copies, size_t(std::ceil(double(copies) * factor)));
+    ms = checked_ms(run(copies));
+    ++cost.runs;
+  }
+  std::vector<double> batch_rays, batch_ms;
+  for (size_t scale : kSizes) {
+    std::vector<double> times;
+    for (int r = 0; r < std::max(1, options.repeats); ++r) {
+      times.push_back(checked_ms(run(copies * scale)));
+      ++cost.runs;
+    }
+    batch_rays.push_back(double(copies * scale * rays));
+    batch_ms.push_back(median(std::move(times)));
+  }
+  const CostLine line = fit_cost_line(batch_rays, batch_ms);
+  // Noise can tilt a line through nearly equal times below zero: then the largest batch's mean
+  // cost per ray is the honest figure, and nothing is fixed.
+  const bool tilted = !(line.ns_per_ray > 0);
+  cost.ns_per_ray = tilted ? 1e6 * batch_ms.back() / batch_rays.back() : line.ns_per_ray;
+  cost.submit_ms = tilted ? 0.0 : std::max(0.0, line.fixed_ms);
+  cost.smallest_batch = copies * rays;
+  cost.largest_batch = copies * kSizes[2] * rays;
+  return cost;
+}
+
+std::vector<Ray> replicated(std::span<const Ray> rays, size_t copies) {
+  std::vector<Ray> out;
+  out.reserve(rays.size() * copies);
+  for (size_t c = 0; c < copies; ++c) out.insert(out.end(), rays.begin(), rays.end());
+  return out;
+}
+
+}  // namespace occam

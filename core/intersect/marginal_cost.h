@@ -1,0 +1,46 @@
+#pragma once
+// What a method costs per ray, apart from what one call costs whatever its size (a submit, a
+// fence, a thread pool waking up). One call of a few thousand rays is mostly that fixed part, so
+// its time divided by its rays ranks a one-test billboard beside a full search. Instead the rays
+// run at several batch sizes, each long enough for a steady clock (min_batch_ms), and a line
+// time = fixed + rays * per_ray is fitted through the median time of each size.
+#include <cstddef>
+#include <functional>
+#include <span>
+#include <vector>
+
+#include "math/ray.h"
+
+namespace occam {
+
+struct MarginalCostOptions {
+  double min_batch_ms = 20.0;         // the smallest batch timed runs at least this long
+  int repeats = 3;                    // runs of each size; the fit goes through their medians
+  size_t max_rays = size_t(1) << 21;  // no batch grows past this (device buffers, memory)
+};
+
+struct MarginalCost {
+  double ns_per_ray = 0;  // the fitted slope: what one more ray costs
+  double submit_ms = 0;   // the fitted intercept, at least 0: what a call costs with no rays
+  size_t smallest_batch = 0, largest_batch = 0;  // rays in the batches the fit went through
+  int runs = 0;                                  // calls timed, the sizing runs included
+};
+
+// `run(copies)` answers the point's `rays` rays `copies` times over in one call and returns the
+// call's time in milliseconds. Sizes double from one copy until a call runs min_batch_ms (or
+// max_rays is reached); then that size, twice it and four times it are each run `repeats`
+// times. Zero rays cost nothing.
+MarginalCost measure_marginal_cost(size_t rays, const std::function<double(size_t copies)>& run,
+                                   const MarginalCostOptions& options = {});
+
+// The line through (rays, ms) pairs by least squares: {ns per ray, ms at zero rays}. Fewer than
+// two distinct sizes give a line through the origin.
+struct CostLine {
+  double ns_per_ray = 0, fixed_ms = 0;
+};
+CostLine fit_cost_line(std::span<const double> rays, std::span<const double> ms);
+
+// `rays` `copies` times over, in order: the batch a marginal-cost run answers.
+std::vector<Ray> replicated(std::span<const Ray> rays, size_t copies);
+
+}  // namespace occam
