@@ -15,6 +15,9 @@
 #include <string>
 #include <tuple>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "bench_scenes.h"
 #include "impostor/impostor.h"
 #include "intersect/cpu_intersect.h"
@@ -122,6 +125,23 @@ void BM_Cpu(benchmark::State& state, Method method, const char* camera = "pinhol
   set_counters(state, s, out);
 }
 
+// The same search through the camera contract, a virtual call per probe, threaded as intersect_cpu
+// is: what the search compiled for the camera's class (intersect/kernel_search.h) saves.
+void BM_CpuThroughContract(benchmark::State& state, Method method, const char* camera = "pinhole") {
+  const Setup& s = setup(size_t(state.range(0)), int(state.range(1)), camera);
+  std::vector<RayOutcome> out(s.rays.size());
+  const std::span<RayOutcome> answers(out);
+  for (auto _ : state)
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, s.rays.size(), 256),
+                      [&](const tbb::blocked_range<size_t>& r) {
+                        intersect_cpu_through_contract(method, s.impostor.target(), {},
+                                                       s.rays.subspan(r.begin(), r.size()),
+                                                       answers.subspan(r.begin(), r.size()));
+                      });
+  state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(s.rays.size()));
+  set_counters(state, s, out);
+}
+
 void BM_EmbreeSameRays(benchmark::State& state) {
   const BenchScene& b = bench_scene(size_t(state.range(0)));
   const Setup& s = setup(size_t(state.range(0)), int(state.range(1)));
@@ -181,6 +201,12 @@ BENCHMARK_CAPTURE(BM_Cpu, spoc_hierarchical, Method::kHierarchical, "spoc")
     ->Apply(points)
     ->UseRealTime();
 BENCHMARK_CAPTURE(BM_Cpu, spoc_curve, Method::kCurve, "spoc")->Apply(points)->UseRealTime();
+BENCHMARK_CAPTURE(BM_CpuThroughContract, hierarchical, Method::kHierarchical)
+    ->Apply(points)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_CpuThroughContract, spoc_hierarchical, Method::kHierarchical, "spoc")
+    ->Apply(points)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace occam::bench

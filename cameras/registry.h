@@ -8,6 +8,7 @@
 
 #include "cameras/camera.h"
 #include "cameras/camera_hooks.h"
+#include "intersect/kernel_search.h"
 #include "params/param.h"
 
 namespace occam {
@@ -21,10 +22,14 @@ struct CameraEntry {
   // The optional hooks of camera_hooks.h; null where the camera declares none.
   void (*fit_to_object)(const ObjectView&, ParamSet&) = nullptr;
   std::vector<NamedParams> (*contract_parameter_sets)() = nullptr;
+  // The CPU search compiled for the camera's class over its own text, for classes that expose it
+  // (math(), intersect/kernel_search.h); null where the search calls the contract instead.
+  bool (*search_rays)(Method, const ImpostorTarget&, const IntersectParams&, std::span<const Ray>,
+                      std::span<RayOutcome>) = nullptr;
 };
 
 // Builds the entry of a camera class template Model<T> with kName, kSummary and parameters(),
-// and the hooks of camera_hooks.h it declares.
+// the hooks of camera_hooks.h it declares, and its compiled CPU search where it exposes math().
 template <template <typename> class Model>
 CameraEntry camera_entry() {
   using M = Model<double>;
@@ -41,6 +46,8 @@ CameraEntry camera_entry() {
     e.fit_to_object = &M::fit_to_object;
   if constexpr (requires { M::contract_parameter_sets(); })
     e.contract_parameter_sets = &M::contract_parameter_sets;
+  if constexpr (requires(const Model<float>& m) { m.math(); })
+    e.search_rays = &search_with_kernel_text<Model<float>>;
   return e;
 }
 

@@ -81,6 +81,10 @@ class GraphCamera final : public FrameCamera<T>, public HasReferencePinhole<T> {
   // The frustum holding a point (-1: none), for tests and reports.
   int frustum_of(const Vec3<T>& world) const { return math_.graph_locate(world); }
 
+  // The text its kernels run, over this camera's block in T (the CPU search calls it as
+  // they do: intersect/kernel_search.h).
+  const device_math::GraphMath<T>& math() const { return math_; }
+
  private:
   PinholeCamera<T> root_;
   GraphFrusta<T> frusta_;

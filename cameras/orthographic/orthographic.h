@@ -64,6 +64,10 @@ class OrthographicCamera final : public FrameCamera<T> {
   bool depth_affine_in_w(int piece) const override { return math_.cam_depth_affine_in_w(piece); }
   std::vector<std::byte> pack_std140() const override;
 
+  // The text its kernels run, over this camera's block in T (the CPU search calls it as
+  // they do: intersect/kernel_search.h).
+  const device_math::OrthographicMath<T>& math() const { return math_; }
+
  private:
   using FrameCamera<T>::frame_;
   using FrameCamera<T>::width_;

@@ -69,7 +69,7 @@ class PinholeCamera final : public FrameCamera<T> {
     block.image = Vec4(cam.image);
   }
   // The math the kernels run, over this camera's members in T.
-  const device_math::PinholeMath<T>& math() const { return math_; }
+  const device_math::PinholeCameraMath<T>& math() const { return math_; }
 
  private:
   using FrameCamera<T>::frame_;
@@ -82,7 +82,7 @@ class PinholeCamera final : public FrameCamera<T> {
   T fx_, fy_, cx_, cy_;
   // Mutable since the included text's functions, written in GLSL, cannot be const-qualified;
   // they only read the block.
-  mutable device_math::PinholeMath<T> math_;
+  mutable device_math::PinholeCameraMath<T> math_;
 };
 
 extern template class PinholeCamera<float>;

@@ -24,3 +24,22 @@ struct PinholeMath {
 };
 
 }  // namespace occam::device_math
+
+namespace occam::device_math {
+
+// The pinhole camera's own text (shaders/cameras/pinhole.glsl): PinholeMath with the cam_*
+// functions its kernels call, which the CPU search calls as they do (intersect/kernel_search.h).
+template <typename T>
+struct PinholeCameraMath {
+  OCCAM_DIALECT_TYPES(T)
+
+  struct Block {
+    OCCAM_PINHOLE_MEMBERS
+  };
+  Block cam{};
+
+#undef OCCAM_CAMERA_GLSL  // the text's kernel guard: each camera's math includes its own text
+#include "shaders/cameras/pinhole.glsl"
+};
+
+}  // namespace occam::device_math

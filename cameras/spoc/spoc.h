@@ -100,6 +100,10 @@ class SpocCamera final : public FrameCamera<T>, public HasReferencePinhole<T> {
   T distort(T r, T z) const;
   std::optional<T> undistort(T r_prime, T z) const;
 
+  // The text its kernels run, over this camera's block in T (the CPU search calls it as
+  // they do: intersect/kernel_search.h).
+  const device_math::SpocMath<T>& math() const { return math_; }
+
  private:
   using FrameCamera<T>::in_depth_range;
 

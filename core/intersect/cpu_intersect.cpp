@@ -5,6 +5,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "cameras/registry.h"
 #include "intersect/search.h"
 
 namespace occam {
@@ -16,7 +17,8 @@ BasicRayOutcome<T> intersect_cpu_in(Method method, const ImpostorTarget& target,
   if (method == Method::kEnvmap)
     throw Error(std::string("intersect_cpu cannot answer method ") +
                 std::string(method_name(method)));
-  return device_math::ImpostorSearch<T>(target, camera, params).run(method, ray);
+  using Text = device_math::ContractCameraText<T>;
+  return device_math::ImpostorSearch<T, Text>(target, Text(camera), params).run(method, ray);
 }
 template BasicRayOutcome<float> intersect_cpu_in(Method, const ImpostorTarget&,
                                                  const Camera<float>&, const IntersectParams&,
@@ -30,17 +32,36 @@ RayOutcome intersect_cpu(Method method, const ImpostorTarget& target, const Inte
   return intersect_cpu_in(method, target, target.camera, params, ray);
 }
 
+void intersect_cpu_through_contract(Method method, const ImpostorTarget& target,
+                                    const IntersectParams& params, std::span<const Ray> rays,
+                                    std::span<RayOutcome> out) {
+  using Text = device_math::ContractCameraText<float>;
+  device_math::ImpostorSearch<float, Text> search(target, Text(target.camera), params);
+  for (size_t i = 0; i < rays.size(); ++i) out[i] = search.run(method, rays[i]);
+}
+
 double intersect_cpu(Method method, const ImpostorTarget& target, const IntersectParams& params,
                      std::span<const Ray> rays, std::span<RayOutcome> out) {
   std::string why;
-  if (!method_supports(method, target.camera.caps(), &why))
-    throw Error(std::string(method_name(method)) + " on camera '" +
-                std::string(target.camera.name()) + "': " + why);
+  if (method == Method::kEnvmap || !method_supports(method, target.camera.caps(), &why))
+    throw Error(
+        std::string(method_name(method)) + " on camera '" + std::string(target.camera.name()) +
+        "': " + (why.empty() ? "answered by EnvironmentMap, not by a depth impostor" : why));
+  if (out.size() < rays.size()) throw Error("intersect_cpu: outcome span shorter than ray span");
+  // The search compiled for the camera's class, where its entry has one.
+  const auto search_rays = [&]() -> decltype(CameraEntry::search_rays) {
+    for (const CameraEntry& e : camera_registry())
+      if (e.name == target.camera.name()) return e.search_rays;
+    return nullptr;
+  }();
   const auto start = std::chrono::steady_clock::now();
+  // Packets of consecutive rays: neighbouring eye pixels read neighbouring texels.
   tbb::parallel_for(tbb::blocked_range<size_t>(0, rays.size(), 256),
                     [&](const tbb::blocked_range<size_t>& r) {
-                      for (size_t i = r.begin(); i != r.end(); ++i)
-                        out[i] = intersect_cpu(method, target, params, rays[i]);
+                      const auto in = rays.subspan(r.begin(), r.size());
+                      const auto answers = out.subspan(r.begin(), r.size());
+                      if (!search_rays || !search_rays(method, target, params, in, answers))
+                        intersect_cpu_through_contract(method, target, params, in, answers);
                     });
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
       .count();

@@ -22,8 +22,16 @@ BasicRayOutcome<T> intersect_cpu_in(Method method, const ImpostorTarget& target,
 RayOutcome intersect_cpu(Method method, const ImpostorTarget& target, const IntersectParams& params,
                          const Ray& ray);
 
-// All rays over all cores; returns the wall-clock milliseconds the batch took.
+// All rays over all cores, each packet of rays by the search compiled for the camera's class
+// where its registry entry has one (intersect/kernel_search.h), else through the contract;
+// returns the wall-clock milliseconds the batch took.
 double intersect_cpu(Method method, const ImpostorTarget& target, const IntersectParams& params,
                      std::span<const Ray> rays, std::span<RayOutcome> out);
+
+// The rays on the calling thread through the camera contract (ContractCameraText), whatever
+// the camera's class: what the compiled search is held to.
+void intersect_cpu_through_contract(Method method, const ImpostorTarget& target,
+                                    const IntersectParams& params, std::span<const Ray> rays,
+                                    std::span<RayOutcome> out);
 
 }  // namespace occam

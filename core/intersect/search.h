@@ -5,6 +5,7 @@
 // calls, this class provides from the C++ camera and impostor.
 #include <array>
 #include <cstdint>
+#include <utility>
 
 #include "intersect/impostor_target.h"
 #include "intersect/intersect_params.h"
@@ -16,32 +17,17 @@
 
 namespace occam::device_math {
 
+// A camera as the search text calls it (the cam_* functions of shaders/cameras/*.glsl), through
+// the C++ contract: any Camera<T>, a virtual call per probe. Cameras whose class exposes its
+// text's math get KernelCameraText instead (intersect/kernel_search.h).
 template <typename T>
-class ImpostorSearch {
+class ContractCameraText {
  public:
-  ImpostorSearch(const ImpostorTarget& target, const Camera<T>& camera,
-                 const IntersectParams& params)
-      : target_(target), camera_(camera) {
-    fill_search_block(target, params, search);
-  }
-
-  // The answer for one ray (its direction unit), with `cells` counting every texel and pyramid
-  // cell the search read.
-  BasicRayOutcome<T> run(Method method, const Ray& ray) {
-    const Outcome o = run_search(uint(method), vec3(ray.origin), vec3(ray.direction));
-    return {o.t, o.position, o.texel, EndReason(o.reason), o.steps, o.cells + o.steps};
-  }
-
- private:
   OCCAM_DIALECT_TYPES(T)
+  static constexpr int kMaxSpans = Camera<T>::kMaxProjectiveSpans;
 
-  // SearchBlock (device_interface.h), in T.
-  struct Knobs {
-    OCCAM_SEARCH_MEMBERS
-  };
+  explicit ContractCameraText(const Camera<T>& camera) : camera_(camera) {}
 
-  // The camera, as the kernels' cam_* functions (shaders/cameras/*.glsl).
-  static constexpr int CAM_MAX_SPANS = Camera<T>::kMaxProjectiveSpans;
   bool cam_project(vec3 x, vec2& pixel, real& depth) const {
     const auto p = camera_.project(x);
     pixel = p ? p->pixel : vec2(0);
@@ -61,7 +47,7 @@ class ImpostorSearch {
     return p.has_value();
   }
   int cam_projective_spans(vec3 origin, vec3 dir, real t0, real t1, vec3* spans) const {
-    std::array<ProjectiveSpan<T>, CAM_MAX_SPANS> pieces;
+    std::array<ProjectiveSpan<T>, kMaxSpans> pieces;
     const int count = camera_.projective_spans(origin, dir, t0, t1, pieces);
     for (int i = 0; i < count; ++i) {
       const ProjectiveSpan<T>& s = pieces[size_t(i)];
@@ -77,6 +63,54 @@ class ImpostorSearch {
     return b.has_value();
   }
 
+ private:
+  const Camera<T>& camera_;
+};
+
+// The search over one impostor, in the precision T of its camera text `Text` (ContractCameraText
+// or KernelCameraText): the same knobs, stored depths and pyramid cells as the kernels read.
+template <typename T, typename Text = ContractCameraText<T>>
+class ImpostorSearch {
+ public:
+  ImpostorSearch(const ImpostorTarget& target, Text camera, const IntersectParams& params)
+      : target_(target), camera_(std::move(camera)) {
+    fill_search_block(target, params, search);
+  }
+
+  // The answer for one ray (its direction unit), with `cells` counting every texel and pyramid
+  // cell the search read.
+  BasicRayOutcome<T> run(Method method, const Ray& ray) {
+    const Outcome o = run_search(uint(method), vec3(ray.origin), vec3(ray.direction));
+    return {o.t, o.position, o.texel, EndReason(o.reason), o.steps, o.cells + o.steps};
+  }
+
+ private:
+  OCCAM_DIALECT_TYPES(T)
+
+  // SearchBlock (device_interface.h), in T.
+  struct Knobs {
+    OCCAM_SEARCH_MEMBERS
+  };
+
+  // The camera, as the kernels' cam_* functions.
+  static constexpr int CAM_MAX_SPANS = Text::kMaxSpans;
+  bool cam_project(vec3 x, vec2& pixel, real& depth) const {
+    return camera_.cam_project(x, pixel, depth);
+  }
+  bool cam_ray_speed(vec3 x, vec3 dir, real& speed) const {
+    return camera_.cam_ray_speed(x, dir, speed);
+  }
+  bool cam_project_in_piece(vec3 x, int piece, vec2& pixel, real& w, real& depth) const {
+    return camera_.cam_project_in_piece(x, piece, pixel, w, depth);
+  }
+  int cam_projective_spans(vec3 origin, vec3 dir, real t0, real t1, vec3* spans) const {
+    return camera_.cam_projective_spans(origin, dir, t0, t1, spans);
+  }
+  bool cam_depth_affine_in_w(int piece) const { return camera_.cam_depth_affine_in_w(piece); }
+  bool cam_stretch_bound(vec3 origin, vec3 dir, real t0, real t1, vec4& box, vec2& depth) const {
+    return camera_.cam_stretch_bound(origin, dir, t0, t1, box, depth);
+  }
+
   // The impostor, as intersect.comp's buffers: an empty texel reads kEmptyDepth.
   real stored_depth(uint texel) const {
     return target_.image.covered(texel) ? real(target_.image.depth[texel]) : real(kEmptyDepth);
@@ -88,7 +122,7 @@ class ImpostorSearch {
   }
 
   const ImpostorTarget& target_;
-  const Camera<T>& camera_;  // target_'s camera, or its double twin
+  Text camera_;  // target_'s camera, or its double twin
   Knobs search;
   vec3 g_origin, g_dir;
 

@@ -113,6 +113,10 @@ class FisheyeCamera final : public FrameCamera<T> {
         cast_block<typename device_math::FisheyeMath<float>::FisheyeBlock>(math_.cam));
   }
 
+  // The text its kernels run, over this camera's block in T (the CPU search calls it as
+  // they do: intersect/kernel_search.h).
+  const device_math::FisheyeMath<T>& math() const { return math_; }
+
  private:
   using FrameCamera<T>::frame_;
   using FrameCamera<T>::width_;
