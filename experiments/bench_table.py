@@ -5,7 +5,8 @@ Usage: bench_table.py results/reference/intersect_bench.json
 
 Every file gets the plain table (median time, items/s). A file from intersect_bench (rows
 BM_EmbreeSameRays/tris:N/res:R beside the methods' rows on the same rays) also gets, per method
-row, its ratio to Embree's rays/s at the same triangle count, its cells and steps per ray and the
+row, its ratio to Embree's rays/s at the same triangle count (and for a Vulkan row to the CPU row
+of the same camera and method on the same rays), its cells and steps per ray and the
 impostor's bytes against the BVH's; then, per method and impostor resolution, the triangle count
 from which it overtakes Embree (the smallest measured count where its rays/s exceed Embree's) and
 how flat its cost is in triangle count (rays/s at the most triangles over rays/s at the fewest).
@@ -56,19 +57,22 @@ def against_embree(rows):
     if not embree or not methods:
         return
     print()
-    print("| method | triangles | resolution | rays/s | x Embree | cells/ray | steps/ray | "
+    print("| method | triangles | resolution | rays/s | x Embree | x CPU | cells/ray | steps/ray | "
           "impostor MB | BVH MB |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for family in sorted(methods):
         for key in sorted(methods[family]):
             b, e = methods[family][key], embree.get(key)
             ratio = f"{b['items_per_second'] / e['items_per_second']:.2f}" if e else ""
+            cpu = methods.get(family.replace("BM_Vulkan/", "BM_Cpu/"), {}).get(key)
+            x_cpu = (f"{b['items_per_second'] / cpu['items_per_second']:.2f}"
+                     if cpu and family.startswith("BM_Vulkan/") else "")
             bvh = f"{e['bvh_bytes'] / 1e6:.1f}" if e and "bvh_bytes" in e else ""
             cells = f"{b['cells_per_ray']:.1f}" if "cells_per_ray" in b else ""
             steps = f"{b['steps_per_ray']:.1f}" if "steps_per_ray" in b else ""
             imp = f"{b['impostor_bytes'] / 1e6:.1f}" if "impostor_bytes" in b else ""
             print(f"| {family} | {triangles(b, key[0])} | {key[1]} | "
-                  f"{b['items_per_second'] / 1e6:.2f} M | {ratio} | {cells} | {steps} | {imp} | "
+                  f"{b['items_per_second'] / 1e6:.2f} M | {ratio} | {x_cpu} | {cells} | {steps} | {imp} | "
                   f"{bvh} |")
     print()
     print("| method | resolution | overtakes Embree from (triangles) | rays/s at most over at "

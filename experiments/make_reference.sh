@@ -39,8 +39,10 @@ done
 [ $# -gt 0 ] && { echo "reference results: $out (${names[*]})"; exit 0; }
 bench=(--benchmark_repetitions=3 --benchmark_report_aggregates_only=true --benchmark_out_format=json)
 build/release/bench/embree_bench "${bench[@]}" --benchmark_out="$out/embree_bench.json"
-build/release/bench/intersect_bench "${bench[@]}" --benchmark_out="$out/intersect_bench.json" \
-  --benchmark_filter='(EmbreeSameRays|Vulkan/(hierarchical|curve|dda|spoc_hierarchical|spoc_curve|graph_curve|graph_dda|graph_bend_curve|graph_bend_dda)|Cpu/(hierarchical|curve|graph_curve|graph_bend_curve))/tris:(10000|1000000|10000000)/res:(256|1024)/'
+# An eye of 2048² pixels: about 3.8M reflected rays a batch, so no fixed cost poses as per ray.
+OCCAM_BENCH_EYE=2048 build/release/bench/intersect_bench "${bench[@]}" \
+  --benchmark_out="$out/intersect_bench.json" \
+  --benchmark_filter='(EmbreeSameRays|Vulkan/(hierarchical|curve|dda|billboard|spoc_hierarchical|spoc_curve|graph_hierarchical|graph_dda)|Cpu/(hierarchical|curve|dda|spoc_hierarchical|spoc_curve|graph_hierarchical))/tris:(10000|1000000|10000000)/res:1024/'
 build/release/bench/capture_bench "${bench[@]}" --benchmark_out="$out/capture_bench.json" \
   --benchmark_filter='RasterCapture/(pinhole|spoc_bump)/tris:(10000|100000)/res:(256|512)|RasterCapture/spoc_linear|RasterCapture/(graph_instanced|graph_per_frustum|pinhole_for_graph)/'
 build/release/experiments/tessellation_error >"$out/tessellation_error.md"

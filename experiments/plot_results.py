@@ -74,6 +74,78 @@ def pareto(points):
     return sorted(front, key=lambda i: points[i][0])
 
 
+def scene_of(row):
+    """The scene a point answers: its object, reflector, eye, refractor, shape sizes and frame
+    set, every scene.* and shape.* key. Fronts and the exact trace's marker are per scene."""
+    keys = sorted(k for k in row if S.is_param(k)
+                  and k[len(S.parameter_prefix):].split(".")[0] in ("scene", "shape"))
+    return json.dumps([(k, row[k]) for k in keys])
+
+
+def scene_names(scenes, rows):
+    """A short name per scene: its object, and the scene keys that tell it from the others."""
+    params = {sc: dict(json.loads(sc)) for sc in scenes}
+    varying = sorted({k for p in params.values() for k in p
+                      if len({json.dumps(q.get(k)) for q in params.values()}) > 1})
+    names = {}
+    for sc, p in params.items():
+        obj = str(p.get(S.param("scene.object"), "?")).split("/")[-1].split(":")[-1]
+        extra = [f"{k[len(S.parameter_prefix):]}={p[k]}" for k in varying
+                 if k != S.param("scene.object") and k in p]
+        names[sc] = ", ".join([obj] + extra)
+    return names
+
+
+def error_vs_time_plot(folder, rows):
+    """Error against the marginal time per ray, one row of panels per scene: each scene's points,
+    its own Pareto front, and the exact trace (Embree on the same rays) as a star at error 0.
+    Writes fronts.json (each scene's front, by point id) beside the PNG; returns the PNG's name."""
+    ns, exact_ns = S["metrics.ns_per_ray"], S["exact.ns_per_ray"]
+    errors = [("image RMSE vs ground truth", S["metrics.image_rmse"], "linear"),
+              (S.titled("metrics.position_error_mean", "mean position error"),
+               S["metrics.position_error_mean"], "log")]
+    scenes = sorted({scene_of(r) for r in rows})
+    names = scene_names(scenes, rows)
+    groups = sorted({label(r) for r in rows})
+    colours = {g: f"C{i % 10}" for i, g in enumerate(groups)}
+    fig, axes = plt.subplots(len(scenes), 2, figsize=(11, 4.2 * len(scenes)), squeeze=False)
+    fronts = {}
+    for row_axes, sc in zip(axes, scenes):
+        members = [r for r in rows if scene_of(r) == sc]
+        xs = [max(r.get(ns) or 0.0, 1e-3) for r in members]
+        exact = sorted(r[exact_ns] for r in members if r.get(exact_ns))
+        fronts[names[sc]] = {}
+        for ax, (title, key, scale) in zip(row_axes, errors):
+            floor = 1e-7 if scale == "log" else 0.0
+            ys = [max(r.get(key) or 0.0, floor) for r in members]
+            for g in groups:
+                idx = [i for i, r in enumerate(members) if label(r) == g]
+                if idx:
+                    ax.scatter([xs[i] for i in idx], [ys[i] for i in idx], label=g, s=28,
+                               color=colours[g])
+            front = pareto(list(zip(xs, ys)))
+            fronts[names[sc]][key] = [members[i][S["point"]] for i in front]
+            ax.plot([xs[i] for i in front], [ys[i] for i in front], "k--", lw=1,
+                    label="Pareto front (this scene)")
+            if exact:
+                x = exact[len(exact) // 2]
+                bottom = min(ys) if scale == "linear" else min(ys) / 3
+                ax.scatter([x], [0.0 if scale == "linear" else bottom], marker="*", s=160,
+                           color="black", zorder=5, clip_on=False,
+                           label=f"exact trace (Embree), {x:.0f} ns/ray, error 0")
+            ax.set_xscale("log")
+            ax.set_yscale(scale)
+            ax.set_xlabel(S.titled("metrics.ns_per_ray", "marginal intersection time per ray"))
+            ax.set_ylabel(title)
+            ax.set_title(names[sc], fontsize=9)
+            ax.grid(True, alpha=0.3)
+        row_axes[1].legend(fontsize=7, loc="center left", bbox_to_anchor=(1.02, 0.5))
+    fig.suptitle("error against run time, per scene (fronts join points of one scene only)")
+    with open(os.path.join(folder, "fronts.json"), "w") as f:
+        json.dump(fronts, f, indent=2)
+    return save(fig, folder, "error_vs_time.png", 110)
+
+
 def pasman_error(theta_deg, r, d):
     """Pasman's analytic error of an image-with-depth impostor seen at theta from its capture
     direction: (1 - cos 2 theta) * 2 atan(r / d), radians, for radius r at distance d."""
@@ -178,16 +250,20 @@ def budget_plot(folder):
     if not by_point:
         return None
     frame, recaptured = S["metrics.frame"], S["metrics.recaptured"]
-    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
+    panels = [(S["metrics.coverage"], "coverage"),
+              (S["metrics.position_error_mean"],
+               S.titled("metrics.position_error_mean", "mean position error")),
+              (S["metrics.frame_ms"], S.titled("metrics.frame_ms", "frame time: capture + search"))]
+    fig, axes = plt.subplots(1, 3, figsize=(17, 4.5))
     for point, rows in sorted(by_point.items(), key=lambda item: (label(item[1][0]), policy(item[1][0]))):
         rows.sort(key=lambda f: f[frame])
         obj = rows[0].get(S.param("scene.object"), "").split("/")[-1].split(":")[-1]
         name = f"{label(rows[0])} on {obj}, {policy(rows[0])}"
-        for ax, key in zip(axes, [S["metrics.coverage"], S["metrics.position_error_mean"]]):
+        for ax, (key, _) in zip(axes, panels):
             line, = ax.plot([f[frame] for f in rows], [f[key] for f in rows], "-", label=name)
             shot = [f for f in rows if f.get(recaptured)]
             ax.plot([f[frame] for f in shot], [f[key] for f in shot], "o", color=line.get_color(), ms=4)
-    for ax, title in zip(axes, ["coverage", S.titled("metrics.position_error_mean", "mean position error")]):
+    for ax, (_, title) in zip(axes, panels):
         ax.set_xlabel("frame (dots: the impostor was captured at this frame)")
         ax.set_ylabel(title)
         ax.grid(True, alpha=0.3)
@@ -207,28 +283,7 @@ def main(folder):
         print("plot_results: no finished points with ground truth; no plots")
         return
     written = []
-    # Error against run time, two errors: the reflection image's RMSE against the ground-truth
-    # image (what a viewer sees), and the position error of the hits (what a renderer relies on).
-    xs = [max(r.get(S["metrics.ns_per_ray"], 0.0), 1e-3) for r in rows]
-    errors = [("image RMSE vs ground truth", [r.get(S["metrics.image_rmse"], 0.0) for r in rows], "linear"),
-              (S.titled("metrics.position_error_mean", "mean position error"),
-               [max(r.get(S["metrics.position_error_mean"], 0.0), 1e-7) for r in rows], "log")]
-    groups = sorted({label(r) for r in rows})
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.5))
-    for ax, (title, ys, scale) in zip(axes, errors):
-        for g in groups:
-            idx = [i for i, r in enumerate(rows) if label(r) == g]
-            ax.scatter([xs[i] for i in idx], [ys[i] for i in idx], label=g, s=28)
-        front = pareto(list(zip(xs, ys)))
-        ax.plot([xs[i] for i in front], [ys[i] for i in front], "k--", lw=1, label="Pareto front")
-        ax.set_xscale("log")
-        ax.set_yscale(scale)
-        ax.set_xlabel(S.titled("metrics.ns_per_ray", "intersection time per ray"))
-        ax.set_ylabel(title)
-        ax.grid(True, alpha=0.3)
-    axes[0].legend(fontsize=7)
-    fig.suptitle("error against run time")
-    written.append(save(fig, folder, "error_vs_time.png", 110))
+    written.append(error_vs_time_plot(folder, rows))
     # One plot per parameter that varies across the points.
     keys = {k for r in rows for k in r if S.is_param(k)}
     params = [k for k in keys
