@@ -284,6 +284,7 @@ def main(folder):
         return
     written = []
     written.append(error_vs_time_plot(folder, rows))
+    groups = sorted({label(r) for r in rows})
     # One plot per parameter that varies across the points.
     keys = {k for r in rows for k in r if S.is_param(k)}
     params = [k for k in keys

@@ -156,7 +156,7 @@ TEST_F(EyePathRun, OneCaptureServesEveryFrameAndRerunsAgree) {
       nlohmann::json first = m["frames"][0];
       for (const char* key :
            {"frame", "eye", "eye_angle_deg", "eye_distance_ratio", "capture_frame", "recaptured",
-            "capture_ms", "exact_bvh_ms", "exact_trace_ms"})
+            "capture_ms", "frame_ms", "exact_bvh_ms", "exact_trace_ms"})
         first.erase(key);
       return first;
     }());

@@ -45,6 +45,7 @@ class Score : public testing::GpuTest {
 
   ScoreResult score(const std::string& folder) {
     ScoreOptions o;
+    o.timing.min_batch_ms = 1;  // the ranking, not the timing, is under test
     o.camera = "pinhole_behind";
     // Small enough for CI: 24-pixel eyes, two frames, 64-texel impostors, one method.
     o.sets = {"scene.eye_resolution=24", "scene.eye_path.frames=2", "impostor.resolution=64",

@@ -211,10 +211,13 @@ TEST(StoreColumns, TheTimingColumnsAreExactlyTheTimes) {
   size_t timings = 0;
   for (const Column& c : kNamedColumns) {
     const std::string unit = c.unit;
-    EXPECT_EQ(c.kind == ColumnKind::kTiming, unit == "ms" || unit == "ns") << c.name;
+    // Times, and what is read off them: a ratio of two times, the batch a slope was fitted over.
+    const bool timed =
+        unit == "ms" || unit == "ns" || unit == "ratio of times" || unit == "rays timed";
+    EXPECT_EQ(c.kind == ColumnKind::kTiming, timed) << c.name;
     timings += c.kind == ColumnKind::kTiming;
   }
-  EXPECT_EQ(timings, 13u);
+  EXPECT_EQ(timings, 21u);
 }
 
 TEST(StoreColumns, NamesAreUniqueAndEveryEndReasonHasOne) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "experiment/descriptor.h"
+#include "intersect/marginal_cost.h"
 
 namespace CLI {
 class App;
@@ -27,6 +28,10 @@ std::function<int()> add_score_command(CLI::App& app);
 // One line per parameter (name, type, default, doc, expected values), as `occam cameras describe`
 // and `occam methods describe` list them.
 void print_param_rows(const std::vector<ParamSpec>& specs);
+
+// --timing-batch-ms: how long the shortest batch of a point's per-ray timing runs
+// (intersect/marginal_cost.h), for `run` and `score`.
+void add_timing_option(CLI::App& command, MarginalCostOptions& timing);
 
 // A descriptor with its --set overrides applied, as `run` and `submit` read it.
 Descriptor read_descriptor_with_sets(const std::string& file, const std::vector<std::string>& sets);

@@ -11,6 +11,15 @@
 
 namespace occam::cli {
 
+void add_timing_option(CLI::App& command, MarginalCostOptions& timing) {
+  command
+      .add_option("--timing-batch-ms", timing.min_batch_ms,
+                  "time each method per ray over batches of at least this many milliseconds "
+                  "(docs/metrics.md, time per ray)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10000.0));
+}
+
 std::function<int()> add_run_command(CLI::App& app) {
   auto* cmd =
       app.add_subcommand("run", "Run an experiment descriptor's sweep and write its report");
@@ -26,11 +35,7 @@ std::function<int()> add_run_command(CLI::App& app) {
   cmd->add_flag("--dry-run", *dry_run, "print the points and the stages that would run, and stop");
   cmd->add_flag("--force", options->force, "recompute points that are already finished");
   cmd->add_flag("--fail-fast", options->fail_fast, "stop at the first failed point");
-  cmd->add_option("--timing-batch-ms", options->timing.min_batch_ms,
-                  "time each method per ray over batches of at least this many milliseconds "
-                  "(docs/metrics.md, time per ray)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 10000.0));
+  add_timing_option(*cmd, options->timing);
   cmd->add_option("--shard", *shard,
                   "run only shard I of N (0 <= I < N), as a cluster's array task does; "
                   "`occam merge` then writes the tables");

@@ -27,6 +27,7 @@ std::function<int()> add_score_command(CLI::App& app) {
   cmd->add_option("--suite", options->suite, "suite folder (VERSION and scene descriptors)")
       ->capture_default_str();
   cmd->add_flag("--force", options->force, "recompute points already in the cache");
+  add_timing_option(*cmd, options->timing);
   return [=]() {
     options->timed = !*untimed;
     const ScoreResult result = run_score(*options);

@@ -31,6 +31,7 @@ ScoreResult run_score(const ScoreOptions& options) {
   run.sets = result.sets;
   run.cache = options.cache;
   run.force = options.force;
+  run.timing = options.timing;
   result.run = run_suite(suite, run);
   RankOptions rank;
   rank.timed = options.timed;

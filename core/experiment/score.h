@@ -22,7 +22,8 @@ struct ScoreOptions {
   std::filesystem::path suite = default_suite_dir();
   std::filesystem::path cache = "results/score-cache";
   std::filesystem::path out = "results/score";
-  bool force = false;  // recompute cached points
+  bool force = false;          // recompute cached points
+  MarginalCostOptions timing;  // how each point's method is timed per ray
 };
 
 struct ScoreResult {

@@ -174,6 +174,7 @@ SuiteRun run_suite(const Suite& suite, const SuiteRunOptions& options) {
   RunOptions run_options;
   run_options.results_root = options.cache;
   run_options.force = options.force;
+  run_options.timing = options.timing;
   for (const SuiteScene& scene : suite.scenes) {
     const Descriptor d = scored_descriptor(scene, options, run.failures);
     const Plan plan = make_plan(d, PlanOptions{.max_points = kMaxPlanPoints, .objects = &objects});

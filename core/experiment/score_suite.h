@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "experiment/plan.h"
+#include "intersect/marginal_cost.h"
 
 namespace occam {
 
@@ -49,7 +50,8 @@ struct SuiteRunOptions {
   std::vector<std::string> methods = {"curve", "dda", "hierarchical"};
   std::vector<std::string> sets;  // key=value over the suite's values, as `occam run --set`
   std::filesystem::path cache = "results/score-cache";
-  bool force = false;  // recompute points already in the cache
+  bool force = false;          // recompute points already in the cache
+  MarginalCostOptions timing;  // how each point's method is timed per ray
 };
 
 struct SuiteRun {

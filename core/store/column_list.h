@@ -46,14 +46,14 @@ OCCAM_COLUMN(kMetricsPixelErrorP95, "metrics.pixel_error_p95", "reference pixels
 OCCAM_COLUMN(kMetricsPositionErrorMean, "metrics.position_error_mean", "bounding radii", kMetric)
 OCCAM_COLUMN(kMetricsPositionErrorP95, "metrics.position_error_p95", "bounding radii", kMetric)
 OCCAM_COLUMN(kMetricsRays, "metrics.rays", "rays", kMetric)
-OCCAM_COLUMN(kMetricsSpeedupVsExact, "metrics.speedup_vs_exact", "ratio", kTiming)
+OCCAM_COLUMN(kMetricsSpeedupVsExact, "metrics.speedup_vs_exact", "ratio of times", kTiming)
 OCCAM_COLUMN(kMetricsStepsMax, "metrics.steps_max", "count per ray", kMetric)
 OCCAM_COLUMN(kMetricsStepsMean, "metrics.steps_mean", "count per ray", kMetric)
 OCCAM_COLUMN(kMetricsStepsP95, "metrics.steps_p95", "count per ray", kMetric)
 OCCAM_COLUMN(kMetricsSubmitMs, "metrics.submit_ms", "ms", kTiming)
 OCCAM_COLUMN(kMetricsTErrorMean, "metrics.t_error_mean", "bounding radii", kMetric)
 OCCAM_COLUMN(kMetricsTimeMs, "metrics.time_ms", "ms", kTiming)
-OCCAM_COLUMN(kMetricsTimedRays, "metrics.timed_rays", "rays (replicated)", kTiming)
+OCCAM_COLUMN(kMetricsTimedRays, "metrics.timed_rays", "rays timed", kTiming)
 OCCAM_COLUMN(kMetricsTimer, "metrics.timer", "", kMetric)
 OCCAM_COLUMN(kMetricsTruthHits, "metrics.truth_hits", "rays", kMetric)
 OCCAM_COLUMN(kMetricsWrongSurfaceRate, "metrics.wrong_surface_rate", "fraction", kMetric)
@@ -97,7 +97,7 @@ OCCAM_COLUMN(kCaptureTrianglesDropped, "capture.triangles_dropped", "triangles",
 // (core/experiment/runner.cpp, exact_json).
 OCCAM_COLUMN(kExactNsPerRay, "exact.ns_per_ray", "ns", kTiming)
 OCCAM_COLUMN(kExactSubmitMs, "exact.submit_ms", "ms", kTiming)
-OCCAM_COLUMN(kExactTimedRays, "exact.timed_rays", "rays (replicated)", kTiming)
+OCCAM_COLUMN(kExactTimedRays, "exact.timed_rays", "rays timed", kTiming)
 OCCAM_COLUMN(kExactTimer, "exact.timer", "", kMetric)
 
 // What every point of the scene was scored against (docs/metrics.md, The reference).
