@@ -82,17 +82,17 @@ def scene_of(row):
     return json.dumps([(k, row[k]) for k in keys])
 
 
-def scene_names(scenes, rows):
-    """A short name per scene: its object, and the scene keys that tell it from the others."""
+def scene_names(scenes):
+    """A short name per scene: its object, and the keys that tell it from other scenes of the
+    same object."""
     params = {sc: dict(json.loads(sc)) for sc in scenes}
-    varying = sorted({k for p in params.values() for k in p
-                      if len({json.dumps(q.get(k)) for q in params.values()}) > 1})
+    obj_key = S.param("scene.object")
     names = {}
     for sc, p in params.items():
-        obj = str(p.get(S.param("scene.object"), "?")).split("/")[-1].split(":")[-1]
-        extra = [f"{k[len(S.parameter_prefix):]}={p[k]}" for k in varying
-                 if k != S.param("scene.object") and k in p]
-        names[sc] = ", ".join([obj] + extra)
+        same = [q for q in params.values() if q.get(obj_key) == p.get(obj_key)]
+        varying = sorted(k for k in p if len({json.dumps(q.get(k)) for q in same}) > 1)
+        obj = str(p.get(obj_key, "?")).split("/")[-1].split(":")[-1]
+        names[sc] = ", ".join([obj] + [f"{k[len(S.parameter_prefix):]}={p[k]}" for k in varying])
     return names
 
 
@@ -105,7 +105,7 @@ def error_vs_time_plot(folder, rows):
               (S.titled("metrics.position_error_mean", "mean position error"),
                S["metrics.position_error_mean"], "log")]
     scenes = sorted({scene_of(r) for r in rows})
-    names = scene_names(scenes, rows)
+    names = scene_names(scenes)
     groups = sorted({label(r) for r in rows})
     colours = {g: f"C{i % 10}" for i, g in enumerate(groups)}
     fig, axes = plt.subplots(len(scenes), 2, figsize=(11, 4.2 * len(scenes)), squeeze=False)
