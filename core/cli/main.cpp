@@ -6,6 +6,8 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
+#include "cli/usage.h"
+#include "experiment/runner.h"
 #include "util/error.h"
 
 int main(int argc, char** argv) {
@@ -27,10 +29,20 @@ int main(int argc, char** argv) {
   add(occam::cli::add_status_command);
   add(occam::cli::add_merge_command);
   add(occam::cli::add_score_command);
+  app.set_version_flag("--version", [] { return "occam " + occam::code_version(); });
+  if (const auto unknown = occam::cli::unknown_command(app, argc, argv)) {
+    fmt::print(stderr, "occam: error: {}\n", *unknown);
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);  // prints what was wrong and the usage; non-zero except for --help
+    // --help and --version are answers; every other parse error is a usage error: exit 2.
+    if (e.get_exit_code() == 0) return app.exit(e);
+    app.exit(e);
+    if (const auto hint = occam::cli::option_suggestion(app, argc, argv))
+      fmt::print(stderr, "occam: error: {}\n", *hint);
+    return 2;
   }
   try {
     for (auto& [sub, run] : commands)

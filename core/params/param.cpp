@@ -155,17 +155,20 @@ ResolvedParams resolve(const ParamTable& table, const ParamSet& given, const std
                   fmt::format("key '{}' of {}: expected {}, got {}", key, context, spec->expected(),
                               value_for_message(*spec, located.value)));
     bool ok = true;
+    std::string suggestion;  // for a choice: the closest allowed value
     if (const auto* d = std::get_if<double>(&*v)) ok = in_range(*spec, *d);
     if (const auto* i = std::get_if<int64_t>(&*v)) ok = in_range(*spec, double(*i));
     if (const auto* vec = std::get_if<glm::dvec3>(&*v))
       ok = std::isfinite(vec->x) && std::isfinite(vec->y) && std::isfinite(vec->z);
-    if (const auto* str = std::get_if<std::string>(&*v))
+    if (const auto* str = std::get_if<std::string>(&*v)) {
       ok = spec->choices.empty() ||
            std::find(spec->choices.begin(), spec->choices.end(), *str) != spec->choices.end();
+      if (!ok) suggestion = did_you_mean(*str, spec->choices);
+    }
     if (!ok)
-      throw Error(located.where,
-                  fmt::format("key '{}' of {}: expected {}, got {}", key, context, spec->expected(),
-                              value_for_message(*spec, located.value)));
+      throw Error(located.where, fmt::format("key '{}' of {}: expected {}, got {}{}", key, context,
+                                             spec->expected(),
+                                             value_for_message(*spec, located.value), suggestion));
     out.values_[key] = {*v, located.where};
     out.given_[key] = true;
   }

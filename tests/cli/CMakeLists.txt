@@ -11,8 +11,24 @@ function(occam_cli_test name expect_failure pattern)
   set_tests_properties(cli.${name} PROPERTIES TIMEOUT 120)
 endfunction()
 
+# A usage error: exit 2, with the closest name where one is near.
+function(occam_usage_test name pattern)
+  add_test(NAME cli.${name}
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${occam_bin};${ARGN}" -DEXPECT_FAILURE=ON
+                   -DEXPECT_STATUS=2 "-DPATTERN=${pattern}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
+endfunction()
+
+occam_usage_test(unknown_command "unknown command 'frobnicate'; expected one of: render, cameras" frobnicate)
+occam_usage_test(misspelt_command "unknown command 'rn' \\(did you mean 'run'\\?\\)" rn)
+occam_usage_test(misspelt_option "unknown option '--dryrun' for `occam run` \\(did you mean '--dry-run'\\?\\)"
+                 run ${CMAKE_SOURCE_DIR}/experiments/quickstart.toml --dryrun)
+occam_usage_test(misspelt_choice "got \"hierarchial\" \\(did you mean 'hierarchical'\\?\\)"
+                 run ${CMAKE_SOURCE_DIR}/experiments/quickstart.toml --dry-run --set intersect.method=hierarchial)
+occam_usage_test(missing_command "A subcommand is required")
+occam_cli_test(version OFF "^occam [0-9]+\\.[0-9]+\\.[0-9]+\\+[0-9a-f]+" --version)
+occam_cli_test(out_alias OFF "experiment 'quickstart': 7 point"
+               run ${CMAKE_SOURCE_DIR}/experiments/quickstart.toml --dry-run --out ${scratch}/out_alias)
 occam_cli_test(bad_flag ON "--bogus" render --bogus)
-occam_cli_test(no_subcommand ON "subcommand" )
 occam_cli_test(missing_mesh ON "/no/such/mesh.ply: mesh file not found" render --mesh /no/such/mesh.ply
                --out ${scratch}/missing_mesh/results/bad)
 occam_cli_test(garbage_mesh ON "garbage.ply: cannot read mesh" render

@@ -1,5 +1,6 @@
 # Runs one occam command and checks its exit status and output.
-#   cmake -DCOMMAND="a;b;c" -DEXPECT_FAILURE=ON|OFF -DPATTERN=<regex> [-DUNTOUCHED=<file>] -P expect.cmake
+#   cmake -DCOMMAND="a;b;c" -DEXPECT_FAILURE=ON|OFF -DPATTERN=<regex> [-DEXPECT_STATUS=<n>]
+#         [-DUNTOUCHED=<file>] -P expect.cmake
 # With UNTOUCHED, the file must exist before and be byte-identical after: bad input never
 # overwrites earlier results.
 if(UNTOUCHED)
@@ -14,6 +15,9 @@ if(EXPECT_FAILURE AND status EQUAL 0)
 endif()
 if(NOT EXPECT_FAILURE AND NOT status EQUAL 0)
   message(FATAL_ERROR "expected success, got exit ${status}:\n${all}")
+endif()
+if(DEFINED EXPECT_STATUS AND NOT status EQUAL EXPECT_STATUS)
+  message(FATAL_ERROR "expected exit ${EXPECT_STATUS}, got ${status}:\n${all}")
 endif()
 if(NOT all MATCHES "${PATTERN}")
   message(FATAL_ERROR "output does not match '${PATTERN}':\n${all}")
