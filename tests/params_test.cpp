@@ -1,6 +1,7 @@
 // Bad camera parameters get errors that name where the value came from, the key, and what was
 // expected.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "support/error_of.h"
 
@@ -77,6 +78,15 @@ TEST(ValueText, ParsesCommandLineValues) {
   EXPECT_EQ(std::get<glm::dvec3>(parse_value_text("[1, 2.5, -3]")), glm::dvec3(1, 2.5, -3));
   EXPECT_EQ(std::get<std::string>(parse_value_text("bump")), "bump");
   EXPECT_THROW(parse_assignment("novalue", "--set"), Error);
+}
+
+// A string value is JSON text that reads back as itself: a multi-line TOML string (graph ops one
+// per line), a tab and other control characters included, as params.json and plan.json hold it.
+TEST(ParamValueText, AStringWithControlCharactersIsJsonThatReadsBackWhole) {
+  const std::string text = "split root normal=[1, 0, 0] -> a b\n\tbend a \"q\" \\ \r\x01\x1f end\n";
+  const std::string json = to_string(ParamValue(text));
+  EXPECT_EQ(json.find('\n'), std::string::npos) << json;
+  EXPECT_EQ(nlohmann::json::parse(json).get<std::string>(), text) << json;
 }
 
 }  // namespace

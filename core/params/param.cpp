@@ -35,6 +35,41 @@ std::string to_text(const ParamValue& v) {
   return to_string(v);
 }
 
+namespace {
+
+// `text` as a JSON string: quotes and backslashes escaped, and every control character too (a
+// multi-line TOML string holds newlines, and JSON allows none raw).
+std::string json_string(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20)
+          out += fmt::format("\\u{:04x}", static_cast<unsigned char>(c));
+        else
+          out += c;
+    }
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
 std::string to_string(const ParamValue& v) {
   return std::visit(
       [](const auto& x) -> std::string {
@@ -45,12 +80,9 @@ std::string to_string(const ParamValue& v) {
           return std::to_string(x);
         else if constexpr (std::is_same_v<T, double>)
           return fmt::format("{}", x);
-        else if constexpr (std::is_same_v<T, std::string>) {
-          std::string out = "\"";
-          for (char c : x)
-            out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
-          return out + "\"";
-        } else
+        else if constexpr (std::is_same_v<T, std::string>)
+          return json_string(x);
+        else
           return fmt::format("[{},{},{}]", x.x, x.y, x.z);
       },
       v);

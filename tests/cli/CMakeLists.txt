@@ -65,6 +65,12 @@ occam_cli_test(set_camera_table_key ON "--set camera.spoc.displacement: key 'dis
 occam_cli_test(set_hex_integer ON "key 'resolution' of \\[impostor\\]: expected an integer in \\[8, 8192\\], got 4\n"
                run ${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml --set impostor.resolution=0x4 --dry-run)
 
+# Graph operations one per line (the documented multi-line string) and a tab run: the value goes
+# into params.json and plan.json as JSON with its control characters escaped.
+occam_cli_test(graph_ops_lines OFF "1 computed, 0 already finished, 0 failed"
+               run ${CMAKE_SOURCE_DIR}/tests/data/graph_ops_lines.toml --force
+               --results ${scratch}/graph_ops_lines/results)
+
 # Malformed descriptors: the first line of each names the message expected, as `# expect: <regex>`.
 file(GLOB bad_descriptors CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/descriptors/*.toml)
 foreach(descriptor ${bad_descriptors})
