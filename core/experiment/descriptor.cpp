@@ -3,9 +3,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -14,6 +11,7 @@
 #include "experiment/eye_path.h"
 #include "experiment/motion.h"
 #include "experiment/schema.h"
+#include "io/text_file.h"
 #include "params/value_parse.h"
 #include "util/suggest.h"
 
@@ -153,15 +151,10 @@ ParamValue check_key(const std::string& key, const ParamValue& value, const Sour
 }
 
 Descriptor read_descriptor(const std::string& file) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(file, ec))
-    throw Error(SourceLocation{file},
-                "is a folder; expected an experiment descriptor (.toml file)");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw Error(SourceLocation{file}, "cannot read the descriptor (missing file?)");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parse_descriptor(buffer.str(), file);
+  // A descriptor is text a person writes: a few MiB bound it (/dev/zero would not end).
+  constexpr size_t kMaxDescriptorBytes = size_t(4) << 20;
+  return parse_descriptor(
+      read_text_file(file, kMaxDescriptorBytes, "an experiment descriptor (.toml file)"), file);
 }
 
 // Arrays and inline tables nested deeper than a descriptor ever needs are refused before the

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <assimp/Importer.hpp>
 
+#include "io/text_file.h"
 #include "scene/isolated_import.h"
 #include "scene/mesh_precheck.h"
 #include "util/error.h"
@@ -68,13 +69,19 @@ TriangleMesh mesh_from_scene(const aiScene* scene, const std::string& label,
 
 }  // namespace
 
+std::string mesh_path_problem(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec) && !ec) return "mesh file not found";
+  return not_a_regular_file(path);
+}
+
 TriangleMesh load_mesh(const std::string& name, const MeshLoadOptions& options,
                        std::vector<std::string>* warnings) {
   const std::filesystem::path path = resolve_mesh_path(name);
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
+  if (const std::string problem = mesh_path_problem(path); !problem.empty())
     throw Error(SourceLocation{path.string()},
-                "mesh file not found (expected an OBJ, PLY, glTF or other assimp format)");
+                problem + " (expected an OBJ, PLY, glTF or other assimp format)");
+  std::error_code ec;
   if (const uintmax_t bytes = std::filesystem::file_size(path, ec);
       !ec && bytes > kMaxMeshFileBytes)
     throw Error(

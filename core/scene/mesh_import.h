@@ -13,6 +13,10 @@ namespace occam {
 // Resolves "assimp:<path>" to Debian's assimp-testmodels folder; any other name is a file path.
 std::filesystem::path resolve_mesh_path(const std::string& name);
 
+// Why `path` cannot be a mesh file ("mesh file not found", "is a folder", "is a character device,
+// not a regular file", ...); "" when it is a regular file.
+std::string mesh_path_problem(const std::filesystem::path& path);
+
 struct MeshLoadOptions {
   // Scale and move to the unit sphere at the origin, in double before the float conversion.
   bool normalize_to_unit_sphere = false;

@@ -114,12 +114,11 @@ void check_object(const std::string& object, const SourceLocation& where, std::s
       procedural_object(name, where, {});
     return;
   }
-  std::error_code ec;
   const auto path = resolve_mesh_path(object);
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw Error(where, fmt::format("key '{}': {}: mesh file not found (expected {}an OBJ, PLY, "
-                                   "glTF or other assimp format, or procedural:<name>)",
-                                   key, quoted(path.string()), also_expected));
+  if (const std::string problem = mesh_path_problem(path); !problem.empty())
+    throw Error(where, fmt::format("key '{}': {}: {} (expected {}an OBJ, PLY, glTF or other "
+                                   "assimp format, or procedural:<name>)",
+                                   key, quoted(path.string()), problem, also_expected));
 }
 
 std::optional<std::vector<ProceduralPart>> analytic_object(const std::string& object,

@@ -56,6 +56,22 @@ occam_cli_test(results_root_is_file ON "occam: error: .*results_root_is_file/roo
 
 occam_cli_test(descriptor_is_folder ON "tests/descriptors/?: is a folder; expected an experiment descriptor"
                run ${CMAKE_SOURCE_DIR}/tests/descriptors --results ${scratch}/descriptor_is_folder/results)
+# What is not a regular file is refused by what it is, before it is read: /dev/zero would grow
+# without end, a FIFO would block. A missing or unreadable one gives the system's reason.
+occam_cli_test(descriptor_is_device ON "/dev/zero: is a character device, not a regular file; expected an experiment descriptor"
+               run /dev/zero --results ${scratch}/descriptor_is_device/results)
+file(MAKE_DIRECTORY ${scratch}/descriptor_is_fifo)
+execute_process(COMMAND mkfifo ${scratch}/descriptor_is_fifo/exp.toml ERROR_QUIET)
+occam_cli_test(descriptor_is_fifo ON "exp.toml: is a FIFO \\(named pipe\\), not a regular file"
+               run ${scratch}/descriptor_is_fifo/exp.toml --results ${scratch}/descriptor_is_fifo/results)
+set_tests_properties(cli.descriptor_is_fifo PROPERTIES TIMEOUT 20)
+occam_cli_test(descriptor_missing ON "no_such.toml: cannot read it: No such file or directory"
+               run ${scratch}/no_such.toml --results ${scratch}/descriptor_missing/results)
+occam_cli_test(mesh_is_folder ON "--set scene.object: key 'scene.object': \"[^\"]*tests/data\": is a folder \\(expected"
+               run ${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml --set scene.object=${CMAKE_SOURCE_DIR}/tests/data
+               --results ${scratch}/mesh_is_folder/results)
+occam_cli_test(mesh_is_device ON "/dev/null: is a character device, not a regular file \\(expected an OBJ"
+               render --mesh /dev/null --out ${scratch}/mesh_is_device/results/bad)
 occam_cli_test(point_cloud_mesh ON "--set scene.object: key 'scene.object': .*point_cloud.ply: cannot read mesh: it holds points or lines but no triangles"
                run ${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml --set scene.object=${CMAKE_SOURCE_DIR}/tests/data/point_cloud.ply
                --results ${scratch}/point_cloud_mesh/results)
