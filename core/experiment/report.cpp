@@ -43,6 +43,27 @@ std::string counted(const nlohmann::json& row, const Column& share, const Column
   return fmt::format("{} ({}/{})", p, cell(row, count.name), cell(row, denominator.name));
 }
 
+// results.jsonl, one JSON object per line. A damaged line refuses the report, at its line: a
+// report that left a point out would mislead, and `occam merge` rebuilds the file from the
+// points, which a bad line does not touch.
+std::vector<nlohmann::json> read_result_rows(std::istream& in, const std::filesystem::path& file) {
+  std::vector<nlohmann::json> rows;
+  int number = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++number;
+    if (line.empty()) continue;
+    nlohmann::json row = nlohmann::json::parse(line, nullptr, false);
+    if (!row.is_object())
+      throw Error(SourceLocation{file.string(), number},
+                  fmt::format("{}; expected one JSON object per line, as occam run and occam merge "
+                              "write them (occam merge {} rebuilds the file from the points)",
+                              row.is_discarded() ? "not JSON" : "not a JSON object",
+                              file.parent_path().string()));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
 }  // namespace
 
 std::filesystem::path write_report(const std::filesystem::path& dir) {
@@ -51,11 +72,14 @@ std::filesystem::path write_report(const std::filesystem::path& dir) {
   if (!in)
     throw Error(SourceLocation{(dir / store::kResultsJsonl).string()},
                 "no results here: run the experiment first");
-  std::vector<nlohmann::json> rows;
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty()) rows.push_back(nlohmann::json::parse(line));
+  const std::vector<nlohmann::json> rows = read_result_rows(in, dir / store::kResultsJsonl);
   nlohmann::json manifest;
-  if (std::ifstream m(dir / store::kManifestFile); m) manifest = nlohmann::json::parse(m);
+  if (std::ifstream m(dir / store::kManifestFile); m) {
+    manifest = nlohmann::json::parse(m, nullptr, false);
+    if (!manifest.is_object())
+      throw Error(SourceLocation{(dir / store::kManifestFile).string()},
+                  "not a JSON object; expected the manifest occam run and occam merge write");
+  }
 
   // The parameters that vary are the ones worth a column.
   // (at least two distinct values among the rows that have the key).

@@ -154,3 +154,10 @@ occam_cli_test(run_foreign_schema ON "results/bad/manifest.json: results store o
 file(WRITE ${scratch}/status_foreign_schema/results/bad/manifest.json "{\"schema_version\": 2}\n")
 occam_cli_test(status_foreign_schema ON "results/bad/manifest.json: results store of schema version 2, expected 1"
                status ${scratch}/status_foreign_schema/results/bad)
+
+# A damaged line of results.jsonl refuses the report at its line (exit 2, not an internal error),
+# and says how to rebuild the file; the point's own files stay as they are.
+file(WRITE ${scratch}/report_damaged_jsonl/results/bad/manifest.json "{\"schema_version\": 1}\n")
+file(WRITE ${scratch}/report_damaged_jsonl/results/bad/results.jsonl "{\"point\": \"a\"}\ngarbage\n")
+occam_cli_test(report_damaged_jsonl ON "occam: error: [^\n]*results/bad/results.jsonl:2: not JSON; expected one JSON object per line.*occam merge [^\n]*results/bad rebuilds"
+               report ${scratch}/report_damaged_jsonl/results/bad)
