@@ -66,6 +66,21 @@ TEST(Plan, PointIdsDependOnParametersNotOrder) {
   EXPECT_EQ(ids_a, ids_b);
 }
 
+// scene.import_memory only lets a large mesh through its import: it is in a point's settings but
+// not in its id nor its scene's, so raising it leaves every result where it was.
+TEST(Plan, TheImportMemoryKeyChangesNoId) {
+  const Plan a = make_plan(read_descriptor(kSweep));
+  Descriptor d = read_descriptor(kSweep);
+  apply_override(d, "scene.import_memory", int64_t(8192), {"--set scene.import_memory"});
+  const Plan b = make_plan(d);
+  ASSERT_EQ(a.points.size(), b.points.size());
+  for (size_t i = 0; i < a.points.size(); ++i) {
+    EXPECT_EQ(a.points[i].id, b.points[i].id);
+    EXPECT_EQ(a.points[i].scene_key, b.points[i].scene_key);
+    EXPECT_EQ(b.points[i].settings.scene.import_memory, 8192);
+  }
+}
+
 const std::string kZip = std::string(OCCAM_TEST_DATA) + "/zip_sweep.toml";
 
 TEST(Plan, SetOnAZippedKeyHoldsForEveryPointAndTheGroupGoesOn) {

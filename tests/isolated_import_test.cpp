@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <vector>
@@ -13,6 +14,7 @@
 
 #include "support/error_of.h"
 
+#include "scene/import_memory.h"
 #include "scene/isolated_import.h"
 #include "scene/mesh_import.h"
 #include "scene/procedural.h"
@@ -57,7 +59,8 @@ TEST(IsolatedImport, CrashesHangsAndErrorsBecomeErrorsNamingTheFile) {
   EXPECT_NE(crashed.find("bad.obj: the mesh reader (assimp) crashed on this file"),
             std::string::npos)
       << crashed;
-  const std::string hung = error_of([&] { import_isolated("slow.ply", hang, nullptr, 1); });
+  const std::string hung =
+      error_of([&] { import_isolated("slow.ply", hang, nullptr, {.time_s = 1}); });
   EXPECT_NE(hung.find("slow.ply: the mesh reader (assimp) took over 1 s"), std::string::npos)
       << hung;
   EXPECT_EQ(error_of([&] { import_isolated("bad.obj", fail, nullptr); }),
@@ -94,7 +97,43 @@ TEST(IsolatedImport, AnAllocationAssimpCannotMakeIsAnError) {
   ASSERT_EQ(::setrlimit(RLIMIT_AS, &before), 0);
   EXPECT_EQ(e, file.string() +
                    ": cannot read mesh: the mesh reader (assimp) ran out of memory on this file "
-                   "(std::bad_alloc); expected a well-formed mesh file");
+                   "(std::bad_alloc, past its 1024 MiB of address space, which "
+                   "scene.import_memory raises); expected a well-formed mesh file");
+}
+
+// An 859-byte PLY on which assimp allocates 4.4 GiB: the child's address space is held to a budget
+// in proportion to the file (1 GiB at least), so it fails at once instead of growing until the
+// watch on its resident memory (3/4 of the machine) or its time (300 s) stops it; a raised budget
+// (scene.import_memory) is the one the child gets.
+TEST(IsolatedImport, AFileThatAsksForGigabytesFailsAtOnce) {
+  const std::filesystem::path file = std::filesystem::path(OCCAM_TEST_DATA) / "assimp_faults" /
+                                     "oom-b50d18d6542dfb7879ed2fef7fa8364f4c3a7ca6.ply";
+  const auto start = std::chrono::steady_clock::now();
+  const std::string e = error_of([&] { load_mesh(file.string()); });
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+  EXPECT_EQ(e, file.string() +
+                   ": cannot read mesh: the mesh reader (assimp) ran out of memory on this file "
+                   "(std::bad_alloc, past its 1024 MiB of address space, which "
+                   "scene.import_memory raises); expected a well-formed mesh file");
+  const std::string raised =
+      error_of([&] { load_mesh(file.string(), {.import_memory_mib = 2048}); });
+  EXPECT_NE(raised.find("past its 2048 MiB of address space"), std::string::npos) << raised;
+}
+
+TEST(ImportMemory, TheBudgetIsInProportionToTheFilesWithAFloor) {
+  EXPECT_EQ(import_budget_for_bytes(859), kImportMinimumBudget);
+  EXPECT_EQ(import_budget_for_bytes(uint64_t(100) << 20), uint64_t(6400) << 20);
+  EXPECT_EQ(import_budget_for_bytes(859, 2048), uint64_t(2048) << 20);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("occam_import_budget_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "m.obj") << std::string(1000, 'v');
+  std::ofstream(dir / "m.mtl") << std::string(24, 'm');
+  std::ofstream(dir / "other.mtl") << std::string(5000, 'o');
+  EXPECT_EQ(import_budget_for_file(dir / "m.obj"), kImportMinimumBudget);
+  std::ofstream(dir / "m.obj") << std::string(size_t(20) << 20, 'v');
+  EXPECT_EQ(import_budget_for_file(dir / "m.obj"), 64 * ((uint64_t(20) << 20) + 24));
+  std::filesystem::remove_all(dir);
 }
 
 // A .gltf, .glb or .ply file that does not start as its format must is refused before assimp reads

@@ -25,6 +25,11 @@
 namespace occam {
 namespace {
 
+// Keys that change no number: in a point's settings, but not in its canonical parameters, so
+// neither its id nor its scene's depends on them (as experiment.name, which is in neither).
+constexpr const char* kImportMemoryKey = "scene.import_memory";
+const std::vector<std::string> kKeysOutsideTheId = {kImportMemoryKey};
+
 // `params` as canonical JSON, only the keys starting with `prefix` and none with an `except`.
 std::string canonical_of(const std::map<std::string, ParamValue>& params,
                          const std::string& prefix = "",
@@ -346,7 +351,8 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
       if (!objects.count(object_key)) {
         Scene scene;  // bounded as the scene stage bounds it
         scene.objects.push_back(
-            {object, load_object(object, located.at("scene.object").where, &plan.warnings, shape)});
+            {object, load_object(object, located.at("scene.object").where, &plan.warnings, shape,
+                                 settings.scene.import_memory)});
         const TriangleMesh& mesh = scene.objects[0].mesh;
         std::vector<glm::dvec3> sample, sample_normals;
         const std::vector<glm::dvec3> normals = vertex_normals(mesh);
@@ -407,15 +413,16 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
               "memory, over "
               "the {:.0f} MiB budget (OCCAM_MEMORY_BUDGET_MIB); expected a smaller resolution",
               res, mib, memory_budget_mib()));
-    p.canonical = canonical_of(p.params);
+    p.canonical = canonical_of(p.params, "", kKeysOutsideTheId);
     p.id = hash_hex(p.canonical);
     if (!seen.insert(p.id).second)
       continue;  // the same point reached through an axis that does not apply
     // The scene without its eye path and motion (their points share the scene's first capture),
     // with the sizes its object reads.
-    p.scene_key = hash_hex(canonical_of(p.params, "scene.", {kEyePathPrefix, kMotionPrefix}) +
-                           canonical_of(p.params, "shape.") +
-                           (face_camera.empty() ? "" : canonical_of(p.params, face_camera + ".")));
+    p.scene_key = hash_hex(
+        canonical_of(p.params, "scene.", {kEyePathPrefix, kMotionPrefix, kImportMemoryKey}) +
+        canonical_of(p.params, "shape.") +
+        (face_camera.empty() ? "" : canonical_of(p.params, face_camera + ".")));
     const bool truth = settings.metrics.ground_truth;
     const bool analytic = settings.metrics.truth == Truth::kAnalytic;
     if (truth && analytic && !analytic_object(object, shape))

@@ -118,6 +118,12 @@ const FieldTable<SceneSettings>& scene_fields() {
             "total internal reflections an exact path through the glass may take, and those "
             "tir_k follows; one more ends it (read only with rays = \"refract\")",
             between(0, 1000)),
+      field("import_memory", &S::import_memory,
+            "MiB of address space the child process importing scene.object's mesh file may "
+            "take, for a large mesh the default refuses (0: 64 times the file's bytes, at least "
+            "1 GiB; scene/import_memory.h); it changes no number, so it is not part of a point's "
+            "id",
+            between(0, 16777216)),
   };
   return fields;
 }

@@ -42,6 +42,7 @@ struct SceneSettings {
   CapturePath face_map_capture = CapturePath::kExact;
   int face_layer_pairs = 1;
   int max_bounces = 4;
+  int import_memory = 0;  // MiB; 0: derived from the mesh file's size
 
   bool refracts() const { return rays == SecondaryKind::kRefract; }
   // The exits that search face maps of the glass (back_search, wyman05, tir_k).

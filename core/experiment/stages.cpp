@@ -39,7 +39,8 @@ ShapeParams point_shape(const Point& p) {
 std::unique_ptr<SceneStage> build_scene_stage(const Point& p) {
   auto s = std::make_unique<SceneStage>();
   const std::string& object = p.settings.scene.object;
-  TriangleMesh mesh = load_object(object, SourceLocation{"scene.object"}, nullptr, point_shape(p));
+  TriangleMesh mesh = load_object(object, SourceLocation{"scene.object"}, nullptr, point_shape(p),
+                                  p.settings.scene.import_memory);
   s->scene.objects.push_back({object, std::move(mesh), glm::vec3(0.8f, 0.75f, 0.6f)});
   place_reflector_and_eye(p, s->scene);
   s->bounds = s->scene.bounding_sphere();

@@ -101,6 +101,28 @@ void write_all(int fd, const std::string& data) {
   }
 }
 
+// The child's budget, for its messages (import_budget_note); 0 in the parent.
+uint64_t child_budget = 0;
+
+// Virtual memory this process holds now (what a child inherits), in bytes.
+uint64_t address_space_in_use() {
+  std::ifstream statm("/proc/self/statm");
+  uint64_t pages = 0;
+  statm >> pages;
+  return pages * uint64_t(::sysconf(_SC_PAGESIZE));
+}
+
+// Lowers the soft RLIMIT_AS to what the child holds plus `budget`, never raising it.
+void limit_address_space(uint64_t in_use, uint64_t budget) {
+  rlimit limit{};
+  if (budget == 0 || ::getrlimit(RLIMIT_AS, &limit) != 0) return;
+  const rlim_t wanted = rlim_t(in_use + budget);
+  if (limit.rlim_cur == RLIM_INFINITY || wanted < limit.rlim_cur) limit.rlim_cur = wanted;
+  if (limit.rlim_max != RLIM_INFINITY && limit.rlim_cur > limit.rlim_max)
+    limit.rlim_cur = limit.rlim_max;
+  if (::setrlimit(RLIMIT_AS, &limit) == 0) child_budget = budget;
+}
+
 [[noreturn]] void run_child(int fd,
                             const std::function<TriangleMesh(std::vector<std::string>&)>& import) {
   // Die plainly: the parent names the file. Handlers inherited from a sanitizer or a fuzzer
@@ -129,7 +151,9 @@ void write_all(int fd, const std::string& data) {
   } catch (const std::bad_alloc&) {
     w = Writer();
     w.bytes("E", 1);
-    w.text("the mesh reader ran out of memory on this file");
+    const std::string budget = import_budget_note();
+    w.text(budget.empty() ? "the mesh reader ran out of memory on this file"
+                          : "the mesh reader ran out of memory on this file, past its " + budget);
   } catch (const std::exception& e) {
     w = Writer();
     w.bytes("E", 1);
@@ -141,9 +165,16 @@ void write_all(int fd, const std::string& data) {
 
 }  // namespace
 
+std::string import_budget_note() {
+  if (child_budget == 0) return "";
+  return fmt::format("{} MiB of address space, which scene.import_memory raises",
+                     child_budget >> 20);
+}
+
 TriangleMesh import_isolated(const std::string& label,
                              const std::function<TriangleMesh(std::vector<std::string>&)>& import,
-                             std::vector<std::string>* warnings, int time_limit_s) {
+                             std::vector<std::string>* warnings, const ImportLimits& limits) {
+  const uint64_t in_use = address_space_in_use();  // read here: the child only calls setrlimit
   int fds[2];
   if (::pipe(fds) != 0) throw Error(SourceLocation{label}, "cannot start the mesh reader (pipe)");
   std::fflush(nullptr);  // nothing buffered is written twice
@@ -155,11 +186,13 @@ TriangleMesh import_isolated(const std::string& label,
   }
   if (pid == 0) {
     ::close(fds[0]);
+    limit_address_space(in_use, limits.address_space_budget);
     run_child(fds[1], import);
   }
   ::close(fds[1]);
   // Read the answer while watching the child's time and memory: a reader that hangs or grows
   // without bound is stopped, whatever it was built with.
+  int time_limit_s = limits.time_s;
   if (const char* v = std::getenv("OCCAM_MESH_TIME_LIMIT_S")) time_limit_s = std::atoi(v);
   const auto start = std::chrono::steady_clock::now();
   const double limit_mib = memory_limit_mib();

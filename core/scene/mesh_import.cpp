@@ -11,6 +11,7 @@
 #include <assimp/Importer.hpp>
 
 #include "io/text_file.h"
+#include "scene/import_memory.h"
 #include "scene/isolated_import.h"
 #include "scene/mesh_precheck.h"
 #include "util/error.h"
@@ -49,10 +50,13 @@ const aiScene* read_scene(Assimp::Importer& importer, const std::string& label,
     std::string why = importer.GetErrorString();
     if (why.empty()) why = "assimp gave no reason";
     // assimp catches a failed allocation and reports only its type.
-    if (why == "std::bad_alloc")
-      why =
-          "the mesh reader (assimp) ran out of memory on this file (std::bad_alloc); expected a "
-          "well-formed mesh file";
+    if (why == "std::bad_alloc") {
+      const std::string budget = import_budget_note();
+      why = fmt::format(
+          "the mesh reader (assimp) ran out of memory on this file (std::bad_alloc{}); expected "
+          "a well-formed mesh file",
+          budget.empty() ? "" : ", past its " + budget);
+    }
     // Points and lines are dropped above, so a point cloud reaches validation with empty meshes.
     const bool no_faces = why.find("no faces") != std::string::npos;
     throw Error(SourceLocation{label},
@@ -97,7 +101,7 @@ TriangleMesh load_mesh(const std::string& name, const MeshLoadOptions& options,
         });
         return mesh_from_scene(scene, path.string(), options, &notes);
       },
-      warnings);
+      warnings, {.address_space_budget = import_budget_for_file(path, options.import_memory_mib)});
 }
 
 TriangleMesh load_mesh_from_memory(std::span<const uint8_t> bytes, const std::string& format,
@@ -108,7 +112,8 @@ TriangleMesh load_mesh_from_memory(std::span<const uint8_t> bytes, const std::st
       [&](std::vector<std::string>& notes) {
         return import_mesh_in_process(bytes, format, options, &notes);
       },
-      warnings);
+      warnings,
+      {.address_space_budget = import_budget_for_bytes(bytes.size(), options.import_memory_mib)});
 }
 
 TriangleMesh import_mesh_in_process(std::span<const uint8_t> bytes, const std::string& format,

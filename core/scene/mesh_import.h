@@ -20,6 +20,9 @@ std::string mesh_path_problem(const std::filesystem::path& path);
 struct MeshLoadOptions {
   // Scale and move to the unit sphere at the origin, in double before the float conversion.
   bool normalize_to_unit_sphere = false;
+  // The import child's address-space budget in MiB; 0 derives it from the file's size
+  // (scene/import_memory.h).
+  int64_t import_memory_mib = 0;
 };
 
 // Loads every mesh of the file into one world-space triangle mesh (node transforms applied in

@@ -143,11 +143,14 @@ std::vector<AnalyticPrimitive> analytic_shapes(const std::string& object,
 }
 
 TriangleMesh load_object(const std::string& object, const SourceLocation& where,
-                         std::vector<std::string>* warnings, const ShapeParams& shape) {
+                         std::vector<std::string>* warnings, const ShapeParams& shape,
+                         int64_t import_memory_mib) {
   if (object.rfind(kProcedural, 0) == 0)
     return procedural_object(object.substr(kProcedural.size()), where, shape);
   try {
-    return load_mesh(object, {.normalize_to_unit_sphere = true}, warnings);
+    return load_mesh(object,
+                     {.normalize_to_unit_sphere = true, .import_memory_mib = import_memory_mib},
+                     warnings);
   } catch (const Error& e) {
     throw Error(where, fmt::format("key 'scene.object': {}", e.what()));  // the file's own error
   }

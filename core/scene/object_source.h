@@ -40,9 +40,9 @@ std::vector<AnalyticPrimitive> analytic_shapes(const std::string& object,
 
 // The object: procedural, sized by `shape` (about the unit sphere by default), or a mesh file
 // scaled to bounding radius 1 about the origin (in double). What loads but loses precision is added
-// to `warnings` when given.
+// to `warnings` when given. `import_memory_mib` is the mesh import's budget (MeshLoadOptions).
 TriangleMesh load_object(const std::string& object, const SourceLocation& where,
                          std::vector<std::string>* warnings = nullptr,
-                         const ShapeParams& shape = {});
+                         const ShapeParams& shape = {}, int64_t import_memory_mib = 0);
 
 }  // namespace occam
