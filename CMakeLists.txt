@@ -69,7 +69,8 @@ add_subdirectory(cameras)
 add_executable(occam core/cli/main.cpp core/cli/render_command.cpp core/cli/cameras_command.cpp
                      core/cli/methods_command.cpp
                      core/cli/run_command.cpp core/cli/compare_command.cpp
-                     core/cli/cluster_commands.cpp core/cli/score_command.cpp)
+                     core/cli/cluster_commands.cpp core/cli/score_command.cpp
+                     core/cli/folder_flag.cpp)
 target_link_libraries(occam PRIVATE occam_core CLI11::CLI11)
 add_dependencies(occam occam_shaders)
 install(TARGETS occam RUNTIME DESTINATION bin)

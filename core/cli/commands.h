@@ -9,7 +9,8 @@
 
 namespace CLI {
 class App;
-}
+class Validator;
+}  // namespace CLI
 
 namespace occam::cli {
 
@@ -27,6 +28,10 @@ std::function<int()> add_score_command(CLI::App& app);
 // One line per parameter (name, type, default, doc, expected values), as `occam cameras describe`
 // and `occam methods describe` list them.
 void print_param_rows(const std::vector<ParamSpec>& specs);
+
+// The check of a flag naming a folder occam writes into (--results, --out, --cache): an empty
+// path is refused.
+CLI::Validator output_folder();
 
 // A descriptor with its --set overrides applied, as `run` and `submit` read it.
 Descriptor read_descriptor_with_sets(const std::string& file, const std::vector<std::string>& sets);

@@ -62,12 +62,12 @@ std::function<int()> add_compare_command(CLI::App& app) {
   cmd->add_flag("--exact-impostor", job->exact_impostor,
                 "answer from the Embree-captured impostor");
   cmd->add_option("--set", *sets, "impostor camera parameter override, key=value (repeatable)");
-  cmd->add_option("--out", job->out_dir, "output folder")->capture_default_str();
+  cmd->add_option("--out", job->out_dir, "output folder")
+      ->capture_default_str()
+      ->check(output_folder());
   return [=]() {
-    for (const std::string& s : *sets) {
-      auto [key, value] = parse_assignment(s, "--set");
+    for (const auto& [key, value] : parse_assignments(*sets, "--set"))
       job->camera_params.set(key, value, SourceLocation{"--set " + key});
-    }
     if (!methods->empty()) {
       job->methods.clear();
       for (const std::string& m : *methods)

@@ -23,16 +23,16 @@ std::function<int()> add_render_command(CLI::App& app) {
       ->check(CLI::Range(1, 16384))
       ->capture_default_str();
   cmd->add_option("--set", *sets, "camera parameter override, key=value (repeatable)");
-  cmd->add_option("--out", job->out_dir, "output folder")->capture_default_str();
+  cmd->add_option("--out", job->out_dir, "output folder")
+      ->capture_default_str()
+      ->check(output_folder());
   cmd->add_option("--device", *device,
                   "Vulkan device name substring (default: OCCAM_DEVICE, else lavapipe)");
   cmd->add_flag("--validation", *validation,
                 "enable the Khronos validation layer (also OCCAM_VALIDATION=1)");
   return [=]() {
-    for (const std::string& s : *sets) {
-      auto [key, value] = parse_assignment(s, "--set");
+    for (const auto& [key, value] : parse_assignments(*sets, "--set"))
       job->camera_params.set(key, value, SourceLocation{"--set " + key});
-    }
     vk::ContextOptions options = vk::ContextOptions::from_environment();
     if (!device->empty()) options.device_name = *device;
     options.validation = options.validation || *validation;

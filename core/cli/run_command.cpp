@@ -20,7 +20,9 @@ std::function<int()> add_run_command(CLI::App& app) {
   auto dry_run = std::make_shared<bool>(false);
   auto shard = std::make_shared<std::string>();
   cmd->add_option("descriptor", *file, "experiment descriptor (.toml)")->required();
-  cmd->add_option("--results", options->results_root, "results root folder")->capture_default_str();
+  cmd->add_option("--results", options->results_root, "results root folder")
+      ->capture_default_str()
+      ->check(output_folder());
   cmd->add_option("--set", *sets,
                   "override a value, section.key=value (repeatable; replaces a swept axis)");
   cmd->add_flag("--dry-run", *dry_run, "print the points and the stages that would run, and stop");

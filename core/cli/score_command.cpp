@@ -20,10 +20,12 @@ std::function<int()> add_score_command(CLI::App& app) {
                 "search the camera's declared parameters first (coordinate search)");
   cmd->add_flag("--untimed", *untimed, "rank on coverage alone, not against ns per ray");
   cmd->add_option("--out", options->out, "folder for score.md, score.json and plots")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(output_folder());
   cmd->add_option("--cache", options->cache,
                   "results root the suite runs into; points in it are reused")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(output_folder());
   cmd->add_option("--suite", options->suite, "suite folder (VERSION and scene descriptors)")
       ->capture_default_str();
   cmd->add_flag("--force", options->force, "recompute points already in the cache");

@@ -188,11 +188,19 @@ std::vector<Frame> eye_path_frames(const std::map<std::string, LocatedValue>& lo
     f.eye = eyes[i];
     const glm::dvec3 offset = f.eye - centre;
     const double length = glm::length(offset);
-    if (!(length > 0) || !(placed_distance > 0) || !std::isfinite(length))
-      throw Error(path.kind == EyePathKind::kNone ? located.at("scene.eye").where : kind_where,
-                  fmt::format("frame {}'s eye {} lies on the reflector centre; expected eyes "
-                              "outside the reflector",
-                              i, to_string(f.eye)));
+    const SourceLocation& eye_where =
+        path.kind == EyePathKind::kNone ? located.at("scene.eye").where : kind_where;
+    // Coordinates near the double range square past it: the distance is then no number.
+    if (!std::isfinite(length) || !std::isfinite(placed_distance))
+      throw Error(eye_where, fmt::format("frame {}'s eye {} is out of range: its distance from "
+                                         "the reflector centre {} is not finite ({}); expected "
+                                         "an eye within about 1e150 of it",
+                                         i, to_string(f.eye), to_string(centre),
+                                         std::isfinite(length) ? placed_distance : length));
+    if (!(length > 0) || !(placed_distance > 0))
+      throw Error(eye_where, fmt::format("frame {}'s eye {} lies on the reflector centre; expected "
+                                         "eyes outside the reflector",
+                                         i, to_string(f.eye)));
     f.angle_deg = glm::degrees(std::acos(
         std::clamp(glm::dot(offset, placed - centre) / (length * placed_distance), -1.0, 1.0)));
     f.distance_ratio = length / placed_distance;

@@ -1,9 +1,12 @@
 #include "io/atomic_file.h"
 
-#include <fstream>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include "util/error.h"
 
@@ -31,10 +34,24 @@ void write_atomically(const std::filesystem::path& path,
 
 void write_text_atomically(const std::filesystem::path& path, std::string_view text) {
   write_atomically(path, [&](const std::filesystem::path& temp) {
-    std::ofstream out(temp, std::ios::binary);
-    out.write(text.data(), std::streamsize(text.size()));
-    out.close();
-    if (!out) throw Error(SourceLocation{path.string()}, "cannot write file");
+    // POSIX calls, so that a read-only folder or a full disk is reported with its reason.
+    const auto fail = [&](int error) {
+      throw Error(SourceLocation{path.string()},
+                  fmt::format("cannot write file: {}", std::strerror(error)));
+    };
+    const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0) fail(errno);
+    for (size_t done = 0; done < text.size();) {
+      const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) {
+        const int error = errno;
+        ::close(fd);
+        fail(error);
+      }
+      done += size_t(n);
+    }
+    if (::close(fd) != 0) fail(errno);  // NFS may report a full disk only here
   });
 }
 

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <map>
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -56,6 +57,22 @@ std::pair<std::string, ParamValue> parse_assignment(const std::string& text,
   if (eq == std::string::npos || eq == 0)
     throw Error(SourceLocation{flag}, fmt::format("expected key=value, got '{}'", text));
   return {trim(text.substr(0, eq)), parse_value_text(text.substr(eq + 1))};
+}
+
+std::vector<std::pair<std::string, ParamValue>> parse_assignments(
+    const std::vector<std::string>& texts, const std::string& flag) {
+  std::vector<std::pair<std::string, ParamValue>> assignments;
+  std::map<std::string, std::string> given;  // key -> its text
+  for (const std::string& text : texts) {
+    auto assignment = parse_assignment(text, flag);
+    const auto [earlier, first] = given.emplace(assignment.first, text);
+    if (!first)
+      throw Error(SourceLocation{flag + " " + assignment.first},
+                  fmt::format("key '{}' given twice ('{}' and '{}'); expected each key once",
+                              assignment.first, earlier->second, text));
+    assignments.push_back(std::move(assignment));
+  }
+  return assignments;
 }
 
 SourceLocation location_of(const toml::node& node, const std::string& file) {
