@@ -2,6 +2,7 @@
 // Submission returns at once (nothing has to stay alive); status and merge read the results
 // folder, so they work from any node and after any number of resubmissions.
 #include <algorithm>
+#include <cstdio>
 #include <map>
 #include <set>
 
@@ -9,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
+#include "cluster/queue_view.h"
 #include "cluster/slurm.h"
 #include "experiment/merge.h"
 #include "experiment/plan_file.h"
@@ -64,24 +66,9 @@ int print_status(const std::filesystem::path& dir) {
   const std::vector<PointStatus> status = store_status(dir, plan);
   const std::vector<ArrayRecord> arrays = read_array_records(dir);
 
-  // Scheduler state: the shard each pending or running task holds, from one squeue call.
-  std::map<size_t, std::set<size_t>> running, queued;  // shard count -> shards
-  std::string queue_note, accounting_note;
+  const QueueView queue = queue_view(dir, plan, arrays);
   std::map<std::string, const ArrayRecord*> by_id;
   for (const ArrayRecord& a : arrays) by_id[a.job_id] = &a;
-  if (!arrays.empty())
-    for (const TaskState& t : queued_tasks(dir.filename().string(), &queue_note))
-      if (auto it = by_id.find(t.job_id); it != by_id.end())
-        (t.state == "RUNNING" ? running : queued)[it->second->shards].insert(it->second->offset +
-                                                                             t.task);
-  std::map<size_t, std::vector<size_t>> shard_of;  // per shard count, as the tasks divide
-  for (const ArrayRecord& a : arrays)
-    if (!shard_of.count(a.shards)) shard_of[a.shards] = assign_shards(plan, a.shards);
-  auto held = [&](const std::map<size_t, std::set<size_t>>& tasks, size_t point) {
-    for (const auto& [count, shards] : tasks)
-      if (shards.count(shard_of.at(count)[point])) return true;
-    return false;
-  };
 
   std::vector<std::string> finished, failed, in_run, in_queue, started, missing;
   for (size_t i = 0; i < status.size(); ++i) {
@@ -94,9 +81,9 @@ int print_status(const std::filesystem::path& dir) {
         failed.push_back(id + ": " + status[i].error);
         break;
       default:
-        if (held(running, i))
+        if (queue.running[i])
           in_run.push_back(id);
-        else if (held(queued, i))
+        else if (queue.queued[i])
           in_queue.push_back(id);
         else
           (status[i].state == PointState::kStarted ? started : missing).push_back(id);
@@ -111,8 +98,9 @@ int print_status(const std::filesystem::path& dir) {
   print_ids("running", in_run);
   print_ids("started, no task running", started);
   print_ids("missing", missing);
-  if (!queue_note.empty()) fmt::print("({})\n", queue_note);
+  if (!queue.note.empty()) fmt::print("({})\n", queue.note);
   if (!arrays.empty()) {
+    std::string accounting_note;
     for (const TaskState& t : accounted_tasks(arrays, &accounting_note))
       if (t.state != "COMPLETED" && t.state != "RUNNING" && t.state != "PENDING")
         fmt::print("task {}_{} (shard {}): {}, exit {}\n", t.job_id, t.task,
@@ -122,6 +110,12 @@ int print_status(const std::filesystem::path& dir) {
   }
   if (!started.empty() || !missing.empty() || !failed.empty())
     fmt::print("to compute what is left: occam submit <descriptor> --slurm (the same flags)\n");
+  if (queue.squeue_failed) {
+    // The counts above hold no running or queued task: a status that says so is no status.
+    std::fflush(stdout);
+    fmt::print(stderr, "occam status: {}; running and queued tasks are unknown\n", queue.note);
+    return 1;
+  }
   return 0;
 }
 
@@ -130,10 +124,8 @@ int print_status(const std::filesystem::path& dir) {
 Descriptor read_descriptor_with_sets(const std::string& file,
                                      const std::vector<std::string>& sets) {
   Descriptor d = read_descriptor(file);
-  for (const std::string& s : sets) {
-    auto [key, value] = parse_assignment(s, "--set");
+  for (const auto& [key, value] : parse_assignments(sets, "--set"))
     apply_override(d, key, value, SourceLocation{"--set " + key});
-  }
   return d;
 }
 
@@ -150,7 +142,9 @@ std::function<int()> add_submit_command(CLI::App& app) {
   auto f = std::make_shared<Flags>();
   cmd->add_option("descriptor", f->file, "experiment descriptor (.toml)")->required();
   cmd->add_flag("--slurm", f->slurm, "submit to SLURM (the scheduler occam knows)")->required();
-  cmd->add_option("--results", f->results_root, "results root folder")->capture_default_str();
+  cmd->add_option("--results", f->results_root, "results root folder")
+      ->capture_default_str()
+      ->check(output_folder());
   cmd->add_option("--set", f->sets, "override a value, section.key=value (as for run)");
   cmd->add_option("--shards", f->shards,
                   "array tasks in all (default: one per capture, so no capture runs twice)")
@@ -244,9 +238,23 @@ std::function<int()> add_merge_command(CLI::App& app) {
       "Rebuild results.csv, results.jsonl, manifest.json and the report from the points",
       [](const std::filesystem::path& dir) {
         const MergeSummary m = merge_results(dir);
-        fmt::print("merge: {} points: {} finished, {} failed, {} missing\n", m.points, m.finished,
-                   m.failed, m.unfinished.size());
-        print_ids("missing", m.unfinished);
+        const Plan plan = read_plan_file(dir);
+        const QueueView queue = queue_view(dir, plan, read_array_records(dir));
+        std::vector<std::string> running, queued, missing;
+        const std::set<std::string> unfinished(m.unfinished.begin(), m.unfinished.end());
+        for (size_t i = 0; i < plan.points.size(); ++i)
+          if (unfinished.count(plan.points[i].id))
+            (queue.running[i]  ? running
+             : queue.queued[i] ? queued
+                               : missing)
+                .push_back(plan.points[i].id);
+        fmt::print("merge: {} points: {} finished, {} failed, {} running, {} queued, {} missing\n",
+                   m.points, m.finished, m.failed, running.size(), queued.size(), missing.size());
+        print_ids("running", running);
+        print_ids("queued", queued);
+        print_ids("missing", missing);
+        if (!queue.note.empty())
+          fmt::print("({}; running and queued tasks are counted as missing)\n", queue.note);
         fmt::print("report: {}\n", write_report(dir).string());
         return 0;
       });

@@ -119,12 +119,16 @@ std::vector<ArrayRecord> read_array_records(const std::filesystem::path& dir) {
   return records;
 }
 
-std::vector<TaskState> queued_tasks(const std::string& experiment, std::string* note) {
+std::vector<TaskState> queued_tasks(const std::string& experiment, std::string* note,
+                                    bool* failed) {
   const ProcessResult r =
       run_process({"squeue", "-h", "-r", "-n", job_name(experiment), "-o", "%i %T"});
   std::vector<TaskState> tasks;
   if (!r.started || r.status != 0) {
-    *note = r.started ? "squeue failed: " + first_line(r.err + r.out) : "squeue not installed";
+    *note = r.started
+                ? fmt::format("squeue failed (exit {}): {}", r.status, first_line(r.err + r.out))
+                : "squeue not installed";
+    *failed = r.started;
     return tasks;
   }
   std::istringstream lines(r.out);

@@ -52,8 +52,9 @@ struct TaskState {
 };
 
 // One squeue call for every array of the experiment: its pending and running tasks. Empty when
-// squeue is not installed or cannot reach the controller (`*note` says which).
-std::vector<TaskState> queued_tasks(const std::string& experiment, std::string* note);
+// squeue is not installed or fails, as when it cannot reach the controller (`*note` says which,
+// and `*failed` is set for the second).
+std::vector<TaskState> queued_tasks(const std::string& experiment, std::string* note, bool* failed);
 
 // One sacct call per array: its finished tasks. Empty with `*note` when accounting is off.
 std::vector<TaskState> accounted_tasks(const std::vector<ArrayRecord>& arrays, std::string* note);

@@ -87,6 +87,15 @@ occam_cli_test(graph_ops_lines OFF "1 computed, 0 already finished, 0 failed"
                run ${CMAKE_SOURCE_DIR}/tests/data/graph_ops_lines.toml --force
                --results ${scratch}/graph_ops_lines/results)
 
+# An empty output folder would write into the current one; a --set key given twice is refused
+# (which value was meant cannot be known, and TOML refuses a key twice too).
+add_test(NAME cli.results_empty
+         COMMAND sh -c "'${occam_bin}' run '${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml' --results '' 2>&1; echo \"exit $?\"")
+set_tests_properties(cli.results_empty PROPERTIES PASS_REGULAR_EXPRESSION "--results: an empty path; expected a folder.*exit [1-9]")
+occam_cli_test(set_key_twice ON "--set impostor.resolution: key 'impostor.resolution' given twice \\('impostor.resolution=32' and 'impostor.resolution=64'\\); expected each key once"
+               run ${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml --set impostor.resolution=32
+               --set impostor.resolution=64 --dry-run)
+
 # Malformed descriptors: the first line of each names the message expected, as `# expect: <regex>`.
 file(GLOB bad_descriptors CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/descriptors/*.toml)
 foreach(descriptor ${bad_descriptors})
@@ -118,6 +127,9 @@ add_test(NAME cli.shards_concurrent
 set_tests_properties(cli.shards_concurrent PROPERTIES TIMEOUT 300)
 occam_cli_test(bad_shard ON "--shard: expected I/N with 0 <= I < N \\(shard I of N\\), got \"2/2\""
                run ${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml --shard 2/2 --results ${scratch}/bad_shard/results)
+add_test(NAME cli.status_with_fake_squeue
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/status_with_fake_squeue.sh ${occam_bin} ${scratch}/status_with_fake_squeue)
+set_tests_properties(cli.status_with_fake_squeue PROPERTIES TIMEOUT 120)
 occam_cli_test(status_not_results ON "no plan here" status ${CMAKE_SOURCE_DIR}/tests)
 occam_cli_test(submit_needs_slurm ON "--slurm is required" submit ${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml)
 

@@ -31,5 +31,5 @@ assert sum(s["computed"] for s in shards) == 16, [s["computed"] for s in shards]
 print(f"{len(files)} JSON files parse; each shard captured once")
 PY
 "$occam" merge "$dir" | tee "$scratch/merge.log"
-grep -q "16 finished, 0 failed, 0 missing" "$scratch/merge.log"
+grep -q "16 finished, 0 failed, 0 running, 0 queued, 0 missing" "$scratch/merge.log"
 /usr/bin/python3 "$(dirname "$0")/same_results.py" "$scratch/whole/sweep_stride/results.csv" "$dir/results.csv" 16

@@ -63,7 +63,7 @@ assert m["skipped"] == before and m["computed"] == 8 - before and m["failed"] ==
 print(f"resubmitted shard computed {m['computed']}, skipped {m['skipped']}")
 PY
 "$occam" merge "$dir" | tee "$scratch/merge.log"
-grep -q "16 finished, 0 failed, 0 missing" "$scratch/merge.log"
+grep -q "16 finished, 0 failed, 0 running, 0 queued, 0 missing" "$scratch/merge.log"
 /usr/bin/python3 "$here/../cli/same_results.py" "$scratch/local/sweep_stride/results.csv" "$dir/results.csv" 16
 "$occam" submit "$descriptor" --slurm --results "$results" "${heavier[@]}" | grep -q "nothing to submit"
 
@@ -75,7 +75,7 @@ grep -q "(--array=0, shards 2 to 2)" "$scratch/split.log"
 slurm_wait 300
 # Into a file, as above: `| grep -q` would close the pipe on occam's report lines after the match.
 "$occam" merge "$scratch/split/sweep_stride" > "$scratch/split_merge.log"
-grep -q "16 finished, 0 failed, 0 missing" "$scratch/split_merge.log"
+grep -q "16 finished, 0 failed, 0 running, 0 queued, 0 missing" "$scratch/split_merge.log"
 /usr/bin/python3 - "$scratch/split/sweep_stride/shards" <<'PY'
 import json, pathlib, sys
 runs = {f.name: json.load(open(f)) for f in pathlib.Path(sys.argv[1]).glob("*.json")}
