@@ -15,6 +15,7 @@
 #include "experiment/refraction_stage.h"
 #include "experiment/schema.h"
 #include "experiment/shape_keys.h"
+#include "experiment/view_warnings.h"
 #include "impostor/placement.h"
 #include "intersect/method.h"
 #include "reflect/reflector_setup.h"
@@ -208,28 +209,6 @@ void key_frames(Point& p, std::vector<Frame> frames, const std::string& camera, 
   p.frames = std::move(frames);
 }
 
-// Each eye of the point whose reflector shows it nothing of the object (unmoved) gets a warning.
-void warn_blind_frames(const Point& p, const EmbreeTracer& object,
-                       const std::map<std::string, LocatedValue>& located,
-                       std::vector<std::string>& warnings) {
-  std::vector<std::string> blind;
-  for (size_t f = 0; f < p.frames.size(); ++f)
-    if (p.frames[f].pose == glm::dmat4(1.0) &&  // `object` is where it was loaded
-        share_of_rays_hitting(p, p.frames[f].eye, object) == 0.0)
-      blind.push_back(p.has_eye_path()
-                          ? fmt::format("frame {} at {}", f, value_json(p.frames[f].eye))
-                          : value_json(p.frames[f].eye));
-  if (blind.empty()) return;
-  warnings.push_back(fmt::format(
-      "{}: the {} reflector at {} shows the eye at {} nothing of the object: none of its "
-      "reflected rays meets the object, so points {} and the others of this scene get no "
-      "ground-truth hits there (expected scene.eye{} or scene.reflector_center placed so the "
-      "object appears in the reflector)",
-      located.at("scene.reflector").where.str(), p.settings.scene.reflector,
-      value_json(p.at("scene.reflector_center")), join(blind, ", "), p.id,
-      p.has_eye_path() ? ", [scene.eye_path]" : ""));
-}
-
 // The shape's keys as canonical JSON: objects loaded once per name and shape.
 std::string shape_canonical(const ShapeParams& shape) {
   std::map<std::string, ParamValue> values;
@@ -308,6 +287,7 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
 
   Plan plan;
   std::set<std::string> seen, scenes;  // scenes: each checked once for what its eye sees
+  std::map<std::string, std::vector<std::string>> view_warnings;  // per scene and eye path
   // Each object once: its bounds for placement, a tracer for the plan's view checks.
   PlannedObjects own_objects;
   PlannedObjects& objects = options.objects ? *options.objects : own_objects;
@@ -350,8 +330,9 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
       // keys' places, on the camera as the run will place it in the scene.
       if (!objects.count(object_key)) {
         Scene scene;  // bounded as the scene stage bounds it
+        std::vector<std::string> warnings;
         scene.objects.push_back(
-            {object, load_object(object, located.at("scene.object").where, &plan.warnings, shape,
+            {object, load_object(object, located.at("scene.object").where, &warnings, shape,
                                  settings.scene.import_memory)});
         const TriangleMesh& mesh = scene.objects[0].mesh;
         std::vector<glm::dvec3> sample, sample_normals;
@@ -362,7 +343,7 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
           sample_normals.push_back(normals[i]);
         }
         objects[object_key] = {scene.bounding_sphere(), std::make_unique<EmbreeTracer>(scene),
-                               std::move(sample), std::move(sample_normals)};
+                               std::move(sample), std::move(sample_normals), std::move(warnings)};
       }
       const PlannedObject& planned = objects[object_key];
       check_method_and_view(located, settings, *placed_camera(located, settings, planned.bounds),
@@ -437,8 +418,17 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
                   "[scene.motion] moves it, so expected truth = \"embree\" (traced on the moved "
                   "object)");
     key_frames(p, std::move(frames), camera, envmap);
-    if (scenes.insert(p.scene_key + canonical_of(p.params, kEyePathPrefix)).second)
-      warn_blind_frames(p, *objects.at(object_key).tracer, located, plan.warnings);
+    // What the eyes see is checked once per scene and eye path; each point of it is warned.
+    const std::string view = p.scene_key + canonical_of(p.params, kEyePathPrefix);
+    if (scenes.insert(view).second) {
+      warn_blind_frames(p, *objects.at(object_key).tracer, located, view_warnings[view]);
+      warn_eyes_inside(p, *objects.at(object_key).tracer, located, view_warnings[view]);
+    }
+    p.warnings = objects.at(object_key).warnings;
+    p.warnings.insert(p.warnings.end(), view_warnings[view].begin(), view_warnings[view].end());
+    for (const std::string& w : p.warnings)
+      if (std::find(plan.warnings.begin(), plan.warnings.end(), w) == plan.warnings.end())
+        plan.warnings.push_back(w);
     plan.points.push_back(std::move(p));
   }
   check_camera_axes_apply(d, plan);

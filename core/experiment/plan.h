@@ -26,6 +26,9 @@ struct Point {
   // Its frames, each with its stage keys: one frame at scene.eye, or the frames of
   // [scene.eye_path] and [scene.motion].
   std::vector<Frame> frames;
+  // What planning warned of for this point (a mesh rounded on import, an eye that sees nothing of
+  // the object or sits inside it): its metrics.json records them, and the report lists them.
+  std::vector<std::string> warnings;
   bool has_eye_path() const { return params.count("scene.eye_path.kind") != 0; }
   bool has_motion() const { return params.count("scene.motion.kind") != 0; }
 
@@ -43,8 +46,10 @@ struct StageCounts {
 
 struct Plan {
   std::vector<Point> points;
-  StageCounts stages;                 // how many times each stage runs for the whole plan
-  std::vector<std::string> warnings;  // located: settings that run but cannot measure anything
+  StageCounts stages;  // how many times each stage runs for the whole plan
+  // Located, each once: settings that run but cannot measure anything or change the numbers.
+  // Every point's own (Point::warnings) are among them.
+  std::vector<std::string> warnings;
 };
 
 // The most points one plan may hold (planning holds every point in memory).
@@ -54,8 +59,9 @@ inline constexpr size_t kMaxPlanPoints = 100000;
 struct PlannedObject {
   BoundingSphere bounds;
   std::unique_ptr<EmbreeTracer> tracer;
-  std::vector<glm::dvec3> vertices;  // up to 4096 of them, to test what a camera sees
-  std::vector<glm::dvec3> normals;   // their rest normals (scene/wobble.h)
+  std::vector<glm::dvec3> vertices;   // up to 4096 of them, to test what a camera sees
+  std::vector<glm::dvec3> normals;    // their rest normals (scene/wobble.h)
+  std::vector<std::string> warnings;  // what loading it rounded or lost
 };
 using PlannedObjects = std::map<std::string, PlannedObject>;
 

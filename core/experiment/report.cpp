@@ -43,6 +43,17 @@ std::string counted(const nlohmann::json& row, const Column& share, const Column
   return fmt::format("{} ({}/{})", p, cell(row, count.name), cell(row, denominator.name));
 }
 
+// Every point's warnings (planning's, as its metrics.json records them), one line each.
+std::string warnings_section(const std::vector<nlohmann::json>& rows) {
+  std::string md;
+  for (const auto& row : rows)
+    if (const auto w = row.find(column::kWarnings.name); w != row.end() && w->is_array())
+      for (const auto& message : *w)
+        md += fmt::format("- `{}`: {}\n", cell(row, column::kPoint.name),
+                          message.is_string() ? message.get<std::string>() : message.dump());
+  return md.empty() ? "" : "\n## Warnings\n\n" + md;
+}
+
 // results.jsonl, one JSON object per line. A damaged line refuses the report, at its line: a
 // report that left a point out would mislead, and `occam merge` rebuilds the file from the
 // points, which a bad line does not touch.
@@ -190,6 +201,7 @@ std::filesystem::path write_report(const std::filesystem::path& dir) {
       "scene. Definitions: [{}]({}). All numbers: `{}`, `{}`.\n",
       "docs/metrics.md", docs.string(), store::kResultsCsv, store::kResultsJsonl);
 
+  md += warnings_section(rows);
   md += eye_angle_section(rows, dir);
   md += budget_section(rows, dir);
   md +=

@@ -156,6 +156,11 @@ void write_result_tables(const std::filesystem::path& dir, const Plan& plan) {
         row[it.key()] = *it;
         value_keys.insert(it.key());
       }
+      // The one array of a point that is a column: its warnings, each a message.
+      if (const auto w = metrics.find(column::kWarnings.name); w != metrics.end()) {
+        row[column::kWarnings.name] = *w;
+        value_keys.insert(column::kWarnings.name);
+      }
     }
     rows.push_back(std::move(row));
   }

@@ -27,6 +27,7 @@
 #include "metrics/ray_records.h"
 #include "metrics/reflection_images.h"
 #include "metrics/visibility.h"
+#include "store/columns.h"
 #include "store/store_layout.h"
 #include "util/build_info.h"
 #include "vk/context.h"
@@ -377,8 +378,8 @@ RunSummary run_experiment(const Descriptor& d, const Plan& whole, const RunOptio
     nlohmann::json params = nlohmann::json::parse(p.canonical);
     write_text_atomically(dir / store::kParamsFile, params.dump(2) + "\n");
     try {
-      const nlohmann::json result =
-          compute_point(*context, p, caches, summary.ran, dir, options.timing);
+      nlohmann::json result = compute_point(*context, p, caches, summary.ran, dir, options.timing);
+      if (!p.warnings.empty()) result[column::kWarnings.name] = p.warnings;
       std::error_code ignored;
       std::filesystem::remove(dir / store::kErrorFile, ignored);
       write_text_atomically(dir / store::kMetricsFile, result.dump(2) + "\n");

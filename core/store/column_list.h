@@ -9,6 +9,8 @@
 OCCAM_COLUMN(kPoint, "point", "", kRecord)
 OCCAM_COLUMN(kStatus, "status", "", kRecord)
 OCCAM_COLUMN(kError, "error", "", kRecord)
+// What planning warned of for the point (Point::warnings): a JSON array of messages.
+OCCAM_COLUMN(kWarnings, "warnings", "", kRecord)
 
 // A point's (or a frame's) method against the ground truth, or without it its counts and time
 // (core/metrics/metrics_json.cpp, docs/metrics.md).

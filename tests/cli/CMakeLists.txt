@@ -173,3 +173,8 @@ file(WRITE ${scratch}/report_damaged_jsonl/results/bad/manifest.json "{\"schema_
 file(WRITE ${scratch}/report_damaged_jsonl/results/bad/results.jsonl "{\"point\": \"a\"}\ngarbage\n")
 occam_cli_test(report_damaged_jsonl ON "occam: error: [^\n]*results/bad/results.jsonl:2: not JSON; expected one JSON object per line.*occam merge [^\n]*results/bad rebuilds"
                report ${scratch}/report_damaged_jsonl/results/bad)
+
+# Planning's warnings of a point reach its metrics.json, results.csv and the report.
+add_test(NAME cli.warnings_recorded
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/warnings_recorded.sh ${occam_bin} ${scratch}/warnings_recorded)
+set_tests_properties(cli.warnings_recorded PROPERTIES TIMEOUT 120)
