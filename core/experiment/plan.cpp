@@ -286,8 +286,9 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
   }
 
   Plan plan;
-  std::set<std::string> seen, scenes;  // scenes: each checked once for what its eye sees
-  std::map<std::string, std::vector<std::string>> view_warnings;  // per scene and eye path
+  std::set<std::string> seen;
+  // Per scene and eye path, checked once for what its eyes see: the warnings of its points.
+  std::map<std::string, std::vector<std::string>> view_warnings;
   // Each object once: its bounds for placement, a tracer for the plan's view checks.
   PlannedObjects own_objects;
   PlannedObjects& objects = options.objects ? *options.objects : own_objects;
@@ -419,13 +420,14 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
                   "object)");
     key_frames(p, std::move(frames), camera, envmap);
     // What the eyes see is checked once per scene and eye path; each point of it is warned.
-    const std::string view = p.scene_key + canonical_of(p.params, kEyePathPrefix);
-    if (scenes.insert(view).second) {
-      warn_blind_frames(p, *objects.at(object_key).tracer, located, view_warnings[view]);
-      warn_eyes_inside(p, *objects.at(object_key).tracer, located, view_warnings[view]);
+    const auto [seen_view, first_of_view] =
+        view_warnings.try_emplace(p.scene_key + canonical_of(p.params, kEyePathPrefix));
+    if (first_of_view) {
+      warn_blind_frames(p, *objects.at(object_key).tracer, located, seen_view->second);
+      warn_eyes_inside(p, *objects.at(object_key).tracer, located, seen_view->second);
     }
     p.warnings = objects.at(object_key).warnings;
-    p.warnings.insert(p.warnings.end(), view_warnings[view].begin(), view_warnings[view].end());
+    p.warnings.insert(p.warnings.end(), seen_view->second.begin(), seen_view->second.end());
     for (const std::string& w : p.warnings)
       if (std::find(plan.warnings.begin(), plan.warnings.end(), w) == plan.warnings.end())
         plan.warnings.push_back(w);
