@@ -10,7 +10,8 @@
 
 namespace CLI {
 class App;
-}
+class Validator;
+}  // namespace CLI
 
 namespace occam::cli {
 
@@ -32,6 +33,10 @@ void print_param_rows(const std::vector<ParamSpec>& specs);
 // --timing-batch-ms: how long the shortest batch of a point's per-ray timing runs
 // (intersect/marginal_cost.h), for `run` and `score`.
 void add_timing_option(CLI::App& command, MarginalCostOptions& timing);
+
+// The check of a flag naming a folder occam writes into (--results, --out, --cache): an empty
+// path is refused.
+CLI::Validator output_folder();
 
 // A descriptor with its --set overrides applied, as `run` and `submit` read it.
 Descriptor read_descriptor_with_sets(const std::string& file, const std::vector<std::string>& sets);

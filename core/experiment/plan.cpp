@@ -15,6 +15,7 @@
 #include "experiment/refraction_stage.h"
 #include "experiment/schema.h"
 #include "experiment/shape_keys.h"
+#include "experiment/view_warnings.h"
 #include "impostor/placement.h"
 #include "intersect/method.h"
 #include "reflect/reflector_setup.h"
@@ -24,6 +25,11 @@
 
 namespace occam {
 namespace {
+
+// Keys that change no number: in a point's settings, but not in its canonical parameters, so
+// neither its id nor its scene's depends on them (as experiment.name, which is in neither).
+constexpr const char* kImportMemoryKey = "scene.import_memory";
+const std::vector<std::string> kKeysOutsideTheId = {kImportMemoryKey};
 
 // `params` as canonical JSON, only the keys starting with `prefix` and none with an `except`.
 std::string canonical_of(const std::map<std::string, ParamValue>& params,
@@ -203,28 +209,6 @@ void key_frames(Point& p, std::vector<Frame> frames, const std::string& camera, 
   p.frames = std::move(frames);
 }
 
-// Each eye of the point whose reflector shows it nothing of the object (unmoved) gets a warning.
-void warn_blind_frames(const Point& p, const EmbreeTracer& object,
-                       const std::map<std::string, LocatedValue>& located,
-                       std::vector<std::string>& warnings) {
-  std::vector<std::string> blind;
-  for (size_t f = 0; f < p.frames.size(); ++f)
-    if (p.frames[f].pose == glm::dmat4(1.0) &&  // `object` is where it was loaded
-        share_of_rays_hitting(p, p.frames[f].eye, object) == 0.0)
-      blind.push_back(p.has_eye_path()
-                          ? fmt::format("frame {} at {}", f, value_json(p.frames[f].eye))
-                          : value_json(p.frames[f].eye));
-  if (blind.empty()) return;
-  warnings.push_back(fmt::format(
-      "{}: the {} reflector at {} shows the eye at {} nothing of the object: none of its "
-      "reflected rays meets the object, so points {} and the others of this scene get no "
-      "ground-truth hits there (expected scene.eye{} or scene.reflector_center placed so the "
-      "object appears in the reflector)",
-      located.at("scene.reflector").where.str(), p.settings.scene.reflector,
-      value_json(p.at("scene.reflector_center")), join(blind, ", "), p.id,
-      p.has_eye_path() ? ", [scene.eye_path]" : ""));
-}
-
 // The shape's keys as canonical JSON: objects loaded once per name and shape.
 std::string shape_canonical(const ShapeParams& shape) {
   std::map<std::string, ParamValue> values;
@@ -302,7 +286,9 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
   }
 
   Plan plan;
-  std::set<std::string> seen, scenes;  // scenes: each checked once for what its eye sees
+  std::set<std::string> seen;
+  // Per scene and eye path, checked once for what its eyes see: the warnings of its points.
+  std::map<std::string, std::vector<std::string>> view_warnings;
   // Each object once: its bounds for placement, a tracer for the plan's view checks.
   PlannedObjects own_objects;
   PlannedObjects& objects = options.objects ? *options.objects : own_objects;
@@ -345,8 +331,10 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
       // keys' places, on the camera as the run will place it in the scene.
       if (!objects.count(object_key)) {
         Scene scene;  // bounded as the scene stage bounds it
+        std::vector<std::string> warnings;
         scene.objects.push_back(
-            {object, load_object(object, located.at("scene.object").where, &plan.warnings, shape)});
+            {object, load_object(object, located.at("scene.object").where, &warnings, shape,
+                                 settings.scene.import_memory)});
         const TriangleMesh& mesh = scene.objects[0].mesh;
         std::vector<glm::dvec3> sample, sample_normals;
         const std::vector<glm::dvec3> normals = vertex_normals(mesh);
@@ -356,7 +344,7 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
           sample_normals.push_back(normals[i]);
         }
         objects[object_key] = {scene.bounding_sphere(), std::make_unique<EmbreeTracer>(scene),
-                               std::move(sample), std::move(sample_normals)};
+                               std::move(sample), std::move(sample_normals), std::move(warnings)};
       }
       const PlannedObject& planned = objects[object_key];
       check_method_and_view(located, settings, *placed_camera(located, settings, planned.bounds),
@@ -407,15 +395,16 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
               "memory, over "
               "the {:.0f} MiB budget (OCCAM_MEMORY_BUDGET_MIB); expected a smaller resolution",
               res, mib, memory_budget_mib()));
-    p.canonical = canonical_of(p.params);
+    p.canonical = canonical_of(p.params, "", kKeysOutsideTheId);
     p.id = hash_hex(p.canonical);
     if (!seen.insert(p.id).second)
       continue;  // the same point reached through an axis that does not apply
     // The scene without its eye path and motion (their points share the scene's first capture),
     // with the sizes its object reads.
-    p.scene_key = hash_hex(canonical_of(p.params, "scene.", {kEyePathPrefix, kMotionPrefix}) +
-                           canonical_of(p.params, "shape.") +
-                           (face_camera.empty() ? "" : canonical_of(p.params, face_camera + ".")));
+    p.scene_key = hash_hex(
+        canonical_of(p.params, "scene.", {kEyePathPrefix, kMotionPrefix, kImportMemoryKey}) +
+        canonical_of(p.params, "shape.") +
+        (face_camera.empty() ? "" : canonical_of(p.params, face_camera + ".")));
     const bool truth = settings.metrics.ground_truth;
     const bool analytic = settings.metrics.truth == Truth::kAnalytic;
     if (truth && analytic && !analytic_object(object, shape))
@@ -430,8 +419,18 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
                   "[scene.motion] moves it, so expected truth = \"embree\" (traced on the moved "
                   "object)");
     key_frames(p, std::move(frames), camera, envmap);
-    if (scenes.insert(p.scene_key + canonical_of(p.params, kEyePathPrefix)).second)
-      warn_blind_frames(p, *objects.at(object_key).tracer, located, plan.warnings);
+    // What the eyes see is checked once per scene and eye path; each point of it is warned.
+    const auto [seen_view, first_of_view] =
+        view_warnings.try_emplace(p.scene_key + canonical_of(p.params, kEyePathPrefix));
+    if (first_of_view) {
+      warn_blind_frames(p, *objects.at(object_key).tracer, located, seen_view->second);
+      warn_eyes_inside(p, *objects.at(object_key).tracer, located, seen_view->second);
+    }
+    p.warnings = objects.at(object_key).warnings;
+    p.warnings.insert(p.warnings.end(), seen_view->second.begin(), seen_view->second.end());
+    for (const std::string& w : p.warnings)
+      if (std::find(plan.warnings.begin(), plan.warnings.end(), w) == plan.warnings.end())
+        plan.warnings.push_back(w);
     plan.points.push_back(std::move(p));
   }
   check_camera_axes_apply(d, plan);

@@ -72,6 +72,22 @@ occam_cli_test(results_root_is_file ON "occam: error: .*results_root_is_file/roo
 
 occam_cli_test(descriptor_is_folder ON "tests/descriptors/?: is a folder; expected an experiment descriptor"
                run ${CMAKE_SOURCE_DIR}/tests/descriptors --results ${scratch}/descriptor_is_folder/results)
+# What is not a regular file is refused by what it is, before it is read: /dev/zero would grow
+# without end, a FIFO would block. A missing or unreadable one gives the system's reason.
+occam_cli_test(descriptor_is_device ON "/dev/zero: is a character device, not a regular file; expected an experiment descriptor"
+               run /dev/zero --results ${scratch}/descriptor_is_device/results)
+file(MAKE_DIRECTORY ${scratch}/descriptor_is_fifo)
+execute_process(COMMAND mkfifo ${scratch}/descriptor_is_fifo/exp.toml ERROR_QUIET)
+occam_cli_test(descriptor_is_fifo ON "exp.toml: is a FIFO \\(named pipe\\), not a regular file"
+               run ${scratch}/descriptor_is_fifo/exp.toml --results ${scratch}/descriptor_is_fifo/results)
+set_tests_properties(cli.descriptor_is_fifo PROPERTIES TIMEOUT 20)
+occam_cli_test(descriptor_missing ON "no_such.toml: cannot read it: No such file or directory"
+               run ${scratch}/no_such.toml --results ${scratch}/descriptor_missing/results)
+occam_cli_test(mesh_is_folder ON "--set scene.object: key 'scene.object': \"[^\"]*tests/data\": is a folder \\(expected"
+               run ${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml --set scene.object=${CMAKE_SOURCE_DIR}/tests/data
+               --results ${scratch}/mesh_is_folder/results)
+occam_cli_test(mesh_is_device ON "/dev/null: is a character device, not a regular file \\(expected an OBJ"
+               render --mesh /dev/null --out ${scratch}/mesh_is_device/results/bad)
 occam_cli_test(point_cloud_mesh ON "--set scene.object: key 'scene.object': .*point_cloud.ply: cannot read mesh: it holds points or lines but no triangles"
                run ${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml --set scene.object=${CMAKE_SOURCE_DIR}/tests/data/point_cloud.ply
                --results ${scratch}/point_cloud_mesh/results)
@@ -80,6 +96,21 @@ occam_cli_test(set_camera_table_key ON "--set camera.spoc.displacement: key 'dis
                run ${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml --set camera.spoc.displacement=70 --dry-run)
 occam_cli_test(set_hex_integer ON "key 'resolution' of \\[impostor\\]: expected an integer in \\[8, 8192\\], got 4\n"
                run ${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml --set impostor.resolution=0x4 --dry-run)
+
+# Graph operations one per line (the documented multi-line string) and a tab run: the value goes
+# into params.json and plan.json as JSON with its control characters escaped.
+occam_cli_test(graph_ops_lines OFF "1 computed, 0 already finished, 0 failed"
+               run ${CMAKE_SOURCE_DIR}/tests/data/graph_ops_lines.toml --force
+               --results ${scratch}/graph_ops_lines/results)
+
+# An empty output folder would write into the current one; a --set key given twice is refused
+# (which value was meant cannot be known, and TOML refuses a key twice too).
+add_test(NAME cli.results_empty
+         COMMAND sh -c "'${occam_bin}' run '${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml' --results '' 2>&1; echo \"exit $?\"")
+set_tests_properties(cli.results_empty PROPERTIES PASS_REGULAR_EXPRESSION "--(out|results): an empty path; expected a folder.*exit [1-9]")
+occam_cli_test(set_key_twice ON "--set impostor.resolution: key 'impostor.resolution' given twice \\('impostor.resolution=32' and 'impostor.resolution=64'\\); expected each key once"
+               run ${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml --set impostor.resolution=32
+               --set impostor.resolution=64 --dry-run)
 
 # Malformed descriptors: the first line of each names the message expected, as `# expect: <regex>`.
 file(GLOB bad_descriptors CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/descriptors/*.toml)
@@ -112,6 +143,9 @@ add_test(NAME cli.shards_concurrent
 set_tests_properties(cli.shards_concurrent PROPERTIES TIMEOUT 300)
 occam_cli_test(bad_shard ON "--shard: expected I/N with 0 <= I < N \\(shard I of N\\), got \"2/2\""
                run ${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml --shard 2/2 --results ${scratch}/bad_shard/results)
+add_test(NAME cli.status_with_fake_squeue
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/status_with_fake_squeue.sh ${occam_bin} ${scratch}/status_with_fake_squeue)
+set_tests_properties(cli.status_with_fake_squeue PROPERTIES TIMEOUT 120)
 occam_cli_test(status_not_results ON "no plan here" status ${CMAKE_SOURCE_DIR}/tests)
 occam_cli_test(submit_needs_slurm ON "--slurm is required" submit ${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml)
 
@@ -148,3 +182,15 @@ occam_cli_test(run_foreign_schema ON "results/bad/manifest.json: results store o
 file(WRITE ${scratch}/status_foreign_schema/results/bad/manifest.json "{\"schema_version\": 2}\n")
 occam_cli_test(status_foreign_schema ON "results/bad/manifest.json: results store of schema version 2, expected 1"
                status ${scratch}/status_foreign_schema/results/bad)
+
+# A damaged line of results.jsonl refuses the report at its line (exit 2, not an internal error),
+# and says how to rebuild the file; the point's own files stay as they are.
+file(WRITE ${scratch}/report_damaged_jsonl/results/bad/manifest.json "{\"schema_version\": 1}\n")
+file(WRITE ${scratch}/report_damaged_jsonl/results/bad/results.jsonl "{\"point\": \"a\"}\ngarbage\n")
+occam_cli_test(report_damaged_jsonl ON "occam: error: [^\n]*results/bad/results.jsonl:2: not JSON; expected one JSON object per line.*occam merge [^\n]*results/bad rebuilds"
+               report ${scratch}/report_damaged_jsonl/results/bad)
+
+# Planning's warnings of a point reach its metrics.json, results.csv and the report.
+add_test(NAME cli.warnings_recorded
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/warnings_recorded.sh ${occam_bin} ${scratch}/warnings_recorded)
+set_tests_properties(cli.warnings_recorded PROPERTIES TIMEOUT 120)
