@@ -29,7 +29,7 @@ using uvec4 = glm::uvec4;
 #endif
 #endif
 
-// Search methods (occam::Method); SearchBlock::method holds one.
+// Search methods (occam::Method); intersect.comp's kSearchMethodConstant holds one.
 OCCAM_CONST uint kBillboard = 0u, kEnvmap = 1u, kLinearBinary = 2u, kDda = 3u, kCurve = 4u,
                  kHierarchical = 5u;
 // Why a ray's search stopped (occam::EndReason); PackedOutcome::texel_reason_steps.y holds one.
@@ -82,6 +82,11 @@ OCCAM_CONST int kGraphMaxNodes = 16, kGraphMaxPieces = 16, kGraphMaxClips = 8, k
 OCCAM_CONST int kGraphPiecesConstant = 0, kGraphClipsConstant = 1, kGraphChainConstant = 2,
                 kGraphConstantCount = 3;
 
+// intersect.comp's specialization constant: the search method its pipeline runs (GpuIntersector
+// builds one pipeline per method), so that the compiler keeps that method's code alone. Far above
+// the ids a camera's own constants take (0, 1, ...: Camera::shader_constants).
+OCCAM_CONST int kSearchMethodConstant = 64;
+
 // Descriptor bindings (set 0). Every camera kernel reads the camera's block at kCameraBinding.
 OCCAM_CONST int kCameraBinding = 0;
 // intersect.comp.
@@ -118,13 +123,14 @@ struct PyramidLevelBlock {
 
 // intersect.comp's search knobs and target (filled by fill_search_block,
 // core/intersect/search_block.h, for the kernels and for the CPU reference in its precision).
-#define OCCAM_SEARCH_MEMBERS                                                       \
-  uint method, ray_count, width, height;                                           \
-  uint levels, max_steps, refine_steps, walk; /* kWalkGrouped, Lines, Stretches */ \
-  real stride_px, thickness;                                                       \
-  uint depth_is_w, pad; /* CameraCaps::depth_is_w: the stored depth is the w */    \
-  vec4 bounds;          /* sphere centre, radius */                                \
-  vec4 billboard;       /* plane normal, offset */
+#define OCCAM_SEARCH_MEMBERS                                                                  \
+  uint ray_count, width, height, levels;                                                      \
+  uint max_steps, refine_steps, walk; /* kWalkGrouped, Lines, Stretches */                    \
+  uint depth_is_w;                    /* CameraCaps::depth_is_w: the stored depth is the w */ \
+  real stride_px, thickness;                                                                  \
+  uint pad0, pad1;                                                                            \
+  vec4 bounds;    /* sphere centre, radius */                                                 \
+  vec4 billboard; /* plane normal, offset */
 struct SearchBlock {
   OCCAM_SEARCH_MEMBERS
 };
@@ -216,9 +222,10 @@ struct GraphBlock {
 static_assert(sizeof(DeviceRay) == 32 && offsetof(DeviceRay, direction) == 16);
 static_assert(sizeof(PackedOutcome) == 32 && offsetof(PackedOutcome, texel_reason_steps) == 16);
 static_assert(sizeof(PyramidLevelBlock) == 16 && offsetof(PyramidLevelBlock, offset) == 8);
-static_assert(offsetof(SearchBlock, levels) == 16 && offsetof(SearchBlock, stride_px) == 32);
+static_assert(offsetof(SearchBlock, max_steps) == 16 && offsetof(SearchBlock, stride_px) == 32);
 static_assert(offsetof(SearchBlock, bounds) == 48 && offsetof(SearchBlock, billboard) == 64);
 static_assert(sizeof(SearchBlock) == 80);
+static_assert(kGraphConstantCount <= kSearchMethodConstant);
 static_assert(offsetof(CubeBlock, right) == 16 && offsetof(CubeBlock, down) == 112);
 static_assert(offsetof(CubeBlock, forward) == 208 && offsetof(CubeBlock, ray_count) == 304);
 static_assert(sizeof(CubeBlock) == 320);

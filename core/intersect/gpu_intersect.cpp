@@ -4,6 +4,8 @@
 #include <chrono>
 #include <functional>
 #include <initializer_list>
+#include <map>
+#include <string>
 
 #include "intersect/environment_map.h"
 #include "intersect/search_block.h"
@@ -76,15 +78,28 @@ struct GpuIntersector::Impl {
   const vk::Context& context;
   const ImpostorTarget& target;
   vk::Buffer camera, depth, pyramid, levels, search;
-  vk::ComputeKernel kernel;
+  // The camera's kernel specialized to each method run so far.
+  std::map<Method, std::unique_ptr<vk::ComputeKernel>> kernels;
 
-  Impl(const vk::Context& c, const ImpostorTarget& t)
-      : context(c),
-        target(t),
-        kernel(c, "intersect.comp." + std::string(t.camera.name()),
-               bindings(device::kIntersectBindings,
-                        {device::kIntersectCamera, device::kIntersectSearch}),
-               0, t.camera.shader_constants()) {}
+  Impl(const vk::Context& c, const ImpostorTarget& t) : context(c), target(t) {}
+
+  // Built on the method's first run, which so also pays the driver's compile.
+  vk::ComputeKernel& kernel(Method method) {
+    std::unique_ptr<vk::ComputeKernel>& kernel = kernels[method];
+    if (kernel) return *kernel;
+    std::vector<vk::SpecializationConstant> constants =
+        vk::numbered_constants(target.camera.shader_constants());
+    if (constants.size() > size_t(device::kSearchMethodConstant))
+      throw Error("camera '" + std::string(target.camera.name()) + "' declares " +
+                  std::to_string(constants.size()) +
+                  " shader constants, more than the search method's id leaves room for");
+    constants.push_back({uint32_t(device::kSearchMethodConstant), uint32_t(method)});
+    kernel = std::make_unique<vk::ComputeKernel>(
+        context, "intersect.comp." + std::string(target.camera.name()),
+        bindings(device::kIntersectBindings, {device::kIntersectCamera, device::kIntersectSearch}),
+        0, constants);
+    return *kernel;
+  }
 };
 
 GpuIntersector::GpuIntersector(const vk::Context& context, const ImpostorTarget& target)
@@ -116,12 +131,11 @@ GpuRunTiming GpuIntersector::run(Method method, const IntersectParams& params,
   if (!method_supports(method, s.target.camera.caps(), &why))
     throw Error(std::string(method_name(method)) + ": " + why);
   SearchBlock block{};
-  block.method = uint32_t(method);
   block.ray_count = uint32_t(rays.size());
   fill_search_block(s.target, params, block);
   s.search.write(&block, sizeof block);
   return dispatch(
-      s.context, s.kernel,
+      s.context, s.kernel(method),
       [&](const vk::Buffer& in, const vk::Buffer& outcomes) {
         std::vector<const vk::Buffer*> b(device::kIntersectBindings);
         b[device::kIntersectCamera] = &s.camera;

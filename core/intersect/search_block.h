@@ -1,7 +1,7 @@
 #pragma once
 // The search's knobs and target as the kernels read them (device::SearchBlock), filled once for
 // the GPU and for the CPU reference's copy in its own precision, so both searches read the same
-// numbers. `method` and `ray_count` are the dispatch's to set.
+// numbers. `ray_count` is the dispatch's to set.
 #include <cstdint>
 
 #include "intersect/impostor_target.h"

@@ -7,9 +7,15 @@
 
 namespace occam::vk {
 
+std::vector<SpecializationConstant> numbered_constants(std::span<const uint32_t> values) {
+  std::vector<SpecializationConstant> constants;
+  for (uint32_t i = 0; i < values.size(); ++i) constants.push_back({i, values[i]});
+  return constants;
+}
+
 ComputeKernel::ComputeKernel(const Context& context, const std::string& spirv_name,
                              std::vector<VkDescriptorType> bindings, uint32_t push_constant_bytes,
-                             const std::vector<uint32_t>& constants)
+                             std::span<const SpecializationConstant> constants)
     : device_(context.device()), name_(spirv_name), push_bytes_(push_constant_bytes) {
   ShaderModule module(device_,
                       spirv_name);  // first: a missing kernel throws before anything is made
@@ -30,10 +36,13 @@ ComputeKernel::ComputeKernel(const Context& context, const std::string& spirv_na
   info.stage.module = module.handle();
   info.stage.pName = "main";
   std::vector<VkSpecializationMapEntry> entries;
-  for (uint32_t i = 0; i < constants.size(); ++i)
-    entries.push_back({i, uint32_t(i * sizeof(uint32_t)), sizeof(uint32_t)});
+  std::vector<uint32_t> values;
+  for (const SpecializationConstant& c : constants) {
+    entries.push_back({c.id, uint32_t(values.size() * sizeof(uint32_t)), sizeof(uint32_t)});
+    values.push_back(c.value);
+  }
   const VkSpecializationInfo specialization{uint32_t(entries.size()), entries.data(),
-                                            constants.size() * sizeof(uint32_t), constants.data()};
+                                            values.size() * sizeof(uint32_t), values.data()};
   if (!constants.empty()) info.stage.pSpecializationInfo = &specialization;
   info.layout = layout_;
   check(vkCreateComputePipelines(device_, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_),

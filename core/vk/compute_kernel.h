@@ -15,13 +15,20 @@ namespace occam::vk {
 class Context;
 class Buffer;
 
+// One of a kernel's specialization constants: its constant_id and its 32-bit value.
+struct SpecializationConstant {
+  uint32_t id;
+  uint32_t value;
+};
+// values[i] as constant i (a camera's Camera::shader_constants).
+std::vector<SpecializationConstant> numbered_constants(std::span<const uint32_t> values);
+
 class ComputeKernel {
  public:
-  // `constants` become the kernel's specialization constants 0, 1, ... (32-bit each); unset
-  // ones keep the defaults the shader declares.
+  // The constants a kernel is not given keep the defaults its shader declares.
   ComputeKernel(const Context& context, const std::string& spirv_name,
                 std::vector<VkDescriptorType> bindings, uint32_t push_constant_bytes = 0,
-                const std::vector<uint32_t>& constants = {});
+                std::span<const SpecializationConstant> constants = {});
   ~ComputeKernel();
   ComputeKernel(const ComputeKernel&) = delete;
   ComputeKernel& operator=(const ComputeKernel&) = delete;

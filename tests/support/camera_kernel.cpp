@@ -19,7 +19,7 @@ std::vector<device::CameraAnswer> run_camera_kernel(const vk::Context& context,
   std::vector<VkDescriptorType> types(device::kContractBindings, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
   types[device::kCameraBinding] = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
   vk::ComputeKernel kernel(context, "camera_contract.comp." + std::string(camera.name()), types,
-                           sizeof(uint32_t), camera.shader_constants());
+                           sizeof(uint32_t), vk::numbered_constants(camera.shader_constants()));
   const uint32_t count = uint32_t(cases.size());
   std::array<const vk::Buffer*, device::kContractBindings> buffers{};
   buffers[device::kCameraBinding] = &uniform;
