@@ -46,11 +46,11 @@ OCCAM_CONST float kNoSurface = -3.0e38f;
 OCCAM_CONST float kEmptyMin = 3.0e38f;
 OCCAM_CONST float kEmptyMax = -3.0e38f;
 
-// hierarchical's walk of the min-max pyramid (shaders/common/pyramid_walk.glsl):
-// SearchBlock::walk says how a camera's rays are walked. kWalkGrouped: curve's samples in groups
-// (curved rays without a stretch bound); kWalkLines: piece by piece along image lines
-// (perspective_dda cameras); kWalkStretches: stretch by stretch through the camera's
-// cam_stretch_bound (CameraCaps::stretch_bound, shaders/common/stretch_walk.glsl).
+// hierarchical's walk of the min-max pyramid (shaders/common/pyramid_walk.glsl): run_search's
+// `walk` (hierarchical_walk, core/intersect/method.h) says how a camera's rays are walked.
+// kWalkGrouped: curve's samples in groups (curved rays without a stretch bound); kWalkLines: piece
+// by piece along image lines (perspective_dda cameras); kWalkStretches: stretch by stretch through
+// the camera's cam_stretch_bound (CameraCaps::stretch_bound, shaders/common/stretch_walk.glsl).
 OCCAM_CONST uint kWalkGrouped = 0u, kWalkLines = 1u, kWalkStretches = 2u;
 // How far inside a tile's ends its probes sit, in pixels along the line (at most a quarter of
 // the tile).
@@ -82,10 +82,11 @@ OCCAM_CONST int kGraphMaxNodes = 16, kGraphMaxPieces = 16, kGraphMaxClips = 8, k
 OCCAM_CONST int kGraphPiecesConstant = 0, kGraphClipsConstant = 1, kGraphChainConstant = 2,
                 kGraphConstantCount = 3;
 
-// intersect.comp's specialization constant: the search method its pipeline runs (GpuIntersector
-// builds one pipeline per method), so that the compiler keeps that method's code alone. Far above
-// the ids a camera's own constants take (0, 1, ...: Camera::shader_constants).
-OCCAM_CONST int kSearchMethodConstant = 64;
+// intersect.comp's specialization constants: the search method its pipeline runs (GpuIntersector
+// builds one pipeline per method) and the camera's walk, so that the compiler keeps the code of
+// that method on that camera alone. Far above the ids a camera's own constants take (0, 1, ...:
+// Camera::shader_constants).
+OCCAM_CONST int kSearchMethodConstant = 64, kSearchWalkConstant = 65;
 
 // Descriptor bindings (set 0). Every camera kernel reads the camera's block at kCameraBinding.
 OCCAM_CONST int kCameraBinding = 0;
@@ -123,13 +124,14 @@ struct PyramidLevelBlock {
 
 // intersect.comp's search knobs and target (filled by fill_search_block,
 // core/intersect/search_block.h, for the kernels and for the CPU reference in its precision).
-#define OCCAM_SEARCH_MEMBERS                                                                  \
-  uint ray_count, width, height, levels;                                                      \
-  uint max_steps, refine_steps, walk; /* kWalkGrouped, Lines, Stretches */                    \
-  uint depth_is_w;                    /* CameraCaps::depth_is_w: the stored depth is the w */ \
-  real stride_px, thickness;                                                                  \
-  uint pad0, pad1;                                                                            \
-  vec4 bounds;    /* sphere centre, radius */                                                 \
+#define OCCAM_SEARCH_MEMBERS                                               \
+  uint ray_count, width, height, levels;                                   \
+  uint max_steps, refine_steps;                                            \
+  uint depth_is_w; /* CameraCaps::depth_is_w: the stored depth is the w */ \
+  real stride_px;                                                          \
+  real thickness;                                                          \
+  uint pad0, pad1, pad2;                                                   \
+  vec4 bounds;    /* sphere centre, radius */                              \
   vec4 billboard; /* plane normal, offset */
 struct SearchBlock {
   OCCAM_SEARCH_MEMBERS
@@ -222,7 +224,7 @@ struct GraphBlock {
 static_assert(sizeof(DeviceRay) == 32 && offsetof(DeviceRay, direction) == 16);
 static_assert(sizeof(PackedOutcome) == 32 && offsetof(PackedOutcome, texel_reason_steps) == 16);
 static_assert(sizeof(PyramidLevelBlock) == 16 && offsetof(PyramidLevelBlock, offset) == 8);
-static_assert(offsetof(SearchBlock, max_steps) == 16 && offsetof(SearchBlock, stride_px) == 32);
+static_assert(offsetof(SearchBlock, max_steps) == 16 && offsetof(SearchBlock, thickness) == 32);
 static_assert(offsetof(SearchBlock, bounds) == 48 && offsetof(SearchBlock, billboard) == 64);
 static_assert(sizeof(SearchBlock) == 80);
 static_assert(kGraphConstantCount <= kSearchMethodConstant);

@@ -78,7 +78,7 @@ struct GpuIntersector::Impl {
   const vk::Context& context;
   const ImpostorTarget& target;
   vk::Buffer camera, depth, pyramid, levels, search;
-  // The camera's kernel specialized to each method run so far.
+  // The camera's kernel specialized to each method run so far (and to the camera's walk).
   std::map<Method, std::unique_ptr<vk::ComputeKernel>> kernels;
 
   Impl(const vk::Context& c, const ImpostorTarget& t) : context(c), target(t) {}
@@ -94,6 +94,8 @@ struct GpuIntersector::Impl {
                   std::to_string(constants.size()) +
                   " shader constants, more than the search method's id leaves room for");
     constants.push_back({uint32_t(device::kSearchMethodConstant), uint32_t(method)});
+    constants.push_back(
+        {uint32_t(device::kSearchWalkConstant), hierarchical_walk(target.camera.caps())});
     kernel = std::make_unique<vk::ComputeKernel>(
         context, "intersect.comp." + std::string(target.camera.name()),
         bindings(device::kIntersectBindings, {device::kIntersectCamera, device::kIntersectSearch}),

@@ -20,9 +20,7 @@ void fill_search_block(const ImpostorTarget& target, const IntersectParams& para
   b.levels = uint32_t(target.pyramid.level_count());
   b.max_steps = uint32_t(params.max_steps);
   b.refine_steps = uint32_t(params.refine_steps);
-  const CameraCaps caps = target.camera.caps();
-  b.walk = hierarchical_walk(caps);
-  b.depth_is_w = caps.depth_is_w ? 1u : 0u;
+  b.depth_is_w = target.camera.caps().depth_is_w ? 1u : 0u;
   b.stride_px = S(params.stride_px);
   b.thickness = S(params.thickness) * S(target.bounds.radius);
   b.bounds = V(glm::vec<3, S>(target.bounds.center), S(target.bounds.radius));

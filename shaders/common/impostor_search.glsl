@@ -352,7 +352,8 @@ Outcome dda(real t0, real t1) {
 
 #include "pyramid_walk.glsl"
 
-Outcome run_search(uint method, vec3 origin, vec3 dir) {
+// `walk`: how hierarchical walks this camera's rays (hierarchical_walk, core/intersect/method.h).
+Outcome run_search(uint method, uint walk, vec3 origin, vec3 dir) {
   g_origin = origin;
   g_dir = dir;
   if (method == kBillboard) return billboard();
@@ -365,7 +366,7 @@ Outcome run_search(uint method, vec3 origin, vec3 dir) {
   if (method == kLinearBinary) return linear_binary(t0, t1);
   if (method == kCurve) return curve(t0, t1);
   if (method == kDda) return dda(t0, t1);
-  if (method == kHierarchical) return hierarchical(t0, t1);
+  if (method == kHierarchical) return hierarchical(walk, t0, t1);
   Outcome o = new_outcome();  // no such method: the hosts refuse it before a search starts
   o.reason = kRejected;
   return o;

@@ -2,7 +2,7 @@
 // so compiled for the GPU and included by the CPU reference alike).
 //
 // On cameras whose ray images are lines piece by piece (perspective_dda: the pinhole, the
-// orthographic camera, the graph camera per frustum; search.walk == kWalkLines) it walks the
+// orthographic camera, the graph camera per frustum; walk == kWalkLines) it walks the
 // min-max pyramid along each piece's image line, coarse to fine, as maximum-mipmap and Hi-Z
 // tracing do. At a cell it bounds the
 // ray's depth over the stretch of the line inside the cell (exact from the stretch's ends where
@@ -245,9 +245,9 @@ Outcome grouped_march(real t0, real t1) {
 
 #include "stretch_walk.glsl"
 
-Outcome hierarchical(real t0, real t1) {
-  if (search.walk == kWalkGrouped) return grouped_march(t0, t1);
-  if (search.walk == kWalkStretches) return stretch_walk(t0, t1);
+Outcome hierarchical(uint walk, real t0, real t1) {
+  if (walk == kWalkGrouped) return grouped_march(t0, t1);
+  if (walk == kWalkStretches) return stretch_walk(t0, t1);
   Outcome o = new_outcome();
   Probe prev = probe(t0);
   if (enters_through_surface(prev, t0, o)) return o;
