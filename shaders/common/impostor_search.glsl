@@ -89,32 +89,40 @@ bool advance_to(Probe cur, INOUT(Probe) prev, INOUT(bool) any_domain, INOUT(bool
   return false;
 }
 
-// Whether the ray reaches the stored depth of a's texel past probe a (at ta, in front of it)
-// before its image leaves that texel, on the way to b (at tb, in another texel): a crossing in
-// the sliver of the texel that no probe landed in. The texel holds one depth and the ray's depth
-// along a piece is monotone (convex on the graph camera's later legs), so none lies there unless
-// the ray is behind that depth at b. Then bisection keeps ta in the texel and in front; the end
-// tb it narrows to is accepted only where it is still in the texel, within the thickness behind
-// its depth, as refine accepts. True when a hit was accepted.
-bool crossing_before_exit(Probe a, Probe b, real ta, real tb, INOUT(Outcome) o) {
+// Whether the ray may reach the stored depth of a's texel past probe a (in front of it) before
+// its image leaves that texel, on the way to b (in another texel): a crossing in the sliver of
+// the texel that no probe landed in. The texel holds one depth and the ray's depth along a piece
+// is monotone (convex on the graph camera's later legs), so none lies there unless the ray is
+// behind that depth at b.
+bool may_cross_before_exit(Probe a, Probe b) {
   if (!a.in_image || a.gap == kNoSurface || !(a.gap < real(0))) return false;
   if (b.in_image && b.texel == a.texel) return false;
-  if (b.in_domain && b.ray_depth < a.ray_depth - a.gap) return false;
+  return !(b.in_domain && b.ray_depth < a.ray_depth - a.gap);
+}
+
+// Bisects [ta, tb] for that crossing, keeping ta in `texel` and in front of its depth; the end tb
+// it narrows to is accepted only where it is still in the texel, within the thickness behind its
+// depth, as refine accepts. True when a hit was accepted.
+bool bisect_in_texel(real ta, real tb, uint texel, INOUT(Outcome) o) {
   for (uint i = 0u; i < search.refine_steps; ++i) {
     real tm = real(0.5) * (ta + tb);
     Probe m = probe(tm);
     o.steps++;
-    if (m.in_image && m.texel == a.texel && m.gap < real(0)) ta = tm;
+    if (m.in_image && m.texel == texel && m.gap < real(0)) ta = tm;
     else tb = tm;
   }
   Probe e = probe(tb);
-  if (!e.in_image || e.texel != a.texel || e.gap < real(0) || e.gap > search.thickness)
-    return false;
+  if (!e.in_image || e.texel != texel || e.gap < real(0) || e.gap > search.thickness) return false;
   o.t = tb;
   o.position = ray_at(tb);
-  o.texel = a.texel;
+  o.texel = texel;
   o.reason = kHit;
   return true;
+}
+
+// Both, for probe a at ta and probe b at tb.
+bool crossing_before_exit(Probe a, Probe b, real ta, real tb, INOUT(Outcome) o) {
+  return may_cross_before_exit(a, b) && bisect_in_texel(ta, tb, a.texel, o);
 }
 
 // advance_to for the walks, whose probes sit a nudge inside texel ends: it also sees a crossing
