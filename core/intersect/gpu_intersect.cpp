@@ -22,12 +22,24 @@ using device::DeviceRay;
 using device::PackedOutcome;
 using device::SearchBlock;
 
-std::vector<DeviceRay> pack_rays(std::span<const Ray> rays) {
-  std::vector<DeviceRay> packed(rays.size());
+// A batch's ray and outcome buffers, kept from run to run and grown to the largest batch: a fresh
+// outcome buffer would have every dispatch first touch all its memory (page faults, on a CPU
+// device such as lavapipe).
+struct BatchBuffers {
+  vk::Buffer rays, outcomes;
+
+  void fit(const vk::Context& ctx, size_t count) {
+    if (rays.size() >= count * sizeof(DeviceRay)) return;
+    rays = vk::Buffer::storage(ctx, count * sizeof(DeviceRay));
+    outcomes = vk::Buffer::storage(ctx, count * sizeof(PackedOutcome));
+  }
+};
+
+void pack_rays(std::span<const Ray> rays, const vk::Buffer& buffer) {
+  const auto packed = buffer.as<DeviceRay>();
   for (size_t i = 0; i < rays.size(); ++i)
     packed[i] = {glm::vec4(glm::vec3(rays[i].origin), 0.0f),
                  glm::vec4(glm::vec3(rays[i].direction), 0.0f)};
-  return packed;
 }
 
 void unpack_outcomes(const vk::Buffer& buffer, std::span<RayOutcome> out) {
@@ -42,22 +54,21 @@ void unpack_outcomes(const vk::Buffer& buffer, std::span<RayOutcome> out) {
 // Uploads rays, records one dispatch, reads outcomes back. `bind` lists the kernel's buffers given
 // the ray and outcome buffers.
 GpuRunTiming dispatch(
-    const vk::Context& ctx, vk::ComputeKernel& kernel,
+    const vk::Context& ctx, vk::ComputeKernel& kernel, BatchBuffers& batch,
     const std::function<std::vector<const vk::Buffer*>(const vk::Buffer&, const vk::Buffer&)>& bind,
     std::span<const Ray> rays, std::span<RayOutcome> out) {
   if (out.size() < rays.size()) throw Error("GPU intersection: outcome span shorter than ray span");
   if (rays.empty()) return {};
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<DeviceRay> packed = pack_rays(rays);
-  const vk::Buffer ray_buffer = vk::Buffer::storage_from(ctx, std::span<const DeviceRay>(packed));
-  const vk::Buffer out_buffer = vk::Buffer::storage(ctx, rays.size() * sizeof(PackedOutcome));
-  const std::vector<const vk::Buffer*> bound = bind(ray_buffer, out_buffer);
+  batch.fit(ctx, rays.size());
+  pack_rays(rays, batch.rays);
+  const std::vector<const vk::Buffer*> bound = bind(batch.rays, batch.outcomes);
   const uint32_t groups = uint32_t((rays.size() + 63) / 64);
   const auto submit = std::chrono::steady_clock::now();
   ctx.submit_and_wait([&](VkCommandBuffer cmd) { kernel.record(cmd, bound, groups); });
   const double submit_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - submit).count();
-  unpack_outcomes(out_buffer, out.first(rays.size()));
+  unpack_outcomes(batch.outcomes, out.first(rays.size()));
   GpuRunTiming timing;
   timing.submit_ms = submit_ms;
   timing.wall_ms =
@@ -78,6 +89,7 @@ struct GpuIntersector::Impl {
   const vk::Context& context;
   const ImpostorTarget& target;
   vk::Buffer camera, depth, pyramid, levels, search;
+  BatchBuffers batch;
   // The camera's kernel specialized to each method run so far (and to the camera's walk).
   std::map<Method, std::unique_ptr<vk::ComputeKernel>> kernels;
 
@@ -137,7 +149,7 @@ GpuRunTiming GpuIntersector::run(Method method, const IntersectParams& params,
   fill_search_block(s.target, params, block);
   s.search.write(&block, sizeof block);
   return dispatch(
-      s.context, s.kernel(method),
+      s.context, s.kernel(method), s.batch,
       [&](const vk::Buffer& in, const vk::Buffer& outcomes) {
         std::vector<const vk::Buffer*> b(device::kIntersectBindings);
         b[device::kIntersectCamera] = &s.camera;
@@ -155,6 +167,7 @@ GpuRunTiming GpuIntersector::run(Method method, const IntersectParams& params,
 struct GpuEnvironmentMap::Impl {
   const vk::Context& context;
   vk::Buffer depth, cube;
+  BatchBuffers batch;
   vk::ComputeKernel kernel;
 
   explicit Impl(const vk::Context& c)
@@ -176,7 +189,7 @@ GpuRunTiming GpuEnvironmentMap::run(std::span<const Ray> rays, std::span<RayOutc
   const glm::uvec4 count(uint32_t(rays.size()), 0, 0, 0);
   s.cube.write(&count, sizeof count, offsetof(CubeBlock, ray_count));
   return dispatch(
-      s.context, s.kernel,
+      s.context, s.kernel, s.batch,
       [&](const vk::Buffer& in, const vk::Buffer& outcomes) {
         std::vector<const vk::Buffer*> b(device::kEnvmapBindings);
         b[device::kEnvmapDepth] = &s.depth;
