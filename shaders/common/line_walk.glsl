@@ -139,8 +139,11 @@ bool walk_to_crossing(INOUT(LineWalk) w, INOUT(Probe) prev, INOUT(bool) any_doma
         u_exit = min(w.u_end, max(u_exit, w.u + w.lookup));
         vec2 cell = pyramid_cell(level, cx, cy);
         bool in_front = cell.x > cell.y, behind = false;  // empty cells lie behind nothing
+        // The line's depth where it enters the cell (an upper bound where the line does not
+        // give the depth).
+        real z0 = w.depth_bounds ? line_depth(w.l, w.u, w.da, w.db) : real(kEmptyMin);
         if (!in_front && w.depth_bounds) {
-          real z0 = line_depth(w.l, w.u, w.da, w.db), z1 = line_depth(w.l, u_exit, w.da, w.db);
+          real z1 = line_depth(w.l, u_exit, w.da, w.db);
           // Float depths from the line and from a probe's projection differ by rounding.
           real margin = kWalkDepthMargin * max(z0, z1);
           in_front = max(z0, z1) + margin < cell.x;
@@ -148,8 +151,7 @@ bool walk_to_crossing(INOUT(LineWalk) w, INOUT(Probe) prev, INOUT(bool) any_doma
         }
         if (in_front) {
           // The texel of the last probe ends at u: first the sliver past that probe.
-          real z_at_u = w.depth_bounds ? line_depth(w.l, w.u, w.da, w.db) : real(kEmptyMin);
-          sliver = sliver_may_cross(prev, z_at_u);
+          sliver = sliver_may_cross(prev, z0);
           if (!sliver) {
             pass_in_front(w, u_exit, prev, t_last);
             continue;
