@@ -51,24 +51,32 @@ Probe probe(real t) {
 
 bool crossing(Probe a, Probe b) { return a.in_image && b.in_image && a.gap < real(0) && b.gap >= real(0); }
 
-// Bisects [ta, tb] (gap < 0 at ta, >= 0 at tb); accepts the crossing if the gap at the end is
-// within the thickness, so a jump behind a silhouette is rejected.
-bool refine(real ta, real tb, INOUT(Outcome) o) {
+// Bisects [ta, tb] for a crossing, keeping ta in front of the surface (gap < 0, or off the image)
+// and tb behind it; accepts the end tb if its gap is within the thickness, so a jump behind a
+// silhouette is rejected. in_texel: the crossing crossing_before_exit looks for, in `texel`: ta
+// also stays in the texel, and tb is accepted only in it. True when a hit was accepted.
+bool bisect(real ta, real tb, bool in_texel, uint texel, INOUT(Outcome) o) {
   for (uint i = 0u; i < search.refine_steps; ++i) {
     real tm = real(0.5) * (ta + tb);
     Probe m = probe(tm);
     o.steps++;
-    if (m.in_image && m.gap >= real(0)) tb = tm;
-    else ta = tm;
+    bool front = in_texel ? m.in_image && m.texel == texel && m.gap < real(0)
+                          : !(m.in_image && m.gap >= real(0));
+    if (front) ta = tm;
+    else tb = tm;
   }
   Probe e = probe(tb);
-  if (!e.in_image || e.gap < real(0) || e.gap > search.thickness) return false;
+  if (!e.in_image || (in_texel && e.texel != texel) || e.gap < real(0) || e.gap > search.thickness)
+    return false;
   o.t = tb;
   o.position = ray_at(tb);
   o.texel = e.texel;
   o.reason = kHit;
   return true;
 }
+
+// Bisects [ta, tb] (gap < 0 at ta, >= 0 at tb) for the crossing between them.
+bool refine(real ta, real tb, INOUT(Outcome) o) { return bisect(ta, tb, false, 0u, o); }
 
 Outcome finish(Outcome o, bool any_domain, bool rejected) {
   if (o.reason == kHit || o.reason == kOutOfSteps) return o;
@@ -100,29 +108,9 @@ bool may_cross_before_exit(Probe a, Probe b) {
   return !(b.in_domain && b.ray_depth < a.ray_depth - a.gap);
 }
 
-// Bisects [ta, tb] for that crossing, keeping ta in `texel` and in front of its depth; the end tb
-// it narrows to is accepted only where it is still in the texel, within the thickness behind its
-// depth, as refine accepts. True when a hit was accepted.
-bool bisect_in_texel(real ta, real tb, uint texel, INOUT(Outcome) o) {
-  for (uint i = 0u; i < search.refine_steps; ++i) {
-    real tm = real(0.5) * (ta + tb);
-    Probe m = probe(tm);
-    o.steps++;
-    if (m.in_image && m.texel == texel && m.gap < real(0)) ta = tm;
-    else tb = tm;
-  }
-  Probe e = probe(tb);
-  if (!e.in_image || e.texel != texel || e.gap < real(0) || e.gap > search.thickness) return false;
-  o.t = tb;
-  o.position = ray_at(tb);
-  o.texel = texel;
-  o.reason = kHit;
-  return true;
-}
-
 // Both, for probe a at ta and probe b at tb.
 bool crossing_before_exit(Probe a, Probe b, real ta, real tb, INOUT(Outcome) o) {
-  return may_cross_before_exit(a, b) && bisect_in_texel(ta, tb, a.texel, o);
+  return may_cross_before_exit(a, b) && bisect(ta, tb, true, a.texel, o);
 }
 
 // advance_to for the walks, whose probes sit a nudge inside texel ends: it also sees a crossing

@@ -245,8 +245,14 @@ bool walk_span(vec3 span, INOUT(Probe) prev, INOUT(bool) any_domain, INOUT(bool)
     c.to = real(0);
     c.texel = 0u;
     bool walking = walk_to_crossing(w, prev, any_domain, rejected, t_last, c, o);
-    if (c.in_texel && bisect_in_texel(c.from, c.to, c.texel, o)) return true;
-    if (c.anywhere && refine(c.from, c.to, o)) return true;
+    // in_texel's bisection first, then anywhere's: one a pass, so that lanes that need different
+    // ones run them together.
+    while (c.in_texel || c.anywhere) {
+      bool in_texel = c.in_texel;
+      if (bisect(c.from, c.to, in_texel, c.texel, o)) return true;
+      if (in_texel) c.in_texel = false;
+      else c.anywhere = false;
+    }
     if (!walking) return o.reason == kOutOfSteps;
   }
 }
