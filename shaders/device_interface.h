@@ -29,7 +29,7 @@ using uvec4 = glm::uvec4;
 #endif
 #endif
 
-// Search methods (occam::Method); SearchBlock::method holds one.
+// Search methods (occam::Method); intersect.comp's kSearchMethodConstant holds one.
 OCCAM_CONST uint kBillboard = 0u, kEnvmap = 1u, kLinearBinary = 2u, kDda = 3u, kCurve = 4u,
                  kHierarchical = 5u;
 // Why a ray's search stopped (occam::EndReason); PackedOutcome::texel_reason_steps.y holds one.
@@ -46,11 +46,11 @@ OCCAM_CONST float kNoSurface = -3.0e38f;
 OCCAM_CONST float kEmptyMin = 3.0e38f;
 OCCAM_CONST float kEmptyMax = -3.0e38f;
 
-// hierarchical's walk of the min-max pyramid (shaders/common/pyramid_walk.glsl):
-// SearchBlock::walk says how a camera's rays are walked. kWalkGrouped: curve's samples in groups
-// (curved rays without a stretch bound); kWalkLines: piece by piece along image lines
-// (perspective_dda cameras); kWalkStretches: stretch by stretch through the camera's
-// cam_stretch_bound (CameraCaps::stretch_bound, shaders/common/stretch_walk.glsl).
+// hierarchical's walk of the min-max pyramid (shaders/common/pyramid_walk.glsl): run_search's
+// `walk` (hierarchical_walk, core/intersect/method.h) says how a camera's rays are walked.
+// kWalkGrouped: curve's samples in groups (curved rays without a stretch bound); kWalkLines: piece
+// by piece along image lines (perspective_dda cameras); kWalkStretches: stretch by stretch through
+// the camera's cam_stretch_bound (CameraCaps::stretch_bound, shaders/common/stretch_walk.glsl).
 OCCAM_CONST uint kWalkGrouped = 0u, kWalkLines = 1u, kWalkStretches = 2u;
 // How far inside a tile's ends its probes sit, in pixels along the line (at most a quarter of
 // the tile).
@@ -81,6 +81,12 @@ OCCAM_CONST int kGraphMaxNodes = 16, kGraphMaxPieces = 16, kGraphMaxClips = 8, k
 // and the largest clip and chain counts of its pieces.
 OCCAM_CONST int kGraphPiecesConstant = 0, kGraphClipsConstant = 1, kGraphChainConstant = 2,
                 kGraphConstantCount = 3;
+
+// intersect.comp's specialization constants: the search method its pipeline runs (GpuIntersector
+// builds one pipeline per method) and the camera's walk, so that the compiler keeps the code of
+// that method on that camera alone. Far above the ids a camera's own constants take (0, 1, ...:
+// Camera::shader_constants).
+OCCAM_CONST int kSearchMethodConstant = 64, kSearchWalkConstant = 65;
 
 // Descriptor bindings (set 0). Every camera kernel reads the camera's block at kCameraBinding.
 OCCAM_CONST int kCameraBinding = 0;
@@ -118,13 +124,15 @@ struct PyramidLevelBlock {
 
 // intersect.comp's search knobs and target (filled by fill_search_block,
 // core/intersect/search_block.h, for the kernels and for the CPU reference in its precision).
-#define OCCAM_SEARCH_MEMBERS                                                       \
-  uint method, ray_count, width, height;                                           \
-  uint levels, max_steps, refine_steps, walk; /* kWalkGrouped, Lines, Stretches */ \
-  real stride_px, thickness;                                                       \
-  uint depth_is_w, pad; /* CameraCaps::depth_is_w: the stored depth is the w */    \
-  vec4 bounds;          /* sphere centre, radius */                                \
-  vec4 billboard;       /* plane normal, offset */
+#define OCCAM_SEARCH_MEMBERS                                               \
+  uint ray_count, width, height, levels;                                   \
+  uint max_steps, refine_steps;                                            \
+  uint depth_is_w; /* CameraCaps::depth_is_w: the stored depth is the w */ \
+  real stride_px;                                                          \
+  real thickness;                                                          \
+  uint pad0, pad1, pad2;                                                   \
+  vec4 bounds;    /* sphere centre, radius */                              \
+  vec4 billboard; /* plane normal, offset */
 struct SearchBlock {
   OCCAM_SEARCH_MEMBERS
 };
@@ -216,9 +224,10 @@ struct GraphBlock {
 static_assert(sizeof(DeviceRay) == 32 && offsetof(DeviceRay, direction) == 16);
 static_assert(sizeof(PackedOutcome) == 32 && offsetof(PackedOutcome, texel_reason_steps) == 16);
 static_assert(sizeof(PyramidLevelBlock) == 16 && offsetof(PyramidLevelBlock, offset) == 8);
-static_assert(offsetof(SearchBlock, levels) == 16 && offsetof(SearchBlock, stride_px) == 32);
+static_assert(offsetof(SearchBlock, max_steps) == 16 && offsetof(SearchBlock, thickness) == 32);
 static_assert(offsetof(SearchBlock, bounds) == 48 && offsetof(SearchBlock, billboard) == 64);
 static_assert(sizeof(SearchBlock) == 80);
+static_assert(kGraphConstantCount <= kSearchMethodConstant);
 static_assert(offsetof(CubeBlock, right) == 16 && offsetof(CubeBlock, down) == 112);
 static_assert(offsetof(CubeBlock, forward) == 208 && offsetof(CubeBlock, ray_count) == 304);
 static_assert(sizeof(CubeBlock) == 320);

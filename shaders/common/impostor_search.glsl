@@ -51,24 +51,32 @@ Probe probe(real t) {
 
 bool crossing(Probe a, Probe b) { return a.in_image && b.in_image && a.gap < real(0) && b.gap >= real(0); }
 
-// Bisects [ta, tb] (gap < 0 at ta, >= 0 at tb); accepts the crossing if the gap at the end is
-// within the thickness, so a jump behind a silhouette is rejected.
-bool refine(real ta, real tb, INOUT(Outcome) o) {
+// Bisects [ta, tb] for a crossing, keeping ta in front of the surface (gap < 0, or off the image)
+// and tb behind it; accepts the end tb if its gap is within the thickness, so a jump behind a
+// silhouette is rejected. in_texel: the crossing crossing_before_exit looks for, in `texel`: ta
+// also stays in the texel, and tb is accepted only in it. True when a hit was accepted.
+bool bisect(real ta, real tb, bool in_texel, uint texel, INOUT(Outcome) o) {
   for (uint i = 0u; i < search.refine_steps; ++i) {
     real tm = real(0.5) * (ta + tb);
     Probe m = probe(tm);
     o.steps++;
-    if (m.in_image && m.gap >= real(0)) tb = tm;
-    else ta = tm;
+    bool front = in_texel ? m.in_image && m.texel == texel && m.gap < real(0)
+                          : !(m.in_image && m.gap >= real(0));
+    if (front) ta = tm;
+    else tb = tm;
   }
   Probe e = probe(tb);
-  if (!e.in_image || e.gap < real(0) || e.gap > search.thickness) return false;
+  if (!e.in_image || (in_texel && e.texel != texel) || e.gap < real(0) || e.gap > search.thickness)
+    return false;
   o.t = tb;
   o.position = ray_at(tb);
   o.texel = e.texel;
   o.reason = kHit;
   return true;
 }
+
+// Bisects [ta, tb] (gap < 0 at ta, >= 0 at tb) for the crossing between them.
+bool refine(real ta, real tb, INOUT(Outcome) o) { return bisect(ta, tb, false, 0u, o); }
 
 Outcome finish(Outcome o, bool any_domain, bool rejected) {
   if (o.reason == kHit || o.reason == kOutOfSteps) return o;
@@ -89,32 +97,20 @@ bool advance_to(Probe cur, INOUT(Probe) prev, INOUT(bool) any_domain, INOUT(bool
   return false;
 }
 
-// Whether the ray reaches the stored depth of a's texel past probe a (at ta, in front of it)
-// before its image leaves that texel, on the way to b (at tb, in another texel): a crossing in
-// the sliver of the texel that no probe landed in. The texel holds one depth and the ray's depth
-// along a piece is monotone (convex on the graph camera's later legs), so none lies there unless
-// the ray is behind that depth at b. Then bisection keeps ta in the texel and in front; the end
-// tb it narrows to is accepted only where it is still in the texel, within the thickness behind
-// its depth, as refine accepts. True when a hit was accepted.
-bool crossing_before_exit(Probe a, Probe b, real ta, real tb, INOUT(Outcome) o) {
+// Whether the ray may reach the stored depth of a's texel past probe a (in front of it) before
+// its image leaves that texel, on the way to b (in another texel): a crossing in the sliver of
+// the texel that no probe landed in. The texel holds one depth and the ray's depth along a piece
+// is monotone (convex on the graph camera's later legs), so none lies there unless the ray is
+// behind that depth at b.
+bool may_cross_before_exit(Probe a, Probe b) {
   if (!a.in_image || a.gap == kNoSurface || !(a.gap < real(0))) return false;
   if (b.in_image && b.texel == a.texel) return false;
-  if (b.in_domain && b.ray_depth < a.ray_depth - a.gap) return false;
-  for (uint i = 0u; i < search.refine_steps; ++i) {
-    real tm = real(0.5) * (ta + tb);
-    Probe m = probe(tm);
-    o.steps++;
-    if (m.in_image && m.texel == a.texel && m.gap < real(0)) ta = tm;
-    else tb = tm;
-  }
-  Probe e = probe(tb);
-  if (!e.in_image || e.texel != a.texel || e.gap < real(0) || e.gap > search.thickness)
-    return false;
-  o.t = tb;
-  o.position = ray_at(tb);
-  o.texel = a.texel;
-  o.reason = kHit;
-  return true;
+  return !(b.in_domain && b.ray_depth < a.ray_depth - a.gap);
+}
+
+// Both, for probe a at ta and probe b at tb.
+bool crossing_before_exit(Probe a, Probe b, real ta, real tb, INOUT(Outcome) o) {
+  return may_cross_before_exit(a, b) && bisect(ta, tb, true, a.texel, o);
 }
 
 // advance_to for the walks, whose probes sit a nudge inside texel ends: it also sees a crossing
@@ -352,7 +348,8 @@ Outcome dda(real t0, real t1) {
 
 #include "pyramid_walk.glsl"
 
-Outcome run_search(uint method, vec3 origin, vec3 dir) {
+// `walk`: how hierarchical walks this camera's rays (hierarchical_walk, core/intersect/method.h).
+Outcome run_search(uint method, uint walk, vec3 origin, vec3 dir) {
   g_origin = origin;
   g_dir = dir;
   if (method == kBillboard) return billboard();
@@ -365,7 +362,7 @@ Outcome run_search(uint method, vec3 origin, vec3 dir) {
   if (method == kLinearBinary) return linear_binary(t0, t1);
   if (method == kCurve) return curve(t0, t1);
   if (method == kDda) return dda(t0, t1);
-  if (method == kHierarchical) return hierarchical(t0, t1);
+  if (method == kHierarchical) return hierarchical(walk, t0, t1);
   Outcome o = new_outcome();  // no such method: the hosts refuse it before a search starts
   o.reason = kRejected;
   return o;
