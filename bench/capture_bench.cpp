@@ -1,6 +1,6 @@
 // Raster capture cost on Vulkan per camera, resolution and triangle count, timed by the steady
 // clock around subdivision, upload, draw and readback (manual time), next to the exact capture
-// through Embree.
+// through Embree and, as its yardstick, one straight Embree ray per texel.
 #include <benchmark/benchmark.h>
 
 #include "bench_scenes.h"
@@ -10,6 +10,16 @@
 
 namespace occam::bench {
 namespace {
+
+// The SPOC the capture rows share: the ramp across the object's front, the costly case.
+ParamSet bench_spoc_params(const BenchScene& s, int res, const char* profile) {
+  ParamSet params = place_camera("spoc", s.scene.bounding_sphere(), {0.3, 0.4, 1.0}, res);
+  params.set("profile", std::string(profile));
+  params.set("displacement", 0.3);
+  params.set("ramp_start", 0.0);
+  params.set("ramp_end", 0.5);
+  return params;
+}
 
 // `profile` is the SPOC's falloff and `draws` how a graph camera's frusta are drawn (each
 // ignored by the other cameras).
@@ -21,13 +31,10 @@ void BM_RasterCapture(benchmark::State& state, const char* camera_name, const ch
   }
   const BenchScene& s = bench_scene(size_t(state.range(0)));
   const int res = int(state.range(1));
-  ParamSet params = place_camera(camera_name, s.scene.bounding_sphere(), {0.3, 0.4, 1.0}, res);
-  if (std::string(camera_name) == "spoc") {
-    params.set("profile", std::string(profile));
-    params.set("displacement", 0.3);
-    params.set("ramp_start", 0.0);  // the ramp across the object's front: the costly case
-    params.set("ramp_end", 0.5);
-  }
+  const ParamSet params =
+      std::string(camera_name) == "spoc"
+          ? bench_spoc_params(s, res, profile)
+          : place_camera(camera_name, s.scene.bounding_sphere(), {0.3, 0.4, 1.0}, res);
   const auto camera = make_camera<float>(camera_name, params);
   RasterCapture capture(*bench_context(), camera_name, res, res);
   capture.capture(s.scene, *camera, nullptr, draws);  // shader JIT
@@ -53,6 +60,30 @@ void BM_ExactCapture(benchmark::State& state) {
   for (auto _ : state)
     benchmark::DoNotOptimize(exact_capture(s.scene, *s.tracer, *camera).depth.data());
   state.SetItemsProcessed(int64_t(state.iterations()) * res * res);
+}
+
+// The SPOC's curved rays, cut into chords within the exact capture's tolerance.
+void BM_ExactCaptureSpoc(benchmark::State& state, const char* profile) {
+  const BenchScene& s = bench_scene(size_t(state.range(0)));
+  const int res = int(state.range(1));
+  const auto camera = make_camera<double>("spoc", bench_spoc_params(s, res, profile));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(exact_capture(s.scene, *s.tracer, *camera).depth.data());
+  state.SetItemsProcessed(int64_t(state.iterations()) * res * res);
+}
+
+// The yardstick of the exact captures: one straight ray per texel of a pinhole placed alike,
+// traced by Embree over both cores (rays built outside the timing).
+void BM_EmbreeRayPerTexel(benchmark::State& state) {
+  const BenchScene& s = bench_scene(size_t(state.range(0)));
+  const int res = int(state.range(1));
+  const std::vector<Ray> rays = camera_rays(s.scene, res);
+  std::vector<Hit> hits(rays.size());
+  for (auto _ : state) {
+    s.tracer->trace(rays, hits);
+    benchmark::DoNotOptimize(hits.data());
+  }
+  state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(rays.size()));
 }
 
 void capture_args(benchmark::internal::Benchmark* b) {
@@ -92,6 +123,24 @@ BENCHMARK_CAPTURE(BM_RasterCapture, spoc_linear, "spoc", "linear", kInstanced)
     ->Unit(benchmark::kMillisecond)
     ->UseManualTime();
 BENCHMARK(BM_ExactCapture)->Apply(capture_args)->UseRealTime();
+// The SPOC's exact capture against one straight ray per texel, on the same scene: their ratio is
+// what the exact capture costs over a plain trace (1024^2 gives the straight row a million rays).
+BENCHMARK_CAPTURE(BM_ExactCaptureSpoc, bump, "bump")
+    ->Args({100000, 512})
+    ->ArgNames({"tris", "res"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_ExactCaptureSpoc, linear, "linear")
+    ->Args({100000, 512})
+    ->ArgNames({"tris", "res"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_EmbreeRayPerTexel)
+    ->Args({100000, 512})
+    ->Args({100000, 1024})
+    ->ArgNames({"tris", "res"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace occam::bench
