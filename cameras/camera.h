@@ -12,6 +12,7 @@
 //   [near, far], in a hole) give an empty optional.
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string_view>
@@ -67,6 +68,12 @@ struct PixelRay {
   bool hole = false;
   T depth_begin = 0;  // the ray's whole depth interval
   T depth_end = 0;
+  // Curved rays run straight at depths outside [bend_begin, bend_end] (a SPOC's in front of its
+  // depth ramp and behind it): on either side, between two depths where it is defined, it is
+  // defined throughout and follows the segment joining its points there. A trace takes each side
+  // as one chord (capture/ray_chords.h). The whole ray unless the camera narrows it.
+  T bend_begin = std::numeric_limits<T>::lowest();
+  T bend_end = std::numeric_limits<T>::max();
 
   static PixelRay none(T begin, T end) {
     PixelRay r;
@@ -163,6 +170,17 @@ class Camera {
                                                        T /*t1*/) const {
     const T big = T(3.0e38);  // finite in float too
     return StretchBound<T>{Vec2<T>(-big), Vec2<T>(big), -big, big};
+  }
+
+  // A bound, along each world axis, on how far the pixel's ray strays between depths d0 <= d1
+  // from its chord: from unproject(pixel, d) to the point at depth d of the segment from
+  // unproject(pixel, d0) to unproject(pixel, d1), linear in depth; 0 where the ray runs straight.
+  // Empty where the ray is not defined at every depth between, or the camera knows no bound. The
+  // exact capture trusts it to take one chord where the ray stays within its tolerance and to
+  // skip stretches whose bound meets no geometry (capture/ray_chords.h).
+  virtual std::optional<Vec3<T>> chord_deviation(const Vec2<T>& /*pixel*/, T /*d0*/,
+                                                 T /*d1*/) const {
+    return std::nullopt;
   }
 
   // Specialization constants 0, 1, ... for this camera's kernels, such as the sizes of its tables

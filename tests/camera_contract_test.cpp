@@ -370,6 +370,79 @@ TEST_P(CameraContract, StretchBoundContainsTheRay) {
   RecordProperty("median_box_over_chord", testing::sci(median));
 }
 
+// Outside where it bends, a curved ray runs straight: the exact capture takes each side as one
+// chord (capture/ray_chords.h).
+TEST_P(CameraContract, CurvedRayIsStraightOutsideItsBend) {
+  size_t sides = 0;
+  for (const Sample& s : samples(*cam_d, 400, 8)) {
+    const PixelRay<double> ray = cam_d->ray(s.pixel);
+    if (ray.hole || ray.segment_count > 0) continue;
+    const std::pair<double, double> outside[] = {
+        {ray.depth_begin, std::min(ray.bend_begin, ray.depth_end)},
+        {std::max(ray.bend_end, ray.depth_begin), ray.depth_end}};
+    for (const auto& [d0, d1] : outside) {
+      const auto a = cam_d->unproject(s.pixel, d0), b = cam_d->unproject(s.pixel, d1);
+      if (!(d1 > d0) || !a || !b) continue;
+      ++sides;
+      for (int k = 1; k < 16; ++k) {
+        const double d = d0 + (d1 - d0) * k / 16.0;
+        const auto x = cam_d->unproject(s.pixel, d);
+        ASSERT_TRUE(x) << "no point between two where the ray runs straight";
+        EXPECT_LT(glm::distance(*x, glm::mix(*a, *b, (d - d0) / (d1 - d0))),
+                  1e-9 * std::max(1.0, glm::length(*x)));
+      }
+    }
+  }
+  if (sides == 0) GTEST_SKIP() << "no ray says where it bends";
+  RecordProperty("straight_sides", std::to_string(sides));
+}
+
+// A camera that bounds how far its rays stray from their chords (chord_deviation, which the exact
+// capture trusts to take a stretch as one chord, or to skip it) must bound every depth of the
+// stretch, and the bound must shrink with the stretch (a bound of the whole ray is no use).
+TEST_P(CameraContract, ChordDeviationBoundsTheRay) {
+  const auto largest = [](const glm::dvec3& v) { return std::max({v.x, v.y, v.z}); };
+  std::vector<double> shrink;
+  size_t bounded = 0;
+  double worst_excess = -1.0;
+  const std::vector<Sample> all = samples(*cam_d, 600, 9);
+  for (size_t i = 0; i < all.size(); ++i) {
+    const Sample& s = all[i];
+    const PixelRay<double> ray = cam_d->ray(s.pixel);
+    // Stretches from the sample's depth, a third of them inside the bend.
+    const double bend0 = std::max(ray.bend_begin, ray.depth_begin);
+    const double bend1 = std::min(ray.bend_end, ray.depth_end);
+    const bool in_bend = i % 3 == 0 && bend1 > bend0;
+    const double d0 = in_bend ? bend0 + 0.3 * (bend1 - bend0) : s.depth;
+    const double d1 =
+        in_bend ? bend0 + 0.9 * (bend1 - bend0) : std::min(cam_d->far_depth(), s.depth * 1.7);
+    const auto bound = cam_d->chord_deviation(s.pixel, d0, d1);
+    if (!bound) continue;
+    ++bounded;
+    const auto a = cam_d->unproject(s.pixel, d0), b = cam_d->unproject(s.pixel, d1);
+    ASSERT_TRUE(a && b) << "a bound where the ray has no point";
+    for (int k = 0; k <= 32; ++k) {
+      const double d = d0 + (d1 - d0) * k / 32.0;
+      const auto x = cam_d->unproject(s.pixel, d);
+      ASSERT_TRUE(x) << "a bound over depths where the ray has no point";
+      const glm::dvec3 off = glm::abs(*x - glm::mix(*a, *b, (d - d0) / (d1 - d0)));
+      const double slack = 1e-12 * std::max(1.0, glm::length(*x));
+      worst_excess = std::max(worst_excess, largest(off - *bound) - slack);
+    }
+    const double whole = largest(*bound);
+    const auto part = cam_d->chord_deviation(s.pixel, d0, d0 + (d1 - d0) / 16.0);
+    ASSERT_TRUE(part) << "a stretch bounded, yet not the start of it";
+    if (in_bend && whole > 0) shrink.push_back(largest(*part) / whole);
+  }
+  if (bounded == 0) GTEST_SKIP() << "the camera bounds no chords";
+  EXPECT_LE(worst_excess, 0.0);
+  ASSERT_GT(shrink.size(), 20u);
+  std::nth_element(shrink.begin(), shrink.begin() + shrink.size() / 2, shrink.end());
+  EXPECT_LT(shrink[shrink.size() / 2], 0.25);
+  RecordProperty("bounded", std::to_string(bounded));
+  RecordProperty("median_sixteenth_over_whole", testing::sci(shrink[shrink.size() / 2]));
+}
+
 INSTANTIATE_TEST_SUITE_P(Registry, CameraContract, ::testing::ValuesIn(contract_cases()),
                          param_name);
 

@@ -145,7 +145,41 @@ PixelRay<T> SpocCamera<T>::ray(const Vec2<T>& pixel) const {
   PixelRay<T> r;  // curved: evaluate unproject(pixel, depth)
   r.depth_begin = this->near_;
   r.depth_end = this->far_;
+  // It bends where g does, in the ramp; nowhere where the falloff is zero (r' >= R), nor at the
+  // pole the bump leaves in place.
+  const T rp = glm::length(pixel - pole_);
+  if (displacement_ == T(0) || rp >= falloff_ || (bump_ && rp == T(0))) {
+    r.bend_begin = r.bend_end = this->near_;
+  } else {
+    r.bend_begin = std::clamp(ramp_start_, this->near_, this->far_);
+    r.bend_end = std::clamp(ramp_end_, this->near_, this->far_);
+  }
   return r;
+}
+
+template <typename T>
+std::optional<Vec3<T>> SpocCamera<T>::chord_deviation(const Vec2<T>& pixel, T d0, T d1) const {
+  if (!is_finite(pixel) || !(d0 <= d1) || !in_depth_range(d0) || !in_depth_range(d1))
+    return std::nullopt;
+  const Vec2<T> q = pixel - pole_;
+  const T rp = glm::length(q);
+  T r0 = 0, r1 = 0;
+  // Defined at both ends, the ray is defined between: the linear hole, r' < D g(z), only grows
+  // with depth, and the fold-free bump has a preimage everywhere.
+  if (!math_.spoc_undistort(rp, d0, r0) || !math_.spoc_undistort(rp, d1, r1)) return std::nullopt;
+  if (!(rp > T(0))) {
+    // The pole pixel: the bump keeps it on the pole's ray; the linear profile only where nothing
+    // is displaced (unproject).
+    const bool defined = bump_ || displacement_ * ramp(d1) == T(0);
+    return defined ? std::optional<Vec3<T>>(Vec3<T>(0)) : std::nullopt;
+  }
+  // b: a unit of r along e moves the ray by e / (fx, fy) along the frame's right and down, per
+  // unit of depth (ppc_per_depth; the slack covers rounding).
+  const Vec2<T> e = (q / rp) / Vec2<T>(math_.cam.intrinsics);
+  const Vec3<T> b = e.x * Vec3<T>(math_.cam.right_far) + e.y * Vec3<T>(math_.cam.down);
+  const Vec3<T> bound = (d1 * std::abs(r1 - r0) * T(1.000001)) * glm::abs(b);
+  if (!is_finite(bound)) return std::nullopt;
+  return bound;
 }
 
 template <typename T>

@@ -15,7 +15,10 @@
 //
 // Stored depth: the reference pinhole's z, as for the pinhole; it is monotone along every ray.
 // Rays are straight PPC rays where g is constant (in front of z_s and behind z_e) and bend
-// within the ramp; ray() lists no straight pieces.
+// within the ramp; ray() lists no straight pieces but says where the ray bends. With the PPC's
+// image-to-direction map affine, a ray is X(z) = E + z a + z r(z) b for fixed a, b (b the world
+// direction of a unit of r along e), so it strays from its chord over [z0, z1] along b alone, by
+// at most z1 |r(z1) - r(z0)| |b|: r is monotone in z between its ends (chord_deviation).
 //
 // Units carry across scenes: ramp depths are bounding radii from the pole's depth (negative: in
 // front of the pole), displacement D and falloff R are in units of the bounding sphere's image
@@ -82,6 +85,7 @@ class SpocCamera final : public FrameCamera<T>, public HasReferencePinhole<T> {
   std::optional<ImagePoint<T>> project(const Vec3<T>& world) const override;
   std::optional<Vec3<T>> unproject(const Vec2<T>& pixel, T depth) const override;
   PixelRay<T> ray(const Vec2<T>& pixel) const override;
+  std::optional<Vec3<T>> chord_deviation(const Vec2<T>& pixel, T d0, T d1) const override;
   std::optional<T> ray_speed(const Vec3<T>& world, const Vec3<T>& direction) const override;
   // From the reference pinhole and the radial map's range over the stretch (cam_stretch_bound in
   // shaders/cameras/spoc.glsl says how).
