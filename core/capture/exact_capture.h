@@ -1,8 +1,6 @@
 #pragma once
 // Exact capture: each texel's ray (Camera::ray) is traced through Embree against the real
 // meshes. This is the reference impostor the raster capture is measured against.
-#include <vector>
-
 #include "cameras/camera.h"
 #include "groundtruth/embree_tracer.h"
 #include "impostor/impostor_image.h"
@@ -10,15 +8,10 @@
 
 namespace occam {
 
-// The straight pieces of a texel's ray, in order: the camera's own segments, or chords of its
-// curve sampled at `curve_samples` depths (geometric spacing), merged while the curve stays
-// within `tolerance` of depth from the chord. None for a hole.
-std::vector<RaySegment<double>> traceable_pieces(const Camera<double>& camera,
-                                                 const glm::dvec2& pixel, int curve_samples,
-                                                 double tolerance = 1e-7);
-
 // Straight and piecewise-straight rays are traced exactly, piece by piece. Curved rays are traced
-// as chords between `curve_samples` points of the curve, spaced geometrically in depth.
+// as chords of the polyline through `curve_samples` + 1 points of the curve, spaced geometrically
+// in depth, within 1e-7 of depth (capture/ray_chords.h), up to the first hit; stretches whose
+// bound meets no triangle (groundtruth/occupancy_grid.h) are passed over untraced.
 ImpostorImage exact_capture(const Scene& scene, const EmbreeTracer& tracer,
                             const Camera<double>& camera, int curve_samples = 256);
 

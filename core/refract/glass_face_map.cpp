@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "capture/exact_capture.h"
+#include "capture/ray_chords.h"
 #include "util/error.h"
 
 namespace occam {
