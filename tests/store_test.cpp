@@ -214,7 +214,7 @@ TEST(StoreColumns, TheTimingColumnsAreExactlyTheTimes) {
     EXPECT_EQ(c.kind == ColumnKind::kTiming, unit == "ms" || unit == "ns") << c.name;
     timings += c.kind == ColumnKind::kTiming;
   }
-  EXPECT_EQ(timings, 13u);
+  EXPECT_EQ(timings, 14u);
 }
 
 TEST(StoreColumns, NamesAreUniqueAndEveryEndReasonHasOne) {

@@ -274,6 +274,7 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
                         {"triangles_drawn", capture->timing.triangles_drawn},
                         {"triangles_dropped", capture->timing.triangles_dropped},
                         {"resolution_lost", capture->resolution_lost}};
+    if (capture->exact_ms) c["exact_ms"] = *capture->exact_ms;
     if (capture->raster_vs_exact) {
       c["raster_coverage_agreement"] = capture->raster_vs_exact->coverage_agreement;
       c["raster_depth_error_median"] = capture->raster_vs_exact->both_median;

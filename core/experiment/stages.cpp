@@ -168,10 +168,14 @@ std::unique_ptr<CaptureStage> build_capture_stage(const vk::Context& context, co
   Impostor impostor = capture_impostor(description, s.scene, {&context, s.tracer.get()}, &timing);
   auto c = std::make_unique<CaptureStage>(CaptureStage{std::move(impostor), timing});
   const Impostor& captured = c->impostor;
-  // A raster capture is measured against Embree; an exact capture costs seconds for curved rays.
-  if (description.capture == CapturePath::kRaster && p.settings.metrics.capture_error)
-    c->raster_vs_exact =
-        compare(captured.image(), exact_capture(s.scene, *s.tracer, captured.camera_d()));
+  // A raster capture is measured against Embree.
+  if (description.capture == CapturePath::kExact) c->exact_ms = timing.wall_ms;
+  if (description.capture == CapturePath::kRaster && p.settings.metrics.capture_error) {
+    const auto start = std::chrono::steady_clock::now();
+    const ImpostorImage exact = exact_capture(s.scene, *s.tracer, captured.camera_d());
+    c->exact_ms = milliseconds_since(start);
+    c->raster_vs_exact = compare(captured.image(), exact);
+  }
   c->gpu = std::make_unique<GpuIntersector>(context, captured.target());
   const auto* with_ref = dynamic_cast<const HasReferencePinhole<float>*>(&captured.camera_f());
   if (with_ref) {

@@ -72,6 +72,7 @@ OCCAM_COLUMN(kMetricsRecaptured, "metrics.recaptured", "true/false", kMetric)
 // The point's first capture (core/experiment/runner.cpp).
 OCCAM_COLUMN(kCaptureCaptureMs, "capture.capture_ms", "ms", kTiming)
 OCCAM_COLUMN(kCaptureCaptureWallMs, "capture.capture_wall_ms", "ms", kTiming)
+OCCAM_COLUMN(kCaptureExactMs, "capture.exact_ms", "ms", kTiming)
 OCCAM_COLUMN(kCaptureRasterCoverageAgreement, "capture.raster_coverage_agreement", "fraction",
              kMetric)
 OCCAM_COLUMN(kCaptureRasterDepthErrorMedian, "capture.raster_depth_error_median",
