@@ -7,6 +7,7 @@
 #include "experiment/plan.h"
 #include "experiment/report.h"
 #include "experiment/runner.h"
+#include "experiment/stage_estimate.h"
 #include "params/value_parse.h"
 
 namespace occam::cli {
@@ -23,7 +24,9 @@ std::function<int()> add_run_command(CLI::App& app) {
   cmd->add_option("--results", options->results_root, "results root folder")->capture_default_str();
   cmd->add_option("--set", *sets,
                   "override a value, section.key=value (repeatable; replaces a swept axis)");
-  cmd->add_flag("--dry-run", *dry_run, "print the points and the stages that would run, and stop");
+  cmd->add_flag("--dry-run", *dry_run,
+                "print the points, the stages that would run and what earlier runs in the results "
+                "folder say they cost, and stop");
   cmd->add_flag("--force", options->force, "recompute points that are already finished");
   cmd->add_flag("--fail-fast", options->fail_fast, "stop at the first failed point");
   cmd->add_option("--shard", *shard,
@@ -35,7 +38,11 @@ std::function<int()> add_run_command(CLI::App& app) {
     for (const std::string& w : plan.warnings) fmt::print(stderr, "occam: warning: {}\n", w);
     if (!shard->empty()) options->shard = parse_shard(*shard, "--shard");
     if (*dry_run) {
-      fmt::print("{}", describe(options->shard ? shard_plan(plan, *options->shard) : plan, d));
+      const Plan listed = options->shard ? shard_plan(plan, *options->shard) : plan;
+      fmt::print("{}", describe(listed, d));
+      const std::filesystem::path store =
+          options->results_root / checked_experiment_name(d.name, SourceLocation{d.file});
+      fmt::print("{}", describe_estimates(estimate_stages(listed, store), store));
       if (options->shard) fmt::print("{}", describe_shards(plan, options->shard->count));
       return 0;
     }

@@ -80,6 +80,14 @@ add_test(NAME cli.resume_after_kill
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume_after_kill.sh ${occam_bin} ${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml
                  ${scratch}/resume)
 set_tests_properties(cli.resume_after_kill PROPERTIES TIMEOUT 300)
+# --dry-run estimates each stage from what an earlier run recorded in the folder, and says when
+# nothing there did.
+occam_cli_test(dry_run_no_estimate OFF "capture: 2 run\\(s\\), no estimate available"
+               run ${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml --dry-run --results ${scratch}/dry_run_no_estimate)
+add_test(NAME cli.dry_run_estimates
+         COMMAND sh -c "'${occam_bin}' run '${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml' --results '${scratch}/dry_run_estimates' --force > /dev/null && '${occam_bin}' run '${CMAKE_SOURCE_DIR}/tests/data/sweep_stride.toml' --results '${scratch}/dry_run_estimates' --dry-run")
+set_tests_properties(cli.dry_run_estimates PROPERTIES TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "capture: 2 run\\(s\\), about [0-9.]+ m?s \\(2 measured\\).*intersection: 16 run\\(s\\), about [0-9.]+ m?s \\(16 measured\\)")
 add_test(NAME cli.quickstart_dry_run COMMAND ${occam_bin} run ${CMAKE_SOURCE_DIR}/experiments/quickstart.toml --dry-run)
 set_tests_properties(cli.quickstart_dry_run PROPERTIES PASS_REGULAR_EXPRESSION "capture 2, envmap capture 1")
 
