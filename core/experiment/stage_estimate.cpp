@@ -1,6 +1,7 @@
 #include "experiment/stage_estimate.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <system_error>
@@ -77,7 +78,8 @@ StageEstimate estimate(const char* stage, size_t runs, const std::vector<double>
   if (runs == 0 || recorded.empty()) return e;
   double ms = 0;
   for (double m : measured) ms += m;
-  e.ms = ms + double(runs - measured.size()) * median(recorded);
+  ms += double(runs - measured.size()) * median(recorded);
+  if (std::isfinite(ms)) e.ms = ms;  // times past the range of a double estimate nothing
   return e;
 }
 
