@@ -29,7 +29,7 @@ class TexelTrace final : public ChordVisitor {
   }
   bool chord(const RaySegment<double>& seg) override {
     const glm::dvec3 a = seg.at(seg.depth_begin), b = seg.at(seg.depth_end);
-    if (box_is_empty(glm::min(a, b), glm::max(a, b))) return false;
+    if (box_is_empty(least(a, b), greatest(a, b))) return false;
     // t is in units of depth because the direction advances one unit of depth.
     hit = tracer_.trace(Ray{a, seg.per_depth, 0.0, seg.depth_end - seg.depth_begin});
     depth = seg.depth_begin + hit.t;

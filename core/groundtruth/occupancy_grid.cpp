@@ -8,6 +8,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "math/vector.h"
+
 namespace occam {
 
 OccupancyGrid::OccupancyGrid(const Scene& scene, int resolution) {
@@ -43,9 +45,10 @@ OccupancyGrid::OccupancyGrid(const Scene& scene, int resolution) {
             const glm::uvec3 v = mesh.triangles[t];
             const glm::vec3 a = mesh.positions[v[0]], b = mesh.positions[v[1]],
                             c = mesh.positions[v[2]];
-            const glm::vec3 lo = (glm::min(a, glm::min(b, c)) - pad_f - origin) * per_unit;
-            const glm::vec3 hi = (glm::max(a, glm::max(b, c)) + pad_f - origin) * per_unit;
-            const glm::ivec3 from(glm::clamp(lo, 0.0f, top)), to(glm::clamp(hi, 0.0f, top));
+            const glm::vec3 lo = (least(a, least(b, c)) - pad_f - origin) * per_unit;
+            const glm::vec3 hi = (greatest(a, greatest(b, c)) + pad_f - origin) * per_unit;
+            const glm::ivec3 from(least(greatest(lo, glm::vec3(0.0f)), glm::vec3(top)));
+            const glm::ivec3 to(least(greatest(hi, glm::vec3(0.0f)), glm::vec3(top)));
             for (int z = from.z; z <= to.z; ++z)
               for (int y = from.y; y <= to.y; ++y)
                 for (int x = from.x; x <= to.x; ++x)
@@ -87,7 +90,14 @@ bool OccupancyGrid::may_meet(const glm::dvec3& lo, const glm::dvec3& hi) const {
   uint8_t any = 0;
   for (int k = 0; k < 8; ++k)
     any |= cells_[index(l, {k & 1 ? t.x : f.x, k & 2 ? t.y : f.y, k & 4 ? t.z : f.z})];
-  return any != 0;
+  if (!any || l == 0) return any != 0;
+  // Marked there: the box's cells one level finer, up to four along each axis, settle it.
+  const glm::ivec3 from = first >> (l - 1), to = last >> (l - 1);
+  for (int z = from.z; z <= to.z; ++z)
+    for (int y = from.y; y <= to.y; ++y)
+      for (int x = from.x; x <= to.x; ++x)
+        if (cells_[index(l - 1, {x, y, z})]) return true;
+  return false;
 }
 
 }  // namespace occam

@@ -9,6 +9,7 @@
 
 #include <glm/glm.hpp>
 
+#include "math/vector.h"
 #include "scene/scene.h"
 
 namespace occam {
@@ -28,7 +29,8 @@ class OccupancyGrid {
 
   // The finest cell of a point in cell units, clamped into the grid.
   glm::ivec3 clamped_cell(const glm::dvec3& c) const {
-    return glm::ivec3(glm::clamp(c, 0.0, double(size_ - 1)));  // truncation floors: c >= 0
+    // Truncation floors: c >= 0 here.
+    return glm::ivec3(least(greatest(c, glm::dvec3(0.0)), glm::dvec3(double(size_ - 1))));
   }
   size_t index(int level, const glm::ivec3& c) const {
     const size_t s = size_t(size_ >> level);

@@ -23,4 +23,15 @@ bool is_finite(const glm::vec<N, T, glm::defaultp>& v) {
   return true;
 }
 
+// Component-wise least and greatest, written out so they inline: glm's min and max on vectors
+// call through a function pointer, which the compiler may leave in place in hot loops.
+template <typename T>
+Vec3<T> least(const Vec3<T>& a, const Vec3<T>& b) {
+  return {b.x < a.x ? b.x : a.x, b.y < a.y ? b.y : a.y, b.z < a.z ? b.z : a.z};
+}
+template <typename T>
+Vec3<T> greatest(const Vec3<T>& a, const Vec3<T>& b) {
+  return {b.x > a.x ? b.x : a.x, b.y > a.y ? b.y : a.y, b.z > a.z ? b.z : a.z};
+}
+
 }  // namespace occam
