@@ -109,6 +109,16 @@ struct StretchBound {
   T depth_lo, depth_hi;
 };
 
+// A stretch of a pixel's ray, depths d0 to d1 (Camera::curve_bound): a box holding
+// unproject(pixel, d) for every d between, and a bound on its distance from the point at depth d
+// of its chord (the segment from unproject(pixel, d0) to unproject(pixel, d1), linear in depth),
+// 0 where the ray runs straight.
+template <typename T>
+struct CurveBound {
+  Vec3<T> lo, hi;
+  T deviation;
+};
+
 template <typename T>
 class Camera {
  public:
@@ -172,14 +182,12 @@ class Camera {
     return StretchBound<T>{Vec2<T>(-big), Vec2<T>(big), -big, big};
   }
 
-  // A bound, along each world axis, on how far the pixel's ray strays between depths d0 <= d1
-  // from its chord: from unproject(pixel, d) to the point at depth d of the segment from
-  // unproject(pixel, d0) to unproject(pixel, d1), linear in depth; 0 where the ray runs straight.
-  // Empty where the ray is not defined at every depth between, or the camera knows no bound. The
-  // exact capture trusts it to take one chord where the ray stays within its tolerance and to
-  // skip stretches whose bound meets no geometry (capture/ray_chords.h).
-  virtual std::optional<Vec3<T>> chord_deviation(const Vec2<T>& /*pixel*/, T /*d0*/,
-                                                 T /*d1*/) const {
+  // Where the pixel's ray lies between depths d0 <= d1 (CurveBound); empty where the ray is not
+  // defined at every depth between, or the camera knows no bound. The exact capture trusts it to
+  // take one chord where the ray stays within its tolerance and to skip stretches whose box meets
+  // no geometry (capture/ray_chords.h).
+  virtual std::optional<CurveBound<T>> curve_bound(const Vec2<T>& /*pixel*/, T /*d0*/,
+                                                   T /*d1*/) const {
     return std::nullopt;
   }
 

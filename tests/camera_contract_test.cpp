@@ -397,14 +397,14 @@ TEST_P(CameraContract, CurvedRayIsStraightOutsideItsBend) {
   RecordProperty("straight_sides", std::to_string(sides));
 }
 
-// A camera that bounds how far its rays stray from their chords (chord_deviation, which the exact
-// capture trusts to take a stretch as one chord, or to skip it) must bound every depth of the
-// stretch, and the bound must shrink with the stretch (a bound of the whole ray is no use).
-TEST_P(CameraContract, ChordDeviationBoundsTheRay) {
-  const auto largest = [](const glm::dvec3& v) { return std::max({v.x, v.y, v.z}); };
-  std::vector<double> shrink;
+// A camera that bounds stretches of its rays (curve_bound, which the exact capture trusts to take
+// a stretch as one chord, or to skip it) must hold every depth of the stretch in its box and
+// within its deviation of the chord, and both must shrink with the stretch (a bound of the whole
+// ray is no use).
+TEST_P(CameraContract, CurveBoundHoldsTheRay) {
+  std::vector<double> box_shrink, deviation_shrink;
   size_t bounded = 0;
-  double worst_excess = -1.0;
+  double worst_outside = -1.0, worst_deviation = -1.0;
   const std::vector<Sample> all = samples(*cam_d, 600, 9);
   for (size_t i = 0; i < all.size(); ++i) {
     const Sample& s = all[i];
@@ -416,7 +416,7 @@ TEST_P(CameraContract, ChordDeviationBoundsTheRay) {
     const double d0 = in_bend ? bend0 + 0.3 * (bend1 - bend0) : s.depth;
     const double d1 =
         in_bend ? bend0 + 0.9 * (bend1 - bend0) : std::min(cam_d->far_depth(), s.depth * 1.7);
-    const auto bound = cam_d->chord_deviation(s.pixel, d0, d1);
+    const auto bound = cam_d->curve_bound(s.pixel, d0, d1);
     if (!bound) continue;
     ++bounded;
     const auto a = cam_d->unproject(s.pixel, d0), b = cam_d->unproject(s.pixel, d1);
@@ -425,22 +425,31 @@ TEST_P(CameraContract, ChordDeviationBoundsTheRay) {
       const double d = d0 + (d1 - d0) * k / 32.0;
       const auto x = cam_d->unproject(s.pixel, d);
       ASSERT_TRUE(x) << "a bound over depths where the ray has no point";
-      const glm::dvec3 off = glm::abs(*x - glm::mix(*a, *b, (d - d0) / (d1 - d0)));
-      const double slack = 1e-12 * std::max(1.0, glm::length(*x));
-      worst_excess = std::max(worst_excess, largest(off - *bound) - slack);
+      const glm::dvec3 out = glm::max(bound->lo - *x, *x - bound->hi);
+      worst_outside = std::max({worst_outside, out.x, out.y, out.z});
+      const double off = glm::distance(*x, glm::mix(*a, *b, (d - d0) / (d1 - d0)));
+      worst_deviation = std::max(worst_deviation,
+                                 off - bound->deviation - 1e-12 * std::max(1.0, glm::length(*x)));
     }
-    const double whole = largest(*bound);
-    const auto part = cam_d->chord_deviation(s.pixel, d0, d0 + (d1 - d0) / 16.0);
+    const auto part = cam_d->curve_bound(s.pixel, d0, d0 + (d1 - d0) / 16.0);
     ASSERT_TRUE(part) << "a stretch bounded, yet not the start of it";
-    if (in_bend && whole > 0) shrink.push_back(largest(*part) / whole);
+    if (!in_bend || !(bound->deviation > 0)) continue;
+    box_shrink.push_back(glm::length(part->hi - part->lo) / glm::length(bound->hi - bound->lo));
+    deviation_shrink.push_back(part->deviation / bound->deviation);
   }
-  if (bounded == 0) GTEST_SKIP() << "the camera bounds no chords";
-  EXPECT_LE(worst_excess, 0.0);
-  ASSERT_GT(shrink.size(), 20u);
-  std::nth_element(shrink.begin(), shrink.begin() + shrink.size() / 2, shrink.end());
-  EXPECT_LT(shrink[shrink.size() / 2], 0.25);
+  if (bounded == 0) GTEST_SKIP() << "the camera bounds no stretches";
+  EXPECT_LE(worst_outside, 0.0);
+  EXPECT_LE(worst_deviation, 0.0);
+  ASSERT_GT(box_shrink.size(), 20u);
+  for (std::vector<double>* v : {&box_shrink, &deviation_shrink}) {
+    std::nth_element(v->begin(), v->begin() + v->size() / 2, v->end());
+    EXPECT_LT((*v)[v->size() / 2], 0.25);
+  }
   RecordProperty("bounded", std::to_string(bounded));
-  RecordProperty("median_sixteenth_over_whole", testing::sci(shrink[shrink.size() / 2]));
+  RecordProperty("median_box_sixteenth_over_whole",
+                 testing::sci(box_shrink[box_shrink.size() / 2]));
+  RecordProperty("median_deviation_sixteenth_over_whole",
+                 testing::sci(deviation_shrink[deviation_shrink.size() / 2]));
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, CameraContract, ::testing::ValuesIn(contract_cases()),

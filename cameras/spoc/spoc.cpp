@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace occam {
 
@@ -101,6 +102,9 @@ SpocCamera<T>::SpocCamera(const ResolvedParams& p)
   using vec4 = glm::vec<4, T>;
   math_.cam.pole = vec4(pole_, displacement_, falloff_);
   math_.cam.ramp = vec4(ramp_start_, ramp_end_, T(bump_ ? 1 : 0), pole_depth_);
+  pole_per_depth_ = math_.ppc_per_depth(pole_);
+  per_pixel_x_ = Vec3<T>(math_.cam.right_far) / math_.cam.intrinsics.x;  // ppc_per_depth's terms
+  per_pixel_y_ = Vec3<T>(math_.cam.down) / math_.cam.intrinsics.y;
 }
 
 template <typename T>
@@ -140,14 +144,17 @@ PixelRay<T> SpocCamera<T>::ray(const Vec2<T>& pixel) const {
   // The linear profile's outward displacement leaves no preimage for r' < D g(z); g grows with
   // depth, so a pixel inside that radius at near is inside it at every depth.
   const T hole_radius = bump_ ? T(0) : displacement_ * ramp(this->near_);
-  if (!is_finite(pixel) || glm::length(pixel - pole_) < hole_radius)
-    return PixelRay<T>::none(this->near_, this->far_);
+  const T rp = glm::length(pixel - pole_);
+  // One ray returned from every path, so it is built in place (PixelRay is large).
   PixelRay<T> r;  // curved: evaluate unproject(pixel, depth)
   r.depth_begin = this->near_;
   r.depth_end = this->far_;
+  if (!is_finite(pixel) || rp < hole_radius) {
+    r.hole = true;  // PixelRay::none
+    return r;
+  }
   // It bends where g does, in the ramp; nowhere where the falloff is zero (r' >= R), nor at the
   // pole the bump leaves in place.
-  const T rp = glm::length(pixel - pole_);
   if (displacement_ == T(0) || rp >= falloff_ || (bump_ && rp == T(0))) {
     r.bend_begin = r.bend_end = this->near_;
   } else {
@@ -158,7 +165,7 @@ PixelRay<T> SpocCamera<T>::ray(const Vec2<T>& pixel) const {
 }
 
 template <typename T>
-std::optional<Vec3<T>> SpocCamera<T>::chord_deviation(const Vec2<T>& pixel, T d0, T d1) const {
+std::optional<CurveBound<T>> SpocCamera<T>::curve_bound(const Vec2<T>& pixel, T d0, T d1) const {
   if (!is_finite(pixel) || !(d0 <= d1) || !in_depth_range(d0) || !in_depth_range(d1))
     return std::nullopt;
   const Vec2<T> q = pixel - pole_;
@@ -167,18 +174,28 @@ std::optional<Vec3<T>> SpocCamera<T>::chord_deviation(const Vec2<T>& pixel, T d0
   // Defined at both ends, the ray is defined between: the linear hole, r' < D g(z), only grows
   // with depth, and the fold-free bump has a preimage everywhere.
   if (!math_.spoc_undistort(rp, d0, r0) || !math_.spoc_undistort(rp, d1, r1)) return std::nullopt;
-  if (!(rp > T(0))) {
-    // The pole pixel: the bump keeps it on the pole's ray; the linear profile only where nothing
-    // is displaced (unproject).
-    const bool defined = bump_ || displacement_ * ramp(d1) == T(0);
-    return defined ? std::optional<Vec3<T>>(Vec3<T>(0)) : std::nullopt;
-  }
-  // b: a unit of r along e moves the ray by e / (fx, fy) along the frame's right and down, per
-  // unit of depth (ppc_per_depth; the slack covers rounding).
-  const Vec2<T> e = (q / rp) / Vec2<T>(math_.cam.intrinsics);
-  const Vec3<T> b = e.x * Vec3<T>(math_.cam.right_far) + e.y * Vec3<T>(math_.cam.down);
-  const Vec3<T> bound = (d1 * std::abs(r1 - r0) * T(1.000001)) * glm::abs(b);
-  if (!is_finite(bound)) return std::nullopt;
+  // The pole pixel keeps to the pole's ray: the bump's always, the linear profile's only where
+  // nothing is displaced (unproject).
+  const bool at_pole = !(rp > T(0));
+  if (at_pole && !bump_ && displacement_ * ramp(d1) != T(0)) return std::nullopt;
+  const Vec2<T> e = at_pole ? Vec2<T>(0) : q / rp;
+  // The reference ray of radius r advances per unit of depth by a + r b: the corners of the
+  // quadrilateral at depths d0, d1 and radii r0, r1.
+  const Vec3<T>& a = pole_per_depth_;
+  const Vec3<T> b = e.x * per_pixel_x_ + e.y * per_pixel_y_;
+  const Vec3<T> eye(math_.cam.eye_near);
+  const Vec3<T> a0 = a + r0 * b, a1 = a + r1 * b;
+  const Vec3<T> c00 = eye + d0 * a0, c01 = eye + d0 * a1, c10 = eye + d1 * a0, c11 = eye + d1 * a1;
+  CurveBound<T> bound{least(least(c00, c01), least(c10, c11)),
+                      greatest(greatest(c00, c01), greatest(c10, c11)),
+                      d1 * std::abs(r1 - r0) * glm::length(b)};
+  // Slack for the rounding of the corners and of unproject's own points.
+  const Vec3<T> size = greatest(glm::abs(bound.lo), glm::abs(bound.hi));
+  const T slack = T(64) * std::numeric_limits<T>::epsilon() * std::max({size.x, size.y, size.z});
+  bound.lo -= Vec3<T>(slack);
+  bound.hi += Vec3<T>(slack);
+  if (!is_finite(bound.lo) || !is_finite(bound.hi) || !std::isfinite(bound.deviation))
+    return std::nullopt;
   return bound;
 }
 

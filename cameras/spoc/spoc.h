@@ -17,8 +17,10 @@
 // Rays are straight PPC rays where g is constant (in front of z_s and behind z_e) and bend
 // within the ramp; ray() lists no straight pieces but says where the ray bends. With the PPC's
 // image-to-direction map affine, a ray is X(z) = E + z a + z r(z) b for fixed a, b (b the world
-// direction of a unit of r along e), so it strays from its chord over [z0, z1] along b alone, by
-// at most z1 |r(z1) - r(z0)| |b|: r is monotone in z between its ends (chord_deviation).
+// direction of a unit of r along e), and r is monotone in z between the ends of a stretch
+// [z0, z1]: the stretch lies in the quadrilateral of points z in [z0, z1] on the reference rays
+// of radii r(z0) to r(z1), and strays from its chord by at most z1 |r(z1) - r(z0)| |b|
+// (curve_bound).
 //
 // Units carry across scenes: ramp depths are bounding radii from the pole's depth (negative: in
 // front of the pole), displacement D and falloff R are in units of the bounding sphere's image
@@ -85,7 +87,7 @@ class SpocCamera final : public FrameCamera<T>, public HasReferencePinhole<T> {
   std::optional<ImagePoint<T>> project(const Vec3<T>& world) const override;
   std::optional<Vec3<T>> unproject(const Vec2<T>& pixel, T depth) const override;
   PixelRay<T> ray(const Vec2<T>& pixel) const override;
-  std::optional<Vec3<T>> chord_deviation(const Vec2<T>& pixel, T d0, T d1) const override;
+  std::optional<CurveBound<T>> curve_bound(const Vec2<T>& pixel, T d0, T d1) const override;
   std::optional<T> ray_speed(const Vec3<T>& world, const Vec3<T>& direction) const override;
   // From the reference pinhole and the radial map's range over the stretch (cam_stretch_bound in
   // shaders/cameras/spoc.glsl says how).
@@ -115,6 +117,9 @@ class SpocCamera final : public FrameCamera<T>, public HasReferencePinhole<T> {
   T displacement_;           // D in pixels
   T falloff_;                // R in pixels
   bool bump_;
+  // The reference ray through the pole advances by pole_per_depth_ per unit of depth, and by the
+  // others more per pixel along x and y of its pixel (ppc_per_depth is affine): curve_bound's a, b.
+  Vec3<T> pole_per_depth_, per_pixel_x_, per_pixel_y_;
   // Mutable since the included text's functions, written in GLSL, cannot be const-qualified;
   // they only read the block.
   mutable device_math::SpocMath<T> math_;

@@ -15,7 +15,18 @@ std::span<const double> CurveSampleDepths::of(double begin, double end, int samp
   const double d0 = std::max(begin, 1e-9);
   for (int k = 0; k <= samples; ++k)
     depth_[size_t(k)] = d0 * std::pow(end / d0, double(k) / samples);
+  bend_ = {1.0, -1.0};  // no bend: the samples outside one are looked up anew
   return depth_;
+}
+
+std::pair<int, int> CurveSampleDepths::outside(double bend_begin, double bend_end) {
+  if (bend_begin == bend_.first && bend_end == bend_.second) return split_;
+  bend_ = {bend_begin, bend_end};
+  const auto after = std::upper_bound(depth_.begin(), depth_.end(), bend_begin);
+  const auto at_or_after = std::lower_bound(depth_.begin(), depth_.end(), bend_end);
+  split_ = {std::max(0, int(after - depth_.begin()) - 1),
+            std::min(int(depth_.size()) - 1, int(at_or_after - depth_.begin()))};
+  return split_;
 }
 
 namespace {
@@ -45,12 +56,10 @@ class CurveWalk {
       return !a;  // not yet in the domain: go on; leaving it ends the curve
     }
     if (a && b) {
-      if (const auto bound = camera_.chord_deviation(pixel_, depth_[i], depth_[j])) {
-        if (glm::length(*bound) <= tolerance_ * depth_[i]) return !emit(i, j, *a, *b);
-        // The curve lies within `bound` of the chord, so in this box, and so does the polyline
-        // through its samples.
-        if (visitor_.box_is_empty(glm::min(*a, *b) - *bound, glm::max(*a, *b) + *bound))
-          return true;
+      if (const auto bound = camera_.curve_bound(pixel_, depth_[i], depth_[j])) {
+        if (bound->deviation <= tolerance_ * depth_[i]) return !emit(i, j, *a, *b);
+        // The curve lies in the box, and so does the polyline through its samples.
+        if (visitor_.box_is_empty(bound->lo, bound->hi)) return true;
       }
     }
     const int m = i + (j - i) / 2;
@@ -73,16 +82,6 @@ class CurveWalk {
   ChordVisitor& visitor_;
 };
 
-// The sample at or before `depth` and the one at or after it, within the samples.
-int sample_at_or_before(std::span<const double> depth, double at) {
-  const auto after = std::upper_bound(depth.begin(), depth.end(), at);
-  return std::max(0, int(after - depth.begin()) - 1);
-}
-int sample_at_or_after(std::span<const double> depth, double at) {
-  const auto at_or_after = std::lower_bound(depth.begin(), depth.end(), at);
-  return std::min(int(depth.size()) - 1, int(at_or_after - depth.begin()));
-}
-
 }  // namespace
 
 void walk_ray_chords(const Camera<double>& camera, const glm::dvec2& pixel, int samples,
@@ -101,8 +100,9 @@ void walk_ray_chords(const Camera<double>& camera, const glm::dvec2& pixel, int 
   if (ray.bend_end <= ray.bend_begin) {
     splits[2] = 0;  // no bend: straight throughout
   } else {
-    splits[1] = sample_at_or_before(depth, ray.bend_begin);
-    splits[2] = std::max(splits[1], sample_at_or_after(depth, ray.bend_end));
+    const std::pair<int, int> outside = depths.outside(ray.bend_begin, ray.bend_end);
+    splits[1] = outside.first;
+    splits[2] = std::max(splits[1], outside.second);
   }
   CurveWalk walk(camera, pixel, depth, tolerance, visitor);
   std::optional<glm::dvec3> a = walk.point(0);

@@ -4,11 +4,12 @@
 // point in the camera's domain to the last before it leaves it. Its chords come in depth order,
 // one stretch of samples at a time: split on the samples just outside where the ray bends
 // (PixelRay::bend_begin, bend_end), each straight side one chord; within the bend a stretch is
-// taken whole where Camera::chord_deviation keeps the curve within `tolerance` of depth of its
+// taken whole where Camera::curve_bound keeps the curve within `tolerance` of depth of its
 // chord, skipped where the visitor finds that no geometry meets the box that bound gives it, and
 // else halved, down to single steps between samples. A stretch is sampled only when it is
 // halved, so a ray costs samples only where it bends near geometry.
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "cameras/camera.h"
@@ -20,10 +21,15 @@ class CurveSampleDepths {
  public:
   // Samples k = 0..samples at begin (end / begin)^(k / samples).
   std::span<const double> of(double begin, double end, int samples);
+  // Of the last samples given, the last at or before bend_begin and the first at or after
+  // bend_end (clamped to the samples); kept for the next pixel with the same bend.
+  std::pair<int, int> outside(double bend_begin, double bend_end);
 
  private:
   double begin_ = 0, end_ = 0;
   std::vector<double> depth_;
+  std::pair<double, double> bend_{1.0, -1.0};  // the last bend looked up, and its samples
+  std::pair<int, int> split_{0, 0};
 };
 
 // Receives a ray's chords in order and may skip stretches of it.
