@@ -370,6 +370,88 @@ TEST_P(CameraContract, StretchBoundContainsTheRay) {
   RecordProperty("median_box_over_chord", testing::sci(median));
 }
 
+// Outside where it bends, a curved ray runs straight: the exact capture takes each side as one
+// chord (capture/ray_chords.h).
+TEST_P(CameraContract, CurvedRayIsStraightOutsideItsBend) {
+  size_t sides = 0;
+  for (const Sample& s : samples(*cam_d, 400, 8)) {
+    const PixelRay<double> ray = cam_d->ray(s.pixel);
+    if (ray.hole || ray.segment_count > 0) continue;
+    const std::pair<double, double> outside[] = {
+        {ray.depth_begin, std::min(ray.bend_begin, ray.depth_end)},
+        {std::max(ray.bend_end, ray.depth_begin), ray.depth_end}};
+    for (const auto& [d0, d1] : outside) {
+      const auto a = cam_d->unproject(s.pixel, d0), b = cam_d->unproject(s.pixel, d1);
+      if (!(d1 > d0) || !a || !b) continue;
+      ++sides;
+      for (int k = 1; k < 16; ++k) {
+        const double d = d0 + (d1 - d0) * k / 16.0;
+        const auto x = cam_d->unproject(s.pixel, d);
+        ASSERT_TRUE(x) << "no point between two where the ray runs straight";
+        EXPECT_LT(glm::distance(*x, glm::mix(*a, *b, (d - d0) / (d1 - d0))),
+                  1e-9 * std::max(1.0, glm::length(*x)));
+      }
+    }
+  }
+  if (sides == 0) GTEST_SKIP() << "no ray says where it bends";
+  RecordProperty("straight_sides", std::to_string(sides));
+}
+
+// A camera that bounds stretches of its rays (curve_bound, which the exact capture trusts to take
+// a stretch as one chord, or to skip it) must hold every depth of the stretch in its box and
+// within its deviation of the chord, and both must shrink with the stretch (a bound of the whole
+// ray is no use).
+TEST_P(CameraContract, CurveBoundHoldsTheRay) {
+  std::vector<double> box_shrink, deviation_shrink;
+  size_t bounded = 0;
+  double worst_outside = -1.0, worst_deviation = -1.0;
+  const std::vector<Sample> all = samples(*cam_d, 600, 9);
+  for (size_t i = 0; i < all.size(); ++i) {
+    const Sample& s = all[i];
+    const PixelRay<double> ray = cam_d->ray(s.pixel);
+    // Stretches from the sample's depth, a third of them inside the bend.
+    const double bend0 = std::max(ray.bend_begin, ray.depth_begin);
+    const double bend1 = std::min(ray.bend_end, ray.depth_end);
+    const bool in_bend = i % 3 == 0 && bend1 > bend0;
+    const double d0 = in_bend ? bend0 + 0.3 * (bend1 - bend0) : s.depth;
+    const double d1 =
+        in_bend ? bend0 + 0.9 * (bend1 - bend0) : std::min(cam_d->far_depth(), s.depth * 1.7);
+    const auto bound = cam_d->curve_bound(s.pixel, d0, d1);
+    if (!bound) continue;
+    ++bounded;
+    const auto a = cam_d->unproject(s.pixel, d0), b = cam_d->unproject(s.pixel, d1);
+    ASSERT_TRUE(a && b) << "a bound where the ray has no point";
+    for (int k = 0; k <= 32; ++k) {
+      const double d = d0 + (d1 - d0) * k / 32.0;
+      const auto x = cam_d->unproject(s.pixel, d);
+      ASSERT_TRUE(x) << "a bound over depths where the ray has no point";
+      const glm::dvec3 out = glm::max(bound->lo - *x, *x - bound->hi);
+      worst_outside = std::max({worst_outside, out.x, out.y, out.z});
+      const double off = glm::distance(*x, glm::mix(*a, *b, (d - d0) / (d1 - d0)));
+      worst_deviation = std::max(worst_deviation,
+                                 off - bound->deviation - 1e-12 * std::max(1.0, glm::length(*x)));
+    }
+    const auto part = cam_d->curve_bound(s.pixel, d0, d0 + (d1 - d0) / 16.0);
+    ASSERT_TRUE(part) << "a stretch bounded, yet not the start of it";
+    if (!in_bend || !(bound->deviation > 0)) continue;
+    box_shrink.push_back(glm::length(part->hi - part->lo) / glm::length(bound->hi - bound->lo));
+    deviation_shrink.push_back(part->deviation / bound->deviation);
+  }
+  if (bounded == 0) GTEST_SKIP() << "the camera bounds no stretches";
+  EXPECT_LE(worst_outside, 0.0);
+  EXPECT_LE(worst_deviation, 0.0);
+  ASSERT_GT(box_shrink.size(), 20u);
+  for (std::vector<double>* v : {&box_shrink, &deviation_shrink}) {
+    std::nth_element(v->begin(), v->begin() + v->size() / 2, v->end());
+    EXPECT_LT((*v)[v->size() / 2], 0.25);
+  }
+  RecordProperty("bounded", std::to_string(bounded));
+  RecordProperty("median_box_sixteenth_over_whole",
+                 testing::sci(box_shrink[box_shrink.size() / 2]));
+  RecordProperty("median_deviation_sixteenth_over_whole",
+                 testing::sci(deviation_shrink[deviation_shrink.size() / 2]));
+}
+
 INSTANTIATE_TEST_SUITE_P(Registry, CameraContract, ::testing::ValuesIn(contract_cases()),
                          param_name);
 

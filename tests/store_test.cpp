@@ -217,7 +217,7 @@ TEST(StoreColumns, TheTimingColumnsAreExactlyTheTimes) {
     EXPECT_EQ(c.kind == ColumnKind::kTiming, timed) << c.name;
     timings += c.kind == ColumnKind::kTiming;
   }
-  EXPECT_EQ(timings, 21u);
+  EXPECT_EQ(timings, 22u);
 }
 
 TEST(StoreColumns, NamesAreUniqueAndEveryEndReasonHasOne) {

@@ -322,6 +322,7 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
     c["capture_ns_per_ray"] = first_outcomes.empty()
                                   ? 0.0
                                   : 1e6 * capture->timing.wall_ms / double(first_outcomes.size());
+    if (capture->exact_ms) c["exact_ms"] = *capture->exact_ms;
     if (capture->raster_vs_exact) {
       c["raster_coverage_agreement"] = capture->raster_vs_exact->coverage_agreement;
       c["raster_depth_error_median"] = capture->raster_vs_exact->both_median;

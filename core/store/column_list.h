@@ -79,6 +79,7 @@ OCCAM_COLUMN(kMetricsRecaptured, "metrics.recaptured", "true/false", kMetric)
 OCCAM_COLUMN(kCaptureCaptureMs, "capture.capture_ms", "ms", kTiming)
 OCCAM_COLUMN(kCaptureCaptureNsPerRay, "capture.capture_ns_per_ray", "ns", kTiming)
 OCCAM_COLUMN(kCaptureCaptureWallMs, "capture.capture_wall_ms", "ms", kTiming)
+OCCAM_COLUMN(kCaptureExactMs, "capture.exact_ms", "ms", kTiming)
 OCCAM_COLUMN(kCaptureRasterCoverageAgreement, "capture.raster_coverage_agreement", "fraction",
              kMetric)
 OCCAM_COLUMN(kCaptureRasterDepthErrorMedian, "capture.raster_depth_error_median",
