@@ -1,8 +1,10 @@
 #pragma once
 // Where a scene's triangles are, coarsely and conservatively: a grid of cells over the objects'
 // bounds, each marked where some triangle's bounding box overlaps it, with coarser levels that
-// mark a cell where any of its eight children is marked. It answers whether a box may meet
-// a triangle in eight cell reads, so a trace can skip what meets nothing before asking Embree.
+// mark a cell where any of its eight children is marked. It answers whether a box may meet a
+// triangle from the eight cells of the level where the box spans at most two a side, and where
+// one of those is marked from the box's cells a level finer, so a trace can skip what meets
+// nothing before asking Embree.
 #include <array>
 #include <cstdint>
 #include <vector>
