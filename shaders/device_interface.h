@@ -91,6 +91,10 @@ OCCAM_CONST int kGraphPiecesConstant = 0, kGraphClipsConstant = 1, kGraphChainCo
 // the ids a camera's own constants take (0, 1, ...: Camera::shader_constants).
 OCCAM_CONST int kSearchMethodConstant = 64, kSearchWalkConstant = 65, kSearchDepthIsWConstant = 66;
 
+// Threads a workgroup of the one-thread-per-ray kernels (intersect.comp, envmap.comp); the host
+// dispatches ceil(rays / this) groups.
+OCCAM_CONST int kRayKernelWorkgroupSize = 64;
+
 // Descriptor bindings (set 0). Every camera kernel reads the camera's block at kCameraBinding.
 OCCAM_CONST int kCameraBinding = 0;
 // intersect.comp.

@@ -5,7 +5,7 @@
 #include "device_interface.h"
 #include "device_dialect.h"
 
-layout(local_size_x = 64) in;
+layout(local_size_x = kRayKernelWorkgroupSize) in;
 
 layout(std430, set = 0, binding = kEnvmapDepth) readonly buffer FaceDepth { float face_depths[]; };  // kEmptyDepth = empty
 layout(std430, set = 0, binding = kEnvmapRays) readonly buffer Rays { DeviceRay rays[]; };

@@ -8,7 +8,7 @@
 #include "device_dialect.h"
 #include "camera.glsl"
 
-layout(local_size_x = 64) in;
+layout(local_size_x = kRayKernelWorkgroupSize) in;
 layout(constant_id = kSearchMethodConstant) const uint kSearchMethod = kHierarchical;
 layout(constant_id = kSearchWalkConstant) const uint kSearchWalk = kWalkLines;
 layout(constant_id = kSearchDepthIsWConstant) const bool kSearchDepthIsW = true;

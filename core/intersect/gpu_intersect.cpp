@@ -74,7 +74,8 @@ GpuRunTiming dispatch(
   batch.fit(ctx, rays.size());
   pack_rays(rays, batch.rays);
   const std::vector<const vk::Buffer*> bound = bind(batch.rays, batch.outcomes);
-  const uint32_t groups = uint32_t((rays.size() + 63) / 64);
+  const size_t group = device::kRayKernelWorkgroupSize;
+  const uint32_t groups = uint32_t((rays.size() + group - 1) / group);
   const auto submit = std::chrono::steady_clock::now();
   ctx.submit_and_wait([&](VkCommandBuffer cmd) { kernel.record(cmd, bound, groups); });
   const double submit_ms =
