@@ -27,8 +27,13 @@ namespace {
 
 using testing::Fixture;
 
-constexpr Method kSearchMethods[] = {Method::kLinearBinary, Method::kDda, Method::kCurve,
-                                     Method::kHierarchical};
+// The methods that search the impostor's depth (intersect_params.h's set, not a list of our own).
+std::vector<Method> search_methods() {
+  std::vector<Method> methods;
+  for (Method m : kAllMethods)
+    if (kSearchMethods & method_bit(m)) methods.push_back(m);
+  return methods;
+}
 
 TEST(Intersect, RaysFromTheImpostorCentreFindWhatTheImpostorHolds) {
   // A convex object seen from the impostor's own centre of projection: every ray through a texel
@@ -47,7 +52,7 @@ TEST(Intersect, RaysFromTheImpostorCentreFindWhatTheImpostorHolds) {
   ASSERT_GT(rays.size(), 2000u);
   IntersectParams params;
   params.refine_steps = 16;
-  for (Method m : kSearchMethods) {
+  for (Method m : search_methods()) {
     std::vector<RayOutcome> out(rays.size());
     intersect_cpu(m, f.impostor.target(), params, rays, out);
     size_t hits = 0;
@@ -168,7 +173,7 @@ TEST(Intersect, EndReasonsSayWhyARayStopped) {
   const Ray away{{0, 0, 2}, {0, 0, 1}};      // leaves the bounds without meeting them again
   const Ray aside{{5, 5, 5}, {1, 0, 0}};     // never meets the bounding sphere
   const Ray through{{0, 0, 2}, {0, 0, -1}};  // hits
-  for (Method m : kSearchMethods) {
+  for (Method m : search_methods()) {
     EXPECT_EQ(intersect_cpu(m, f.impostor.target(), {}, aside).reason, EndReason::kMissedBounds)
         << method_name(m);
     EXPECT_NE(intersect_cpu(m, f.impostor.target(), {}, away).reason, EndReason::kHit)

@@ -43,16 +43,6 @@ std::string_view exit_method_name(ExitMethod m) {
   return "unknown";
 }
 
-ExitMethod parse_exit_method(std::string_view name, const SourceLocation& where) {
-  std::vector<std::string> names;
-  for (ExitMethod m : kAllExitMethods) {
-    if (exit_method_name(m) == name) return m;
-    names.emplace_back(exit_method_name(m));
-  }
-  throw Error(where, fmt::format("unknown exit method '{}'{}; expected one of: {}", name,
-                                 did_you_mean(std::string(name), names), join(names, ", ")));
-}
-
 std::unique_ptr<GlassSurface> glass_of(const Reflector& r) {
   if (r.shape == ReflectorShape::kSphere) {
     AnalyticPrimitive sphere;

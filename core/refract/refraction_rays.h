@@ -25,7 +25,6 @@ inline constexpr ExitMethod kAllExitMethods[] = {ExitMethod::kSingle, ExitMethod
                                                  ExitMethod::kBackSearch, ExitMethod::kWyman05,
                                                  ExitMethod::kTirK};
 std::string_view exit_method_name(ExitMethod m);
-ExitMethod parse_exit_method(std::string_view name, const SourceLocation& where);
 
 // The reflector as a solid: a sphere in closed form, a mesh (the torus) through Embree. A plane
 // bounds no solid: an Error.
