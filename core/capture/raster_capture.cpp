@@ -79,10 +79,13 @@ struct RasterCapture::Impl {
 
   Impl(const vk::Context& c, std::string_view name, int w, int h)
       : context(c), camera_name(name), width(uint32_t(w)), height(uint32_t(h)) {}
+  void create_layout();
   void build_pipeline();
+  void begin_rendering(VkCommandBuffer cmd) const;
+  void end_rendering(VkCommandBuffer cmd, const std::vector<vk::Buffer>& readback) const;
 };
 
-void RasterCapture::Impl::build_pipeline() {
+void RasterCapture::Impl::create_layout() {
   VkDevice device = context.device();
   std::vector<VkDescriptorType> types(device::kCaptureBindings, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
   types[device::kCaptureCamera] = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
@@ -97,7 +100,11 @@ void RasterCapture::Impl::build_pipeline() {
   layout_info.pPushConstantRanges = &push;
   vk::check(vkCreatePipelineLayout(device, &layout_info, nullptr, &layout),
             "vkCreatePipelineLayout");
+}
 
+void RasterCapture::Impl::build_pipeline() {
+  create_layout();
+  VkDevice device = context.device();
   vk::ShaderModule vert(device, "capture.vert." + camera_name);
   vk::ShaderModule frag(device, "capture.frag." + camera_name);
   std::array<VkPipelineShaderStageCreateInfo, 2> stages{};
@@ -222,6 +229,149 @@ ImpostorImage RasterCapture::capture_behind(const Scene& scene, const Camera<flo
               &layer);
 }
 
+namespace {
+
+// The triangles as drawn: subdivided for a camera whose images of lines are not lines, regrouped
+// per piece where pieces are culled, each with its object and the scene triangle it came from.
+struct DrawList {
+  TriangleMesh mesh;
+  std::vector<uint32_t> objects, parents;
+  std::vector<PieceDraw> draws;
+  SubdivisionResult subdivided;
+  double subdivide_ms = 0;
+};
+
+DrawList draw_list(const Scene& scene, const Camera<float>& camera, PieceDraws piece_draws,
+                   float max_error_px, int resolution) {
+  DrawList list;
+  list.mesh = scene.merged_mesh();
+  if (list.mesh.triangles.empty()) throw Error("RasterCapture: the scene has no triangles");
+  list.objects = scene.object_of_triangle();
+  list.parents.resize(list.mesh.triangles.size());
+  for (uint32_t t = 0; t < list.parents.size(); ++t) list.parents[t] = t;
+  if (!camera.caps().lines_image_to_lines) {
+    const auto t0 = std::chrono::steady_clock::now();
+    // Edges shorter than about a texel at the scene's scale are not split: only the
+    // projection's singularities (a SPOC's pole) need that, and there splitting cannot converge.
+    SubdivisionOptions options;
+    options.max_error_px = max_error_px;
+    options.min_edge = float(scene.bounding_sphere().radius / resolution);
+    list.subdivided = subdivide_for_camera(list.mesh, camera, options);
+    list.subdivide_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    list.mesh = std::move(list.subdivided.mesh);
+    std::vector<uint32_t> parents = std::move(list.subdivided.parent), objects(parents.size());
+    for (size_t t = 0; t < parents.size(); ++t) {
+      parents[t] = list.parents[parents[t]];
+      objects[t] = list.objects[parents[t]];
+    }
+    list.parents = std::move(parents);
+    list.objects = std::move(objects);
+  }
+  list.draws = {
+      {0, uint32_t(list.mesh.triangles.size() * 3), 0, uint32_t(camera.capture_passes())}};
+  if (piece_draws == PieceDraws::kCulledPerPiece && camera.capture_passes() > 1)
+    list.draws = cull_per_piece(camera, list.mesh, list.objects, list.parents);
+  return list;
+}
+
+// The device buffers one draw reads, bound in the capture shaders' binding order.
+struct CaptureBuffers {
+  vk::Buffer camera, vertices, indices, normals, objects, parents, albedo, peel;
+  std::array<const vk::Buffer*, device::kCaptureBindings> bound() const {
+    std::array<const vk::Buffer*, device::kCaptureBindings> b{};
+    b[device::kCaptureCamera] = &camera;
+    b[device::kCaptureNormals] = &normals;
+    b[device::kCaptureObjects] = &objects;
+    b[device::kCaptureAlbedo] = &albedo;
+    b[device::kCaptureParents] = &parents;
+    b[device::kCapturePeel] = &peel;
+    return b;
+  }
+};
+
+template <typename T>
+vk::Buffer storage_of(const vk::Context& ctx, const std::vector<T>& values) {
+  return vk::Buffer::storage_from(ctx, std::span<const T>(values));
+}
+
+CaptureBuffers upload(const vk::Context& ctx, const Scene& scene, const Camera<float>& camera,
+                      const DrawList& list, const ImpostorImage* behind) {
+  const std::vector<std::byte> block = camera.pack_std140();
+  vk::Buffer camera_buffer = vk::Buffer::uniform(ctx, block.size());
+  camera_buffer.write(block.data(), block.size());
+  std::vector<glm::vec4> albedo;
+  for (const SceneObject& o : scene.objects) albedo.emplace_back(o.albedo, 1.0f);
+  // Bound whether or not it is read: the shader declares it.
+  const std::vector<float> no_layer(1, 0.0f);
+  return {std::move(camera_buffer),
+          storage_of(ctx, list.mesh.positions),
+          storage_of(ctx, list.mesh.triangles),
+          storage_of(ctx, list.mesh.face_normals()),
+          storage_of(ctx, list.objects),
+          storage_of(ctx, list.parents),
+          storage_of(ctx, albedo),
+          storage_of(ctx, behind ? behind->depth : no_layer)};
+}
+
+ImpostorImage image_from(int width, int height, const std::vector<vk::Buffer>& readback) {
+  ImpostorImage out(width, height);
+  const auto depth = readback[0].as<float>();
+  const auto colour = readback[1].as<glm::vec4>();
+  const auto normal = readback[2].as<glm::vec4>();
+  const auto ids = readback[3].as<glm::uvec2>();
+  for (size_t i = 0; i < out.size(); ++i) {
+    out.object[i] = ids[i].x;
+    if (ids[i].x == ImpostorImage::kEmpty) continue;
+    out.depth[i] = depth[i];
+    out.colour[i] = colour[i];
+    out.normal[i] = normal[i];
+    out.triangle[i] = ids[i].y;
+  }
+  return out;
+}
+
+}  // namespace
+
+void RasterCapture::Impl::begin_rendering(VkCommandBuffer cmd) const {
+  for (const auto& image : colour)
+    vk::transition(cmd, *image, VK_IMAGE_LAYOUT_UNDEFINED,
+                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+  vk::transition(cmd, *depth, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+  std::array<VkRenderingAttachmentInfo, kColourFormats.size()> attachments{};
+  for (size_t i = 0; i < attachments.size(); ++i) {
+    attachments[i] = {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    attachments[i].imageView = colour[i]->view();
+    attachments[i].imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    attachments[i].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    attachments[i].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  }
+  VkRenderingAttachmentInfo depth_attachment{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  depth_attachment.imageView = depth->view();
+  depth_attachment.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  depth_attachment.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  depth_attachment.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  depth_attachment.clearValue.depthStencil = {0.0f, 0};  // reverse-Z: 0 is the far end
+  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  rendering.renderArea = {{0, 0}, {width, height}};
+  rendering.layerCount = 1;
+  rendering.colorAttachmentCount = uint32_t(attachments.size());
+  rendering.pColorAttachments = attachments.data();
+  rendering.pDepthAttachment = &depth_attachment;
+  vkCmdBeginRendering(cmd, &rendering);
+}
+
+void RasterCapture::Impl::end_rendering(VkCommandBuffer cmd,
+                                        const std::vector<vk::Buffer>& readback) const {
+  vkCmdEndRendering(cmd);
+  for (size_t i = 0; i < colour.size(); ++i) {
+    vk::transition(cmd, *colour[i], VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                   VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+    colour[i]->record_copy_to(cmd, readback[i]);
+  }
+  vk::record_full_barrier(cmd);
+}
+
 ImpostorImage RasterCapture::draw(const Scene& scene, const Camera<float>& camera,
                                   CaptureTiming* timing, PieceDraws piece_draws, float max_error_px,
                                   const ImpostorImage* behind) {
@@ -232,45 +382,19 @@ ImpostorImage RasterCapture::draw(const Scene& scene, const Camera<float>& camer
                             s.camera_name, camera.name()));
   if (camera.width() != int(s.width) || camera.height() != int(s.height))
     throw Error("RasterCapture: camera resolution differs from the pipeline's");
-  TriangleMesh mesh = scene.merged_mesh();
-  if (mesh.triangles.empty()) throw Error("RasterCapture: the scene has no triangles");
-  std::vector<uint32_t> objects = scene.object_of_triangle();
-  std::vector<uint32_t> parents(mesh.triangles.size());
-  for (uint32_t t = 0; t < parents.size(); ++t) parents[t] = t;
-  SubdivisionResult subdivided;
-  double subdivide_ms = 0;
-  if (!camera.caps().lines_image_to_lines) {
-    const auto t0 = std::chrono::steady_clock::now();
-    // Edges shorter than about a texel at the scene's scale are not split: only the
-    // projection's singularities (a SPOC's pole) need that, and there splitting cannot converge.
-    SubdivisionOptions options;
-    options.max_error_px = max_error_px;
-    options.min_edge = float(scene.bounding_sphere().radius / std::max(s.width, s.height));
-    subdivided = subdivide_for_camera(mesh, camera, options);
-    subdivide_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    mesh = std::move(subdivided.mesh);
-    for (uint32_t& p : subdivided.parent) p = parents[p];
-    parents = std::move(subdivided.parent);
-    std::vector<uint32_t> drawn_objects(parents.size());
-    for (size_t t = 0; t < parents.size(); ++t) drawn_objects[t] = objects[parents[t]];
-    objects = std::move(drawn_objects);
-  }
-  std::vector<PieceDraw> draws = {
-      {0, uint32_t(mesh.triangles.size() * 3), 0, uint32_t(camera.capture_passes())}};
-  if (piece_draws == PieceDraws::kCulledPerPiece && camera.capture_passes() > 1)
-    draws = cull_per_piece(camera, mesh, objects, parents);
+  const DrawList list =
+      draw_list(scene, camera, piece_draws, max_error_px, int(std::max(s.width, s.height)));
   const auto report = [&](double submit_ms) {
     if (!timing) return;
     timing->submit_ms = submit_ms;
-    timing->subdivide_ms = subdivide_ms;
-    timing->triangles_drawn = mesh.triangles.size();
-    timing->triangles_dropped = subdivided.dropped;
-    timing->max_edge_error_px = subdivided.max_error_px;
+    timing->subdivide_ms = list.subdivide_ms;
+    timing->triangles_drawn = list.mesh.triangles.size();
+    timing->triangles_dropped = list.subdivided.dropped;
+    timing->max_edge_error_px = list.subdivided.max_error_px;
     timing->wall_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   };
-  if (mesh.triangles.empty()) {
+  if (list.mesh.triangles.empty()) {
     // Nothing left in the camera's domain (a triangle in a linear SPOC's hole): an empty
     // impostor, as a pinhole gives for a scene outside its frustum; the timing counts the drops.
     report(0.0);
@@ -278,100 +402,32 @@ ImpostorImage RasterCapture::draw(const Scene& scene, const Camera<float>& camer
   }
 
   const vk::Context& ctx = s.context;
-  const std::vector<std::byte> block = camera.pack_std140();
-  vk::Buffer camera_buffer = vk::Buffer::uniform(ctx, block.size());
-  camera_buffer.write(block.data(), block.size());
-  vk::Buffer vertices = vk::Buffer::storage_from(ctx, std::span<const glm::vec3>(mesh.positions));
-  vk::Buffer indices = vk::Buffer::storage_from(ctx, std::span<const glm::uvec3>(mesh.triangles));
-  const std::vector<glm::vec4> normals = mesh.face_normals();
-  vk::Buffer normal_buffer = vk::Buffer::storage_from(ctx, std::span<const glm::vec4>(normals));
-  vk::Buffer object_buffer = vk::Buffer::storage_from(ctx, std::span<const uint32_t>(objects));
-  vk::Buffer parent_buffer = vk::Buffer::storage_from(ctx, std::span<const uint32_t>(parents));
-  std::vector<glm::vec4> albedo;
-  for (const SceneObject& o : scene.objects) albedo.emplace_back(o.albedo, 1.0f);
-  vk::Buffer albedo_buffer = vk::Buffer::storage_from(ctx, std::span<const glm::vec4>(albedo));
-  std::array<const vk::Buffer*, device::kCaptureBindings> bound{};
-  bound[device::kCaptureCamera] = &camera_buffer;
-  bound[device::kCaptureNormals] = &normal_buffer;
-  bound[device::kCaptureObjects] = &object_buffer;
-  bound[device::kCaptureAlbedo] = &albedo_buffer;
-  bound[device::kCaptureParents] = &parent_buffer;
-  // Bound whether or not it is read: the shader declares it.
-  const std::vector<float> no_layer(1, 0.0f);
-  vk::Buffer peel_buffer =
-      vk::Buffer::storage_from(ctx, std::span<const float>(behind ? behind->depth : no_layer));
-  bound[device::kCapturePeel] = &peel_buffer;
-  s.descriptors->update(bound);
-
+  const CaptureBuffers buffers = upload(ctx, scene, camera, list, behind);
+  s.descriptors->update(buffers.bound());
   std::vector<vk::Buffer> readback;
   for (const auto& image : s.colour)
     readback.push_back(vk::Buffer::storage(ctx, image->texel_bytes() * s.width * s.height));
 
   const auto submit = std::chrono::steady_clock::now();
   ctx.submit_and_wait([&](VkCommandBuffer cmd) {
-    for (const auto& image : s.colour)
-      vk::transition(cmd, *image, VK_IMAGE_LAYOUT_UNDEFINED,
-                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
-    vk::transition(cmd, *s.depth, VK_IMAGE_LAYOUT_UNDEFINED,
-                   VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
-    std::array<VkRenderingAttachmentInfo, kColourFormats.size()> attachments{};
-    for (size_t i = 0; i < attachments.size(); ++i) {
-      attachments[i] = {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-      attachments[i].imageView = s.colour[i]->view();
-      attachments[i].imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-      attachments[i].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-      attachments[i].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    }
-    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    depth.imageView = s.depth->view();
-    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    depth.clearValue.depthStencil = {0.0f, 0};  // reverse-Z: 0 is the far end
-    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    rendering.renderArea = {{0, 0}, {s.width, s.height}};
-    rendering.layerCount = 1;
-    rendering.colorAttachmentCount = uint32_t(attachments.size());
-    rendering.pColorAttachments = attachments.data();
-    rendering.pDepthAttachment = &depth;
-    vkCmdBeginRendering(cmd, &rendering);
+    s.begin_rendering(cmd);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, s.pipeline);
     const VkDescriptorSet set = s.descriptors->set();
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, s.layout, 0, 1, &set, 0, nullptr);
-    const VkBuffer vb = vertices.handle();
+    const VkBuffer vb = buffers.vertices.handle();
     const VkDeviceSize offset = 0;
     vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
-    vkCmdBindIndexBuffer(cmd, indices.handle(), 0, VK_INDEX_TYPE_UINT32);
-    for (const PieceDraw& d : draws) {
+    vkCmdBindIndexBuffer(cmd, buffers.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
+    for (const PieceDraw& d : list.draws) {
       const device::CapturePush push{d.first / 3, behind ? s.width : 0u};
       vkCmdPushConstants(cmd, s.layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
       vkCmdDrawIndexed(cmd, d.count, d.instances, d.first, 0, d.piece);
     }
-    vkCmdEndRendering(cmd);
-    for (size_t i = 0; i < s.colour.size(); ++i) {
-      vk::transition(cmd, *s.colour[i], VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                     VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
-      s.colour[i]->record_copy_to(cmd, readback[i]);
-    }
-    vk::record_full_barrier(cmd);
+    s.end_rendering(cmd, readback);
   });
   const double submit_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - submit).count();
-
-  ImpostorImage out(int(s.width), int(s.height));
-  const size_t n = out.size();
-  const auto depth = readback[0].as<float>();
-  const auto colour = readback[1].as<glm::vec4>();
-  const auto normal = readback[2].as<glm::vec4>();
-  const auto ids = readback[3].as<glm::uvec2>();
-  for (size_t i = 0; i < n; ++i) {
-    out.object[i] = ids[i].x;
-    if (ids[i].x == ImpostorImage::kEmpty) continue;
-    out.depth[i] = depth[i];
-    out.colour[i] = colour[i];
-    out.normal[i] = normal[i];
-    out.triangle[i] = ids[i].y;
-  }
+  ImpostorImage out = image_from(int(s.width), int(s.height), readback);
   report(submit_ms);
   return out;
 }

@@ -131,120 +131,147 @@ Descriptor read_descriptor_with_sets(const std::string& file,
   return d;
 }
 
+namespace {
+
+struct SubmitFlags {
+  std::string file, results_root = "results";
+  std::vector<std::string> sets;
+  bool slurm = false, dry_run = false, replace = false;
+  size_t shards = 0;
+  SbatchOptions sbatch;
+};
+
+void add_submit_flags(CLI::App& cmd, SubmitFlags& f) {
+  cmd.add_option("descriptor", f.file, "experiment descriptor (.toml)")->required();
+  cmd.add_flag("--slurm", f.slurm, "submit to SLURM (the scheduler occam knows)")->required();
+  cmd.add_option("--results", f.results_root, "results root folder")
+      ->capture_default_str()
+      ->check(output_folder());
+  cmd.add_option("--set", f.sets, "override a value, section.key=value (as for run)");
+  cmd.add_option("--shards", f.shards,
+                 "array tasks in all (default: one per capture, so no capture runs twice)")
+      ->check(CLI::PositiveNumber);
+  cmd.add_flag("--dry-run", f.dry_run, "print the script and the sbatch commands, submit nothing");
+  cmd.add_flag("--replace", f.replace,
+               "cancel the tasks of earlier submissions still queued or running (without it, "
+               "they refuse the submission)");
+  cmd.add_option("--partition", f.sbatch.partition, "sbatch --partition");
+  cmd.add_option("--time", f.sbatch.time, "sbatch --time, per task");
+  cmd.add_option("--mem", f.sbatch.mem, "sbatch --mem, per task");
+  cmd.add_option("--cpus-per-task", f.sbatch.cpus_per_task, "sbatch --cpus-per-task")
+      ->check(CLI::PositiveNumber);
+  cmd.add_option("--gres", f.sbatch.gres, "sbatch --gres, e.g. gpu:1");
+  cmd.add_option("--throttle", f.sbatch.throttle, "at most K tasks of an array at once (%K)")
+      ->check(CLI::PositiveNumber);
+}
+
+Submission submission_of(const SubmitFlags& f, const Descriptor& d, const Plan& plan) {
+  const std::filesystem::path root = std::filesystem::absolute(f.results_root);
+  Submission s;
+  s.experiment = d.name;
+  s.results_dir = root / d.name;
+  s.workdir = std::filesystem::current_path();
+  s.shards = f.shards ? f.shards : std::max<size_t>(1, capture_group_count(plan));
+  s.options = f.sbatch;
+  s.run_command = {std::filesystem::read_symlink("/proc/self/exe").string(), "run",
+                   std::filesystem::absolute(f.file).string(), "--results", root.string()};
+  for (const std::string& set : f.sets) s.run_command.insert(s.run_command.end(), {"--set", set});
+  return s;
+}
+
+// The shards holding a point that is not finished; a task skips its finished points by hash.
+std::set<size_t> pending_shards(const Submission& s, const Plan& plan, const std::string& name) {
+  const std::vector<PointStatus> status = store_status(s.results_dir, plan);
+  const std::vector<size_t> shard_of = assign_shards(plan, s.shards);
+  std::set<size_t> pending;
+  size_t unfinished = 0;
+  for (size_t i = 0; i < status.size(); ++i)
+    if (status[i].state != PointState::kFinished) {
+      pending.insert(shard_of[i]);
+      ++unfinished;
+    }
+  fmt::print("occam submit: {} ({} points, {} unfinished)\n{}", name, plan.points.size(),
+             unfinished, describe_shards(plan, s.shards));
+  return pending;
+}
+
+size_t max_array_size_for(bool dry_run) {
+  try {
+    return cluster_max_array_size();
+  } catch (const Error& e) {
+    if (!dry_run) throw;
+    const size_t slurm_default = 1001;
+    fmt::print("({}; assuming MaxArraySize = {})\n", e.what(), slurm_default);
+    return slurm_default;
+  }
+}
+
+void print_submission(const std::filesystem::path& script_path, const std::string& script,
+                      const std::vector<JobArray>& arrays) {
+  fmt::print("{}:\n{}", script_path.string(), script);
+  for (const JobArray& a : arrays) {
+    std::string line;
+    for (const std::string& arg : sbatch_command(script_path, a)) line += arg + " ";
+    fmt::print("{}\n", line);
+  }
+}
+
+int submit(const SubmitFlags& f) {
+  const Descriptor d = read_descriptor_with_sets(f.file, f.sets);
+  const Plan plan = make_plan(d);  // every error in the descriptor surfaces before any work
+  const Submission s = submission_of(f, d, plan);
+  // One submitter at a time, and none beside a whole run (store/writer_lock.h).
+  const store::Locks locks =
+      f.dry_run ? store::Locks{}
+                : store::lock_experiment_files(s.results_dir, store::LockWait::kRefuse,
+                                               "submit again once it is free");
+  const std::set<size_t> pending = pending_shards(s, plan, d.name);
+  if (pending.empty()) {
+    fmt::print("nothing to submit: every point is finished\n");
+    return 0;
+  }
+  const std::vector<ArrayRecord> earlier = read_array_records(s.results_dir);
+  if (f.dry_run) {
+    const EarlierTasks queued = earlier_tasks(d.name, earlier);
+    if (!queued.tasks.empty())
+      fmt::print(
+          "(tasks of an earlier submission are queued or running, {}: a submission "
+          "would be refused without --replace)\n",
+          describe_tasks(queued.tasks));
+  } else {
+    replace_or_refuse(s.results_dir, d.name, earlier, f.replace);
+  }
+  const size_t max_array_size = max_array_size_for(f.dry_run);
+  const std::vector<JobArray> arrays =
+      split_into_arrays({pending.begin(), pending.end()}, max_array_size, s.options.throttle);
+  fmt::print("{} of {} shards to run, in {} array(s) (MaxArraySize {})\n", pending.size(), s.shards,
+             arrays.size(), max_array_size);
+  const std::string script = sbatch_script(s);
+  const std::filesystem::path script_path = next_script_path(s.results_dir);
+  if (f.dry_run) {
+    print_submission(script_path, script, arrays);
+    return 0;
+  }
+  write_plan_file(s.results_dir, plan);  // status and merge read it before any task starts
+  write_text_atomically(script_path, script);
+  for (const JobArray& a : arrays) {
+    const std::string id = submit_array(script_path, a);
+    record_array(s.results_dir, {id, a.offset, s.shards, a.spec, script_path.string()});
+    fmt::print("submitted job array {} (--array={}, shards {} to {})\n", id, a.spec,
+               a.shards.front(), a.shards.back());
+  }
+  fmt::print("status: occam status {0}\nwhen done: occam merge {0}\n", s.results_dir.string());
+  return 0;
+}
+
+}  // namespace
+
 std::function<int()> add_submit_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "submit", "Submit the unfinished points of a sweep as job arrays, print their ids, return");
-  struct Flags {
-    std::string file, results_root = "results";
-    std::vector<std::string> sets;
-    bool slurm = false, dry_run = false, replace = false;
-    size_t shards = 0;
-    SbatchOptions sbatch;
-  };
-  auto f = std::make_shared<Flags>();
-  cmd->add_option("descriptor", f->file, "experiment descriptor (.toml)")->required();
-  cmd->add_flag("--slurm", f->slurm, "submit to SLURM (the scheduler occam knows)")->required();
-  cmd->add_option("--results", f->results_root, "results root folder")
-      ->capture_default_str()
-      ->check(output_folder());
-  cmd->add_option("--set", f->sets, "override a value, section.key=value (as for run)");
-  cmd->add_option("--shards", f->shards,
-                  "array tasks in all (default: one per capture, so no capture runs twice)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_flag("--dry-run", f->dry_run,
-                "print the script and the sbatch commands, submit nothing");
-  cmd->add_flag("--replace", f->replace,
-                "cancel the tasks of earlier submissions still queued or running (without it, "
-                "they refuse the submission)");
-  cmd->add_option("--partition", f->sbatch.partition, "sbatch --partition");
-  cmd->add_option("--time", f->sbatch.time, "sbatch --time, per task");
-  cmd->add_option("--mem", f->sbatch.mem, "sbatch --mem, per task");
-  cmd->add_option("--cpus-per-task", f->sbatch.cpus_per_task, "sbatch --cpus-per-task")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--gres", f->sbatch.gres, "sbatch --gres, e.g. gpu:1");
-  cmd->add_option("--throttle", f->sbatch.throttle, "at most K tasks of an array at once (%K)")
-      ->check(CLI::PositiveNumber);
-  return [=]() {
-    const Descriptor d = read_descriptor_with_sets(f->file, f->sets);
-    const Plan plan = make_plan(d);  // every error in the descriptor surfaces before any work
-    const std::filesystem::path root = std::filesystem::absolute(f->results_root);
-    Submission s;
-    s.experiment = d.name;
-    s.results_dir = root / d.name;
-    s.workdir = std::filesystem::current_path();
-    s.shards = f->shards ? f->shards : std::max<size_t>(1, capture_group_count(plan));
-    s.options = f->sbatch;
-    s.run_command = {std::filesystem::read_symlink("/proc/self/exe").string(), "run",
-                     std::filesystem::absolute(f->file).string(), "--results", root.string()};
-    for (const std::string& set : f->sets)
-      s.run_command.insert(s.run_command.end(), {"--set", set});
-
-    // One submitter at a time, and none beside a whole run (store/writer_lock.h).
-    const store::Locks locks =
-        f->dry_run ? store::Locks{}
-                   : store::lock_experiment_files(s.results_dir, store::LockWait::kRefuse,
-                                                  "submit again once it is free");
-    // Only shards with a point to compute; a task skips its finished points by hash.
-    const std::vector<PointStatus> status = store_status(s.results_dir, plan);
-    const std::vector<size_t> shard_of = assign_shards(plan, s.shards);
-    std::set<size_t> pending;
-    size_t unfinished = 0;
-    for (size_t i = 0; i < status.size(); ++i)
-      if (status[i].state != PointState::kFinished) {
-        pending.insert(shard_of[i]);
-        ++unfinished;
-      }
-    fmt::print("occam submit: {} ({} points, {} unfinished)\n{}", d.name, plan.points.size(),
-               unfinished, describe_shards(plan, s.shards));
-    if (pending.empty()) {
-      fmt::print("nothing to submit: every point is finished\n");
-      return 0;
-    }
-    const std::vector<ArrayRecord> earlier = read_array_records(s.results_dir);
-    if (f->dry_run) {
-      const EarlierTasks queued = earlier_tasks(d.name, earlier);
-      if (!queued.tasks.empty())
-        fmt::print(
-            "(tasks of an earlier submission are queued or running, {}: a submission "
-            "would be refused without --replace)\n",
-            describe_tasks(queued.tasks));
-    } else {
-      replace_or_refuse(s.results_dir, d.name, earlier, f->replace);
-    }
-    size_t max_array_size = 0;
-    try {
-      max_array_size = cluster_max_array_size();
-    } catch (const Error& e) {
-      if (!f->dry_run) throw;
-      max_array_size = 1001;  // SLURM's default
-      fmt::print("({}; assuming MaxArraySize = {})\n", e.what(), max_array_size);
-    }
-    const std::vector<JobArray> arrays =
-        split_into_arrays({pending.begin(), pending.end()}, max_array_size, s.options.throttle);
-    fmt::print("{} of {} shards to run, in {} array(s) (MaxArraySize {})\n", pending.size(),
-               s.shards, arrays.size(), max_array_size);
-    const std::string script = sbatch_script(s);
-    const std::filesystem::path script_path = next_script_path(s.results_dir);
-    if (f->dry_run) {
-      fmt::print("{}:\n{}", script_path.string(), script);
-      for (const JobArray& a : arrays) {
-        std::string line;
-        for (const std::string& arg : sbatch_command(script_path, a)) line += arg + " ";
-        fmt::print("{}\n", line);
-      }
-      return 0;
-    }
-    write_plan_file(s.results_dir, plan);  // status and merge read it before any task starts
-    write_text_atomically(script_path, script);
-    for (const JobArray& a : arrays) {
-      const std::string id = submit_array(script_path, a);
-      record_array(s.results_dir, {id, a.offset, s.shards, a.spec, script_path.string()});
-      fmt::print("submitted job array {} (--array={}, shards {} to {})\n", id, a.spec,
-                 a.shards.front(), a.shards.back());
-    }
-    fmt::print("status: occam status {0}\nwhen done: occam merge {0}\n", s.results_dir.string());
-    return 0;
-  };
+  auto f = std::make_shared<SubmitFlags>();
+  add_submit_flags(*cmd, *f);
+  return [f]() { return submit(*f); };
 }
 
 std::function<int()> add_status_command(CLI::App& app) {

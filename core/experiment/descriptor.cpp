@@ -196,6 +196,98 @@ void check_nesting(const std::string& text, const std::string& file) {
   }
 }
 
+namespace {
+
+// One [[sweep.zip]] group: its axes move together, so they must have as many values each.
+SweepAxis zipped_axes(const toml::node& g, const std::string& file) {
+  const toml::table* group = g.as_table();
+  if (!group || group->empty())
+    throw Error(location_of(g, file), "a [[sweep.zip]] group needs at least one axis");
+  SweepAxis axis;
+  axis.where = location_of(g, file);
+  for (const auto& [zk, zv] : *group) {
+    axis.keys.push_back(canonical_key(std::string(zk.str())));
+    const std::vector<LocatedValue> values = axis_values(axis.keys.back(), zv, file);
+    if (axis.values.empty()) axis.values.resize(values.size());
+    if (values.size() != axis.values.size())
+      throw Error(key_location(zk, file),
+                  fmt::format("zipped axis '{}' has {} values; the group's first has {}",
+                              axis.keys.back(), values.size(), axis.values.size()));
+    for (size_t i = 0; i < values.size(); ++i) axis.values[i].push_back(values[i]);
+  }
+  return axis;
+}
+
+void read_sweep(const toml::table& table, const std::string& file, Descriptor& d) {
+  for (const auto& [axis_key, axis_node] : table) {
+    const std::string k(axis_key.str());
+    if (k == "zip") {
+      const toml::array* groups = axis_node.as_array();
+      if (!groups)
+        throw Error(key_location(axis_key, file),
+                    "sweep.zip must be an array of tables ([[sweep.zip]])");
+      for (const toml::node& g : *groups) d.axes.push_back(zipped_axes(g, file));
+      continue;
+    }
+    SweepAxis axis;
+    axis.keys = {canonical_key(k)};
+    axis.where = key_location(axis_key, file);
+    for (LocatedValue& v : axis_values(axis.keys[0], axis_node, file)) axis.values.push_back({v});
+    d.axes.push_back(std::move(axis));
+  }
+}
+
+// [camera.<name>] tables: their keys as <name>.<key>.
+void read_cameras(const toml::table& table, const std::string& file, Descriptor& d) {
+  for (const auto& [cam_key, cam_node] : table) {
+    const std::string cam(cam_key.str());
+    find_camera(cam, key_location(cam_key, file));
+    const toml::table* params = cam_node.as_table();
+    if (!params)
+      throw Error(key_location(cam_key, file), fmt::format("[camera.{}] must be a table", cam));
+    for (const auto& [pk, pv] : *params) {
+      const std::string k = cam + "." + std::string(pk.str());
+      const SourceLocation at = key_location(pk, file);
+      d.base[k] = {check_key(k, value_from_toml(pv, file, k), at), at};
+    }
+  }
+}
+
+void read_plain_section(const std::string& section, const toml::table& table,
+                        const std::string& file, Descriptor& d) {
+  for (const auto& [k, v] : table) {
+    const std::string full = section + "." + std::string(k.str());
+    const SourceLocation at = key_location(k, file);
+    if (full + "." == kEyePathPrefix || full + "." == kMotionPrefix) {
+      read_subsection(full, v, at, file, d);
+      continue;
+    }
+    d.base[full] = {check_key(full, value_from_toml(v, file, full), at), at};
+  }
+}
+
+// The experiment's name, and each swept key swept once and not from [experiment].
+void check_name_and_axes(const std::string& file, Descriptor& d) {
+  const auto name = d.base.find("experiment.name");
+  if (name == d.base.end())
+    throw Error(SourceLocation{file, 1},
+                "[experiment] needs key 'name' (a plain folder name for results/<name>/)");
+  d.name = checked_experiment_name(std::get<std::string>(name->second.value), name->second.where);
+  std::map<std::string, SourceLocation> swept;
+  for (const SweepAxis& a : d.axes)
+    for (const std::string& k : a.keys) {
+      if (k.rfind("experiment.", 0) == 0)
+        throw Error(a.where, fmt::format("'{}' cannot be swept", k));
+      // Two axes over one key: the later would silently replace the earlier's values.
+      if (const auto [it, fresh] = swept.emplace(k, a.where); !fresh)
+        throw Error(a.where, fmt::format("sweep key '{}' is also swept at {}; sweep each key once "
+                                         "(as a plain axis or inside one [[sweep.zip]] group)",
+                                         k, it->second.str()));
+    }
+}
+
+}  // namespace
+
 Descriptor parse_descriptor(const std::string& text, const std::string& file) {
   Descriptor d;
   d.file = file;
@@ -217,84 +309,14 @@ Descriptor parse_descriptor(const std::string& text, const std::string& file) {
                                      did_you_mean(section, sections), join(sections, ", ")));
     const toml::table* table = node.as_table();
     if (!table) throw Error(where, fmt::format("[{}] must be a table", section));
-    if (section == "sweep") {
-      for (const auto& [axis_key, axis_node] : *table) {
-        const std::string k(axis_key.str());
-        if (k == "zip") {
-          const toml::array* groups = axis_node.as_array();
-          if (!groups)
-            throw Error(key_location(axis_key, file),
-                        "sweep.zip must be an array of tables ([[sweep.zip]])");
-          for (const toml::node& g : *groups) {
-            const toml::table* group = g.as_table();
-            if (!group || group->empty())
-              throw Error(location_of(g, file), "a [[sweep.zip]] group needs at least one axis");
-            SweepAxis axis;
-            axis.where = location_of(g, file);
-            for (const auto& [zk, zv] : *group) {
-              axis.keys.push_back(canonical_key(std::string(zk.str())));
-              const std::vector<LocatedValue> values = axis_values(axis.keys.back(), zv, file);
-              if (axis.values.empty()) axis.values.resize(values.size());
-              if (values.size() != axis.values.size())
-                throw Error(key_location(zk, file),
-                            fmt::format("zipped axis '{}' has {} values; the group's first has {}",
-                                        axis.keys.back(), values.size(), axis.values.size()));
-              for (size_t i = 0; i < values.size(); ++i) axis.values[i].push_back(values[i]);
-            }
-            d.axes.push_back(std::move(axis));
-          }
-          continue;
-        }
-        SweepAxis axis;
-        axis.keys = {canonical_key(k)};
-        axis.where = key_location(axis_key, file);
-        for (LocatedValue& v : axis_values(axis.keys[0], axis_node, file))
-          axis.values.push_back({v});
-        d.axes.push_back(std::move(axis));
-      }
-      continue;
-    }
-    if (section == "camera") {
-      for (const auto& [cam_key, cam_node] : *table) {
-        const std::string cam(cam_key.str());
-        find_camera(cam, key_location(cam_key, file));
-        const toml::table* params = cam_node.as_table();
-        if (!params)
-          throw Error(key_location(cam_key, file), fmt::format("[camera.{}] must be a table", cam));
-        for (const auto& [pk, pv] : *params) {
-          const std::string k = cam + "." + std::string(pk.str());
-          const SourceLocation at = key_location(pk, file);
-          d.base[k] = {check_key(k, value_from_toml(pv, file, k), at), at};
-        }
-      }
-      continue;
-    }
-    for (const auto& [k, v] : *table) {
-      const std::string full = section + "." + std::string(k.str());
-      const SourceLocation at = key_location(k, file);
-      if (full + "." == kEyePathPrefix || full + "." == kMotionPrefix) {
-        read_subsection(full, v, at, file, d);
-        continue;
-      }
-      d.base[full] = {check_key(full, value_from_toml(v, file, full), at), at};
-    }
+    if (section == "sweep")
+      read_sweep(*table, file, d);
+    else if (section == "camera")
+      read_cameras(*table, file, d);
+    else
+      read_plain_section(section, *table, file, d);
   }
-  const auto name = d.base.find("experiment.name");
-  if (name == d.base.end())
-    throw Error(SourceLocation{file, 1},
-                "[experiment] needs key 'name' (a plain folder name for results/<name>/)");
-  d.name = checked_experiment_name(std::get<std::string>(name->second.value), name->second.where);
-  std::map<std::string, SourceLocation> swept;
-  for (const SweepAxis& a : d.axes)
-    for (const std::string& k : a.keys) {
-      if (k.rfind("experiment.", 0) == 0)
-        throw Error(a.where, fmt::format("'{}' cannot be swept", k));
-      // Two axes over one key: the later would silently replace the earlier's values.
-      if (const auto [it, fresh] = swept.emplace(k, a.where); !fresh)
-        throw Error(a.where, fmt::format("sweep key '{}' is also swept at {}; sweep each key once "
-                                         "(as a plain axis or inside one [[sweep.zip]] group)",
-                                         k, it->second.str()));
-    }
+  check_name_and_axes(file, d);
   return d;
 }
 

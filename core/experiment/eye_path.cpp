@@ -124,29 +124,39 @@ std::string eye_positions_text(const toml::node& node, const std::string& file) 
   return join(eyes, ", ");
 }
 
-std::vector<Frame> eye_path_frames(const std::map<std::string, LocatedValue>& located,
-                                   const PointSettings& settings,
-                                   const std::set<std::string>& given) {
-  const auto where = [&](const std::string& name) -> const SourceLocation& {
-    return located.at(kEyePathPrefix + name).where;
-  };
-  const EyePathSettings& path = settings.eye_path;
-  const SourceLocation& kind_where = where("kind");
-  const std::string kind(eye_path_kind_name(path.kind));
+namespace {
+
+using LocatedValues = std::map<std::string, LocatedValue>;
+
+const SourceLocation& eye_path_key_location(const LocatedValues& located, const std::string& name) {
+  return located.at(kEyePathPrefix + name).where;
+}
+
+// Every [scene.eye_path] key given must be one the point's kind reads.
+void check_keys_read_by_kind(const LocatedValues& located, const std::string& kind,
+                             const std::set<std::string>& given) {
   for (const std::string& key : given) {
     if (key.rfind(kEyePathPrefix, 0) != 0 || key == std::string(kEyePathPrefix) + "kind") continue;
     if (eye_path_key_applies(key, kind)) continue;
     const std::string name = key.substr(std::string(kEyePathPrefix).size());
-    throw Error(located.at(key).where,
-                fmt::format("key '{}' of [scene.eye_path] is read by kind = {}, but this point's "
-                            "kind is \"{}\" ({}); expected the key dropped or kind set",
-                            name, kinds_reading(name), kind, kind_where.str()));
+    throw Error(
+        located.at(key).where,
+        fmt::format("key '{}' of [scene.eye_path] is read by kind = {}, but this point's "
+                    "kind is \"{}\" ({}); expected the key dropped or kind set",
+                    name, kinds_reading(name), kind, eye_path_key_location(located, "kind").str()));
   }
+}
+
+// The eyes of the path, frame by frame, before any is checked.
+std::vector<glm::dvec3> path_eyes(const LocatedValues& located, const PointSettings& settings,
+                                  const std::set<std::string>& given) {
+  const EyePathSettings& path = settings.eye_path;
   // A kind that cannot go without one of its keys names it at the kind's line.
   const auto require = [&](const char* kind_name, const std::string& key, const char* what) {
     if (!given.count(kEyePathPrefix + key))
-      throw Error(kind_where, fmt::format("[scene.eye_path] kind = \"{}\" needs key '{}', {}",
-                                          kind_name, key, what));
+      throw Error(
+          eye_path_key_location(located, "kind"),
+          fmt::format("[scene.eye_path] kind = \"{}\" needs key '{}', {}", kind_name, key, what));
   };
   const glm::dvec3 placed = settings.scene.eye;
   const glm::dvec3 centre = settings.scene.reflector_center;
@@ -157,7 +167,8 @@ std::vector<Frame> eye_path_frames(const std::map<std::string, LocatedValue>& lo
       eyes = {placed};
       break;
     case EyePathKind::kOrbit: {
-      const glm::dvec3 axis = orbit_axis(path.axis, placed - centre, where("axis"));
+      const glm::dvec3 axis =
+          orbit_axis(path.axis, placed - centre, eye_path_key_location(located, "axis"));
       for (size_t i = 0; i < n; ++i)
         eyes.push_back(centre +
                        rotated(placed - centre, axis, step(path.from_deg, path.to_deg, i, n)));
@@ -174,48 +185,64 @@ std::vector<Frame> eye_path_frames(const std::map<std::string, LocatedValue>& lo
       break;
     case EyePathKind::kList:
       require("list", "positions", "the eyes as [[x, y, z], ...]");
-      eyes = parse_eye_positions(path.positions, where("positions"));
+      eyes = parse_eye_positions(path.positions, eye_path_key_location(located, "positions"));
       break;
   }
+  return eyes;
+}
 
-  const Reflector reflector =
-      make_reflector(settings.scene.reflector, centre, settings.scene.reflector_radius,
-                     located.at("scene.reflector").where);
+// Frame `i` at `eye`, its angle and distance against the placed eye's; the error names `where`.
+Frame frame_at(size_t i, const glm::dvec3& eye, const PointSettings& settings,
+               const Reflector& reflector, const SourceLocation& where) {
+  const glm::dvec3 placed = settings.scene.eye;
+  const glm::dvec3 centre = settings.scene.reflector_center;
   const double placed_distance = glm::length(placed - centre);
-  std::vector<Frame> frames;
-  for (size_t i = 0; i < eyes.size(); ++i) {
-    Frame f;
-    f.eye = eyes[i];
-    const glm::dvec3 offset = f.eye - centre;
-    const double length = glm::length(offset);
-    const SourceLocation& eye_where =
-        path.kind == EyePathKind::kNone ? located.at("scene.eye").where : kind_where;
-    // Coordinates near the double range square past it: the distance is then no number.
-    if (!std::isfinite(length) || !std::isfinite(placed_distance))
-      throw Error(eye_where, fmt::format("frame {}'s eye {} is out of range: its distance from "
-                                         "the reflector centre {} is not finite ({}); expected "
-                                         "an eye within about 1e150 of it",
-                                         i, to_string(f.eye), to_string(centre),
-                                         std::isfinite(length) ? placed_distance : length));
-    if (!(length > 0) || !(placed_distance > 0))
-      throw Error(eye_where, fmt::format("frame {}'s eye {} lies on the reflector centre; expected "
-                                         "eyes outside the reflector",
-                                         i, to_string(f.eye)));
-    f.angle_deg = glm::degrees(std::acos(
-        std::clamp(glm::dot(offset, placed - centre) / (length * placed_distance), -1.0, 1.0)));
-    f.distance_ratio = length / placed_distance;
-    try {
-      specular_point(reflector, f.eye, glm::dvec3(0.0));  // the eye's look-at: it must exist
-    } catch (const Error& e) {
-      if (path.kind == EyePathKind::kNone) throw;
-      throw Error(kind_where,
-                  fmt::format("[scene.eye_path] frame {} puts the eye at {}, where it cannot "
-                              "look at the object in the reflector ({}); expected a path that "
-                              "stays outside the reflector and off the line behind it",
-                              i, to_string(f.eye), e.what()));
-    }
-    frames.push_back(f);
+  Frame f;
+  f.eye = eye;
+  const glm::dvec3 offset = f.eye - centre;
+  const double length = glm::length(offset);
+  // Coordinates near the double range square past it: the distance is then no number.
+  if (!std::isfinite(length) || !std::isfinite(placed_distance))
+    throw Error(where, fmt::format("frame {}'s eye {} is out of range: its distance from "
+                                   "the reflector centre {} is not finite ({}); expected "
+                                   "an eye within about 1e150 of it",
+                                   i, to_string(f.eye), to_string(centre),
+                                   std::isfinite(length) ? placed_distance : length));
+  if (!(length > 0) || !(placed_distance > 0))
+    throw Error(where, fmt::format("frame {}'s eye {} lies on the reflector centre; expected "
+                                   "eyes outside the reflector",
+                                   i, to_string(f.eye)));
+  f.angle_deg = glm::degrees(std::acos(
+      std::clamp(glm::dot(offset, placed - centre) / (length * placed_distance), -1.0, 1.0)));
+  f.distance_ratio = length / placed_distance;
+  try {
+    specular_point(reflector, f.eye, glm::dvec3(0.0));  // the eye's look-at: it must exist
+  } catch (const Error& e) {
+    if (settings.eye_path.kind == EyePathKind::kNone) throw;
+    throw Error(where, fmt::format("[scene.eye_path] frame {} puts the eye at {}, where it cannot "
+                                   "look at the object in the reflector ({}); expected a path that "
+                                   "stays outside the reflector and off the line behind it",
+                                   i, to_string(f.eye), e.what()));
   }
+  return f;
+}
+
+}  // namespace
+
+std::vector<Frame> eye_path_frames(const LocatedValues& located, const PointSettings& settings,
+                                   const std::set<std::string>& given) {
+  const EyePathSettings& path = settings.eye_path;
+  check_keys_read_by_kind(located, std::string(eye_path_kind_name(path.kind)), given);
+  const std::vector<glm::dvec3> eyes = path_eyes(located, settings, given);
+  const Reflector reflector =
+      make_reflector(settings.scene.reflector, settings.scene.reflector_center,
+                     settings.scene.reflector_radius, located.at("scene.reflector").where);
+  const SourceLocation& where = path.kind == EyePathKind::kNone
+                                    ? located.at("scene.eye").where
+                                    : eye_path_key_location(located, "kind");
+  std::vector<Frame> frames;
+  for (size_t i = 0; i < eyes.size(); ++i)
+    frames.push_back(frame_at(i, eyes[i], settings, reflector, where));
   return frames;
 }
 

@@ -181,6 +181,81 @@ std::string import_budget_note() {
   return fmt::format("{} MiB of address space, which scene.import_memory raises", child_room >> 20);
 }
 
+namespace {
+
+// The child's whole answer, read while watching its time and memory: a reader that hangs or
+// grows without bound is killed, whatever it was built with. Returns why it was killed, or "".
+std::string read_watching(int fd, pid_t pid, const ImportLimits& limits, std::string& answer) {
+  int time_limit_s = limits.time_s;
+  if (const char* v = std::getenv("OCCAM_MESH_TIME_LIMIT_S")) time_limit_s = std::atoi(v);
+  const auto start = std::chrono::steady_clock::now();
+  const double limit_mib = memory_limit_mib();
+  char buffer[1 << 16];
+  for (;;) {
+    pollfd p{fd, POLLIN, 0};
+    const int ready = ::poll(&p, 1, 100);
+    if (ready > 0) {
+      const ssize_t n = ::read(fd, buffer, sizeof buffer);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) return "";
+      answer.append(buffer, size_t(n));
+      continue;
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::string over;
+    if (seconds > time_limit_s)
+      over = fmt::format("took over {} s", time_limit_s);
+    else if (resident_mib(pid) > limit_mib)
+      over = fmt::format("used over {:.0f} MiB of memory", limit_mib);
+    if (!over.empty()) {
+      ::kill(pid, SIGKILL);
+      return over;
+    }
+  }
+}
+
+// Throws where the child was killed, crashed or failed; otherwise the child wrote an answer.
+void check_child_ended_well(const std::string& label, const std::string& over, int status,
+                            const std::string& answer) {
+  if (!over.empty())
+    throw Error(SourceLocation{label}, fmt::format("the mesh reader (assimp) {} on this file; "
+                                                   "expected a well-formed mesh file",
+                                                   over));
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    throw Error(SourceLocation{label}, fmt::format("the mesh reader (assimp) crashed on this "
+                                                   "file ({}); expected a well-formed mesh file",
+                                                   strsignal(sig)));
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || answer.empty())
+    throw Error(SourceLocation{label},
+                fmt::format("the mesh reader (assimp) failed on this file (exit status {}, out "
+                            "of memory or a sanitizer report); expected a well-formed mesh file",
+                            WIFEXITED(status) ? WEXITSTATUS(status) : -1));
+}
+
+TriangleMesh mesh_from_answer(const std::string& answer, std::vector<std::string>* warnings) {
+  Reader r(answer);
+  char tag = 0;
+  r.bytes(&tag, 1);
+  if (tag == 'E') throw Error(r.text());  // already located by the reader
+  TriangleMesh mesh;
+  mesh.name = r.text();
+  mesh.positions.resize(r.count(sizeof(glm::vec3)));
+  r.bytes(mesh.positions.data(), mesh.positions.size() * sizeof(glm::vec3));
+  mesh.triangles.resize(r.count(sizeof(glm::uvec3)));
+  r.bytes(mesh.triangles.data(), mesh.triangles.size() * sizeof(glm::uvec3));
+  const uint64_t n = r.size();
+  for (uint64_t i = 0; i < n; ++i) {
+    std::string w = r.text();
+    if (warnings) warnings->push_back(std::move(w));
+  }
+  return mesh;
+}
+
+}  // namespace
+
 TriangleMesh import_isolated(const std::string& label,
                              const std::function<TriangleMesh(std::vector<std::string>&)>& import,
                              std::vector<std::string>* warnings, const ImportLimits& limits) {
@@ -200,71 +275,14 @@ TriangleMesh import_isolated(const std::string& label,
     run_child(fds[1], import);
   }
   ::close(fds[1]);
-  // Read the answer while watching the child's time and memory: a reader that hangs or grows
-  // without bound is stopped, whatever it was built with.
-  int time_limit_s = limits.time_s;
-  if (const char* v = std::getenv("OCCAM_MESH_TIME_LIMIT_S")) time_limit_s = std::atoi(v);
-  const auto start = std::chrono::steady_clock::now();
-  const double limit_mib = memory_limit_mib();
-  std::string answer, over;
-  char buffer[1 << 16];
-  for (;;) {
-    pollfd p{fds[0], POLLIN, 0};
-    const int ready = ::poll(&p, 1, 100);
-    if (ready > 0) {
-      const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) break;
-      answer.append(buffer, size_t(n));
-      continue;
-    }
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double rss = resident_mib(pid);
-    if (seconds > time_limit_s)
-      over = fmt::format("took over {} s", time_limit_s);
-    else if (rss > limit_mib)
-      over = fmt::format("used over {:.0f} MiB of memory", limit_mib);
-    if (!over.empty()) {
-      ::kill(pid, SIGKILL);
-      break;
-    }
-  }
+  std::string answer;
+  const std::string over = read_watching(fds[0], pid, limits, answer);
   ::close(fds[0]);
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
-  if (!over.empty())
-    throw Error(SourceLocation{label}, fmt::format("the mesh reader (assimp) {} on this file; "
-                                                   "expected a well-formed mesh file",
-                                                   over));
-  if (WIFSIGNALED(status)) {
-    const int sig = WTERMSIG(status);
-    throw Error(SourceLocation{label}, fmt::format("the mesh reader (assimp) crashed on this "
-                                                   "file ({}); expected a well-formed mesh file",
-                                                   strsignal(sig)));
-  }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || answer.empty())
-    throw Error(SourceLocation{label},
-                fmt::format("the mesh reader (assimp) failed on this file (exit status {}, out "
-                            "of memory or a sanitizer report); expected a well-formed mesh file",
-                            WIFEXITED(status) ? WEXITSTATUS(status) : -1));
-  Reader r(answer);
-  char tag = 0;
-  r.bytes(&tag, 1);
-  if (tag == 'E') throw Error(r.text());  // already located by the reader
-  TriangleMesh mesh;
-  mesh.name = r.text();
-  mesh.positions.resize(r.count(sizeof(glm::vec3)));
-  r.bytes(mesh.positions.data(), mesh.positions.size() * sizeof(glm::vec3));
-  mesh.triangles.resize(r.count(sizeof(glm::uvec3)));
-  r.bytes(mesh.triangles.data(), mesh.triangles.size() * sizeof(glm::uvec3));
-  const uint64_t n = r.size();
-  for (uint64_t i = 0; i < n; ++i) {
-    std::string w = r.text();
-    if (warnings) warnings->push_back(std::move(w));
-  }
-  return mesh;
+  check_child_ended_well(label, over, status, answer);
+  return mesh_from_answer(answer, warnings);
 }
 
 }  // namespace occam
