@@ -86,10 +86,11 @@ std::function<int()> add_compare_command(CLI::App& app) {
         r.rays, r.truth_hits, r.hidden_truth_hits);
     for (const MethodMetrics& m : r.gpu)
       fmt::print(
-          "  {:<14} coverage {:6.2f}%  band {:6.2f}%  false hits {:5.2f}%  position error {:.4f}  "
-          "{:.1f} ns/ray (GPU)\n",
+          "  {:<14} coverage {:6.2f}%  band {:6.2f}%  false hits {:5.2f}%  position error (all "
+          "rays) {}  {:.1f} ns/ray (GPU)\n",
           m.method, 100 * m.coverage, 100 * m.band_coverage, 100 * m.false_hit_rate,
-          m.position_error_mean, m.ns_per_ray);
+          m.position_error_all_mean ? fmt::format("{:.4f}", *m.position_error_all_mean) : "—",
+          m.ns_per_ray);
     fmt::print("table: {}\n", r.table_md.string());
     return context.message_count() == 0 ? 0 : 4;
   };

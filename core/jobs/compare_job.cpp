@@ -64,10 +64,9 @@ void write_compare_outputs(const vk::Context& context, const CompareJob& job,
       "impostor's silhouette "
       "band, {} hidden from the impostor camera). Impostor: {} {}x{}, {} capture {:.2f} ms "
       "({}).\n\n"
-      "| method | timer | coverage | band | hidden | false hits | wrong surface | pos. err mean | "
-      "p95 | PSNR dB | "
-      "steps mean | p95 | cells mean | p95 | ns/ray "
-      "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+      "| method | timer | coverage | band | hidden | false hits | wrong surface | pos. err all "
+      "rays | p95 | pos. err hits | p95 | PSNR dB | steps mean | p95 | cells mean | p95 | ns/ray "
+      "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
       result.rays,
       job.reflector.shape == ReflectorShape::kSphere  ? "sphere"
       : job.reflector.shape == ReflectorShape::kPlane ? "plane"
@@ -78,23 +77,32 @@ void write_compare_outputs(const vk::Context& context, const CompareJob& job,
       job.exact_impostor ? "Embree trace" : "submit to fence");
   std::string csv =
       "method,timer,coverage,band_coverage,hidden_coverage,false_hit_rate,wrong_surface_rate,"
-      "position_error_mean,"
-      "position_error_p95,image_psnr_db,steps_mean,steps_p95,cells_mean,cells_p95,ns_per_ray\n";
+      "position_error_all_mean,position_error_all_p95,position_error_mean,position_error_p95,"
+      "image_psnr_db,steps_mean,steps_p95,cells_mean,cells_p95,ns_per_ray\n";
+  // An error of no rays is undefined: a dash in the table, an empty cell in the CSV.
+  const auto shown = [](const std::optional<double>& e) {
+    return e ? fmt::format("{:.4f}", *e) : std::string("—");
+  };
+  const auto written = [](const std::optional<double>& e) {
+    return e ? fmt::format("{}", *e) : std::string();
+  };
   nlohmann::json all = nlohmann::json::array();
   for (const auto* list : {&result.gpu, &result.cpu})
     for (const MethodMetrics& m : *list) {
       md += fmt::format(
-          "| {} | {} | {:.2f}% | {:.2f}% | {:.2f}% | {:.2f}% | {:.2f}% | {:.4f} | {:.4f} | {:.1f} "
-          "| {:.1f} | {:.0f} | {:.1f} | {:.0f} | {:.1f} |\n",
+          "| {} | {} | {:.2f}% | {:.2f}% | {:.2f}% | {:.2f}% | {:.2f}% | {} | {} | {} | {} | "
+          "{:.1f} | {:.1f} | {:.0f} | {:.1f} | {:.0f} | {:.1f} |\n",
           m.method, m.timer, 100 * m.coverage, 100 * m.band_coverage, 100 * m.hidden_coverage,
-          100 * m.false_hit_rate, 100 * m.wrong_surface_rate, m.position_error_mean,
-          m.position_error_p95, m.image_psnr_db, m.steps_mean, m.steps_p95, m.cells_mean,
+          100 * m.false_hit_rate, 100 * m.wrong_surface_rate, shown(m.position_error_all_mean),
+          shown(m.position_error_all_p95), shown(m.position_error_mean),
+          shown(m.position_error_p95), m.image_psnr_db, m.steps_mean, m.steps_p95, m.cells_mean,
           m.cells_p95, m.ns_per_ray);
-      csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", m.method, m.timer,
+      csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", m.method, m.timer,
                          m.coverage, m.band_coverage, m.hidden_coverage, m.false_hit_rate,
-                         m.wrong_surface_rate, m.position_error_mean, m.position_error_p95,
-                         m.image_psnr_db, m.steps_mean, m.steps_p95, m.cells_mean, m.cells_p95,
-                         m.ns_per_ray);
+                         m.wrong_surface_rate, written(m.position_error_all_mean),
+                         written(m.position_error_all_p95), written(m.position_error_mean),
+                         written(m.position_error_p95), m.image_psnr_db, m.steps_mean, m.steps_p95,
+                         m.cells_mean, m.cells_p95, m.ns_per_ray);
       all.push_back(to_json(m));
     }
   md +=

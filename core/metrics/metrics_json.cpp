@@ -10,9 +10,13 @@ nlohmann::json to_json(const MethodMetrics& m) {
   const auto share = [](double value, size_t denominator) {
     return denominator ? nlohmann::json(value) : nlohmann::json();
   };
+  const auto defined = [](const std::optional<double>& value) {
+    return value ? nlohmann::json(*value) : nlohmann::json();
+  };
   nlohmann::json j = {{"method", m.method},
                       {"rays", m.rays},
                       {"truth_hits", m.truth_hits},
+                      {"truth_misses", m.truth_misses},
                       {"band_truth_hits", m.band_truth_hits},
                       {"hidden_truth_hits", m.hidden_truth_hits},
                       {"hits", m.hits},
@@ -27,15 +31,23 @@ nlohmann::json to_json(const MethodMetrics& m) {
                       {"hit_rate", share(m.hit_rate, m.truth_hits)},
                       {"band_coverage", share(m.band_coverage, m.band_truth_hits)},
                       {"hidden_coverage", share(m.hidden_coverage, m.hidden_truth_hits)},
-                      {"false_hit_rate", share(m.false_hit_rate, m.hits)},
-                      {"wrong_surface_rate", share(m.wrong_surface_rate, m.both_hit)},
-                      {"t_error_mean", m.t_error_mean},
-                      {"position_error_mean", m.position_error_mean},
-                      {"position_error_p95", m.position_error_p95},
-                      {"angle_error_deg_mean", m.angle_error_deg_mean},
-                      {"normal_error_deg_mean", m.normal_error_deg_mean},
-                      {"pixel_error_mean", m.pixel_error_mean},
-                      {"pixel_error_p95", m.pixel_error_p95},
+                      {"false_hit_rate", share(m.false_hit_rate, m.truth_misses)},
+                      {"wrong_surface_rate", share(m.wrong_surface_rate, m.truth_hits)},
+                      // Errors of no rays are undefined: null, never 0 (a perfect score).
+                      {"t_error_mean", defined(m.t_error_mean)},
+                      {"t_error_all_mean", defined(m.t_error_all_mean)},
+                      {"position_error_mean", defined(m.position_error_mean)},
+                      {"position_error_p95", defined(m.position_error_p95)},
+                      {"position_error_all_mean", defined(m.position_error_all_mean)},
+                      {"position_error_all_p95", defined(m.position_error_all_p95)},
+                      {"angle_error_deg_mean", defined(m.angle_error_deg_mean)},
+                      {"angle_error_all_deg_mean", defined(m.angle_error_all_deg_mean)},
+                      {"normal_error_deg_mean", defined(m.normal_error_deg_mean)},
+                      {"normal_error_all_deg_mean", defined(m.normal_error_all_deg_mean)},
+                      {"pixel_error_mean", defined(m.pixel_error_mean)},
+                      {"pixel_error_p95", defined(m.pixel_error_p95)},
+                      {"pixel_error_all_mean", defined(m.pixel_error_all_mean)},
+                      {"pixel_error_all_p95", defined(m.pixel_error_all_p95)},
                       {"image_rmse", m.image_rmse},
                       // With nothing to reflect, both images are black: a PSNR would be made up.
                       {"image_psnr_db", share(m.image_psnr_db, m.truth_hits)},

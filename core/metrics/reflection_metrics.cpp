@@ -5,13 +5,13 @@
 #include <numbers>
 
 #include "intersect/environment_map.h"
+#include "metrics/error_samples.h"
 #include "metrics/impostor_compare.h"
+#include "metrics/miss_penalty.h"
 #include "scene/shading.h"
 
 namespace occam {
 namespace {
-
-constexpr double kWrongSurface = 0.02;  // bounding radii: farther than this is a wrong surface
 
 double angle_deg(const glm::dvec3& a, const glm::dvec3& b) {
   const double la = glm::length(a), lb = glm::length(b);
@@ -66,8 +66,14 @@ MethodMetrics evaluate(const ReferenceView& ref, const std::string& method,
   const Camera<double>& camera = *ref.reference.camera;
 
   size_t both = 0;
-  std::vector<double> position_errors, pixel_errors, steps, cells;
-  double t_sum = 0, angle_sum = 0, normal_sum = 0, squared = 0;
+  std::vector<double> steps, cells;
+  ErrorSamples t_errors, position_errors, angle_errors, normal_errors, pixel_errors;
+  // Without a texel footprint no radius converts to pixels: the all-rays pixel error stays
+  // undefined.
+  const std::optional<double> pixel_penalty = miss_pixel_penalty(r, ref.reference.texel_footprint);
+  const double pixel_cap = pixel_penalty.value_or(0.0);
+  double squared = 0;
+  m.hit_object.assign(outcomes.size(), 0);
   for (size_t i = 0; i < outcomes.size(); ++i) {
     const RayOutcome& o = outcomes[i];
     const Hit& gt = ref.truth[i];
@@ -77,6 +83,7 @@ MethodMetrics evaluate(const ReferenceView& ref, const std::string& method,
     cells.push_back(o.cells);
     m.hits += o.hit();
     if (o.hit()) m.image[ref.rays.pixel[i]] = texels.colour(o.texel);
+    if (o.hit()) m.hit_object[i] = texels.object(o.texel);
     const glm::vec3 d = m.image[ref.rays.pixel[i]] - truth[ref.rays.pixel[i]];
     squared += glm::dot(d, d) / 3.0;
     if (!gt.hit()) {
@@ -89,48 +96,70 @@ MethodMetrics evaluate(const ReferenceView& ref, const std::string& method,
     const bool in_band = ref.reference.in_band[i], hidden = ref.reference.hidden[i];
     m.band_truth_hits += in_band;
     m.hidden_truth_hits += hidden;
-    if (!o.hit()) continue;
+    const double angle_penalty = miss_angle_penalty_deg(r, glm::distance(x_gt, ray.origin));
+    if (!o.hit()) {
+      t_errors.miss(kMissTPenaltyRadii);
+      position_errors.miss(kMissPositionPenaltyRadii);
+      angle_errors.miss(angle_penalty);
+      normal_errors.miss(kMissNormalPenaltyDeg);
+      pixel_errors.miss(pixel_cap);
+      continue;
+    }
     ++both;
     const double distance = glm::distance(glm::dvec3(o.position), x_gt);
-    if (distance <= ref.hit_tolerance) {  // a hit elsewhere answers the ray wrongly
+    // The one threshold: a hit is covered or, landing elsewhere, a wrong surface, never both.
+    if (distance <= ref.hit_tolerance && m.hit_object[i] == gt.object + 1) {
       ++m.covered;
       m.band_covered += in_band;
       m.hidden_covered += hidden;
+    } else {
+      ++m.wrong_surfaces;
     }
     const double err = distance / r;
-    position_errors.push_back(err);
+    position_errors.hit(err, kMissPositionPenaltyRadii);
     m.position_error[ref.rays.pixel[i]] = float(err);
-    m.wrong_surfaces += err > kWrongSurface || texels.object(o.texel) != gt.object + 1;
-    t_sum += std::abs(double(glm::distance(glm::vec3(ray.origin), o.position)) - gt.t) / r;
-    angle_sum += angle_deg(glm::dvec3(o.position) - ray.origin, x_gt - ray.origin);
-    normal_sum += std::min(angle_deg(texels.normal(o.texel), gt.normal),
-                           angle_deg(-texels.normal(o.texel), gt.normal));
+    t_errors.hit(std::abs(double(glm::distance(glm::vec3(ray.origin), o.position)) - gt.t) / r,
+                 kMissTPenaltyRadii);
+    angle_errors.hit(angle_deg(glm::dvec3(o.position) - ray.origin, x_gt - ray.origin),
+                     angle_penalty);
+    normal_errors.hit(std::min(angle_deg(texels.normal(o.texel), gt.normal),
+                               angle_deg(-texels.normal(o.texel), gt.normal)),
+                      kMissNormalPenaltyDeg);
     const auto pa = camera.project(glm::dvec3(o.position)), pb = camera.project(x_gt);
-    if (pa && pb) pixel_errors.push_back(glm::distance(pa->pixel, pb->pixel));
+    if (pa && pb)
+      pixel_errors.hit(glm::distance(pa->pixel, pb->pixel), pixel_cap);
+    else  // a point the reference does not see has no pixel error: scored as a miss
+      pixel_errors.miss(pixel_cap);
   }
   auto ratio = [](size_t a, size_t b) { return b ? double(a) / double(b) : 0.0; };
+  m.truth_misses = m.rays - m.truth_hits;
   m.coverage = ratio(m.covered, m.truth_hits);
   m.hit_rate = ratio(both, m.truth_hits);
   m.band_coverage = ratio(m.band_covered, m.band_truth_hits);
   m.hidden_coverage = ratio(m.hidden_covered, m.hidden_truth_hits);
-  m.false_hit_rate = ratio(m.false_hits, m.hits);
-  m.wrong_surface_rate = ratio(m.wrong_surfaces, both);
+  // The same denominators for every camera and method of the scene: its rays, not the hits.
+  m.false_hit_rate = ratio(m.false_hits, m.truth_misses);
+  m.wrong_surface_rate = ratio(m.wrong_surfaces, m.truth_hits);
   m.both_hit = both;
-  if (both) {
-    m.t_error_mean = t_sum / double(both);
-    m.angle_error_deg_mean = angle_sum / double(both);
-    m.normal_error_deg_mean = normal_sum / double(both);
-    double sum = 0;
-    for (double e : position_errors) sum += e;
-    m.position_error_mean = sum / double(both);
-    m.position_error_p95 = quantile(position_errors, 0.95);
-  }
-  if (!pixel_errors.empty()) {
-    double sum = 0;
-    for (double e : pixel_errors) sum += e;
-    m.pixel_error_mean = sum / double(pixel_errors.size());
-    m.pixel_error_p95 = quantile(pixel_errors, 0.95);
-  }
+  const auto t = summarize(t_errors.hits), t_all = summarize(t_errors.all);
+  const auto position = summarize(position_errors.hits);
+  const auto position_all = summarize(position_errors.all);
+  const auto pixel = summarize(pixel_errors.hits);
+  const auto pixel_all = pixel_penalty ? summarize(pixel_errors.all) : ErrorSummary{};
+  m.t_error_mean = t.mean;
+  m.t_error_all_mean = t_all.mean;
+  m.position_error_mean = position.mean;
+  m.position_error_p95 = position.p95;
+  m.position_error_all_mean = position_all.mean;
+  m.position_error_all_p95 = position_all.p95;
+  m.angle_error_deg_mean = summarize(angle_errors.hits).mean;
+  m.angle_error_all_deg_mean = summarize(angle_errors.all).mean;
+  m.normal_error_deg_mean = summarize(normal_errors.hits).mean;
+  m.normal_error_all_deg_mean = summarize(normal_errors.all).mean;
+  m.pixel_error_mean = pixel.mean;
+  m.pixel_error_p95 = pixel.p95;
+  m.pixel_error_all_mean = pixel_all.mean;
+  m.pixel_error_all_p95 = pixel_all.p95;
   m.image_rmse = outcomes.empty() ? 0.0 : std::sqrt(squared / double(outcomes.size()));
   m.image_psnr_db = m.image_rmse > 0 ? 20.0 * std::log10(1.0 / m.image_rmse) : 99.0;
   summarize_counts(steps, m.steps_mean, m.steps_p95, m.steps_max);

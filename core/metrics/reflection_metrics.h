@@ -3,6 +3,7 @@
 // truth (definitions: docs/metrics.md). One MethodMetrics per method and impostor.
 #include <array>
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -43,15 +44,24 @@ struct MethodMetrics {
   std::string method;
   size_t rays = 0, truth_hits = 0, hits = 0;
   size_t band_truth_hits = 0, hidden_truth_hits = 0;  // from the scene's reference
+  size_t truth_misses = 0;  // rays - truth_hits: false_hit_rate's denominator
   size_t both_hit = 0;  // rays the truth and the method both hit, anywhere: hit_rate's numerator
-  size_t covered = 0, band_covered = 0, hidden_covered = 0;  // hits within the tolerance
+  // Of the truth hits: within the tolerance on the truth's object, or hit but not covered; so
+  // truth_hits = covered + wrong_surfaces + the truth hits missed.
+  size_t covered = 0, band_covered = 0, hidden_covered = 0;
   size_t false_hits = 0, wrong_surfaces = 0;
   double hit_tolerance = 0;  // world units
   double coverage = 0, band_coverage = 0, hidden_coverage = 0, hit_rate = 0;
-  double false_hit_rate = 0, wrong_surface_rate = 0;
-  double t_error_mean = 0, position_error_mean = 0, position_error_p95 = 0;  // in bounding radii
-  double angle_error_deg_mean = 0, normal_error_deg_mean = 0;
-  double pixel_error_mean = 0, pixel_error_p95 = 0;  // reprojected into the reference camera
+  double false_hit_rate = 0, wrong_surface_rate = 0;  // over truth_misses, over truth_hits
+  // Over the rays both hit; undefined where there are none (no ray answered, nothing measured).
+  std::optional<double> t_error_mean, position_error_mean, position_error_p95;  // bounding radii
+  std::optional<double> angle_error_deg_mean, normal_error_deg_mean;
+  std::optional<double> pixel_error_mean, pixel_error_p95;  // reprojected into the reference
+  // Over every ray the truth hits, a miss scoring its penalty (metrics/miss_penalty.h);
+  // undefined where the truth hits nothing.
+  std::optional<double> t_error_all_mean, position_error_all_mean, position_error_all_p95;
+  std::optional<double> angle_error_all_deg_mean, normal_error_all_deg_mean;
+  std::optional<double> pixel_error_all_mean, pixel_error_all_p95;
   double image_rmse = 0, image_psnr_db = 0;
   double steps_mean = 0, steps_p95 = 0, steps_max = 0;
   double cells_mean = 0, cells_p95 = 0, cells_max = 0;  // texels and pyramid cells read
@@ -68,6 +78,8 @@ struct MethodMetrics {
   // hit.
   std::vector<float> position_error;
   static constexpr float kNoPositionError = -1.0f;
+  // Per ray, the object the method's hit lies on (object index + 1; 0 where it misses).
+  std::vector<uint32_t> hit_object;
 };
 
 MethodMetrics evaluate(const ReferenceView& ref, const std::string& method,
