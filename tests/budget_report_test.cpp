@@ -22,7 +22,7 @@ nlohmann::json point(const std::string& camera, const std::string& policy, doubl
   row[column::kBudgetFrames.name] = 6;
   row[column::kMetricsCoverage.name] = coverage;
   row[column::kMetricsBandCoverage.name] = 0.5;
-  row[column::kMetricsPositionErrorMean.name] = 0.01;
+  row[column::kMetricsPositionErrorAllMean.name] = 0.01;
   return row;
 }
 

@@ -98,13 +98,13 @@ TEST(ScoreSuite, FramesArePooledAndTheMedianTimeTaken) {
     "capture": {"capture_ms": 2.5},
     "frames": [
       {"covered": 9, "truth_hits": 10, "band_covered": 1, "band_truth_hits": 2,
-       "hidden_covered": 0, "hidden_truth_hits": 0, "position_error_mean": 0.1,
+       "hidden_covered": 0, "hidden_truth_hits": 0, "position_error_all_mean": 0.1,
        "image_psnr_db": 30.0, "ns_per_ray": 900.0},
       {"covered": 1, "truth_hits": 10, "band_covered": 1, "band_truth_hits": 2,
-       "hidden_covered": 0, "hidden_truth_hits": 0, "position_error_mean": 0.3,
+       "hidden_covered": 0, "hidden_truth_hits": 0, "position_error_all_mean": 0.3,
        "image_psnr_db": 20.0, "ns_per_ray": 100.0},
       {"covered": 0, "truth_hits": 0, "band_covered": 0, "band_truth_hits": 0,
-       "hidden_covered": 0, "hidden_truth_hits": 0, "position_error_mean": null,
+       "hidden_covered": 0, "hidden_truth_hits": 0, "position_error_all_mean": null,
        "image_psnr_db": null, "ns_per_ray": 200.0}]})");
   EXPECT_EQ(p.frames, 3u);
   EXPECT_EQ(p.truth_hits, 20u);

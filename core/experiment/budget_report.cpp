@@ -43,7 +43,7 @@ std::string same_values_note(const std::vector<nlohmann::json>& rows) {
   const auto values = [](const nlohmann::json& row) {
     return number(row, column::kMetricsCoverage.name, "{:.2f}%", 100.0) + ", band " +
            number(row, column::kMetricsBandCoverage.name, "{:.2f}%", 100.0) + ", pos. err " +
-           number(row, column::kMetricsPositionErrorMean.name, "{:.4f}");
+           number(row, column::kMetricsPositionErrorAllMean.name, "{:.4f}");
   };
   std::string note;
   for (const auto& [setting, members] : by_setting) {
@@ -51,7 +51,7 @@ std::string same_values_note(const std::vector<nlohmann::json>& rows) {
     bool same = true;
     for (const nlohmann::json* row : members)
       for (const auto& c : {column::kMetricsCoverage.name, column::kMetricsBandCoverage.name,
-                            column::kMetricsPositionErrorMean.name})
+                            column::kMetricsPositionErrorAllMean.name})
         same =
             same && row->value(c, nlohmann::json()) == members.front()->value(c, nlohmann::json());
     if (!same) continue;
@@ -84,8 +84,8 @@ std::string budget_section(const std::vector<nlohmann::json>& rows,
         number(row, column::kBudgetCaptureMsPerFrame.name, "{:.2f}"),
         number(row, column::kBudgetCoverageMean.name, "{:.2f}%", 100.0),
         number(row, column::kBudgetCoverageWorst.name, "{:.2f}%", 100.0),
-        number(row, column::kBudgetPositionErrorMean.name, "{:.4f}"),
-        number(row, column::kBudgetPositionErrorWorst.name, "{:.4f}"),
+        number(row, column::kBudgetPositionErrorAllMean.name, "{:.4f}"),
+        number(row, column::kBudgetPositionErrorAllWorst.name, "{:.4f}"),
         number(row, column::kBudgetExactMsPerFrame.name, "{:.2f}"),
         std::filesystem::exists(dir / "sequences" / (text(row, column::kPoint.name) + ".png"))
             ? "![frames](sequences/" + text(row, column::kPoint.name) + ".png)"
@@ -98,7 +98,8 @@ std::string budget_section(const std::vector<nlohmann::json>& rows,
          "captures again when the object's largest motion in the impostor since the last capture "
          "(a few vertices projected by that capture's camera) passes its threshold. Capture "
          "time is wall-clock (culling, subdivision, draw), charged to the frames that capture; "
-         "the errors are over all frames, so they include the error built up between captures. "
+         "the errors are over all frames and all their truth hits (a miss scoring one bounding "
+         "radius), so they include the error built up between captures. "
          "The exact method's time is Embree's BVH rebuild for the moved object plus its trace "
          "of the frame's secondary rays (steady clock). Per-frame numbers: `frames.csv`; each "
          "point's "
@@ -110,7 +111,8 @@ std::string budget_section(const std::vector<nlohmann::json>& rows,
                          : "") +
          same_values_note(rows) +
          "| point | object | motion | camera | policy | captures / frames | capture ms per frame | "
-         "coverage mean | worst | pos. err mean | worst | exact ms per frame (BVH + trace) | "
+         "coverage mean | worst | pos. err (all rays) mean | worst | exact ms per frame (BVH + "
+         "trace) | "
          "sequence |\n"
          "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n" +
          table;

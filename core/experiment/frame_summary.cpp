@@ -55,9 +55,10 @@ nlohmann::json budget_summary(const Point& p, const nlohmann::json& frames) {
     if (!f.contains("coverage") || !f["coverage"].is_number()) continue;  // no truth hits
     ++scored;
     coverage += f["coverage"].get<double>();
-    error += f["position_error_mean"].get<double>();
+    // Over all the frame's truth hits, so a ray lost between captures counts as a miss.
+    error += f["position_error_all_mean"].get<double>();
     worst_coverage = std::min(worst_coverage, f["coverage"].get<double>());
-    worst_error = std::max(worst_error, f["position_error_mean"].get<double>());
+    worst_error = std::max(worst_error, f["position_error_all_mean"].get<double>());
   }
   const double n = double(std::max<size_t>(frames.size(), 1));
   const CapturePolicy policy = p.settings.impostor.capture_policy;
@@ -72,8 +73,8 @@ nlohmann::json budget_summary(const Point& p, const nlohmann::json& frames) {
   if (scored == 0) return b;  // shares of nothing: left out, not 0
   b["coverage_mean"] = coverage / double(scored);
   b["coverage_worst"] = worst_coverage;
-  b["position_error_mean"] = error / double(scored);
-  b["position_error_worst"] = worst_error;
+  b["position_error_all_mean"] = error / double(scored);
+  b["position_error_all_worst"] = worst_error;
   return b;
 }
 

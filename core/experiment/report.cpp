@@ -41,11 +41,15 @@ constexpr ResultColumn kResultColumns[] = {
     {"band", "band coverage", "coverage of the truth hits in the reference's silhouette band"},
     {"hidden", "hidden coverage",
      "coverage of the truth hits hidden from a pinhole at the impostor centre"},
-    {"false hits", "false hit rate", "share of the method's hits where the truth sees nothing"},
+    {"false hits", "false hit rate", "share of the rays the truth misses that the method hits"},
     {"wrong surface", "wrong surface rate",
-     "share of the rays both hit where the method's hit is over 0.02 bounding radii off"},
-    {"pos. err", "position error",
-     "mean distance from the method's hit to the true one over the rays both hit, bounding radii"},
+     "share of the ground-truth hits the method hits but not within the tolerance on their object"},
+    {"pos. err", "all-rays position error",
+     "mean distance from the method's hit to the true one over the ground-truth hits, a miss "
+     "scoring one bounding radius, bounding radii"},
+    {"pos. err (hits)", "position error",
+     "mean distance from the method's hit to the true one over the rays both hit, bounding radii; "
+     "a dash where none"},
     {"PSNR dB", "image psnr", "PSNR of the shaded reflection against the ground truth's, dB"},
     {"steps", "steps", "mean search steps per ray"},
     {"cells", "cells", "mean texels and pyramid cells a search read per ray"},
@@ -66,6 +70,12 @@ std::string cell(const nlohmann::json& row, const std::string& key, const char* 
   if (v.is_number_float()) return fmt::format(fmt::runtime(format), v.get<double>());
   if (v.is_string()) return v.get<std::string>();
   return v.dump();
+}
+
+// An error of no rays is undefined, a dash; a column the row lacks stays empty.
+std::string error_cell(const nlohmann::json& row, const Column& c) {
+  if (row.contains(c.name) && row[c.name].is_null()) return "—";
+  return cell(row, c.name);
 }
 
 std::string percent(const nlohmann::json& row, const std::string& key) {
@@ -229,14 +239,14 @@ std::filesystem::path write_report(const std::filesystem::path& dir, ReportScope
                           cell(row, kCaptureRasterDepthErrorP99.name, "{:.1e}"))
             : "";
     md += fmt::format(
-        " {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+        " {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
         counted(row, kMetricsCoverage, kMetricsCovered, kMetricsTruthHits),
         counted(row, kMetricsHitRate, kMetricsBothHit, kMetricsTruthHits),
         counted(row, kMetricsBandCoverage, kMetricsBandCovered, kMetricsBandTruthHits),
         counted(row, kMetricsHiddenCoverage, kMetricsHiddenCovered, kMetricsHiddenTruthHits),
-        counted(row, kMetricsFalseHitRate, kMetricsFalseHits, kMetricsHits),
-        counted(row, kMetricsWrongSurfaceRate, kMetricsWrongSurfaces, kMetricsBothHit),
-        cell(row, kMetricsPositionErrorMean.name),
+        counted(row, kMetricsFalseHitRate, kMetricsFalseHits, kMetricsTruthMisses),
+        counted(row, kMetricsWrongSurfaceRate, kMetricsWrongSurfaces, kMetricsTruthHits),
+        error_cell(row, kMetricsPositionErrorAllMean), error_cell(row, kMetricsPositionErrorMean),
         no_truth ? "n/a" : cell(row, kMetricsImagePsnrDb.name, "{:.1f}"),
         cell(row, kMetricsStepsMean.name, "{:.1f}"), cell(row, kMetricsCellsMean.name, "{:.1f}"),
         cell(row, kMetricsNsPerRay.name, "{:.1f}"),

@@ -120,7 +120,7 @@ std::string score_markdown(const ScoreResult& r) {
       "faster); * where the camera has a point on the scene's front.\n\n";
   md +=
       "| scene | camera | method, resolution | coverage | band coverage | hidden coverage | "
-      "position error | PSNR dB | ns per ray | capture ms | front |\n";
+      "position error (all rays) | PSNR dB | ns per ray | capture ms | front |\n";
   md += "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   const auto best = best_points(r);
   for (const SuiteScene& s : r.scenes)

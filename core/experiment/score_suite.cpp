@@ -143,8 +143,8 @@ ScorePoint score_point_of(const std::string& text) {
     band_truth += count(f, "band_truth_hits");
     hidden += count(f, "hidden_covered");
     hidden_truth += count(f, "hidden_truth_hits");
-    if (f.contains("position_error_mean") && f["position_error_mean"].is_number()) {
-      error += f["position_error_mean"].get<double>();
+    if (f.contains("position_error_all_mean") && f["position_error_all_mean"].is_number()) {
+      error += f["position_error_all_mean"].get<double>();
       ++errors;
     }
     if (f.contains("image_psnr_db") && f["image_psnr_db"].is_number()) {

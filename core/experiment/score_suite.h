@@ -38,7 +38,7 @@ struct ScorePoint {
   int64_t resolution = 0;
   size_t frames = 0, truth_hits = 0;
   std::optional<double> coverage, band_coverage, hidden_coverage;
-  std::optional<double> position_error;  // mean over frames, bounding radii
+  std::optional<double> position_error;  // mean over frames of the all-rays error, bounding radii
   std::optional<double> psnr_db;         // mean over frames
   double ns_per_ray = 0;
   double capture_ms = 0;  // the capture's GPU submission time
