@@ -2,12 +2,16 @@
 """An independent recomputation of one point's shares from its own files: rays.npy (per secondary
 ray), reference.npy (per reference texel) and metrics.json. It rebuilds the reference camera's
 projection, the band (coverage and depth edges, widened), the hidden set (the recorded first
-surface against the distance to the truth point), correct hits within the tolerance and false
-hits with numpy alone, and requires the counts and shares of metrics.json exactly.
+surface against the distance to the truth point), covered hits (within the tolerance, on the
+truth's object), wrong surfaces (the other hits of truth rays), false hits and the position
+errors over the rays both hit and over every truth hit (a miss scoring one bounding radius) with
+numpy alone, and requires the counts, shares and errors of metrics.json exactly. The records
+hold no ray origins nor normals: the t, angle, normal and pixel errors are not recomputed.
 
 usage: metrics_crosscheck.py RESULTS_DIR   (every point folder with rays.npy is checked)
 """
 import json
+import math
 import os
 import sys
 
@@ -55,11 +59,27 @@ def band_of(covered, depth, jump, k):
     return band
 
 
+INTEGERS = ("pixel", "truth_object", "method_object")
+MISS_PENALTY_RADII = 1.0  # core/metrics/miss_penalty.h: a miss's position error
+
+
+def summary(errors):
+    """Mean summed in ray order and nearest-rank 95th percentile, as core/metrics/error_samples.cpp;
+    None (null) for no rays."""
+    if not errors:
+        return None, None
+    total = 0.0
+    for e in errors:
+        total += e
+    k = min(len(errors) - 1, math.ceil(0.95 * len(errors)) - 1)
+    return total / len(errors), sorted(errors)[k]
+
+
 def load_records(path, flags):
     """The file's records: flags bool, the eye pixel uint32, the rest float64 (docs/store.md)."""
     records = np.load(path)
     for name in records.dtype.names:
-        want = np.dtype(bool if name in flags else np.uint32 if name == "pixel" else np.float64)
+        want = np.dtype(bool if name in flags else np.uint32 if name in INTEGERS else np.float64)
         assert records.dtype[name] == want, f"{path}: field {name} is {records.dtype[name]}, expected {want}"
     return records
 
@@ -98,22 +118,36 @@ def check(point_dir):
 
     e = xm - xt
     error = np.sqrt(e[:, 0] * e[:, 0] + e[:, 1] * e[:, 1] + e[:, 2] * e[:, 2])
-    correct = truth & hit & (error <= m["hit_tolerance_world"])
+    both = truth & hit
+    same_object = rays["method_object"] == rays["truth_object"]
+    correct = both & (error <= m["hit_tolerance_world"]) & same_object
+    wrong_surface = both & ~correct
 
     def share(a, b):
         return None if b == 0 else a / b
 
     found = {
-        "truth_hits": int(truth.sum()), "hits": int(hit.sum()), "both_hit": int((truth & hit).sum()),
+        "truth_hits": int(truth.sum()), "truth_misses": int((~truth).sum()), "hits": int(hit.sum()),
+        "both_hit": int(both.sum()),
         "band_truth_hits": int(in_band.sum()), "hidden_truth_hits": int(hidden.sum()),
         "covered": int(correct.sum()), "band_covered": int((correct & in_band).sum()),
         "hidden_covered": int((correct & hidden).sum()), "false_hits": int((hit & ~truth).sum()),
+        "wrong_surfaces": int(wrong_surface.sum()),
     }
+    # Every truth hit is covered, a wrong surface or missed, once.
+    assert found["covered"] + found["wrong_surfaces"] + int((truth & ~hit).sum()) == found["truth_hits"]
     found["coverage"] = share(found["covered"], found["truth_hits"])
     found["hit_rate"] = share(found["both_hit"], found["truth_hits"])
     found["band_coverage"] = share(found["band_covered"], found["band_truth_hits"])
     found["hidden_coverage"] = share(found["hidden_covered"], found["hidden_truth_hits"])
-    found["false_hit_rate"] = share(found["false_hits"], found["hits"])
+    found["false_hit_rate"] = share(found["false_hits"], found["truth_misses"])
+    found["wrong_surface_rate"] = share(found["wrong_surfaces"], found["truth_hits"])
+    radii = [float(v) / r for v in error]
+    hits_only = [radii[i] for i in np.flatnonzero(both)]
+    every = [min(radii[i], MISS_PENALTY_RADII) if hit[i] else MISS_PENALTY_RADII
+             for i in np.flatnonzero(truth)]
+    found["position_error_mean"], found["position_error_p95"] = summary(hits_only)
+    found["position_error_all_mean"], found["position_error_all_p95"] = summary(every)
     wrong = {k: (v, m.get(k)) for k, v in found.items() if m.get(k) != v}
     # The flags recorded per ray must be those recomputed here, ray for ray.
     if not np.array_equal(in_band, rays["in_band"]):
@@ -131,7 +165,9 @@ def main(results):
         found, wrong = check(os.path.join(results, p))
         print(f"{p}: coverage {found['covered']}/{found['truth_hits']}, band {found['band_covered']}/"
               f"{found['band_truth_hits']}, hidden {found['hidden_covered']}/{found['hidden_truth_hits']}, "
-              f"false hits {found['false_hits']}/{found['hits']}" + (f"; DIFFERS {wrong}" if wrong else ""))
+              f"false hits {found['false_hits']}/{found['truth_misses']}, wrong surfaces "
+              f"{found['wrong_surfaces']}/{found['truth_hits']}, position error (every truth hit) "
+              f"{found['position_error_all_mean']}" + (f"; DIFFERS {wrong}" if wrong else ""))
         failed |= bool(wrong)
     if failed:
         sys.exit(1)

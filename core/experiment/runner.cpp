@@ -320,7 +320,8 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
                               scene.scene,   *r.reference,
                               radius,        hit_tolerance_world(p, *r.reference, radius)};
       write_images(dir, r.truth->rays, *r.metrics, ref, meta);
-      write_ray_records(dir, r.truth->rays, r.truth->truth, first_outcomes, *r.reference);
+      write_ray_records(dir, r.truth->rays, r.truth->truth, first_outcomes, r.metrics->hit_object,
+                        *r.reference);
     }
   }
   const SceneStage& scene = scene_of(p, p.frames[0], caches, ran);

@@ -6,9 +6,10 @@ namespace occam {
 
 void write_ray_records(const std::filesystem::path& dir, const SecondaryRays& rays,
                        std::span<const Hit> truth, std::span<const RayOutcome> outcomes,
-                       const ReferenceSet& reference) {
+                       std::span<const uint32_t> method_object, const ReferenceSet& reference) {
   const size_t n = truth.size();
   std::vector<uint32_t> pixel(rays.pixel.begin(), rays.pixel.end());
+  std::vector<uint32_t> truth_object(n, 0), hit_object(method_object.begin(), method_object.end());
   std::vector<bool> truth_hit(n), method_hit(n), in_band(n), hidden(n);
   std::vector<double> tx(n, 0.0), ty(n, 0.0), tz(n, 0.0), mx(n, 0.0), my(n, 0.0), mz(n, 0.0),
       first_surface(n);
@@ -19,6 +20,7 @@ void write_ray_records(const std::filesystem::path& dir, const SecondaryRays& ra
     hidden[i] = reference.hidden[i] != 0;
     first_surface[i] = reference.first_surface[i];
     if (truth[i].hit()) {
+      truth_object[i] = truth[i].object + 1;
       const glm::dvec3 x = rays.rays[i].origin + truth[i].t * rays.rays[i].direction;
       tx[i] = x.x, ty[i] = x.y, tz[i] = x.z;
     }
@@ -32,10 +34,12 @@ void write_ray_records(const std::filesystem::path& dir, const SecondaryRays& ra
                                        {"truth_x", std::move(tx)},
                                        {"truth_y", std::move(ty)},
                                        {"truth_z", std::move(tz)},
+                                       {"truth_object", std::move(truth_object)},
                                        {"method_hit", std::move(method_hit)},
                                        {"method_x", std::move(mx)},
                                        {"method_y", std::move(my)},
                                        {"method_z", std::move(mz)},
+                                       {"method_object", std::move(hit_object)},
                                        {"in_band", std::move(in_band)},
                                        {"hidden", std::move(hidden)},
                                        {"first_surface", std::move(first_surface)}});
