@@ -63,6 +63,8 @@ class Schema:
         return f"{title} ({unit})" if unit else title
 
 
+# The error axis of the plots: over every truth hit, a miss scoring one bounding radius.
+ALL_RAYS_POSITION_ERROR = "metrics.position_error_all_mean"
 S = None  # the folder's Schema, read by main
 FIGURES = None  # the folder's Figures, written to its plots.json by main
 
@@ -135,34 +137,39 @@ def error_vs_time_plot(folder, rows):
     its own Pareto front, and the exact trace (Embree on the same rays) as a star at error 0.
     Writes fronts.json (each scene's front, by point id) beside the PNG; returns the PNG's name."""
     ns, exact_ns = S["metrics.ns_per_ray"], S["exact.ns_per_ray"]
+    # Errors over every truth hit, a miss scoring its penalty (docs/metrics.md): an error over
+    # the hits alone would put a method that answers little at the front.
     errors = [("image RMSE vs ground truth", S["metrics.image_rmse"], "linear"),
-              (S.titled("metrics.position_error_mean", "mean position error"),
-               S["metrics.position_error_mean"], "log")]
+              (S.titled(ALL_RAYS_POSITION_ERROR, "mean position error, every truth hit"),
+               S[ALL_RAYS_POSITION_ERROR], "log")]
     scenes = sorted({scene_of(r) for r in rows})
     names = scene_names(scenes)
     # A colour per setting of the varied parameters that are not the scene's (panels).
     of, palette, names_of = coloured(rows, [k for k in varying(rows, S) if not is_scene_key(k)])
     setting = {id(r): s for r, s in zip(rows, of)}
     fig, axes = plt.subplots(len(scenes), 2, figsize=(11, 4.2 * len(scenes)), squeeze=False)
-    fronts = {}
+    fronts, unplaced = {}, []
     for row_axes, sc in zip(axes, scenes):
         members = [r for r in rows if scene_of(r) == sc]
-        xs = [max(r.get(ns) or 0.0, 1e-3) for r in members]
         exact = sorted(r[exact_ns] for r in members if r.get(exact_ns))
         fronts[names[sc]] = {}
         for ax, (title, key, scale) in zip(row_axes, errors):
             floor = 1e-7 if scale == "log" else 0.0
-            ys = [max(r.get(key) or 0.0, floor) for r in members]
+            # An undefined error (null: no ray measured) has no place on the axis nor the front.
+            placed = [r for r in members if is_number(r.get(key))]
+            unplaced += [(names[sc], key, r[S["point"]]) for r in members if not is_number(r.get(key))]
+            xs = [max(r.get(ns) or 0.0, 1e-3) for r in placed]
+            ys = [max(r[key], floor) for r in placed]
             for g, colour in palette.items():
-                idx = [i for i, r in enumerate(members) if setting[id(r)] == g]
+                idx = [i for i, r in enumerate(placed) if setting[id(r)] == g]
                 if idx:
                     ax.scatter([xs[i] for i in idx], [ys[i] for i in idx], label=names_of[g],
                                s=28, color=colour)
             front = pareto(list(zip(xs, ys)))
-            fronts[names[sc]][key] = [members[i][S["point"]] for i in front]
+            fronts[names[sc]][key] = [placed[i][S["point"]] for i in front]
             ax.plot([xs[i] for i in front], [ys[i] for i in front], "k--", lw=1,
                     label="Pareto front (this scene)")
-            if exact:
+            if exact and ys:
                 x = exact[len(exact) // 2]
                 bottom = min(ys) if scale == "linear" else min(ys) / 3
                 ax.scatter([x], [0.0 if scale == "linear" else bottom], marker="*", s=160,
@@ -176,9 +183,14 @@ def error_vs_time_plot(folder, rows):
             ax.grid(True, alpha=0.3)
         legend_outside(row_axes[1])
     fig.suptitle("error against run time, per scene (fronts join points of one scene only)")
+    note = None
+    if unplaced:
+        note = "left off, their error undefined (no ray hit by both): " + "; ".join(
+            f"{point} ({key[len('metrics.'):]}, {scene})" for scene, key, point in unplaced)
+        fig.text(0.01, -0.01, "\n".join(textwrap.wrap(note, 160)), fontsize=8, va="top")
     with open(os.path.join(folder, "fronts.json"), "w") as f:
         json.dump(fronts, f, indent=2)
-    return FIGURES.save(fig, "error_vs_time.png", 110)
+    return FIGURES.save(fig, "error_vs_time.png", 110, note=note)
 
 
 def pasman_error(theta_deg, r, d):
@@ -224,7 +236,8 @@ def eye_angle_plot(folder, points):
     setting = {p[S["point"]]: s for p, s in zip(mine, of)}
     styles = ["-", "--", ":", "-."]
     panels = [(S["metrics.coverage"], "coverage"), (S["metrics.band_coverage"], "band coverage"),
-              (S["metrics.position_error_mean"], S.titled("metrics.position_error_mean", "mean position error")),
+              (S[ALL_RAYS_POSITION_ERROR],
+               S.titled(ALL_RAYS_POSITION_ERROR, "mean position error, every truth hit")),
               (S["metrics.image_psnr_db"], S.titled("metrics.image_psnr_db", "reflection PSNR"))]
     fig, axes = plt.subplots(2, 2, figsize=(12, 8.5))
     order = lambda item: (item[1][0].get(obj_key, ""), item[1][0].get(camera_key, ""), item[0])
@@ -274,8 +287,8 @@ def budget_plot(folder, points):
         return None
     frame, recaptured = S["metrics.frame"], S["metrics.recaptured"]
     panels = [(S["metrics.coverage"], "coverage"),
-              (S["metrics.position_error_mean"],
-               S.titled("metrics.position_error_mean", "mean position error")),
+              (S[ALL_RAYS_POSITION_ERROR],
+               S.titled(ALL_RAYS_POSITION_ERROR, "mean position error, every truth hit")),
               (S["metrics.frame_ms"], S.titled("metrics.frame_ms", "frame time: capture + search"))]
     fig, axes = plt.subplots(1, 3, figsize=(17, 4.5))
     # A colour per setting of every varied parameter (camera, its parameters, motion, policy).

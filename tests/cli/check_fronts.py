@@ -2,9 +2,10 @@
 """experiments/plot_results.py draws one Pareto front per scene: on a results folder of two
 scenes, fronts.json must hold one front per scene for each error, each the front of that scene's
 points alone (no point of another scene on it), and every point of the folder must carry the
-exact trace's time and its speedup against it. The same points with their objects renamed to two
-meshes of one file name in different folders must still give two fronts, each named by the
-folder that tells its mesh apart.
+exact trace's time and its speedup against it. The error axis is over every truth hit; a point
+whose error is undefined (null) is left off that axis and its front, with a note. The same
+points with their objects renamed to two meshes of one file name in different folders must
+still give two fronts, each named by the folder that tells its mesh apart.
 
 Usage: check_fronts.py plot_results.py results/<name>"""
 import json
@@ -42,27 +43,60 @@ for scene, by_error in fronts.items():
         objects = {object_of[p] for p in front}
         assert len(objects) == 1, f"{scene} {error}: a front across scenes: {objects}"
         obj = objects.pop()
-        floor = 1e-7 if error == "metrics.position_error_mean" else 0.0
-        members = [(r["point"], max(r["metrics.ns_per_ray"], 1e-3), max(r.get(error) or 0.0, floor))
-                   for r in rows if r["param.scene.object"] == obj]
+        floor = 1e-7 if error == "metrics.position_error_all_mean" else 0.0
+        members = [(r["point"], max(r["metrics.ns_per_ray"], 1e-3), max(r[error], floor))
+                   for r in rows if r["param.scene.object"] == obj and r.get(error) is not None]
         assert sorted(front) == pareto(members), (scene, error, front, pareto(members))
+assert all("metrics.position_error_all_mean" in by_error for by_error in fronts.values()), fronts
 for r in rows:
     assert r.get("exact.ns_per_ray", 0) > 0, r["point"]
     assert r.get("metrics.speedup_vs_exact", 0) > 0, r["point"]
     assert r.get("metrics.submit_ms") is not None, r["point"]
 
+
+def redrawn(edit):
+    """The fronts and plots.json of the folder's rows, each changed by `edit`, drawn apart."""
+    with tempfile.TemporaryDirectory() as copy:
+        shutil.copy(os.path.join(folder, "columns.json"), copy)
+        with open(os.path.join(copy, "results.jsonl"), "w") as out:
+            for line in open(os.path.join(folder, "results.jsonl")):
+                if line.strip():
+                    out.write(json.dumps(edit(json.loads(line))) + "\n")
+        draw(copy)
+        return (json.load(open(os.path.join(copy, "fronts.json"))),
+                {f["file"]: f for f in json.load(open(os.path.join(copy, "plots.json")))["figures"]})
+
+
+# A point whose errors are undefined (no ray hit by both, as with intersect.max_steps = 1) and
+# that is the fastest of its scene is left off the error axis and its front, with a note; placed
+# at 0 it would be the whole front.
+fastest = min(rows, key=lambda r: r["metrics.ns_per_ray"])["point"]
+
+
+def unmeasured(r):
+    if r.get("point") == fastest:
+        r.update({"metrics.hits": 0, "metrics.both_hit": 0, "metrics.covered": 0,
+                  "metrics.position_error_mean": None, "metrics.position_error_all_mean": None})
+    return r
+
+
+undefined_fronts, undefined_plots = redrawn(unmeasured)
+for scene, by_error in undefined_fronts.items():
+    assert fastest not in by_error["metrics.position_error_all_mean"], (scene, by_error)
+    assert by_error["metrics.position_error_all_mean"], (scene, "an empty front")
+note = undefined_plots["error_vs_time.png"].get("note") or ""
+assert fastest in note and "undefined" in note, note
+
 # Two meshes named x.obj in folders a/ and b/: the table's rows with their objects renamed.
 renamed = dict(zip(sorted(set(object_of.values())), ["/data/a/x.obj", "/data/b/x.obj"]))
-with tempfile.TemporaryDirectory() as twins:
-    shutil.copy(os.path.join(folder, "columns.json"), twins)
-    with open(os.path.join(twins, "results.jsonl"), "w") as out:
-        for line in open(os.path.join(folder, "results.jsonl")):
-            if line.strip():
-                r = json.loads(line)
-                r["param.scene.object"] = renamed.get(r.get("param.scene.object"), r.get("param.scene.object"))
-                out.write(json.dumps(r) + "\n")
-    draw(twins)
-    twin_fronts = json.load(open(os.path.join(twins, "fronts.json")))
+
+
+def rename(r):
+    r["param.scene.object"] = renamed.get(r.get("param.scene.object"), r.get("param.scene.object"))
+    return r
+
+
+twin_fronts, _ = redrawn(rename)
 # The same fronts as the first drawing's, under the names that tell the folders apart.
 front_of_object = {object_of[by_error[error][0]]: by_error for by_error in fronts.values()
                    for error in by_error}
@@ -70,4 +104,4 @@ assert sorted(twin_fronts) == ["a/x.obj", "b/x.obj"], sorted(twin_fronts)
 for obj, name in ((o, n[len("/data/"):]) for o, n in renamed.items()):
     assert twin_fronts[name] == front_of_object[obj], (name, twin_fronts[name], front_of_object[obj])
 print(f"check_fronts: {len(fronts)} scenes, one front each per error, {len(rows)} points timed; "
-      f"two meshes of one file name: {sorted(twin_fronts)}")
+      f"an undefined error left off; two meshes of one file name: {sorted(twin_fronts)}")

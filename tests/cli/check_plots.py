@@ -98,7 +98,7 @@ assert len({s["label"] for s in lines}) == len(rows), lines
 frames = [json.loads(line) for line in open(os.path.join(moving, "frames.jsonl")) if line.strip()]
 curves = {}
 for f in sorted(frames, key=lambda f: f["metrics.frame"]):
-    curves.setdefault(f["point"], []).append((f["metrics.coverage"], f["metrics.position_error_mean"]))
+    curves.setdefault(f["point"], []).append((f["metrics.coverage"], f["metrics.position_error_all_mean"]))
 alike = len({json.dumps(c) for c in curves.values()}) < len(curves)
 assert (budget["note"] is not None) == alike, (alike, budget["note"])
 assert not alike or flat_text(budget["note"]) in map(flat_text, budget["texts"]), budget
