@@ -3,7 +3,7 @@
 
     experiments/best_setting.py results/tuned
 
-Best is the highest coverage (a hit within the tolerance of the truth), then band coverage.
+Best is the highest coverage (a hit within the tolerance of the truth, on its object), then band coverage.
 Prints a Markdown table; n/a where a share has no denominator.
 """
 import csv

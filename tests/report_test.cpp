@@ -130,5 +130,22 @@ TEST(ReportDefinitions, CarriedPagesLinkOnlyWithinThemselves) {
   }
 }
 
+// A point that answers no ray has no error: a dash in both error columns, not 0.0000; its
+// false hits are over the rays the truth misses and its wrong surfaces over the truth hits.
+TEST_F(ReportTest, AnUndefinedErrorIsADashAndSharesShowTheScenesDenominators) {
+  write_text(results_ / "results.jsonl",
+             "{\"point\": \"none\", \"status\": \"ok\", \"metrics.coverage\": 0.0, "
+             "\"metrics.covered\": 0, \"metrics.truth_hits\": 198, \"metrics.truth_misses\": 2, "
+             "\"metrics.hits\": 1, \"metrics.both_hit\": 0, \"metrics.false_hits\": 1, "
+             "\"metrics.false_hit_rate\": 0.5, \"metrics.wrong_surfaces\": 0, "
+             "\"metrics.wrong_surface_rate\": 0.0, \"metrics.position_error_mean\": null, "
+             "\"metrics.position_error_all_mean\": 1.0}\n");
+  const DataDirOverride data((root_ / "data").string());
+  write_report(results_);
+  const std::string md = read_text(results_ / "report.md");
+  EXPECT_TRUE(has(md, "| 50.00% (1/2) | 0.00% (0/198) | 1.0000 | — |")) << md;
+  EXPECT_FALSE(has(md, "0.0000")) << md;
+}
+
 }  // namespace
 }  // namespace occam
