@@ -289,10 +289,23 @@ TEST_F(Experiment, EveryCameraOfASceneHasTheSameDenominators) {
   for (size_t i = 0; i < metrics.size(); ++i) {
     const std::string what =
         plan.points[i].text("impostor.camera") + "/" + plan.points[i].text("intersect.method");
-    for (const char* key : {"rays", "truth_hits", "band_truth_hits", "hidden_truth_hits"})
+    for (const char* key :
+         {"rays", "truth_hits", "truth_misses", "band_truth_hits", "hidden_truth_hits"})
       EXPECT_EQ(metrics[i][key], metrics[0][key]) << key << " of " << what;
     EXPECT_EQ(references[i], references[0]) << what;
-    EXPECT_LE(metrics[i]["covered"].get<size_t>(), metrics[i]["both_hit"].get<size_t>()) << what;
+    const auto count = [&](const char* key) { return metrics[i][key].get<size_t>(); };
+    EXPECT_LE(count("covered"), count("both_hit")) << what;
+    // Each truth hit is covered, a wrong surface or missed; the rates are over the scene's rays.
+    EXPECT_EQ(
+        count("covered") + count("wrong_surfaces") + (count("truth_hits") - count("both_hit")),
+        count("truth_hits"))
+        << what;
+    EXPECT_EQ(metrics[i]["false_hit_rate"],
+              double(count("false_hits")) / double(count("truth_misses")))
+        << what;
+    EXPECT_EQ(metrics[i]["wrong_surface_rate"],
+              double(count("wrong_surfaces")) / double(count("truth_hits")))
+        << what;
   }
   const nlohmann::json& envmap = metrics[0];
   ASSERT_EQ(plan.points[0].text("intersect.method"), "envmap");
