@@ -407,11 +407,16 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
         (face_camera.empty() ? "" : canonical_of(p.params, face_camera + ".")));
     const bool truth = settings.metrics.ground_truth;
     const bool analytic = settings.metrics.truth == Truth::kAnalytic;
-    if (truth && analytic && !analytic_object(object, shape))
+    // Refracted rays through a built-in glass trace its closed form, whatever the object.
+    const SceneSettings& scene = settings.scene;
+    const bool smooth_glass =
+        scene.refracts() &&
+        smooth_reflector(scene.reflector, scene.reflector_center, scene.reflector_radius);
+    if (truth && analytic && !analytic_object(object, shape) && !smooth_glass)
       throw Error(located.at("metrics.truth").where,
                   fmt::format("key 'metrics.truth' = \"analytic\" needs a procedural object "
-                              "with a closed form (procedural:<{}>), not {}; expected truth = "
-                              "\"embree\"",
+                              "with a closed form (procedural:<{}>), not {}, or rays refracted "
+                              "through a glass sphere or torus; expected truth = \"embree\"",
                               join(analytic_object_names(), "|"), quoted(object)));
     if (truth && analytic && moving)
       throw Error(located.at("metrics.truth").where,

@@ -17,8 +17,8 @@ SecondaryRays truth_rays(const Point& p, const Reflector& reflector, const Eye& 
     return make_secondary_rays(reflector, eye, resolution, SecondaryKind::kReflect);
   if (scene.exit == ExitMethod::kSingle || reflector.shape == ReflectorShape::kPlane)
     return make_secondary_rays(reflector, eye, resolution, SecondaryKind::kRefract, scene.eta);
-  return exact_exit_rays(trace_refraction_paths(reflector, eye, resolution,
-                                                solid_refraction_params(p),
+  return exact_exit_rays(trace_refraction_paths(*point_glass(p, reflector), glass_bounds(reflector),
+                                                eye, resolution, solid_refraction_params(p),
                                                 [&](const Ray& r) { return object.trace(r); }))
       .rays;
 }

@@ -235,7 +235,7 @@ const FieldTable<MetricsSettings>& metrics_fields() {
             "trace Embree ground truth; without it only hits and time are recorded"),
       choice("truth", &S::truth, kTruths,
              "ground truth: Embree on the object's mesh, or the exact surfaces a procedural "
-             "object tessellates (closed forms in double)"),
+             "object or a glass torus tessellates (closed forms in double)"),
       field("band_px", &S::band_px, "half width of the silhouette band, reference texels",
             between(0, 64)),
       field("band_depth_jump", &S::band_depth_jump,

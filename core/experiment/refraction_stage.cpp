@@ -9,6 +9,7 @@
 
 #include "cameras/registry.h"
 #include "impostor/placement.h"
+#include "reflect/reflector_setup.h"
 
 #include "refract/back_search_exit.h"
 #include "refract/glass_face_raster.h"
@@ -69,6 +70,16 @@ SolidRefractionParams solid_refraction_params(const Point& p) {
   return params;
 }
 
+std::optional<AnalyticPrimitive> point_smooth_glass(const Point& p) {
+  const SceneSettings& scene = p.settings.scene;
+  if (p.settings.metrics.truth != Truth::kAnalytic) return std::nullopt;
+  return smooth_reflector(scene.reflector, scene.reflector_center, scene.reflector_radius);
+}
+
+std::unique_ptr<GlassSurface> point_glass(const Point& p, const Reflector& glass) {
+  return glass_of(glass, point_smooth_glass(p));
+}
+
 std::vector<std::unique_ptr<GlassFaceMap>> capture_face_maps(const Point& p, ExitMethod method,
                                                              const Reflector& glass,
                                                              const GlassSurface& surface,
@@ -87,8 +98,9 @@ std::vector<std::unique_ptr<GlassFaceMap>> capture_face_maps(const Point& p, Exi
   std::vector<std::unique_ptr<GlassFaceMap>> maps;
   if (scene.face_map_capture == CapturePath::kRaster) {
     if (!context) throw Error("raster face maps need a Vulkan context");
-    maps = raster_glass_faces(*context, glass_mesh(glass), glass_bounds(glass), eye.position,
-                              resolution, layers, camera, camera_params);
+    maps =
+        raster_glass_faces(*context, glass_mesh(glass, point_smooth_glass(p)), glass_bounds(glass),
+                           eye.position, resolution, layers, camera, camera_params);
   } else {
     for (int layer = method == ExitMethod::kTirK ? 0 : kBackFaces; layer < layers; ++layer)
       maps.push_back(capture_glass_faces(surface, glass_bounds(glass), eye.position, resolution,
@@ -112,8 +124,9 @@ RefractionStage build_refraction_stage(const Point& p, const Reflector& glass, c
   }
   if (glass.shape == ReflectorShape::kPlane) return s;  // planning refuses an exact plane
   const SolidRefractionParams params = solid_refraction_params(p);
+  const auto surface = point_glass(p, glass);
   start = std::chrono::steady_clock::now();
-  s.exact = trace_refraction_paths(glass, eye, resolution, params,
+  s.exact = trace_refraction_paths(*surface, glass_bounds(glass), eye, resolution, params,
                                    [&](const Ray& r) { return object.trace(r); });
   s.exact_ms = ms_since(start);
   if (method == ExitMethod::kExact) {
@@ -124,7 +137,6 @@ RefractionStage build_refraction_stage(const Point& p, const Reflector& glass, c
   if (method == ExitMethod::kBackSearch || method == ExitMethod::kWyman05 ||
       method == ExitMethod::kTirK) {
     start = std::chrono::steady_clock::now();
-    const auto surface = glass_of(glass);
     const auto maps = capture_face_maps(p, method, glass, *surface, eye, context);
     s.method_capture_ms = ms_since(start);
     start = std::chrono::steady_clock::now();
@@ -143,7 +155,23 @@ RefractionStage build_refraction_stage(const Point& p, const Reflector& glass, c
 }
 
 nlohmann::json exit_agreement_json(const ExitAgreement& a) {
-  return {{"glass_pixels", a.glass_pixels},
+  nlohmann::json bands = nlohmann::json::array();
+  for (const ImpactBand& b : a.bands)
+    bands.push_back({{"impact_lo", b.lo},
+                     {"impact_hi", b.hi},
+                     {"glass_pixels", b.glass_pixels},
+                     {"compared", b.compared},
+                     {"tir_truth", b.tir_truth},
+                     {"tir_method", b.tir_method},
+                     {"tir_agree", b.tir_agree},
+                     {"exit_point_p50", b.exit_point_p50},
+                     {"exit_point_p99", b.exit_point_p99},
+                     {"exit_dir_rad_p50", b.exit_dir_p50},
+                     {"exit_dir_rad_p99", b.exit_dir_p99}});
+  return {{"truth", a.truth},
+          {"impact_max", a.impact_max},
+          {"impact_bands", std::move(bands)},
+          {"glass_pixels", a.glass_pixels},
           {"method_rays", a.method_rays},
           {"compared", a.compared},
           {"exit_point_p50", a.exit_point_p50},

@@ -44,6 +44,12 @@ bool refraction_key_applies(const std::string& key, const SceneSettings& scene);
 
 // The point's index and bounce limit.
 SolidRefractionParams solid_refraction_params(const Point& p);
+// The closed form of the point's glass where metrics.truth = "analytic" asks for it (a built-in
+// sphere or torus), else none.
+std::optional<AnalyticPrimitive> point_smooth_glass(const Point& p);
+// The point's glass: with metrics.truth = "analytic" a built-in torus is its closed form
+// (refract/glass_surface.h), not the mesh that tessellates it; a sphere always is.
+std::unique_ptr<GlassSurface> point_glass(const Point& p, const Reflector& glass);
 
 // The face maps the point's exit method reads (the back faces for back_search and wyman05, the
 // faces of scene.face_layer_pairs spans for tir_k), through scene.face_map_camera, captured

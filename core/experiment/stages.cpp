@@ -88,14 +88,15 @@ std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& 
   }
   if (!p.settings.metrics.ground_truth) return t;
   t->truth.resize(t->rays.rays.size());
-  if (p.settings.metrics.truth == Truth::kEmbree) {
+  const std::vector<AnalyticPrimitive> shapes =
+      analytic_shapes(p.settings.scene.object, point_shape(p));
+  // An object with no closed form (behind analytic glass: planning allows no other) by Embree.
+  if (p.settings.metrics.truth == Truth::kEmbree || shapes.empty()) {
     const auto start = std::chrono::steady_clock::now();
     s.tracer->trace(t->rays.rays, t->truth);
     t->trace_ms = milliseconds_since(start);
     return t;
   }
-  const std::vector<AnalyticPrimitive> shapes =
-      analytic_shapes(p.settings.scene.object, point_shape(p));
   tbb::parallel_for(size_t(0), t->rays.rays.size(),
                     [&](size_t i) { t->truth[i] = trace_analytic(shapes, t->rays.rays[i]); });
   return t;

@@ -48,15 +48,32 @@ Reflector make_reflector(std::string_view shape, const glm::dvec3& center, doubl
     r.shape = ReflectorShape::kPlane;
     r.normal = glm::normalize(-center);
   } else if (shape == "torus") {
+    const AnalyticPrimitive torus = *smooth_reflector(shape, center, radius);
     r.shape = ReflectorShape::kMesh;
-    r.mesh = make_torus(radius, 0.35 * radius, 96, 32);
-    r.mesh.transform(make_transform(center, {1, 0, 0}, 60.0, 1.0));
+    r.mesh = make_torus(torus.size.x, torus.size.y, 96, 32);
+    r.mesh.transform(torus.to_world);
   } else if (!built_in_shape(shape)) {
     r.shape = ReflectorShape::kMesh;
     r.mesh = reflector_object(std::string(shape), where);  // bounding radius 1 at the origin
     r.mesh.transform(make_transform(center, {1, 0, 0}, 0.0, radius));
   }
   return r;
+}
+
+std::optional<AnalyticPrimitive> smooth_reflector(std::string_view shape, const glm::dvec3& center,
+                                                  double radius) {
+  AnalyticPrimitive s;
+  if (shape == "sphere") {
+    s.size = glm::dvec3(radius);
+    s.to_world = make_transform(center, {1, 0, 0}, 0.0, 1.0);
+    return s;
+  }
+  if (shape != "torus") return std::nullopt;
+  // Tilted about x so that an eye beside it sees through the hole and across the tube twice.
+  s.kind = AnalyticPrimitive::Kind::kTorus;
+  s.size = {radius, 0.35 * radius, 0.0};
+  s.to_world = make_transform(center, {1, 0, 0}, 60.0, 1.0);
+  return s;
 }
 
 glm::dvec3 default_eye(std::string_view shape) {

@@ -1,8 +1,10 @@
 #pragma once
 // Building a reflector from its descriptor values, and where an eye should look to see the
 // object in it. Shared by `occam compare` and the experiment runner.
+#include <optional>
 #include <string_view>
 
+#include "scene/analytic_primitive.h"
 #include "scene/scene.h"
 #include "util/error.h"
 
@@ -13,6 +15,11 @@ namespace occam {
 // bounding radius `radius` about `center`. A mesh is loaded once per process.
 Reflector make_reflector(std::string_view shape, const glm::dvec3& center, double radius,
                          const SourceLocation& where = {"scene.reflector"});
+
+// The closed form of a built-in shape as make_reflector places it: the sphere, or the torus its
+// mesh tessellates (96 x 32); none for the plane and for objects.
+std::optional<AnalyticPrimitive> smooth_reflector(std::string_view shape, const glm::dvec3& center,
+                                                  double radius);
 
 // Fails, located at `where`, for a shape that is neither built in nor an object that exists.
 void check_reflector(const std::string& shape, const SourceLocation& where);

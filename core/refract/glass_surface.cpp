@@ -20,6 +20,7 @@ class MeshGlass final : public GlassSurface {
     if (!h.hit() || glm::length(h.normal) == 0.0f) return std::nullopt;
     return GlassHit{h.t, glm::dvec3(h.normal)};
   }
+  std::string truth_name() const override { return "Embree mesh"; }
 
  private:
   std::unique_ptr<EmbreeTracer> tracer_;
@@ -36,6 +37,18 @@ class AnalyticGlass final : public GlassSurface {
       if (const auto h = intersect(s, ray); h && (!best || h->t < best->t))
         best = GlassHit{h->t, h->normal};
     return best;
+  }
+  std::string truth_name() const override {
+    if (shapes_.size() > 1) return "analytic solid";
+    switch (shapes_.front().kind) {
+      case AnalyticPrimitive::Kind::kSphere:
+        return "analytic sphere";
+      case AnalyticPrimitive::Kind::kTorus:
+        return "analytic torus";
+      case AnalyticPrimitive::Kind::kBox:
+        return "analytic box";
+    }
+    return "analytic solid";
   }
 
  private:

@@ -4,6 +4,7 @@
 // impostors see it) and the exact surfaces procedural objects tessellate (closed forms in double).
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "math/ray.h"
@@ -22,6 +23,8 @@ class GlassSurface {
   virtual ~GlassSurface() = default;
   // The nearest crossing with t in (ray.t_min, ray.t_max), or none.
   virtual std::optional<GlassHit> hit(const Ray& ray) const = 0;
+  // What the surface is, for the tables: "analytic sphere", "analytic torus", "Embree mesh".
+  virtual std::string truth_name() const = 0;
 };
 
 // A closed triangle mesh traced by Embree (its geometric, faceted normals).

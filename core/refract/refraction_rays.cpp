@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include <tbb/parallel_for.h>
 
@@ -23,6 +24,20 @@ double quantile(std::vector<double>& v, double q) {
 
 bool leaves(const RefractedPath& p) {
   return p.end == PathEnd::kHitObject || p.end == PathEnd::kEscaped;
+}
+
+// The exit point and direction errors of a set of pixels.
+struct Errors {
+  std::vector<double> point, dir;
+};
+
+constexpr size_t kBands = std::size(kImpactBandEdges) - 1;
+
+// The band of kImpactBandEdges that holds `impact`; the last takes all above its lower edge.
+size_t band_of(double impact) {
+  size_t b = 0;
+  while (b + 1 < kBands && impact >= kImpactBandEdges[b + 1]) ++b;
+  return b;
 }
 
 }  // namespace
@@ -53,7 +68,9 @@ ExitMethod parse_exit_method(std::string_view name, const SourceLocation& where)
                                  did_you_mean(std::string(name), names), join(names, ", ")));
 }
 
-std::unique_ptr<GlassSurface> glass_of(const Reflector& r) {
+std::unique_ptr<GlassSurface> glass_of(const Reflector& r,
+                                       const std::optional<AnalyticPrimitive>& smooth) {
+  if (smooth && r.shape != ReflectorShape::kPlane) return analytic_glass({*smooth});
   if (r.shape == ReflectorShape::kSphere) {
     AnalyticPrimitive sphere;
     sphere.size = glm::dvec3(r.radius);
@@ -71,7 +88,10 @@ BoundingSphere glass_bounds(const Reflector& r) {
   return {r.center, r.radius};
 }
 
-TriangleMesh glass_mesh(const Reflector& r) {
+TriangleMesh glass_mesh(const Reflector& r, const std::optional<AnalyticPrimitive>& smooth) {
+  if (smooth && smooth->kind == AnalyticPrimitive::Kind::kTorus &&
+      r.shape != ReflectorShape::kPlane)
+    return tessellate(*smooth, 96);
   if (r.shape == ReflectorShape::kMesh) return r.mesh;
   if (r.shape != ReflectorShape::kSphere) glass_of(r);  // the plane's error
   TriangleMesh sphere = make_sphere(r.radius, 192, 96);
@@ -79,24 +99,39 @@ TriangleMesh glass_mesh(const Reflector& r) {
   return sphere;
 }
 
-RefractionPaths trace_refraction_paths(const Reflector& reflector, const Eye& eye, int resolution,
+double impact_parameter(const Ray& eye_ray, const BoundingSphere& glass) {
+  const glm::dvec3 d = glm::normalize(eye_ray.direction), to_centre = glass.center - eye_ray.origin;
+  const double closest = glm::length(glm::cross(to_centre, d));  // cancellation-free
+  return glass.radius > 0 ? closest / glass.radius : 0.0;
+}
+
+RefractionPaths trace_refraction_paths(const GlassSurface& glass, const BoundingSphere& bounds,
+                                       const Eye& eye, int resolution,
                                        const SolidRefractionParams& params,
                                        const ObjectTrace& object) {
-  const auto glass = glass_of(reflector);
   const auto camera = eye_camera(eye, resolution);
   std::vector<RefractedPath> all(size_t(resolution) * size_t(resolution));
   tbb::parallel_for(size_t(0), all.size(), [&](size_t i) {
-    all[i] = trace_solid_refraction(*glass, object, eye_pixel_ray(*camera, uint32_t(i)), params);
+    all[i] = trace_solid_refraction(glass, object, eye_pixel_ray(*camera, uint32_t(i)), params);
   });
   RefractionPaths out;
   out.width = out.height = resolution;
   out.max_bounces = params.max_bounces;
+  out.truth = glass.truth_name();
   for (size_t i = 0; i < all.size(); ++i) {
     if (all[i].entries == 0) continue;  // the eye sees past the glass here
     out.pixel.push_back(uint32_t(i));
     out.paths.push_back(all[i]);
+    out.impact.push_back(impact_parameter(eye_pixel_ray(*camera, uint32_t(i)), bounds));
   }
   return out;
+}
+
+RefractionPaths trace_refraction_paths(const Reflector& reflector, const Eye& eye, int resolution,
+                                       const SolidRefractionParams& params,
+                                       const ObjectTrace& object) {
+  return trace_refraction_paths(*glass_of(reflector), glass_bounds(reflector), eye, resolution,
+                                params, object);
 }
 
 ExitRays exact_exit_rays(const RefractionPaths& exact) {
@@ -132,7 +167,11 @@ ExitAgreement compare_exits(const ExitRays& method, const std::vector<Hit>& meth
   if (method_hits.size() != rays.rays.size() || method.bounces.size() != rays.rays.size())
     throw Error(fmt::format("compare_exits: {} hits and {} bounce counts for {} rays",
                             method_hits.size(), method.bounces.size(), rays.rays.size()));
+  if (exact.impact.size() != exact.paths.size())
+    throw Error(fmt::format("compare_exits: {} impact parameters for {} exact paths",
+                            exact.impact.size(), exact.paths.size()));
   ExitAgreement a;
+  a.truth = exact.truth;
   a.glass_pixels = exact.paths.size();
   a.method_rays = rays.rays.size();
   const size_t pixels = size_t(exact.width) * size_t(exact.height);
@@ -140,14 +179,26 @@ ExitAgreement compare_exits(const ExitRays& method, const std::vector<Hit>& meth
   for (size_t i = 0; i < rays.pixel.size(); ++i) ray_of.at(rays.pixel[i]) = int64_t(i);
   std::vector<uint8_t> method_tir(pixels, 0);
   for (uint32_t px : method.tir_pixels) method_tir.at(px) = 1;
-  std::vector<double> point_err, dir_err, hit_err;
+  std::vector<Errors> band_errors(kBands);
+  for (size_t b = 0; b < kBands; ++b)
+    a.bands.push_back({.lo = kImpactBandEdges[b], .hi = kImpactBandEdges[b + 1]});
+  Errors all;
+  std::vector<double> hit_err;
   for (size_t k = 0; k < exact.paths.size(); ++k) {
     const RefractedPath& p = exact.paths[k];
     const int64_t i = ray_of[exact.pixel[k]];
     const bool tir = method_tir[exact.pixel[k]];
+    a.impact_max = std::max(a.impact_max, exact.impact[k]);
+    const size_t b = band_of(exact.impact[k]);
+    ImpactBand& band = a.bands[b];
+    Errors& errors = band_errors[b];
+    ++band.glass_pixels;
     a.tir_truth += p.tir;
+    band.tir_truth += p.tir;
     a.tir_method += tir;
+    band.tir_method += tir;
     a.tir_agree += tir == p.tir;
+    band.tir_agree += tir == p.tir;
     a.no_ray += i < 0 && !tir;
     // Paths that stay in the glass once, as the image-space methods model every path.
     const bool left = p.entries == 1 && leaves(p);
@@ -169,18 +220,30 @@ ExitAgreement compare_exits(const ExitRays& method, const std::vector<Hit>& meth
       ++a.hit_agree;
     if (!leaves(p)) continue;
     ++a.compared;
-    point_err.push_back(glm::distance(glm::dvec3(rays.surface_point[size_t(i)]), p.exit_point));
+    ++band.compared;
+    const double point = glm::distance(glm::dvec3(rays.surface_point[size_t(i)]), p.exit_point);
     const glm::dvec3 u = glm::normalize(r.direction);  // the angle, well conditioned near 0
-    dir_err.push_back(
-        std::atan2(glm::length(glm::cross(u, p.exit_direction)), glm::dot(u, p.exit_direction)));
+    const double dir =
+        std::atan2(glm::length(glm::cross(u, p.exit_direction)), glm::dot(u, p.exit_direction));
+    for (Errors* e : {&all, &errors}) {
+      e->point.push_back(point);
+      e->dir.push_back(dir);
+    }
     if (h.hit() && exact_hit)
       hit_err.push_back(glm::distance(r.origin + h.t * r.direction,
                                       p.exit_point + p.object_hit.t * p.exit_direction));
   }
-  a.exit_point_p50 = quantile(point_err, 0.5);
-  a.exit_point_p99 = quantile(point_err, 0.99);
-  a.exit_dir_p50 = quantile(dir_err, 0.5);
-  a.exit_dir_p99 = quantile(dir_err, 0.99);
+  a.exit_point_p50 = quantile(all.point, 0.5);
+  a.exit_point_p99 = quantile(all.point, 0.99);
+  a.exit_dir_p50 = quantile(all.dir, 0.5);
+  a.exit_dir_p99 = quantile(all.dir, 0.99);
+  for (size_t b = 0; b < kBands; ++b) {
+    ImpactBand& band = a.bands[b];
+    band.exit_point_p50 = quantile(band_errors[b].point, 0.5);
+    band.exit_point_p99 = quantile(band_errors[b].point, 0.99);
+    band.exit_dir_p50 = quantile(band_errors[b].dir, 0.5);
+    band.exit_dir_p99 = quantile(band_errors[b].dir, 0.99);
+  }
   a.final_hit_p50 = quantile(hit_err, 0.5);
   a.final_hit_p99 = quantile(hit_err, 0.99);
   return a;

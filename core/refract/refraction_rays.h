@@ -3,11 +3,14 @@
 // it, and the rays each exit-point method sends on to the impostor. The rays are plain
 // SecondaryRays, so the intersection methods answer them as they answer reflected rays.
 #include <memory>
+#include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
 #include "reflect/secondary_rays.h"
 #include "refract/solid_refraction.h"
+#include "scene/analytic_primitive.h"
 #include "util/error.h"
 
 namespace occam {
@@ -27,21 +30,35 @@ inline constexpr ExitMethod kAllExitMethods[] = {ExitMethod::kSingle, ExitMethod
 std::string_view exit_method_name(ExitMethod m);
 ExitMethod parse_exit_method(std::string_view name, const SourceLocation& where);
 
-// The reflector as a solid: a sphere in closed form, a mesh (the torus) through Embree. A plane
-// bounds no solid: an Error.
-std::unique_ptr<GlassSurface> glass_of(const Reflector& reflector);
+// The reflector as a solid: a sphere in closed form, a mesh (the torus) through Embree, or the
+// closed form `smooth` a mesh tessellates (reflect/reflector_setup.h's smooth_reflector) when
+// given. A plane bounds no solid: an Error.
+std::unique_ptr<GlassSurface> glass_of(const Reflector& reflector,
+                                       const std::optional<AnalyticPrimitive>& smooth = {});
 BoundingSphere glass_bounds(const Reflector& reflector);
-// The solid as triangles, for raster capture: the reflector's mesh, or its sphere tessellated
-// finely (192 x 96).
-TriangleMesh glass_mesh(const Reflector& reflector);
+// The solid as triangles, for raster capture: the reflector's mesh, or its sphere (or `smooth`,
+// when given) tessellated finely (192 x 96; a torus 256 x 96).
+TriangleMesh glass_mesh(const Reflector& reflector,
+                        const std::optional<AnalyticPrimitive>& smooth = {});
+
+// How near the glass's rim an eye ray passes: its closest approach to the centre of the glass's
+// bounding sphere over that sphere's radius (a sphere's impact parameter; 1 grazes its rim).
+double impact_parameter(const Ray& eye_ray, const BoundingSphere& glass);
 
 // The exact path of the eye ray of every eye pixel that enters the glass.
 struct RefractionPaths {
   int width = 0, height = 0;
   int max_bounces = 0;  // the limit the paths were traced with
+  std::string truth;    // the surface traced (GlassSurface::truth_name)
   std::vector<uint32_t> pixel;
   std::vector<RefractedPath> paths;
+  std::vector<double> impact;  // per path, its eye ray's impact_parameter
 };
+RefractionPaths trace_refraction_paths(const GlassSurface& glass, const BoundingSphere& bounds,
+                                       const Eye& eye, int resolution,
+                                       const SolidRefractionParams& params,
+                                       const ObjectTrace& object);
+// Through glass_of(reflector), within glass_bounds(reflector).
 RefractionPaths trace_refraction_paths(const Reflector& reflector, const Eye& eye, int resolution,
                                        const SolidRefractionParams& params,
                                        const ObjectTrace& object);
@@ -66,8 +83,23 @@ ExitRays exact_exit_rays(const RefractionPaths& exact);
 void append_exit_ray(ExitRays& exit, uint32_t pixel, const glm::dvec3& point,
                      const glm::dvec3& normal, const glm::dvec3& direction, int bounces);
 
+// The impact bands the agreement is split into: [0, 0.5), [0.5, 0.8), [0.8, 0.95), [0.95, 1]
+// (the last takes the few above 1 a mesh's bounding sphere lets through).
+inline constexpr double kImpactBandEdges[] = {0.0, 0.5, 0.8, 0.95, 1.0};
+
+// The agreement over the glass pixels whose impact parameter lies in [lo, hi).
+struct ImpactBand {
+  double lo = 0, hi = 0;
+  size_t glass_pixels = 0, compared = 0;
+  size_t tir_truth = 0, tir_method = 0, tir_agree = 0;
+  double exit_point_p50 = 0, exit_point_p99 = 0;
+  double exit_dir_p50 = 0, exit_dir_p99 = 0;  // radians
+};
+
 // A method's rays against the exact paths, per eye pixel both have.
 struct ExitAgreement {
+  std::string truth;        // the exact paths' surface (RefractionPaths::truth)
+  double impact_max = 0;    // the largest impact parameter of a glass pixel
   size_t glass_pixels = 0;  // pixels whose eye ray enters the glass
   size_t method_rays = 0;   // rays the method sent on
   size_t compared = 0;      // pixels with a method ray and an exact path that left the glass
@@ -86,6 +118,7 @@ struct ExitAgreement {
   size_t hit_agree = 0;                         // both miss, or both hit (distances below)
   size_t hit_disagree = 0;                      // one hits, the other not
   double final_hit_p50 = 0, final_hit_p99 = 0;  // distance between both hits, world units
+  std::vector<ImpactBand> bands;                // by kImpactBandEdges, every band listed
 };
 // `method_hits[i]` answers `method.rays.rays[i]` against the real object.
 ExitAgreement compare_exits(const ExitRays& method, const std::vector<Hit>& method_hits,

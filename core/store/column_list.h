@@ -148,11 +148,15 @@ OCCAM_COUNT_COLUMN(kRefractionFinalHitDisagree, "refraction.final_hit_disagree",
 OCCAM_COLUMN(kRefractionFinalHitP50, "refraction.final_hit_p50", "world units", kMetric)
 OCCAM_COLUMN(kRefractionFinalHitP99, "refraction.final_hit_p99", "world units", kMetric)
 OCCAM_COUNT_COLUMN(kRefractionGlassPixels, "refraction.glass_pixels", "pixels", kMetric)
+// The largest impact parameter of a glass pixel: closest approach over the glass's bounding radius.
+OCCAM_COLUMN(kRefractionImpactMax, "refraction.impact_max", "bounding radii", kMetric)
 OCCAM_COUNT_COLUMN(kRefractionMethodRays, "refraction.method_rays", "rays", kMetric)
 OCCAM_COUNT_COLUMN(kRefractionNoRay, "refraction.no_ray", "pixels", kMetric)
 OCCAM_COUNT_COLUMN(kRefractionTirAgree, "refraction.tir_agree", "pixels", kMetric)
 OCCAM_COUNT_COLUMN(kRefractionTirMethod, "refraction.tir_method", "pixels", kMetric)
 OCCAM_COUNT_COLUMN(kRefractionTirTruth, "refraction.tir_truth", "pixels", kMetric)
+// The surface the exact path traced: "analytic sphere", "analytic torus" or "Embree mesh".
+OCCAM_COLUMN(kRefractionTruth, "refraction.truth", "", kMetric)
 
 // An eye path summed up (core/experiment/frame_summary.cpp, view_summary).
 OCCAM_COLUMN(kViewBoundingRadius, "view.bounding_radius", "world units", kMetric)
