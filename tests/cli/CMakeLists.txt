@@ -269,3 +269,8 @@ set_tests_properties(cli.warnings_recorded PROPERTIES TIMEOUT 120)
 add_test(NAME cli.reference_links
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_reference_links.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.reference_links PROPERTIES TIMEOUT 60)
+
+# The refraction table by impact band, and the truth each row's exact path traced.
+add_test(NAME cli.refraction_table_bands
+         COMMAND sh -c "'${occam_bin}' run '${CMAKE_SOURCE_DIR}/tests/data/refraction_rim.toml' --results '${scratch}/refraction_rim' --force && /usr/bin/python3 '${CMAKE_CURRENT_SOURCE_DIR}/check_refraction_table.py' '${CMAKE_SOURCE_DIR}/experiments/refraction_table.py' '${scratch}/refraction_rim/refraction_rim'")
+set_tests_properties(cli.refraction_table_bands PROPERTIES TIMEOUT 300)
