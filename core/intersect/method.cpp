@@ -2,26 +2,32 @@
 
 #include <fmt/format.h>
 
-#include "util/suggest.h"
+#include "util/name_table.h"
 
 namespace occam {
 
+namespace {
+
+constexpr NameTable<Method, 6> kMethodNames = {{{Method::kBillboard, "billboard"},
+                                                {Method::kEnvmap, "envmap"},
+                                                {Method::kLinearBinary, "linear_binary"},
+                                                {Method::kDda, "dda"},
+                                                {Method::kCurve, "curve"},
+                                                {Method::kHierarchical, "hierarchical"}}};
+static_assert(kMethodNames.size() == kAllMethods.size(), "a method without a name");
+
+constexpr NameTable<EndReason, 6> kEndReasonNames = {{{EndReason::kHit, "hit"},
+                                                      {EndReason::kLeftImage, "left_image"},
+                                                      {EndReason::kOutOfSteps, "out_of_steps"},
+                                                      {EndReason::kOutsideDomain, "outside_domain"},
+                                                      {EndReason::kRejected, "rejected"},
+                                                      {EndReason::kMissedBounds, "missed_bounds"}}};
+static_assert(kEndReasonNames.size() == kEndReasonCount, "an end reason without a name");
+
+}  // namespace
+
 std::string_view method_name(Method m) {
-  switch (m) {
-    case Method::kBillboard:
-      return "billboard";
-    case Method::kEnvmap:
-      return "envmap";
-    case Method::kLinearBinary:
-      return "linear_binary";
-    case Method::kDda:
-      return "dda";
-    case Method::kCurve:
-      return "curve";
-    case Method::kHierarchical:
-      return "hierarchical";
-  }
-  return "?";
+  return name_in(kMethodNames, m);
 }
 
 std::string_view method_description(Method m) {
@@ -59,13 +65,7 @@ std::string_view method_description(Method m) {
 }
 
 Method parse_method(std::string_view name, const SourceLocation& where) {
-  std::vector<std::string> names;
-  for (Method m : kAllMethods) {
-    if (method_name(m) == name) return m;
-    names.emplace_back(method_name(m));
-  }
-  throw Error(where, fmt::format("unknown intersection method '{}'{}; expected one of: {}", name,
-                                 did_you_mean(std::string(name), names), join(names, ", ")));
+  return value_in(kMethodNames, name, "intersection method", where);
 }
 
 bool method_supports(Method m, const CameraCaps& caps, std::string* why) {
@@ -97,21 +97,7 @@ std::string_view hierarchical_walk_name(uint32_t walk) {
 }
 
 std::string_view end_reason_name(EndReason r) {
-  switch (r) {
-    case EndReason::kHit:
-      return "hit";
-    case EndReason::kLeftImage:
-      return "left_image";
-    case EndReason::kOutOfSteps:
-      return "out_of_steps";
-    case EndReason::kOutsideDomain:
-      return "outside_domain";
-    case EndReason::kRejected:
-      return "rejected";
-    case EndReason::kMissedBounds:
-      return "missed_bounds";
-  }
-  return "?";
+  return name_in(kEndReasonNames, r);
 }
 
 }  // namespace occam

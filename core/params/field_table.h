@@ -16,6 +16,7 @@
 #include <glm/glm.hpp>
 
 #include "params/param.h"
+#include "util/name_table.h"
 
 namespace occam {
 
@@ -87,17 +88,6 @@ Field<S> choice(std::string name, E S::*member, const Values& values, NameOf nam
       if (name_of(value) == text) s.*member = value;
   };
   return {std::move(spec), std::move(store)};
-}
-
-// An enum's values with their spelling in descriptors, in the order messages list them.
-template <class E, size_t N>
-using NameTable = std::array<std::pair<E, std::string_view>, N>;
-
-template <class E, size_t N>
-std::string_view name_in(const NameTable<E, N>& names, E value) {
-  for (const auto& [v, name] : names)
-    if (v == value) return name;
-  return names[0].second;
 }
 
 // A key that names one of `names`' values, stored as the enum.

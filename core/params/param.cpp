@@ -5,24 +5,24 @@
 
 #include <fmt/format.h>
 
+#include "util/name_table.h"
 #include "util/suggest.h"
 
 namespace occam {
 
+namespace {
+
+constexpr NameTable<ParamType, 5> kParamTypeNames = {{{ParamType::kBool, "bool"},
+                                                      {ParamType::kInt, "int"},
+                                                      {ParamType::kFloat, "float"},
+                                                      {ParamType::kString, "string"},
+                                                      {ParamType::kVec3, "vec3"}}};
+static_assert(size_t(ParamType::kVec3) + 1 == kParamTypeNames.size(), "a type without a name");
+
+}  // namespace
+
 const char* type_name(ParamType t) {
-  switch (t) {
-    case ParamType::kBool:
-      return "bool";
-    case ParamType::kInt:
-      return "int";
-    case ParamType::kFloat:
-      return "float";
-    case ParamType::kString:
-      return "string";
-    case ParamType::kVec3:
-      return "vec3";
-  }
-  return "?";
+  return name_in(kParamTypeNames, t).data();  // string literals: NUL-terminated
 }
 
 double number_of(const ParamValue& value) {

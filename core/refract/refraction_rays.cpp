@@ -10,7 +10,7 @@
 
 #include "scene/analytic_primitive.h"
 #include "scene/procedural.h"
-#include "util/suggest.h"
+#include "util/name_table.h"
 
 namespace occam {
 namespace {
@@ -42,20 +42,19 @@ size_t band_of(double impact) {
 
 }  // namespace
 
+namespace {
+
+constexpr NameTable<ExitMethod, 5> kExitMethodNames = {{{ExitMethod::kSingle, "single"},
+                                                        {ExitMethod::kExact, "exact"},
+                                                        {ExitMethod::kBackSearch, "back_search"},
+                                                        {ExitMethod::kWyman05, "wyman05"},
+                                                        {ExitMethod::kTirK, "tir_k"}}};
+static_assert(kExitMethodNames.size() == std::size(kAllExitMethods), "an exit without a name");
+
+}  // namespace
+
 std::string_view exit_method_name(ExitMethod m) {
-  switch (m) {
-    case ExitMethod::kSingle:
-      return "single";
-    case ExitMethod::kExact:
-      return "exact";
-    case ExitMethod::kBackSearch:
-      return "back_search";
-    case ExitMethod::kWyman05:
-      return "wyman05";
-    case ExitMethod::kTirK:
-      return "tir_k";
-  }
-  return "unknown";
+  return name_in(kExitMethodNames, m);
 }
 
 std::unique_ptr<GlassSurface> glass_of(const Reflector& r,

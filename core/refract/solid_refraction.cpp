@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "util/error.h"
+#include "util/name_table.h"
 
 namespace occam {
 namespace {
@@ -32,20 +33,19 @@ std::optional<glm::dvec3> refract_direction(const glm::dvec3& d, const glm::dvec
   return glm::normalize(eta * d + (eta * cos_i - std::sqrt(k)) * n);
 }
 
+namespace {
+
+constexpr NameTable<PathEnd, 5> kPathEndNames = {{{PathEnd::kHitObject, "hit_object"},
+                                                  {PathEnd::kEscaped, "escaped"},
+                                                  {PathEnd::kBounceLimit, "bounce_limit"},
+                                                  {PathEnd::kEntryLimit, "entry_limit"},
+                                                  {PathEnd::kLost, "lost"}}};
+static_assert(size_t(PathEnd::kLost) + 1 == kPathEndNames.size(), "a path end without a name");
+
+}  // namespace
+
 std::string_view path_end_name(PathEnd end) {
-  switch (end) {
-    case PathEnd::kHitObject:
-      return "hit_object";
-    case PathEnd::kEscaped:
-      return "escaped";
-    case PathEnd::kBounceLimit:
-      return "bounce_limit";
-    case PathEnd::kEntryLimit:
-      return "entry_limit";
-    case PathEnd::kLost:
-      return "lost";
-  }
-  return "unknown";
+  return name_in(kPathEndNames, end);
 }
 
 RefractedPath trace_solid_refraction(const GlassSurface& glass, const ObjectTrace& object,

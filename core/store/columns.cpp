@@ -2,22 +2,24 @@
 
 #include <algorithm>
 
+#include "util/name_table.h"
+
 namespace occam {
 
+namespace {
+
+constexpr NameTable<ColumnKind, 5> kColumnKindNames = {{{ColumnKind::kRecord, "record"},
+                                                        {ColumnKind::kParameter, "parameter"},
+                                                        {ColumnKind::kMetric, "metric"},
+                                                        {ColumnKind::kTiming, "timing"},
+                                                        {ColumnKind::kProvenance, "provenance"}}};
+static_assert(size_t(ColumnKind::kProvenance) + 1 == kColumnKindNames.size(),
+              "a column kind without a name");
+
+}  // namespace
+
 const char* column_kind_name(ColumnKind kind) {
-  switch (kind) {
-    case ColumnKind::kRecord:
-      return "record";
-    case ColumnKind::kParameter:
-      return "parameter";
-    case ColumnKind::kMetric:
-      return "metric";
-    case ColumnKind::kTiming:
-      return "timing";
-    case ColumnKind::kProvenance:
-      return "provenance";
-  }
-  return "?";
+  return name_in(kColumnKindNames, kind).data();  // string literals: NUL-terminated
 }
 
 std::string parameter_column(std::string_view key) {
