@@ -19,15 +19,35 @@ namespace occam {
 // look_at, up), resolution and depth range are already set.
 struct ObjectView {
   BoundingSphere sphere;  // radius > 0
-  glm::dvec3 eye{0.0};    // the impostor centre, where the camera sits
-  double distance = 3.0;  // |eye - sphere.center| / sphere.radius, over kMargin
+  glm::dvec3 eye{0.0};    // where the camera sits: the impostor centre, or behind it
+  double distance = 3.0;  // |eye - sphere.center| / sphere.radius, over kMargin and margin
   int resolution = 256;   // image width and height
-  // The silhouette's margin: the sphere is fitted as if its radius were this much larger.
+  // The silhouette's margin: the sphere is fitted as if its radius were this much larger. The
+  // depth range always keeps kMargin; the field of view takes `margin` (kFovMarginKey).
   static constexpr double kMargin = 1.05;
+  double margin = kMargin;
 
   // The angle between the axis to the centre and the silhouette, margin included (radians).
-  double half_angle() const { return std::asin(std::min(1.0, kMargin / distance)); }
+  double half_angle() const { return std::asin(std::min(1.0, margin / distance)); }
 };
+
+// Keys a camera may declare, with these specs, to have its placement tuned: placement
+// (impostor/placement.h) reads them before it fits the camera, the camera itself does not.
+inline constexpr const char* kDistanceScaleKey = "distance_scale";
+inline constexpr const char* kFovMarginKey = "fov_margin";
+inline std::vector<ParamSpec> placement_specs() {
+  return {
+      {kDistanceScaleKey, ParamType::kFloat, 1.0,
+       "placement: the eye's distance from the object's centre over the impostor centre's; 1 at "
+       "the impostor centre, above 1 pulled back along the same axis (toward the orthographic "
+       "camera), below 1 moved in; the field of view and depth range are fitted at that distance",
+       0.0, 100.0, true},
+      {kFovMarginKey, ParamType::kFloat, ObjectView::kMargin,
+       "placement: the field of view holds the bounding sphere as if its radius were this many "
+       "times larger; 1 just holds its silhouette, below 1 crops it",
+       0.0, 100.0, true},
+  };
+}
 
 // A named set of parameter overrides. Hook:
 //   static std::vector<NamedParams> contract_parameter_sets();

@@ -14,16 +14,19 @@ namespace occam {
 namespace {
 
 // The keys the frame gives values of its own (impostor/placement.cpp sets them on every camera
-// whose table has them): a camera may declare one only as the shared spec, with its meaning.
+// whose table has them), and those placement reads (placement_specs): a camera may declare one
+// only as the shared spec, with its meaning.
 void check_reserved_parameters(const CameraEntry& entry) {
   std::vector<ParamSpec> reserved = view_frame_specs();
   for (ParamSpec& s : image_specs(1.0, 0.0, false)) reserved.push_back(std::move(s));
+  for (ParamSpec& s : placement_specs()) reserved.push_back(std::move(s));
   for (const ParamSpec& own : entry.parameters().specs())
     for (const ParamSpec& frame : reserved)
       if (own.name == frame.name && (own.type != frame.type || own.doc != frame.doc))
         throw Error(fmt::format(
-            "camera '{}': parameter '{}' is a name the frame reserves ({}: placement sets it); "
-            "expected another name, or the shared spec of cameras/view_frame.h",
+            "camera '{}': parameter '{}' is a name the frame reserves ({}: placement sets or reads "
+            "it); expected another name, or the shared spec of cameras/view_frame.h or "
+            "camera_hooks.h",
             entry.name, own.name, frame.doc));
 }
 

@@ -269,7 +269,7 @@ TEST_F(Experiment, EveryReflectorShapeSeesTheObjectAndABlindEyeIsNamed) {
 TEST_F(Experiment, EveryCameraOfASceneHasTheSameDenominators) {
   const Descriptor d = read_descriptor(std::string(OCCAM_TEST_DATA) + "/same_reference.toml");
   const Plan plan = make_plan(d);
-  ASSERT_EQ(plan.points.size(), 4u);
+  ASSERT_EQ(plan.points.size(), 5u);
   EXPECT_EQ(plan.stages.references, 1u);
   RunOptions options;
   options.results_root =
@@ -294,6 +294,14 @@ TEST_F(Experiment, EveryCameraOfASceneHasTheSameDenominators) {
     EXPECT_EQ(references[i], references[0]) << what;
     EXPECT_LE(metrics[i]["covered"].get<size_t>(), metrics[i]["both_hit"].get<size_t>()) << what;
   }
+  // The pulled-back pinhole's impostor moved (it answers otherwise) while its reference did not.
+  std::vector<double> pinhole_coverage;
+  for (size_t i = 0; i < plan.points.size(); ++i)
+    if (plan.points[i].text("impostor.camera") == "pinhole" &&
+        plan.points[i].text("intersect.method") == "curve")
+      pinhole_coverage.push_back(metrics[i]["coverage"].get<double>());
+  ASSERT_EQ(pinhole_coverage.size(), 2u);
+  EXPECT_NE(pinhole_coverage[0], pinhole_coverage[1]);
   const nlohmann::json& envmap = metrics[0];
   ASSERT_EQ(plan.points[0].text("intersect.method"), "envmap");
   EXPECT_LT(envmap["coverage"].get<double>(), 0.5 * envmap["hit_rate"].get<double>());

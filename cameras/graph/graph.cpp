@@ -49,7 +49,7 @@ AnchorFrame anchor_frame(const PinholeCamera<double>& root, const ResolvedParams
 template <typename T>
 const ParamTable& GraphCamera<T>::parameters() {
   static const ParamTable table = [] {
-    std::vector<ParamSpec> specs = PinholeCamera<double>::parameters().specs();
+    std::vector<ParamSpec> specs = PinholeCamera<double>::reference_specs();
     specs.push_back({"anchor", ParamType::kVec3, glm::dvec3(0, 0, 0),
                      "origin of the frame operations are written in (world): the object's centre"});
     specs.push_back({"bounding_radius", ParamType::kFloat, 1.0,

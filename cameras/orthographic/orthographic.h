@@ -40,7 +40,7 @@ class OrthographicCamera final : public FrameCamera<T> {
   static const ParamTable& parameters();
   // Placement: an image height that holds the sphere, with its margin.
   static void fit_to_object(const ObjectView& view, ParamSet& params) {
-    params.set("view_height", 2.0 * ObjectView::kMargin * view.sphere.radius);
+    params.set("view_height", 2.0 * view.margin * view.sphere.radius);
   }
 
   explicit OrthographicCamera(const ResolvedParams& params);

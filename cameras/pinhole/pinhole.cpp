@@ -6,22 +6,27 @@
 namespace occam {
 
 template <typename T>
+std::vector<ParamSpec> PinholeCamera<T>::reference_specs() {
+  std::vector<ParamSpec> specs = view_frame_specs();
+  specs.push_back({"fov_y_deg", ParamType::kFloat, 45.0,
+                   "vertical field of view in degrees (unless fx is set)", 0.0, 180.0, true, true});
+  specs.push_back({"fx", ParamType::kFloat, 0.0,
+                   "focal length in pixels along x; 0 derives fx = fy from fov_y_deg", 0.0, 1e12});
+  specs.push_back(
+      {"fy", ParamType::kFloat, 0.0, "focal length in pixels along y; 0 takes fx", 0.0, 1e12});
+  specs.push_back({"cx", ParamType::kFloat, -1.0,
+                   "principal point x in pixels; negative: image centre", -1.0, 1e9});
+  specs.push_back({"cy", ParamType::kFloat, -1.0,
+                   "principal point y in pixels; negative: image centre", -1.0, 1e9});
+  for (ParamSpec& s : image_specs(0.01, 0.0, true)) specs.push_back(std::move(s));
+  return specs;
+}
+
+template <typename T>
 const ParamTable& PinholeCamera<T>::parameters() {
   static const ParamTable table = [] {
-    std::vector<ParamSpec> specs = view_frame_specs();
-    specs.push_back({"fov_y_deg", ParamType::kFloat, 45.0,
-                     "vertical field of view in degrees (unless fx is set)", 0.0, 180.0, true,
-                     true});
-    specs.push_back({"fx", ParamType::kFloat, 0.0,
-                     "focal length in pixels along x; 0 derives fx = fy from fov_y_deg", 0.0,
-                     1e12});
-    specs.push_back(
-        {"fy", ParamType::kFloat, 0.0, "focal length in pixels along y; 0 takes fx", 0.0, 1e12});
-    specs.push_back({"cx", ParamType::kFloat, -1.0,
-                     "principal point x in pixels; negative: image centre", -1.0, 1e9});
-    specs.push_back({"cy", ParamType::kFloat, -1.0,
-                     "principal point y in pixels; negative: image centre", -1.0, 1e9});
-    for (ParamSpec& s : image_specs(0.01, 0.0, true)) specs.push_back(std::move(s));
+    std::vector<ParamSpec> specs = reference_specs();
+    for (ParamSpec& s : placement_specs()) specs.push_back(std::move(s));
     return ParamTable(std::move(specs));
   }();
   return table;

@@ -28,7 +28,12 @@ class PinholeCamera final : public FrameCamera<T> {
   static constexpr std::string_view kName = "pinhole";
   static constexpr std::string_view kSummary =
       "planar pinhole: straight rays, depth = z along the optical axis";
+  // Its table: reference_specs() and the placement keys (placement_specs, camera_hooks.h), so
+  // the impostor pinhole's distance and field of view can be tuned as other cameras' keys are.
   static const ParamTable& parameters();
+  // The lens, frame and image keys alone: what cameras built on a reference pinhole (SPOC,
+  // graph) copy, whose placement stays at the impostor centre.
+  static std::vector<ParamSpec> reference_specs();
   // Placement: the field of view that holds the sphere's silhouette, with its margin.
   static void fit_to_object(const ObjectView& view, ParamSet& params);
 

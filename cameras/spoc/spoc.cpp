@@ -9,7 +9,7 @@ namespace occam {
 template <typename T>
 const ParamTable& SpocCamera<T>::parameters() {
   static const ParamTable table = [] {
-    std::vector<ParamSpec> specs = PinholeCamera<double>::parameters().specs();
+    std::vector<ParamSpec> specs = PinholeCamera<double>::reference_specs();
     specs.push_back(
         {"pole", ParamType::kVec3, glm::dvec3(0, 0, 0), "the pole: the occluder's centre (world)"});
     specs.push_back(

@@ -156,10 +156,11 @@ std::unique_ptr<Camera<double>> placed_camera(const std::map<std::string, Locate
                                               const PointSettings& settings,
                                               const BoundingSphere& bounds) {
   const std::string& camera = settings.impostor.camera;
-  ParamSet params = place_camera_at(camera, settings.scene.reflector_center, bounds,
-                                    settings.impostor.resolution);
+  ParamSet given;
   for (const auto& [k, v] : located)
-    if (k.rfind(camera + ".", 0) == 0) params.set(k.substr(camera.size() + 1), v.value, v.where);
+    if (k.rfind(camera + ".", 0) == 0) given.set(k.substr(camera.size() + 1), v.value, v.where);
+  const ParamSet params = place_camera_at(camera, settings.scene.reflector_center, bounds,
+                                          settings.impostor.resolution, given);
   return make_camera<double>(camera, params, located.at("impostor.camera").where);
 }
 

@@ -14,11 +14,10 @@ namespace occam {
 ImpostorCameras place_impostor_cameras(const ImpostorDescription& d) {
   const CameraEntry& entry = find_camera(d.camera, d.camera_where);
   ImpostorCameras c;
-  c.params = d.placement.eye ? place_camera_at(entry.name, *d.placement.eye, d.bounds, d.resolution)
+  c.params = d.placement.eye ? place_camera_at(entry.name, *d.placement.eye, d.bounds, d.resolution,
+                                               d.camera_params)
                              : place_camera(entry, d.bounds, d.placement.direction, d.resolution,
-                                            d.placement.distance);
-  for (const auto& [key, value] : d.camera_params.values())
-    c.params.set(key, value.value, value.where);
+                                            d.placement.distance, d.camera_params);
   c.f = make_camera<float>(entry, c.params);
   c.d = make_camera<double>(entry, c.params);
   return c;

@@ -60,7 +60,7 @@ struct ImpostorDescription {
   ImpostorPlacement placement;
   int resolution;  // texels a side, as placed (camera_params may set width and height)
   CapturePath capture;
-  ParamSet camera_params;                 // set over the values the placement sets
+  ParamSet camera_params;  // placement reads its placement keys, then sets all over its values
   SourceLocation camera_where{"camera"};  // where the camera's name was given, for errors
 };
 
