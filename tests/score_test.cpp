@@ -3,8 +3,10 @@
 // from empty caches give the same ranks on coverage.
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -59,6 +61,14 @@ class Score : public testing::GpuTest {
     return o;
   }
   ScoreResult score(const std::string& folder) { return run_score(options(folder)); }
+  // The suite's occluder scene alone.
+  std::filesystem::path one_scene_suite() {
+    const std::filesystem::path suite = root_ / "suite";
+    std::filesystem::create_directories(suite);
+    std::filesystem::copy_file(default_suite_dir() / "VERSION", suite / "VERSION");
+    std::filesystem::copy_file(default_suite_dir() / "occluder.toml", suite / "occluder.toml");
+    return suite;
+  }
 
   const std::filesystem::path root_ =
       std::filesystem::temp_directory_path() / ("occam_score_" + std::to_string(::getpid()));
@@ -115,12 +125,8 @@ TEST_F(Score, APoorCameraRanksLastAndTwoRunsRankAlike) {
 // timed run times them again rather than reading their one-call times back.
 TEST_F(Score, TheTimedRunTimesWhatTuningComputed) {
   std::filesystem::remove_all(root_);
-  const std::filesystem::path suite = root_ / "suite";
-  std::filesystem::create_directories(suite);
-  std::filesystem::copy_file(default_suite_dir() / "VERSION", suite / "VERSION");
-  std::filesystem::copy_file(default_suite_dir() / "occluder.toml", suite / "occluder.toml");
   ScoreOptions o = options("tuned");
-  o.suite = suite;
+  o.suite = one_scene_suite();
   o.tune = true;
   const ScoreResult result = run_score(o);
   ASSERT_TRUE(result.run.failures.empty()) << result.run.failures.front();
@@ -136,6 +142,55 @@ TEST_F(Score, TheTimedRunTimesWhatTuningComputed) {
     EXPECT_TRUE(m["metrics"]["timed_rays"].get<size_t>() > 0) << p.point;
   }
   EXPECT_EQ(tuned, 1u);
+  std::filesystem::remove_all(root_);
+}
+
+// `occam score pinhole --tune` searches the pinhole's distance and field of view with as many
+// settings as the SPOC's tuning tries, and records what it tried and chose; the score's
+// pinhole point is at the chosen setting.
+TEST_F(Score, TheTunedPinholeGetsTheBudgetAndItsChoiceIsRecorded) {
+  std::filesystem::remove_all(root_);
+  ScoreOptions o = options("pinhole");
+  o.camera = "pinhole";
+  o.suite = one_scene_suite();
+  o.tune = true;
+  const ScoreResult result = run_score(o);
+  ASSERT_TRUE(result.run.failures.empty()) << result.run.failures.front();
+  ASSERT_EQ(result.tuning.size(), 1 + kTuneSettings);  // the defaults, then the budget
+  EXPECT_EQ(result.tuning.front().set, "");
+  double best = result.tuning.front().mean_coverage;
+  std::string best_set;
+  for (const TriedSetting& t : result.tuning) {
+    EXPECT_TRUE(t.set.empty() || t.set.rfind("pinhole.distance_scale=", 0) == 0 ||
+                t.set.rfind("pinhole.fov_margin=", 0) == 0)
+        << t.set;
+    if (t.mean_coverage > best) {
+      best = t.mean_coverage;
+      best_set = t.set;
+    }
+  }
+  // The last value kept is the best tried, and none is kept when nothing beat the defaults.
+  EXPECT_EQ(result.tuned.empty(), best_set.empty());
+  if (!result.tuned.empty()) {
+    EXPECT_EQ(result.tuned.back(), best_set);
+  }
+  // Recorded in score.json, and the scored pinhole point carries the chosen keys.
+  write_score(result, o.out);
+  std::ifstream in(o.out / "score.json");
+  const nlohmann::json score = nlohmann::json::parse(in);
+  EXPECT_EQ(score["tuned"].get<std::vector<std::string>>(), result.tuned);
+  EXPECT_EQ(score["tuning"].size(), result.tuning.size());
+  for (const ScorePoint& p : result.run.points) {
+    if (p.camera != "pinhole") continue;
+    std::ifstream params_in(store::point_dir(o.cache / "suite_occluder", p.point) /
+                            store::kParamsFile);
+    const std::string params((std::istreambuf_iterator<char>(params_in)),
+                             std::istreambuf_iterator<char>());
+    for (const std::string& chosen : result.tuned) {
+      const std::string key = chosen.substr(0, chosen.find('='));
+      EXPECT_NE(params.find("\"" + key + "\""), std::string::npos) << key << " in " << params;
+    }
+  }
   std::filesystem::remove_all(root_);
 }
 
@@ -157,7 +212,35 @@ TEST(ScoreTune, SearchesWhatPlacementLeavesAndSetDoesNotFix) {
             (std::vector<std::string>{"ramp_start", "ramp_end", "displacement", "falloff_radius"}));
   EXPECT_EQ(tunable_parameters("spoc", {"camera.spoc.displacement=0.3", "spoc.ramp_end=0.5"}),
             (std::vector<std::string>{"ramp_start", "falloff_radius"}));
-  EXPECT_TRUE(tunable_parameters("pinhole", {}).empty());  // placement fits all it has
+  // The pinhole's placement keys, which placement reads rather than sets.
+  EXPECT_EQ(tunable_parameters("pinhole", {}),
+            (std::vector<std::string>{"distance_scale", "fov_margin"}));
+  EXPECT_EQ(tunable_parameters("pinhole", {"pinhole.fov_margin=1.2"}),
+            (std::vector<std::string>{"distance_scale"}));
+}
+
+size_t settings_tried(const std::vector<TuneStep>& steps) {
+  size_t n = 0;
+  for (const TuneStep& s : steps) n += s.values.size();
+  return n;
+}
+
+TEST(ScoreTune, EveryCameraGetsTheSameBudget) {
+  const std::vector<TuneStep> spoc = tuning_steps("spoc", {});
+  const std::vector<TuneStep> pinhole = tuning_steps("pinhole", {});
+  EXPECT_EQ(settings_tried(spoc), kTuneSettings);
+  EXPECT_EQ(settings_tried(pinhole), kTuneSettings);
+  // Four parameters: half and twice each; two: also 2^(+-1/2) each.
+  EXPECT_EQ(spoc[2].name, "displacement");
+  EXPECT_EQ(spoc[2].values, (std::vector<double>{0.125, 0.5}));
+  ASSERT_EQ(pinhole[0].name, "distance_scale");
+  ASSERT_EQ(pinhole[0].values.size(), 4u);
+  EXPECT_DOUBLE_EQ(pinhole[0].values[0], 0.5);
+  EXPECT_DOUBLE_EQ(pinhole[0].values[1], std::sqrt(0.5));
+  EXPECT_DOUBLE_EQ(pinhole[0].values[2], std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(pinhole[0].values[3], 2.0);
+  // One parameter left: the whole budget on it.
+  EXPECT_EQ(settings_tried(tuning_steps("pinhole", {"pinhole.fov_margin=1.2"})), kTuneSettings);
 }
 
 }  // namespace

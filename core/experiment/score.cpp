@@ -22,7 +22,9 @@ ScoreResult run_score(const ScoreOptions& options) {
     if (c != options.camera) result.cameras.push_back(c);
   result.sets = options.sets;
   if (options.tune) {
-    result.tuned = tune_camera(suite, options);
+    ScoreTuning tuning = tune_camera(suite, options);
+    result.tuned = std::move(tuning.chosen);
+    result.tuning = std::move(tuning.tried);
     // The built-in cameras keep the suite's settings: the tuned keys are the camera's own.
     result.sets.insert(result.sets.end(), result.tuned.begin(), result.tuned.end());
   }

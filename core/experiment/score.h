@@ -28,10 +28,23 @@ struct ScoreOptions {
   MarginalCostOptions timing;  // how each point's method is timed per ray
 };
 
+// A setting `--tune` tried (score_tune.h): the key=value over those chosen before it (empty: the
+// defaults), and the scored camera's mean coverage there (-1 where it was refused).
+struct TriedSetting {
+  std::string set;
+  double mean_coverage = 0;
+};
+
+struct ScoreTuning {
+  std::vector<std::string> chosen;  // key=value
+  std::vector<TriedSetting> tried;  // in the order tried, the defaults first
+};
+
 struct ScoreResult {
   std::string camera, suite_version, code_version;
-  std::vector<std::string> sets;   // as given, and the tuned ones after them
-  std::vector<std::string> tuned;  // what --tune chose, key=value
+  std::vector<std::string> sets;     // as given, and the tuned ones after them
+  std::vector<std::string> tuned;    // what --tune chose, key=value
+  std::vector<TriedSetting> tuning;  // what --tune tried
   std::vector<SuiteScene> scenes;
   std::vector<std::string> cameras;  // the one scored first, then the baselines
   SuiteRun run;

@@ -71,6 +71,9 @@ nlohmann::json score_json(const ScoreResult& r) {
                        {"front_scenes", c.front_scenes},
                        {"area", c.area},
                        {"scenes", c.scenes}});
+  nlohmann::json tuning = nlohmann::json::array();
+  for (const TriedSetting& t : r.tuning)
+    tuning.push_back({{"set", t.set}, {"mean_coverage", t.mean_coverage}});
   nlohmann::json scenes = nlohmann::json::array();
   for (const SuiteScene& s : r.scenes)
     scenes.push_back({{"name", s.name},
@@ -81,6 +84,7 @@ nlohmann::json score_json(const ScoreResult& r) {
           {"code_version", r.code_version},
           {"sets", r.sets},
           {"tuned", r.tuned},
+          {"tuning", tuning},
           {"timed", r.timed},
           {"front_floor", r.floor},
           {"cameras", r.cameras},
@@ -99,7 +103,9 @@ std::string score_markdown(const ScoreResult& r) {
   md += fmt::format("Suite version {}, code `{}`", r.suite_version, r.code_version);
   if (!r.sets.empty()) md += fmt::format(", --set {}", join(r.sets, " "));
   md += ".";
-  if (!r.tuned.empty()) md += fmt::format(" `--tune` chose {}.", join(r.tuned, " "));
+  if (!r.tuning.empty())
+    md += fmt::format(" `--tune` tried the defaults and {} settings and chose {}.",
+                      r.tuning.size() - 1, r.tuned.empty() ? "the defaults" : join(r.tuned, " "));
   md += fmt::format(" Points: {} computed, {} read from the cache.\n\n", r.run.computed,
                     r.run.reused);
   md += r.timed ? "Ranked by the scenes on whose error (1 - coverage) against ns-per-ray Pareto "

@@ -1,6 +1,7 @@
 #include "experiment/score_tune.h"
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include <fmt/format.h>
@@ -37,6 +38,16 @@ double mean_coverage(const Suite& suite, const ScoreOptions& options,
   }
 }
 
+double default_of(const ParamSpec& spec) {
+  return spec.type == ParamType::kInt ? double(std::get<int64_t>(spec.default_value))
+                                      : std::get<double>(spec.default_value);
+}
+
+bool in_range(const ParamSpec& spec, double v) {
+  return (spec.min_open ? v > spec.min : v >= spec.min) &&
+         (spec.max_open ? v < spec.max : v <= spec.max);
+}
+
 std::string set_text(const std::string& key, double value, ParamType type) {
   return type == ParamType::kInt ? fmt::format("{}={}", key, int64_t(std::llround(value)))
                                  : fmt::format("{}={:.6g}", key, value);
@@ -60,8 +71,7 @@ std::vector<std::string> tunable_parameters(const std::string& camera,
   for (const ParamSpec& spec : entry.parameters().specs()) {
     if (fixed.count(spec.name)) continue;
     if (spec.type != ParamType::kFloat && spec.type != ParamType::kInt) continue;
-    const double def = spec.type == ParamType::kInt ? double(std::get<int64_t>(spec.default_value))
-                                                    : std::get<double>(spec.default_value);
+    const double def = default_of(spec);
     // 0 and a default at the end of its range are switches, not sizes (fx = 0: from the field
     // of view; cx = -1: the image centre).
     if (def != 0.0 && def != spec.min && def != spec.max) out.push_back(spec.name);
@@ -69,7 +79,31 @@ std::vector<std::string> tunable_parameters(const std::string& camera,
   return out;
 }
 
-std::vector<std::string> tune_camera(const Suite& suite, const ScoreOptions& options) {
+std::vector<TuneStep> tuning_steps(const std::string& camera,
+                                   const std::vector<std::string>& sets) {
+  const ParamTable& table = find_camera(camera, SourceLocation{"occam score"}).parameters();
+  const std::vector<std::string> names = tunable_parameters(camera, sets);
+  std::vector<TuneStep> steps;
+  const size_t pairs = kTuneSettings / 2;
+  for (size_t i = 0; i < names.size(); ++i) {
+    const ParamSpec& spec = *table.find(names[i]);
+    const double def = default_of(spec);
+    // The budget's pairs dealt one a turn: the first parameters get the remainder.
+    const int h = int(std::max<size_t>(1, pairs / names.size() + (i < pairs % names.size())));
+    TuneStep step{names[i], {}};
+    for (int k = -h; k <= h; ++k) {
+      double v = def * std::exp2(double(k) / h);
+      if (spec.type == ParamType::kInt) v = double(std::llround(v));
+      const bool repeated =
+          std::find(step.values.begin(), step.values.end(), v) != step.values.end();
+      if (k != 0 && v != def && !repeated && in_range(spec, v)) step.values.push_back(v);
+    }
+    steps.push_back(std::move(step));
+  }
+  return steps;
+}
+
+ScoreTuning tune_camera(const Suite& suite, const ScoreOptions& options) {
   const CameraEntry& entry = find_camera(options.camera, SourceLocation{"occam score"});
   std::vector<std::string> base = options.sets;
   const auto given = [&](const std::string& key) {
@@ -84,34 +118,32 @@ std::vector<std::string> tune_camera(const Suite& suite, const ScoreOptions& opt
     throw Error(SourceLocation{"--tune"},
                 fmt::format("camera '{}' runs none of the suite's methods", options.camera));
   if (!given("intersect.method")) base.push_back("intersect.method=" + methods.front());
-  std::vector<std::string> chosen;
+  ScoreTuning tuning;
   double best = mean_coverage(suite, options, base);
+  tuning.tried.push_back({"", best});
   fmt::print("occam score --tune: {} at its defaults: mean coverage {:.4f}\n", options.camera,
              best);
-  for (const std::string& name : tunable_parameters(options.camera, options.sets)) {
-    const ParamSpec& spec = *entry.parameters().find(name);
-    const double def = spec.type == ParamType::kInt ? double(std::get<int64_t>(spec.default_value))
-                                                    : std::get<double>(spec.default_value);
-    const std::string key = options.camera + "." + name;
+  for (const TuneStep& step : tuning_steps(options.camera, options.sets)) {
+    const ParamType type = entry.parameters().find(step.name)->type;
+    const std::string key = options.camera + "." + step.name;
     std::string kept;
-    for (const double v : {0.5 * def, 2.0 * def}) {
-      const bool in_range = (spec.min_open ? v > spec.min : v >= spec.min) &&
-                            (spec.max_open ? v < spec.max : v <= spec.max);
-      if (!in_range) continue;
+    for (const double v : step.values) {
       std::vector<std::string> sets = base;
-      sets.insert(sets.end(), chosen.begin(), chosen.end());
-      sets.push_back(set_text(key, v, spec.type));
+      sets.insert(sets.end(), tuning.chosen.begin(), tuning.chosen.end());
+      sets.push_back(set_text(key, v, type));
       const double coverage = mean_coverage(suite, options, sets);
+      tuning.tried.push_back({sets.back(), coverage});
       fmt::print("occam score --tune: {}: mean coverage {:.4f}\n", sets.back(), coverage);
       if (coverage > best) {
         best = coverage;
         kept = sets.back();
       }
     }
-    if (!kept.empty()) chosen.push_back(kept);
+    if (!kept.empty()) tuning.chosen.push_back(kept);
   }
-  fmt::print("occam score --tune: chose {}\n", chosen.empty() ? "the defaults" : join(chosen, " "));
-  return chosen;
+  fmt::print("occam score --tune: chose {}\n",
+             tuning.chosen.empty() ? "the defaults" : join(tuning.chosen, " "));
+  return tuning;
 }
 
 }  // namespace occam
