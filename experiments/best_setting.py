@@ -3,7 +3,9 @@
 
     experiments/best_setting.py results/tuned
 
-Best is the highest coverage (a hit within the tolerance of the truth), then band coverage.
+Best is the highest coverage (a hit within the tolerance of the truth), then band coverage. The
+setting is what tuned.toml sweeps: the pinhole's distance_scale and fov_margin, the SPOC's pole
+and ramp, the graph camera's bend.
 Prints a Markdown table; n/a where a share has no denominator.
 """
 import csv
@@ -23,6 +25,11 @@ def pct(v):
 
 def setting(row):
     camera = row["param.impostor.camera"]
+    if camera == "pinhole":
+        # A results table without the placement keys holds the pinhole at its placement.
+        scale = row.get("param.pinhole.distance_scale") or "1"
+        margin = row.get("param.pinhole.fov_margin") or "1.05"
+        return f"distance {scale}x, fov margin {margin}"
     if camera == "spoc":
         return (f"pole {row.get('param.spoc.pole', '')}, ramp "
                 f"{row.get('param.spoc.ramp_start', '')}..{row.get('param.spoc.ramp_end', '')}")

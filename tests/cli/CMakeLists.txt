@@ -141,6 +141,16 @@ set_tests_properties(cli.dry_run_estimates PROPERTIES TIMEOUT 300
                      PASS_REGULAR_EXPRESSION "capture: 2 run\\(s\\), about [0-9.]+ m?s \\(2 measured\\).*intersection: 16 run\\(s\\), about [0-9.]+ m?s \\(16 measured\\)")
 add_test(NAME cli.quickstart_dry_run COMMAND ${occam_bin} run ${CMAKE_SOURCE_DIR}/experiments/quickstart.toml --dry-run)
 set_tests_properties(cli.quickstart_dry_run PROPERTIES PASS_REGULAR_EXPRESSION "capture 4, envmap capture 2")
+# tuned.toml tunes the pinhole (distance and field of view) with as many settings as the SPOC
+# and the graph camera; best_setting.py names the pinhole's best one.
+add_test(NAME cli.tuned_plan
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_tuned_plan.py ${occam_bin}
+                 ${CMAKE_SOURCE_DIR}/experiments/tuned.toml)
+add_test(NAME cli.best_setting_pinhole
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/experiments/best_setting.py
+                 ${CMAKE_SOURCE_DIR}/tests/data/best_setting)
+set_tests_properties(cli.best_setting_pinhole PROPERTIES PASS_REGULAR_EXPRESSION
+                     "\\| two_spheres \\| pinhole \\| distance 8x, fov margin 1 \\| 99\\.0% \\|.*\\| two_spheres \\| spoc \\| pole")
 
 # The installed tree runs from anywhere, without the source tree (core/util/runtime_files.h).
 add_test(NAME cli.installed_run
