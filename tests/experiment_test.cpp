@@ -145,9 +145,9 @@ TEST(Plan, ASweepOverTheLimitIsRefusedBeforeAnyPointIsBuilt) {
   }
   // 2 x 8 x 1 x 60 x 60 = 57600 points would plan; one more axis of 2 makes 115200.
   SweepAxis seeds;
-  seeds.keys = {"metrics.band_px"};
+  seeds.keys = {"metrics.band_width"};
   seeds.where = {"test", 2};
-  seeds.values = {{{int64_t(1), {"test"}}}, {{int64_t(2), {"test"}}}};
+  seeds.values = {{{0.01, {"test"}}}, {{0.02, {"test"}}}};
   d.axes.push_back(seeds);
   try {
     make_plan(d);

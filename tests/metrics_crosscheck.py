@@ -2,8 +2,10 @@
 """An independent recomputation of one point's shares from its own files: rays.npy (per secondary
 ray), reference.npy (per reference texel) and metrics.json. It rebuilds the reference camera's
 projection, the band (coverage and depth edges, widened), the hidden set (the recorded first
-surface against the distance to the truth point), correct hits within the tolerance and false
-hits with numpy alone, and requires the counts and shares of metrics.json exactly.
+surface against the distance to the truth point), the band's width and the hit tolerance from
+their units, correct hits within the tolerance, the hidden credit (a hidden truth point counts only
+where the answer is hidden too, or on the truth's own surface) and false hits with numpy alone,
+and requires the counts and shares of metrics.json exactly.
 
 usage: metrics_crosscheck.py RESULTS_DIR   (every point folder with rays.npy is checked)
 """
@@ -67,7 +69,8 @@ def load_records(path, flags):
 def check(point_dir):
     doc = json.load(open(os.path.join(point_dir, "metrics.json")))
     m, ref = doc["metrics"], doc["reference"]
-    rays = load_records(os.path.join(point_dir, "rays.npy"), ("truth_hit", "method_hit", "in_band", "hidden"))
+    rays = load_records(os.path.join(point_dir, "rays.npy"),
+                        ("truth_hit", "method_hit", "in_band", "hidden", "answer_hidden", "same_surface"))
     cam = ref["camera_params"]
     texels = load_records(os.path.join(point_dir, "reference.npy"), ("covered",))
     covered = texels["covered"].reshape(cam["height"], cam["width"])
@@ -83,7 +86,17 @@ def check(point_dir):
     xt = np.stack([rays["truth_x"], rays["truth_y"], rays["truth_z"]], axis=1)
     xm = np.stack([rays["method_x"], rays["method_y"], rays["method_z"]], axis=1)
 
-    band = band_of(covered, depth, np.float32(ref["band_depth_jump"] * r), ref["band_px"])
+    # Lengths in their units: bounding radii, or texels of the point's impostor resolution.
+    def world(value, unit):
+        return value * (r if unit == "bounding_radii" else ref["impostor_texel_footprint"])
+
+    band_width = world(ref["band_width"], ref["band_unit"])
+    tolerance = world(ref["hit_tolerance"], ref["hit_tolerance_unit"])
+    texels = 0 if band_width <= 0 else max(1, int(np.floor(band_width / ref["texel_footprint"] + 0.5)))
+    lengths = {"band_width_world": band_width, "band_texels": texels, "hit_tolerance_world": tolerance}
+    recorded = {"band_width_world": ref["band_width_world"], "band_texels": ref["band_texels"],
+                "hit_tolerance_world": m["hit_tolerance_world"]}
+    band = band_of(covered, depth, np.float32(ref["band_depth_jump"] * r), texels)
     px, py, ok = project(cam, xt)
     ix, iy = np.floor(np.where(ok, px, -1)).astype(np.int64), np.floor(np.where(ok, py, -1)).astype(np.int64)
     inside = ok & (ix >= 0) & (iy >= 0) & (ix < cam["width"]) & (iy < cam["height"])
@@ -98,7 +111,15 @@ def check(point_dir):
 
     e = xm - xt
     error = np.sqrt(e[:, 0] * e[:, 0] + e[:, 1] * e[:, 1] + e[:, 2] * e[:, 2])
-    correct = truth & hit & (error <= m["hit_tolerance_world"])
+    correct = truth & hit & (error <= tolerance)
+
+    # A hidden truth point is credited only where the answer lies behind the occluder too: hidden
+    # from the centre itself (its recorded first surface, traced where the truth is hidden and the
+    # method hits), or on the truth's own surface.
+    a = xm - c
+    answer_distance = np.sqrt(a[:, 0] * a[:, 0] + a[:, 1] * a[:, 1] + a[:, 2] * a[:, 2])
+    answer_hidden = hidden & hit & (rays["answer_first_surface"] < answer_distance - ref["visibility_eps"] * r)
+    hidden_credit = correct & hidden & (answer_hidden | rays["same_surface"])
 
     def share(a, b):
         return None if b == 0 else a / b
@@ -107,7 +128,7 @@ def check(point_dir):
         "truth_hits": int(truth.sum()), "hits": int(hit.sum()), "both_hit": int((truth & hit).sum()),
         "band_truth_hits": int(in_band.sum()), "hidden_truth_hits": int(hidden.sum()),
         "covered": int(correct.sum()), "band_covered": int((correct & in_band).sum()),
-        "hidden_covered": int((correct & hidden).sum()), "false_hits": int((hit & ~truth).sum()),
+        "hidden_covered": int(hidden_credit.sum()), "false_hits": int((hit & ~truth).sum()),
     }
     found["coverage"] = share(found["covered"], found["truth_hits"])
     found["hit_rate"] = share(found["both_hit"], found["truth_hits"])
@@ -115,11 +136,16 @@ def check(point_dir):
     found["hidden_coverage"] = share(found["hidden_covered"], found["hidden_truth_hits"])
     found["false_hit_rate"] = share(found["false_hits"], found["hits"])
     wrong = {k: (v, m.get(k)) for k, v in found.items() if m.get(k) != v}
+    wrong.update({k: (v, recorded[k]) for k, v in lengths.items() if recorded[k] != v})
     # The flags recorded per ray must be those recomputed here, ray for ray.
     if not np.array_equal(in_band, rays["in_band"]):
         wrong["in_band rays"] = int((in_band != rays["in_band"]).sum())
     if not np.array_equal(hidden, rays["hidden"]):
         wrong["hidden rays"] = int((hidden != rays["hidden"]).sum())
+    if not np.array_equal(answer_hidden, rays["answer_hidden"]):
+        wrong["answer_hidden rays"] = int((answer_hidden != rays["answer_hidden"]).sum())
+    if np.any(rays["same_surface"] & ~(truth & hit)):
+        wrong["same_surface without both hits"] = int((rays["same_surface"] & ~(truth & hit)).sum())
     return found, wrong
 
 

@@ -48,10 +48,12 @@ refine_steps = 5
 
 [metrics]
 ground_truth = false
-band_px = 3
+reference_resolution = 96
+band_width = 3.0
+band_unit = "texels"
 band_depth_jump = 0.2
 hit_tolerance = 1.5
-hit_tolerance_unit = "bounding_radii"
+hit_tolerance_unit = "texels"
 capture_error = false
 
 [outputs]
@@ -86,10 +88,12 @@ TEST(PointSettings, EveryTypedKeyReachesItsField) {
   EXPECT_EQ(s.intersect.knobs.max_steps, 300);
   EXPECT_EQ(s.intersect.knobs.refine_steps, 5);
   EXPECT_FALSE(s.metrics.ground_truth);
-  EXPECT_EQ(s.metrics.band_px, 3);
+  EXPECT_EQ(s.metrics.reference_resolution, 96);
+  EXPECT_DOUBLE_EQ(s.metrics.band_width, 3.0);
+  EXPECT_EQ(s.metrics.band_unit, LengthUnit::kTexels);
   EXPECT_DOUBLE_EQ(s.metrics.band_depth_jump, 0.2);
   EXPECT_DOUBLE_EQ(s.metrics.hit_tolerance, 1.5);
-  EXPECT_EQ(s.metrics.hit_tolerance_unit, ToleranceUnit::kBoundingRadii);
+  EXPECT_EQ(s.metrics.hit_tolerance_unit, LengthUnit::kTexels);
   EXPECT_FALSE(s.metrics.capture_error);
   EXPECT_FALSE(s.outputs.images);
   EXPECT_EQ(s.experiment.seed, 7);

@@ -9,6 +9,7 @@
 #include "capture/ray_chords.h"
 #include "groundtruth/occupancy_grid.h"
 #include "scene/shading.h"
+#include "scene/triangle_offsets.h"
 
 namespace occam {
 
@@ -49,10 +50,7 @@ class TexelTrace final : public ChordVisitor {
 ImpostorImage exact_capture(const Scene& scene, const EmbreeTracer& tracer,
                             const Camera<double>& camera, int curve_samples) {
   ImpostorImage out(camera.width(), camera.height());
-  std::vector<uint32_t> triangle_offset(scene.objects.size(), 0);
-  for (size_t o = 1; o < scene.objects.size(); ++o)
-    triangle_offset[o] =
-        triangle_offset[o - 1] + uint32_t(scene.objects[o - 1].mesh.triangle_count());
+  const std::vector<uint32_t> triangle_offset = triangle_offsets(scene);
   // Curved rays are where a stretch can be skipped; straight ones go to Embree whole.
   const CameraCaps caps = camera.caps();
   std::unique_ptr<OccupancyGrid> grid;

@@ -3,7 +3,7 @@
 //
 //   [experiment] name, seed, description     [scene] object, reflector, eye, rays, ...
 //   [impostor] camera, resolution, capture   [intersect] method, device, stride_px, ...
-//   [metrics] ground_truth, band_px          [outputs] images
+//   [metrics] ground_truth, band_width       [outputs] images
 //   [camera.<name>] that camera's parameters
 //   [sweep]  "section.key" = [values] | { range = [start, stop, step] } | { log = [start, stop, n]
 //   }

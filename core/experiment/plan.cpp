@@ -177,6 +177,9 @@ void key_frames(Point& p, std::vector<Frame> frames, const std::string& camera, 
   const bool truth = p.settings.metrics.ground_truth;
   const bool analytic = p.settings.metrics.truth == Truth::kAnalytic;
   const std::string res = std::to_string(p.settings.impostor.resolution);
+  const std::string reference_res = std::to_string(p.settings.metrics.reference_resolution);
+  const std::string band_res =
+      p.settings.metrics.band_unit == LengthUnit::kTexels ? "/band_texels_of/" + res : "";
   std::map<std::string, ParamValue> capture;  // what a capture depends on besides the scene
   for (const auto& [k, v] : p.params)
     if ((k.rfind("impostor.", 0) == 0 && k.rfind("impostor.capture_", 0) != 0) ||
@@ -193,8 +196,9 @@ void key_frames(Point& p, std::vector<Frame> frames, const std::string& camera, 
     const std::string eye = p.has_eye_path() ? "/eye/" + value_json(f.eye) : "";
     const std::string truth_base = analytic ? hash_hex(f.scene_key + "/analytic") : f.scene_key;
     f.truth_key = !truth ? "" : eye.empty() ? truth_base : hash_hex(truth_base + eye);
+    // The reference has its own resolution: the impostor's matters only to a band in its texels.
     if (truth)
-      f.reference_key = hash_hex(f.scene_key + eye + "/reference/" + res + "/" +
+      f.reference_key = hash_hex(f.truth_key + "/reference/" + reference_res + band_res + "/" +
                                  canonical_of(p.params, "metrics.band"));
   }
   for (Frame& f : frames) {

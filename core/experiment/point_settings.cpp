@@ -17,8 +17,8 @@ constexpr NameTable<CapturePath, 2> kFaceMapCaptures = {
 constexpr NameTable<Device, 2> kDevices = {{{Device::kVulkan, "vulkan"}, {Device::kCpu, "cpu"}}};
 constexpr NameTable<Truth, 2> kTruths = {
     {{Truth::kEmbree, "embree"}, {Truth::kAnalytic, "analytic"}}};
-constexpr NameTable<ToleranceUnit, 2> kToleranceUnits = {
-    {{ToleranceUnit::kTexels, "texels"}, {ToleranceUnit::kBoundingRadii, "bounding_radii"}}};
+constexpr NameTable<LengthUnit, 2> kLengthUnits = {
+    {{LengthUnit::kBoundingRadii, "bounding_radii"}, {LengthUnit::kTexels, "texels"}}};
 constexpr NameTable<CapturePolicy, 4> kCapturePolicies = {
     {{CapturePolicy::kOnce, "once"},
      {CapturePolicy::kEveryFrame, "every_frame"},
@@ -55,8 +55,8 @@ std::string_view capture_policy_name(CapturePolicy policy) {
   return name_in(kCapturePolicies, policy);
 }
 
-std::string_view tolerance_unit_name(ToleranceUnit unit) {
-  return name_in(kToleranceUnits, unit);
+std::string_view length_unit_name(LengthUnit unit) {
+  return name_in(kLengthUnits, unit);
 }
 
 const FieldTable<ExperimentSettings>& experiment_fields() {
@@ -236,17 +236,27 @@ const FieldTable<MetricsSettings>& metrics_fields() {
       choice("truth", &S::truth, kTruths,
              "ground truth: Embree on the object's mesh, or the exact surfaces a procedural "
              "object tessellates (closed forms in double)"),
-      field("band_px", &S::band_px, "half width of the silhouette band, reference texels",
-            between(0, 64)),
+      field("reference_resolution", &S::reference_resolution,
+            "width and height of the reference pinhole the band and hidden set come from, the "
+            "same at every impostor resolution",
+            between(64, 4096)),
+      field("band_width", &S::band_width,
+            "half width of the silhouette band, in band_unit (0: the edge texels alone)",
+            between(0.0, 64.0)),
+      choice("band_unit", &S::band_unit, kLengthUnits,
+             "bounding_radii: of the object, the same at every resolution; texels: impostor "
+             "pinhole texel footprints at the object's centre"),
       field("band_depth_jump", &S::band_depth_jump,
             "a depth step between neighbouring reference texels above this (bounding radii) is "
             "a band edge",
             above(0.0, 100.0)),
       field("hit_tolerance", &S::hit_tolerance,
-            "a hit counts as covered within this distance of the truth (docs/metrics.md)",
+            "a hit counts as covered within this distance of the truth, in hit_tolerance_unit "
+            "(docs/metrics.md)",
             above(0.0, 1e6)),
-      choice("hit_tolerance_unit", &S::hit_tolerance_unit, kToleranceUnits,
-             "texels: reference pinhole texel footprints at the object's centre"),
+      choice("hit_tolerance_unit", &S::hit_tolerance_unit, kLengthUnits,
+             "bounding_radii: of the object, the same at every resolution; texels: impostor "
+             "pinhole texel footprints at the object's centre"),
       field("capture_error", &S::capture_error,
             "also capture exactly through Embree to measure the raster capture's error"),
   };

@@ -101,16 +101,20 @@ struct IntersectSettings {
 };
 
 enum class Truth { kEmbree, kAnalytic };
-enum class ToleranceUnit { kTexels, kBoundingRadii };
-std::string_view tolerance_unit_name(ToleranceUnit unit);
+// The unit of a [metrics] length: the object's bounding radius (one length per scene), or the
+// texel footprint of a pinhole fitted at the point's impostor resolution.
+enum class LengthUnit { kBoundingRadii, kTexels };
+std::string_view length_unit_name(LengthUnit unit);
 
 struct MetricsSettings {
   bool ground_truth = true;
   Truth truth = Truth::kEmbree;
-  int band_px = 2;
+  int reference_resolution = 512;
+  double band_width = 0.02;
+  LengthUnit band_unit = LengthUnit::kBoundingRadii;
   double band_depth_jump = 0.1;
-  double hit_tolerance = 2.0;
-  ToleranceUnit hit_tolerance_unit = ToleranceUnit::kTexels;
+  double hit_tolerance = 0.02;
+  LengthUnit hit_tolerance_unit = LengthUnit::kBoundingRadii;
   bool capture_error = true;
 };
 

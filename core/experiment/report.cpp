@@ -40,7 +40,8 @@ constexpr ResultColumn kResultColumns[] = {
     {"hit rate", "hit rate", "share of the ground-truth hits the method hits anywhere"},
     {"band", "band coverage", "coverage of the truth hits in the reference's silhouette band"},
     {"hidden", "hidden coverage",
-     "coverage of the truth hits hidden from a pinhole at the impostor centre"},
+     "coverage of the truth hits hidden from a pinhole at the impostor centre, by answers behind "
+     "the occluder too"},
     {"false hits", "false hit rate", "share of the method's hits where the truth sees nothing"},
     {"wrong surface", "wrong surface rate",
      "share of the rays both hit where the method's hit is over 0.02 bounding radii off"},

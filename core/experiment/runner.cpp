@@ -81,21 +81,30 @@ nlohmann::json reference_json(const ReferenceSet& reference, const Point& p, dou
   nlohmann::json camera;
   for (const auto& [key, value] : reference.camera_params.values())
     camera[key] = nlohmann::json::parse(to_string(value.value));  // exact: shortest round trip
-  return {
-      {"camera", "pinhole at the impostor centre, fitted to the bounding sphere"},
-      {"camera_params", camera},
-      {"centre", {reference.centre.x, reference.centre.y, reference.centre.z}},
-      {"bounding_radius", bounding_radius},
-      {"resolution", reference.options.resolution},
-      {"band_px", reference.options.band_px},
-      {"band_depth_jump", reference.options.depth_jump},
-      {"band_truth_hits", reference.band_truth_hits},
-      {"hidden_truth_hits", reference.hidden_truth_hits},
-      {"visibility_eps", kVisibilityEps},
-      {"texel_footprint", reference.texel_footprint},
-      {"hit_tolerance", p.settings.metrics.hit_tolerance},
-      {"hit_tolerance_unit", tolerance_unit_name(p.settings.metrics.hit_tolerance_unit)},
-      {"hit_tolerance_bounding_radii", bounding_radius > 0 ? tolerance / bounding_radius : 0.0}};
+  const MetricsSettings& m = p.settings.metrics;
+  const auto in_radii = [&](double length) {
+    return bounding_radius > 0 ? length / bounding_radius : 0.0;
+  };
+  return {{"camera", "pinhole at the impostor centre, fitted to the bounding sphere"},
+          {"camera_params", camera},
+          {"centre", {reference.centre.x, reference.centre.y, reference.centre.z}},
+          {"bounding_radius", bounding_radius},
+          {"resolution", reference.options.resolution},
+          {"band_width", m.band_width},
+          {"band_unit", length_unit_name(m.band_unit)},
+          {"band_width_world", reference.options.band_width},
+          {"band_width_bounding_radii", in_radii(reference.options.band_width)},
+          {"band_texels", reference.band_texels},
+          {"band_depth_jump", reference.options.depth_jump},
+          {"band_truth_hits", reference.band_truth_hits},
+          {"hidden_truth_hits", reference.hidden_truth_hits},
+          {"visibility_eps", kVisibilityEps},
+          {"texel_footprint", reference.texel_footprint},
+          {"impostor_texel_footprint", pinhole_texel_footprint(reference.centre, reference.bounds,
+                                                               p.settings.impostor.resolution)},
+          {"hit_tolerance", m.hit_tolerance},
+          {"hit_tolerance_unit", length_unit_name(m.hit_tolerance_unit)},
+          {"hit_tolerance_bounding_radii", in_radii(tolerance)}};
 }
 
 // One run's stage caches, keyed as in the plan.
@@ -212,7 +221,7 @@ FrameResult compute_frame(const vk::Context& ctx, const Point& p, const Frame& f
   result.reference = reference.get();
   const double r = scene.bounds.radius;
   const ReferenceView ref{
-      truth->rays, truth->truth, scene.scene, *reference, r, hit_tolerance_world(p, *reference, r)};
+      truth->rays, truth->truth, scene.scene, *reference, r, hit_tolerance_world(p, *reference)};
   const TexelSource texels =
       capture ? texel_source(capture->impostor.image()) : texel_source(*envmap->map);
   MethodMetrics m = evaluate(ref, std::string(method_name(p.settings.intersect.method)),
@@ -285,9 +294,8 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
     if (several && r.metrics && p.settings.outputs.images) {
       // The sequence a person looks at (experiments/plot_results.py animates it).
       const double radius = scene.bounds.radius;
-      const ReferenceView ref{r.truth->rays, r.truth->truth,
-                              scene.scene,   *r.reference,
-                              radius,        hit_tolerance_world(p, *r.reference, radius)};
+      const ReferenceView ref{r.truth->rays, r.truth->truth, scene.scene,
+                              *r.reference,  radius,         hit_tolerance_world(p, *r.reference)};
       write_reflection_pngs(dir / "frames" / fmt::format("{:03d}", f), r.truth->rays.width,
                             r.truth->rays.height, r.metrics->image, truth_image(ref),
                             r.metrics->position_error);
@@ -310,17 +318,17 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, Caches& cac
     if (!r.metrics) continue;
     const double radius = scene.bounds.radius;
     out["reference"] =
-        reference_json(*r.reference, p, hit_tolerance_world(p, *r.reference, radius), radius);
+        reference_json(*r.reference, p, hit_tolerance_world(p, *r.reference), radius);
     if (p.settings.outputs.images) {
       ExrAttributes meta = exr_attributes(build_metadata());
       meta["occam.point_id"] = p.id;
       meta["occam.params"] = p.canonical;
       meta["occam.vulkan_device"] = ctx.device_name();
-      const ReferenceView ref{r.truth->rays, r.truth->truth,
-                              scene.scene,   *r.reference,
-                              radius,        hit_tolerance_world(p, *r.reference, radius)};
+      const ReferenceView ref{r.truth->rays, r.truth->truth, scene.scene,
+                              *r.reference,  radius,         hit_tolerance_world(p, *r.reference)};
       write_images(dir, r.truth->rays, *r.metrics, ref, meta);
-      write_ray_records(dir, r.truth->rays, r.truth->truth, first_outcomes, *r.reference);
+      write_ray_records(dir, r.truth->rays, r.truth->truth, first_outcomes, *r.reference,
+                        r.metrics->hidden_credit);
     }
   }
   const SceneStage& scene = scene_of(p, p.frames[0], caches, ran);

@@ -9,6 +9,7 @@
 
 #include "cameras/reference_pinhole.h"
 #include "capture/exact_capture.h"
+#include "experiment/metric_lengths.h"
 #include "experiment/refraction_stage.h"
 #include "groundtruth/analytic_tracer.h"
 #include "intersect/cpu_intersect.h"
@@ -103,19 +104,15 @@ std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& 
 
 std::unique_ptr<ReferenceSet> build_reference_stage(const SceneStage& s, const TruthStage& t,
                                                     const Point& p) {
-  ReferenceOptions options;
-  options.resolution = p.settings.impostor.resolution;
-  options.band_px = p.settings.metrics.band_px;
-  options.depth_jump = p.settings.metrics.band_depth_jump;
-  return std::make_unique<ReferenceSet>(build_reference_set(
-      s.scene, *s.tracer, s.bounds, s.scene.reflectors[0].center, t.rays, t.truth, options));
+  const glm::dvec3& centre = s.scene.reflectors[0].center;
+  const ReferenceOptions options =
+      reference_options(p.settings.metrics, centre, s.bounds, p.settings.impostor.resolution);
+  return std::make_unique<ReferenceSet>(
+      build_reference_set(s.scene, *s.tracer, s.bounds, centre, t.rays, t.truth, options));
 }
 
-double hit_tolerance_world(const Point& p, const ReferenceSet& reference, double bounding_radius) {
-  const MetricsSettings& m = p.settings.metrics;
-  const double unit =
-      m.hit_tolerance_unit == ToleranceUnit::kTexels ? reference.texel_footprint : bounding_radius;
-  return m.hit_tolerance * unit;
+double hit_tolerance_world(const Point& p, const ReferenceSet& reference) {
+  return hit_tolerance_world(p.settings.metrics, reference, p.settings.impostor.resolution);
 }
 
 namespace {

@@ -79,11 +79,12 @@ std::unique_ptr<SceneStage> moved_scene_stage(const SceneStage& base, const Fram
 // captures raster face maps for refracted rays (experiment/refraction_stage.h).
 std::unique_ptr<TruthStage> build_truth_stage(const SceneStage& s, const Point& p,
                                               const glm::dvec3& eye, const vk::Context* context);
-// The scene's fixed reference (metrics/reference_set.h), once per scene, eye and resolution.
+// The scene's fixed reference (metrics/reference_set.h), once per scene and eye, at
+// metrics.reference_resolution whatever the impostor's.
 std::unique_ptr<ReferenceSet> build_reference_stage(const SceneStage& s, const TruthStage& t,
                                                     const Point& p);
 // The point's hit tolerance in world units (metrics.hit_tolerance in its unit).
-double hit_tolerance_world(const Point& p, const ReferenceSet& reference, double bounding_radius);
+double hit_tolerance_world(const Point& p, const ReferenceSet& reference);
 std::unique_ptr<CaptureStage> build_capture_stage(const vk::Context& context, const SceneStage& s,
                                                   const Point& p);
 std::unique_ptr<EnvmapStage> build_envmap_stage(const vk::Context& context, const SceneStage& s,

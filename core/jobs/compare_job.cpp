@@ -5,6 +5,7 @@
 
 #include "cameras/registry.h"
 #include "capture/raster_capture.h"
+#include "experiment/metric_lengths.h"
 #include "groundtruth/embree_tracer.h"
 #include "impostor/camera_attributes.h"
 #include "impostor/impostor.h"
@@ -158,12 +159,14 @@ CompareResult run_compare_job(const vk::Context& context, const CompareJob& job)
       make_secondary_rays(scene.reflectors[0], scene.eye, job.eye_resolution, job.kind);
   std::vector<Hit> truth(rays.rays.size());
   tracer.trace(rays.rays, truth);
-  ReferenceOptions reference_options;  // the experiment defaults (experiment/schema.cpp)
-  reference_options.resolution = job.impostor_resolution;
-  const ReferenceSet reference = build_reference_set(
-      scene, tracer, bounds, scene.reflectors[0].center, rays, truth, reference_options);
-  const ReferenceView ref{rays,      truth,         scene,
-                          reference, bounds.radius, 2.0 * reference.texel_footprint};
+  const MetricsSettings metrics;  // the experiment defaults (experiment/point_settings.h)
+  const glm::dvec3& centre = scene.reflectors[0].center;
+  const ReferenceSet reference =
+      build_reference_set(scene, tracer, bounds, centre, rays, truth,
+                          reference_options(metrics, centre, bounds, job.impostor_resolution));
+  const ReferenceView ref{
+      rays,      truth,         scene,
+      reference, bounds.radius, hit_tolerance_world(metrics, reference, job.impostor_resolution)};
   result.rays = rays.rays.size();
 
   std::unique_ptr<EnvironmentMap> envmap;

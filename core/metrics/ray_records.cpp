@@ -6,10 +6,11 @@ namespace occam {
 
 void write_ray_records(const std::filesystem::path& dir, const SecondaryRays& rays,
                        std::span<const Hit> truth, std::span<const RayOutcome> outcomes,
-                       const ReferenceSet& reference) {
+                       const ReferenceSet& reference, const HiddenCredit& credit) {
   const size_t n = truth.size();
   std::vector<uint32_t> pixel(rays.pixel.begin(), rays.pixel.end());
-  std::vector<bool> truth_hit(n), method_hit(n), in_band(n), hidden(n);
+  std::vector<bool> truth_hit(n), method_hit(n), in_band(n), hidden(n), answer_hidden(n),
+      same_surface(n);
   std::vector<double> tx(n, 0.0), ty(n, 0.0), tz(n, 0.0), mx(n, 0.0), my(n, 0.0), mz(n, 0.0),
       first_surface(n);
   for (size_t i = 0; i < n; ++i) {
@@ -18,6 +19,8 @@ void write_ray_records(const std::filesystem::path& dir, const SecondaryRays& ra
     in_band[i] = reference.in_band[i] != 0;
     hidden[i] = reference.hidden[i] != 0;
     first_surface[i] = reference.first_surface[i];
+    answer_hidden[i] = credit.answer_hidden[i] != 0;
+    same_surface[i] = credit.same_surface[i] != 0;
     if (truth[i].hit()) {
       const glm::dvec3 x = rays.rays[i].origin + truth[i].t * rays.rays[i].direction;
       tx[i] = x.x, ty[i] = x.y, tz[i] = x.z;
@@ -38,7 +41,10 @@ void write_ray_records(const std::filesystem::path& dir, const SecondaryRays& ra
                                        {"method_z", std::move(mz)},
                                        {"in_band", std::move(in_band)},
                                        {"hidden", std::move(hidden)},
-                                       {"first_surface", std::move(first_surface)}});
+                                       {"first_surface", std::move(first_surface)},
+                                       {"answer_first_surface", credit.answer_first_surface},
+                                       {"answer_hidden", std::move(answer_hidden)},
+                                       {"same_surface", std::move(same_surface)}});
   std::vector<bool> covered(reference.image.size());
   std::vector<double> depth(reference.image.size());
   for (size_t t = 0; t < reference.image.size(); ++t) {

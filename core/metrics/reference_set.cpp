@@ -1,5 +1,6 @@
 #include "metrics/reference_set.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "cameras/registry.h"
@@ -7,6 +8,7 @@
 #include "impostor/placement.h"
 #include "metrics/silhouette_band.h"
 #include "metrics/visibility.h"
+#include "util/error.h"
 
 namespace occam {
 namespace {
@@ -22,6 +24,20 @@ double footprint_at(const Camera<double>& camera, const glm::dvec3& point) {
 
 }  // namespace
 
+double pinhole_texel_footprint(const glm::dvec3& centre, const BoundingSphere& bounds,
+                               int resolution) {
+  const auto camera = make_camera<double>(
+      kReferenceCameraModel, place_camera_at(kReferenceCameraModel, centre, bounds, resolution));
+  return footprint_at(*camera, bounds.center);
+}
+
+int band_texels_for(double width, double footprint) {
+  if (!(width > 0)) return 0;
+  if (!(footprint > 0))
+    throw Error("the reference's texel footprint is 0: no band width in texels");
+  return std::max(1, int(std::lround(width / footprint)));
+}
+
 ReferenceSet build_reference_set(const Scene& scene, const EmbreeTracer& tracer,
                                  const BoundingSphere& bounds, const glm::dvec3& centre,
                                  const SecondaryRays& rays, std::span<const Hit> truth,
@@ -29,29 +45,29 @@ ReferenceSet build_reference_set(const Scene& scene, const EmbreeTracer& tracer,
   ReferenceSet ref;
   ref.options = options;
   ref.centre = centre;
+  ref.bounds = bounds;
+  ref.tracer = &tracer;
   ref.camera_params = place_camera_at(kReferenceCameraModel, centre, bounds, options.resolution);
   ref.camera = make_camera<double>(kReferenceCameraModel, ref.camera_params);
   ref.image = exact_capture(scene, tracer, *ref.camera);
-  // Pinhole depth is z along the axis: near the object's centre a jump in z is a jump in distance.
-  ref.band = silhouette_band(ref.image, float(options.depth_jump * bounds.radius), options.band_px);
   ref.texel_footprint = footprint_at(*ref.camera, bounds.center);
+  ref.band_texels = band_texels_for(options.band_width, ref.texel_footprint);
+  // Pinhole depth is z along the axis: near the object's centre a jump in z is a jump in distance.
+  ref.band = silhouette_band(ref.image, float(options.depth_jump * bounds.radius), ref.band_texels);
 
   std::vector<glm::dvec3> points(truth.size(), centre);
   for (size_t i = 0; i < truth.size(); ++i)
     if (truth[i].hit()) points[i] = rays.rays[i].origin + truth[i].t * rays.rays[i].direction;
-  ref.first_surface = first_surface_from(tracer, centre, points);
+  Visibility seen = visibility_from(tracer, centre, points, kVisibilityEps * bounds.radius);
+  ref.first_surface = std::move(seen.first_surface);
   ref.in_band.assign(truth.size(), 0);
   ref.hidden.assign(truth.size(), 0);
-  const double eps = kVisibilityEps * bounds.radius;
   for (size_t i = 0; i < truth.size(); ++i) {
     if (!truth[i].hit()) {
       ref.first_surface[i] = 0.0;  // nothing to see: no distance worth recording
       continue;
     }
-    const double distance = glm::distance(points[i], centre);
-    // Embree may graze past the point's own surface: then nothing is in front of it.
-    if (!std::isfinite(ref.first_surface[i])) ref.first_surface[i] = distance;
-    ref.hidden[i] = blocked(ref.first_surface[i], distance, eps);
+    ref.hidden[i] = seen.hidden[i];
     if (const auto ip = ref.camera->project(points[i])) {
       const int x = int(std::floor(ip->pixel.x)), y = int(std::floor(ip->pixel.y));
       if (x >= 0 && y >= 0 && x < ref.image.width && y < ref.image.height)

@@ -34,13 +34,15 @@ void summarize_counts(const std::vector<double>& counts, double& mean, double& p
 TexelSource texel_source(const ImpostorImage& image) {
   return {[&image](uint32_t t) { return glm::vec3(image.colour[t]); },
           [&image](uint32_t t) { return glm::vec3(image.normal[t]); },
-          [&image](uint32_t t) { return image.object[t]; }};
+          [&image](uint32_t t) { return image.object[t]; },
+          [&image](uint32_t t) { return image.triangle[t]; }};
 }
 
 TexelSource texel_source(const EnvironmentMap& map) {
   return {[&map](uint32_t t) { return glm::vec3(map.colour(t)); },
           [&map](uint32_t t) { return glm::vec3(map.normal(t)); },
-          [&map](uint32_t t) { return map.object(t); }};
+          [&map](uint32_t t) { return map.object(t); },
+          [](uint32_t) { return TexelSource::kNoTriangle; }};
 }
 
 std::vector<glm::vec3> truth_image(const ReferenceView& ref) {
@@ -64,6 +66,7 @@ MethodMetrics evaluate(const ReferenceView& ref, const std::string& method,
   const std::vector<glm::vec3> truth = truth_image(ref);
   const double r = ref.bounding_radius;
   const Camera<double>& camera = *ref.reference.camera;
+  m.hidden_credit = hidden_credit(ref.reference, ref.scene, ref.truth, outcomes, texels);
 
   size_t both = 0;
   std::vector<double> position_errors, pixel_errors, steps, cells;
@@ -95,7 +98,7 @@ MethodMetrics evaluate(const ReferenceView& ref, const std::string& method,
     if (distance <= ref.hit_tolerance) {  // a hit elsewhere answers the ray wrongly
       ++m.covered;
       m.band_covered += in_band;
-      m.hidden_covered += hidden;
+      m.hidden_covered += hidden && m.hidden_credit.credited(i);
     }
     const double err = distance / r;
     position_errors.push_back(err);

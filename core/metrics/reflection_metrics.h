@@ -11,6 +11,7 @@
 #include "impostor/impostor_image.h"
 #include "intersect/method.h"
 #include "math/ray.h"
+#include "metrics/hidden_credit.h"
 #include "metrics/reference_set.h"
 #include "reflect/secondary_rays.h"
 #include "scene/scene.h"
@@ -24,6 +25,10 @@ struct TexelSource {
   std::function<glm::vec3(uint32_t)> colour;
   std::function<glm::vec3(uint32_t)> normal;
   std::function<uint32_t(uint32_t)> object;  // object index + 1
+  // The triangle in the scene's merged mesh (scene/triangle_offsets.h); kNoTriangle where the
+  // source stores none (an environment map).
+  std::function<uint32_t(uint32_t)> triangle;
+  static constexpr uint32_t kNoTriangle = 0xffffffffu;
 };
 TexelSource texel_source(const ImpostorImage& image);
 TexelSource texel_source(
@@ -44,7 +49,8 @@ struct MethodMetrics {
   size_t rays = 0, truth_hits = 0, hits = 0;
   size_t band_truth_hits = 0, hidden_truth_hits = 0;  // from the scene's reference
   size_t both_hit = 0;  // rays the truth and the method both hit, anywhere: hit_rate's numerator
-  size_t covered = 0, band_covered = 0, hidden_covered = 0;  // hits within the tolerance
+  // Hits within the tolerance; hidden ones also from behind the occluder (hidden_credit).
+  size_t covered = 0, band_covered = 0, hidden_covered = 0;
   size_t false_hits = 0, wrong_surfaces = 0;
   double hit_tolerance = 0;  // world units
   double coverage = 0, band_coverage = 0, hidden_coverage = 0, hit_rate = 0;
@@ -68,6 +74,7 @@ struct MethodMetrics {
   // hit.
   std::vector<float> position_error;
   static constexpr float kNoPositionError = -1.0f;
+  HiddenCredit hidden_credit;  // per ray, which hidden truth points an answer may be credited for
 };
 
 MethodMetrics evaluate(const ReferenceView& ref, const std::string& method,

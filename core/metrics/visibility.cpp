@@ -1,5 +1,7 @@
 #include "metrics/visibility.h"
 
+#include <cmath>
+
 namespace occam {
 
 std::vector<double> first_surface_from(const EmbreeTracer& tracer, const glm::dvec3& centre,
@@ -20,6 +22,17 @@ std::vector<double> first_surface_from(const EmbreeTracer& tracer, const glm::dv
 
 bool blocked(double first_surface, double distance, double eps) {
   return first_surface < distance - eps;
+}
+
+Visibility visibility_from(const EmbreeTracer& tracer, const glm::dvec3& centre,
+                           std::span<const glm::dvec3> points, double eps) {
+  Visibility v{first_surface_from(tracer, centre, points), std::vector<uint8_t>(points.size(), 0)};
+  for (size_t i = 0; i < points.size(); ++i) {
+    const double distance = glm::distance(points[i], centre);
+    if (!std::isfinite(v.first_surface[i])) v.first_surface[i] = distance;
+    v.hidden[i] = blocked(v.first_surface[i], distance, eps);
+  }
+  return v;
 }
 
 }  // namespace occam

@@ -22,4 +22,14 @@ std::vector<double> first_surface_from(const EmbreeTracer& tracer, const glm::dv
 // 1 where the first surface lies closer than |point - centre| - eps.
 bool blocked(double first_surface, double distance, double eps);
 
+struct Visibility {
+  std::vector<double> first_surface;  // per point; its own distance where nothing is in front
+  std::vector<uint8_t> hidden;        // blocked(first_surface, distance, eps)
+};
+
+// Per point, the first surface toward it from `centre` and whether it is hidden (eps in world
+// units). Embree may graze past a point's own surface: then nothing is in front of it.
+Visibility visibility_from(const EmbreeTracer& tracer, const glm::dvec3& centre,
+                           std::span<const glm::dvec3> points, double eps);
+
 }  // namespace occam

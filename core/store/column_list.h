@@ -119,8 +119,13 @@ OCCAM_COLUMN(kTimingRepeats, "timing.repeats", "count", kRecord)
 
 // What every point of the scene was scored against (docs/metrics.md, The reference).
 OCCAM_COLUMN(kReferenceBandDepthJump, "reference.band_depth_jump", "bounding radii", kMetric)
-OCCAM_COUNT_COLUMN(kReferenceBandPx, "reference.band_px", "texels", kMetric)
+OCCAM_COUNT_COLUMN(kReferenceBandTexels, "reference.band_texels", "reference texels", kMetric)
 OCCAM_COUNT_COLUMN(kReferenceBandTruthHits, "reference.band_truth_hits", "rays", kMetric)
+OCCAM_COLUMN(kReferenceBandUnit, "reference.band_unit", "", kMetric)
+OCCAM_COLUMN(kReferenceBandWidth, "reference.band_width", "band_unit", kMetric)
+OCCAM_COLUMN(kReferenceBandWidthBoundingRadii, "reference.band_width_bounding_radii",
+             "bounding radii", kMetric)
+OCCAM_COLUMN(kReferenceBandWidthWorld, "reference.band_width_world", "world units", kMetric)
 OCCAM_COLUMN(kReferenceBoundingRadius, "reference.bounding_radius", "world units", kMetric)
 OCCAM_COLUMN(kReferenceCamera, "reference.camera", "", kMetric)
 OCCAM_COUNT_COLUMN(kReferenceHiddenTruthHits, "reference.hidden_truth_hits", "rays", kMetric)
@@ -128,6 +133,8 @@ OCCAM_COLUMN(kReferenceHitTolerance, "reference.hit_tolerance", "hit_tolerance_u
 OCCAM_COLUMN(kReferenceHitToleranceBoundingRadii, "reference.hit_tolerance_bounding_radii",
              "bounding radii", kMetric)
 OCCAM_COLUMN(kReferenceHitToleranceUnit, "reference.hit_tolerance_unit", "", kMetric)
+OCCAM_COLUMN(kReferenceImpostorTexelFootprint, "reference.impostor_texel_footprint", "world units",
+             kMetric)
 OCCAM_COUNT_COLUMN(kReferenceResolution, "reference.resolution", "texels", kMetric)
 OCCAM_COLUMN(kReferenceTexelFootprint, "reference.texel_footprint", "world units", kMetric)
 OCCAM_COLUMN(kReferenceVisibilityEps, "reference.visibility_eps", "bounding radii", kMetric)
