@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "intersect/method.h"
+#include "metrics/hidden_credit.h"
 #include "metrics/reference_set.h"
 
 namespace occam {
@@ -14,11 +15,13 @@ namespace occam {
 // truth_object (uint32, object index + 1, 0 where no hit), method_hit (bool), method_x/y/z (0
 // where no hit), method_object (as truth_object: MethodMetrics::hit_object), in_band (bool),
 // hidden (bool), first_surface (distance from the centre to the first surface toward the truth
-// point); the other numbers float64.
+// point), answer_first_surface, answer_hidden (bool) and same_surface (bool)
+// (metrics/hidden_credit.h); the other numbers float64.
 // reference.npy fields: covered (bool), depth (float64), row-major from the top, reference.width
 // per row (docs/store.md).
 void write_ray_records(const std::filesystem::path& dir, const SecondaryRays& rays,
                        std::span<const Hit> truth, std::span<const RayOutcome> outcomes,
-                       std::span<const uint32_t> method_object, const ReferenceSet& reference);
+                       std::span<const uint32_t> method_object, const ReferenceSet& reference,
+                       const HiddenCredit& credit);
 
 }  // namespace occam

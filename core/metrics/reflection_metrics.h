@@ -12,6 +12,7 @@
 #include "impostor/impostor_image.h"
 #include "intersect/method.h"
 #include "math/ray.h"
+#include "metrics/hidden_credit.h"
 #include "metrics/reference_set.h"
 #include "reflect/secondary_rays.h"
 #include "scene/scene.h"
@@ -25,6 +26,10 @@ struct TexelSource {
   std::function<glm::vec3(uint32_t)> colour;
   std::function<glm::vec3(uint32_t)> normal;
   std::function<uint32_t(uint32_t)> object;  // object index + 1
+  // The triangle in the scene's merged mesh (scene/triangle_offsets.h); kNoTriangle where the
+  // source stores none (an environment map).
+  std::function<uint32_t(uint32_t)> triangle;
+  static constexpr uint32_t kNoTriangle = 0xffffffffu;
 };
 TexelSource texel_source(const ImpostorImage& image);
 TexelSource texel_source(
@@ -47,7 +52,8 @@ struct MethodMetrics {
   size_t truth_misses = 0;  // rays - truth_hits: false_hit_rate's denominator
   size_t both_hit = 0;  // rays the truth and the method both hit, anywhere: hit_rate's numerator
   // Of the truth hits: within the tolerance on the truth's object, or hit but not covered; so
-  // truth_hits = covered + wrong_surfaces + the truth hits missed.
+  // truth_hits = covered + wrong_surfaces + the truth hits missed. Hidden ones are covered only
+  // from behind the occluder too (hidden_credit).
   size_t covered = 0, band_covered = 0, hidden_covered = 0;
   size_t false_hits = 0, wrong_surfaces = 0;
   double hit_tolerance = 0;  // world units
@@ -80,6 +86,7 @@ struct MethodMetrics {
   static constexpr float kNoPositionError = -1.0f;
   // Per ray, the object the method's hit lies on (object index + 1; 0 where it misses).
   std::vector<uint32_t> hit_object;
+  HiddenCredit hidden_credit;  // per ray, which hidden truth points an answer may be credited for
 };
 
 MethodMetrics evaluate(const ReferenceView& ref, const std::string& method,
