@@ -344,7 +344,7 @@ def main(folder):
         if extra:
             written.append(extra)
     FIGURES.write()
-    sequences = write_sequences(folder)
+    sequences = write_sequences(folder, {r[S["point"]] for r in rows})
     if sequences:
         written.append(f"{len(sequences)} animated sequences in sequences/")
     print("plot_results: wrote " + ", ".join(written))

@@ -23,10 +23,12 @@ def strip(frame_dir):
     return out
 
 
-def write_sequences(folder):
-    """Writes sequences/<point>.png for every point with frames; returns the files written."""
+def write_sequences(folder, points):
+    """Writes sequences/<point>.png for each of `points` (the results table's) with frames; a
+    point folder of an earlier plan left in the folder is not the table's and gets none. Returns
+    the files written."""
     written = []
-    for point in sorted(os.listdir(folder)):
+    for point in sorted(points):
         frames_dir = os.path.join(folder, point, "frames")
         if not os.path.isdir(frames_dir):
             continue

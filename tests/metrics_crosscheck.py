@@ -12,6 +12,7 @@ the t, angle, normal and pixel errors are not recomputed.
 
 usage: metrics_crosscheck.py RESULTS_DIR   (every point folder with rays.npy is checked)
 """
+import csv
 import json
 import math
 import os
@@ -184,7 +185,10 @@ def check(point_dir):
 
 
 def main(results):
-    points = sorted(p for p in os.listdir(results) if os.path.exists(os.path.join(results, p, "rays.npy")))
+    # The table's points: a folder of an earlier plan may hold others, of another format.
+    with open(os.path.join(results, "results.csv")) as f:
+        table = {row["point"] for row in csv.DictReader(f)}
+    points = sorted(p for p in table if os.path.exists(os.path.join(results, p, "rays.npy")))
     assert points, f"no point with rays.npy under {results}"
     failed = False
     for p in points:

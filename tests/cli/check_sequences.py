@@ -2,6 +2,7 @@
 """Checks a results folder's frame sequences: each point with frames has reflection, truth and
 error PNGs per frame, an animated PNG sequences/<point>.png with one animation frame per frame
 (its acTL chunk), shown as an image in the report. Usage: check_sequences.py results/<name> frames"""
+import csv
 import os
 import struct
 import sys
@@ -22,7 +23,10 @@ def animation_frames(path):
 
 def main(folder, frames):
     report = open(os.path.join(folder, "report.md")).read()
-    points = [p for p in sorted(os.listdir(folder)) if os.path.isdir(os.path.join(folder, p, "frames"))]
+    # The table's points: a folder of an earlier plan may hold others, which the report leaves out.
+    with open(os.path.join(folder, "results.csv")) as f:
+        table = {row["point"] for row in csv.DictReader(f)}
+    points = [p for p in sorted(table) if os.path.isdir(os.path.join(folder, p, "frames"))]
     assert points, f"{folder}: no point wrote frames"
     for p in points:
         names = sorted(os.listdir(os.path.join(folder, p, "frames")))
