@@ -191,7 +191,8 @@ struct OrthographicBlock {
   vec4 eye_exit;   /* xyz eye, w exit (0 none, 1 continue into child 0, 2 split) */ \
   vec4 entry;      /* bend and merge nodes begin where dot(n, x) + w >= 0 */        \
   vec4 exit_plane; /* continue: the child's entry; split: child 0 where >= 0 */     \
-  vec4 links;      /* child 0, child 1, has entry */
+  vec4 links;      /* child 0, child 1, has entry */                                \
+  vec4 seam;       /* split: child 0 where dot(xy, pixel - zw) >= 0; 0: by direction */
 struct GraphNodeBlock {
   OCCAM_GRAPH_NODE_MEMBERS
 };
@@ -233,13 +234,13 @@ static_assert(offsetof(PinholeBlock, intrinsics) == 64 && sizeof(PinholeBlock) =
 static_assert(offsetof(SpocBlock, pole) == 96 && offsetof(SpocBlock, ramp) == 112);
 static_assert(sizeof(SpocBlock) == 128);
 static_assert(offsetof(OrthographicBlock, scale) == 64 && sizeof(OrthographicBlock) == 80);
-static_assert(sizeof(GraphNodeBlock) == 64 && offsetof(GraphNodeBlock, links) == 48);
+static_assert(sizeof(GraphNodeBlock) == 80 && offsetof(GraphNodeBlock, links) == 48);
 static_assert(offsetof(GraphPieceBlock, counts) == 48 && offsetof(GraphPieceBlock, clips) == 64);
 static_assert(offsetof(GraphPieceBlock, chain) == 64 + 16 * kGraphMaxClips);
 static_assert(sizeof(GraphPieceBlock) == 64 + 16 * kGraphMaxClips + 32);
 static_assert(offsetof(GraphBlock, counts) == 96 && offsetof(GraphBlock, nodes) == 112);
-static_assert(offsetof(GraphBlock, pieces) == 112 + 64 * kGraphMaxNodes);
-static_assert(sizeof(GraphBlock) == 112 + 64 * kGraphMaxNodes + 224 * kGraphMaxPieces);
+static_assert(offsetof(GraphBlock, pieces) == 112 + 80 * kGraphMaxNodes);
+static_assert(sizeof(GraphBlock) == 112 + 80 * kGraphMaxNodes + 224 * kGraphMaxPieces);
 }  // namespace occam::device
 #endif
 

@@ -301,6 +301,25 @@ TEST(GraphCamera, SiblingsMergeAndStayFreeOfOverlap) {
       EXPECT_EQ(both[i][j], 0u) << "pieces " << i << " and " << j << " share points";
 }
 
+TEST(GraphCamera, BuildsFarFromTheOrigin) {
+  // Its frusta are built around the root eye: built in world coordinates, 1e4 out rounding alone
+  // made the default graph's two merged halves overlap, and the graph was refused.
+  const CameraEntry& entry = find_camera("graph");
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> u;
+  std::normal_distribution<double> n;
+  const auto unit = [&] { return glm::normalize(glm::dvec3(n(rng), n(rng), n(rng))); };
+  for (const auto& set : entry.contract_parameter_sets())
+    for (const ParamSet& ops : {ParamSet(SourceLocation{"defaults"}), set.params})
+      for (double offset : {1e4, 1e5, 1e6})
+        for (int i = 0; i < 20; ++i) {
+          const BoundingSphere sphere{offset * unit(), 1.0};
+          ParamSet p = place_camera(entry, sphere, unit(), 256, 1.5 + 28.5 * u(rng));
+          for (const auto& [key, v] : ops.values()) p.set(key, v.value, v.where);
+          EXPECT_NO_THROW(make_camera<double>(entry, p)) << "offset " << offset;
+        }
+}
+
 class GraphCapture : public testing::GpuTest {};
 
 TEST_F(GraphCapture, RasterMatchesEmbreeInEveryFrustum) {

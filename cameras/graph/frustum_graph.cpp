@@ -33,6 +33,18 @@ Plane normalized(const Plane& p) {
   return p / std::max(1e-300, glm::length(glm::dvec3(p)));
 }
 
+// Where `side` changes sign on the segment from a to b (it does at one end and not the other).
+template <typename Side>
+glm::dvec2 crossing(const Side& side, const glm::dvec2& a, const glm::dvec2& b) {
+  const bool at_a = side(a) >= 0;
+  double lo = 0, hi = 1;
+  for (int it = 0; it < 60; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    ((side(a + mid * (b - a)) >= 0) == at_a ? lo : hi) = mid;
+  }
+  return a + 0.5 * (lo + hi) * (b - a);
+}
+
 struct Builder {
   const PinholeCamera<double>& root;
   const AnchorFrame& frame;
@@ -91,7 +103,7 @@ struct Builder {
   // The pixel's straight piece inside the last node of `path`.
   RaySegment<double> segment_in(const glm::dvec2& pixel, const std::vector<int>& path) const {
     auto math = make_graph_math(out.frusta, root);
-    const PixelRay<double> r = walk_graph_ray(math, root.ray(pixel).segments[0], &path);
+    const PixelRay<double> r = walk_graph_ray(math, pixel, root.ray(pixel).segments[0], &path);
     return r.segments[size_t(r.segment_count - 1)];
   }
 
@@ -113,19 +125,36 @@ struct Builder {
         const glm::dvec2 a = poly[i], b = poly[(i + 1) % poly.size()];
         const double sa = side(a), sb = side(b);
         if (sa >= 0) next.push_back(a);
-        if ((sa >= 0) != (sb >= 0)) {
-          // The split's image is a line; find where this edge meets it.
-          double lo = 0, hi = 1;
-          for (int it = 0; it < 60; ++it) {
-            const double mid = 0.5 * (lo + hi);
-            ((side(a + mid * (b - a)) >= 0) == (sa >= 0) ? lo : hi) = mid;
-          }
-          next.push_back(a + 0.5 * (lo + hi) * (b - a));
-        }
+        if ((sa >= 0) != (sb >= 0)) next.push_back(crossing(side, a, b));  // the split's line
       }
       poly = next;
     }
     return poly;
+  }
+
+  // The line in the image where the leg in the last node of `path` turns from one side of a
+  // split plane through the node's eye (normal m) to the other: a line, since the leg is a
+  // projective function of the pixel, through the two points where it crosses the region's
+  // edges. As GraphNode::seam, oriented toward child 0; 0 where the split leaves the region
+  // whole.
+  glm::dvec4 seam_line(const std::vector<int>& path, const glm::dvec3& m) const {
+    const auto side = [&](const glm::dvec2& px) {
+      return glm::dot(m, segment_in(px, path).per_depth);
+    };
+    const std::vector<glm::dvec2> poly = image_region(path);
+    std::vector<glm::dvec2> on_line;
+    glm::dvec2 clearest = poly.front();
+    for (size_t i = 0; i < poly.size(); ++i) {
+      const glm::dvec2 a = poly[i], b = poly[(i + 1) % poly.size()];
+      if (std::abs(side(a)) > std::abs(side(clearest))) clearest = a;
+      if ((side(a) >= 0) != (side(b) >= 0)) on_line.push_back(crossing(side, a, b));
+    }
+    if (on_line.size() < 2) return glm::dvec4(0.0);
+    const glm::dvec2 along = glm::normalize(on_line.back() - on_line.front());
+    glm::dvec2 normal(-along.y, along.x);
+    if ((glm::dot(normal, clearest - on_line.front()) >= 0) != (side(clearest) >= 0))
+      normal = -normal;
+    return {normal, 0.5 * (on_line.front() + on_line.back())};
   }
 
   // A bend or merge plane must cross every ray of the node beyond its entry and before far.
@@ -197,6 +226,9 @@ struct Builder {
       p.exit = GraphExit::kSplit;
       p.child = {a, b};
       p.exit_plane = plane;
+      // Below a merge two paths reach the node, each with its own line: none is kept.
+      const auto paths = paths_to(parent);
+      if (paths.size() == 1) p.seam = seam_line(paths.front(), m);
       return;
     }
     std::vector<int> parents;

@@ -66,12 +66,30 @@ const ParamTable& GraphCamera<T>::parameters() {
   return table;
 }
 
+namespace {
+
+// The parameters with the root eye moved to the origin: the graph is built there, where its
+// planes' offsets are lengths in the scene rather than its distance from the world origin.
+// Built in world coordinates, the plane-to-plane projections multiply those distances, and 1e4
+// from the origin rounding alone made the split's two sides overlap.
+ResolvedParams around_root_eye(const ResolvedParams& p, const glm::dvec3& eye) {
+  ParamSet moved(SourceLocation{"the graph camera around its root eye"});
+  for (const auto& [key, v] : p.values()) moved.set(key, v.value, v.where);
+  for (const char* key : {"position", "look_at", "anchor"})
+    moved.set(key, p.get_vec3(key) - eye, p.where(key));
+  return resolve(GraphCamera<double>::parameters(), moved, "camera 'graph'");
+}
+
+}  // namespace
+
 template <typename T>
 GraphCamera<T>::GraphCamera(const ResolvedParams& p) : FrameCamera<T>(p), root_(p) {
-  const PinholeCamera<double> root(p);
+  const glm::dvec3 eye = PinholeCamera<double>(p).frame().eye;
+  const ResolvedParams local = around_root_eye(p, eye);
+  const PinholeCamera<double> root(local);
   try {
-    const FrustumGraph graph(root, parse_graph_ops(p.get_string("ops")), anchor_frame(root, p));
-    frusta_ = graph.frusta.cast<T>();
+    const FrustumGraph graph(root, parse_graph_ops(p.get_string("ops")), anchor_frame(root, local));
+    frusta_ = graph.frusta.moved(eye).template cast<T>();
   } catch (const Error& e) {
     p.fail("ops", e.what());
   }
@@ -91,7 +109,7 @@ PixelRay<T> GraphCamera<T>::ray(const Vec2<T>& pixel) const {
   if (!(pixel.x >= -g && pixel.y >= -g && pixel.x <= T(this->width_) + g &&
         pixel.y <= T(this->height_) + g))  // false for NaN
     return PixelRay<T>::none(this->near_, this->far_);
-  return walk_graph_ray(math_, root_.ray(pixel).segments[0]);
+  return walk_graph_ray(math_, pixel, root_.ray(pixel).segments[0]);
 }
 
 template <typename T>

@@ -28,6 +28,10 @@ struct GraphNode {
   GraphExit exit = GraphExit::kNone;
   std::array<int, 2> child = {-1, -1};
   Vec4<T> exit_plane{0};  // kContinue: the child's entry; kSplit: through the eye, child 0 inside
+  // kSplit: the split's line in the image, child 0 where dot(xy, pixel - zw) >= 0 (xy a unit
+  // normal, zw a point of it, so float subtracts near points exactly); 0 where the node has no
+  // one line (two paths reach it) and rays take the side their leg's direction gives.
+  Vec4<T> seam{0};
 };
 
 template <typename T>
@@ -53,11 +57,36 @@ struct GraphFrusta {
 
   template <typename U>
   GraphFrusta<U> cast() const;
+  // The same frusta moved by `by`: built around the root eye, where the planes' offsets are
+  // small, then placed in the world (frustum_graph.h says why).
+  GraphFrusta moved(const Vec3<T>& by) const;
 };
 
 template <typename T>
 T plane_value(const Vec4<T>& plane, const Vec3<T>& x) {
   return glm::dot(Vec3<T>(plane), x) + plane.w;
+}
+
+// The plane moved by `by`: x + by is on it where x was.
+template <typename T>
+Vec4<T> moved_plane(const Vec4<T>& plane, const Vec3<T>& by) {
+  return {Vec3<T>(plane), plane.w - glm::dot(Vec3<T>(plane), by)};
+}
+
+template <typename T>
+GraphFrusta<T> GraphFrusta<T>::moved(const Vec3<T>& by) const {
+  GraphFrusta out = *this;
+  out.root_eye += by;
+  for (GraphNode<T>& n : out.nodes) {
+    n.eye += by;
+    n.entry = moved_plane(n.entry, by);
+    n.exit_plane = moved_plane(n.exit_plane, by);
+  }
+  for (GraphPiece<T>& p : out.pieces) {
+    for (Vec4<T>& row : p.rows) row = moved_plane(row, by);
+    for (Vec4<T>& clip : p.clips) clip = moved_plane(clip, by);
+  }
+  return out;
 }
 
 template <typename T>
@@ -72,8 +101,8 @@ GraphFrusta<U> GraphFrusta<T>::cast() const {
   out.height = height;
   out.guard_px = U(guard_px);
   for (const GraphNode<T>& n : nodes)
-    out.nodes.push_back(
-        {Vec3<U>(n.eye), n.has_entry, Vec4<U>(n.entry), n.exit, n.child, Vec4<U>(n.exit_plane)});
+    out.nodes.push_back({Vec3<U>(n.eye), n.has_entry, Vec4<U>(n.entry), n.exit, n.child,
+                         Vec4<U>(n.exit_plane), Vec4<U>(n.seam)});
   for (const GraphPiece<T>& p : pieces) {
     GraphPiece<U> q;
     q.node = p.node;

@@ -58,6 +58,7 @@ void write_graph_block(const GraphFrusta<T>& g, const PinholeCamera<T>& root, Bl
     b.entry = plane(n.entry);
     b.exit_plane = plane(n.exit_plane);
     b.links = V(S(n.child[0]), S(n.child[1]), S(n.has_entry ? 1 : 0), S(0));
+    b.seam = plane(n.seam);
   }
   for (size_t i = 0; i < g.pieces.size(); ++i) {
     const GraphPiece<T>& p = g.pieces[i];
@@ -86,12 +87,12 @@ device_math::GraphMath<T> make_graph_math(const GraphFrusta<T>& g, const Pinhole
   return m;
 }
 
-// The pixel's polyline from the root pinhole's straight ray (`root`), every leg of it, by the
-// text's graph_step. Follows `path` (root first) when given and stops in its last node;
-// otherwise picks split sides by direction.
+// The polyline of `pixel` from the root pinhole's straight ray through it (`root`), every leg of
+// it, by the text's graph_step. Follows `path` (root first) when given and stops in its last
+// node; otherwise picks split sides as graph_step does.
 template <typename T>
-PixelRay<T> walk_graph_ray(device_math::GraphMath<T>& math, const RaySegment<T>& root,
-                           const std::vector<int>* path = nullptr) {
+PixelRay<T> walk_graph_ray(device_math::GraphMath<T>& math, const Vec2<T>& pixel,
+                           const RaySegment<T>& root, const std::vector<int>* path = nullptr) {
   const T near = math.cam.eye_near.w, far = math.cam.right_far.w;
   PixelRay<T> ray;
   ray.depth_begin = near;
@@ -105,7 +106,7 @@ PixelRay<T> walk_graph_ray(device_math::GraphMath<T>& math, const RaySegment<T>&
     const int side = path ? ((*path)[step + 1] == int(math.cam.nodes[node].links.x) ? 0 : 1) : -1;
     const Vec3<T> leg_origin = origin, leg_per_depth = per_depth;
     const T leg_begin = begin;
-    const int moved = math.graph_step(node, origin, per_depth, begin, side);
+    const int moved = math.graph_step(node, pixel, origin, per_depth, begin, side);
     if (moved == 0) break;
     if (moved == 2 && begin > leg_begin)
       ray.segments[size_t(ray.segment_count++)] = {leg_origin, leg_per_depth, leg_begin, begin};

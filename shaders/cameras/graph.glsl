@@ -49,23 +49,41 @@ bool graph_in_image(vec2 pixel, real band) {
          pixel.y <= cam.image.y + band;  // false for NaN
 }
 
-// Whether piece i holds x, within `tol` (world units) of its clip planes.
-bool graph_contains(int i, vec3 x, real tol) {
+// How deep x lies inside piece i: the least value of its clip planes (normalized, so world
+// units; negative outside), or -1e30 where x is behind the piece's eye or images outside the
+// guarded rectangle.
+real graph_slack(int i, vec3 x) {
   vec3 h = graph_image_h(i, x);
   real band = cam.counts.z + real(32) * graph_epsilon() * (cam.image.x + cam.image.y);
-  bool inside = h.z > real(0) && graph_in_image(vec2(h) / h.z, band);
+  real slack = h.z > real(0) && graph_in_image(vec2(h) / h.z, band) ? real(1e30) : real(-1e30);
+  int clips = int(cam.pieces[i].counts.x);
   for (int k = 0; k < kGraphClips; ++k)
-    inside = inside && graph_plane(cam.pieces[i].clips[k], x) >= -tol;
-  return inside;
+    if (k < clips) slack = min(slack, graph_plane(cam.pieces[i].clips[k], x));
+  return slack;
 }
 
-// The first piece holding x (pieces are ordered parents first, so points on a bend plane go to
-// the frustum in front of it; both give the same image there); -1 outside every frustum.
+// Whether piece i holds x, within `tol` (world units) of its clip planes.
+bool graph_contains(int i, vec3 x, real tol) { return graph_slack(i, x) >= -tol; }
+
+// The piece x lies deepest in, if that is within rounding of it; -1 outside every frustum.
+// Deepest, not the first within rounding: beside a split seam the first would take a point
+// up to the rounding tolerance into its neighbour, and float (whose tolerance is a thousandth of
+// a pixel wide) would image it through the wrong frustum where double does not. Ties within
+// double's rounding (a point on a plane two pieces share) go to the first: the frustum in front
+// of a bend plane, child 0 of a split, as a pixel on the split's line does (graph_step). In
+// float that margin is below a unit of rounding, so float compares strictly.
 int graph_locate(vec3 x) {
-  real tol = real(32) * graph_epsilon() * (length(x - vec3(cam.eye_near)) + real(1));
+  real reach = length(x - vec3(cam.eye_near)) + real(1);
+  real tie = real(32) * real(2.220446e-16) * reach;
   int found = -1;
-  for (int i = 0; i < kGraphPieces; ++i)
-    if (found < 0 && graph_contains(i, x, tol)) found = i;
+  real best = real(-32) * graph_epsilon() * reach;
+  for (int i = 0; i < kGraphPieces; ++i) {
+    real slack = graph_slack(i, x);
+    if (found < 0 ? slack >= best : slack > best + tie) {
+      found = i;
+      best = slack;
+    }
+  }
   return found;
 }
 
@@ -98,19 +116,28 @@ bool cam_project(vec3 p, OUT(vec2) pixel, OUT(real) depth) {
   return !any(isinf(pixel)) && !any(isnan(pixel));
 }
 
-// One step along a pixel's polyline at `node`, whose leg is origin + depth per_depth from depth
-// `begin`: a split passes to the child the leg's direction points to (or to child `side`, 0 or
-// 1, when the caller gives one); a bend or merge passes to the child's leg from where this leg
+// One step along the polyline of `pixel` at `node`, whose leg is origin + depth per_depth from
+// depth `begin`: a split passes to the child on the pixel's side of the split's line in the
+// image (or, where the node has no one line, the child the leg's direction points to; or child
+// `side`, 0 or 1, when the caller gives one); a bend or merge passes to the child's leg from where this leg
 // crosses the exit plane, never behind the leg's start (rounding can put the crossing there; NaN
 // also reads as the start). Returns 0 where the polyline ends in this node (nothing changed), 1
 // after a split, 2 after a new leg (which begins at the new `begin`).
-int graph_step(INOUT(int) node, INOUT(vec3) origin, INOUT(vec3) per_depth, INOUT(real) begin,
-               int side) {
+// The line decides to the rounding of the pixel itself; the leg's direction only to that of a
+// direction, some 1e-7 rad, which is 1e-7 fx pixels (a thousandth of a pixel in narrow views).
+int graph_step(INOUT(int) node, vec2 pixel, INOUT(vec3) origin, INOUT(vec3) per_depth,
+               INOUT(real) begin, int side) {
   int exit = int(cam.nodes[node].eye_exit.w);
   vec4 plane = cam.nodes[node].exit_plane;
   vec4 links = cam.nodes[node].links;
   if (exit == 2) {
-    bool first = side < 0 ? dot(vec3(plane), per_depth) >= real(0) : side == 0;
+    vec4 seam = cam.nodes[node].seam;
+    bool by_line = seam.x != real(0) || seam.y != real(0);
+    // A pixel within double's rounding of the line goes to child 0, as graph_locate does.
+    real on_line = real(4) * real(2.220446e-16) * (max(abs(pixel.x), abs(pixel.y)) + real(1));
+    bool first = side >= 0 ? side == 0
+                 : by_line ? dot(vec2(seam), pixel - vec2(seam.z, seam.w)) >= -on_line
+                           : dot(vec3(plane), per_depth) >= real(0);
     node = int(first ? links.x : links.y);
     return 1;
   }
@@ -142,7 +169,7 @@ bool cam_unproject(vec2 pixel, real depth, OUT(vec3) p) {
     int node_was = node;
     vec3 origin_was = origin, per_depth_was = per_depth;
     real begin_was = begin;
-    int moved = graph_step(node, origin, per_depth, begin, -1);
+    int moved = graph_step(node, pixel, origin, per_depth, begin, -1);
     if (moved == 0) break;
     if (moved == 2 && depth <= begin) {  // depth lies on the leg before the crossing
       node = node_was;
