@@ -1,8 +1,9 @@
 // The precision tables: for every registered camera and each of its parameter sets, float32
 // against float64 on the stiff axes (core/precision/stiff_cases.h), and for every method it
 // supports, the float search against the double one (core/precision/method_precision.h).
-// Writes the Markdown page (docs/precision.md: what the tables say, then the tables) and a CSV
-// of each; exits non-zero if any value was NaN or Inf.
+// The camera table is sampled over each camera's parameter space too (core/precision/
+// sampled_sweep.h). Writes the Markdown page (docs/precision.md: what the tables say, then the
+// tables) and a CSV of each; exits non-zero if any value was NaN or Inf.
 //   experiments/precision.sh
 #include <cstdio>
 #include <fstream>
@@ -14,15 +15,18 @@
 
 #include "precision/method_precision.h"
 #include "precision/precision_findings.h"
+#include "precision/sampled_sweep.h"
 
 int main(int argc, char** argv) {
-  if (argc != 4) {
-    std::fprintf(stderr, "usage: precision MARKDOWN_OUT CAMERAS_CSV METHODS_CSV\n");
+  if (argc != 5) {
+    std::fprintf(stderr, "usage: precision MARKDOWN_OUT CAMERAS_CSV METHODS_CSV SAMPLED_CSV\n");
     return 2;
   }
   using namespace occam;
   constexpr size_t kSamples = 20000;
   const std::vector<PrecisionRow> rows = measure_precision_table(kSamples, 12111);
+  const SweepOptions sweep;
+  const std::vector<SweepBand> bands = measure_sampled_sweep(sweep);
   const std::vector<MethodPrecisionRow> method_rows = measure_method_precision_table({});
   const MethodTableOptions methods;
   std::ofstream(argv[1]) << fmt::format(
@@ -44,6 +48,24 @@ int main(int argc, char** argv) {
       "budget in the regime occam runs in, to zero NaN and Inf everywhere, and the failures "
       "below to failing.\n\n"
       "### What the camera table says\n\n{}\n"
+      "## Cameras, sampled\n\n"
+      "The table above holds at its own points. Here each camera and parameter set is placed "
+      "{} times at random (seed {}): 1.06 to 30 bounding radii from any side of the object, "
+      "images 64, 256 or 1024 px high with aspect ratios 1/8 to 8, and, where the camera has "
+      "them, fields of view of 1 to 170 degrees, principal points a quarter of the image off "
+      "centre, view heights a quarter to four times the fit, a pole anywhere within half a "
+      "radius of the centre. Each placement is measured on {} points in each region: the view "
+      "(pixel rays at depths across the depth range, reported by band of field of view, aspect, "
+      "distance and image height), near the eye (at 1e-3 to 1e-1 of the eye's distance, near "
+      "at 1e-4 of it), beside a SPOC's pole (in pixels, and in pole thresholds), beside the "
+      "seams between a camera's projective pieces (in pixels, and in float resolutions: half "
+      "an ulp of a point's coordinates carried into the image, plus half an ulp of the pixel "
+      "coordinates), beside bend planes, and with the object left 1e2 to 1e5 from the origin "
+      "(a quarter as many placements). A placement is over budget in a band when its pixel "
+      "p99, or its worst depth or position, is (the budget above); the quantiles pool every "
+      "point of the band. `tests/precision_sweep_test.cpp` holds a smaller sample to the "
+      "budget wherever no limit below is named.\n\n"
+      "### What the sampled table says\n\n{}\n"
       "## Methods\n\n"
       "For every camera and parameter set, an impostor captured exactly through Embree "
       "(`capture/exact_capture.h`), and every method the camera supports run twice over it on "
@@ -65,19 +87,25 @@ int main(int argc, char** argv) {
       "different ends of the stretch (up to a hundred texels apart, and a p99 of "
       "several texels on 64² impostors, `tests/precision_test.cpp`); a ray crossing a "
       "silhouette is the same case.\n\n"
-      "## The camera table\n\n{}\n## The method table\n\n{}",
+      "## The camera table\n\n{}\n## The sampled camera table\n\n{}\n"
+      "## The method table\n\n{}",
       kSamples, Float32Budget::kPixel, Float32Budget::kPixelPerWidth, Float32Budget::kRelative,
-      Float32Budget::kSpeed, precision_findings(rows), methods.rays,
-      fmt::join(methods.resolutions, ", "), fmt::join(methods.grazing_angles, ", "),
-      methods.grazing_resolution, kMethodPositionBudgetTexels,
-      method_precision_findings(method_rows), precision_markdown(rows),
-      method_precision_markdown(method_rows));
+      Float32Budget::kSpeed, precision_findings(rows), sweep.parameter_sets, sweep.seed,
+      sweep.points, sweep_findings(bands), methods.rays, fmt::join(methods.resolutions, ", "),
+      fmt::join(methods.grazing_angles, ", "), methods.grazing_resolution,
+      kMethodPositionBudgetTexels, method_precision_findings(method_rows), precision_markdown(rows),
+      sweep_markdown(bands), method_precision_markdown(method_rows));
   std::ofstream(argv[2]) << precision_csv(rows);
   std::ofstream(argv[3]) << method_precision_csv(method_rows);
+  std::ofstream(argv[4]) << sweep_csv(bands);
   size_t non_finite = 0;
   for (const PrecisionRow& r : rows) non_finite += r.result.non_finite;
   for (const MethodPrecisionRow& r : method_rows) non_finite += r.result.non_finite;
-  fmt::print("{} camera rows and {} method rows, {} non-finite values: {}, {} and {}\n",
-             rows.size(), method_rows.size(), non_finite, argv[1], argv[2], argv[3]);
+  for (const SweepBand& b : bands) non_finite += b.non_finite;
+  fmt::print(
+      "{} camera rows, {} sampled bands and {} method rows, {} non-finite values: {}, {}, "
+      "{} and {}\n",
+      rows.size(), bands.size(), method_rows.size(), non_finite, argv[1], argv[2], argv[3],
+      argv[4]);
   return non_finite == 0 ? 0 : 1;
 }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <iterator>
 #include <set>
+#include <string>
 
 #include "precision/float_precision.h"
 #include "precision/method_precision.h"
@@ -28,10 +29,8 @@ struct NamedFailure {
   bool (*matches)(const PrecisionRow&);
 };
 const NamedFailure kNamedFailures[] = {
-    {"within 1e-4 of the eye",
-     [](const PrecisionRow& r) {
-       return r.axis == "depth range" && r.value.rfind("0.0001", 0) == 0;
-     }},
+    {"near at 1e-2 or less, with the eye 3 from the origin",
+     [](const PrecisionRow& r) { return r.axis == "depth range" && std::stod(r.value) < 0.05; }},
     {"1e4 or more from the origin without rebasing",
      [](const PrecisionRow& r) { return r.axis == "offset, not rebased" && r.value != "100"; }},
     {"the linear SPOC's discontinuity at its pole",
@@ -49,7 +48,8 @@ bool known_failure(const PrecisionRow& r) {
 // or more. Outside it are the known failures, objects left off the origin, the orthographic
 // camera's far plane 1e6 out, speed jumps at a graph's planes and its split seam.
 bool in_occams_regime(const PrecisionRow& r) {
-  if (known_failure(r) || r.axis == "offset, not rebased" || finding_axis(r) == "seam")
+  if (known_failure(r) || r.axis == "offset, not rebased" || finding_axis(r) == "seam" ||
+      finding_axis(r) == "pole")
     return false;
   if (r.axis == "depth range" && r.camera == "orthographic") return false;
   return !(r.axis == "beside a plane (depth)" && over_budget(r.result, r.width) == "speed");

@@ -20,7 +20,8 @@ bool finite(const glm::dvec3& v) {
 
 FloatPrecision measure_float_precision(const Camera<double>& cam_d, const Camera<float>& cam_f,
                                        const std::vector<PrecisionSample>& samples,
-                                       const glm::dvec3& camera_position) {
+                                       const glm::dvec3& camera_position,
+                                       std::vector<PointError>* points) {
   FloatPrecision r;
   std::vector<double> pixel_errors;
   for (const PrecisionSample& s : samples) {
@@ -35,14 +36,17 @@ FloatPrecision measure_float_precision(const Camera<double>& cam_d, const Camera
     const double pixel_error = glm::length(glm::dvec2(f->pixel) - d->pixel);
     pixel_errors.push_back(pixel_error);
     r.pixel.offer(pixel_error, d->pixel, d->depth);
-    r.depth.offer(std::abs(double(f->depth) - d->depth) / d->depth, d->pixel, d->depth);
+    PointError point{pixel_error, std::abs(double(f->depth) - d->depth) / d->depth};
+    r.depth.offer(point.depth, d->pixel, d->depth);
 
     if (const auto back = cam_f.unproject(glm::vec2(d->pixel), float(d->depth))) {
       const glm::dvec3 x(*back);
       if (!finite(x)) ++r.non_finite;
       const double distance = std::max(glm::length(s.world - camera_position), 1e-300);
-      r.position.offer(glm::length(x - s.world) / distance, d->pixel, d->depth);
+      point.position = glm::length(x - s.world) / distance;
+      r.position.offer(point.position, d->pixel, d->depth);
     }
+    if (points) points->push_back(point);
     const auto speed_d = cam_d.ray_speed(s.world, s.direction);
     const auto speed_f = cam_f.ray_speed(glm::vec3(s.world), glm::vec3(s.direction));
     if (speed_f && !finite(double(*speed_f))) ++r.non_finite;

@@ -47,9 +47,17 @@ struct FloatPrecision {
   double pixel_p99 = 0;
 };
 
-// `camera_position` is where relative position errors are measured from.
+// One measured point's errors, as FloatPrecision defines them; position < 0 where float could
+// not unproject the double image point.
+struct PointError {
+  double pixel = 0, depth = 0, position = -1;
+};
+
+// `camera_position` is where relative position errors are measured from. With `points`, each
+// measured point's errors are appended to it too (the sampled sweep's quantiles).
 FloatPrecision measure_float_precision(const Camera<double>& cam_d, const Camera<float>& cam_f,
                                        const std::vector<PrecisionSample>& samples,
-                                       const glm::dvec3& camera_position);
+                                       const glm::dvec3& camera_position,
+                                       std::vector<PointError>* points = nullptr);
 
 }  // namespace occam

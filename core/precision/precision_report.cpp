@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "cameras/registry.h"
+#include "cameras/spoc/spoc.h"
 #include "precision/stiff_cases.h"
 
 namespace occam {
@@ -36,6 +37,13 @@ std::vector<PrecisionRow> measure_precision_table(size_t samples, uint64_t seed)
           const auto cam_f = make_camera<float>(entry, c.params);
           row.result = measure_float_precision(*cam_d, *cam_f, c.samples, c.camera_position);
           row.width = cam_d->width();
+          row.pieces = cam_d->capture_passes();
+          // Where the worst point lay before its displacement: its reference pinhole's radius.
+          if (const auto* spoc = dynamic_cast<const SpocCamera<double>*>(cam_d.get()))
+            row.worst_pixel_from_pole =
+                spoc->undistort(glm::length(row.result.pixel.pixel - spoc->pole_pixel()),
+                                row.result.pixel.depth)
+                    .value_or(-1.0);
         }
         rows.push_back(std::move(row));
       }

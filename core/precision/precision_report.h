@@ -17,6 +17,10 @@ struct PrecisionRow {
   FloatPrecision result;
   std::string refused;  // the camera's error when it cannot be built for this case
   int width = 0;        // the camera's image width
+  int pieces = 1;       // the camera's projective pieces (Camera::capture_passes)
+  // The worst pixel's point's distance from the pole in its reference pinhole (px), where the
+  // camera has a pole.
+  double worst_pixel_from_pole = -1;
 };
 
 // Where float32 is enough: pixels within 1e-2 px (1e-5 of the width on images over 1000 px,

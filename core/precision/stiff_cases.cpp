@@ -8,6 +8,7 @@
 
 #include "cameras/spoc/spoc.h"
 #include "impostor/placement.h"
+#include "precision/sample_points.h"
 
 namespace occam {
 namespace {
@@ -37,39 +38,6 @@ Placed place(const CameraEntry& entry, const ParamSet& overrides, const glm::dve
   return p;
 }
 
-glm::dvec3 unit_vector(std::mt19937_64& rng) {
-  std::normal_distribution<double> n;
-  for (;;) {
-    const glm::dvec3 v(n(rng), n(rng), n(rng));
-    if (glm::length(v) > 1e-6) return glm::normalize(v);
-  }
-}
-
-// Points uniform in the object's ball, with random directions.
-std::vector<PrecisionSample> ball_points(const glm::dvec3& center, double radius, size_t n,
-                                         std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> u;
-  std::vector<PrecisionSample> out;
-  for (size_t i = 0; i < n; ++i)
-    out.push_back({center + unit_vector(rng) * (radius * std::cbrt(u(rng))), unit_vector(rng),
-                   unit_vector(rng)});
-  return out;
-}
-
-// Points on pixel rays at depths log-uniform in [near, far].
-std::vector<PrecisionSample> depth_points(const Camera<double>& cam, size_t n,
-                                          std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> u;
-  const double lo = std::log(cam.near_depth()), hi = std::log(cam.far_depth());
-  std::vector<PrecisionSample> out;
-  for (size_t tries = 0; out.size() < n && tries < 20 * n; ++tries) {
-    const glm::dvec2 px(u(rng) * cam.width(), u(rng) * cam.height());
-    if (const auto x = cam.unproject(px, std::exp(lo + (hi - lo) * u(rng))))
-      out.push_back({*x, unit_vector(rng), unit_vector(rng)});
-  }
-  return out;
-}
-
 // The pixel ray's direction at `depth`, by a central difference in double.
 std::optional<glm::dvec3> ray_direction(const Camera<double>& cam, const glm::dvec2& px,
                                         double depth) {
@@ -92,41 +60,6 @@ std::vector<PrecisionSample> grazing_points(const Camera<double>& cam, const glm
     if (!along) continue;
     const glm::dvec3 side = glm::normalize(glm::cross(*along, s.direction));
     out.push_back({s.world, std::cos(angle) * *along + std::sin(angle) * side, side});
-  }
-  return out;
-}
-
-// Points `offset` depth units before and after each plane where a pixel's polyline turns.
-std::vector<PrecisionSample> plane_points(const Camera<double>& cam, double offset, size_t n,
-                                          std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> u;
-  std::vector<PrecisionSample> out;
-  for (size_t tries = 0; out.size() < n && tries < 20 * n; ++tries) {
-    const glm::dvec2 px(u(rng) * cam.width(), u(rng) * cam.height());
-    const PixelRay<double> ray = cam.ray(px);
-    for (int k = 0; k + 1 < ray.segment_count; ++k)
-      for (double side : {-1.0, 1.0}) {
-        const double boundary = ray.segments[size_t(k)].depth_end;
-        if (const auto x = cam.unproject(px, boundary + side * offset * std::max(1.0, boundary)))
-          out.push_back({*x, unit_vector(rng), unit_vector(rng)});
-      }
-  }
-  return out;
-}
-
-// Points whose reference-pinhole pixel lies `offset` pixels from the SPOC's pole.
-std::vector<PrecisionSample> pole_points(const SpocCamera<double>& spoc, double offset, size_t n,
-                                         std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> u;
-  const auto& pinhole = spoc.reference();
-  std::vector<PrecisionSample> out;
-  for (size_t tries = 0; out.size() < n && tries < 20 * n; ++tries) {
-    const double phi = 2 * M_PI * u(rng);
-    const glm::dvec2 px = spoc.pole_pixel() + offset * glm::dvec2(std::cos(phi), std::sin(phi));
-    const double depth =
-        pinhole.near_depth() + (pinhole.far_depth() - pinhole.near_depth()) * u(rng);
-    if (const auto x = pinhole.unproject(px, depth))
-      out.push_back({*x, unit_vector(rng), unit_vector(rng)});
   }
   return out;
 }
@@ -172,11 +105,20 @@ std::vector<StiffCase> stiff_cases(const CameraEntry& camera, const ParamSet& ov
     };
   };
 
+  // Near 1e-3 to 1e-1: between the rows that fail (1e-4) and pass (1), where placement puts near
+  // (impostor/placement.cpp: 1e-2 bounding radii at the closest placement). Drawn from a
+  // generator of their own, so the other rows keep their points.
+  std::mt19937_64 between_rng(seed + 1);
   for (const auto& [near_depth, far_depth] :
-       {std::pair{1e-4, 1e2}, std::pair{1e-4, 1e6}, std::pair{1.0, 1e6}})
+       {std::pair{1e-4, 1e2}, std::pair{1e-3, 1e2}, std::pair{1e-2, 1e2}, std::pair{1e-1, 1e2},
+        std::pair{1e-4, 1e6}, std::pair{1.0, 1e6}}) {
+    const bool between = near_depth > 1e-4 && near_depth < 1.0;
     add("depth range", fmt::format("{:g} to {:g}", near_depth, far_depth),
         place(camera, overrides, origin, 1.0, kResolution, near_depth, far_depth),
-        [&](const Camera<double>& c) { return depth_points(c, samples, rng); });
+        [&](const Camera<double>& c) {
+          return depth_points(c, samples, between ? between_rng : rng);
+        });
+  }
   for (double scale : {1e-3, 1.0, 1e4})
     add("scale", fmt::format("{:g}", scale), place(camera, overrides, origin, scale, kResolution),
         in_ball(origin, scale));
