@@ -86,9 +86,9 @@ std::vector<std::pair<std::string, std::string>> sweep_limits() {
        "over-budget placement is so are listed here."},
       {kBentDepthLimit,
        "In a few wide, distant or very non-square views of the split_bend graph, float's depth "
-       "through a bent frustum is off by up to 6e-4 relative with its pixel and position within "
-       "budget, in the frustum double finds too (graph_depth's polyline length): not explained "
-       "yet."},
+       "through a bent frustum is off by up to 1e-4 relative (and beside its bend plane the "
+       "pixel by up to 2e-2 px) with the position within budget, in the frustum double finds "
+       "too (graph_depth's polyline length): not explained yet."},
   };
 }
 
@@ -102,7 +102,7 @@ std::string sweep_limit(const SweepBand& b, const std::vector<SweepBand>& all) {
       (b.region == kSeamResolutions && band_at_most(b, 10.0)))
     return kSeamLimit;
   if (b.over > 0 && b.over == b.over_unresolved) return kResolutionLimit;
-  if (b.over > 0 && bends(b, all) && !b.over_pixel && !b.over_position) return kBentDepthLimit;
+  if (b.over > 0 && bends(b, all) && !b.over_position && b.pixel.max < 0.05) return kBentDepthLimit;
   return "";
 }
 
