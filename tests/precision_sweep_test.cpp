@@ -66,10 +66,10 @@ TEST(PrecisionSweep, Float32IsWithinBudgetWhereNoLimitIsNamed) {
 }
 
 TEST(PrecisionSweep, TheNamedLimitsAreReal) {
-  // Each explained limit goes over budget somewhere in the sample, or its text is stale. (The
-  // open one, met in few placements, is left to the page's full sample.)
+  // Each limit goes over budget somewhere in the sample, or its text is stale. (Rare ones, met
+  // in few placements, are left to the page's full sample.)
   for (const auto& [limit, cause] : sweep_limits()) {
-    if (limit.find("(open)") != std::string::npos) continue;
+    if (limit.find("(rare)") != std::string::npos) continue;
     SCOPED_TRACE(limit);
     EXPECT_TRUE(std::any_of(sweep().begin(), sweep().end(), [&](const SweepBand& b) {
       return b.over > 0 && sweep_limit(b, sweep()) == limit;

@@ -14,7 +14,7 @@ constexpr const char* kNearEyeLimit = "near the eye";
 constexpr const char* kOffsetLimit = "offset, not rebased";
 constexpr const char* kPoleLimit = "the linear SPOC's pole";
 constexpr const char* kSeamLimit = "within float resolution of a seam";
-constexpr const char* kBentDepthLimit = "depth through a bent frustum (open)";
+constexpr const char* kBentDepthLimit = "a bent leg grazing its bend plane (rare)";
 constexpr const char* kResolutionLimit = "coarser than float resolves";
 
 bool band_at_most(const SweepBand& b, double value) {
@@ -85,10 +85,14 @@ std::vector<std::pair<std::string, std::string>> sweep_limits() {
        "resolutions), the placement goes over by rounding alone. Bands whose every "
        "over-budget placement is so are listed here."},
       {kBentDepthLimit,
-       "In a few wide, distant or very non-square views of the split_bend graph, float's depth "
-       "through a bent frustum is off by up to 1e-4 relative (and beside its bend plane the "
-       "pixel by up to 2e-2 px) with the position within budget, in the frustum double finds "
-       "too (graph_depth's polyline length): not explained yet."},
+       "In the widest views (160 degrees and more) the root leg counts in z, so points at the "
+       "image's edge whose polyline is within the depth range lie far out (a root ray 84 "
+       "degrees off axis meets split_bend's bend plane some 200 radii out) and their bent leg "
+       "runs within a degree of the bend plane. Its crossing is ill-conditioned there: float's "
+       "rounding of the plane (6e-8 rad) moves it by about |x| u / angle along the leg, and "
+       "float's depth by up to 2e-4 relative (half of it from the block's rounding alone, half "
+       "from float arithmetic), the pixel beside the plane by up to 2e-2 px, with the position "
+       "within budget. Geometry, not a wrong frustum: float and double pick the same one."},
   };
 }
 
