@@ -22,8 +22,10 @@ TriangleMesh quad(const std::string& name, double half, double z) {
   return m;
 }
 
-// A wall in z = 0, an occluder kGap in front of it, the impostor centre above both on the z axis;
-// rays skim the wall from the side, under the occluder.
+// A wall in z = 0, an occluder kGap in front of it, both one object (as a torus hides part of
+// itself: a hit on the occluder is on the truth's object, so the hit tolerance alone would cover
+// it), the impostor centre above both on the z axis; rays skim the wall from the side, under the
+// occluder.
 class HiddenCredit : public testing::Test {
  protected:
   static constexpr double kGap = 0.02;
@@ -31,8 +33,12 @@ class HiddenCredit : public testing::Test {
   static constexpr uint32_t kOccluderTexel = 0, kWallTexel = 1;
 
   void SetUp() override {
-    scene_.objects.push_back({"wall", quad("wall", 1.0, 0.0)});
-    scene_.objects.push_back({"occluder", quad("occluder", 0.2, kGap)});
+    TriangleMesh both = quad("wall and occluder", 1.0, 0.0);
+    const TriangleMesh occluder = quad("occluder", 0.2, kGap);
+    for (const glm::uvec3& t : occluder.triangles) both.triangles.push_back(t + glm::uvec3(4));
+    both.positions.insert(both.positions.end(), occluder.positions.begin(),
+                          occluder.positions.end());
+    scene_.objects.push_back({"wall and occluder", both});
     tracer_ = std::make_unique<EmbreeTracer>(scene_);
     bounds_ = scene_.bounding_sphere();
     // Hidden by more than the visibility eps and less than the tolerance: the case in question.
@@ -54,7 +60,7 @@ class HiddenCredit : public testing::Test {
     ASSERT_EQ(reference_.hidden_truth_hits, 7u);
 
     image_ = ImpostorImage(3, 1);
-    const uint32_t objects[] = {2, 1, 1}, triangles[] = {2, 0, 1};  // merged-mesh triangles
+    const uint32_t objects[] = {1, 1, 1}, triangles[] = {2, 0, 1};  // merged-mesh triangles
     for (uint32_t t = 0; t < 3; ++t) {
       image_.object[t] = objects[t];
       image_.triangle[t] = triangles[t];
@@ -107,7 +113,7 @@ TEST_F(HiddenCredit, APinholesHitsOnTheOccluderEarnNone) {
     if (!reference_.hidden[i]) continue;
     const glm::dvec3 d = glm::normalize(truth_point(i) - kCentre);
     const Hit front = tracer_->trace(Ray{kCentre, d});
-    ASSERT_EQ(front.object, 1u);
+    ASSERT_GE(front.triangle, 2u);  // the occluder's
     const glm::dvec3 on_occluder = kCentre + front.t * d;
     ASSERT_LE(glm::distance(on_occluder, truth_point(i)), tolerance());
     outcomes[i] = answer(on_occluder, kOccluderTexel);

@@ -79,7 +79,7 @@ RayOutcome miss() {
 
 TexelSource texels() {
   return {[](uint32_t) { return glm::vec3(0.5f); }, [](uint32_t) { return glm::vec3(0, 0, -1); },
-          [](uint32_t t) { return t; }};
+          [](uint32_t t) { return t; }, [](uint32_t) { return TexelSource::kNoTriangle; }};
 }
 
 MethodMetrics score(const Bench& b, const std::vector<RayOutcome>& outcomes,
