@@ -150,8 +150,10 @@ void append_exit_ray(ExitRays& exit, uint32_t pixel, const glm::dvec3& point,
   exit.bounces.push_back(uint16_t(std::clamp(bounces, 0, 65535)));
 }
 
-ExitAgreement compare_exits(const ExitRays& method, const std::vector<Hit>& method_hits,
-                            const RefractionPaths& exact) {
+namespace {
+
+void check_exit_inputs(const ExitRays& method, const std::vector<Hit>& method_hits,
+                       const RefractionPaths& exact) {
   const SecondaryRays& rays = method.rays;
   if (method_hits.size() != rays.rays.size() || method.bounces.size() != rays.rays.size())
     throw Error(fmt::format("compare_exits: {} hits and {} bounce counts for {} rays",
@@ -159,82 +161,119 @@ ExitAgreement compare_exits(const ExitRays& method, const std::vector<Hit>& meth
   if (exact.impact.size() != exact.paths.size())
     throw Error(fmt::format("compare_exits: {} impact parameters for {} exact paths",
                             exact.impact.size(), exact.paths.size()));
+}
+
+// Per eye pixel, the method's ray there (-1: none) and whether it ended the path by TIR.
+struct MethodPixels {
+  std::vector<int64_t> ray_of;
+  std::vector<uint8_t> tir;
+};
+
+MethodPixels method_pixels(const ExitRays& method, size_t pixels) {
+  MethodPixels m{std::vector<int64_t>(pixels, -1), std::vector<uint8_t>(pixels, 0)};
+  for (size_t i = 0; i < method.rays.pixel.size(); ++i)
+    m.ray_of.at(method.rays.pixel[i]) = int64_t(i);
+  for (uint32_t px : method.tir_pixels) m.tir.at(px) = 1;
+  return m;
+}
+
+// The errors over the glass pixels compared, all and by band, kept for their quantiles.
+struct ExitErrors {
+  Errors all;
+  std::vector<Errors> bands = std::vector<Errors>(kBands);
+  std::vector<double> final_hit;
+};
+
+// TIR and internal reflections: the exact path `p` against the method at its pixel (ray `i`, or
+// none; `tir` when the method ended it so).
+void tally_tir_and_bounces(const ExitRays& method, const RefractedPath& p, int64_t i, bool tir,
+                           ExitAgreement& a, ImpactBand& band) {
+  ++band.glass_pixels;
+  a.tir_truth += p.tir;
+  band.tir_truth += p.tir;
+  a.tir_method += tir;
+  band.tir_method += tir;
+  a.tir_agree += tir == p.tir;
+  band.tir_agree += tir == p.tir;
+  a.no_ray += i < 0 && !tir;
+  // Paths that stay in the glass once, as the image-space methods model every path.
+  const bool left = p.entries == 1 && leaves(p);
+  const bool limit = p.entries == 1 && p.end == PathEnd::kBounceLimit;
+  if (!left && !limit) return;
+  ++a.bounce_compared;
+  if (i >= 0)
+    a.bounce_agree += left && method.bounces.at(size_t(i)) == p.first_stay_bounces;
+  else if (tir)
+    a.bounce_agree += limit && method.bounces_followed + 1 == p.first_stay_bounces;
+}
+
+// The method's ray `i` against the exact path `p`: whether both hit, and where the path left the
+// glass, how far the ray's exit and final hit lie from the exact ones.
+void compare_exit_ray(const ExitRays& method, const std::vector<Hit>& method_hits,
+                      const RefractedPath& p, size_t i, size_t band_index, ExitAgreement& a,
+                      ExitErrors& errors) {
+  const SecondaryRays& rays = method.rays;
+  const Ray& r = rays.rays[i];
+  const Hit& h = method_hits[i];
+  const bool exact_hit = p.end == PathEnd::kHitObject;
+  if (h.hit() != exact_hit)
+    ++a.hit_disagree;
+  else
+    ++a.hit_agree;
+  if (!leaves(p)) return;
+  ++a.compared;
+  ++a.bands[band_index].compared;
+  const double point = glm::distance(glm::dvec3(rays.surface_point[i]), p.exit_point);
+  const glm::dvec3 u = glm::normalize(r.direction);  // the angle, well conditioned near 0
+  const double dir =
+      std::atan2(glm::length(glm::cross(u, p.exit_direction)), glm::dot(u, p.exit_direction));
+  for (Errors* e : {&errors.all, &errors.bands[band_index]}) {
+    e->point.push_back(point);
+    e->dir.push_back(dir);
+  }
+  if (h.hit() && exact_hit)
+    errors.final_hit.push_back(glm::distance(r.origin + h.t * r.direction,
+                                             p.exit_point + p.object_hit.t * p.exit_direction));
+}
+
+void set_quantiles(ExitErrors& errors, ExitAgreement& a) {
+  a.exit_point_p50 = quantile(errors.all.point, 0.5);
+  a.exit_point_p99 = quantile(errors.all.point, 0.99);
+  a.exit_dir_p50 = quantile(errors.all.dir, 0.5);
+  a.exit_dir_p99 = quantile(errors.all.dir, 0.99);
+  for (size_t b = 0; b < kBands; ++b) {
+    ImpactBand& band = a.bands[b];
+    band.exit_point_p50 = quantile(errors.bands[b].point, 0.5);
+    band.exit_point_p99 = quantile(errors.bands[b].point, 0.99);
+    band.exit_dir_p50 = quantile(errors.bands[b].dir, 0.5);
+    band.exit_dir_p99 = quantile(errors.bands[b].dir, 0.99);
+  }
+  a.final_hit_p50 = quantile(errors.final_hit, 0.5);
+  a.final_hit_p99 = quantile(errors.final_hit, 0.99);
+}
+
+}  // namespace
+
+ExitAgreement compare_exits(const ExitRays& method, const std::vector<Hit>& method_hits,
+                            const RefractionPaths& exact) {
+  check_exit_inputs(method, method_hits, exact);
   ExitAgreement a;
   a.truth = exact.truth;
   a.glass_pixels = exact.paths.size();
-  a.method_rays = rays.rays.size();
-  const size_t pixels = size_t(exact.width) * size_t(exact.height);
-  std::vector<int64_t> ray_of(pixels, -1);
-  for (size_t i = 0; i < rays.pixel.size(); ++i) ray_of.at(rays.pixel[i]) = int64_t(i);
-  std::vector<uint8_t> method_tir(pixels, 0);
-  for (uint32_t px : method.tir_pixels) method_tir.at(px) = 1;
-  std::vector<Errors> band_errors(kBands);
+  a.method_rays = method.rays.rays.size();
+  const MethodPixels pixels = method_pixels(method, size_t(exact.width) * size_t(exact.height));
   for (size_t b = 0; b < kBands; ++b)
     a.bands.push_back({.lo = kImpactBandEdges[b], .hi = kImpactBandEdges[b + 1]});
-  Errors all;
-  std::vector<double> hit_err;
+  ExitErrors errors;
   for (size_t k = 0; k < exact.paths.size(); ++k) {
     const RefractedPath& p = exact.paths[k];
-    const int64_t i = ray_of[exact.pixel[k]];
-    const bool tir = method_tir[exact.pixel[k]];
+    const int64_t i = pixels.ray_of[exact.pixel[k]];
     a.impact_max = std::max(a.impact_max, exact.impact[k]);
     const size_t b = band_of(exact.impact[k]);
-    ImpactBand& band = a.bands[b];
-    Errors& errors = band_errors[b];
-    ++band.glass_pixels;
-    a.tir_truth += p.tir;
-    band.tir_truth += p.tir;
-    a.tir_method += tir;
-    band.tir_method += tir;
-    a.tir_agree += tir == p.tir;
-    band.tir_agree += tir == p.tir;
-    a.no_ray += i < 0 && !tir;
-    // Paths that stay in the glass once, as the image-space methods model every path.
-    const bool left = p.entries == 1 && leaves(p);
-    const bool limit = p.entries == 1 && p.end == PathEnd::kBounceLimit;
-    if (left || limit) {
-      ++a.bounce_compared;
-      if (i >= 0)
-        a.bounce_agree += left && method.bounces.at(size_t(i)) == p.first_stay_bounces;
-      else if (tir)
-        a.bounce_agree += limit && method.bounces_followed + 1 == p.first_stay_bounces;
-    }
-    if (i < 0) continue;
-    const Ray& r = rays.rays[size_t(i)];
-    const Hit& h = method_hits[size_t(i)];
-    const bool exact_hit = p.end == PathEnd::kHitObject;
-    if (h.hit() != exact_hit)
-      ++a.hit_disagree;
-    else
-      ++a.hit_agree;
-    if (!leaves(p)) continue;
-    ++a.compared;
-    ++band.compared;
-    const double point = glm::distance(glm::dvec3(rays.surface_point[size_t(i)]), p.exit_point);
-    const glm::dvec3 u = glm::normalize(r.direction);  // the angle, well conditioned near 0
-    const double dir =
-        std::atan2(glm::length(glm::cross(u, p.exit_direction)), glm::dot(u, p.exit_direction));
-    for (Errors* e : {&all, &errors}) {
-      e->point.push_back(point);
-      e->dir.push_back(dir);
-    }
-    if (h.hit() && exact_hit)
-      hit_err.push_back(glm::distance(r.origin + h.t * r.direction,
-                                      p.exit_point + p.object_hit.t * p.exit_direction));
+    tally_tir_and_bounces(method, p, i, pixels.tir[exact.pixel[k]], a, a.bands[b]);
+    if (i >= 0) compare_exit_ray(method, method_hits, p, size_t(i), b, a, errors);
   }
-  a.exit_point_p50 = quantile(all.point, 0.5);
-  a.exit_point_p99 = quantile(all.point, 0.99);
-  a.exit_dir_p50 = quantile(all.dir, 0.5);
-  a.exit_dir_p99 = quantile(all.dir, 0.99);
-  for (size_t b = 0; b < kBands; ++b) {
-    ImpactBand& band = a.bands[b];
-    band.exit_point_p50 = quantile(band_errors[b].point, 0.5);
-    band.exit_point_p99 = quantile(band_errors[b].point, 0.99);
-    band.exit_dir_p50 = quantile(band_errors[b].dir, 0.5);
-    band.exit_dir_p99 = quantile(band_errors[b].dir, 0.99);
-  }
-  a.final_hit_p50 = quantile(hit_err, 0.5);
-  a.final_hit_p99 = quantile(hit_err, 0.99);
+  set_quantiles(errors, a);
   return a;
 }
 
