@@ -44,10 +44,9 @@ TwinAgreement twin_agreement(Method m, std::span<const RayOutcome> gpu,
   return a;
 }
 
-// The reflection images, table.md, table.csv and metrics.json of a finished comparison.
-void write_compare_outputs(const vk::Context& context, const CompareJob& job,
-                           const Impostor& impostor, const ReferenceView& ref,
-                           CompareResult& result) {
+// The ground truth's reflection image, and each GPU method's with its error image.
+void write_compare_images(const CompareJob& job, const Impostor& impostor, const ReferenceView& ref,
+                          const CompareResult& result) {
   ExrAttributes meta = exr_attributes(build_metadata());
   meta["occam.mesh"] = job.mesh;
   meta.merge(camera_attributes(find_camera(job.camera), impostor.camera_params()));
@@ -60,7 +59,12 @@ void write_compare_outputs(const vk::Context& context, const CompareJob& job,
     write_reflection_images(stem, w, h, g.image, &g.position_error, meta,
                             stem.string() + ".error.png", 0.1f);
   }
-  std::string md = fmt::format(
+}
+
+// table.md's opening: the scene and impostor in a sentence, and the head of the methods' table.
+std::string compare_table_intro(const CompareJob& job, const Impostor& impostor,
+                                const CompareResult& result) {
+  return fmt::format(
       "{} secondary rays from a {} reflector, {} hit the object in the ground truth ({} in the "
       "impostor's silhouette "
       "band, {} hidden from the impostor camera). Impostor: {} {}x{}, {} capture {:.2f} ms "
@@ -76,7 +80,17 @@ void write_compare_outputs(const vk::Context& context, const CompareJob& job,
       impostor.camera_f().width(), impostor.camera_f().height(),
       job.exact_impostor ? "exact" : "raster", result.capture_ms,
       job.exact_impostor ? "Embree trace" : "submit to fence");
-  std::string csv =
+}
+
+// The comparison's three records of every method, GPU then CPU: a table row, a CSV line and JSON.
+struct MethodRecords {
+  std::string md, csv;
+  nlohmann::json json = nlohmann::json::array();
+};
+
+MethodRecords method_records(const CompareResult& result) {
+  MethodRecords r;
+  r.csv =
       "method,timer,coverage,band_coverage,hidden_coverage,false_hit_rate,wrong_surface_rate,"
       "position_error_all_mean,position_error_all_p95,position_error_mean,position_error_p95,"
       "image_psnr_db,steps_mean,steps_p95,cells_mean,cells_p95,ns_per_ray\n";
@@ -87,10 +101,9 @@ void write_compare_outputs(const vk::Context& context, const CompareJob& job,
   const auto written = [](const std::optional<double>& e) {
     return e ? fmt::format("{}", *e) : std::string();
   };
-  nlohmann::json all = nlohmann::json::array();
   for (const auto* list : {&result.gpu, &result.cpu})
     for (const MethodMetrics& m : *list) {
-      md += fmt::format(
+      r.md += fmt::format(
           "| {} | {} | {:.2f}% | {:.2f}% | {:.2f}% | {:.2f}% | {:.2f}% | {} | {} | {} | {} | "
           "{:.1f} | {:.1f} | {:.0f} | {:.1f} | {:.0f} | {:.1f} |\n",
           m.method, m.timer, 100 * m.coverage, 100 * m.band_coverage, 100 * m.hidden_coverage,
@@ -98,18 +111,22 @@ void write_compare_outputs(const vk::Context& context, const CompareJob& job,
           shown(m.position_error_all_p95), shown(m.position_error_mean),
           shown(m.position_error_p95), m.image_psnr_db, m.steps_mean, m.steps_p95, m.cells_mean,
           m.cells_p95, m.ns_per_ray);
-      csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", m.method, m.timer,
-                         m.coverage, m.band_coverage, m.hidden_coverage, m.false_hit_rate,
-                         m.wrong_surface_rate, written(m.position_error_all_mean),
-                         written(m.position_error_all_p95), written(m.position_error_mean),
-                         written(m.position_error_p95), m.image_psnr_db, m.steps_mean, m.steps_p95,
-                         m.cells_mean, m.cells_p95, m.ns_per_ray);
-      all.push_back(to_json(m));
+      r.csv += fmt::format(
+          "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", m.method, m.timer, m.coverage,
+          m.band_coverage, m.hidden_coverage, m.false_hit_rate, m.wrong_surface_rate,
+          written(m.position_error_all_mean), written(m.position_error_all_p95),
+          written(m.position_error_mean), written(m.position_error_p95), m.image_psnr_db,
+          m.steps_mean, m.steps_p95, m.cells_mean, m.cells_p95, m.ns_per_ray);
+      r.json.push_back(to_json(m));
     }
-  md +=
+  return r;
+}
+
+// The CPU and GPU twins' agreement: table.md's second table and its JSON.
+std::string twin_table(const CompareResult& result, nlohmann::json& twins) {
+  std::string md =
       "\n| method | CPU/GPU same hit or miss | max position difference (bounding radii) | p99.9 "
       "|\n|---|---|---|---|\n";
-  nlohmann::json twins = nlohmann::json::array();
   for (const TwinAgreement& t : result.twins) {
     md += fmt::format("| {} | {:.3f}% | {:.2e} | {:.2e} |\n", t.method, 100 * t.hit_agreement,
                       t.max_position_diff, t.p999_position_diff);
@@ -118,12 +135,25 @@ void write_compare_outputs(const vk::Context& context, const CompareJob& job,
                      {"max_position_diff", t.max_position_diff},
                      {"p999_position_diff", t.p999_position_diff}});
   }
+  return md;
+}
+
+// The reflection images, table.md, table.csv and metrics.json of a finished comparison.
+void write_compare_outputs(const vk::Context& context, const CompareJob& job,
+                           const Impostor& impostor, const ReferenceView& ref,
+                           CompareResult& result) {
+  write_compare_images(job, impostor, ref, result);
+  const MethodRecords methods = method_records(result);
+  nlohmann::json twins = nlohmann::json::array();
+  const std::string md =
+      compare_table_intro(job, impostor, result) + methods.md + twin_table(result, twins);
+  const std::filesystem::path out = job.out_dir;
   result.table_md = out / "table.md";
   result.table_csv = out / "table.csv";
   result.metrics_json = out / "metrics.json";
   write_text_atomically(result.table_md, md);
-  write_text_atomically(result.table_csv, csv);
-  const nlohmann::json doc = {{"methods", all},
+  write_text_atomically(result.table_csv, methods.csv);
+  const nlohmann::json doc = {{"methods", methods.json},
                               {"twins", twins},
                               {"rays", result.rays},
                               {"truth_hits", result.truth_hits},
@@ -132,6 +162,74 @@ void write_compare_outputs(const vk::Context& context, const CompareJob& job,
                               {"vulkan_device", context.device_name()},
                               {"git_revision", git_revision()}};
   write_text_atomically(result.metrics_json, doc.dump(2) + "\n");
+}
+
+// What every method of a comparison runs on: the rays and their reference, the impostor and its
+// GPU intersector, and the cube map that envmap captures on first use.
+struct CompareBench {
+  CompareBench(const vk::Context& c, const CompareJob& j, const Scene& s, const ReferenceView& r,
+               const Impostor& i)
+      : context(c),
+        job(j),
+        scene(s),
+        ref(r),
+        gpu(c, i.target()),
+        impostor(i),
+        impostor_texels(texel_source(i.image())),
+        gpu_out(r.rays.rays.size()),
+        cpu_out(r.rays.rays.size()) {}
+
+  const vk::Context& context;
+  const CompareJob& job;
+  const Scene& scene;
+  const ReferenceView& ref;
+  std::unique_ptr<EnvironmentMap> envmap;
+  std::unique_ptr<GpuEnvironmentMap> gpu_envmap;
+  GpuIntersector gpu;
+  const Impostor& impostor;
+  const TexelSource impostor_texels;
+  std::vector<RayOutcome> gpu_out, cpu_out;
+};
+
+// Method `m` on the GPU and on the CPU, into the bench's outcomes, each run once first (JIT).
+// The texels the answers read: the impostor's, or envmap's own cube map.
+TexelSource answer_twins(Method m, CompareBench& b, GpuRunTiming& gpu_timing, double& cpu_ms,
+                         CompareResult& result) {
+  const std::vector<Ray>& rays = b.ref.rays.rays;
+  if (m != Method::kEnvmap) {
+    b.gpu.run(m, b.job.params, rays, b.gpu_out);  // JIT
+    gpu_timing = b.gpu.run(m, b.job.params, rays, b.gpu_out);
+    cpu_ms = intersect_cpu(m, b.impostor.target(), b.job.params, rays, b.cpu_out);
+    return b.impostor_texels;
+  }
+  if (!b.envmap) {
+    b.envmap = reflector_environment_map(b.context, b.scene, b.job.impostor_resolution);
+    b.gpu_envmap = std::make_unique<GpuEnvironmentMap>(b.context, *b.envmap);
+    b.gpu_envmap->run(rays, b.gpu_out);  // JIT
+    result.envmap_capture_ms = b.envmap->capture_ms();
+  }
+  gpu_timing = b.gpu_envmap->run(rays, b.gpu_out);
+  cpu_ms = b.envmap->lookup(rays, b.cpu_out);
+  return texel_source(*b.envmap);
+}
+
+// Method `m`'s GPU and CPU twins scored, and how far they agree.
+void compare_method(Method m, CompareBench& b, CompareResult& result) {
+  GpuRunTiming gpu_timing;
+  double cpu_ms = 0;
+  const TexelSource texels = answer_twins(m, b, gpu_timing, cpu_ms, result);
+  MethodMetrics g = evaluate(b.ref, std::string(method_name(m)), b.gpu_out, texels);
+  g.timer = "vulkan submit-to-fence";
+  g.time_ms = gpu_timing.submit_ms;
+  MethodMetrics c = evaluate(b.ref, std::string(method_name(m)), b.cpu_out, texels);
+  c.timer = "cpu steady clock";
+  c.time_ms = cpu_ms;
+  const size_t rays = b.ref.rays.rays.size();
+  for (MethodMetrics* mm : {&g, &c})
+    mm->ns_per_ray = rays == 0 ? 0 : 1e6 * mm->time_ms / double(rays);
+  result.twins.push_back(twin_agreement(m, b.gpu_out, b.cpu_out));
+  result.gpu.push_back(std::move(g));
+  result.cpu.push_back(std::move(c));
 }
 
 }  // namespace
@@ -177,44 +275,10 @@ CompareResult run_compare_job(const vk::Context& context, const CompareJob& job)
       reference, bounds.radius, hit_tolerance_world(metrics, reference, job.impostor_resolution)};
   result.rays = rays.rays.size();
 
-  std::unique_ptr<EnvironmentMap> envmap;
-  std::unique_ptr<GpuEnvironmentMap> gpu_envmap;
-  GpuIntersector gpu(context, impostor.target());
-  const TexelSource impostor_texels = texel_source(impostor.image());
-  std::vector<RayOutcome> gpu_out(rays.rays.size()), cpu_out(rays.rays.size());
-  for (Method m : job.methods) {
-    if (!method_supports(m, impostor.camera_f().caps()))
-      continue;  // listed in the note of the table
-    TexelSource texels = impostor_texels;
-    GpuRunTiming gpu_timing;
-    double cpu_ms = 0;
-    if (m == Method::kEnvmap) {
-      if (!envmap) {
-        envmap = reflector_environment_map(context, scene, job.impostor_resolution);
-        gpu_envmap = std::make_unique<GpuEnvironmentMap>(context, *envmap);
-        gpu_envmap->run(rays.rays, gpu_out);  // JIT
-        result.envmap_capture_ms = envmap->capture_ms();
-      }
-      texels = texel_source(*envmap);
-      gpu_timing = gpu_envmap->run(rays.rays, gpu_out);
-      cpu_ms = envmap->lookup(rays.rays, cpu_out);
-    } else {
-      gpu.run(m, job.params, rays.rays, gpu_out);  // JIT
-      gpu_timing = gpu.run(m, job.params, rays.rays, gpu_out);
-      cpu_ms = intersect_cpu(m, impostor.target(), job.params, rays.rays, cpu_out);
-    }
-    MethodMetrics g = evaluate(ref, std::string(method_name(m)), gpu_out, texels);
-    g.timer = "vulkan submit-to-fence";
-    g.time_ms = gpu_timing.submit_ms;
-    MethodMetrics c = evaluate(ref, std::string(method_name(m)), cpu_out, texels);
-    c.timer = "cpu steady clock";
-    c.time_ms = cpu_ms;
-    for (MethodMetrics* mm : {&g, &c})
-      mm->ns_per_ray = rays.rays.empty() ? 0 : 1e6 * mm->time_ms / double(rays.rays.size());
-    result.twins.push_back(twin_agreement(m, gpu_out, cpu_out));
-    result.gpu.push_back(std::move(g));
-    result.cpu.push_back(std::move(c));
-  }
+  CompareBench bench(context, job, scene, ref, impostor);
+  for (Method m : job.methods)
+    if (method_supports(m, impostor.camera_f().caps()))  // the others: in the note of the table
+      compare_method(m, bench, result);
   if (!result.gpu.empty()) {
     result.truth_hits = result.gpu[0].truth_hits;
     result.hidden_truth_hits = result.gpu[0].hidden_truth_hits;
