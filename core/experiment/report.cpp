@@ -140,17 +140,7 @@ std::vector<nlohmann::json> every_finished_row(const std::filesystem::path& dir)
   return rows;
 }
 
-}  // namespace
-
-std::filesystem::path write_report(const std::filesystem::path& dir, ReportScope scope) {
-  store::check_schema_version(dir);
-  const bool all = scope == ReportScope::kAll;
-  std::ifstream in(dir / store::kResultsJsonl);
-  if (!in)
-    throw Error(SourceLocation{(dir / store::kResultsJsonl).string()},
-                "no results here: run the experiment first");
-  const std::vector<nlohmann::json> rows =
-      all ? every_finished_row(dir) : read_result_rows(in, dir / store::kResultsJsonl);
+nlohmann::json read_manifest(const std::filesystem::path& dir) {
   nlohmann::json manifest = nlohmann::json::object();  // none yet while the first shards run
   if (std::ifstream m(dir / store::kManifestFile); m) {
     manifest = nlohmann::json::parse(m, nullptr, false);
@@ -158,9 +148,12 @@ std::filesystem::path write_report(const std::filesystem::path& dir, ReportScope
       throw Error(SourceLocation{(dir / store::kManifestFile).string()},
                   "not a JSON object; expected the manifest occam run and occam merge write");
   }
+  return manifest;
+}
 
-  // The parameters that vary are the ones worth a column.
-  // (at least two distinct values among the rows that have the key).
+// The parameters that vary are the ones worth a column.
+// (at least two distinct values among the rows that have the key).
+std::set<std::string> varying_parameters(const std::vector<nlohmann::json>& rows) {
   std::map<std::string, std::set<std::string>> seen_values;
   for (const auto& row : rows)
     for (auto it = row.begin(); it != row.end(); ++it)
@@ -168,10 +161,13 @@ std::filesystem::path write_report(const std::filesystem::path& dir, ReportScope
   std::set<std::string> varying;
   for (const auto& [key, values] : seen_values)
     if (values.size() > 1) varying.insert(key);
+  return varying;
+}
 
-  // The plots are the current plan's (results.jsonl), drawn with report.md.
-  const bool plotted = all || run_plot_script("plot_results.py", dir);
-
+// The title, the code and device the points ran on, the last run's stages, and which points the
+// report shows.
+std::string report_opening(const std::filesystem::path& dir, const nlohmann::json& manifest,
+                           const std::vector<nlohmann::json>& rows, bool all) {
   std::string md = fmt::format("# {}\n\n", manifest.value("experiment", dir.filename().string()));
   md += fmt::format("Code `{}`, Vulkan device `{}`, {}.\n\n", manifest.value("code_version", "?"),
                     manifest.value("vulkan_device", "?"), manifest.value("machine", "?"));
@@ -184,18 +180,21 @@ std::filesystem::path write_report(const std::filesystem::path& dir, ReportScope
                       manifest.value("computed", 0), manifest.value("skipped", 0),
                       manifest.value("failed", 0));
   }
-  if (all) {
-    md += fmt::format(
-        "Every finished point of the folder, {} of them, whichever plan it was run with ({} "
-        "lists the plans). The plots are the current plan's, in [report.md](report.md).\n\n",
-        rows.size(), kRunsFolder);
-  } else {
-    std::vector<std::string> ids;
-    for (const auto& row : rows) ids.push_back(cell(row, column::kPoint.name));
-    md += other_points_note(dir, ids);
-  }
-  md += camera_verdict_section(rows, dir);
-  md += "## Error against run time\n\n";
+  if (all)
+    return md + fmt::format(
+                    "Every finished point of the folder, {} of them, whichever plan it was run "
+                    "with ({} lists the plans). The plots are the current plan's, in "
+                    "[report.md](report.md).\n\n",
+                    rows.size(), kRunsFolder);
+  std::vector<std::string> ids;
+  for (const auto& row : rows) ids.push_back(cell(row, column::kPoint.name));
+  return md + other_points_note(dir, ids);
+}
+
+// Error against run time, and one plot per varying parameter, as plot_results.py drew them.
+std::string plots_section(const std::filesystem::path& dir, const std::set<std::string>& varying,
+                          bool plotted) {
+  std::string md = "## Error against run time\n\n";
   if (std::filesystem::exists(dir / "error_vs_time.png"))
     md += "![error against run time](error_vs_time.png)\n\n";
   for (const std::string& key : varying) {
@@ -207,54 +206,66 @@ std::filesystem::path write_report(const std::filesystem::path& dir, ReportScope
   }
   if (!plotted)
     md += "\n(plots: experiments/plot_results.py failed; is python3-matplotlib installed?)\n";
+  return md;
+}
 
-  // Each measure's head links to its definition in the folder's own copy of docs/metrics.md,
-  // with a one-line definition as the link's title (a tooltip); without the copy, plain heads.
-  const CarriedDefinitions definitions = carry_definitions(dir);
+// One point's line of the results table, in kResultColumns' order after its varying parameters.
+std::string result_row(const nlohmann::json& row, const std::set<std::string>& varying) {
+  // A point whose reflector shows the eye nothing of the object measured nothing: say so.
+  using namespace column;
+  const bool no_truth = row.contains(kMetricsTruthHits.name) && row[kMetricsTruthHits.name] == 0;
+  std::string md = fmt::format("| {} | {} |", cell(row, kPoint.name),
+                               no_truth ? "ok, no ground-truth hits" : cell(row, kStatus.name));
+  for (const std::string& key : varying) md += " " + cell(row, key, "{:.4g}") + " |";
+  const std::string sil = row.contains(kCaptureSilhouetteSamples.name)
+                              ? fmt::format("{} ({})", cell(row, kCaptureSilhouetteSamples.name),
+                                            cell(row, kCaptureSilhouetteSamplesUseful.name))
+                              : "";
+  const std::string raster =
+      row.contains(kCaptureRasterCoverageAgreement.name)
+          ? fmt::format("{}, {}", percent(row, kCaptureRasterCoverageAgreement.name),
+                        cell(row, kCaptureRasterDepthErrorP99.name, "{:.1e}"))
+          : "";
+  return md +
+         fmt::format(
+             " {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | "
+             "{} | {} |\n",
+             counted(row, kMetricsCoverage, kMetricsCovered, kMetricsTruthHits),
+             counted(row, kMetricsHitRate, kMetricsBothHit, kMetricsTruthHits),
+             counted(row, kMetricsBandCoverage, kMetricsBandCovered, kMetricsBandTruthHits),
+             counted(row, kMetricsHiddenCoverage, kMetricsHiddenCovered, kMetricsHiddenTruthHits),
+             counted(row, kMetricsFalseHitRate, kMetricsFalseHits, kMetricsTruthMisses),
+             counted(row, kMetricsWrongSurfaceRate, kMetricsWrongSurfaces, kMetricsTruthHits),
+             error_cell(row, kMetricsPositionErrorAllMean),
+             error_cell(row, kMetricsPositionErrorMean),
+             no_truth ? "n/a" : cell(row, kMetricsImagePsnrDb.name, "{:.1f}"),
+             cell(row, kMetricsStepsMean.name, "{:.1f}"),
+             cell(row, kMetricsCellsMean.name, "{:.1f}"),
+             cell(row, kMetricsNsPerRay.name, "{:.1f}"),
+             cell(row, kMetricsSpeedupVsExact.name, "{:.2f}"),
+             cell(row, kCaptureCaptureWallMs.name, "{:.1f}"), sil,
+             percent(row, kCaptureResolutionLost.name), raster);
+}
+
+// The results table. Each measure's head links to its definition in the folder's own copy of
+// docs/metrics.md, with a one-line definition as the link's title (a tooltip); without the copy,
+// plain heads.
+std::string results_section(const std::vector<nlohmann::json>& rows,
+                            const std::set<std::string>& varying,
+                            const CarriedDefinitions& definitions) {
   const bool linked = !definitions.pages.empty();
   const auto head = [&](const ResultColumn& c) {
     if (!linked) return std::string(c.title);
     return fmt::format("[{}](metrics.md#{} \"{}\")", c.title, heading_slug(c.heading),
                        c.definition);
   };
-  md += "\n## Results\n\n| point | status |";
+  std::string md = "\n## Results\n\n| point | status |";
   for (const std::string& key : varying) md += " " + std::string(parameter_key(key)) + " |";
   for (const ResultColumn& c : kResultColumns) md += " " + head(c) + " |";
   md += "\n|";
   for (size_t i = 0; i < 2 + std::size(kResultColumns) + varying.size(); ++i) md += "---|";
   md += "\n";
-  for (const auto& row : rows) {
-    // A point whose reflector shows the eye nothing of the object measured nothing: say so.
-    using namespace column;
-    const bool no_truth = row.contains(kMetricsTruthHits.name) && row[kMetricsTruthHits.name] == 0;
-    md += fmt::format("| {} | {} |", cell(row, kPoint.name),
-                      no_truth ? "ok, no ground-truth hits" : cell(row, kStatus.name));
-    for (const std::string& key : varying) md += " " + cell(row, key, "{:.4g}") + " |";
-    const std::string sil = row.contains(kCaptureSilhouetteSamples.name)
-                                ? fmt::format("{} ({})", cell(row, kCaptureSilhouetteSamples.name),
-                                              cell(row, kCaptureSilhouetteSamplesUseful.name))
-                                : "";
-    const std::string raster =
-        row.contains(kCaptureRasterCoverageAgreement.name)
-            ? fmt::format("{}, {}", percent(row, kCaptureRasterCoverageAgreement.name),
-                          cell(row, kCaptureRasterDepthErrorP99.name, "{:.1e}"))
-            : "";
-    md += fmt::format(
-        " {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
-        counted(row, kMetricsCoverage, kMetricsCovered, kMetricsTruthHits),
-        counted(row, kMetricsHitRate, kMetricsBothHit, kMetricsTruthHits),
-        counted(row, kMetricsBandCoverage, kMetricsBandCovered, kMetricsBandTruthHits),
-        counted(row, kMetricsHiddenCoverage, kMetricsHiddenCovered, kMetricsHiddenTruthHits),
-        counted(row, kMetricsFalseHitRate, kMetricsFalseHits, kMetricsTruthMisses),
-        counted(row, kMetricsWrongSurfaceRate, kMetricsWrongSurfaces, kMetricsTruthHits),
-        error_cell(row, kMetricsPositionErrorAllMean), error_cell(row, kMetricsPositionErrorMean),
-        no_truth ? "n/a" : cell(row, kMetricsImagePsnrDb.name, "{:.1f}"),
-        cell(row, kMetricsStepsMean.name, "{:.1f}"), cell(row, kMetricsCellsMean.name, "{:.1f}"),
-        cell(row, kMetricsNsPerRay.name, "{:.1f}"),
-        cell(row, kMetricsSpeedupVsExact.name, "{:.2f}"),
-        cell(row, kCaptureCaptureWallMs.name, "{:.1f}"), sil,
-        percent(row, kCaptureResolutionLost.name), raster);
-  }
+  for (const auto& row : rows) md += result_row(row, varying);
   md +=
       "\nEach share is followed by its count over its denominator; band and hidden come from one "
       "reference per scene (the pinhole at the impostor centre), the same for every row of that "
@@ -263,11 +274,13 @@ std::filesystem::path write_report(const std::filesystem::path& dir, ReportScope
                  "docs/metrics.md."
                : fmt::format("The heads link to no definitions (`{}`).", definitions.missing);
   md += fmt::format(" All numbers: `{}`, `{}`.\n", store::kResultsCsv, store::kResultsJsonl);
+  return md;
+}
 
-  md += warnings_section(rows);
-  md += eye_angle_section(rows, dir);
-  md += budget_section(rows, dir);
-  md +=
+// The first 16 points' reflection, truth and error images, where the point wrote them.
+std::string images_section(const std::filesystem::path& dir,
+                           const std::vector<nlohmann::json>& rows) {
+  std::string md =
       "\n## Images (reflection, ground truth, position error)\n\n| point | reflection | truth | "
       "error |\n|---|---|---|---|\n";
   size_t shown = 0;
@@ -278,6 +291,33 @@ std::filesystem::path write_report(const std::filesystem::path& dir, ReportScope
     md += fmt::format(
         "| {0} | ![]({0}/reflection.png) | ![]({0}/truth.png) | ![]({0}/error.png) |\n", id);
   }
+  return md;
+}
+
+}  // namespace
+
+std::filesystem::path write_report(const std::filesystem::path& dir, ReportScope scope) {
+  store::check_schema_version(dir);
+  const bool all = scope == ReportScope::kAll;
+  std::ifstream in(dir / store::kResultsJsonl);
+  if (!in)
+    throw Error(SourceLocation{(dir / store::kResultsJsonl).string()},
+                "no results here: run the experiment first");
+  const std::vector<nlohmann::json> rows =
+      all ? every_finished_row(dir) : read_result_rows(in, dir / store::kResultsJsonl);
+  const nlohmann::json manifest = read_manifest(dir);
+  const std::set<std::string> varying = varying_parameters(rows);
+  // The plots are the current plan's (results.jsonl), drawn with report.md.
+  const bool plotted = all || run_plot_script("plot_results.py", dir);
+  std::string md = report_opening(dir, manifest, rows, all);
+  md += camera_verdict_section(rows, dir);
+  md += plots_section(dir, varying, plotted);
+  const CarriedDefinitions definitions = carry_definitions(dir);
+  md += results_section(rows, varying, definitions);
+  md += warnings_section(rows);
+  md += eye_angle_section(rows, dir);
+  md += budget_section(rows, dir);
+  md += images_section(dir, rows);
   const std::string name = all ? "report_all" : "report";
   write_text_atomically(dir / (name + ".md"), md);
 
