@@ -11,6 +11,7 @@
 #include "cameras/registry.h"
 #include "experiment/capture_estimate.h"
 #include "experiment/motion.h"
+#include "experiment/plan_checks.h"
 #include "experiment/point_rays.h"
 #include "experiment/refraction_stage.h"
 #include "experiment/schema.h"
@@ -52,78 +53,6 @@ std::map<std::string, ParamValue> values_of(const std::map<std::string, LocatedV
   std::map<std::string, ParamValue> values;
   for (const auto& [k, v] : located) values[k] = v.value;
   return values;
-}
-
-double memory_budget_mib() {
-  const char* v = std::getenv("OCCAM_MEMORY_BUDGET_MIB");
-  return v ? std::atof(v) : 1024.0;
-}
-
-// What would otherwise fail after the captures: a method the camera cannot run, and a camera
-// (as placed, with the user's parameters) whose image holds no vertex of the object.
-void check_method_and_view(const std::map<std::string, LocatedValue>& located,
-                           const PointSettings& settings, const Camera<double>& camera,
-                           const std::vector<glm::dvec3>& vertices) {
-  const Method method = settings.intersect.method;
-  if (method == Method::kEnvmap) return;  // its own cube map, not this camera
-  std::string why;
-  if (!method_supports(method, camera.caps(), &why))
-    throw Error(located.at("intersect.method").where,
-                fmt::format("key 'intersect.method' = \"{}\" cannot run on camera '{}': {}; "
-                            "expected another method (see occam cameras describe {})",
-                            method_name(method), camera.name(), why, camera.name()));
-  for (const glm::dvec3& v : vertices)
-    if (const auto p = camera.project(v); p && p->pixel.x >= 0 && p->pixel.y >= 0 &&
-                                          p->pixel.x < camera.width() &&
-                                          p->pixel.y < camera.height())
-      return;
-  std::string given;
-  const std::string prefix = std::string(camera.name()) + ".";
-  for (const auto& [k, v] : located)
-    if (k.rfind(prefix, 0) == 0)
-      given += fmt::format(" {}={} ({})", k, value_json(v.value), v.where.str());
-  throw Error(located.at("impostor.camera").where,
-              fmt::format("camera '{}' as placed shows none of the object's vertices in its image "
-                          "(its domain or view leaves the object out); expected parameters that "
-                          "keep the object in view{}{}",
-                          camera.name(), given.empty() ? "" : "; the point sets:", given));
-}
-
-// The sweep's size before any point is built: a product of axes that runs to millions would
-// exhaust memory in planning alone.
-void check_point_count(const Descriptor& d, size_t max_points) {
-  double count = 1;
-  std::string axes;
-  for (const SweepAxis& a : d.axes) {
-    count *= double(a.values.size());
-    axes += fmt::format("{}{} ({} values)", axes.empty() ? "" : " x ", join(a.keys, " + "),
-                        a.values.size());
-  }
-  if (count > double(max_points))
-    throw Error(d.axes.empty() ? SourceLocation{d.file} : d.axes.front().where,
-                fmt::format("the sweep makes {:.0f} points, over the limit of {}: {}; expected "
-                            "fewer values per axis, or several experiments",
-                            count, max_points, axes));
-}
-
-// A swept camera key varies only points of that camera (or whose face maps it captures); with
-// none, the axis does nothing.
-void check_camera_axes_apply(const Descriptor& d, const Plan& plan) {
-  std::set<std::string> cameras;
-  for (const Point& p : plan.points) {
-    cameras.insert(p.settings.impostor.camera);
-    if (p.settings.scene.reads_face_maps()) cameras.insert(p.settings.scene.face_map_camera);
-  }
-  for (const SweepAxis& a : d.axes)
-    for (const std::string& k : a.keys) {
-      const std::string section = k.substr(0, k.find('.'));
-      if (find_section(section) || cameras.count(section)) continue;
-      throw Error(a.where,
-                  fmt::format("sweep key '{}' varies camera '{}', but no point uses that camera "
-                              "(the points' cameras: {}); add '{}' to impostor.camera, or drop "
-                              "the axis",
-                              k, section, join({cameras.begin(), cameras.end()}, ", "), section));
-    }
 }
 
 // The point's frames: its eye path's eyes and its motion's poses, frame by frame (either may
@@ -221,6 +150,209 @@ std::string shape_canonical(const ShapeParams& shape) {
   return canonical_of(values);
 }
 
+// Every point's values before any key is dropped: the schema's defaults, then the descriptor's
+// base values, crossed with each sweep axis in turn.
+std::vector<std::map<std::string, LocatedValue>> expand_sweep(const Descriptor& d,
+                                                              size_t max_points) {
+  std::map<std::string, LocatedValue> base;
+  for (const SchemaSection& s : experiment_schema())
+    for (const ParamSpec& p : s.table.specs())
+      base[s.name + "." + p.name] = {p.default_value, {d.file}};
+  for (const auto& [k, v] : d.base) base[k] = v;
+
+  check_point_count(d, max_points);
+  std::vector<std::map<std::string, LocatedValue>> expanded = {base};
+  for (const SweepAxis& axis : d.axes) {
+    std::vector<std::map<std::string, LocatedValue>> next;
+    for (const auto& p : expanded)
+      for (const auto& values : axis.values) {
+        auto q = p;
+        for (size_t k = 0; k < axis.keys.size(); ++k) q[axis.keys[k]] = values[k];
+        next.push_back(std::move(q));
+      }
+    expanded = std::move(next);
+  }
+  return expanded;
+}
+
+// Keys the descriptor or --set gave, as a value or an axis.
+std::set<std::string> given_keys(const Descriptor& d) {
+  std::set<std::string> given;
+  for (const auto& [k, v] : d.base) given.insert(k);
+  for (const SweepAxis& a : d.axes) given.insert(a.keys.begin(), a.keys.end());
+  return given;
+}
+
+// With [scene.motion] kind swept, a motion key one of the swept kinds reads is for the other
+// kinds' points to drop, not an error.
+std::set<std::string> motion_given_keys(const Descriptor& d, std::set<std::string> given) {
+  for (const SweepAxis& a : d.axes)
+    for (size_t k = 0; k < a.keys.size(); ++k)
+      if (a.keys[k] == std::string(kMotionPrefix) + "kind")
+        for (const std::vector<LocatedValue>& row : a.values)
+          std::erase_if(given, [&](const std::string& key) {
+            return motion_key_applies(key, std::get<std::string>(row[k].value));
+          });
+  return given;
+}
+
+// What planning carries from point to point.
+struct PlanState {
+  PlannedObjects& objects;
+  bool eye_given = false;
+  std::set<std::string> motion_given;
+  std::set<std::string> seen;  // the ids of the points planned
+  // Per scene and eye path, checked once for what its eyes see: the warnings of its points.
+  std::map<std::string, std::vector<std::string>> view_warnings;
+  Plan plan;
+};
+
+// The point's settings as its values read them, with the eye its reflector (or glass) calls for
+// where none was given.
+PointSettings settings_of(std::map<std::string, LocatedValue>& located, bool eye_given) {
+  PointSettings settings = read_point_settings(values_of(located));
+  check_reflector(settings.scene.reflector, located.at("scene.reflector").where);
+  if (!eye_given) {
+    settings.scene.eye = settings.scene.refracts() ? default_refraction_eye()
+                                                   : default_eye(settings.scene.reflector);
+    located["scene.eye"] = {settings.scene.eye, located.at("scene.reflector").where};
+  }
+  return settings;
+}
+
+// The point's object, loaded on first use: bounded as the scene stage bounds it, with a tracer
+// and a sample of its vertices (and their normals) for the view checks.
+const PlannedObject& planned_object(PlannedObjects& objects, const std::string& key,
+                                    const std::map<std::string, LocatedValue>& located,
+                                    const PointSettings& settings, const ShapeParams& shape) {
+  if (objects.count(key)) return objects[key];
+  const std::string& object = settings.scene.object;
+  Scene scene;
+  std::vector<std::string> warnings;
+  scene.objects.push_back({object, load_object(object, located.at("scene.object").where, &warnings,
+                                               shape, settings.scene.import_memory)});
+  const TriangleMesh& mesh = scene.objects[0].mesh;
+  std::vector<glm::dvec3> sample, sample_normals;
+  const std::vector<glm::dvec3> normals = vertex_normals(mesh);
+  const size_t stride = std::max<size_t>(1, mesh.positions.size() / 4096);
+  for (size_t i = 0; i < mesh.positions.size(); i += stride) {
+    sample.emplace_back(mesh.positions[i]);
+    sample_normals.push_back(normals[i]);
+  }
+  objects[key] = {scene.bounding_sphere(), std::make_unique<EmbreeTracer>(scene), std::move(sample),
+                  std::move(sample_normals), std::move(warnings)};
+  return objects[key];
+}
+
+// The camera's own checks (combinations, folds, a graph's planes) before any work, at the keys'
+// places, on the camera as the run will place it in the scene; with capture on error, the
+// frames it captures again at.
+void check_camera_and_plan_captures(const std::map<std::string, LocatedValue>& located,
+                                    const PointSettings& settings, const PlannedObject& planned,
+                                    std::vector<Frame>& frames) {
+  check_method_and_view(located, settings, *placed_camera(located, settings, planned.bounds),
+                        planned.vertices);
+  if (settings.impostor.capture_policy == CapturePolicy::kOnError)
+    plan_on_error(frames, settings.impostor.capture_on_error_texels, planned.bounds,
+                  planned.vertices, planned.normals, [&](const BoundingSphere& bounds) {
+                    return placed_camera(located, settings, bounds);
+                  });
+}
+
+// Which keys are the point's parameters, and so in its id. Camera keys apply only to points of
+// that camera (or whose face maps it captures): a pinhole point is not multiplied by SPOC axes.
+struct PointKeys {
+  const PointSettings& settings;
+  size_t frames;
+  std::string face_camera;
+  std::string path_kind{eye_path_kind_name(settings.eye_path.kind)};
+  std::string motion_kind{motion_kind_name(settings.motion.kind)};
+
+  bool applies(const std::string& k) const {
+    const CapturePolicy policy = settings.impostor.capture_policy;
+    const std::string section = k.substr(0, k.find('.'));
+    const bool camera_key = !find_section(section);
+    if (camera_key && section != settings.impostor.camera && section != face_camera) return false;
+    if (section == "shape" && !reads_shape_key(settings.scene.object, k)) return false;
+    if (k == "experiment.name" || k == "experiment.description") return false;
+    if (k.rfind(kEyePathPrefix, 0) == 0 && !eye_path_key_applies(k, path_kind)) return false;
+    if (k.rfind(kMotionPrefix, 0) == 0 && !motion_key_applies(k, motion_kind)) return false;
+    // A capture policy means something only over several frames, k only for every_k, the
+    // threshold only for on_error.
+    if ((k == "impostor.capture_policy" && frames == 1) ||
+        (k == "impostor.capture_every_k" && (frames == 1 || policy != CapturePolicy::kEveryK)) ||
+        (k == "impostor.capture_on_error_texels" &&
+         (frames == 1 || policy != CapturePolicy::kOnError)))
+      return false;
+    if (!refraction_key_applies(k, settings.scene)) return false;
+    const bool envmap = settings.intersect.method == Method::kEnvmap;
+    return !(envmap && (k == "impostor.capture" || camera_key));  // envmap captures its own cube
+  }
+};
+
+std::map<std::string, ParamValue> point_params(const std::map<std::string, LocatedValue>& located,
+                                               const PointKeys& keys) {
+  std::map<std::string, ParamValue> params;
+  for (const auto& [k, v] : located)
+    if (keys.applies(k)) params[k] = v.value;
+  // The label of its camera: envmap's own six faces.
+  if (keys.settings.intersect.method == Method::kEnvmap)
+    params["impostor.camera"] = std::string("cube");
+  return params;
+}
+
+// What the eyes see is checked once per scene and eye path; each point of it is warned, and the
+// plan lists each warning once.
+void add_warnings(Point& p, const PlannedObject& object,
+                  const std::map<std::string, LocatedValue>& located, PlanState& state) {
+  const auto [seen_view, first_of_view] =
+      state.view_warnings.try_emplace(p.scene_key + canonical_of(p.params, kEyePathPrefix));
+  if (first_of_view) {
+    warn_blind_frames(p, *object.tracer, located, seen_view->second);
+    warn_eyes_inside(p, *object.tracer, located, seen_view->second);
+  }
+  p.warnings = object.warnings;
+  p.warnings.insert(p.warnings.end(), seen_view->second.begin(), seen_view->second.end());
+  std::vector<std::string>& listed = state.plan.warnings;
+  for (const std::string& w : p.warnings)
+    if (std::find(listed.begin(), listed.end(), w) == listed.end()) listed.push_back(w);
+}
+
+// One point of the sweep, checked and keyed, added to the plan unless an equal one is there.
+void plan_point(std::map<std::string, LocatedValue>& located, PlanState& state) {
+  const PointSettings settings = settings_of(located, state.eye_given);
+  std::vector<Frame> frames = point_frames(located, settings, state.motion_given);
+  const std::string& camera = settings.impostor.camera;
+  find_camera(camera, located.at("impostor.camera").where);
+  const std::string& object = settings.scene.object;
+  check_object(object, located.at("scene.object").where);
+  const ShapeParams shape = shape_of(located, object);
+  const PlannedObject& planned =
+      planned_object(state.objects, object + shape_canonical(shape), located, settings, shape);
+  check_camera_and_plan_captures(located, settings, planned, frames);
+  check_refraction_keys(located, settings.scene);
+  const std::string face_camera =
+      settings.scene.reads_face_maps() ? settings.scene.face_map_camera : "";
+  Point p;
+  p.params = point_params(located, PointKeys{settings, frames.size(), face_camera});
+  p.settings = read_point_settings(p.params);
+  check_image_memory(located, p.settings.impostor.resolution);
+  p.canonical = canonical_of(p.params, "", kKeysOutsideTheId);
+  p.id = hash_hex(p.canonical);
+  if (!state.seen.insert(p.id).second)
+    return;  // the same point reached through an axis that does not apply
+  // The scene without its eye path and motion (their points share the scene's first capture),
+  // with the sizes its object reads.
+  p.scene_key =
+      hash_hex(canonical_of(p.params, "scene.", {kEyePathPrefix, kMotionPrefix, kImportMemoryKey}) +
+               canonical_of(p.params, "shape.") +
+               (face_camera.empty() ? "" : canonical_of(p.params, face_camera + ".")));
+  check_truth(located, settings, shape);
+  key_frames(p, std::move(frames), camera, settings.intersect.method == Method::kEnvmap);
+  add_warnings(p, planned, located, state);
+  state.plan.points.push_back(std::move(p));
+}
+
 }  // namespace
 
 std::string hash_hex(const std::string& text) {
@@ -270,183 +402,18 @@ StageCounts count_stages(const std::vector<Point>& points) {
 }
 
 Plan make_plan(const Descriptor& d, const PlanOptions& options) {
-  // Start every point from the schema's defaults, then the descriptor's base values.
-  std::map<std::string, LocatedValue> base;
-  for (const SchemaSection& s : experiment_schema())
-    for (const ParamSpec& p : s.table.specs())
-      base[s.name + "." + p.name] = {p.default_value, {d.file}};
-  for (const auto& [k, v] : d.base) base[k] = v;
-
-  check_point_count(d, options.max_points);
-  std::vector<std::map<std::string, LocatedValue>> expanded = {base};
-  for (const SweepAxis& axis : d.axes) {
-    std::vector<std::map<std::string, LocatedValue>> next;
-    for (const auto& p : expanded)
-      for (const auto& values : axis.values) {
-        auto q = p;
-        for (size_t k = 0; k < axis.keys.size(); ++k) q[axis.keys[k]] = values[k];
-        next.push_back(std::move(q));
-      }
-    expanded = std::move(next);
-  }
-
-  Plan plan;
-  std::set<std::string> seen;
-  // Per scene and eye path, checked once for what its eyes see: the warnings of its points.
-  std::map<std::string, std::vector<std::string>> view_warnings;
+  std::vector<std::map<std::string, LocatedValue>> expanded = expand_sweep(d, options.max_points);
   // Each object once: its bounds for placement, a tracer for the plan's view checks.
   PlannedObjects own_objects;
-  PlannedObjects& objects = options.objects ? *options.objects : own_objects;
-  std::set<std::string> given;  // keys the descriptor or --set gave, as a value or an axis
-  for (const auto& [k, v] : d.base) given.insert(k);
-  for (const SweepAxis& a : d.axes) given.insert(a.keys.begin(), a.keys.end());
-  const bool eye_given = given.count("scene.eye") > 0;
-  // With [scene.motion] kind swept, a motion key one of the swept kinds reads is for the other
-  // kinds' points to drop, not an error.
-  std::set<std::string> motion_given = given;
-  for (const SweepAxis& a : d.axes)
-    for (size_t k = 0; k < a.keys.size(); ++k)
-      if (a.keys[k] == std::string(kMotionPrefix) + "kind")
-        for (const std::vector<LocatedValue>& row : a.values)
-          std::erase_if(motion_given, [&](const std::string& key) {
-            return motion_key_applies(key, std::get<std::string>(row[k].value));
-          });
-  for (auto& located : expanded) {
-    PointSettings settings = read_point_settings(values_of(located));
-    check_reflector(settings.scene.reflector, located.at("scene.reflector").where);
-    if (!eye_given) {
-      settings.scene.eye = settings.scene.refracts() ? default_refraction_eye()
-                                                     : default_eye(settings.scene.reflector);
-      located["scene.eye"] = {settings.scene.eye, located.at("scene.reflector").where};
-    }
-    std::vector<Frame> frames = point_frames(located, settings, motion_given);
-    const std::string path_kind(eye_path_kind_name(settings.eye_path.kind));
-    const std::string motion_kind(motion_kind_name(settings.motion.kind));
-    const bool moving = settings.motion.kind != MotionKind::kNone;
-    const CapturePolicy policy = settings.impostor.capture_policy;
-    const std::string& camera = settings.impostor.camera;
-    find_camera(camera, located.at("impostor.camera").where);
-    const bool envmap = settings.intersect.method == Method::kEnvmap;
-    const std::string& object = settings.scene.object;
-    check_object(object, located.at("scene.object").where);
-    const ShapeParams shape = shape_of(located, object);
-    const std::string object_key = object + shape_canonical(shape);
-    {
-      // The camera's own checks (combinations, folds, a graph's planes) before any work, at the
-      // keys' places, on the camera as the run will place it in the scene.
-      if (!objects.count(object_key)) {
-        Scene scene;  // bounded as the scene stage bounds it
-        std::vector<std::string> warnings;
-        scene.objects.push_back(
-            {object, load_object(object, located.at("scene.object").where, &warnings, shape,
-                                 settings.scene.import_memory)});
-        const TriangleMesh& mesh = scene.objects[0].mesh;
-        std::vector<glm::dvec3> sample, sample_normals;
-        const std::vector<glm::dvec3> normals = vertex_normals(mesh);
-        const size_t stride = std::max<size_t>(1, mesh.positions.size() / 4096);
-        for (size_t i = 0; i < mesh.positions.size(); i += stride) {
-          sample.emplace_back(mesh.positions[i]);
-          sample_normals.push_back(normals[i]);
-        }
-        objects[object_key] = {scene.bounding_sphere(), std::make_unique<EmbreeTracer>(scene),
-                               std::move(sample), std::move(sample_normals), std::move(warnings)};
-      }
-      const PlannedObject& planned = objects[object_key];
-      check_method_and_view(located, settings, *placed_camera(located, settings, planned.bounds),
-                            planned.vertices);
-      if (policy == CapturePolicy::kOnError)
-        plan_on_error(frames, settings.impostor.capture_on_error_texels, planned.bounds,
-                      planned.vertices, planned.normals, [&](const BoundingSphere& bounds) {
-                        return placed_camera(located, settings, bounds);
-                      });
-    }
-    check_refraction_keys(located, settings.scene);
-    const std::string face_camera =
-        settings.scene.reads_face_maps() ? settings.scene.face_map_camera : "";
-    // Camera keys apply only to points of that camera (or whose face maps it captures): a
-    // pinhole point is not multiplied by SPOC axes.
-    Point p;
-    for (const auto& [k, v] : located) {
-      const std::string section = k.substr(0, k.find('.'));
-      const bool camera_key = !find_section(section);
-      if (camera_key && section != camera && section != face_camera) continue;
-      if (section == "shape" && !reads_shape_key(object, k)) continue;
-      if (k == "experiment.name" || k == "experiment.description") continue;
-      if (k.rfind(kEyePathPrefix, 0) == 0 && !eye_path_key_applies(k, path_kind)) continue;
-      if (k.rfind(kMotionPrefix, 0) == 0 && !motion_key_applies(k, motion_kind)) continue;
-      // A capture policy means something only over several frames, k only for every_k, the
-      // threshold only for on_error.
-      if ((k == "impostor.capture_policy" && frames.size() == 1) ||
-          (k == "impostor.capture_every_k" &&
-           (frames.size() == 1 || policy != CapturePolicy::kEveryK)) ||
-          (k == "impostor.capture_on_error_texels" &&
-           (frames.size() == 1 || policy != CapturePolicy::kOnError)))
-        continue;
-      if (!refraction_key_applies(k, settings.scene)) continue;
-      if (envmap && (k == "impostor.capture" || camera_key))
-        continue;  // envmap captures its own cube
-      p.params[k] = v.value;
-    }
-    // The label of its camera: envmap's own six faces.
-    if (envmap) p.params["impostor.camera"] = std::string("cube");
-    p.settings = read_point_settings(p.params);
-    const int64_t res = p.settings.impostor.resolution;
-    const double mib = double(res) * double(res) * 64.0 / (1 << 20);
-    if (mib > memory_budget_mib())
-      throw Error(
-          located.at("impostor.resolution").where,
-          fmt::format(
-              "key 'impostor.resolution' = {}: one impostor needs about {:.0f} MiB of image "
-              "memory, over "
-              "the {:.0f} MiB budget (OCCAM_MEMORY_BUDGET_MIB); expected a smaller resolution",
-              res, mib, memory_budget_mib()));
-    p.canonical = canonical_of(p.params, "", kKeysOutsideTheId);
-    p.id = hash_hex(p.canonical);
-    if (!seen.insert(p.id).second)
-      continue;  // the same point reached through an axis that does not apply
-    // The scene without its eye path and motion (their points share the scene's first capture),
-    // with the sizes its object reads.
-    p.scene_key = hash_hex(
-        canonical_of(p.params, "scene.", {kEyePathPrefix, kMotionPrefix, kImportMemoryKey}) +
-        canonical_of(p.params, "shape.") +
-        (face_camera.empty() ? "" : canonical_of(p.params, face_camera + ".")));
-    const bool truth = settings.metrics.ground_truth;
-    const bool analytic = settings.metrics.truth == Truth::kAnalytic;
-    // Refracted rays through a built-in glass trace its closed form, whatever the object.
-    const SceneSettings& scene = settings.scene;
-    const bool smooth_glass =
-        scene.refracts() &&
-        smooth_reflector(scene.reflector, scene.reflector_center, scene.reflector_radius);
-    if (truth && analytic && !analytic_object(object, shape) && !smooth_glass)
-      throw Error(located.at("metrics.truth").where,
-                  fmt::format("key 'metrics.truth' = \"analytic\" needs a procedural object "
-                              "with a closed form (procedural:<{}>), not {}, or rays refracted "
-                              "through a glass sphere or torus; expected truth = \"embree\"",
-                              join(analytic_object_names(), "|"), quoted(object)));
-    if (truth && analytic && moving)
-      throw Error(located.at("metrics.truth").where,
-                  "key 'metrics.truth' = \"analytic\" traces the object where it was made; "
-                  "[scene.motion] moves it, so expected truth = \"embree\" (traced on the moved "
-                  "object)");
-    key_frames(p, std::move(frames), camera, envmap);
-    // What the eyes see is checked once per scene and eye path; each point of it is warned.
-    const auto [seen_view, first_of_view] =
-        view_warnings.try_emplace(p.scene_key + canonical_of(p.params, kEyePathPrefix));
-    if (first_of_view) {
-      warn_blind_frames(p, *objects.at(object_key).tracer, located, seen_view->second);
-      warn_eyes_inside(p, *objects.at(object_key).tracer, located, seen_view->second);
-    }
-    p.warnings = objects.at(object_key).warnings;
-    p.warnings.insert(p.warnings.end(), seen_view->second.begin(), seen_view->second.end());
-    for (const std::string& w : p.warnings)
-      if (std::find(plan.warnings.begin(), plan.warnings.end(), w) == plan.warnings.end())
-        plan.warnings.push_back(w);
-    plan.points.push_back(std::move(p));
-  }
-  check_camera_axes_apply(d, plan);
-  check_shape_keys_apply(d, plan);
-  plan.stages = count_stages(plan.points);
-  return plan;
+  const std::set<std::string> given = given_keys(d);
+  PlanState state{.objects = options.objects ? *options.objects : own_objects,
+                  .eye_given = given.count("scene.eye") > 0,
+                  .motion_given = motion_given_keys(d, given)};
+  for (auto& located : expanded) plan_point(located, state);
+  check_camera_axes_apply(d, state.plan);
+  check_shape_keys_apply(d, state.plan);
+  state.plan.stages = count_stages(state.plan.points);
+  return std::move(state.plan);
 }
 
 std::string describe(const Plan& plan, const Descriptor& d) {
