@@ -28,7 +28,7 @@ benchmarks() {
   build/release/experiments/tessellation_error >"$out/tessellation_error.md"
   mkdir -p "$out/precision"
   build/release/experiments/precision docs/precision.md "$out/precision/cameras.csv" \
-    "$out/precision/methods.csv"
+    "$out/precision/methods.csv" "$out/precision/sampled.csv"
 }
 
 for name in "${names[@]}"; do
