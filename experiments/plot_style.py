@@ -65,23 +65,28 @@ def labelled(axis):
 
 def ensure_two_tick_labels(fig):
     """Every axis with at least two labelled ticks: a log axis with one decade label or none
-    gets labels at 1, 2 and 5 of each decade, and failing that at its two ends."""
+    gets labels at 1, 2 and 5 of each decade, and failing that at its two ends. The figure is
+    drawn once per pass, not once per axis: a figure of many panels draws slowly."""
+    def short_of_labels():
+        return [(ax, axis) for ax in fig.axes if ax.get_visible()
+                for axis in (ax.xaxis, ax.yaxis) if len(labelled(axis)) < 2]
+
     fig.canvas.draw()
-    for ax in fig.axes:
-        for axis in (ax.xaxis, ax.yaxis):
-            if not ax.get_visible() or len(labelled(axis)) >= 2:
-                continue
-            if axis.get_scale() == "log":
-                axis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
-                axis.set_major_formatter(LogFormatterSciNotation(labelOnlyBase=False))
-                axis.set_minor_formatter(NullFormatter())
-                fig.canvas.draw()
-            if len(labelled(axis)) < 2:
-                lo, hi = axis.get_view_interval()
-                axis.set_major_locator(FixedLocator([lo, hi]))
-                axis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:.3g}"))
-                axis.set_minor_formatter(NullFormatter())
-                fig.canvas.draw()
+    logs = [axis for _, axis in short_of_labels() if axis.get_scale() == "log"]
+    for axis in logs:
+        axis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+        axis.set_major_formatter(LogFormatterSciNotation(labelOnlyBase=False))
+        axis.set_minor_formatter(NullFormatter())
+    if logs:
+        fig.canvas.draw()
+    ends = short_of_labels()
+    for _, axis in ends:
+        lo, hi = axis.get_view_interval()
+        axis.set_major_locator(FixedLocator([lo, hi]))
+        axis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:.3g}"))
+        axis.set_minor_formatter(NullFormatter())
+    if ends:
+        fig.canvas.draw()
 
 
 def describe(fig, name):
