@@ -69,8 +69,17 @@ S = None  # the folder's Schema, read by main
 FIGURES = None  # the folder's Figures, written to its plots.json by main
 
 
+# scene.* keys that choose how glass is answered (the exit method, its face maps and bounces) or
+# what an import may take, not what the scene is: points differing only in them answer the same
+# rays, so they share a panel and a front.
+ANSWERING_KEYS = {"scene.exit", "scene.back_face_resolution", "scene.face_map_camera",
+                  "scene.face_map_capture", "scene.face_layer_pairs", "scene.max_bounces",
+                  "scene.import_memory"}
+
+
 def is_scene_key(column):
-    return column[len(S.parameter_prefix):].split(".")[0] in ("scene", "shape")
+    key = column[len(S.parameter_prefix):]
+    return key.split(".")[0] in ("scene", "shape") and key not in ANSWERING_KEYS
 
 
 def coloured(rows, keys):

@@ -103,5 +103,19 @@ front_of_object = {object_of[by_error[error][0]]: by_error for by_error in front
 assert sorted(twin_fronts) == ["a/x.obj", "b/x.obj"], sorted(twin_fronts)
 for obj, name in ((o, n[len("/data/"):]) for o, n in renamed.items()):
     assert twin_fronts[name] == front_of_object[obj], (name, twin_fronts[name], front_of_object[obj])
+# Keys that say how glass is answered (the exit method and its face maps and bounces) are no
+# part of the scene: points that differ in them answer the same rays and share one front.
+answered = {}
+
+
+def answer_differently(r):
+    i = answered.setdefault(r.get("point"), len(answered))
+    r.update({"param.scene.exit": ["back_search", "tir_k"][i % 2], "param.scene.max_bounces": 1 + i % 3,
+              "param.scene.face_layer_pairs": 1 + i % 2})
+    return r
+
+
+exit_fronts, _ = redrawn(answer_differently)
+assert sorted(exit_fronts) == sorted(fronts), (sorted(exit_fronts), sorted(fronts))
 print(f"check_fronts: {len(fronts)} scenes, one front each per error, {len(rows)} points timed; "
       f"an undefined error left off; two meshes of one file name: {sorted(twin_fronts)}")
