@@ -37,6 +37,9 @@ struct CameraCaps {
   // stretch_bound bounds every stretch of a world ray conservatively (the SPOC), so hierarchical
   // walks curved rays stretch by stretch; without it they get the grouped march.
   bool stretch_bound = false;
+  // Every pixel's ray has one direction, an orthographic axis: depth is measured from an image
+  // plane, not from an eye, so a far plane far out costs float depth resolution everywhere.
+  bool parallel_rays = false;
 };
 
 template <typename T>

@@ -51,7 +51,8 @@ class OrthographicCamera final : public FrameCamera<T> {
             .piecewise_linear_rays = true,
             .perspective_dda = true,
             .raster_capture = true,
-            .lines_image_to_lines = true};
+            .lines_image_to_lines = true,
+            .parallel_rays = true};
   }
 
   std::optional<ImagePoint<T>> project(const Vec3<T>& world) const override;

@@ -32,8 +32,8 @@
 #include <string_view>
 
 #include "cameras/frame_camera.h"
+#include "cameras/image_pole.h"
 #include "cameras/pinhole/pinhole.h"
-#include "cameras/reference_pinhole.h"
 #include "shaders/device_dialect.h"
 #include "shaders/device_interface.h"
 
@@ -55,7 +55,7 @@ struct SpocMath {
 }  // namespace device_math
 
 template <typename T>
-class SpocCamera final : public FrameCamera<T>, public HasReferencePinhole<T> {
+class SpocCamera final : public FrameCamera<T>, public HasImagePole<T> {
  public:
   static constexpr std::string_view kName = "spoc";
   static constexpr std::string_view kSummary =
@@ -96,15 +96,15 @@ class SpocCamera final : public FrameCamera<T>, public HasReferencePinhole<T> {
   std::vector<std::byte> pack_std140() const override;
 
   const PinholeCamera<T>& reference() const override { return reference_; }
-  Vec2<T> pole_pixel() const { return pole_; }
-  T displacement_px() const { return displacement_; }
+  Vec2<T> pole_pixel() const override { return pole_; }
+  T displacement_px() const override { return displacement_; }
   // The linear resolution the field of view's widening costs (0 when widen_fov is off).
   T resolution_lost() const override { return T(1) - T(1) / fov_scale_; }
   T falloff_px() const { return falloff_; }
   T ramp(T z) const;  // g(z)
   // The radial map r -> r' at depth z, and its inverse (empty where r' has no preimage).
   T distort(T r, T z) const;
-  std::optional<T> undistort(T r_prime, T z) const;
+  std::optional<T> undistort(T r_prime, T z) const override;
 
   // The text its kernels run, over this camera's block in T (the CPU search calls it as
   // they do: intersect/kernel_search.h).

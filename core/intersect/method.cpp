@@ -42,18 +42,19 @@ std::string_view method_description(Method m) {
              "stride_px, then bisection of the first crossing";
     case Method::kDda:
       return "perspective-correct DDA over every texel on the image line of each projective "
-             "piece (perspective_dda cameras only: pinhole, orthographic, graph)";
+             "piece (cameras that declare perspective_dda only)";
     case Method::kCurve:
       return "steps of stride_px along the ray's image, by the camera's ray_speed, then bisection "
              "of the first crossing; any camera";
     case Method::kHierarchical:
-      return "on perspective_dda cameras (pinhole, orthographic, graph): walks the min-max pyramid"
+      return "on cameras that declare perspective_dda: walks the min-max pyramid"
              " coarse to fine along each projective piece's image line, skipping empty cells and "
-             "cells the ray's depth interval cannot meet (on the graph camera's later frusta, "
-             "whose depth is not affine in w, empty cells only), and runs curve's crossing test "
+             "cells the ray's depth interval cannot meet (on pieces whose depth is not affine in "
+             "w, "
+             "empty cells only), and runs curve's crossing test "
              "and bisection at the texels, and at each texel's exit the test for a crossing past "
              "its last probe; it finds every hit curve finds, at the same t or at a crossing curve"
-             " stepped over. On cameras that bound a ray's stretches (stretch_bound: the SPOC) it "
+             " stepped over. On cameras that bound a ray's stretches (stretch_bound) it "
              "walks the ray stretch by stretch, coarse to fine, skipping every stretch whose image"
              " box and depth interval cannot meet the pyramid's min-max under it, and runs curve's"
              " steps over the finest, probing both ends of every texel there; the same guarantee. "
@@ -73,8 +74,8 @@ bool method_supports(Method m, const CameraCaps& caps, std::string* why) {
     if (why)
       *why =
           "dda needs a camera under which world lines image to lines, piece by piece, with "
-          "1/w affine along them (perspective_dda), like the pinhole, orthographic or graph "
-          "camera";
+          "1/w affine along them (one that declares perspective_dda); this one does not: "
+          "curve and hierarchical search any camera";
     return false;
   }
   return true;

@@ -2,8 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "cameras/image_pole.h"
 #include "cameras/registry.h"
-#include "cameras/spoc/spoc.h"
 #include "precision/stiff_cases.h"
 
 namespace occam {
@@ -38,10 +38,12 @@ std::vector<PrecisionRow> measure_precision_table(size_t samples, uint64_t seed)
           row.result = measure_float_precision(*cam_d, *cam_f, c.samples, c.camera_position);
           row.width = cam_d->width();
           row.pieces = cam_d->capture_passes();
+          row.parallel_rays = cam_d->caps().parallel_rays;
           // Where the worst point lay before its displacement: its reference pinhole's radius.
-          if (const auto* spoc = dynamic_cast<const SpocCamera<double>*>(cam_d.get()))
+          if (const auto* with_pole = dynamic_cast<const HasImagePole<double>*>(cam_d.get()))
             row.worst_pixel_from_pole =
-                spoc->undistort(glm::length(row.result.pixel.pixel - spoc->pole_pixel()),
+                with_pole
+                    ->undistort(glm::length(row.result.pixel.pixel - with_pole->pole_pixel()),
                                 row.result.pixel.depth)
                     .value_or(-1.0);
         }

@@ -71,10 +71,10 @@ double float_resolution_px(const Camera<double>& cam, const glm::dvec3& x, const
                      std::max(std::abs(p->pixel.x), std::abs(p->pixel.y)));
 }
 
-std::vector<PrecisionSample> pole_points(const SpocCamera<double>& spoc, double offset, size_t n,
-                                         std::mt19937_64& rng, bool in_threshold) {
+std::vector<PrecisionSample> pole_points(const HasImagePole<double>& camera, double offset,
+                                         size_t n, std::mt19937_64& rng, bool in_threshold) {
   std::uniform_real_distribution<double> u;
-  const auto& pinhole = spoc.reference();
+  const auto& pinhole = camera.reference();
   std::vector<PrecisionSample> out;
   for (size_t tries = 0; out.size() < n && tries < 20 * n; ++tries) {
     const double phi = 2 * M_PI * u(rng);
@@ -82,14 +82,14 @@ std::vector<PrecisionSample> pole_points(const SpocCamera<double>& spoc, double 
         pinhole.near_depth() + (pinhole.far_depth() - pinhole.near_depth()) * u(rng);
     double r = offset;
     if (in_threshold) {
-      const auto pole = pinhole.unproject(spoc.pole_pixel(), depth);
+      const auto pole = pinhole.unproject(camera.pole_pixel(), depth);
       // The reference pinhole's resolution: the SPOC has no image at its displaced pole.
-      r *= pole ? std::abs(spoc.displacement_px()) *
+      r *= pole ? std::abs(camera.displacement_px()) *
                       float_resolution_px(pinhole, *pole, pinhole.frame().eye) /
                       Float32Budget::kPixel
                 : 0.0;
     }
-    const glm::dvec2 px = spoc.pole_pixel() + r * glm::dvec2(std::cos(phi), std::sin(phi));
+    const glm::dvec2 px = camera.pole_pixel() + r * glm::dvec2(std::cos(phi), std::sin(phi));
     if (const auto x = pinhole.unproject(px, depth))
       out.push_back({*x, random_unit_vector(rng), random_unit_vector(rng)});
   }

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "cameras/camera.h"
-#include "cameras/spoc/spoc.h"
+#include "cameras/image_pole.h"
 #include "precision/float_precision.h"
 
 namespace occam {
@@ -35,11 +35,11 @@ std::vector<PrecisionSample> plane_points(const Camera<double>& cam, double offs
 // computation resolves a seam or pole more finely; 0 where x does not project.
 double float_resolution_px(const Camera<double>& cam, const glm::dvec3& x, const glm::dvec3& eye);
 
-// Points whose reference-pinhole pixel lies `offset` pixels from the SPOC's pole; with
+// Points whose reference-pinhole pixel lies `offset` pixels from the camera's pole; with
 // `in_threshold`, `offset` times the radius below which the linear profile's jump at the pole
 // outweighs the pixel budget: |D| float_resolution_px / budget (D the displacement, px).
-std::vector<PrecisionSample> pole_points(const SpocCamera<double>& spoc, double offset, size_t n,
-                                         std::mt19937_64& rng, bool in_threshold = false);
+std::vector<PrecisionSample> pole_points(const HasImagePole<double>& camera, double offset,
+                                         size_t n, std::mt19937_64& rng, bool in_threshold = false);
 
 // The projective piece (Camera::capture_passes) whose bounds (capture_piece_bounds) hold x
 // deepest, in world units; -1 where the camera has one piece or none holds it.

@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "cameras/spoc/spoc.h"
+#include "cameras/image_pole.h"
 #include "impostor/placement.h"
 #include "precision/sample_points.h"
 
@@ -144,9 +144,11 @@ std::vector<StiffCase> stiff_cases(const CameraEntry& camera, const ParamSet& ov
     if (p.camera->caps().piecewise_linear_rays)
       add("beside a plane (depth)", fmt::format("{:g}", offset), std::move(p),
           [&](const Camera<double>& c) { return plane_points(c, offset, samples, rng); });
-    else if (const auto* spoc = dynamic_cast<const SpocCamera<double>*>(p.camera.get()))
+    else if (const auto* with_pole = dynamic_cast<const HasImagePole<double>*>(p.camera.get()))
       add("beside the pole (px)", fmt::format("{:g}", offset), std::move(p),
-          [&, spoc](const Camera<double>&) { return pole_points(*spoc, offset, samples, rng); });
+          [&, with_pole](const Camera<double>&) {
+            return pole_points(*with_pole, offset, samples, rng);
+          });
   }
   return cases;
 }
