@@ -1,6 +1,22 @@
 #include "metrics/metrics_json.h"
 
+#include <string_view>
+
+#include "store/columns.h"
+
 namespace occam {
+namespace {
+
+// A metrics column's key inside metrics.json: its name (store/column_list.h) without "metrics.",
+// so the writer and the tables' readers spell each metric once.
+consteval std::string_view key(const Column& column) {
+  constexpr std::string_view kPrefix = "metrics.";
+  const std::string_view name = column.name;
+  if (!name.starts_with(kPrefix)) throw "not a metrics column";  // a compile error
+  return name.substr(kPrefix.size());
+}
+
+}  // namespace
 
 nlohmann::json to_json(const MethodMetrics& m) {
   nlohmann::json reasons;
@@ -13,51 +29,52 @@ nlohmann::json to_json(const MethodMetrics& m) {
   const auto defined = [](const std::optional<double>& value) {
     return value ? nlohmann::json(*value) : nlohmann::json();
   };
-  nlohmann::json j = {{"method", m.method},
-                      {"rays", m.rays},
-                      {"truth_hits", m.truth_hits},
-                      {"truth_misses", m.truth_misses},
-                      {"band_truth_hits", m.band_truth_hits},
-                      {"hidden_truth_hits", m.hidden_truth_hits},
-                      {"hits", m.hits},
-                      {"both_hit", m.both_hit},
-                      {"covered", m.covered},
-                      {"band_covered", m.band_covered},
-                      {"hidden_covered", m.hidden_covered},
-                      {"false_hits", m.false_hits},
-                      {"wrong_surfaces", m.wrong_surfaces},
-                      {"hit_tolerance_world", m.hit_tolerance},
-                      {"coverage", share(m.coverage, m.truth_hits)},
-                      {"hit_rate", share(m.hit_rate, m.truth_hits)},
-                      {"band_coverage", share(m.band_coverage, m.band_truth_hits)},
-                      {"hidden_coverage", share(m.hidden_coverage, m.hidden_truth_hits)},
-                      {"false_hit_rate", share(m.false_hit_rate, m.truth_misses)},
-                      {"wrong_surface_rate", share(m.wrong_surface_rate, m.truth_hits)},
-                      // Errors of no rays are undefined: null, never 0 (a perfect score).
-                      {"t_error_mean", defined(m.t_error_mean)},
-                      {"t_error_all_mean", defined(m.t_error_all_mean)},
-                      {"position_error_mean", defined(m.position_error_mean)},
-                      {"position_error_p95", defined(m.position_error_p95)},
-                      {"position_error_all_mean", defined(m.position_error_all_mean)},
-                      {"position_error_all_p95", defined(m.position_error_all_p95)},
-                      {"angle_error_deg_mean", defined(m.angle_error_deg_mean)},
-                      {"angle_error_all_deg_mean", defined(m.angle_error_all_deg_mean)},
-                      {"normal_error_deg_mean", defined(m.normal_error_deg_mean)},
-                      {"normal_error_all_deg_mean", defined(m.normal_error_all_deg_mean)},
-                      {"pixel_error_mean", defined(m.pixel_error_mean)},
-                      {"pixel_error_p95", defined(m.pixel_error_p95)},
-                      {"pixel_error_all_mean", defined(m.pixel_error_all_mean)},
-                      {"pixel_error_all_p95", defined(m.pixel_error_all_p95)},
-                      {"image_rmse", m.image_rmse},
-                      // With nothing to reflect, both images are black: a PSNR would be made up.
-                      {"image_psnr_db", share(m.image_psnr_db, m.truth_hits)},
-                      {"steps_mean", m.steps_mean},
-                      {"steps_p95", m.steps_p95},
-                      {"steps_max", uint64_t(m.steps_max)},  // a count: most steps of one ray
-                      {"cells_mean", m.cells_mean},
-                      {"cells_p95", m.cells_p95},
-                      {"cells_max", uint64_t(m.cells_max)},
-                      {"end_reasons", reasons}};
+  nlohmann::json j = {
+      {key(column::kMetricsMethod), m.method},
+      {key(column::kMetricsRays), m.rays},
+      {key(column::kMetricsTruthHits), m.truth_hits},
+      {key(column::kMetricsTruthMisses), m.truth_misses},
+      {key(column::kMetricsBandTruthHits), m.band_truth_hits},
+      {key(column::kMetricsHiddenTruthHits), m.hidden_truth_hits},
+      {key(column::kMetricsHits), m.hits},
+      {key(column::kMetricsBothHit), m.both_hit},
+      {key(column::kMetricsCovered), m.covered},
+      {key(column::kMetricsBandCovered), m.band_covered},
+      {key(column::kMetricsHiddenCovered), m.hidden_covered},
+      {key(column::kMetricsFalseHits), m.false_hits},
+      {key(column::kMetricsWrongSurfaces), m.wrong_surfaces},
+      {key(column::kMetricsHitToleranceWorld), m.hit_tolerance},
+      {key(column::kMetricsCoverage), share(m.coverage, m.truth_hits)},
+      {key(column::kMetricsHitRate), share(m.hit_rate, m.truth_hits)},
+      {key(column::kMetricsBandCoverage), share(m.band_coverage, m.band_truth_hits)},
+      {key(column::kMetricsHiddenCoverage), share(m.hidden_coverage, m.hidden_truth_hits)},
+      {key(column::kMetricsFalseHitRate), share(m.false_hit_rate, m.truth_misses)},
+      {key(column::kMetricsWrongSurfaceRate), share(m.wrong_surface_rate, m.truth_hits)},
+      // Errors of no rays are undefined: null, never 0 (a perfect score).
+      {key(column::kMetricsTErrorMean), defined(m.t_error_mean)},
+      {key(column::kMetricsTErrorAllMean), defined(m.t_error_all_mean)},
+      {key(column::kMetricsPositionErrorMean), defined(m.position_error_mean)},
+      {key(column::kMetricsPositionErrorP95), defined(m.position_error_p95)},
+      {key(column::kMetricsPositionErrorAllMean), defined(m.position_error_all_mean)},
+      {key(column::kMetricsPositionErrorAllP95), defined(m.position_error_all_p95)},
+      {key(column::kMetricsAngleErrorDegMean), defined(m.angle_error_deg_mean)},
+      {key(column::kMetricsAngleErrorAllDegMean), defined(m.angle_error_all_deg_mean)},
+      {key(column::kMetricsNormalErrorDegMean), defined(m.normal_error_deg_mean)},
+      {key(column::kMetricsNormalErrorAllDegMean), defined(m.normal_error_all_deg_mean)},
+      {key(column::kMetricsPixelErrorMean), defined(m.pixel_error_mean)},
+      {key(column::kMetricsPixelErrorP95), defined(m.pixel_error_p95)},
+      {key(column::kMetricsPixelErrorAllMean), defined(m.pixel_error_all_mean)},
+      {key(column::kMetricsPixelErrorAllP95), defined(m.pixel_error_all_p95)},
+      {key(column::kMetricsImageRmse), m.image_rmse},
+      // With nothing to reflect, both images are black: a PSNR would be made up.
+      {key(column::kMetricsImagePsnrDb), share(m.image_psnr_db, m.truth_hits)},
+      {key(column::kMetricsStepsMean), m.steps_mean},
+      {key(column::kMetricsStepsP95), m.steps_p95},
+      {key(column::kMetricsStepsMax), uint64_t(m.steps_max)},  // a count: most steps of one ray
+      {key(column::kMetricsCellsMean), m.cells_mean},
+      {key(column::kMetricsCellsP95), m.cells_p95},
+      {key(column::kMetricsCellsMax), uint64_t(m.cells_max)},
+      {"end_reasons", reasons}};
   j.update(timing_json(m));
   return j;
 }
@@ -66,8 +83,12 @@ nlohmann::json timing_json(const MethodMetrics& m) {
   // 0 is a speedup not measured (either time missing): null, as a share of nothing.
   const nlohmann::json speedup =
       m.speedup_vs_exact > 0 ? nlohmann::json(m.speedup_vs_exact) : nlohmann::json();
-  return {{"timer", m.timer},         {"time_ms", m.time_ms},       {"ns_per_ray", m.ns_per_ray},
-          {"submit_ms", m.submit_ms}, {"timed_rays", m.timed_rays}, {"speedup_vs_exact", speedup}};
+  return {{key(column::kMetricsTimer), m.timer},
+          {key(column::kMetricsTimeMs), m.time_ms},
+          {key(column::kMetricsNsPerRay), m.ns_per_ray},
+          {key(column::kMetricsSubmitMs), m.submit_ms},
+          {key(column::kMetricsTimedRays), m.timed_rays},
+          {key(column::kMetricsSpeedupVsExact), speedup}};
 }
 
 }  // namespace occam
