@@ -41,6 +41,7 @@ class Schema:
         self.columns = doc["columns"]
         self.families = doc["families"]
         self.parameter_prefix = next(p for p, f in self.families.items() if f["kind"] == "parameter")
+        self.not_scene_keys = set(doc.get("not_scene_keys", []))
 
     def __getitem__(self, name):
         """`name`, once the schema says it has such a column: a plot of a column occam renamed
@@ -69,17 +70,12 @@ S = None  # the folder's Schema, read by main
 FIGURES = None  # the folder's Figures, written to its plots.json by main
 
 
-# scene.* keys that choose how glass is answered (the exit method, its face maps and bounces) or
-# what an import may take, not what the scene is: points differing only in them answer the same
-# rays, so they share a panel and a front.
-ANSWERING_KEYS = {"scene.exit", "scene.back_face_resolution", "scene.face_map_camera",
-                  "scene.face_map_capture", "scene.face_layer_pairs", "scene.max_bounces",
-                  "scene.import_memory"}
-
-
 def is_scene_key(column):
+    """Whether a parameter column is of the scene a point answers: scene.* and shape.* keys, less
+    those that choose how glass is answered (columns.json's not_scene_keys,
+    core/experiment/scene_identity.h), so that points differing only in them share a front."""
     key = column[len(S.parameter_prefix):]
-    return key.split(".")[0] in ("scene", "shape") and key not in ANSWERING_KEYS
+    return key.split(".")[0] in ("scene", "shape") and key not in S.not_scene_keys
 
 
 def coloured(rows, keys):

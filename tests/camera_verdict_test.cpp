@@ -36,6 +36,28 @@ bool has(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
+TEST(CameraVerdict, HowGlassIsAnsweredIsNoPartOfTheScene) {
+  // Two exit methods through one glass (experiment/scene_identity.h): one scene, one sentence;
+  // another glass index is another scene.
+  std::vector<nlohmann::json> rows = {row("procedural:sphere", "pinhole", "curve", "p1", 160, 6),
+                                      row("procedural:sphere", "spoc", "curve", "s1", 190, 30),
+                                      row("procedural:sphere", "spoc", "curve", "s2", 170, 20)};
+  rows[0]["param.scene.exit"] = "exact";
+  rows[1]["param.scene.exit"] = "tir_k";
+  rows[1]["param.scene.max_bounces"] = 3;
+  rows[2]["param.scene.exit"] = "exact";
+  for (nlohmann::json& r : rows) r["param.scene.eta"] = 1.5;
+  const std::string one = camera_verdict_section(rows, kNoFolder);
+  EXPECT_EQ(one.find("- **sphere**"), one.rfind("- **sphere**")) << one;
+  EXPECT_TRUE(has(one, "spoc 95.0% (190 of 200), pinhole 80.0% (160 of 200)")) << one;
+  rows[2]["param.scene.eta"] = 2.4;
+  rows.push_back(rows[0]);
+  rows.back()["param.scene.eta"] = 2.4;
+  rows.back()["point"] = "p2";
+  const std::string two = camera_verdict_section(rows, kNoFolder);
+  EXPECT_NE(two.find("- **sphere**"), two.rfind("- **sphere**")) << two;
+}
+
 TEST(CameraVerdict, NamesTheWinnerPerSceneWithCounts) {
   const std::vector<nlohmann::json> rows = {
       // An occluder scene where the SPOC wins: its best point by band is the curve one.

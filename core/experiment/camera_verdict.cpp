@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "cameras/registry.h"
+#include "experiment/scene_identity.h"
 #include "metrics/reference_set.h"
 #include "store/columns.h"
 #include "store/store_layout.h"
@@ -42,14 +43,13 @@ bool is_impostor_camera(const std::string& name) {
   return false;
 }
 
-// The scene a point answers, as experiments/plot_results.py's scene_of: every scene.* and
-// shape.* parameter.
+// The scene a point answers (experiment/scene_identity.h), as the plots' fronts take it.
 std::string scene_of(const nlohmann::json& row) {
   nlohmann::json key = nlohmann::json::object();
   for (auto it = row.begin(); it != row.end(); ++it) {
     if (!is_parameter_column(it.key())) continue;
     const std::string_view k = parameter_key(it.key());
-    if (k.starts_with("scene.") || k.starts_with("shape.")) key[std::string(k)] = *it;
+    if (is_scene_key(k)) key[std::string(k)] = *it;
   }
   return key.dump();
 }

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "experiment/scene_identity.h"
 #include "io/atomic_file.h"
 #include "store/columns.h"
 #include "store/store_layout.h"
@@ -131,9 +132,12 @@ nlohmann::json schema_json() {
     if (c.count) named[c.name]["count"] = true;
   }
   for (const ColumnFamily& f : kColumnFamilies) families[f.prefix] = described(f.unit, f.kind);
+  nlohmann::json not_scene = nlohmann::json::array();
+  for (std::string_view key : kNotSceneKeys) not_scene.push_back(key);
   return {{store::kSchemaVersionKey, store::kSchemaVersion},
           {"columns", std::move(named)},
-          {"families", std::move(families)}};
+          {"families", std::move(families)},
+          {"not_scene_keys", std::move(not_scene)}};
 }
 
 }  // namespace
