@@ -146,14 +146,13 @@ SilhouetteSamples silhouette_samples(const Impostor& impostor, const SceneStage&
       texels.push_back(t);
     }
   }
-  const std::vector<double> first = first_surface_from(*s.tracer, centre, samples);
+  const Visibility seen =
+      visibility_from(*s.tracer, centre, samples, kVisibilityEps * s.bounds.radius);
   SilhouetteSamples sil;
   sil.mask.assign(image.size(), 0);
   for (size_t k = 0; k < samples.size(); ++k) {
-    const bool hidden =
-        blocked(first[k], glm::distance(samples[k], centre), kVisibilityEps * s.bounds.radius);
-    sil.mask[texels[k]] = hidden;
-    sil.count += hidden;
+    sil.mask[texels[k]] = seen.hidden[k];
+    sil.count += seen.hidden[k];
   }
   return sil;
 }
