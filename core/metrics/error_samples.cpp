@@ -15,11 +15,16 @@ void ErrorSamples::miss(double penalty) {
   all.push_back(penalty);
 }
 
+std::optional<double> mean_of(const std::vector<double>& values) {
+  if (values.empty()) return std::nullopt;
+  double sum = 0;
+  for (double v : values) sum += v;
+  return sum / double(values.size());
+}
+
 ErrorSummary summarize(const std::vector<double>& errors) {
   if (errors.empty()) return {};
-  double sum = 0;
-  for (double e : errors) sum += e;
-  return {sum / double(errors.size()), quantile(errors, 0.95)};
+  return {mean_of(errors), quantile(errors, 0.95)};
 }
 
 }  // namespace occam

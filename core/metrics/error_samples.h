@@ -18,7 +18,9 @@ struct ErrorSummary {
   std::optional<double> mean, p95;
 };
 
-// Mean (summed in order) and 95th percentile (metrics/impostor_compare.h's quantile).
+// Mean, summed in order; undefined for no values.
+std::optional<double> mean_of(const std::vector<double>& values);
+// mean_of and the 95th percentile (metrics/impostor_compare.h's quantile).
 ErrorSummary summarize(const std::vector<double>& errors);
 
 }  // namespace occam

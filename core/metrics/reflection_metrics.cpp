@@ -22,10 +22,9 @@ double angle_deg(const glm::dvec3& a, const glm::dvec3& b) {
 // Mean, 95th percentile and maximum of per-ray counts (steps, cells); zeros for no rays.
 void summarize_counts(const std::vector<double>& counts, double& mean, double& p95, double& max) {
   if (counts.empty()) return;
-  double sum = 0;
-  for (double c : counts) sum += c;
-  mean = sum / double(counts.size());
-  p95 = quantile(counts, 0.95);
+  const ErrorSummary summary = summarize(counts);
+  mean = *summary.mean;
+  p95 = *summary.p95;
   max = *std::max_element(counts.begin(), counts.end());
 }
 
@@ -149,21 +148,21 @@ void set_shares(MethodMetrics& m, size_t both) {
 
 // Means and percentiles of the errors; the all-rays pixel error only where misses have a penalty.
 void set_error_summaries(MethodMetrics& m, const RaySamples& s, bool pixel_penalty) {
-  const auto t = summarize(s.t_errors.hits), t_all = summarize(s.t_errors.all);
   const auto position = summarize(s.position_errors.hits);
   const auto position_all = summarize(s.position_errors.all);
   const auto pixel = summarize(s.pixel_errors.hits);
   const auto pixel_all = pixel_penalty ? summarize(s.pixel_errors.all) : ErrorSummary{};
-  m.t_error_mean = t.mean;
-  m.t_error_all_mean = t_all.mean;
+  // Means alone where no percentile is reported: a percentile sorts a copy of every ray's error.
+  m.t_error_mean = mean_of(s.t_errors.hits);
+  m.t_error_all_mean = mean_of(s.t_errors.all);
   m.position_error_mean = position.mean;
   m.position_error_p95 = position.p95;
   m.position_error_all_mean = position_all.mean;
   m.position_error_all_p95 = position_all.p95;
-  m.angle_error_deg_mean = summarize(s.angle_errors.hits).mean;
-  m.angle_error_all_deg_mean = summarize(s.angle_errors.all).mean;
-  m.normal_error_deg_mean = summarize(s.normal_errors.hits).mean;
-  m.normal_error_all_deg_mean = summarize(s.normal_errors.all).mean;
+  m.angle_error_deg_mean = mean_of(s.angle_errors.hits);
+  m.angle_error_all_deg_mean = mean_of(s.angle_errors.all);
+  m.normal_error_deg_mean = mean_of(s.normal_errors.hits);
+  m.normal_error_all_deg_mean = mean_of(s.normal_errors.all);
   m.pixel_error_mean = pixel.mean;
   m.pixel_error_p95 = pixel.p95;
   m.pixel_error_all_mean = pixel_all.mean;
