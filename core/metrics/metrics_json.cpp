@@ -7,13 +7,8 @@
 namespace occam {
 namespace {
 
-// A metrics column's key inside metrics.json: its name (store/column_list.h) without "metrics.",
-// so the writer and the tables' readers spell each metric once.
 consteval std::string_view key(const Column& column) {
-  constexpr std::string_view kPrefix = "metrics.";
-  const std::string_view name = column.name;
-  if (!name.starts_with(kPrefix)) throw "not a metrics column";  // a compile error
-  return name.substr(kPrefix.size());
+  return key_in(column, "metrics.");
 }
 
 }  // namespace

@@ -32,6 +32,15 @@ struct Column {
   bool count = false;
 };
 
+// A column's key inside the JSON object it is flattened from (metrics.json, a point's
+// "timing"): its name without the object's prefix, so writers and the tables' readers spell it
+// once. A column of another prefix fails to compile.
+consteval std::string_view key_in(const Column& column, std::string_view prefix) {
+  const std::string_view name = column.name;
+  if (!name.starts_with(prefix)) throw "the column is not of this prefix";
+  return name.substr(prefix.size());
+}
+
 namespace column {
 #define OCCAM_COLUMN(constant, name, unit, kind) \
   inline constexpr Column constant{name, unit, ColumnKind::kind};
