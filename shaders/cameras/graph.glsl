@@ -49,21 +49,22 @@ bool graph_in_image(vec2 pixel, real band) {
          pixel.y <= cam.image.y + band;  // false for NaN
 }
 
-// How deep x lies inside piece i: the least value of its clip planes (normalized, so world
-// units; negative outside), or -1e30 where x is behind the piece's eye or images outside the
-// guarded rectangle.
-real graph_slack(int i, vec3 x) {
-  vec3 h = graph_image_h(i, x);
-  real band = cam.counts.z + real(32) * graph_epsilon() * (cam.image.x + cam.image.y);
-  real slack = h.z > real(0) && graph_in_image(vec2(h) / h.z, band) ? real(1e30) : real(-1e30);
+// How deep x lies inside piece i by its clip planes: their least value (normalized, so world
+// units; negative outside; 1e30 for a piece without clip planes).
+real graph_clip_slack(int i, vec3 x) {
+  real slack = real(1e30);
   int clips = int(cam.pieces[i].counts.x);
   for (int k = 0; k < kGraphClips; ++k)
     if (k < clips) slack = min(slack, graph_plane(cam.pieces[i].clips[k], x));
   return slack;
 }
 
-// Whether piece i holds x, within `tol` (world units) of its clip planes.
-bool graph_contains(int i, vec3 x, real tol) { return graph_slack(i, x) >= -tol; }
+// Whether x lies in front of piece i's eye and images inside the guarded rectangle.
+bool graph_images_inside(int i, vec3 x) {
+  vec3 h = graph_image_h(i, x);
+  real band = cam.counts.z + real(32) * graph_epsilon() * (cam.image.x + cam.image.y);
+  return h.z > real(0) && graph_in_image(vec2(h) / h.z, band);
+}
 
 // The piece x lies deepest in, if that is within rounding of it; -1 outside every frustum.
 // Deepest, not the first within rounding: beside a split seam the first would take a point
@@ -78,8 +79,10 @@ int graph_locate(vec3 x) {
   int found = -1;
   real best = real(-32) * graph_epsilon() * reach;
   for (int i = 0; i < kGraphPieces; ++i) {
-    real slack = graph_slack(i, x);
-    if (found < 0 ? slack >= best : slack > best + tie) {
+    // The clip planes first: a piece they do not put deepest cannot win, so only a piece that
+    // could is projected for the image test.
+    real slack = graph_clip_slack(i, x);
+    if ((found < 0 ? slack >= best : slack > best + tie) && graph_images_inside(i, x)) {
       found = i;
       best = slack;
     }
