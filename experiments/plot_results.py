@@ -235,6 +235,7 @@ def eye_angle_plot(folder, points):
     by_angle = any(f[angle] > 1e-9 for f in frames)
     x_key = angle if by_angle else ratio
     objects = sorted({f.get(obj_key, "") for f in frames})
+    short_objects = object_names(objects)
     # A colour per setting of the varied parameters but the object's (a line style per object).
     mine = [p for p in points if p[S["point"]] in by_point]
     of, palette, names_of = coloured(mine, [k for k in varying(mine, S) if k != obj_key])
@@ -254,7 +255,7 @@ def eye_angle_plot(folder, points):
             continue
         name = names_of[setting[point]]
         if len(objects) > 1:
-            name += f" on {object_names(objects)[obj]}"
+            name += f" on {short_objects[obj]}"
         for ax, (key, title) in zip(axes.flat, panels):
             pts = [(f[x_key], f.get(key)) for f in rows if f.get(key) is not None]
             ax.plot([p[0] for p in pts], [p[1] for p in pts], marker="o", ms=3,

@@ -213,14 +213,14 @@ void sweep_placement(Sweep& sweep, const CameraEntry& entry, const NamedParams& 
       sweep.add(camera, set.name, {{kNearEye, fmt::format("{:g}", f)}}, *close->d, *close->f,
                 depth_points(*close->d, n, rng, f * p.distance, 2 * f * p.distance), p.eye);
 
-  if (const auto* with_pole = dynamic_cast<const HasImagePole<double>*>(&cam))
+  if (const auto* with_pole = dynamic_cast<const HasImagePole<double>*>(&cam)) {
     for (double r : {1.0, 1e-1, 1e-2, 1e-3})
       sweep.add(camera, set.name, {{kPole, fmt::format("{:g}", r)}}, cam, *built->f,
                 pole_points(*with_pole, r, n, rng), p.eye);
-  if (const auto* with_pole = dynamic_cast<const HasImagePole<double>*>(&cam))
     for (double k : {10.0, 1.0, 0.1})
       sweep.add(camera, set.name, {{kPoleThresholds, fmt::format("{:g}", k)}}, cam, *built->f,
                 pole_points(*with_pole, k, n, rng, true), p.eye);
+  }
 
   const std::vector<Seam> seams = find_seams(cam, n / 2, rng);
   for (double px : {1e-3, 1e-4, 1e-5, 1e-6, 1e-7})
