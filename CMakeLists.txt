@@ -72,7 +72,7 @@ add_executable(occam core/cli/main.cpp core/cli/render_command.cpp core/cli/came
                      core/cli/run_command.cpp core/cli/compare_command.cpp
                      core/cli/cluster_commands.cpp core/cli/score_command.cpp
                      core/cli/usage.cpp core/cli/folder_flag.cpp)
-target_link_libraries(occam PRIVATE occam_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(occam PRIVATE occam_engine CLI11::CLI11 nlohmann_json::nlohmann_json)
 add_dependencies(occam occam_shaders)
 install(TARGETS occam RUNTIME DESTINATION bin)
 add_subdirectory(experiments)

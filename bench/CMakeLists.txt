@@ -5,3 +5,4 @@ foreach(name embree_bench capture_bench intersect_bench)
   target_link_libraries(${name} PRIVATE occam_core benchmark::benchmark_main TBB::tbb)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
+target_link_libraries(intersect_bench PRIVATE occam_jobs)  # compare_job.h

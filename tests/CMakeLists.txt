@@ -5,7 +5,7 @@ file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/cameras/*.cpp)
 add_executable(occam_tests ${test_sources} support/gpu.cpp support/camera_kernel.cpp)
 target_include_directories(occam_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(occam_tests PRIVATE occam_core GTest::gtest_main TBB::tbb)
+target_link_libraries(occam_tests PRIVATE occam_engine GTest::gtest_main TBB::tbb)
 target_compile_definitions(occam_tests PRIVATE OCCAM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(occam_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)
 

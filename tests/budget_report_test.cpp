@@ -1,6 +1,6 @@
-// The capture budgets section (core/experiment/budget_report.h): policies whose points the
+// The capture budgets section (core/experiment/report/budget_report.h): policies whose points the
 // results table gives the same values are named in words, policies that differ are not.
-#include "experiment/budget_report.h"
+#include "experiment/report/budget_report.h"
 
 #include <string>
 #include <vector>

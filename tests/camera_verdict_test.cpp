@@ -1,6 +1,6 @@
-// The report's first section (core/experiment/camera_verdict.h): per scene, the non-pinhole
+// The report's first section (core/experiment/report/camera_verdict.h): per scene, the non-pinhole
 // camera's best point against the pinhole's, with the counts, whichever of them wins.
-#include "experiment/camera_verdict.h"
+#include "experiment/report/camera_verdict.h"
 
 #include <filesystem>
 #include <fstream>
@@ -37,7 +37,7 @@ bool has(const std::string& text, const std::string& part) {
 }
 
 TEST(CameraVerdict, HowGlassIsAnsweredIsNoPartOfTheScene) {
-  // Two exit methods through one glass (experiment/scene_identity.h): one scene, one sentence;
+  // Two exit methods through one glass (experiment/spec/scene_identity.h): one scene, one sentence;
   // another glass index is another scene.
   std::vector<nlohmann::json> rows = {row("procedural:sphere", "pinhole", "curve", "p1", 160, 6),
                                       row("procedural:sphere", "spoc", "curve", "s1", 190, 30),

@@ -8,9 +8,9 @@
 #include <unistd.h>
 #include <nlohmann/json.hpp>
 
-#include "experiment/descriptor.h"
-#include "experiment/plan.h"
-#include "experiment/runner.h"
+#include "experiment/plan/plan.h"
+#include "experiment/run/runner.h"
+#include "experiment/spec/descriptor.h"
 #include "store/columns.h"
 #include "store/store_layout.h"
 #include "support/gpu.h"

@@ -9,11 +9,12 @@
 #include <unistd.h>
 #include <nlohmann/json.hpp>
 
-#include "experiment/descriptor.h"
-#include "experiment/eye_path.h"
-#include "experiment/frame_summary.h"
-#include "experiment/plan.h"
-#include "experiment/runner.h"
+#include "experiment/plan/eye_path.h"
+#include "experiment/plan/plan.h"
+#include "experiment/run/frame_summary.h"
+#include "experiment/run/runner.h"
+#include "experiment/spec/descriptor.h"
+#include "experiment/spec/frame_sections.h"
 #include "metrics/eye_angle_curve.h"
 #include "store/store_layout.h"
 #include "support/error_of.h"

@@ -8,10 +8,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "experiment/descriptor.h"
-#include "experiment/plan.h"
-#include "experiment/refraction_stage.h"
-#include "experiment/runner.h"
+#include "experiment/plan/plan.h"
+#include "experiment/plan/refraction_keys.h"
+#include "experiment/run/runner.h"
+#include "experiment/spec/descriptor.h"
 #include "impostor/placement.h"
 #include "metrics/impostor_compare.h"
 #include "reflect/reflector_setup.h"

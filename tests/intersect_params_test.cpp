@@ -10,7 +10,7 @@
 #include <fmt/format.h>
 
 #include "cameras/registry.h"
-#include "experiment/schema.h"
+#include "experiment/spec/schema.h"
 #include "intersect/cpu_intersect.h"
 #include "intersect/intersect_params.h"
 #include "jobs/compare_job.h"

@@ -12,11 +12,11 @@
 #include <nlohmann/json.hpp>
 
 #include "cameras/registry.h"
-#include "experiment/capture_estimate.h"
-#include "experiment/descriptor.h"
-#include "experiment/motion.h"
-#include "experiment/plan.h"
-#include "experiment/runner.h"
+#include "experiment/plan/capture_estimate.h"
+#include "experiment/plan/motion.h"
+#include "experiment/plan/plan.h"
+#include "experiment/run/runner.h"
+#include "experiment/spec/descriptor.h"
 #include "impostor/placement.h"
 #include "store/store_layout.h"
 #include "support/gpu.h"

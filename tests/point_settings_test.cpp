@@ -2,10 +2,10 @@
 // tables are made from the same definitions, and a key planning leaves out keeps its default.
 #include <gtest/gtest.h>
 
-#include "experiment/descriptor.h"
-#include "experiment/plan.h"
-#include "experiment/point_settings.h"
-#include "experiment/schema.h"
+#include "experiment/plan/plan.h"
+#include "experiment/spec/descriptor.h"
+#include "experiment/spec/point_settings.h"
+#include "experiment/spec/schema.h"
 
 namespace occam {
 namespace {

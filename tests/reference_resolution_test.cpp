@@ -3,9 +3,9 @@
 // the impostor's resolution as before (docs/metrics.md, Why world units).
 #include <gtest/gtest.h>
 
-#include "experiment/descriptor.h"
-#include "experiment/plan.h"
-#include "experiment/stages.h"
+#include "experiment/plan/plan.h"
+#include "experiment/run/stages.h"
+#include "experiment/spec/descriptor.h"
 
 namespace occam {
 namespace {

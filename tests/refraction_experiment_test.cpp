@@ -8,9 +8,9 @@
 #include <unistd.h>
 #include <nlohmann/json.hpp>
 
-#include "experiment/descriptor.h"
-#include "experiment/plan.h"
-#include "experiment/runner.h"
+#include "experiment/plan/plan.h"
+#include "experiment/run/runner.h"
+#include "experiment/spec/descriptor.h"
 #include "groundtruth/embree_tracer.h"
 #include "impostor/impostor.h"
 #include "intersect/cpu_intersect.h"

@@ -10,10 +10,10 @@
 
 #include <gtest/gtest.h>
 
-#include "experiment/descriptor.h"
-#include "experiment/plan.h"
-#include "experiment/point_rays.h"
-#include "experiment/refraction_stage.h"
+#include "experiment/plan/plan.h"
+#include "experiment/plan/point_glass.h"
+#include "experiment/plan/point_rays.h"
+#include "experiment/spec/descriptor.h"
 #include "groundtruth/analytic_tracer.h"
 #include "reflect/reflector_setup.h"
 #include "refract/glass_face_map.h"

@@ -1,7 +1,7 @@
-// The report's links (core/experiment/report.h): its heads link to the folder's own copy of
+// The report's links (core/experiment/report/report.h): its heads link to the folder's own copy of
 // docs/metrics.md, which links only to pages the folder carries too, so a copied results folder
 // keeps them; without the docs the report has no links and says why.
-#include "experiment/report.h"
+#include "experiment/report/report.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -12,7 +12,7 @@
 
 #include <gtest/gtest.h>
 
-#include "experiment/report_definitions.h"
+#include "experiment/report/report_definitions.h"
 #include "io/markdown_html.h"
 #include "support/data_dir_override.h"
 #include "support/scratch_folder.h"

@@ -1,11 +1,11 @@
-// One point's method run and timed (experiment/stages.h, run_method) on its own stages: the
+// One point's method run and timed (experiment/run/stages.h, run_method) on its own stages: the
 // one-call time is a call the marginal cost made, not a call of its own, and the timing's large
 // batches leave no large device buffers behind in the stage a run caches.
 #include <gtest/gtest.h>
 
-#include "experiment/descriptor.h"
-#include "experiment/plan.h"
-#include "experiment/stages.h"
+#include "experiment/plan/plan.h"
+#include "experiment/run/stages.h"
+#include "experiment/spec/descriptor.h"
 #include "support/gpu.h"
 
 namespace occam {

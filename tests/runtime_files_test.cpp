@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "experiment/plot_script.h"
+#include "experiment/report/plot_script.h"
 #include "support/data_dir_override.h"
 #include "support/error_of.h"
 #include "support/scratch_folder.h"

@@ -2,7 +2,7 @@
 // floor that keeps fast non-answers off the front, and the ranking without timing.
 #include <gtest/gtest.h>
 
-#include "experiment/score_rank.h"
+#include "experiment/score/score_rank.h"
 
 namespace occam {
 namespace {

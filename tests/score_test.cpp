@@ -13,9 +13,9 @@
 
 #include "cameras/pinhole/pinhole.h"
 #include "cameras/registry.h"
-#include "experiment/score.h"
-#include "experiment/score_report.h"
-#include "experiment/score_tune.h"
+#include "experiment/score/score.h"
+#include "experiment/score/score_report.h"
+#include "experiment/score/score_tune.h"
 #include "store/store_layout.h"
 #include "support/gpu.h"
 

@@ -2,8 +2,8 @@
 // shape, as given, and planning gives each point only the keys its object reads.
 #include <gtest/gtest.h>
 
-#include "experiment/descriptor.h"
-#include "experiment/plan.h"
+#include "experiment/plan/plan.h"
+#include "experiment/spec/descriptor.h"
 #include "groundtruth/analytic_tracer.h"
 #include "groundtruth/embree_tracer.h"
 #include "groundtruth/ray_sets.h"

@@ -5,9 +5,9 @@
 
 #include <gtest/gtest.h>
 
-#include "experiment/descriptor.h"
-#include "experiment/plan.h"
-#include "experiment/shard.h"
+#include "experiment/plan/plan.h"
+#include "experiment/plan/shard.h"
+#include "experiment/spec/descriptor.h"
 #include "util/error.h"
 
 namespace occam {

@@ -1,4 +1,4 @@
-// --dry-run's stage estimates (experiment/stage_estimate.h): a stage run is measured where a
+// --dry-run's stage estimates (experiment/plan/stage_estimate.h): a stage run is measured where a
 // recorded point of the plan shares its key, taken at the median of the folder's records
 // elsewhere, and has no estimate where nothing there recorded its time.
 #include <fstream>
@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "experiment/stage_estimate.h"
+#include "experiment/plan/stage_estimate.h"
 #include "store/store_layout.h"
 #include "support/scratch_folder.h"
 

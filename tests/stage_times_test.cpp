@@ -1,4 +1,4 @@
-// The stage times a run records and --dry-run estimates from (experiment/stage_estimate.h): a
+// The stage times a run records and --dry-run estimates from (experiment/plan/stage_estimate.h): a
 // finished sweep's estimate is what its points recorded.
 #include <unistd.h>
 
@@ -9,10 +9,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "experiment/descriptor.h"
-#include "experiment/plan.h"
-#include "experiment/runner.h"
-#include "experiment/stage_estimate.h"
+#include "experiment/plan/plan.h"
+#include "experiment/plan/stage_estimate.h"
+#include "experiment/run/runner.h"
+#include "experiment/spec/descriptor.h"
 #include "store/store_layout.h"
 #include "support/gpu.h"
 

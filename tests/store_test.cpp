@@ -10,14 +10,14 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "experiment/descriptor.h"
-#include "experiment/merge.h"
-#include "experiment/plan.h"
-#include "experiment/plan_file.h"
-#include "experiment/point_state.h"
-#include "experiment/report.h"
-#include "experiment/result_table.h"
-#include "experiment/runner.h"
+#include "experiment/plan/plan.h"
+#include "experiment/plan/plan_file.h"
+#include "experiment/report/report.h"
+#include "experiment/run/merge.h"
+#include "experiment/run/point_state.h"
+#include "experiment/run/result_table.h"
+#include "experiment/run/runner.h"
+#include "experiment/spec/descriptor.h"
 #include "intersect/method.h"
 #include "store/columns.h"
 #include "store/store_layout.h"

@@ -10,7 +10,7 @@
 
 #include "support/error_of.h"
 
-#include "experiment/descriptor.h"
+#include "experiment/spec/descriptor.h"
 #include "io/text_file.h"
 
 namespace occam {

@@ -1,9 +1,9 @@
-// Whether a finished point's timing serves a run (experiment/timing_record.h): at least as long
+// Whether a finished point's timing serves a run (experiment/run/timing_record.h): at least as long
 // batches, as many repeats and as high a bound; a point without a record was not timed.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "experiment/timing_record.h"
+#include "experiment/run/timing_record.h"
 
 namespace occam {
 namespace {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "experiment/descriptor.h"
+#include "experiment/spec/descriptor.h"
 #include "intersect/marginal_cost.h"
 
 namespace CLI {

@@ -7,7 +7,7 @@
 
 #include "cli/commands.h"
 #include "cli/usage.h"
-#include "experiment/runner.h"
+#include "experiment/run/runner.h"
 #include "store/writer_lock.h"
 #include "util/error.h"
 

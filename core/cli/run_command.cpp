@@ -5,11 +5,11 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
-#include "experiment/descriptor.h"
-#include "experiment/plan.h"
-#include "experiment/report.h"
-#include "experiment/runner.h"
-#include "experiment/stage_estimate.h"
+#include "experiment/plan/plan.h"
+#include "experiment/plan/stage_estimate.h"
+#include "experiment/report/report.h"
+#include "experiment/run/runner.h"
+#include "experiment/spec/descriptor.h"
 #include "params/value_parse.h"
 #include "store/writer_lock.h"
 

@@ -3,8 +3,8 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
-#include "experiment/score.h"
-#include "experiment/score_report.h"
+#include "experiment/score/score.h"
+#include "experiment/score/score_report.h"
 
 namespace occam::cli {
 

@@ -3,7 +3,7 @@
 #include <map>
 #include <set>
 
-#include "experiment/shard.h"
+#include "experiment/plan/shard.h"
 
 namespace occam {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "cluster/slurm.h"
-#include "experiment/plan.h"
+#include "experiment/plan/plan.h"
 
 namespace occam {
 

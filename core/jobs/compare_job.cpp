@@ -5,7 +5,7 @@
 
 #include "cameras/registry.h"
 #include "capture/raster_capture.h"
-#include "experiment/metric_lengths.h"
+#include "experiment/spec/metric_lengths.h"
 #include "groundtruth/embree_tracer.h"
 #include "impostor/camera_attributes.h"
 #include "impostor/impostor.h"
@@ -265,7 +265,7 @@ CompareResult run_compare_job(const vk::Context& context, const CompareJob& job)
       make_secondary_rays(scene.reflectors[0], scene.eye, job.eye_resolution, job.kind);
   std::vector<Hit> truth(rays.rays.size());
   tracer.trace(rays.rays, truth);
-  const MetricsSettings metrics;  // the experiment defaults (experiment/point_settings.h)
+  const MetricsSettings metrics;  // the experiment defaults (experiment/spec/point_settings.h)
   const glm::dvec3& centre = scene.reflectors[0].center;
   const ReferenceSet reference =
       build_reference_set(scene, tracer, bounds, centre, rays, truth,

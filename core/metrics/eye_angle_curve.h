@@ -1,6 +1,6 @@
 #pragma once
 // Error against eye angle: how one point's measure changes as the eye leaves the eye its impostor
-// was placed for (experiment/eye_path.h), frame by frame, on one capture.
+// was placed for (experiment/plan/eye_path.h), frame by frame, on one capture.
 #include <optional>
 #include <vector>
 

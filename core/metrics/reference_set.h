@@ -18,7 +18,7 @@
 namespace occam {
 
 // The reference's camera model: band and hidden coverage are measured against it, so it is also
-// the camera every other impostor is compared with (experiment/camera_verdict.h).
+// the camera every other impostor is compared with (experiment/report/camera_verdict.h).
 inline constexpr const char* kReferenceCameraModel = "pinhole";
 
 struct ReferenceOptions {

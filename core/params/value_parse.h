@@ -22,7 +22,7 @@ std::pair<std::string, ParamValue> parse_assignment(const std::string& text,
 // Every --set of a command, in order, keys as given. A key given twice is refused, naming both
 // assignments: which one was meant cannot be known, and a descriptor (TOML) refuses a key given
 // twice as well. `canonical` maps the spellings of one key to one (a descriptor's keys:
-// canonical_key, experiment/descriptor.h); without it a key is its spelling.
+// canonical_key, experiment/spec/descriptor.h); without it a key is its spelling.
 std::vector<std::pair<std::string, ParamValue>> parse_assignments(
     const std::vector<std::string>& texts, const std::string& flag,
     std::string (*canonical)(const std::string&) = nullptr);

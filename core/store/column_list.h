@@ -2,7 +2,7 @@
 // OCCAM_COUNT_COLUMN for a whole number of things (written as an integer). Included only by
 // store/columns.h, which defines both to make a constant of each line and the list of them all;
 // a field a point writes that is not here (nor in a family of store/columns.h) stops the tables
-// with its name (core/experiment/result_table.cpp).
+// with its name (core/experiment/run/result_table.cpp).
 // Units: "fraction" is a share 0..1 (shown as %), "rays" a count of the eye's secondary rays,
 // "pixels" of eye pixels; an empty unit is a name or a label.
 
@@ -81,7 +81,7 @@ OCCAM_COLUMN(kMetricsWrongSurfaceRate, "metrics.wrong_surface_rate", "fraction",
 OCCAM_COUNT_COLUMN(kMetricsWrongSurfaces, "metrics.wrong_surfaces", "rays", kMetric)
 
 // Only in frames.csv: where each frame's eye is and which capture answered it
-// (core/experiment/runner.cpp, frame_json).
+// (core/experiment/run/runner.cpp, frame_json).
 OCCAM_COUNT_COLUMN(kMetricsCaptureFrame, "metrics.capture_frame", "frame index", kMetric)
 OCCAM_COLUMN(kMetricsCaptureMotionTexels, "metrics.capture_motion_texels", "texels", kMetric)
 OCCAM_COLUMN(kMetricsCaptureMs, "metrics.capture_ms", "ms", kTiming)
@@ -94,7 +94,7 @@ OCCAM_COUNT_COLUMN(kMetricsFrame, "metrics.frame", "frame index", kMetric)
 OCCAM_COLUMN(kMetricsFrameMs, "metrics.frame_ms", "ms", kTiming)
 OCCAM_COLUMN(kMetricsRecaptured, "metrics.recaptured", "true/false", kMetric)
 
-// The point's first capture (core/experiment/runner.cpp).
+// The point's first capture (core/experiment/run/runner.cpp).
 OCCAM_COLUMN(kCaptureCaptureMs, "capture.capture_ms", "ms", kTiming)
 OCCAM_COLUMN(kCaptureCaptureNsPerRay, "capture.capture_ns_per_ray", "ns", kTiming)
 OCCAM_COLUMN(kCaptureCaptureWallMs, "capture.capture_wall_ms", "ms", kTiming)
@@ -116,13 +116,13 @@ OCCAM_COUNT_COLUMN(kCaptureTrianglesDrawn, "capture.triangles_drawn", "triangles
 OCCAM_COUNT_COLUMN(kCaptureTrianglesDropped, "capture.triangles_dropped", "triangles", kMetric)
 
 // Tracing the point's rays exactly (Embree, every core), timed as its method is
-// (core/experiment/runner.cpp, exact_json).
+// (core/experiment/run/runner.cpp, exact_json).
 OCCAM_COLUMN(kExactNsPerRay, "exact.ns_per_ray", "ns", kTiming)
 OCCAM_COLUMN(kExactSubmitMs, "exact.submit_ms", "ms", kTiming)
 OCCAM_COUNT_COLUMN(kExactTimedRays, "exact.timed_rays", "rays timed", kTiming)
 OCCAM_COLUMN(kExactTimer, "exact.timer", "", kMetric)
 
-// How the point's times per ray were taken (core/experiment/timing_record.h); absent: untimed.
+// How the point's times per ray were taken (core/experiment/run/timing_record.h); absent: untimed.
 OCCAM_COLUMN(kTimingMaxRays, "timing.max_rays", "rays", kRecord)
 OCCAM_COLUMN(kTimingMinBatchMs, "timing.min_batch_ms", "ms", kRecord)
 OCCAM_COLUMN(kTimingRepeats, "timing.repeats", "count", kRecord)
@@ -149,7 +149,7 @@ OCCAM_COUNT_COLUMN(kReferenceResolution, "reference.resolution", "texels", kMetr
 OCCAM_COLUMN(kReferenceTexelFootprint, "reference.texel_footprint", "world units", kMetric)
 OCCAM_COLUMN(kReferenceVisibilityEps, "reference.visibility_eps", "bounding radii", kMetric)
 
-// Exit methods against the exact path through the glass (core/experiment/refraction_stage.cpp).
+// Exit methods against the exact path through the glass (core/experiment/run/refraction_stage.cpp).
 OCCAM_COUNT_COLUMN(kRefractionBounceAgree, "refraction.bounce_agree", "pixels", kMetric)
 OCCAM_COUNT_COLUMN(kRefractionBounceCompared, "refraction.bounce_compared", "pixels", kMetric)
 OCCAM_COUNT_COLUMN(kRefractionCompared, "refraction.compared", "pixels", kMetric)
@@ -175,7 +175,7 @@ OCCAM_COUNT_COLUMN(kRefractionTirTruth, "refraction.tir_truth", "pixels", kMetri
 // The surface the exact path traced: "analytic sphere", "analytic torus" or "Embree mesh".
 OCCAM_COLUMN(kRefractionTruth, "refraction.truth", "", kMetric)
 
-// An eye path summed up (core/experiment/frame_summary.cpp, view_summary).
+// An eye path summed up (core/experiment/run/frame_summary.cpp, view_summary).
 OCCAM_COLUMN(kViewBoundingRadius, "view.bounding_radius", "world units", kMetric)
 OCCAM_COLUMN(kViewCentreDistance, "view.centre_distance", "world units", kMetric)
 OCCAM_COLUMN(kViewCoverageAtPlacement, "view.coverage_at_placement", "fraction", kMetric)
@@ -186,7 +186,7 @@ OCCAM_COUNT_COLUMN(kViewFrames, "view.frames", "frames", kMetric)
 OCCAM_COLUMN(kViewKind, "view.kind", "", kMetric)
 OCCAM_COLUMN(kViewMaxAngleDeg, "view.max_angle_deg", "degrees", kMetric)
 
-// A moving object's capture budget (core/experiment/frame_summary.cpp, budget_summary).
+// A moving object's capture budget (core/experiment/run/frame_summary.cpp, budget_summary).
 OCCAM_COLUMN(kBudgetCaptureMsPerFrame, "budget.capture_ms_per_frame", "ms", kTiming)
 OCCAM_COUNT_COLUMN(kBudgetCaptures, "budget.captures", "frames", kMetric)
 OCCAM_COLUMN(kBudgetCoverageMean, "budget.coverage_mean", "fraction", kMetric)

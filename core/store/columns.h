@@ -1,6 +1,6 @@
 #pragma once
 // The columns of results.csv and frames.csv: each column's name, unit and kind, and the order the
-// tables put them in. The rows come from the points' files (core/experiment/result_table.cpp);
+// tables put them in. The rows come from the points' files (core/experiment/run/result_table.cpp);
 // columns.json beside the tables holds this schema, every named column and family with its unit
 // and kind, and each table's header, for readers outside occam (experiments/plot_results.py,
 // tests/cli/same_results.py).
@@ -61,9 +61,9 @@ inline constexpr Column kNamedColumns[] = {
 };
 
 // Families of columns named by a prefix: "param.<key>" for each descriptor key of a point (its
-// unit in the key's documentation: core/experiment/schema.cpp, or the camera's table, `occam
+// unit in the key's documentation: core/experiment/spec/schema.cpp, or the camera's table, `occam
 // cameras describe`), "reference.camera_params.<key>" for each parameter of the reference camera
-// (core/experiment/runner.cpp, reference_json).
+// (core/experiment/run/runner.cpp, reference_json).
 struct ColumnFamily {
   const char* prefix;
   const char* unit;

@@ -1,13 +1,13 @@
 #pragma once
 // The files of a results store, results/<experiment>/:
 //   manifest.json   what ran: descriptor, code, machine, stage runs, the schema version
-//   plan.json       the points of the last run or submission (core/experiment/plan_file.h)
+//   plan.json       the points of the last run or submission (core/experiment/plan/plan_file.h)
 //   results.csv, results.jsonl   one row per point (store/columns.h)
 //   frames.csv, frames.jsonl     one row per frame of each point with several
 //   columns.json    the columns of those tables, with unit and kind
 //   shards/<I>-of-<N>.json       a shard's manifest until `occam merge`
 //   writer.lock, points.lock, shards/<I>-of-<N>.lock   who writes it now (store/writer_lock.h)
-//   runs/<plan key>/  every plan it was run with, and its runs (experiment/run_history.h)
+//   runs/<plan key>/  every plan it was run with, and its runs (experiment/run/run_history.h)
 //   report.md, report.html, report_all.md, report_all.html   the reports
 //   <point id>/     params.json, metrics.json or error.json, images and ray records
 // The schema version names this layout and the columns' meaning; a store written by another

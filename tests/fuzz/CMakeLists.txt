@@ -11,7 +11,7 @@ add_custom_target(occam_fuzzers)
 
 function(occam_fuzzer name source)
   add_executable(${name}_fuzz ${source})
-  target_link_libraries(${name}_fuzz PRIVATE occam_core)
+  target_link_libraries(${name}_fuzz PRIVATE occam_experiment_plan)
   target_include_directories(${name}_fuzz PRIVATE ${fuzz_dir})
   target_link_options(${name}_fuzz PRIVATE -fsanitize=fuzzer)
   add_dependencies(occam_fuzzers ${name}_fuzz)

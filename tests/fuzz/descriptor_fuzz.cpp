@@ -1,8 +1,8 @@
 // A descriptor's bytes, end to end through plan validation: parsing, schema and camera checks,
 // sweeps (at most 64 points), object loading and the plan's view checks. Objects stay loaded
 // across inputs so an execution costs the parse and the plan, not a mesh import.
-#include "experiment/descriptor.h"
-#include "experiment/plan.h"
+#include "experiment/plan/plan.h"
+#include "experiment/spec/descriptor.h"
 #include "fuzz_entry.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

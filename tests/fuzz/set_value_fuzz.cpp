@@ -1,7 +1,7 @@
 // A --set flag's text applied to a small descriptor, then planned: key=value parsing, key
 // spelling, coercion, range checks and the sweep rewriting of apply_override.
-#include "experiment/descriptor.h"
-#include "experiment/plan.h"
+#include "experiment/plan/plan.h"
+#include "experiment/spec/descriptor.h"
 #include "fuzz_entry.h"
 #include "params/value_parse.h"
 

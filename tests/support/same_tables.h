@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "experiment/runner.h"
+#include "experiment/run/runner.h"
 #include "store/columns.h"
 #include "store/store_layout.h"
 

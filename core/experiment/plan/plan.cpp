@@ -1,0 +1,446 @@
+#include "experiment/plan/plan.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <map>
+#include <optional>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "cameras/registry.h"
+#include "experiment/plan/capture_estimate.h"
+#include "experiment/plan/motion.h"
+#include "experiment/plan/plan_checks.h"
+#include "experiment/plan/point_rays.h"
+#include "experiment/plan/refraction_keys.h"
+#include "experiment/plan/shape_keys.h"
+#include "experiment/plan/view_warnings.h"
+#include "experiment/spec/schema.h"
+#include "impostor/placement.h"
+#include "intersect/method.h"
+#include "reflect/reflector_setup.h"
+#include "scene/object_source.h"
+#include "scene/wobble.h"
+#include "util/suggest.h"
+
+namespace occam {
+namespace {
+
+// Keys that change no number: in a point's settings, but not in its canonical parameters, so
+// neither its id nor its scene's depends on them (as experiment.name, which is in neither).
+constexpr const char* kImportMemoryKey = "scene.import_memory";
+const std::vector<std::string> kKeysOutsideTheId = {kImportMemoryKey};
+
+// `params` as canonical JSON, only the keys starting with `prefix` and none with an `except`.
+std::string canonical_of(const std::map<std::string, ParamValue>& params,
+                         const std::string& prefix = "",
+                         const std::vector<std::string>& except = {}) {
+  std::string s = "{";
+  for (const auto& [key, v] : params) {
+    const std::string& k = key;  // clang 15 cannot capture a structured binding (P1091)
+    if (!prefix.empty() && k.rfind(prefix, 0) != 0) continue;
+    if (std::any_of(except.begin(), except.end(),
+                    [&](const std::string& e) { return k.rfind(e, 0) == 0; }))
+      continue;
+    if (s.size() > 1) s += ",";
+    s += "\"" + k + "\":" + value_json(v);
+  }
+  return s + "}";
+}
+
+std::map<std::string, ParamValue> values_of(const std::map<std::string, LocatedValue>& located) {
+  std::map<std::string, ParamValue> values;
+  for (const auto& [k, v] : located) values[k] = v.value;
+  return values;
+}
+
+// The point's frames: its eye path's eyes and its motion's poses, frame by frame (either may
+// have one frame, held for all), each with the frame its capture policy captures it at.
+std::vector<Frame> point_frames(const std::map<std::string, LocatedValue>& located,
+                                const PointSettings& settings, const std::set<std::string>& given) {
+  std::vector<Frame> frames = eye_path_frames(located, settings, given);
+  const std::vector<glm::dmat4> poses = motion_poses(located, settings.motion, given);
+  if (frames.size() > 1 && poses.size() > 1 && frames.size() != poses.size())
+    throw Error(located.at("scene.motion.frames").where,
+                fmt::format("[scene.motion] has {} frames and [scene.eye_path] {}; expected as "
+                            "many, frame by frame",
+                            poses.size(), frames.size()));
+  if (frames.size() == 1) frames.resize(poses.size(), frames[0]);
+  const Wobble wobble = motion_wobble(settings.motion);
+  const ImpostorSettings& impostor = settings.impostor;
+  for (size_t f = 0; f < frames.size(); ++f) {
+    frames[f].pose = poses[poses.size() == 1 ? 0 : f];
+    frames[f].wobble = wobble;
+    frames[f].wobble_frame = wobble.amplitude != 0.0 ? f : 0;
+    frames[f].capture_frame =
+        capture_frame_of(f, impostor.capture_policy, size_t(impostor.capture_every_k));
+  }
+  return frames;
+}
+
+// The point's impostor camera as a capture of the object bounded by `bounds` places it: at the
+// reflector centre, fitted to the sphere, with the point's own camera keys.
+std::unique_ptr<Camera<double>> placed_camera(const std::map<std::string, LocatedValue>& located,
+                                              const PointSettings& settings,
+                                              const BoundingSphere& bounds) {
+  const std::string& camera = settings.impostor.camera;
+  ParamSet given;
+  for (const auto& [k, v] : located)
+    if (k.rfind(camera + ".", 0) == 0) given.set(k.substr(camera.size() + 1), v.value, v.where);
+  const ParamSet params = place_camera_at(camera, settings.scene.reflector_center, bounds,
+                                          settings.impostor.resolution, given);
+  return make_camera<double>(camera, params, located.at("impostor.camera").where);
+}
+
+std::string pose_json(const glm::dmat4& m) {
+  std::string s = "[";
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) s += fmt::format("{}{:.17g}", c + r ? "," : "", m[c][r]);
+  return s + "]";
+}
+
+// Each frame's stage keys: the object at its pose, the rays and truth of its eye there, its
+// reference, and the capture (or cube map) of its capture frame's pose. Frames, and points, that
+// share a key share the stage; without an eye path or motion the keys are the scene's.
+void key_frames(Point& p, std::vector<Frame> frames, const std::string& camera, bool envmap) {
+  const bool truth = p.settings.metrics.ground_truth;
+  const bool analytic = p.settings.metrics.truth == Truth::kAnalytic;
+  const std::string res = std::to_string(p.settings.impostor.resolution);
+  const std::string reference_res = std::to_string(p.settings.metrics.reference_resolution);
+  const std::string band_res =
+      p.settings.metrics.band_unit == LengthUnit::kTexels ? "/band_texels_of/" + res : "";
+  std::map<std::string, ParamValue> capture;  // what a capture depends on besides the scene
+  for (const auto& [k, v] : p.params)
+    if ((k.rfind("impostor.", 0) == 0 && k.rfind("impostor.capture_", 0) != 0) ||
+        k.rfind(camera + ".", 0) == 0 || k == "metrics.capture_error")
+      capture[k] = v;
+  for (Frame& f : frames) {
+    const std::string wobble =
+        f.wobble_frame == 0 ? ""
+                            : fmt::format("/wobble/{:.17g},{:.17g},{:.17g}/{}", f.wobble.amplitude,
+                                          f.wobble.wavenumber, f.wobble.rate, f.wobble_frame);
+    f.scene_key = f.pose == glm::dmat4(1.0) && wobble.empty()
+                      ? p.scene_key
+                      : hash_hex(p.scene_key + "/pose/" + pose_json(f.pose) + wobble);
+    const std::string eye = p.has_eye_path() ? "/eye/" + value_json(f.eye) : "";
+    const std::string truth_base = analytic ? hash_hex(f.scene_key + "/analytic") : f.scene_key;
+    f.truth_key = !truth ? "" : eye.empty() ? truth_base : hash_hex(truth_base + eye);
+    // The reference has its own resolution: the impostor's matters only to a band in its texels.
+    if (truth)
+      f.reference_key = hash_hex(f.truth_key + "/reference/" + reference_res + band_res + "/" +
+                                 canonical_of(p.params, "metrics.band"));
+  }
+  for (Frame& f : frames) {
+    const std::string& scene = frames[f.capture_frame].scene_key;
+    if (envmap)
+      f.envmap_key = hash_hex(scene + "/envmap/" + res);
+    else
+      f.capture_key = hash_hex(scene + canonical_of(capture));
+  }
+  p.capture_key = frames[0].capture_key;
+  p.envmap_key = frames[0].envmap_key;
+  p.frames = std::move(frames);
+}
+
+// The shape's keys as canonical JSON: objects loaded once per name and shape.
+std::string shape_canonical(const ShapeParams& shape) {
+  std::map<std::string, ParamValue> values;
+  for (const auto& [k, v] : shape.values()) values["shape." + k] = v.value;
+  return canonical_of(values);
+}
+
+// Every point's values before any key is dropped: the schema's defaults, then the descriptor's
+// base values, crossed with each sweep axis in turn.
+std::vector<std::map<std::string, LocatedValue>> expand_sweep(const Descriptor& d,
+                                                              size_t max_points) {
+  std::map<std::string, LocatedValue> base;
+  for (const SchemaSection& s : experiment_schema())
+    for (const ParamSpec& p : s.table.specs())
+      base[s.name + "." + p.name] = {p.default_value, {d.file}};
+  for (const auto& [k, v] : d.base) base[k] = v;
+
+  check_point_count(d, max_points);
+  std::vector<std::map<std::string, LocatedValue>> expanded = {base};
+  for (const SweepAxis& axis : d.axes) {
+    std::vector<std::map<std::string, LocatedValue>> next;
+    for (const auto& p : expanded)
+      for (const auto& values : axis.values) {
+        auto q = p;
+        for (size_t k = 0; k < axis.keys.size(); ++k) q[axis.keys[k]] = values[k];
+        next.push_back(std::move(q));
+      }
+    expanded = std::move(next);
+  }
+  return expanded;
+}
+
+// Keys the descriptor or --set gave, as a value or an axis.
+std::set<std::string> given_keys(const Descriptor& d) {
+  std::set<std::string> given;
+  for (const auto& [k, v] : d.base) given.insert(k);
+  for (const SweepAxis& a : d.axes) given.insert(a.keys.begin(), a.keys.end());
+  return given;
+}
+
+// With [scene.motion] kind swept, a motion key one of the swept kinds reads is for the other
+// kinds' points to drop, not an error.
+std::set<std::string> motion_given_keys(const Descriptor& d, std::set<std::string> given) {
+  for (const SweepAxis& a : d.axes)
+    for (size_t k = 0; k < a.keys.size(); ++k)
+      if (a.keys[k] == std::string(kMotionPrefix) + "kind")
+        for (const std::vector<LocatedValue>& row : a.values)
+          std::erase_if(given, [&](const std::string& key) {
+            return motion_key_applies(key, std::get<std::string>(row[k].value));
+          });
+  return given;
+}
+
+// What planning carries from point to point.
+struct PlanState {
+  PlannedObjects& objects;
+  bool eye_given = false;
+  std::set<std::string> motion_given;
+  std::set<std::string> seen;  // the ids of the points planned
+  // Per scene and eye path, checked once for what its eyes see: the warnings of its points.
+  std::map<std::string, std::vector<std::string>> view_warnings;
+  Plan plan;
+};
+
+// The point's settings as its values read them, with the eye its reflector (or glass) calls for
+// where none was given.
+PointSettings settings_of(std::map<std::string, LocatedValue>& located, bool eye_given) {
+  PointSettings settings = read_point_settings(values_of(located));
+  check_reflector(settings.scene.reflector, located.at("scene.reflector").where);
+  if (!eye_given) {
+    settings.scene.eye = settings.scene.refracts() ? default_refraction_eye()
+                                                   : default_eye(settings.scene.reflector);
+    located["scene.eye"] = {settings.scene.eye, located.at("scene.reflector").where};
+  }
+  return settings;
+}
+
+// The point's object, loaded on first use: bounded as the scene stage bounds it, with a tracer
+// and a sample of its vertices (and their normals) for the view checks.
+const PlannedObject& planned_object(PlannedObjects& objects, const std::string& key,
+                                    const std::map<std::string, LocatedValue>& located,
+                                    const PointSettings& settings, const ShapeParams& shape) {
+  if (objects.count(key)) return objects[key];
+  const std::string& object = settings.scene.object;
+  Scene scene;
+  std::vector<std::string> warnings;
+  scene.objects.push_back({object, load_object(object, located.at("scene.object").where, &warnings,
+                                               shape, settings.scene.import_memory)});
+  const TriangleMesh& mesh = scene.objects[0].mesh;
+  std::vector<glm::dvec3> sample, sample_normals;
+  const std::vector<glm::dvec3> normals = vertex_normals(mesh);
+  const size_t stride = std::max<size_t>(1, mesh.positions.size() / 4096);
+  for (size_t i = 0; i < mesh.positions.size(); i += stride) {
+    sample.emplace_back(mesh.positions[i]);
+    sample_normals.push_back(normals[i]);
+  }
+  objects[key] = {scene.bounding_sphere(), std::make_unique<EmbreeTracer>(scene), std::move(sample),
+                  std::move(sample_normals), std::move(warnings)};
+  return objects[key];
+}
+
+// The camera's own checks (combinations, folds, a graph's planes) before any work, at the keys'
+// places, on the camera as the run will place it in the scene; with capture on error, the
+// frames it captures again at.
+void check_camera_and_plan_captures(const std::map<std::string, LocatedValue>& located,
+                                    const PointSettings& settings, const PlannedObject& planned,
+                                    std::vector<Frame>& frames) {
+  check_method_and_view(located, settings, *placed_camera(located, settings, planned.bounds),
+                        planned.vertices);
+  if (settings.impostor.capture_policy == CapturePolicy::kOnError)
+    plan_on_error(frames, settings.impostor.capture_on_error_texels, planned.bounds,
+                  planned.vertices, planned.normals, [&](const BoundingSphere& bounds) {
+                    return placed_camera(located, settings, bounds);
+                  });
+}
+
+// Which keys are the point's parameters, and so in its id. Camera keys apply only to points of
+// that camera (or whose face maps it captures): a pinhole point is not multiplied by SPOC axes.
+struct PointKeys {
+  const PointSettings& settings;
+  size_t frames;
+  std::string face_camera;
+  std::string path_kind{eye_path_kind_name(settings.eye_path.kind)};
+  std::string motion_kind{motion_kind_name(settings.motion.kind)};
+
+  bool applies(const std::string& k) const {
+    const CapturePolicy policy = settings.impostor.capture_policy;
+    const std::string section = k.substr(0, k.find('.'));
+    const bool camera_key = !find_section(section);
+    if (camera_key && section != settings.impostor.camera && section != face_camera) return false;
+    if (section == "shape" && !reads_shape_key(settings.scene.object, k)) return false;
+    if (k == "experiment.name" || k == "experiment.description") return false;
+    if (k.rfind(kEyePathPrefix, 0) == 0 && !eye_path_key_applies(k, path_kind)) return false;
+    if (k.rfind(kMotionPrefix, 0) == 0 && !motion_key_applies(k, motion_kind)) return false;
+    // A capture policy means something only over several frames, k only for every_k, the
+    // threshold only for on_error.
+    if ((k == "impostor.capture_policy" && frames == 1) ||
+        (k == "impostor.capture_every_k" && (frames == 1 || policy != CapturePolicy::kEveryK)) ||
+        (k == "impostor.capture_on_error_texels" &&
+         (frames == 1 || policy != CapturePolicy::kOnError)))
+      return false;
+    if (!refraction_key_applies(k, settings.scene)) return false;
+    const bool envmap = settings.intersect.method == Method::kEnvmap;
+    return !(envmap && (k == "impostor.capture" || camera_key));  // envmap captures its own cube
+  }
+};
+
+std::map<std::string, ParamValue> point_params(const std::map<std::string, LocatedValue>& located,
+                                               const PointKeys& keys) {
+  std::map<std::string, ParamValue> params;
+  for (const auto& [k, v] : located)
+    if (keys.applies(k)) params[k] = v.value;
+  // The label of its camera: envmap's own six faces.
+  if (keys.settings.intersect.method == Method::kEnvmap)
+    params["impostor.camera"] = std::string("cube");
+  return params;
+}
+
+// What the eyes see is checked once per scene and eye path; each point of it is warned, and the
+// plan lists each warning once.
+void add_warnings(Point& p, const PlannedObject& object,
+                  const std::map<std::string, LocatedValue>& located, PlanState& state) {
+  const auto [seen_view, first_of_view] =
+      state.view_warnings.try_emplace(p.scene_key + canonical_of(p.params, kEyePathPrefix));
+  if (first_of_view) {
+    warn_blind_frames(p, *object.tracer, located, seen_view->second);
+    warn_eyes_inside(p, *object.tracer, located, seen_view->second);
+  }
+  p.warnings = object.warnings;
+  p.warnings.insert(p.warnings.end(), seen_view->second.begin(), seen_view->second.end());
+  std::vector<std::string>& listed = state.plan.warnings;
+  for (const std::string& w : p.warnings)
+    if (std::find(listed.begin(), listed.end(), w) == listed.end()) listed.push_back(w);
+}
+
+// One point of the sweep, checked and keyed, added to the plan unless an equal one is there.
+void plan_point(std::map<std::string, LocatedValue>& located, PlanState& state) {
+  const PointSettings settings = settings_of(located, state.eye_given);
+  std::vector<Frame> frames = point_frames(located, settings, state.motion_given);
+  const std::string& camera = settings.impostor.camera;
+  find_camera(camera, located.at("impostor.camera").where);
+  const std::string& object = settings.scene.object;
+  check_object(object, located.at("scene.object").where);
+  const ShapeParams shape = shape_of(located, object);
+  const PlannedObject& planned =
+      planned_object(state.objects, object + shape_canonical(shape), located, settings, shape);
+  check_camera_and_plan_captures(located, settings, planned, frames);
+  check_refraction_keys(located, settings.scene);
+  const std::string face_camera =
+      settings.scene.reads_face_maps() ? settings.scene.face_map_camera : "";
+  Point p;
+  p.params = point_params(located, PointKeys{settings, frames.size(), face_camera});
+  p.settings = read_point_settings(p.params);
+  check_image_memory(located, p.settings.impostor.resolution);
+  p.canonical = canonical_of(p.params, "", kKeysOutsideTheId);
+  p.id = hash_hex(p.canonical);
+  if (!state.seen.insert(p.id).second)
+    return;  // the same point reached through an axis that does not apply
+  // The scene without its eye path and motion (their points share the scene's first capture),
+  // with the sizes its object reads.
+  p.scene_key =
+      hash_hex(canonical_of(p.params, "scene.", {kEyePathPrefix, kMotionPrefix, kImportMemoryKey}) +
+               canonical_of(p.params, "shape.") +
+               (face_camera.empty() ? "" : canonical_of(p.params, face_camera + ".")));
+  check_truth(located, settings, shape);
+  key_frames(p, std::move(frames), camera, settings.intersect.method == Method::kEnvmap);
+  add_warnings(p, planned, located, state);
+  state.plan.points.push_back(std::move(p));
+}
+
+}  // namespace
+
+std::string hash_hex(const std::string& text) {
+  uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return fmt::format("{:016x}", h);
+}
+
+std::string value_json(const ParamValue& v) {
+  return to_string(v);
+}
+
+const ParamValue& Point::at(const std::string& key) const {
+  auto it = params.find(key);
+  if (it == params.end()) throw Error(fmt::format("internal: point {} has no '{}'", id, key));
+  return it->second;
+}
+
+double Point::number(const std::string& key) const {
+  return number_of(at(key));
+}
+
+StageCounts count_stages(const std::vector<Point>& points) {
+  std::set<std::string> scenes, truths, references, captures, envmaps;
+  StageCounts c;
+  for (const Point& p : points) {
+    scenes.insert(p.scene_key);
+    for (const Frame& f : p.frames) {
+      scenes.insert(f.scene_key);  // a moved object is a scene of its own (a BVH rebuilt)
+      if (!f.truth_key.empty() && truths.insert(f.truth_key).second)
+        c.refractions += p.settings.scene.refracts();
+      if (!f.reference_key.empty()) references.insert(f.reference_key);
+      if (!f.capture_key.empty()) captures.insert(f.capture_key);
+      if (!f.envmap_key.empty()) envmaps.insert(f.envmap_key);
+    }
+    c.intersections += p.frames.size();  // one per frame, on the capture its policy keeps
+  }
+  c.scenes = scenes.size();
+  c.ground_truths = truths.size();
+  c.references = references.size();
+  c.captures = captures.size();
+  c.envmap_captures = envmaps.size();
+  return c;
+}
+
+Plan make_plan(const Descriptor& d, const PlanOptions& options) {
+  std::vector<std::map<std::string, LocatedValue>> expanded = expand_sweep(d, options.max_points);
+  // Each object once: its bounds for placement, a tracer for the plan's view checks.
+  PlannedObjects own_objects;
+  const std::set<std::string> given = given_keys(d);
+  PlanState state{.objects = options.objects ? *options.objects : own_objects,
+                  .eye_given = given.count("scene.eye") > 0,
+                  .motion_given = motion_given_keys(d, given)};
+  for (auto& located : expanded) plan_point(located, state);
+  check_camera_axes_apply(d, state.plan);
+  check_shape_keys_apply(d, state.plan);
+  state.plan.stages = count_stages(state.plan.points);
+  return std::move(state.plan);
+}
+
+std::string describe(const Plan& plan, const Descriptor& d) {
+  std::string s = fmt::format("experiment '{}': {} point(s) from {} sweep axis group(s)\n", d.name,
+                              plan.points.size(), d.axes.size());
+  const StageCounts& c = plan.stages;
+  s += fmt::format(
+      "stages: scene load {}, ground truth {}, refraction {}, reference {}, capture {}, envmap "
+      "capture {}, intersection {}, metrics {}, outputs {}\n",
+      c.scenes, c.ground_truths, c.refractions, c.references, c.captures, c.envmap_captures,
+      c.intersections, plan.points.size(), plan.points.size());
+  for (const Point& p : plan.points) {
+    std::string varying;
+    for (const SweepAxis& a : d.axes)
+      for (const std::string& k : a.keys)
+        if (p.params.count(k)) varying += fmt::format(" {}={}", k, value_json(p.params.at(k)));
+    std::set<std::string> captures;
+    for (const Frame& f : p.frames) captures.insert(f.capture_key + f.envmap_key);
+    const std::string frames =
+        p.frames.size() < 2 ? ""
+        : captures.size() == 1
+            ? fmt::format(" ({} frames, one capture)", p.frames.size())
+            : fmt::format(" ({} frames, {} captures)", p.frames.size(), captures.size());
+    s += fmt::format("  {} {} {}{}{}\n", p.id, p.settings.impostor.camera,
+                     method_name(p.settings.intersect.method), varying, frames);
+  }
+  return s;
+}
+
+}  // namespace occam

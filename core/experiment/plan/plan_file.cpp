@@ -1,0 +1,84 @@
+#include "experiment/plan/plan_file.h"
+
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "io/atomic_file.h"
+#include "store/store_layout.h"
+#include "util/error.h"
+
+namespace occam {
+
+void write_plan_file(const std::filesystem::path& dir, const Plan& plan) {
+  nlohmann::json points = nlohmann::json::array();
+  for (const Point& p : plan.points) {
+    nlohmann::json frames = nlohmann::json::array();
+    for (const Frame& f : p.frames)
+      frames.push_back({{"eye", {f.eye.x, f.eye.y, f.eye.z}},
+                        {"angle_deg", f.angle_deg},
+                        {"capture_frame", f.capture_frame},
+                        {"scene_key", f.scene_key},
+                        {"truth_key", f.truth_key},
+                        {"reference_key", f.reference_key},
+                        {"capture_key", f.capture_key},
+                        {"envmap_key", f.envmap_key}});
+    points.push_back({{"id", p.id},
+                      {"params", nlohmann::json::parse(p.canonical)},
+                      {"scene_key", p.scene_key},
+                      {"capture_key", p.capture_key},
+                      {"envmap_key", p.envmap_key},
+                      {"frames", frames}});
+  }
+  // Concurrent shards write the same content; the rename keeps any reader from a torn file.
+  write_text_atomically(dir / store::kPlanFile, nlohmann::json{{"points", points}}.dump(1) + "\n");
+}
+
+Plan read_plan_file(const std::filesystem::path& dir) {
+  const std::filesystem::path path = dir / store::kPlanFile;
+  std::ifstream in(path);
+  if (!in)
+    throw Error(SourceLocation{path.string()},
+                "no plan here: expected a results folder written by `occam run` or `occam submit`");
+  Plan plan;
+  try {
+    const nlohmann::json file = nlohmann::json::parse(in);  // outlives the loop over it
+    for (const nlohmann::json& j : file.at("points")) {
+      Point p;
+      p.id = j.at("id").get<std::string>();
+      p.canonical = j.at("params").dump();
+      p.scene_key = j.at("scene_key").get<std::string>();
+      if (j.contains("frames")) {
+        for (const nlohmann::json& f : j.at("frames")) {
+          Frame frame;
+          for (int k = 0; k < 3; ++k) frame.eye[k] = f.at("eye").at(k).get<double>();
+          frame.angle_deg = f.at("angle_deg").get<double>();
+          frame.capture_frame = f.at("capture_frame").get<size_t>();
+          frame.scene_key = f.at("scene_key").get<std::string>();
+          frame.truth_key = f.at("truth_key").get<std::string>();
+          frame.reference_key = f.at("reference_key").get<std::string>();
+          frame.capture_key = f.at("capture_key").get<std::string>();
+          frame.envmap_key = f.at("envmap_key").get<std::string>();
+          p.frames.push_back(std::move(frame));
+        }
+      }
+      p.capture_key = j.at("capture_key").get<std::string>();
+      p.envmap_key = j.at("envmap_key").get<std::string>();
+      if (!j.contains("frames")) {  // plans written before eye paths: one frame, the scene's
+        Frame frame;
+        frame.scene_key = p.scene_key;
+        frame.truth_key = j.at("truth_key").get<std::string>();
+        frame.reference_key = j.value("reference_key", "");  // and before the reference stage
+        frame.capture_key = p.capture_key;
+        frame.envmap_key = p.envmap_key;
+        p.frames.push_back(std::move(frame));
+      }
+      plan.points.push_back(std::move(p));
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(SourceLocation{path.string()}, std::string("malformed plan file: ") + e.what());
+  }
+  return plan;
+}
+
+}  // namespace occam

@@ -1,0 +1,40 @@
+#pragma once
+// Computes one point of a plan: each of its frames' stages once per key (kept in the run's
+// caches), its method on every frame, and its record for metrics.json, with its images and ray
+// records in its folder.
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "experiment/plan/plan.h"
+#include "experiment/run/stages.h"
+#include "intersect/marginal_cost.h"
+
+namespace occam {
+
+namespace vk {
+class Context;
+}
+
+// One run's stage caches, keyed as in the plan.
+struct StageCaches {
+  std::map<std::string, std::unique_ptr<SceneStage>> scenes;
+  std::map<std::string, std::unique_ptr<TruthStage>> truths;
+  std::map<std::string, std::unique_ptr<ReferenceSet>> references;
+  std::map<std::string, std::unique_ptr<CaptureStage>> captures;
+  std::map<std::string, std::unique_ptr<EnvmapStage>> envmaps;
+};
+
+// The machine as a record names it: system, release, architecture and cores.
+std::string machine();
+
+// The point's record (metrics.json without its warnings and finish time). Its first frame is
+// timed per ray by `timing` (none: untimed); the stages it ran are counted in `ran`.
+nlohmann::json compute_point(const vk::Context& ctx, const Point& p, StageCaches& caches,
+                             StageCounts& ran, const std::filesystem::path& dir,
+                             const MarginalCostOptions* timing);
+
+}  // namespace occam
