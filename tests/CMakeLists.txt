@@ -36,3 +36,8 @@ add_test(NAME docs.readme_descriptors
 add_test(NAME metrics.crosscheck
          COMMAND sh -c "'$<TARGET_FILE:occam>' run '${CMAKE_CURRENT_SOURCE_DIR}/data/same_reference.toml' --results '${CMAKE_CURRENT_BINARY_DIR}/crosscheck' --force && /usr/bin/python3 '${CMAKE_CURRENT_SOURCE_DIR}/metrics_crosscheck.py' '${CMAKE_CURRENT_BINARY_DIR}/crosscheck/same_reference'")
 set_tests_properties(metrics.crosscheck PROPERTIES TIMEOUT 300)
+
+# The rooms of core/experiment/ include one way, spec <- plan <- run <- report <- score, and
+# occam_core none of them (docs/architecture.md).
+add_test(NAME build.experiment_layering
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering_check.py ${CMAKE_SOURCE_DIR})
