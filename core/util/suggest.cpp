@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -68,10 +69,13 @@ std::string did_you_mean(const std::string& word, const std::vector<std::string>
   const std::string* best = nullptr;
   size_t best_distance = std::max<size_t>(2, word.size() / 3) + 1;
   for (const std::string& c : candidates) {
-    // A typo is a small edit; "mesh_file" for "mesh" is an elaboration, so count containment too.
+    // A typo is a small edit; "mesh_file" for "mesh" is an elaboration, so count containment too,
+    // as farther the more it adds: a typo of "eye_resolution" contains "eye" too.
     const bool contains =
         c.size() >= 3 && (word.find(c) != std::string::npos || c.find(word) != std::string::npos);
-    const size_t d = contains ? 1 : edit_distance(word, c);
+    const size_t added = word.size() > c.size() ? word.size() - c.size() : c.size() - word.size();
+    const size_t d = std::min(edit_distance(word, c),
+                              contains ? 1 + added / 4 : std::numeric_limits<size_t>::max());
     if (d < best_distance) {
       best_distance = d;
       best = &c;
