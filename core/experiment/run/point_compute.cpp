@@ -71,10 +71,12 @@ nlohmann::json reference_json(const ReferenceSet& reference, const Point& p, dou
           {"hit_tolerance_bounding_radii", in_radii(tolerance)}};
 }
 
-// A frame's costs per ray: its method's and the exact trace's on its rays.
-struct FrameCosts {
-  std::optional<MarginalCost> method, exact;
-};
+// A frame's rays and truth as the metrics read them, with the scene's reference.
+ReferenceView view_of(const Point& p, const SceneStage& scene, const TruthStage& truth,
+                      const ReferenceSet& reference) {
+  return {truth.rays, truth.truth,         scene.scene,
+          reference,  scene.bounds.radius, hit_tolerance_world(p, reference)};
+}
 
 // The method's times: one call's, and per ray its marginal cost against the exact trace's.
 void set_timing(MethodMetrics& m, const MethodRun& run, const FrameCosts& costs) {
@@ -174,15 +176,8 @@ FrameResult compute_frame(const vk::Context& ctx, const Point& p, const Frame& f
     ++ran.references;
   }
   result.reference = reference.get();
-  const double r = scene.bounds.radius;
-  const ReferenceView ref{
-      truth->rays, truth->truth, scene.scene, *reference, r, hit_tolerance_world(p, *reference)};
-  const TexelSource texels =
-      capture ? texel_source(capture->impostor.image()) : texel_source(*envmap->map);
-  MethodMetrics m = evaluate(ref, std::string(method_name(p.settings.intersect.method)),
-                             result.run.outcomes, texels);
-  set_timing(m, result.run, result.costs);
-  result.metrics = std::move(m);
+  result.metrics =
+      score_run(p, scene, *truth, *reference, result.run, capture, envmap, result.costs);
   return result;
 }
 
@@ -249,8 +244,7 @@ KeptCapture kept_capture(const vk::Context& ctx, const Point& p, const Frame& fr
 
 // The frame's rays scored against its truth and reference (a frame with metrics only).
 ReferenceView reference_view(const Point& p, const SceneStage& scene, const FrameResult& r) {
-  return {r.truth->rays, r.truth->truth,      scene.scene,
-          *r.reference,  scene.bounds.radius, hit_tolerance_world(p, *r.reference)};
+  return view_of(p, scene, *r.truth, *r.reference);
 }
 
 // Frame `f` of a point with several: its entry of "frames" and, with images, its reflection.
@@ -331,6 +325,19 @@ nlohmann::json capture_json(const CaptureStage& capture, const std::vector<RayOu
 }
 
 }  // namespace
+
+MethodMetrics score_run(const Point& p, const SceneStage& scene, const TruthStage& truth,
+                        const ReferenceSet& reference, const MethodRun& run,
+                        const CaptureStage* capture, const EnvmapStage* envmap,
+                        const FrameCosts& costs) {
+  const ReferenceView ref = view_of(p, scene, truth, reference);
+  const TexelSource texels =
+      capture ? texel_source(capture->impostor.image()) : texel_source(*envmap->map);
+  MethodMetrics m =
+      evaluate(ref, std::string(method_name(p.settings.intersect.method)), run.outcomes, texels);
+  set_timing(m, run, costs);
+  return m;
+}
 
 nlohmann::json compute_point(const vk::Context& ctx, const Point& p, StageCaches& caches,
                              StageCounts& ran, const std::filesystem::path& dir,

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -27,6 +28,18 @@ struct StageCaches {
   std::map<std::string, std::unique_ptr<CaptureStage>> captures;
   std::map<std::string, std::unique_ptr<EnvmapStage>> envmaps;
 };
+
+// A frame's costs per ray: its method's and the exact trace's on its rays.
+struct FrameCosts {
+  std::optional<MarginalCost> method, exact;
+};
+
+// The method's run on a frame's rays (`truth`) scored against its truth and the scene's
+// `reference`: the "metrics" of metrics.json. `capture` or, for envmap, `envmap` answered it.
+MethodMetrics score_run(const Point& p, const SceneStage& scene, const TruthStage& truth,
+                        const ReferenceSet& reference, const MethodRun& run,
+                        const CaptureStage* capture, const EnvmapStage* envmap,
+                        const FrameCosts& costs);
 
 // The machine as a record names it: system, release, architecture and cores.
 std::string machine();
