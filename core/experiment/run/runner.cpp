@@ -201,12 +201,16 @@ RunSummary run_experiment(const Descriptor& d, const Plan& whole, const RunOptio
     const MarginalCostOptions* timing = options.timing ? &*options.timing : nullptr;
     if (!options.force && point_finished(dir, version, timing)) {
       ++summary.skipped;
-      continue;
+    } else {
+      if (!context) context = std::make_unique<vk::Context>();
+      const auto t0 = Clock::now();
+      compute_into(*context, p, dir, timing, options, terminal, caches, summary);
+      print_progress(Progress{done, start, t0}, plan, p, summary, terminal);
     }
-    if (!context) context = std::make_unique<vk::Context>();
-    const auto t0 = Clock::now();
-    compute_into(*context, p, dir, timing, options, terminal, caches, summary);
-    print_progress(Progress{done, start, t0}, plan, p, summary, terminal);
+    if (options.progress && !options.progress(done, plan.points.size())) {
+      summary.stopped = done < plan.points.size();
+      break;
+    }
   }
   if (terminal) fmt::print("\n");
 

@@ -5,6 +5,7 @@
 // version is refused before anything is written; a store another process writes is refused, or
 // waited for (store/writer_lock.h).
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -31,11 +32,15 @@ struct RunOptions {
   // The locks the caller took with lock_run and holds past the run (to write the report under
   // them); null: the run takes its own for its duration.
   const store::Locks* held = nullptr;
+  // Called after each point with the points done and the plan's count; false stops the run
+  // there, with the tables and manifest written for the points done (a rerun resumes).
+  std::function<bool(size_t done, size_t total)> progress;
 };
 
 struct RunSummary {
   size_t points = 0, computed = 0, skipped = 0, failed = 0;
-  StageCounts ran;  // stages this run executed
+  bool stopped = false;  // RunOptions::progress stopped the run before its last point
+  StageCounts ran;       // stages this run executed
   std::filesystem::path dir;
 };
 
