@@ -5,6 +5,9 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Position-independent code throughout: the Python module (core/python) links the static
+# libraries into a shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -13,6 +16,7 @@ option(OCCAM_WERROR "Treat compiler warnings as errors" OFF)
 option(OCCAM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(OCCAM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(OCCAM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(OCCAM_BUILD_PYTHON "Build the Python module occam (core/python)" ON)
 option(OCCAM_FUZZ "Build the libFuzzer targets (clang), everything with ASan and UBSan" OFF)
 
 # Threads must be found before glslang: its exported targets name Threads::Threads.
@@ -76,6 +80,10 @@ target_link_libraries(occam PRIVATE occam_engine CLI11::CLI11 nlohmann_json::nlo
 add_dependencies(occam occam_shaders)
 install(TARGETS occam RUNTIME DESTINATION bin)
 add_subdirectory(experiments)
+# Not with the sanitizers: a Python process would need their runtimes preloaded.
+if(OCCAM_BUILD_PYTHON AND NOT OCCAM_SANITIZE AND NOT OCCAM_FUZZ)
+  add_subdirectory(core/python)
+endif()
 
 if(OCCAM_FUZZ)
   enable_testing()

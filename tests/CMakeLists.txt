@@ -41,3 +41,17 @@ set_tests_properties(metrics.crosscheck PROPERTIES TIMEOUT 300)
 # occam_core none of them (docs/architecture.md).
 add_test(NAME build.experiment_layering
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering_check.py ${CMAKE_SOURCE_DIR})
+
+# The Python module's tests (pytest) and its example, against the build tree's package.
+if(TARGET _occam)
+  set(python_env "PYTHONPATH=${OCCAM_PYTHONPATH}" "OCCAM_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
+                 "OCCAM_BINARY=$<TARGET_FILE:occam>")
+  add_test(NAME python.pytest
+           COMMAND ${OCCAM_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python
+                   --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest)
+  add_test(NAME python.example
+           COMMAND ${OCCAM_PYTHON} ${CMAKE_SOURCE_DIR}/experiments/python_example.py
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/python_example/coverage.png)
+  set_tests_properties(python.pytest python.example PROPERTIES ENVIRONMENT "${python_env}"
+                       TIMEOUT 600)
+endif()

@@ -1,0 +1,66 @@
+"""occam.load: a results folder's table, with each column's unit from its columns.json."""
+
+import csv
+import json
+import os
+
+
+def _typed(values):
+    """A column's cells as numbers where every filled one is a number (empty cells NaN)."""
+    import numpy as np
+
+    numbers = []
+    for v in values:
+        if v == "":
+            numbers.append(float("nan"))
+            continue
+        try:
+            numbers.append(float(v))
+        except ValueError:
+            return np.array(values, dtype=object)
+    return np.array(numbers)
+
+
+def _unit(name, columns):
+    if name in columns["columns"]:
+        return columns["columns"][name]["unit"]
+    for prefix, family in columns.get("families", {}).items():
+        if name.startswith(prefix):
+            return family["unit"]
+    return ""
+
+
+class Table(dict):
+    """A results table without pandas: column name -> NumPy array, and `units` per column."""
+
+    units: dict
+
+
+def load(results_dir, table="results.csv"):
+    """The table of a results folder (``results/<experiment>``).
+
+    A pandas DataFrame where pandas is installed (units in ``frame.attrs["units"]``), else an
+    occam.tables.Table: a dict of NumPy arrays with a ``units`` dict. Empty cells are NaN.
+    """
+    folder = os.fspath(results_dir)
+    path = os.path.join(folder, table)
+    if not os.path.isfile(path):
+        from ._occam import Error
+
+        raise Error(f"{path}: no such table; expected a results folder that `occam run` wrote")
+    with open(os.path.join(folder, "columns.json")) as f:
+        columns = json.load(f)
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    header, cells = rows[0], rows[1:]
+    data = {name: _typed([row[i] for row in cells]) for i, name in enumerate(header)}
+    units = {name: _unit(name, columns) for name in header}
+    try:
+        import pandas
+    except ImportError:
+        out = Table(data)
+        out.units = units
+        return out
+    frame = pandas.DataFrame(data)
+    frame.attrs["units"] = units
+    return frame

@@ -1,0 +1,151 @@
+#include "python_keys.h"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "cameras/registry.h"
+#include "experiment/descriptor.h"
+#include "experiment/schema.h"
+#include "python_errors.h"
+#include "util/suggest.h"
+
+namespace occam::python {
+
+namespace py = pybind11;
+
+namespace {
+
+std::vector<std::string> names_of(const ParamTable& table) {
+  std::vector<std::string> names;
+  for (const ParamSpec& s : table.specs()) names.push_back(s.name);
+  return names;
+}
+
+// What `key` expects, and the closest valid name to what was given.
+struct Expectation {
+  std::string expected, suggestion;
+};
+
+Expectation expectation_in(const ParamTable& table, const std::string& section,
+                           const std::string& name, const ParamValue& value) {
+  const ParamSpec* spec = table.find(name);
+  if (!spec)
+    return {fmt::format("a key of [{}]: {}", section, join(names_of(table), ", ")),
+            suggested_name(did_you_mean(name, names_of(table)))};
+  const auto* text = std::get_if<std::string>(&value);
+  return {spec->expected(),
+          text && !spec->choices.empty() ? suggested_name(did_you_mean(*text, spec->choices)) : ""};
+}
+
+Expectation expectation_of(const std::string& key, const ParamValue& value) {
+  if (const SchemaSection* s = section_of_key(key))
+    return expectation_in(s->table, s->name, key.substr(s->name.size() + 1), value);
+  const size_t dot = key.find('.');
+  const std::string section = key.substr(0, dot);
+  std::vector<std::string> sections;
+  for (const SchemaSection& s : experiment_schema()) sections.push_back(s.name);
+  for (const CameraEntry& e : camera_registry()) {
+    if (e.name == section && dot != std::string::npos)
+      return expectation_in(e.parameters(), section, key.substr(dot + 1), value);
+    sections.emplace_back(e.name);
+  }
+  return {"section.key, the section one of: " + join(sections, ", "),
+          suggested_name(did_you_mean(section, sections))};
+}
+
+// Three numbers from a sequence, or nothing.
+std::optional<glm::dvec3> vec3_of(py::handle value) {
+  if (!py::isinstance<py::sequence>(value) || py::isinstance<py::str>(value)) return std::nullopt;
+  const auto items = py::reinterpret_borrow<py::sequence>(value);
+  if (items.size() != 3) return std::nullopt;
+  glm::dvec3 v;
+  for (int i = 0; i < 3; ++i) {
+    const py::handle item = items[size_t(i)];
+    if (py::isinstance<py::bool_>(item) || !PyNumber_Check(item.ptr())) return std::nullopt;
+    v[i] = item.cast<double>();
+  }
+  return v;
+}
+
+std::optional<ParamValue> param_value_of(py::handle value) {
+  if (py::isinstance<py::bool_>(value)) return ParamValue(value.cast<bool>());
+  if (py::isinstance<py::str>(value)) return ParamValue(value.cast<std::string>());
+  if (PyIndex_Check(value.ptr())) return ParamValue(value.cast<int64_t>());
+  if (PyFloat_Check(value.ptr()) || PyNumber_Check(value.ptr()))
+    if (py::hasattr(value, "__float__")) return ParamValue(value.cast<double>());
+  if (auto v = vec3_of(value)) return ParamValue(*v);
+  return std::nullopt;
+}
+
+}  // namespace
+
+void set_key(Keys& keys, const std::string& given, py::handle value) {
+  const std::string key = canonical_key(given);
+  const std::optional<ParamValue> v = param_value_of(value);
+  if (!v)
+    throw KeyProblem(fmt::format("{}: {} is not a bool, integer, number, string or three numbers",
+                                 keyword_location(key).str(), py::repr(value).cast<std::string>()),
+                     key, expectation_of(key, ParamValue(false)).expected, "");
+  try {
+    keys[key] = check_key(key, *v, keyword_location(key));
+  } catch (const Error& e) {
+    const Expectation x = expectation_of(key, *v);
+    throw KeyProblem(e.what(), key, x.expected,
+                     x.suggestion.empty() ? suggested_name(e.what()) : x.suggestion);
+  }
+}
+
+void set_keywords(Keys& keys, const py::kwargs& kwargs,
+                  const std::function<std::string(const std::string&)>& place) {
+  for (const auto& [name, value] : kwargs) {
+    const std::string text = py::cast<std::string>(name);
+    set_key(keys, text.find('.') == std::string::npos ? place(text) : text, value);
+  }
+}
+
+Keys merged(const Keys& base, const Keys& over, const std::string& what) {
+  Keys out = base;
+  for (const auto& [key, value] : over) {
+    const auto it = out.find(key);
+    if (it != out.end() && it->second != value)
+      throw KeyProblem(fmt::format("{}: {} is {} already; {} cannot change it to {}",
+                                   keyword_location(key).str(), key, to_string(it->second), what,
+                                   to_string(value)),
+                       key, to_string(it->second), "");
+    out[key] = value;
+  }
+  return out;
+}
+
+Point plan_point(const Keys& keys) {
+  static PlannedObjects objects;  // planning loads each object once per process
+  Descriptor d;
+  d.file = "<python>";
+  d.name = "python";
+  for (const auto& [key, value] : keys) d.base[key] = LocatedValue{value, keyword_location(key)};
+  Plan plan = make_plan(d, PlanOptions{.objects = &objects});
+  if (plan.points.size() != 1)
+    throw Error(fmt::format("the keys plan {} points, not one", plan.points.size()));
+  return std::move(plan.points.front());
+}
+
+py::object value_object(const ParamValue& value) {
+  return std::visit(
+      [](const auto& v) -> py::object {
+        using V = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<V, glm::dvec3>)
+          return py::make_tuple(v.x, v.y, v.z);
+        else
+          return py::cast(v);
+      },
+      value);
+}
+
+py::dict keys_dict(const Keys& keys) {
+  py::dict out;
+  for (const auto& [key, value] : keys) out[py::str(key)] = value_object(value);
+  return out;
+}
+
+}  // namespace occam::python
