@@ -32,7 +32,7 @@ add_custom_target(occam_python_files ALL ${link_commands} VERBATIM)
 add_dependencies(_occam occam_python_files)
 set(OCCAM_PYTHON_DATA_DIR ${OCCAM_DATA_BUILD_DIR})
 configure_file(data_dir.py.in ${package_dir}/_data_dir.py @ONLY)
-set(OCCAM_PYTHON_DATA_DIR ${CMAKE_INSTALL_PREFIX}/${OCCAM_DATA_INSTALL_DIR})
+set(OCCAM_PYTHON_DATA_DIR ../../../../${OCCAM_DATA_INSTALL_DIR})
 configure_file(data_dir.py.in ${CMAKE_CURRENT_BINARY_DIR}/install/_data_dir.py @ONLY)
 
 set(install_dir lib/python3/dist-packages/occam)

@@ -66,11 +66,21 @@ std::shared_ptr<PythonScene> make_scene(const py::object& object, const py::obje
 }
 
 std::shared_ptr<PythonRays> make_rays(const std::shared_ptr<PythonScene>& scene,
-                                      const std::string& kind, const py::kwargs& kwargs) {
+                                      const py::object& kind, const py::kwargs& kwargs) {
   auto rays = std::make_shared<PythonRays>();
   rays->scene = scene;
   Keys own;
-  set_key(own, "scene.rays", py::str(kind));
+  if (!kind.is_none()) {
+    set_key(own, "scene.rays", kind);
+    const std::string made_for = scene->point.text("scene.rays");
+    if (std::get<std::string>(own.at("scene.rays")) != made_for)
+      throw KeyProblem(fmt::format("kind '{}': the scene was made for {}ed rays, and the glass "
+                                   "or mirror is part of the scene; make it with "
+                                   "occam.Scene(..., rays='{}')",
+                                   py::str(kind).cast<std::string>(), made_for,
+                                   py::str(kind).cast<std::string>()),
+                       "scene.rays", made_for, "");
+  }
   set_keywords(own, kwargs, in_scene);
   rays->keys = merged(scene->keys, own, "Scene.rays");
   rays->point = plan_point(rays->keys);
@@ -145,9 +155,10 @@ void bind_scene(py::module_& m) {
             return py::make_tuple(py::make_tuple(b.center.x, b.center.y, b.center.z), b.radius);
           },
           "The object's bounding sphere: (centre, radius).")
-      .def("rays", &make_rays, py::arg("kind") = "reflect",
-           "The eye's secondary rays off the reflector: kind 'reflect' or 'refract' (with the "
-           "[scene] keys of refraction as keywords).")
+      .def("rays", &make_rays, py::arg("kind") = py::none(),
+           "The eye's secondary rays off the reflector, of the kind the scene was made for "
+           "(scene.rays: 'reflect', or 'refract' through solid glass); keywords are [scene] keys "
+           "that do not change the scene.")
       .def("trace", &trace, py::arg("rays"),
            "The exact hits of `rays` on the object, traced by Embree: a dict of arrays hit, t, "
            "position, normal, object and triangle (t, position and normal 0, object and "

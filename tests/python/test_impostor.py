@@ -68,3 +68,25 @@ def test_the_exact_trace_hits_the_object_where_the_impostor_does(two_spheres):
     err = np.linalg.norm(truth["position"][both] - answers.position[both], axis=1)
     assert np.median(err) < 0.05 * two_spheres.bounds[1]
     assert (truth["t"][~truth["hit"]] == 0).all() and np.isfinite(truth["t"]).all()
+
+
+def test_refracted_rays_come_from_a_scene_made_for_them():
+    glass = occam.Scene(object="procedural:two_spheres", eye_resolution=48, rays="refract")
+    rays = glass.rays()
+    assert rays.kind == "refract" and len(rays) > 100
+    impostor = occam.capture(glass, camera="pinhole", resolution=64)
+    answers = impostor.intersect(rays, method="curve")
+    assert 0 < occam.metrics(glass, rays, answers)["coverage"] <= 1
+    with pytest.raises(occam.Error) as e:
+        occam.Scene(object="procedural:two_spheres", eye_resolution=48).rays(kind="refract")
+    assert e.value.key == "scene.rays" and e.value.expected == "reflect"
+
+
+def test_envmap_is_answered_from_the_impostors_scene(two_spheres):
+    impostor = occam.capture(two_spheres, camera="pinhole", resolution=64)
+    rays = two_spheres.rays()
+    answers = impostor.intersect(rays, method="envmap")
+    assert answers.method == "envmap" and answers.hit.sum() > 10
+    m = occam.metrics(two_spheres, rays, answers)
+    # A cube map answers a direction, not a point: it colours the reflection, covering nothing.
+    assert m["method"] == "envmap" and m["rays"] == len(rays) and m["coverage"] == 0

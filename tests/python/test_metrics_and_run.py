@@ -33,7 +33,7 @@ def test_metrics_from_python_equal_the_command_lines(tmp_path, source_dir, occam
             continue
         cli = json.loads((point / "metrics.json").read_text())["metrics"]
         scene = occam.Scene(**keys)
-        rays = scene.rays(kind=keys["scene.rays"])
+        rays = scene.rays()
         impostor = occam.capture(scene, camera=keys["impostor.camera"])
         answers = impostor.intersect(rays, method=keys["intersect.method"],
                                      device=keys["intersect.device"])
