@@ -4,7 +4,8 @@
 # Takes about 18 minutes on 2 cores.
 # With experiment names as arguments, reruns only those; `score` is the `occam score pinhole`
 # table (the suite for the built-in cameras, timed and on coverage alone), `bench` the
-# benchmarks, the tessellation error and the precision tables.
+# benchmarks, the tessellation error and the precision tables; `python_example` the figure of
+# experiments/python_example.py (docs/python.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake --preset ci >/dev/null  # the build tests/run.sh makes: one folder, no rebuild between them
@@ -13,7 +14,7 @@ out=results/reference
 mkdir -p "$out"
 names=(quickstart methods resolution spoc_occluder spoc_torus spoc_geometry spoc_params
   graph_occluder graph_torus graph_room tuned view_independence dynamic refraction
-  refraction_bounces refraction_face_maps score bench)
+  refraction_bounces refraction_face_maps score bench python_example)
 [ $# -gt 0 ] && names=("$@")
 # The benchmarks' JSON, the tessellation error and the precision tables.
 benchmarks() {
@@ -34,6 +35,12 @@ benchmarks() {
 for name in "${names[@]}"; do
   if [ "$name" = bench ]; then
     benchmarks
+    continue
+  fi
+  if [ "$name" = python_example ]; then
+    mkdir -p "$out/python_example"
+    PYTHONPATH=build/release/python python3 experiments/python_example.py \
+      --out "$out/python_example/coverage.png"
     continue
   fi
   if [ "$name" = score ]; then

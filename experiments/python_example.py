@@ -6,6 +6,7 @@ eye pixels each covers, side by side (docs/python.md).
 """
 
 import argparse
+import os
 
 import matplotlib
 
@@ -61,6 +62,7 @@ def main():
     handles = [plt.Rectangle((0, 0), 1, 1, color=c) for c in COLOURS[1:]]
     figure.legend(handles, LABELS[1:], loc="lower center", ncol=4, frameon=False)
     figure.suptitle("Eye pixels of the mirror sphere's reflection, hierarchical search")
+    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
     figure.savefig(args.out, dpi=100)
     print(f"wrote {args.out}")
 

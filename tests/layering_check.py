@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """The rooms of core/experiment/ include one way only: spec <- plan <- run <- report <- score
 (docs/architecture.md). A room's files may include headers of its own room and of those below it,
-never of one above; occam_core (core/ outside experiment/, cli/, jobs/ and cluster/, and cameras/)
-includes no room at all; jobs/ and cluster/ no room above the one their library links. Each
+never of one above; occam_core (core/ outside experiment/, cli/, jobs/, cluster/ and python/, and cameras/)
+includes no room at all; jobs/, cluster/ and python/ no room above the one their library links. Each
 include against that direction is printed as '<file>:<line>: ...' and the check fails."""
 import pathlib
 import re
@@ -10,7 +10,7 @@ import sys
 
 ROOMS = ["spec", "plan", "run", "report", "score"]
 # The highest room each library above occam_core links (core/CMakeLists.txt).
-CALLERS = {"core/jobs": "spec", "core/cluster": "plan"}
+CALLERS = {"core/jobs": "spec", "core/cluster": "plan", "core/python": "run"}
 # Folders that build no library of their own below the rooms: the executable, the rooms, the
 # callers.
 NOT_CORE = {"core/cli", "core/experiment", *CALLERS}

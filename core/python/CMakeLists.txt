@@ -16,7 +16,7 @@ set(package_dir ${CMAKE_BINARY_DIR}/python/occam)
 # NO_EXTRAS: no link-time optimization, whose serial link of the whole library costs minutes.
 pybind11_add_module(_occam MODULE NO_EXTRAS module.cpp python_keys.cpp python_errors.cpp python_scene.cpp
                     python_impostor.cpp python_answers.cpp python_run.cpp)
-target_link_libraries(_occam PRIVATE occam_core nlohmann_json::nlohmann_json)
+target_link_libraries(_occam PRIVATE occam_experiment_run nlohmann_json::nlohmann_json)
 set_target_properties(_occam PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 add_dependencies(_occam occam_shaders occam_runtime_files)
 

@@ -3,7 +3,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
-#include "experiment/point_compute.h"
+#include "experiment/run/point_compute.h"
 #include "metrics/metrics_json.h"
 #include "python_arrays.h"
 #include "python_errors.h"

@@ -3,16 +3,33 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
+
+#include <fmt/format.h>
+
 #include "cameras/registry.h"
 #include "python_answers.h"
 #include "python_arrays.h"
 #include "python_errors.h"
+#include "util/suggest.h"
 
 namespace occam::python {
 
 namespace py = pybind11;
 
 namespace {
+
+// An Error naming the registered cameras unless `camera` is one of them.
+void check_camera_name(const std::string& camera) {
+  std::vector<std::string> names;
+  for (const CameraEntry& e : camera_registry()) names.emplace_back(e.name);
+  if (std::find(names.begin(), names.end(), camera) != names.end()) return;
+  const std::string expected = "one of " + join(names, ", ");
+  throw KeyProblem(fmt::format("{}: unknown camera '{}'{}; expected {}",
+                               keyword_location("impostor.camera").str(), camera,
+                               did_you_mean(camera, names), expected),
+                   "impostor.camera", expected, suggested_name(did_you_mean(camera, names)));
+}
 
 // A plain keyword of capture(): the camera's parameter where its table has one, else an
 // [impostor] key.
@@ -26,6 +43,7 @@ auto capture_place(const std::string& camera) {
 std::shared_ptr<PythonImpostor> capture(const std::shared_ptr<PythonScene>& scene,
                                         const std::string& camera, const py::object& resolution,
                                         const py::object& path, const py::kwargs& kwargs) {
+  check_camera_name(camera);
   auto impostor = std::make_shared<PythonImpostor>();
   impostor->scene = scene;
   Keys own;

@@ -5,8 +5,8 @@
 #include <fmt/format.h>
 
 #include "cameras/registry.h"
-#include "experiment/descriptor.h"
-#include "experiment/schema.h"
+#include "experiment/spec/descriptor.h"
+#include "experiment/spec/schema.h"
 #include "python_errors.h"
 #include "util/suggest.h"
 

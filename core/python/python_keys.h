@@ -8,7 +8,7 @@
 
 #include <pybind11/pybind11.h>
 
-#include "experiment/plan.h"
+#include "experiment/plan/plan.h"
 #include "params/param.h"
 
 namespace occam::python {

@@ -5,8 +5,8 @@
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
 
-#include "experiment/descriptor.h"
-#include "experiment/runner.h"
+#include "experiment/run/runner.h"
+#include "experiment/spec/descriptor.h"
 #include "python_errors.h"
 #include "python_keys.h"
 #include "python_run.h"

@@ -7,7 +7,7 @@
 
 #include <pybind11/pybind11.h>
 
-#include "experiment/stages.h"
+#include "experiment/run/stages.h"
 #include "python_keys.h"
 
 namespace occam::vk {

@@ -44,11 +44,13 @@ def test_a_misspelt_camera_and_method_are_suggested(two_spheres):
     with pytest.raises(occam.Error) as e:
         occam.capture(two_spheres, camera="spok", resolution=32)
     assert e.value.key == "impostor.camera" and e.value.suggestion == "spoc"
+    assert "pinhole" in e.value.expected
     impostor = occam.capture(two_spheres, camera="pinhole", resolution=32)
     rays = two_spheres.rays()
     with pytest.raises(occam.Error) as e:
         impostor.intersect(rays, method="hierarchial")
     assert e.value.key == "intersect.method" and e.value.suggestion == "hierarchical"
+    assert "curve" in e.value.expected
     with pytest.raises(occam.Error) as e:
         impostor.intersect(rays, method="curve", stride_pz=1)
     assert e.value.key == "intersect.stride_pz" and e.value.suggestion == "stride_px"
