@@ -24,10 +24,10 @@ TEST(Plan, EightStridesTimesTwoCamerasCaptureTwice) {
   const Descriptor d = read_descriptor(kSweep);
   const Plan plan = make_plan(d);
   EXPECT_EQ(plan.points.size(), 16u);
-  EXPECT_EQ(plan.stages.captures, 2u);
-  EXPECT_EQ(plan.stages.scenes, 1u);
-  EXPECT_EQ(plan.stages.ground_truths, 1u);
-  EXPECT_EQ(plan.stages.refractions, 0u);  // reflected rays: no refraction stage
+  EXPECT_EQ(plan.stages[StageId::kCapture], 2u);
+  EXPECT_EQ(plan.stages[StageId::kScene], 1u);
+  EXPECT_EQ(plan.stages[StageId::kGroundTruth], 1u);
+  EXPECT_EQ(plan.stages[StageId::kRefraction], 0u);  // reflected rays: no refraction stage
   size_t with_spoc_keys = 0;
   for (const Point& p : plan.points) {
     const bool spoc = p.text("impostor.camera") == "spoc";
@@ -46,13 +46,13 @@ TEST(Plan, CameraAxesDoNotMultiplyOtherCameras) {
   d.axes.push_back(axis);
   const Plan plan = make_plan(d);
   EXPECT_EQ(plan.points.size(), 8u + 8u * 3u);  // pinhole x 8 strides, spoc x 8 strides x 3 ramps
-  EXPECT_EQ(plan.stages.captures, 1u + 3u);
+  EXPECT_EQ(plan.stages[StageId::kCapture], 1u + 3u);
 }
 
 TEST(Plan, RefractedRaysRunTheRefractionStage) {
   Descriptor d = read_descriptor(kSweep);
   apply_override(d, "scene.rays", std::string("refract"), {"--set scene.rays"});
-  EXPECT_EQ(make_plan(d).stages.refractions, 1u);
+  EXPECT_EQ(make_plan(d).stages[StageId::kRefraction], 1u);
 }
 
 TEST(Plan, PointIdsDependOnParametersNotOrder) {
@@ -184,9 +184,9 @@ TEST_F(Experiment, RunWritesTheStoreAndCountsStages) {
   const RunSummary first = run_experiment(d, plan, options);
   EXPECT_EQ(first.computed, 16u);
   EXPECT_EQ(first.failed, 0u);
-  EXPECT_EQ(first.ran.captures, 2u);
-  EXPECT_EQ(first.ran.ground_truths, 1u);
-  EXPECT_EQ(first.ran.refractions, 0u);
+  EXPECT_EQ(first.ran[StageId::kCapture], 2u);
+  EXPECT_EQ(first.ran[StageId::kGroundTruth], 1u);
+  EXPECT_EQ(first.ran[StageId::kRefraction], 0u);
   std::ifstream manifest(first.dir / store::kManifestFile);
   const nlohmann::json m = nlohmann::json::parse(manifest);
   EXPECT_EQ(m["stage_runs"]["capture"], 2);
@@ -214,7 +214,7 @@ TEST_F(Experiment, RunWritesTheStoreAndCountsStages) {
   const RunSummary second = run_experiment(d, plan, options);
   EXPECT_EQ(second.computed, 0u);
   EXPECT_EQ(second.skipped, 16u);
-  EXPECT_EQ(second.ran.captures, 0u);
+  EXPECT_EQ(second.ran[StageId::kCapture], 0u);
   std::filesystem::remove_all(options.results_root);
 }
 
@@ -270,13 +270,13 @@ TEST_F(Experiment, EveryCameraOfASceneHasTheSameDenominators) {
   const Descriptor d = read_descriptor(std::string(OCCAM_TEST_DATA) + "/same_reference.toml");
   const Plan plan = make_plan(d);
   ASSERT_EQ(plan.points.size(), 5u);
-  EXPECT_EQ(plan.stages.references, 1u);
+  EXPECT_EQ(plan.stages[StageId::kReference], 1u);
   RunOptions options;
   options.results_root =
       std::filesystem::temp_directory_path() / ("occam_same_ref_" + std::to_string(::getpid()));
   const RunSummary run = run_experiment(d, plan, options);
   ASSERT_EQ(run.failed, 0u);
-  EXPECT_EQ(run.ran.references, 1u);
+  EXPECT_EQ(run.ran[StageId::kReference], 1u);
   std::vector<nlohmann::json> metrics, references;
   for (const Point& p : plan.points) {
     std::ifstream in(store::point_dir(run.dir, p.id) / store::kMetricsFile);

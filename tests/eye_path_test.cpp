@@ -32,11 +32,11 @@ const std::string kOrbit = std::string(OCCAM_TEST_DATA) + "/eye_orbit.toml";
 TEST(EyePath, AnOrbitOfFourFramesCapturesOncePerCamera) {
   const Plan plan = make_plan(read_descriptor(kOrbit));
   ASSERT_EQ(plan.points.size(), 2u);
-  EXPECT_EQ(plan.stages.captures, 2u);  // one per camera, not one per frame
-  EXPECT_EQ(plan.stages.scenes, 1u);
-  EXPECT_EQ(plan.stages.ground_truths, 4u);  // one per frame, shared by both cameras
-  EXPECT_EQ(plan.stages.references, 4u);
-  EXPECT_EQ(plan.stages.intersections, 8u);
+  EXPECT_EQ(plan.stages[StageId::kCapture], 2u);  // one per camera, not one per frame
+  EXPECT_EQ(plan.stages[StageId::kScene], 1u);
+  EXPECT_EQ(plan.stages[StageId::kGroundTruth], 4u);  // one per frame, shared by both cameras
+  EXPECT_EQ(plan.stages[StageId::kReference], 4u);
+  EXPECT_EQ(plan.stages[StageId::kIntersection], 8u);
   const glm::dvec3 centre(2.2, 0, 0), placed(0.8, 1.5, 2.0);
   for (const Point& p : plan.points) {
     ASSERT_EQ(p.frames.size(), 4u);
@@ -151,10 +151,10 @@ TEST_F(EyePathRun, OneCaptureServesEveryFrameAndRerunsAgree) {
   options.results_root = root / "a";
   const RunSummary run = run_experiment(d, plan, options);
   ASSERT_EQ(run.failed, 0u);
-  EXPECT_EQ(run.ran.captures, 2u);
-  EXPECT_EQ(run.ran.ground_truths, 4u);
-  EXPECT_EQ(run.ran.references, 4u);
-  EXPECT_EQ(run.ran.intersections, 8u);
+  EXPECT_EQ(run.ran[StageId::kCapture], 2u);
+  EXPECT_EQ(run.ran[StageId::kGroundTruth], 4u);
+  EXPECT_EQ(run.ran[StageId::kReference], 4u);
+  EXPECT_EQ(run.ran[StageId::kIntersection], 8u);
   std::ifstream manifest_file(run.dir / store::kManifestFile);
   const nlohmann::json manifest = nlohmann::json::parse(manifest_file);
   EXPECT_EQ(manifest["stage_runs"]["capture"], 2);

@@ -79,7 +79,7 @@ TEST_F(MeshReflectorExperiment, AMirrorCubeAndAGlassWuson) {
   d.axes.push_back(exits);
   const Plan glass = make_plan(d);
   ASSERT_EQ(glass.points.size(), 3u);
-  EXPECT_EQ(glass.stages.refractions, 3u);
+  EXPECT_EQ(glass.stages[StageId::kRefraction], 3u);
   RunOptions options;
   options.results_root = std::filesystem::temp_directory_path() /
                          ("occam_mesh_reflector_" + std::to_string(::getpid()));

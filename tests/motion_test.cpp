@@ -110,10 +110,10 @@ TEST(Motion, EachPolicyCapturesAtItsFramesAndPoliciesShareCaptures) {
   EXPECT_NE(plan_text.find("(6 frames, 3 captures)"), std::string::npos) << plan_text;
   EXPECT_NE(plan_text.find("(6 frames, one capture)"), std::string::npos) << plan_text;
   // Frame f's capture is the same for every policy that captures at f: six poses, six captures.
-  EXPECT_EQ(plan.stages.captures, 6u);
-  EXPECT_EQ(plan.stages.scenes, 6u);         // the object at each pose, a BVH each
-  EXPECT_EQ(plan.stages.ground_truths, 6u);  // shared by the four policies
-  EXPECT_EQ(plan.stages.intersections, 30u);
+  EXPECT_EQ(plan.stages[StageId::kCapture], 6u);
+  EXPECT_EQ(plan.stages[StageId::kScene], 6u);        // the object at each pose, a BVH each
+  EXPECT_EQ(plan.stages[StageId::kGroundTruth], 6u);  // shared by the four policies
+  EXPECT_EQ(plan.stages[StageId::kIntersection], 30u);
   // The last pose: turned 30 degrees about y and moved up 0.3.
   const glm::dvec4 x = plan.points[0].frames[5].pose * glm::dvec4(1, 0, 0, 1);
   EXPECT_NEAR(x.x, std::cos(glm::radians(30.0)), 1e-12);
@@ -132,8 +132,8 @@ TEST_F(MotionRun, ErrorBuildsUpBetweenCapturesAndRerunsAgree) {
   options.results_root = root / "a";
   const RunSummary run = run_experiment(d, plan, options);
   ASSERT_EQ(run.failed, 0u);
-  EXPECT_EQ(run.ran.captures, 6u);
-  EXPECT_EQ(run.ran.scenes, 6u);
+  EXPECT_EQ(run.ran[StageId::kCapture], 6u);
+  EXPECT_EQ(run.ran[StageId::kScene], 6u);
   std::ifstream manifest_file(run.dir / store::kManifestFile);
   EXPECT_EQ(nlohmann::json::parse(manifest_file)["stage_runs"]["capture"], 6);
   std::map<std::string, nlohmann::json> by_policy;

@@ -38,7 +38,7 @@ Descriptor descriptor() {
 TEST(ReferenceResolution, BandAndToleranceInWorldUnitsAreTheSameAtEveryResolution) {
   const Plan plan = make_plan(descriptor());
   ASSERT_EQ(plan.points.size(), 3u);
-  EXPECT_EQ(plan.stages.references, 1u);  // one reference serves the three resolutions
+  EXPECT_EQ(plan.stages[StageId::kReference], 1u);  // one reference serves the three resolutions
   const std::vector<Scored> s = score_points(plan);
   EXPECT_GT(s[0].band_truth_hits, 20u);
   for (const Scored& x : s) {
@@ -57,7 +57,7 @@ TEST(ReferenceResolution, InTexelsBandAndToleranceFollowTheImpostorsResolution) 
   apply_override(d, "metrics.hit_tolerance_unit", std::string("texels"), {"test"});
   apply_override(d, "metrics.hit_tolerance", 2.0, {"test"});
   const Plan plan = make_plan(d);
-  EXPECT_EQ(plan.stages.references, 3u);
+  EXPECT_EQ(plan.stages[StageId::kReference], 3u);
   const std::vector<Scored> s = score_points(plan);
   for (size_t i = 0; i < s.size(); ++i) {
     // 2 impostor texels: 8, 4 and 2 texels of the 512² reference.

@@ -47,7 +47,7 @@ TEST(RefractionPlan, OnlyRefractedRaysCarryExitKeysAndTheStage) {
   reflect.axes.push_back(exits);
   const Plan reflected = make_plan(reflect);
   EXPECT_EQ(reflected.points.size(), points);  // the exit axis does nothing to reflected rays
-  EXPECT_EQ(reflected.stages.refractions, 0u);
+  EXPECT_EQ(reflected.stages[StageId::kRefraction], 0u);
   for (const Point& p : reflected.points) {
     EXPECT_EQ(p.params.count("scene.exit"), 0u);
     EXPECT_EQ(p.params.count("scene.max_bounces"), 0u);
@@ -56,7 +56,7 @@ TEST(RefractionPlan, OnlyRefractedRaysCarryExitKeysAndTheStage) {
   refract.axes.push_back(exits);
   const Plan refracted = make_plan(refract);
   ASSERT_EQ(refracted.points.size(), 2u);
-  EXPECT_EQ(refracted.stages.refractions, 2u);  // one per exit method
+  EXPECT_EQ(refracted.stages[StageId::kRefraction], 2u);  // one per exit method
   for (const Point& p : refracted.points) EXPECT_EQ(p.integer("scene.max_bounces"), 4);
 }
 
@@ -215,7 +215,7 @@ TEST_F(RefractionExperiment, RunRecordsEachExitMethodAgainstTheExactPath) {
       std::filesystem::temp_directory_path() / ("occam_refraction_" + std::to_string(::getpid()));
   const RunSummary run = run_experiment(d, plan, options);
   ASSERT_EQ(run.failed, 0u);
-  EXPECT_EQ(run.ran.refractions, 3u);
+  EXPECT_EQ(run.ran[StageId::kRefraction], 3u);
   for (const Point& p : plan.points) {
     std::ifstream in(store::point_dir(run.dir, p.id) / store::kMetricsFile);
     const nlohmann::json j = nlohmann::json::parse(in);

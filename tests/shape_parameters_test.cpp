@@ -111,7 +111,7 @@ TEST(ShapeParameters, PointsCarryOnlyTheKeysTheirObjectReads) {
   const Plan plan = make_plan(d);
   // The sphere's point is not doubled by an axis it does not read; each torus is its own scene.
   ASSERT_EQ(plan.points.size(), 3u);
-  EXPECT_EQ(plan.stages.scenes, 3u);
+  EXPECT_EQ(plan.stages[StageId::kScene], 3u);
   for (const Point& p : plan.points) {
     const bool torus = p.text("scene.object") == "procedural:torus";
     EXPECT_EQ(p.params.count("shape.torus_minor"), torus ? 1u : 0u);

@@ -53,7 +53,7 @@ TEST(Shard, TwoCapturesInTwoShardsRunEachCaptureOnce) {
   for (size_t s = 0; s < 2; ++s) {
     const Plan part = shard_plan(plan, {s, 2});
     EXPECT_EQ(part.points.size(), 8u);
-    EXPECT_EQ(part.stages.captures, 1u);
+    EXPECT_EQ(part.stages[StageId::kCapture], 1u);
     points += part.points.size();
   }
   EXPECT_EQ(points, plan.points.size());

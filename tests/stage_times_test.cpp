@@ -75,7 +75,7 @@ TEST_F(StageTimes, AnExactCaptureIsEstimatedOnce) {
   Descriptor d = smallest_sweep();
   apply_override(d, "impostor.capture", std::string("exact"), {"test"});
   const Plan plan = make_plan(d);
-  ASSERT_EQ(plan.stages.captures, 1u);
+  ASSERT_EQ(plan.stages[StageId::kCapture], 1u);
   const std::vector<nlohmann::json> points = run(d, plan);
   const nlohmann::json& capture = points.at(0)["capture"];
   EXPECT_DOUBLE_EQ(estimate(estimate_stages(plan, dir_), "capture"),

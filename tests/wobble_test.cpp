@@ -82,9 +82,9 @@ TEST(MotionWobble, EachFrameIsItsOwnSceneAndCapturesFollowThePolicy) {
     EXPECT_EQ(p.params.count("scene.motion.translate"), 0u);  // a rigid key: not this kind's
     EXPECT_EQ(p.params.count("scene.motion.amplitude"), 1u);
   }
-  EXPECT_EQ(plan.stages.scenes, 4u);  // shared by the two policies
-  EXPECT_EQ(plan.stages.captures, 4u);
-  EXPECT_EQ(plan.stages.ground_truths, 4u);
+  EXPECT_EQ(plan.stages[StageId::kScene], 4u);  // shared by the two policies
+  EXPECT_EQ(plan.stages[StageId::kCapture], 4u);
+  EXPECT_EQ(plan.stages[StageId::kGroundTruth], 4u);
 }
 
 TEST(MotionWobble, ASweptKindDropsTheOtherKindsKeys) {
@@ -112,7 +112,7 @@ TEST_F(MotionWobbleRun, EveryFrameRebuildsItsBvhAndAStaleImpostorLosesCoverage) 
   options.results_root = root;
   const RunSummary run = run_experiment(d, plan, options);
   ASSERT_EQ(run.failed, 0u);
-  EXPECT_EQ(run.ran.scenes, 4u);
+  EXPECT_EQ(run.ran[StageId::kScene], 4u);
   std::map<std::string, nlohmann::json> by_policy;
   for (const Point& p : plan.points) {
     std::ifstream in(store::point_dir(run.dir, p.id) / store::kMetricsFile);

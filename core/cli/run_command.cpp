@@ -74,7 +74,8 @@ std::function<int()> add_run_command(CLI::App& app) {
     fmt::print(
         "{} computed, {} already finished, {} failed; stages: {} captures, {} ground truths, {} "
         "intersections\n",
-        s.computed, s.skipped, s.failed, s.ran.captures, s.ran.ground_truths, s.ran.intersections);
+        s.computed, s.skipped, s.failed, s.ran[StageId::kCapture], s.ran[StageId::kGroundTruth],
+        s.ran[StageId::kIntersection]);
     if (options->shard) {  // concurrent shards would race on the tables and report
       fmt::print("shard {}: `occam merge {}` writes the tables and report\n",
                  to_string(*options->shard), s.dir.string());

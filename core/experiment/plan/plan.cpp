@@ -1,6 +1,7 @@
 #include "experiment/plan/plan.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <map>
 #include <optional>
@@ -379,25 +380,18 @@ double Point::number(const std::string& key) const {
 }
 
 StageCounts count_stages(const std::vector<Point>& points) {
-  std::set<std::string> scenes, truths, references, captures, envmaps;
+  std::array<std::set<std::string>, kStageCount> keys;
   StageCounts c;
-  for (const Point& p : points) {
-    scenes.insert(p.scene_key);
-    for (const Frame& f : p.frames) {
-      scenes.insert(f.scene_key);  // a moved object is a scene of its own (a BVH rebuilt)
-      if (!f.truth_key.empty() && truths.insert(f.truth_key).second)
-        c.refractions += p.settings.scene.refracts();
-      if (!f.reference_key.empty()) references.insert(f.reference_key);
-      if (!f.capture_key.empty()) captures.insert(f.capture_key);
-      if (!f.envmap_key.empty()) envmaps.insert(f.envmap_key);
-    }
-    c.intersections += p.frames.size();  // one per frame, on the capture its policy keeps
-  }
-  c.scenes = scenes.size();
-  c.ground_truths = truths.size();
-  c.references = references.size();
-  c.captures = captures.size();
-  c.envmap_captures = envmaps.size();
+  for (const Point& p : points)
+    for (const Frame& f : p.frames)
+      for (const StageDef& stage : stage_table()) {
+        if (!stage.key) {
+          ++c[stage.id];  // once a frame, on the capture its policy keeps
+          continue;
+        }
+        const std::string& key = stage_key(stage, p.settings, f);
+        if (!key.empty() && keys[size_t(stage.id)].insert(key).second) ++c[stage.id];
+      }
   return c;
 }
 
@@ -419,12 +413,10 @@ Plan make_plan(const Descriptor& d, const PlanOptions& options) {
 std::string describe(const Plan& plan, const Descriptor& d) {
   std::string s = fmt::format("experiment '{}': {} point(s) from {} sweep axis group(s)\n", d.name,
                               plan.points.size(), d.axes.size());
-  const StageCounts& c = plan.stages;
-  s += fmt::format(
-      "stages: scene load {}, ground truth {}, refraction {}, reference {}, capture {}, envmap "
-      "capture {}, intersection {}, metrics {}, outputs {}\n",
-      c.scenes, c.ground_truths, c.refractions, c.references, c.captures, c.envmap_captures,
-      c.intersections, plan.points.size(), plan.points.size());
+  s += "stages:";
+  for (const StageDef& stage : stage_table())
+    s += fmt::format(" {} {},", stage.name, plan.stages[stage.id]);
+  s += fmt::format(" metrics {}, outputs {}\n", plan.points.size(), plan.points.size());
   for (const Point& p : plan.points) {
     std::string varying;
     for (const SweepAxis& a : d.axes)

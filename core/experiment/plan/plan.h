@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "experiment/plan/eye_path.h"
+#include "experiment/plan/stage_table.h"
 #include "experiment/spec/descriptor.h"
 #include "experiment/spec/point_settings.h"
 #include "groundtruth/embree_tracer.h"
@@ -37,11 +38,6 @@ struct Point {
   int64_t integer(const std::string& key) const { return std::get<int64_t>(at(key)); }
   double number(const std::string& key) const;
   bool flag(const std::string& key) const { return std::get<bool>(at(key)); }
-};
-
-struct StageCounts {
-  size_t scenes = 0, ground_truths = 0, refractions = 0, references = 0, captures = 0,
-         envmap_captures = 0, intersections = 0;
 };
 
 struct Plan {

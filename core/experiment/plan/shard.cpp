@@ -105,22 +105,18 @@ std::string describe_shards(const Plan& plan, size_t count) {
   StageCounts sum;
   size_t fewest = plan.points.size(), most = 0;
   for (const auto& part : parts) {
-    const StageCounts c = count_stages(part);
-    if (!part.empty()) {
-      sum.scenes += c.scenes;
-      sum.ground_truths += c.ground_truths;
-      sum.captures += c.captures;
-      sum.envmap_captures += c.envmap_captures;
-    }
+    if (!part.empty()) sum += count_stages(part);
     fewest = std::min(fewest, part.size());
     most = std::max(most, part.size());
   }
-  const StageCounts& whole = plan.stages;
-  return fmt::format(
-      "{} shard(s) of {} to {} point(s); stage runs added by the division: scene load {}, ground "
-      "truth {}, capture {}, envmap capture {}\n",
-      count, fewest, most, sum.scenes - whole.scenes, sum.ground_truths - whole.ground_truths,
-      sum.captures - whole.captures, sum.envmap_captures - whole.envmap_captures);
+  // The stages a division can repeat: those whose runs points share by key.
+  std::string added;
+  for (const StageDef& stage : stage_table())
+    if (stage.key)
+      added += fmt::format("{}{} {}", added.empty() ? "" : ", ", stage.name,
+                           sum[stage.id] - plan.stages[stage.id]);
+  return fmt::format("{} shard(s) of {} to {} point(s); stage runs added by the division: {}\n",
+                     count, fewest, most, added);
 }
 
 std::filesystem::path manifest_path(const std::optional<Shard>& shard) {

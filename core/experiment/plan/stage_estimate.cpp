@@ -1,6 +1,7 @@
 #include "experiment/plan/stage_estimate.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -9,6 +10,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "experiment/plan/stage_table.h"
 #include "store/store_layout.h"
 #include "util/median.h"
 
@@ -16,35 +18,34 @@ namespace occam {
 
 namespace {
 
-// The sum of the fields of `section` that are numbers; empty when none is.
-std::optional<double> sum_of(const nlohmann::json& point, const char* section,
-                             std::initializer_list<const char*> fields) {
-  const auto s = point.find(section);
-  if (s == point.end() || !s->is_object()) return std::nullopt;
+// The sum of the fields of `object` that are numbers; empty when none is.
+std::optional<double> sum_of(const nlohmann::json& object,
+                             const std::vector<std::string_view>& fields) {
+  if (!object.is_object()) return std::nullopt;
   std::optional<double> sum;
-  for (const char* f : fields)
-    if (const auto v = s->find(f); v != s->end() && v->is_number())
+  for (std::string_view f : fields)
+    if (const auto v = object.find(f); v != object.end() && v->is_number())
       sum = sum.value_or(0.0) + v->get<double>();
   return sum;
 }
 
-// The stage times one finished point recorded.
-struct PointTimes {
-  std::optional<double> capture_ms, refraction_ms;
-  std::vector<double> intersection_ms;  // each frame's stage wall time
-};
+// The stage times one finished point recorded, stage by stage: its first frame's run of a keyed
+// stage, each frame's of one run per frame.
+using PointTimes = std::array<std::vector<double>, kStageCount>;
 
 PointTimes point_times(const nlohmann::json& point) {
   PointTimes t;
-  t.capture_ms = sum_of(point, "capture", {"capture_wall_ms", "exact_ms"});
-  t.refraction_ms = sum_of(point, "refraction", {"exact_ms", "exit_method_ms", "exit_capture_ms"});
-  const auto frames = point.find("frames");
-  if (frames != point.end() && frames->is_array()) {
-    for (const nlohmann::json& f : *frames)
-      if (const auto v = f.find("intersection_wall_ms"); v != f.end() && v->is_number())
-        t.intersection_ms.push_back(v->get<double>());
-  } else if (const auto v = sum_of(point, "metrics", {"intersection_wall_ms"})) {
-    t.intersection_ms.push_back(*v);
+  for (const StageDef& stage : stage_table()) {
+    if (stage.timed_by.empty()) continue;
+    std::vector<double>& ms = t[size_t(stage.id)];
+    const auto section = point.find(stage.timed_in);
+    const auto frames = point.find("frames");
+    if (!stage.key && frames != point.end() && frames->is_array()) {
+      for (const nlohmann::json& f : *frames)
+        if (const auto v = sum_of(f, stage.timed_by)) ms.push_back(*v);
+    } else if (section != point.end()) {
+      if (const auto v = sum_of(*section, stage.timed_by)) ms.push_back(*v);
+    }
   }
   return t;
 }
@@ -68,7 +69,7 @@ struct KeyedRuns {
   std::vector<double> recorded;                         // every run the folder holds
 };
 
-StageEstimate estimate(const char* stage, size_t runs, const std::vector<double>& measured,
+StageEstimate estimate(const std::string& stage, size_t runs, const std::vector<double>& measured,
                        const std::vector<double>& recorded) {
   StageEstimate e{stage, runs, true, measured.size(), recorded.size(), std::nullopt};
   if (runs == 0 || recorded.empty()) return e;
@@ -79,7 +80,7 @@ StageEstimate estimate(const char* stage, size_t runs, const std::vector<double>
   return e;
 }
 
-StageEstimate keyed_estimate(const char* stage, size_t runs, const KeyedRuns& keyed) {
+StageEstimate keyed_estimate(const std::string& stage, size_t runs, const KeyedRuns& keyed) {
   std::vector<double> measured;
   for (const auto& [key, ms] : keyed.by_key)
     if (ms) measured.push_back(*ms);
@@ -94,43 +95,39 @@ std::string milliseconds(double ms) {
 
 std::vector<StageEstimate> estimate_stages(const Plan& plan, const std::filesystem::path& store) {
   const std::map<std::string, PointTimes> points = recorded_points(store);
-  KeyedRuns captures, refractions;
-  std::vector<double> intersections_measured, intersections_recorded;
-  for (const auto& [id, t] : points) {
-    if (t.capture_ms) captures.recorded.push_back(*t.capture_ms);
-    if (t.refraction_ms) refractions.recorded.push_back(*t.refraction_ms);
-    intersections_recorded.insert(intersections_recorded.end(), t.intersection_ms.begin(),
-                                  t.intersection_ms.end());
-  }
-  for (const Point& p : plan.points) {
-    for (const Frame& f : p.frames) {
-      if (!f.capture_key.empty()) captures.by_key[f.capture_key];
-      if (!f.truth_key.empty() && p.settings.scene.refracts()) refractions.by_key[f.truth_key];
+  std::vector<StageEstimate> out;
+  for (const StageDef& stage : stage_table()) {
+    const size_t runs = plan.stages[stage.id];
+    const std::string name(stage.name);
+    if (stage.timed_by.empty()) {
+      out.push_back({name, runs, false, 0, 0, std::nullopt});
+      continue;
     }
-    const auto recorded = points.find(p.id);
-    if (recorded == points.end()) continue;
-    // A point records its first frame's capture and refraction.
-    const PointTimes& t = recorded->second;
-    if (t.capture_ms && !p.capture_key.empty()) captures.by_key[p.capture_key] = t.capture_ms;
-    if (t.refraction_ms && !p.frames[0].truth_key.empty())
-      refractions.by_key[p.frames[0].truth_key] = t.refraction_ms;
-    const size_t frames = std::min(t.intersection_ms.size(), p.frames.size());
-    intersections_measured.insert(intersections_measured.end(), t.intersection_ms.begin(),
-                                  t.intersection_ms.begin() + frames);
+    const size_t s = size_t(stage.id);
+    KeyedRuns keyed;
+    std::vector<double> per_frame_measured;
+    for (const auto& [id, t] : points)
+      keyed.recorded.insert(keyed.recorded.end(), t[s].begin(), t[s].end());
+    for (const Point& p : plan.points) {
+      for (const Frame& f : p.frames)
+        if (const std::string& key = stage_key(stage, p.settings, f); !key.empty())
+          keyed.by_key[key];
+      const auto recorded = points.find(p.id);
+      if (recorded == points.end() || recorded->second[s].empty()) continue;
+      const std::vector<double>& ms = recorded->second[s];
+      if (!stage.key) {  // each frame's run
+        const size_t frames = std::min(ms.size(), p.frames.size());
+        per_frame_measured.insert(per_frame_measured.end(), ms.begin(), ms.begin() + frames);
+      } else if (const std::string& key = stage_key(stage, p.settings, p.frames[0]); !key.empty()) {
+        keyed.by_key[key] = ms.front();  // a point records its first frame's run
+      }
+    }
+    out.push_back(stage.key ? keyed_estimate(name, runs, keyed)
+                            : estimate(name, runs, per_frame_measured, keyed.recorded));
   }
-  const StageCounts& c = plan.stages;
-  const auto unrecorded = [](const char* stage, size_t runs) {
-    return StageEstimate{stage, runs, false, 0, 0, std::nullopt};
-  };
-  return {unrecorded("scene load", c.scenes),
-          unrecorded("ground truth", c.ground_truths),
-          keyed_estimate("refraction", c.refractions, refractions),
-          unrecorded("reference", c.references),
-          keyed_estimate("capture", c.captures, captures),
-          unrecorded("envmap capture", c.envmap_captures),
-          estimate("intersection", c.intersections, intersections_measured, intersections_recorded),
-          unrecorded("metrics", plan.points.size()),
-          unrecorded("outputs", plan.points.size())};
+  out.push_back({"metrics", plan.points.size(), false, 0, 0, std::nullopt});
+  out.push_back({"outputs", plan.points.size(), false, 0, 0, std::nullopt});
+  return out;
 }
 
 std::string describe_estimates(const std::vector<StageEstimate>& estimates,

@@ -154,8 +154,8 @@ FrameResult compute_frame(const vk::Context& ctx, const Point& p, const Frame& f
                                              : p.scene_key + "/rays/" + value_json(frame.eye)];
   if (!truth) {
     truth = build_truth_stage(scene, p, frame.eye, &ctx);
-    ran.ground_truths += !frame.truth_key.empty();
-    ran.refractions += p.settings.scene.refracts();
+    ran[StageId::kGroundTruth] += !frame.truth_key.empty();
+    ran[StageId::kRefraction] += p.settings.scene.refracts();
   }
   result.truth = truth.get();
   const auto start = Clock::now();
@@ -168,12 +168,12 @@ FrameResult compute_frame(const vk::Context& ctx, const Point& p, const Frame& f
     result.costs = *first;
   else if (timing)
     result.costs = {result.run.cost, truth->exact_cost};
-  ++ran.intersections;
+  ++ran[StageId::kIntersection];
   if (!p.settings.metrics.ground_truth) return result;
   auto& reference = caches.references[frame.reference_key];
   if (!reference) {
     reference = build_reference_stage(scene, *truth, p);
-    ++ran.references;
+    ++ran[StageId::kReference];
   }
   result.reference = reference.get();
   result.metrics =
@@ -186,13 +186,13 @@ SceneStage& scene_of(const Point& p, const Frame& frame, StageCaches& caches, St
   auto& base = caches.scenes[p.scene_key];
   if (!base) {
     base = build_scene_stage(p);
-    ++ran.scenes;
+    ++ran[StageId::kScene];
   }
   if (frame.scene_key.empty() || frame.scene_key == p.scene_key) return *base;
   auto& moved = caches.scenes[frame.scene_key];
   if (!moved) {
     moved = moved_scene_stage(*base, frame);
-    ++ran.scenes;
+    ++ran[StageId::kScene];
   }
   return *moved;
 }
@@ -226,7 +226,7 @@ KeptCapture kept_capture(const vk::Context& ctx, const Point& p, const Frame& fr
     auto& c = caches.captures[frame.capture_key];
     if (!c) {
       c = build_capture_stage(ctx, captured_scene, p);
-      ++ran.captures;
+      ++ran[StageId::kCapture];
     }
     kept.capture = c.get();
     kept.capture_ms = kept.capture->timing.wall_ms;
@@ -234,7 +234,7 @@ KeptCapture kept_capture(const vk::Context& ctx, const Point& p, const Frame& fr
     auto& e = caches.envmaps[frame.envmap_key];
     if (!e) {
       e = build_envmap_stage(ctx, captured_scene, p);
-      ++ran.envmap_captures;
+      ++ran[StageId::kEnvmapCapture];
     }
     kept.envmap = e.get();
     kept.capture_ms = kept.envmap->map->capture_ms();

@@ -1,7 +1,7 @@
 #pragma once
 // The refraction stage of a point whose rays refract into solid glass: the exact paths through
 // the glass, the rays the point's exit method sends on, and how far those are from exact.
-// Planned only for points with scene.rays = "refract" (StageCounts::refractions).
+// Planned only for points with scene.rays = "refract" (StageId::kRefraction).
 #include <memory>
 #include <optional>
 #include <string>

@@ -133,6 +133,13 @@ void print_progress(const Progress& at, const Plan& plan, const Point& p, const 
   std::fflush(stdout);
 }
 
+// How many times the run ran each stage, by the stage's record name.
+nlohmann::json stage_runs_json(const StageCounts& ran) {
+  nlohmann::json runs = nlohmann::json::object();
+  for (const StageDef& stage : stage_table()) runs[std::string(stage.record_name)] = ran[stage.id];
+  return runs;
+}
+
 // The experiment's manifest: what ran it (descriptor, code, device, machine) and what it ran.
 nlohmann::json manifest_json(const Descriptor& d, const RunSummary& summary,
                              const std::string& version, const std::string& device) {
@@ -150,14 +157,7 @@ nlohmann::json manifest_json(const Descriptor& d, const RunSummary& summary,
           {"computed", summary.computed},
           {"skipped", summary.skipped},
           {"failed", summary.failed},
-          {"stage_runs",
-           {{"scene", summary.ran.scenes},
-            {"ground_truth", summary.ran.ground_truths},
-            {"refraction", summary.ran.refractions},
-            {"reference", summary.ran.references},
-            {"capture", summary.ran.captures},
-            {"envmap_capture", summary.ran.envmap_captures},
-            {"intersection", summary.ran.intersections}}}};
+          {"stage_runs", stage_runs_json(summary.ran)}};
 }
 
 }  // namespace

@@ -181,9 +181,7 @@ SuiteRun run_suite(const Suite& suite, const SuiteRunOptions& options) {
     const RunSummary s = run_experiment(d, plan, run_options);
     run.computed += s.computed;
     run.reused += s.skipped;
-    run.ran.captures += s.ran.captures;
-    run.ran.ground_truths += s.ran.ground_truths;
-    run.ran.intersections += s.ran.intersections;
+    run.ran += s.ran;
     for (const Point& p : plan.points) {
       const std::filesystem::path metrics = store::point_dir(s.dir, p.id) / store::kMetricsFile;
       if (!std::filesystem::exists(metrics)) {
