@@ -112,23 +112,6 @@ nlohmann::json exact_json(const MarginalCost& cost) {
           {"timer", "cpu steady clock"}};
 }
 
-// One frame of an eye path or a motion: where its eye is, which capture answered it, what that
-// capture cost at this frame (0 between captures), what the exact method cost, and its metrics.
-nlohmann::json frame_json(const Frame& frame, size_t index, nlohmann::json metrics,
-                          double capture_ms, const SceneStage& scene, const TruthStage& truth) {
-  metrics["frame"] = index;
-  metrics["eye"] = {frame.eye.x, frame.eye.y, frame.eye.z};
-  metrics["eye_angle_deg"] = frame.angle_deg;
-  metrics["eye_distance_ratio"] = frame.distance_ratio;
-  metrics["capture_frame"] = frame.capture_frame;
-  metrics["recaptured"] = frame.capture_frame == index;
-  metrics["capture_ms"] = frame.capture_frame == index ? capture_ms : 0.0;
-  metrics["frame_ms"] = frame_ms(metrics);
-  metrics["exact_bvh_ms"] = scene.bvh_ms;
-  metrics["exact_trace_ms"] = truth.trace_ms;
-  return metrics;
-}
-
 // One frame of a point scored on the point's capture: its rays and truth, its reference, the
 // method's run and, with ground truth, the metrics (null without).
 struct FrameResult {
@@ -252,7 +235,8 @@ nlohmann::json frame_record(const Point& p, const Frame& frame, size_t f,
                             const nlohmann::json& metrics, double capture_ms,
                             const SceneStage& scene, const FrameResult& r,
                             const std::filesystem::path& dir) {
-  nlohmann::json record = frame_json(frame, f, metrics, capture_ms, scene, *r.truth);
+  nlohmann::json record =
+      frame_json(frame, f, metrics, capture_ms, scene.bvh_ms, r.truth->trace_ms);
   if (r.metrics && p.settings.outputs.images)  // the sequence experiments/plot_results.py animates
     write_reflection_pngs(dir / "frames" / fmt::format("{:03d}", f), r.truth->rays.width,
                           r.truth->rays.height, r.metrics->image,
