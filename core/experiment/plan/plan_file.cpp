@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "experiment/plan/stage_table.h"
 #include "io/atomic_file.h"
 #include "store/store_layout.h"
 #include "util/error.h"
@@ -14,15 +15,14 @@ void write_plan_file(const std::filesystem::path& dir, const Plan& plan) {
   nlohmann::json points = nlohmann::json::array();
   for (const Point& p : plan.points) {
     nlohmann::json frames = nlohmann::json::array();
-    for (const Frame& f : p.frames)
-      frames.push_back({{"eye", {f.eye.x, f.eye.y, f.eye.z}},
-                        {"angle_deg", f.angle_deg},
-                        {"capture_frame", f.capture_frame},
-                        {"scene_key", f.scene_key},
-                        {"truth_key", f.truth_key},
-                        {"reference_key", f.reference_key},
-                        {"capture_key", f.capture_key},
-                        {"envmap_key", f.envmap_key}});
+    for (const Frame& f : p.frames) {
+      nlohmann::json frame = {{"eye", {f.eye.x, f.eye.y, f.eye.z}},
+                              {"angle_deg", f.angle_deg},
+                              {"capture_frame", f.capture_frame}};
+      for (const StageDef& stage : stage_table())
+        if (stage.key) frame[stage.key_name] = f.*stage.key;  // a shared key: the same value
+      frames.push_back(std::move(frame));
+    }
     points.push_back({{"id", p.id},
                       {"params", nlohmann::json::parse(p.canonical)},
                       {"scene_key", p.scene_key},
@@ -54,11 +54,8 @@ Plan read_plan_file(const std::filesystem::path& dir) {
           for (int k = 0; k < 3; ++k) frame.eye[k] = f.at("eye").at(k).get<double>();
           frame.angle_deg = f.at("angle_deg").get<double>();
           frame.capture_frame = f.at("capture_frame").get<size_t>();
-          frame.scene_key = f.at("scene_key").get<std::string>();
-          frame.truth_key = f.at("truth_key").get<std::string>();
-          frame.reference_key = f.at("reference_key").get<std::string>();
-          frame.capture_key = f.at("capture_key").get<std::string>();
-          frame.envmap_key = f.at("envmap_key").get<std::string>();
+          for (const StageDef& stage : stage_table())
+            if (stage.key) frame.*stage.key = f.at(stage.key_name).get<std::string>();
           p.frames.push_back(std::move(frame));
         }
       }

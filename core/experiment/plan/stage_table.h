@@ -34,6 +34,8 @@ struct StageDef {
   // The frame's key of its run: frames and points with one key share the run, and a frame whose
   // key is empty does not run it. Null: it runs once per frame (the intersection).
   std::string Frame::*key = nullptr;
+  // The key's name in plan.json's frames ("truth_key"); stages sharing a key share its name.
+  std::string_view key_name;
   // Whether a point with these settings runs it at all (null: wherever its frame has the key).
   bool (*runs_for)(const PointSettings&) = nullptr;
   // Where a finished point's metrics.json records the time of its first frame's run: the object
