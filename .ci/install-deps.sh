@@ -19,6 +19,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev      # tests and benchmarks
   python3-matplotlib python3-numpy                # report plots, the metrics cross-check
   python3-dev pybind11-dev python3-pytest         # the Python module (core/python) and its tests
+  python3-pandas python3-tqdm                     # occam.load's DataFrame, occam.run's progress bar
   python3-pil                                     # animated PNG sequences (experiments/sequences.py)
   chromium                                        # opens report.html headless in its test
   python3-openimageio                             # EXR headers read without occam (a CLI test)

@@ -5,6 +5,7 @@ import json
 import os
 import signal
 import subprocess
+import sys
 
 import pytest
 
@@ -89,3 +90,18 @@ def test_ctrl_c_stops_between_points_and_a_rerun_resumes(tmp_path):
     assert len(table["point"]) == 3 and (table["status"] == "ok").sum() == len(done)
     summary = occam.run(_descriptor(tmp_path), results=results)
     assert summary["skipped"] == len(done) and summary["computed"] == 3 - len(done)
+
+
+def test_without_pandas_load_gives_a_dict_of_arrays_with_units(tmp_path, monkeypatch):
+    summary = occam.run(_descriptor(tmp_path), results=tmp_path / "results", progress=lambda *_: None)
+    monkeypatch.setitem(sys.modules, "pandas", None)  # import pandas raises ImportError
+    table = occam.load(summary["dir"])
+    assert isinstance(table, dict) and not hasattr(table, "attrs")
+    assert table["metrics.coverage"].dtype.kind == "f" and len(table["point"]) == 3
+    assert table.units["metrics.coverage"] == "fraction"
+
+
+def test_without_a_callback_run_shows_a_tqdm_bar(tmp_path, capfd):
+    pytest.importorskip("tqdm")
+    occam.run(_descriptor(tmp_path), results=tmp_path / "results")
+    assert "3/3" in capfd.readouterr().err
