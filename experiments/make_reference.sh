@@ -25,7 +25,7 @@ benchmarks() {
     --benchmark_out="$out/intersect_bench.json" \
     --benchmark_filter='(EmbreeSameRays|Vulkan/(hierarchical|curve|dda|billboard|spoc_hierarchical|spoc_curve|graph_hierarchical|graph_dda)|Cpu/(hierarchical|curve|dda|spoc_hierarchical|spoc_curve|graph_hierarchical))/tris:(10000|1000000|10000000)/res:1024/'
   build/release/bench/capture_bench "${bench[@]}" --benchmark_out="$out/capture_bench.json" \
-    --benchmark_filter='RasterCapture/(pinhole|spoc_bump)/tris:(10000|100000)/res:(256|512)|RasterCapture/spoc_linear|RasterCapture/(graph_instanced|graph_per_frustum|pinhole_for_graph)/'
+    --benchmark_filter='RasterCapture/(pinhole|spoc_bump)/tris:(10000|100000)/res:(256|512)|RasterCapture/spoc_linear|RasterCapture/(graph_instanced|graph_per_frustum|pinhole_for_graph)/|ExactCaptureSpoc/|EmbreeRayPerTexel/'
   build/release/experiments/tessellation_error >"$out/tessellation_error.md"
   mkdir -p "$out/precision"
   build/release/experiments/precision docs/precision.md "$out/precision/cameras.csv" \
