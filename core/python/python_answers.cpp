@@ -77,7 +77,7 @@ std::shared_ptr<PythonAnswers> intersect(const std::shared_ptr<PythonImpostor>& 
   const Point& p = answers->point;
   const bool envmap = p.settings.intersect.method == Method::kEnvmap;
   if (!envmap)
-    check_same_stage(p.capture_key, impostor->point.capture_key, "capture", "occam.capture");
+    check_same_stage(p.capture_key, impostor->point.capture_key, "capture", "occam.capture", own);
   const py::gil_scoped_release unlocked;
   if (envmap) answers->envmap = envmap_of(*impostor, p);
   answers->run = run_method(p, *rays->truth, impostor->capture.get(), answers->envmap, nullptr);
@@ -149,7 +149,8 @@ void bind_answers(py::module_& m) {
           },
           "(n,) bool: the search accepted a hit.");
 
-  m.def("metrics", &metrics, py::arg("scene"), py::arg("rays"), py::arg("answers"),
+  m.def("metrics", &metrics, py::arg("scene").none(false), py::arg("rays").none(false),
+        py::arg("answers").none(false),
         "The answers' metrics against the scene's exact hits and reference: the same dict as the "
         "'metrics' of a point's metrics.json (its timing is one call's).");
 }

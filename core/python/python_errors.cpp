@@ -35,12 +35,22 @@ SourceLocation keyword_location(const std::string& key) {
   return SourceLocation{std::string(kKeywordPrefix) + key};
 }
 
+std::string keywords_location(const std::vector<std::string>& keys) {
+  std::string text = keys.size() == 1 ? "keyword " : "keywords ";
+  for (size_t i = 0; i < keys.size(); ++i) text += (i ? ", " : "") + keys[i];
+  return text;
+}
+
 void bind_errors(py::module_& module) {
   static py::exception<Error> error_type(module, "Error");
   error_type.doc() =
       "A bad key, value, camera, method, mesh or descriptor. Attributes: key (the key it "
       "concerns), expected (the value expected there) and suggestion (the closest valid name), "
       "each None where the message names none.";
+  // Class attributes: an occam.Error raised from Python code has them too.
+  error_type.attr("key") = py::none();
+  error_type.attr("expected") = py::none();
+  error_type.attr("suggestion") = py::none();
   py::register_exception_translator([](std::exception_ptr p) {
     const auto raise = [](const std::string& message, const std::string& key,
                           const std::string& expected, const std::string& suggestion) {

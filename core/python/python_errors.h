@@ -3,6 +3,7 @@
 // the value expected there and a suggestion, each None where the message has none.
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <pybind11/pybind11.h>
 
@@ -30,6 +31,8 @@ class KeyProblem : public Error {
 
 // Where a key given from Python is located in messages: "keyword impostor.resolution".
 SourceLocation keyword_location(const std::string& key);
+// Where several keys given together are located: "keywords a, b".
+std::string keywords_location(const std::vector<std::string>& keys);
 
 // The name a message suggests (" (did you mean 'x'?)", util/suggest.h): "x", or "".
 std::string suggested_name(std::string_view message);

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "cameras/registry.h"
+#include "experiment/spec/schema.h"
 #include "python_answers.h"
 #include "python_arrays.h"
 #include "python_errors.h"
@@ -31,12 +32,23 @@ void check_camera_name(const std::string& camera) {
                    "impostor.camera", expected, suggested_name(did_you_mean(camera, names)));
 }
 
-// A plain keyword of capture(): the camera's parameter where its table has one, else an
-// [impostor] key.
+// A plain keyword of capture(): the camera's parameter where its table has one, an [impostor]
+// key where that table has one, else a KeyProblem suggesting the closest name of either.
 auto capture_place(const std::string& camera) {
   return [camera](const std::string& name) {
-    const CameraEntry& entry = find_camera(camera, keyword_location("camera"));
-    return entry.parameters().find(name) ? camera + "." + name : "impostor." + name;
+    const ParamTable& own = find_camera(camera, keyword_location("impostor.camera")).parameters();
+    if (own.find(name)) return camera + "." + name;
+    const SchemaSection& impostor = *find_section("impostor");
+    if (impostor.table.find(name)) return "impostor." + name;
+    std::vector<std::string> names;
+    for (const ParamTable* t : {&own, &impostor.table})
+      for (const ParamSpec& spec : t->specs()) names.push_back(spec.name);
+    const std::string expected = fmt::format(
+        "a parameter of camera '{}' or a key of [impostor]: {}", camera, join(names, ", "));
+    throw KeyProblem(
+        fmt::format("{}: unknown key '{}'{}; expected {}", keyword_location(name).str(), name,
+                    did_you_mean(name, names), expected),
+        name, expected, suggested_name(did_you_mean(name, names)));
   };
 }
 
@@ -53,7 +65,7 @@ std::shared_ptr<PythonImpostor> capture(const std::shared_ptr<PythonScene>& scen
   set_keywords(own, kwargs, capture_place(camera));
   impostor->keys = merged(scene->keys, own, "capture");
   impostor->point = plan_point(impostor->keys);
-  check_same_stage(impostor->point.scene_key, scene->point.scene_key, "scene", "occam.Scene");
+  check_same_stage(impostor->point.scene_key, scene->point.scene_key, "scene", "occam.Scene", own);
   impostor->context = shared_context();
   const py::gil_scoped_release unlocked;
   impostor->capture = build_capture_stage(*impostor->context, *scene->stage, impostor->point);
@@ -90,9 +102,10 @@ py::tuple project_with(const Camera<T>& camera, const py::array_t<double>& point
 template <typename T>
 py::tuple unproject_with(const Camera<T>& camera, const py::array_t<double>& pixels,
                          const py::array_t<double>& depths) {
+  if (depths.ndim() != 1 || depths.shape(0) != pixels.shape(0))
+    throw Error("unproject: expected depths of shape (n,), one per pixel of the (n, 2) pixels");
   const auto px = pixels.unchecked<2>();
   const auto d = depths.unchecked<1>();
-  if (d.shape(0) != px.shape(0)) throw Error("unproject: pixels and depths differ in length");
   const py::ssize_t n = px.shape(0);
   py::array_t<double> points({n, py::ssize_t(3)});
   py::array_t<bool> valid(n);
@@ -149,7 +162,7 @@ uintptr_t buffer_address(const PythonImpostor& self, const std::string& name) {
 }  // namespace
 
 void bind_impostor(py::module_& m) {
-  m.def("capture", &capture, py::arg("scene"), py::arg("camera") = "pinhole",
+  m.def("capture", &capture, py::arg("scene").none(false), py::arg("camera") = "pinhole",
         py::arg("resolution") = py::none(), py::arg("capture") = py::none(),
         "Captures the scene's object through `camera` (a registered camera) at `resolution` "
         "texels a side, rasterized on Vulkan ('raster') or traced by Embree ('exact'). Plain "
@@ -212,7 +225,7 @@ void bind_impostor(py::module_& m) {
       .def("unproject", &unproject, py::arg("pixels"), py::arg("depths"),
            py::arg("precision") = "double",
            "World points (n, 3) and valid (n,) of image points (n, 2) at depths (n,).")
-      .def("intersect", &intersect, py::arg("rays"), py::arg("method") = "hierarchical",
+      .def("intersect", &intersect, py::arg("rays").none(false), py::arg("method") = "hierarchical",
            py::arg("device") = "vulkan",
            "Answers `rays` from the impostor with a search method on 'vulkan' or 'cpu'; plain "
            "keywords are [intersect] knobs (stride_px, max_steps, ...). Returns occam.Answers.");

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include <fmt/format.h>
+#include <pybind11/numpy.h>
 
 #include "cameras/registry.h"
 #include "experiment/spec/descriptor.h"
@@ -54,31 +55,61 @@ Expectation expectation_of(const std::string& key, const ParamValue& value) {
           suggested_name(did_you_mean(section, sections))};
 }
 
-// Three numbers from a sequence, or nothing.
+bool is_numpy_bool(py::handle value) {
+  static const py::object numpy_bool = py::module_::import("numpy").attr("bool_");
+  return py::isinstance(value, numpy_bool);
+}
+
+// Three numbers from a sequence or an array of three, or nothing.
 std::optional<glm::dvec3> vec3_of(py::handle value) {
-  if (!py::isinstance<py::sequence>(value) || py::isinstance<py::str>(value)) return std::nullopt;
+  if (py::isinstance<py::str>(value) || !PySequence_Check(value.ptr())) return std::nullopt;
   const auto items = py::reinterpret_borrow<py::sequence>(value);
   if (items.size() != 3) return std::nullopt;
   glm::dvec3 v;
   for (int i = 0; i < 3; ++i) {
-    const py::handle item = items[size_t(i)];
-    if (py::isinstance<py::bool_>(item) || !PyNumber_Check(item.ptr())) return std::nullopt;
-    v[i] = item.cast<double>();
+    const py::object item = items[size_t(i)];
+    if (py::isinstance<py::bool_>(item) || is_numpy_bool(item) || !PyNumber_Check(item.ptr()))
+      return std::nullopt;
+    v[i] = py::float_(item).cast<double>();
   }
   return v;
 }
 
 std::optional<ParamValue> param_value_of(py::handle value) {
-  if (py::isinstance<py::bool_>(value)) return ParamValue(value.cast<bool>());
+  if (py::isinstance<py::array>(value)) {  // a NumPy scalar of 0 dimensions, or three numbers
+    const auto array = py::reinterpret_borrow<py::array>(value);
+    if (array.ndim() == 0) return param_value_of(array.attr("item")());
+    const std::optional<glm::dvec3> v = vec3_of(array.attr("tolist")());
+    return v ? std::optional<ParamValue>(*v) : std::nullopt;
+  }
+  if (py::isinstance<py::bool_>(value) || is_numpy_bool(value))
+    return ParamValue(bool(PyObject_IsTrue(value.ptr())));
   if (py::isinstance<py::str>(value)) return ParamValue(value.cast<std::string>());
-  if (PyIndex_Check(value.ptr())) return ParamValue(value.cast<int64_t>());
-  if (PyFloat_Check(value.ptr()) || PyNumber_Check(value.ptr()))
-    if (py::hasattr(value, "__float__")) return ParamValue(value.cast<double>());
+  if (PyIndex_Check(value.ptr())) {
+    const long long v =
+        PyLong_AsLongLong(py::int_(py::reinterpret_borrow<py::object>(value)).ptr());
+    if (v == -1 && PyErr_Occurred()) {  // past the range of an integer key
+      PyErr_Clear();
+      return std::nullopt;
+    }
+    return ParamValue(int64_t(v));
+  }
+  if (PyFloat_Check(value.ptr()) ||
+      (PyNumber_Check(value.ptr()) && py::hasattr(value, "__float__")))
+    return ParamValue(py::float_(py::reinterpret_borrow<py::object>(value)).cast<double>());
   if (auto v = vec3_of(value)) return ParamValue(*v);
   return std::nullopt;
 }
 
 }  // namespace
+
+std::string key_text(py::handle key) {
+  if (!py::isinstance<py::str>(key))
+    throw KeyProblem("key " + py::repr(key).cast<std::string>() +
+                         ": expected a string, a descriptor key such as 'impostor.resolution'",
+                     py::repr(key).cast<std::string>(), "a string", "");
+  return key.cast<std::string>();
+}
 
 void set_key(Keys& keys, const std::string& given, py::handle value) {
   const std::string key = canonical_key(given);
@@ -99,7 +130,7 @@ void set_key(Keys& keys, const std::string& given, py::handle value) {
 void set_keywords(Keys& keys, const py::kwargs& kwargs,
                   const std::function<std::string(const std::string&)>& place) {
   for (const auto& [name, value] : kwargs) {
-    const std::string text = py::cast<std::string>(name);
+    const std::string text = key_text(name);
     set_key(keys, text.find('.') == std::string::npos ? place(text) : text, value);
   }
 }

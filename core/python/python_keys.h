@@ -19,6 +19,9 @@ using Keys = std::map<std::string, ParamValue>;
 // checked and coerced as a descriptor's value is; a bad one raises KeyProblem.
 void set_key(Keys& keys, const std::string& key, pybind11::handle value);
 
+// A key given from Python as text; a KeyProblem if it is not a string.
+std::string key_text(pybind11::handle key);
+
 // Every keyword of `kwargs`, a plain name placed by `place` ("eye_resolution" -> "scene.eye_
 // resolution"), a dotted one as it is.
 void set_keywords(Keys& keys, const pybind11::kwargs& kwargs,

@@ -22,7 +22,7 @@ py::dict run(const std::string& descriptor, const std::string& results, const py
   Descriptor d = read_descriptor(descriptor);
   for (const auto& [name, value] : set) {
     Keys checked;
-    const std::string key = py::cast<std::string>(name);
+    const std::string key = key_text(name);
     set_key(checked, key, value);
     for (const auto& [k, v] : checked) apply_override(d, k, v, keyword_location(k));
   }
@@ -30,6 +30,7 @@ py::dict run(const std::string& descriptor, const std::string& results, const py
   RunOptions options;
   options.results_root = results;
   options.force = force;
+  options.print_progress = false;  // Python reports it: `progress` or a tqdm bar
   bool interrupted = false;
   std::optional<py::error_already_set> callback_error;
   options.progress = [&](size_t done, size_t total) {

@@ -8,6 +8,7 @@
 
 #include "python_arrays.h"
 #include "python_errors.h"
+#include "util/suggest.h"
 #include "vk/context.h"
 
 namespace occam::python {
@@ -40,10 +41,14 @@ size_t vulkan_messages() {
 }
 
 void check_same_stage(const std::string& planned, const std::string& owned,
-                      const std::string& stage, const std::string& owner) {
-  if (planned != owned)
-    throw Error(fmt::format("these keys change the {} that {} was made with; give them to {}",
-                            stage, owner, owner));
+                      const std::string& stage, const std::string& owner, const Keys& given) {
+  if (planned == owned) return;
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : given) keys.push_back(key);
+  const std::string expected = "these keys given to " + owner;
+  throw KeyProblem(fmt::format("{}: changes the {} that {} was made with; give {} to {}",
+                               keywords_location(keys), stage, owner, join(keys, ", "), owner),
+                   keys.empty() ? "" : keys.front(), expected, "");
 }
 
 namespace {
@@ -84,7 +89,7 @@ std::shared_ptr<PythonRays> make_rays(const std::shared_ptr<PythonScene>& scene,
   set_keywords(own, kwargs, in_scene);
   rays->keys = merged(scene->keys, own, "Scene.rays");
   rays->point = plan_point(rays->keys);
-  check_same_stage(rays->point.scene_key, scene->point.scene_key, "scene", "occam.Scene");
+  check_same_stage(rays->point.scene_key, scene->point.scene_key, "scene", "occam.Scene", own);
   const std::shared_ptr<vk::Context> context = shared_context();
   const py::gil_scoped_release unlocked;
   rays->truth =
@@ -93,7 +98,9 @@ std::shared_ptr<PythonRays> make_rays(const std::shared_ptr<PythonScene>& scene,
 }
 
 // Embree's hits of `rays` on the scene's object: t and position 0 where there is none.
-py::dict trace(const PythonScene& scene, const PythonRays& rays) {
+py::dict trace(const std::shared_ptr<PythonScene>& self, const PythonRays& rays) {
+  if (rays.scene != self) throw Error("trace: the rays are of another occam.Scene");
+  const PythonScene& scene = *self;
   const std::vector<Ray>& r = rays.truth->rays.rays;
   std::vector<Hit> hits(r.size());
   {
@@ -159,7 +166,7 @@ void bind_scene(py::module_& m) {
            "The eye's secondary rays off the reflector, of the kind the scene was made for "
            "(scene.rays: 'reflect', or 'refract' through solid glass); keywords are [scene] keys "
            "that do not change the scene.")
-      .def("trace", &trace, py::arg("rays"),
+      .def("trace", &trace, py::arg("rays").none(false),
            "The exact hits of `rays` on the object, traced by Embree: a dict of arrays hit, t, "
            "position, normal, object and triangle (t, position and normal 0, object and "
            "triangle -1 where hit is False).");

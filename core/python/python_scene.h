@@ -36,10 +36,10 @@ struct PythonRays {
   std::map<std::string, std::unique_ptr<ReferenceSet>> references;
 };
 
-// An Error unless `planned` shares `stage_key` of `owner`: keys that would change what `owner`
-// made belong on it.
+// A KeyProblem naming the `given` keys unless the stage key `planned` is `owned`, the key of the
+// stage `owner` made: keys that would change what `owner` made belong on it.
 void check_same_stage(const std::string& planned, const std::string& owned,
-                      const std::string& stage, const std::string& owner);
+                      const std::string& stage, const std::string& owner, const Keys& given);
 
 void bind_scene(pybind11::module_& module);
 

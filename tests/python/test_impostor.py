@@ -90,3 +90,10 @@ def test_envmap_is_answered_from_the_impostors_scene(two_spheres):
     m = occam.metrics(two_spheres, rays, answers)
     # A cube map answers a direction, not a point: it colours the reflection, covering nothing.
     assert m["method"] == "envmap" and m["rays"] == len(rays) and m["coverage"] == 0
+
+
+def test_unproject_checks_the_depths_shape(large_pinhole):
+    with pytest.raises(occam.Error, match="depths"):
+        large_pinhole.unproject(np.zeros((2, 2)), np.zeros((2, 1)))
+    with pytest.raises(occam.Error, match="depths"):
+        large_pinhole.unproject(np.zeros((2, 2)), np.zeros(3))

@@ -105,3 +105,17 @@ def test_without_a_callback_run_shows_a_tqdm_bar(tmp_path, capfd):
     pytest.importorskip("tqdm")
     occam.run(_descriptor(tmp_path), results=tmp_path / "results")
     assert "3/3" in capfd.readouterr().err
+
+
+def test_a_results_folder_without_its_schema_or_rows_is_an_occam_error(tmp_path):
+    (tmp_path / "results.csv").write_text("")
+    with pytest.raises(occam.Error, match="columns.json"):
+        occam.load(tmp_path)
+    (tmp_path / "columns.json").write_text("{}")
+    with pytest.raises(occam.Error, match="empty"):
+        occam.load(tmp_path)
+
+
+def test_run_reports_progress_only_through_python(tmp_path, capfd):
+    occam.run(_descriptor(tmp_path), results=tmp_path / "results", progress=lambda *_: None)
+    assert "[1/3]" not in capfd.readouterr().out

@@ -1,5 +1,6 @@
 """The registry and method table as the command line lists them, and occam.Error's parts."""
 
+import numpy as np
 import pytest
 
 import occam
@@ -61,3 +62,56 @@ def test_a_key_that_would_change_the_scene_belongs_on_the_scene(two_spheres):
         occam.capture(two_spheres, camera="pinhole", resolution=32,
                       **{"scene.object": "procedural:torus"})
     assert e.value.key == "scene.object"
+
+
+def test_none_for_an_object_is_a_type_error_not_a_crash(two_spheres):
+    impostor = occam.capture(two_spheres, camera="pinhole", resolution=32)
+    rays = two_spheres.rays()
+    answers = impostor.intersect(rays)
+    for call in (lambda: occam.capture(None), lambda: impostor.intersect(None),
+                 lambda: occam.metrics(two_spheres, None, answers),
+                 lambda: occam.metrics(two_spheres, rays, None),
+                 lambda: two_spheres.trace(None)):
+        with pytest.raises(TypeError):
+            call()
+
+
+def test_numpy_values_are_taken_as_the_numbers_they_hold():
+    scene = occam.Scene(object="procedural:torus", eye_resolution=np.int64(24),
+                        eye=np.array([0.0, 0.5, 5.0]))
+    assert scene.keys["scene.eye"] == (0.0, 0.5, 5.0)
+    assert scene.keys["scene.eye_resolution"] == 24
+    impostor = occam.capture(scene, camera="spoc", resolution=32, widen_fov=np.False_,
+                             pole=np.array([0, 0.1, 0], dtype=np.float32))
+    assert impostor.keys["spoc.widen_fov"] is False
+    with pytest.raises(occam.Error) as e:
+        occam.Scene(object="procedural:torus", eye_resolution=2**70)
+    assert e.value.key == "scene.eye_resolution"
+    with pytest.raises(occam.Error) as e:
+        occam.Scene(object="procedural:torus", eye=np.array([1.0, 2.0]))
+    assert e.value.key == "scene.eye"
+
+
+def test_a_misspelt_camera_parameter_is_suggested_from_the_cameras_table(two_spheres):
+    with pytest.raises(occam.Error) as e:
+        occam.capture(two_spheres, camera="spoc", resolution=32, falloff_radiu=2.0)
+    assert e.value.suggestion == "falloff_radius" and "spoc" in e.value.expected
+
+
+def test_a_key_that_changes_the_scene_is_named(two_spheres):
+    with pytest.raises(occam.Error) as e:
+        two_spheres.rays(eye_fov_y_deg=30)
+    assert e.value.key == "scene.eye_fov_y_deg" and "give scene.eye_fov_y_deg to occam.Scene" in str(e.value)
+
+
+def test_rays_of_another_scene_are_refused_by_trace(two_spheres):
+    other = occam.Scene(object="procedural:torus", eye_resolution=16)
+    with pytest.raises(occam.Error, match="another occam.Scene"):
+        other.trace(two_spheres.rays())
+
+
+def test_every_error_has_the_attributes():
+    assert occam.Error("raised from Python").key is None
+    with pytest.raises(occam.Error) as e:
+        occam.load("/nonexistent/results")
+    assert e.value.key is None and e.value.suggestion is None

@@ -205,14 +205,15 @@ RunSummary run_experiment(const Descriptor& d, const Plan& whole, const RunOptio
       if (!context) context = std::make_unique<vk::Context>();
       const auto t0 = Clock::now();
       compute_into(*context, p, dir, timing, options, terminal, caches, summary);
-      print_progress(Progress{done, start, t0}, plan, p, summary, terminal);
+      if (options.print_progress)
+        print_progress(Progress{done, start, t0}, plan, p, summary, terminal);
     }
     if (options.progress && !options.progress(done, plan.points.size())) {
       summary.stopped = done < plan.points.size();
       break;
     }
   }
-  if (terminal) fmt::print("\n");
+  if (terminal && options.print_progress) fmt::print("\n");
 
   if (!options.shard) write_result_tables(summary.dir, plan);  // shards leave them to merge
   const std::string device = context ? context->driver_version() : devices_of(summary.dir, plan);

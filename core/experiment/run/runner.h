@@ -35,6 +35,8 @@ struct RunOptions {
   // Called after each point with the points done and the plan's count; false stops the run
   // there, with the tables and manifest written for the points done (a rerun resumes).
   std::function<bool(size_t done, size_t total)> progress;
+  // A line per point on stdout (false: a caller that reports progress itself).
+  bool print_progress = true;
 };
 
 struct RunSummary {

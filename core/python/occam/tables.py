@@ -42,16 +42,20 @@ def load(results_dir, table="results.csv"):
     A pandas DataFrame where pandas is installed (units in ``frame.attrs["units"]``), else an
     occam.tables.Table: a dict of NumPy arrays with a ``units`` dict. Empty cells are NaN.
     """
+    from ._occam import Error
+
     folder = os.fspath(results_dir)
     path = os.path.join(folder, table)
-    if not os.path.isfile(path):
-        from ._occam import Error
-
-        raise Error(f"{path}: no such table; expected a results folder that `occam run` wrote")
-    with open(os.path.join(folder, "columns.json")) as f:
+    schema = os.path.join(folder, "columns.json")
+    for needed in (path, schema):
+        if not os.path.isfile(needed):
+            raise Error(f"{needed}: no such file; expected a results folder that `occam run` wrote")
+    with open(schema) as f:
         columns = json.load(f)
     with open(path, newline="") as f:
         rows = list(csv.reader(f))
+    if not rows:
+        raise Error(f"{path}: empty; expected a header and a row per point")
     header, cells = rows[0], rows[1:]
     data = {name: _typed([row[i] for row in cells]) for i, name in enumerate(header)}
     units = {name: _unit(name, columns) for name in header}
