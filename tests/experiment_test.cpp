@@ -20,6 +20,18 @@ namespace {
 
 const std::string kSweep = std::string(OCCAM_TEST_DATA) + "/sweep_stride.toml";
 
+TEST(Descriptor, AKeyInSweepIsNotToldToTrySweep) {
+  try {
+    check_key("sweep.scene.eye", ParamValue(glm::dvec3(1, 2, 3)), SourceLocation{"--set"});
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("[sweep] holds no keys of its own"), std::string::npos) << m;
+    EXPECT_EQ(m.find("did you mean 'sweep'"), std::string::npos) << m;
+    EXPECT_EQ(m.find(", sweep"), std::string::npos) << m;
+  }
+}
+
 TEST(Plan, EightStridesTimesTwoCamerasCaptureTwice) {
   const Descriptor d = read_descriptor(kSweep);
   const Plan plan = make_plan(d);

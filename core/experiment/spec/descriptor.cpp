@@ -139,10 +139,17 @@ ParamValue check_key(const std::string& key, const ParamValue& value, const Sour
   std::vector<std::string> cameras;
   for (const CameraEntry& e : camera_registry()) cameras.emplace_back(e.name);
   if (std::find(cameras.begin(), cameras.end(), section) == cameras.end()) {
-    std::vector<std::string> sections = section_names();
+    // The sections a key can name: [sweep] holds axes, not keys, and a camera's table is
+    // spelled "<camera>.<key>".
+    std::vector<std::string> sections;
+    for (const std::string& s : section_names())
+      if (s != "sweep" && s != "camera") sections.push_back(s);
     sections.insert(sections.end(), cameras.begin(), cameras.end());
+    const std::string hint = section == "sweep" || section == "camera"
+                                 ? fmt::format(" ([{}] holds no keys of its own here)", section)
+                                 : did_you_mean(section, sections);
     throw Error(where, fmt::format("key '{}': unknown section '{}'{}; expected one of: {}", key,
-                                   section, did_you_mean(section, sections), join(sections, ", ")));
+                                   section, hint, join(sections, ", ")));
   }
   const ResolvedParams r =
       resolve(find_camera(section, where).parameters(), one, "camera '" + section + "'");
