@@ -67,8 +67,18 @@ std::shared_ptr<PythonImpostor> capture(const std::shared_ptr<PythonScene>& scen
   impostor->point = plan_point(impostor->keys);
   check_same_stage(impostor->point.scene_key, scene->point.scene_key, "scene", "occam.Scene", own);
   impostor->context = shared_context();
-  const py::gil_scoped_release unlocked;
-  impostor->capture = build_capture_stage(*impostor->context, *scene->stage, impostor->point);
+  {
+    const py::gil_scoped_release unlocked;
+    impostor->capture = build_capture_stage(*impostor->context, *scene->stage, impostor->point);
+  }
+  if (impostor->capture->impostor.image().covered_count() == 0 &&
+      PyErr_WarnEx(PyExc_UserWarning,
+                   ("the " + camera +
+                    " capture covers no texel: its camera sees none of the object (placement, "
+                    "field of view, or a flat object edge-on)")
+                       .c_str(),
+                   1) < 0)
+    throw py::error_already_set();  // warnings turned into errors
   return impostor;
 }
 
@@ -213,6 +223,9 @@ void bind_impostor(py::module_& m) {
             return image_view(self, i.triangle.data(), i.width, i.height);
           },
           "(height, width) uint32: the triangle of the scene's merged mesh.")
+      .def_property_readonly(
+          "covered_texels", [](py::object self) { return image_of(self).covered_count(); },
+          "How many texels hold a surface (0: the camera sees none of the object).")
       .def_property_readonly(
           "capture_ms", [](const PythonImpostor& i) { return i.capture->timing.wall_ms; },
           "The capture's wall time in milliseconds.")

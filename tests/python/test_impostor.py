@@ -97,3 +97,10 @@ def test_unproject_checks_the_depths_shape(large_pinhole):
         large_pinhole.unproject(np.zeros((2, 2)), np.zeros((2, 1)))
     with pytest.raises(occam.Error, match="depths"):
         large_pinhole.unproject(np.zeros((2, 2)), np.zeros(3))
+
+
+def test_a_capture_that_covers_nothing_warns(two_spheres):
+    with pytest.warns(UserWarning, match="covers no texel"):
+        empty = occam.capture(two_spheres, camera="pinhole", resolution=32, fx=1e-6)
+    assert empty.covered_texels == 0
+    assert occam.capture(two_spheres, camera="pinhole", resolution=32).covered_texels > 0

@@ -71,6 +71,7 @@ class Impostor:
     object: npt.NDArray[np.uint32]
     triangle: npt.NDArray[np.uint32]
     capture_ms: float
+    covered_texels: int
     def buffer_address(self, name: str) -> int: ...
     def project(
         self, points: npt.ArrayLike, precision: Literal["double", "float"] = ...
