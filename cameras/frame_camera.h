@@ -58,16 +58,6 @@ class FrameCamera : public Camera<T> {
     block.forward = V(glm::vec<3, S>(frame_.forward), S(0));
   }
 
-  // Camera::project_in_piece through the camera text's cam_project_in_piece (cameras with a
-  // piece map of their own, CAM_PIECE_MAP).
-  template <typename Math>
-  static std::optional<ProjectivePoint<T>> project_in_piece_by(Math& math, const Vec3<T>& world,
-                                                               int piece) {
-    ProjectivePoint<T> q;
-    if (!math.cam_project_in_piece(world, piece, q.pixel, q.w, q.depth)) return std::nullopt;
-    return q;
-  }
-
   ViewFrame<T> frame_;
   int width_, height_;
   T near_, far_;

@@ -10,6 +10,7 @@
 #include "cameras/camera_hooks.h"
 #include "intersect/kernel_search.h"
 #include "params/param.h"
+#include "shaders/block_layout.h"
 
 namespace occam {
 
@@ -26,6 +27,9 @@ struct CameraEntry {
   // (math(), intersect/kernel_search.h); null where the search calls the contract instead.
   bool (*search_rays)(Method, const ImpostorTarget&, const IntersectParams&, std::span<const Ray>,
                       std::span<RayOutcome>) = nullptr;
+  // The layouts of the camera's block and the blocks within it, as its class declares them
+  // (TextCamera::block_layouts), which tests/layout holds to its kernels'; null where it has none.
+  std::vector<device::BlockLayout> (*block_layouts)() = nullptr;
 };
 
 // Builds the entry of a camera class template Model<T> with kName, kSummary and parameters(),
@@ -48,6 +52,7 @@ CameraEntry camera_entry() {
     e.contract_parameter_sets = &M::contract_parameter_sets;
   if constexpr (requires(const Model<float>& m) { m.math(); })
     e.search_rays = &search_with_kernel_text<Model<float>>;
+  if constexpr (requires { M::block_layouts(); }) e.block_layouts = &M::block_layouts;
   return e;
 }
 

@@ -16,6 +16,8 @@
 
 #include <glm/glm.hpp>
 
+#include "shaders/block_layout.h"
+
 namespace occam::device {
 using uint = uint32_t;
 using real = float;  // the kernels' scalar (device_dialect.h)
@@ -111,115 +113,132 @@ OCCAM_CONST int kCaptureCamera = kCameraBinding, kCaptureNormals = 1, kCaptureOb
 // holds at its texel is that layer's surface again, not the next one behind it.
 OCCAM_CONST float kPeelRelativeGap = 1.0e-5f;
 
+// Every block is declared once, as a member list MEMBERS(M, A) that names each member M(type,
+// name) or, for an array, A(type, name, count). OCCAM_BLOCK(Name, MEMBERS) declares the struct on
+// both sides from it and, in C++, Name::block_layout(): the members' offsets and sizes, which
+// tests/layout/device_layout_test.cpp holds to each kernel's reflection. A C++ class that needs
+// the same members in its own precision declares them with OCCAM_DECLARE_MEMBERS(MEMBERS).
+#define OCCAM_DECLARE_MEMBER(type, name) type name;
+#define OCCAM_DECLARE_ARRAY(type, name, count) type name[count];
+#define OCCAM_DECLARE_MEMBERS(MEMBERS) MEMBERS(OCCAM_DECLARE_MEMBER, OCCAM_DECLARE_ARRAY)
+#ifdef __cplusplus
+#define OCCAM_LAYOUT_MEMBER(type, name) \
+  ::occam::device::member_layout<type>(#name, offsetof(OccamBlock, name), sizeof(OccamBlock::name)),
+#define OCCAM_LAYOUT_ARRAY(type, name, count) OCCAM_LAYOUT_MEMBER(type, name)
+#define OCCAM_BLOCK(Name, MEMBERS)                                                      \
+  struct Name {                                                                         \
+    OCCAM_DECLARE_MEMBERS(MEMBERS)                                                      \
+    static ::occam::device::BlockLayout block_layout() {                                \
+      using OccamBlock = Name;                                                          \
+      return {#Name, sizeof(Name), {MEMBERS(OCCAM_LAYOUT_MEMBER, OCCAM_LAYOUT_ARRAY)}}; \
+    }                                                                                   \
+  }
+#else
+#define OCCAM_BLOCK(Name, MEMBERS) \
+  struct Name {                    \
+    OCCAM_DECLARE_MEMBERS(MEMBERS) \
+  }
+#endif
+
 // One world ray of a batch (storage buffer Rays).
-struct DeviceRay {
-  vec4 origin;     // xyz
-  vec4 direction;  // xyz, not necessarily unit
-};
+#define OCCAM_DEVICE_RAY_MEMBERS(M, A) \
+  M(vec4, origin)    /* xyz */         \
+  M(vec4, direction) /* xyz, not necessarily unit */
+OCCAM_BLOCK(DeviceRay, OCCAM_DEVICE_RAY_MEMBERS);
 
 // One ray's answer (storage buffer Outcomes).
-struct PackedOutcome {
-  vec4 t_position;           // x t, yzw world position
-  uvec4 texel_reason_steps;  // texel, end reason, steps, cells (texels and pyramid cells read)
-};
+// texel_reason_steps: texel, end reason, steps, cells (texels and pyramid cells read).
+#define OCCAM_PACKED_OUTCOME_MEMBERS(M, A)          \
+  M(vec4, t_position) /* x t, yzw world position */ \
+  M(uvec4, texel_reason_steps)
+OCCAM_BLOCK(PackedOutcome, OCCAM_PACKED_OUTCOME_MEMBERS);
 
 // intersect.comp's search knobs and target (filled by fill_search_block,
 // core/intersect/search_block.h, for the kernels and for the CPU reference in its precision).
-#define OCCAM_SEARCH_MEMBERS                                                   \
-  uint ray_count, width, height, levels;                                       \
-  uint max_steps, refine_steps;                                                \
-  real stride_px, thickness;                                                   \
-  vec4 bounds;    /* sphere centre, radius */                                  \
-  vec4 billboard; /* plane normal, offset */                                   \
-  /* Level l of the pyramid (DepthPyramid) holds its (min, max) cells at       \
-     pyramid[offset + y * width + x], offset pyramid_offsets[l / 4][l % 4]. */ \
-  uvec4 pyramid_offsets[kPyramidMaxLevels / 4];
-struct SearchBlock {
-  OCCAM_SEARCH_MEMBERS
-};
+// Level l of the pyramid (DepthPyramid) holds its (min, max) cells at
+// pyramid[offset + y * width + x], offset pyramid_offsets[l / 4][l % 4].
+#define OCCAM_SEARCH_MEMBERS(M, A)               \
+  M(uint, ray_count)                             \
+  M(uint, width)                                 \
+  M(uint, height)                                \
+  M(uint, levels)                                \
+  M(uint, max_steps)                             \
+  M(uint, refine_steps)                          \
+  M(real, stride_px)                             \
+  M(real, thickness)                             \
+  M(vec4, bounds)    /* sphere centre, radius */ \
+  M(vec4, billboard) /* plane normal, offset */  \
+  A(uvec4, pyramid_offsets, kPyramidMaxLevels / 4)
+OCCAM_BLOCK(SearchBlock, OCCAM_SEARCH_MEMBERS);
 
 // envmap.comp's cube: six 90-degree pinhole faces around one centre.
-struct CubeBlock {
-  vec4 centre_resolution;  // xyz centre, w face resolution
-  vec4 right[6];
-  vec4 down[6];
-  vec4 forward[6];
-  uvec4 ray_count;
-};
+#define OCCAM_CUBE_MEMBERS(M, A)                                 \
+  M(vec4, centre_resolution) /* xyz centre, w face resolution */ \
+  A(vec4, right, 6)                                              \
+  A(vec4, down, 6)                                               \
+  A(vec4, forward, 6)                                            \
+  M(uvec4, ray_count)
+OCCAM_BLOCK(CubeBlock, OCCAM_CUBE_MEMBERS);
 
 // capture.frag's push constants: the first triangle of the draw (gl_PrimitiveID restarts at
 // every draw) and, for depth peeling, the image width the previous layer's depths are laid out
 // in (0: no peeling).
-struct CapturePush {
-  uint first_triangle;
-  uint peel_width;
-};
+#define OCCAM_CAPTURE_PUSH_MEMBERS(M, A) M(uint, first_triangle) M(uint, peel_width)
+OCCAM_BLOCK(CapturePush, OCCAM_CAPTURE_PUSH_MEMBERS);
 
 // The planar pinhole's camera members, which the blocks of cameras built on a pinhole begin
 // with (common/view_frame.glsl and common/pinhole_math.glsl read them).
-#define OCCAM_PINHOLE_MEMBERS                     \
-  vec4 eye_near;   /* xyz eye, w near */          \
-  vec4 right_far;  /* xyz right axis, w far */    \
-  vec4 down;       /* xyz image-down axis */      \
-  vec4 forward;    /* xyz optical axis */         \
-  vec4 intrinsics; /* fx, fy, cx, cy in pixels */ \
-  vec4 image;      /* width, height */
+#define OCCAM_PINHOLE_MEMBERS(M, A)                  \
+  M(vec4, eye_near)   /* xyz eye, w near */          \
+  M(vec4, right_far)  /* xyz right axis, w far */    \
+  M(vec4, down)       /* xyz image-down axis */      \
+  M(vec4, forward)    /* xyz optical axis */         \
+  M(vec4, intrinsics) /* fx, fy, cx, cy in pixels */ \
+  M(vec4, image)      /* width, height */
 
 // cameras/pinhole.
-struct PinholeBlock {
-  OCCAM_PINHOLE_MEMBERS
-};
+OCCAM_BLOCK(PinholeBlock, OCCAM_PINHOLE_MEMBERS);
 
 // cameras/spoc: the reference pinhole, then the distortion.
-#define OCCAM_SPOC_MEMBERS                                                   \
-  OCCAM_PINHOLE_MEMBERS                                                      \
-  vec4 pole; /* pole pixel xy, displacement D (px), falloff radius R (px) */ \
-  vec4 ramp; /* z_s, z_e, profile (0 linear, 1 bump), pole depth */
-struct SpocBlock {
-  OCCAM_SPOC_MEMBERS
-};
+#define OCCAM_SPOC_MEMBERS(M, A)                                                \
+  OCCAM_PINHOLE_MEMBERS(M, A)                                                   \
+  M(vec4, pole) /* pole pixel xy, displacement D (px), falloff radius R (px) */ \
+  M(vec4, ramp) /* z_s, z_e, profile (0 linear, 1 bump), pole depth */
+OCCAM_BLOCK(SpocBlock, OCCAM_SPOC_MEMBERS);
 
 // cameras/orthographic.
-#define OCCAM_ORTHOGRAPHIC_MEMBERS                                               \
-  vec4 eye_near;  /* xyz point on the image plane at the image centre, w near */ \
-  vec4 right_far; /* xyz right axis, w far */                                    \
-  vec4 down;      /* xyz image-down axis */                                      \
-  vec4 forward;   /* xyz viewing direction */                                    \
-  vec4 scale;     /* pixels per world unit, width, height */
-struct OrthographicBlock {
-  OCCAM_ORTHOGRAPHIC_MEMBERS
-};
+#define OCCAM_ORTHOGRAPHIC_MEMBERS(M, A)                                            \
+  M(vec4, eye_near)  /* xyz point on the image plane at the image centre, w near */ \
+  M(vec4, right_far) /* xyz right axis, w far */                                    \
+  M(vec4, down)      /* xyz image-down axis */                                      \
+  M(vec4, forward)   /* xyz viewing direction */                                    \
+  M(vec4, scale)     /* pixels per world unit, width, height */
+OCCAM_BLOCK(OrthographicBlock, OCCAM_ORTHOGRAPHIC_MEMBERS);
 
 // cameras/graph: one node of the graph.
-#define OCCAM_GRAPH_NODE_MEMBERS                                                    \
-  vec4 eye_exit;   /* xyz eye, w exit (0 none, 1 continue into child 0, 2 split) */ \
-  vec4 entry;      /* bend and merge nodes begin where dot(n, x) + w >= 0 */        \
-  vec4 exit_plane; /* continue: the child's entry; split: child 0 where >= 0 */     \
-  vec4 links;      /* child 0, child 1, has entry */                                \
-  vec4 seam;       /* split: child 0 where dot(xy, pixel - zw) >= 0; 0: by direction */
-struct GraphNodeBlock {
-  OCCAM_GRAPH_NODE_MEMBERS
-};
+#define OCCAM_GRAPH_NODE_MEMBERS(M, A)                                                 \
+  M(vec4, eye_exit)   /* xyz eye, w exit (0 none, 1 continue into child 0, 2 split) */ \
+  M(vec4, entry)      /* bend and merge nodes begin where dot(n, x) + w >= 0 */        \
+  M(vec4, exit_plane) /* continue: the child's entry; split: child 0 where >= 0 */     \
+  M(vec4, links)      /* child 0, child 1, has entry */                                \
+  M(vec4, seam)       /* split: child 0 where dot(xy, pixel - zw) >= 0; 0: by direction */
+OCCAM_BLOCK(GraphNodeBlock, OCCAM_GRAPH_NODE_MEMBERS);
 
 // cameras/graph: one frustum (piece).
-#define OCCAM_GRAPH_PIECE_MEMBERS                              \
-  vec4 rows[3]; /* world -> (u w, v w, w) of the root image */ \
-  vec4 counts;  /* clip count, chain count, node */            \
-  vec4 clips[kGraphMaxClips];                                  \
-  vec4 chain[(kGraphMaxChain + 3) / 4]; /* nodes with an entry along the path, deepest first */
-struct GraphPieceBlock {
-  OCCAM_GRAPH_PIECE_MEMBERS
-};
+#define OCCAM_GRAPH_PIECE_MEMBERS(M, A)                           \
+  A(vec4, rows, 3) /* world -> (u w, v w, w) of the root image */ \
+  M(vec4, counts)  /* clip count, chain count, node */            \
+  A(vec4, clips, kGraphMaxClips)                                  \
+  A(vec4, chain, (kGraphMaxChain + 3) / 4) /* nodes with an entry along the path, deepest first */
+OCCAM_BLOCK(GraphPieceBlock, OCCAM_GRAPH_PIECE_MEMBERS);
 
 // cameras/graph: the root pinhole, the counts, then fixed-size node and piece tables.
-#define OCCAM_GRAPH_MEMBERS                              \
-  OCCAM_PINHOLE_MEMBERS                                  \
-  vec4 counts; /* nodes, pieces, guard band in pixels */ \
-  GraphNodeBlock nodes[kGraphMaxNodes];                  \
-  GraphPieceBlock pieces[kGraphMaxPieces];
-struct GraphBlock {
-  OCCAM_GRAPH_MEMBERS
-};
+#define OCCAM_GRAPH_MEMBERS(M, A)                           \
+  OCCAM_PINHOLE_MEMBERS(M, A)                               \
+  M(vec4, counts) /* nodes, pieces, guard band in pixels */ \
+  A(GraphNodeBlock, nodes, kGraphMaxNodes)                  \
+  A(GraphPieceBlock, pieces, kGraphMaxPieces)
+OCCAM_BLOCK(GraphBlock, OCCAM_GRAPH_MEMBERS);
 
 #ifdef __cplusplus
 // The std140 offsets, as the rules give them; the reflection test checks the compiler agrees.
@@ -245,6 +264,13 @@ static_assert(sizeof(GraphPieceBlock) == 64 + 16 * kGraphMaxClips + 32);
 static_assert(offsetof(GraphBlock, counts) == 96 && offsetof(GraphBlock, nodes) == 112);
 static_assert(offsetof(GraphBlock, pieces) == 112 + 80 * kGraphMaxNodes);
 static_assert(sizeof(GraphBlock) == 112 + 80 * kGraphMaxNodes + 224 * kGraphMaxPieces);
+
+// The blocks no camera owns, for the layout test; each camera's own come through its registry
+// entry (CameraEntry::block_layouts).
+inline std::vector<BlockLayout> shared_block_layouts() {
+  return {DeviceRay::block_layout(), PackedOutcome::block_layout(), SearchBlock::block_layout(),
+          CubeBlock::block_layout(), CapturePush::block_layout()};
+}
 }  // namespace occam::device
 #endif
 

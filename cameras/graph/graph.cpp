@@ -1,10 +1,8 @@
 #include "cameras/graph/graph.h"
 
 #include <algorithm>
-#include <memory>
 
 #include "cameras/graph/frustum_graph.h"
-#include "cameras/std140.h"
 
 namespace occam {
 
@@ -83,7 +81,8 @@ ResolvedParams around_root_eye(const ResolvedParams& p, const glm::dvec3& eye) {
 }  // namespace
 
 template <typename T>
-GraphCamera<T>::GraphCamera(const ResolvedParams& p) : FrameCamera<T>(p), root_(p) {
+GraphCamera<T>::GraphCamera(const ResolvedParams& p)
+    : TextCamera<T, device_math::GraphMath>(p), root_(p) {
   const glm::dvec3 eye = PinholeCamera<double>(p).frame().eye;
   const ResolvedParams local = around_root_eye(p, eye);
   const PinholeCamera<double> root(local);
@@ -97,33 +96,12 @@ GraphCamera<T>::GraphCamera(const ResolvedParams& p) : FrameCamera<T>(p), root_(
 }
 
 template <typename T>
-std::optional<ImagePoint<T>> GraphCamera<T>::project(const Vec3<T>& world) const {
-  ImagePoint<T> ip;
-  if (!math_.cam_project(world, ip.pixel, ip.depth)) return std::nullopt;
-  return ip;
-}
-
-template <typename T>
 PixelRay<T> GraphCamera<T>::ray(const Vec2<T>& pixel) const {
   const T g = frusta_.guard_px;
   if (!(pixel.x >= -g && pixel.y >= -g && pixel.x <= T(this->width_) + g &&
         pixel.y <= T(this->height_) + g))  // false for NaN
     return PixelRay<T>::none(this->near_, this->far_);
   return walk_graph_ray(math_, pixel, root_.ray(pixel).segments[0]);
-}
-
-template <typename T>
-std::optional<Vec3<T>> GraphCamera<T>::unproject(const Vec2<T>& pixel, T depth) const {
-  Vec3<T> p;
-  if (!math_.cam_unproject(pixel, depth, p)) return std::nullopt;
-  return p;
-}
-
-template <typename T>
-std::optional<T> GraphCamera<T>::ray_speed(const Vec3<T>& world, const Vec3<T>& direction) const {
-  T speed = 0;
-  if (!math_.cam_ray_speed(world, direction, speed)) return std::nullopt;
-  return speed;
 }
 
 template <typename T>
@@ -142,30 +120,6 @@ std::vector<uint32_t> GraphCamera<T>::shader_constants() const {
   constants[device::kGraphClipsConstant] = uint32_t(math_.kGraphClips);
   constants[device::kGraphChainConstant] = uint32_t(math_.kGraphChain);
   return constants;
-}
-
-template <typename T>
-int GraphCamera<T>::projective_spans(
-    const Vec3<T>& origin, const Vec3<T>& dir, T t0, T t1,
-    std::array<ProjectiveSpan<T>, Camera<T>::kMaxProjectiveSpans>& out) const {
-  static_assert(Camera<T>::kMaxProjectiveSpans >= device_math::GraphMath<T>::CAM_MAX_SPANS);
-  Vec3<T> spans[device_math::GraphMath<T>::CAM_MAX_SPANS];
-  const int n = math_.cam_projective_spans(origin, dir, t0, t1, spans);
-  for (int i = 0; i < n; ++i) out[size_t(i)] = {spans[i].x, spans[i].y, int(spans[i].z)};
-  return n;
-}
-
-template <typename T>
-std::optional<ProjectivePoint<T>> GraphCamera<T>::project_in_piece(const Vec3<T>& world,
-                                                                   int piece) const {
-  return this->project_in_piece_by(math_, world, piece);
-}
-
-template <typename T>
-std::vector<std::byte> GraphCamera<T>::pack_std140() const {
-  auto block = std::make_unique<device::GraphBlock>();  // 4.7 KB
-  write_graph_block(frusta_, root_, *block);
-  return block_bytes(*block);
 }
 
 template class GraphCamera<float>;

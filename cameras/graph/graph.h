@@ -24,16 +24,17 @@
 #include <string_view>
 #include <utility>
 
-#include "cameras/frame_camera.h"
 #include "cameras/graph/graph_frusta.h"
 #include "cameras/graph/graph_math.h"
 #include "cameras/pinhole/pinhole.h"
 #include "cameras/reference_pinhole.h"
+#include "cameras/text_camera.h"
 
 namespace occam {
 
 template <typename T>
-class GraphCamera final : public FrameCamera<T>, public HasReferencePinhole<T> {
+class GraphCamera final : public TextCamera<T, device_math::GraphMath>,
+                          public HasReferencePinhole<T> {
  public:
   static constexpr std::string_view kName = "graph";
   static constexpr std::string_view kSummary =
@@ -60,37 +61,21 @@ class GraphCamera final : public FrameCamera<T>, public HasReferencePinhole<T> {
             .lines_image_to_lines = true};
   }
   int capture_passes() const override { return int(frusta_.pieces.size()); }
-  // The root frustum's depth is its z, a multiple of its w; later legs add polyline lengths.
-  bool depth_affine_in_w(int piece) const override { return math_.cam_depth_affine_in_w(piece); }
   std::vector<Vec4<T>> capture_piece_bounds(int piece) const override;
 
-  std::optional<ImagePoint<T>> project(const Vec3<T>& world) const override;
-  std::optional<Vec3<T>> unproject(const Vec2<T>& pixel, T depth) const override;
   PixelRay<T> ray(const Vec2<T>& pixel) const override;
-  std::optional<T> ray_speed(const Vec3<T>& world, const Vec3<T>& direction) const override;
-  std::vector<std::byte> pack_std140() const override;
   std::vector<uint32_t> shader_constants() const override;
-  int projective_spans(
-      const Vec3<T>& origin, const Vec3<T>& dir, T t0, T t1,
-      std::array<ProjectiveSpan<T>, Camera<T>::kMaxProjectiveSpans>& out) const override;
-  std::optional<ProjectivePoint<T>> project_in_piece(const Vec3<T>& world,
-                                                     int piece) const override;
 
   const PinholeCamera<T>& reference() const override { return root_; }
   const GraphFrusta<T>& frusta() const { return frusta_; }
   // The frustum holding a point (-1: none), for tests and reports.
   int frustum_of(const Vec3<T>& world) const { return math_.graph_locate(world); }
 
-  // The text its kernels run, over this camera's block in T (the CPU search calls it as
-  // they do: intersect/kernel_search.h).
-  const device_math::GraphMath<T>& math() const { return math_; }
-
  private:
+  using TextCamera<T, device_math::GraphMath>::math_;
+
   PinholeCamera<T> root_;
   GraphFrusta<T> frusta_;
-  // Mutable since the included text's functions, written in GLSL, cannot be const-qualified;
-  // they only read the block.
-  mutable device_math::GraphMath<T> math_;
 };
 
 extern template class GraphCamera<float>;

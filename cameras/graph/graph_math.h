@@ -21,16 +21,10 @@ template <typename T>
 struct GraphMath {
   OCCAM_DIALECT_TYPES(T)
   // device::GraphBlock and its tables, in T.
-  struct GraphNodeBlock {
-    OCCAM_GRAPH_NODE_MEMBERS
-  };
-  struct GraphPieceBlock {
-    OCCAM_GRAPH_PIECE_MEMBERS
-  };
-  struct Block {
-    OCCAM_GRAPH_MEMBERS
-  };
-  Block cam{};
+  OCCAM_BLOCK(GraphNodeBlock, OCCAM_GRAPH_NODE_MEMBERS);
+  OCCAM_BLOCK(GraphPieceBlock, OCCAM_GRAPH_PIECE_MEMBERS);
+  OCCAM_BLOCK(GraphBlock, OCCAM_GRAPH_MEMBERS);
+  GraphBlock cam{};
   // The kernels' specialization constants (GraphCamera::shader_constants).
   int kGraphPieces = 0, kGraphClips = 0, kGraphChain = 0;
   static constexpr int CAM_MAX_SPANS = kGraphMaxPieces;
@@ -42,7 +36,7 @@ struct GraphMath {
 
 }  // namespace device_math
 
-// Fills a GraphBlock (device::GraphBlock for the kernels, GraphMath<T>::Block): the root
+// Fills a GraphBlock (GraphMath<T>::GraphBlock, or such a block in another precision): the root
 // pinhole's members, the counts, and the node and piece tables (unused slots stay zero).
 template <typename T, typename Block>
 void write_graph_block(const GraphFrusta<T>& g, const PinholeCamera<T>& root, Block& block) {

@@ -2,8 +2,6 @@
 
 #include <cmath>
 
-#include "cameras/std140.h"
-
 namespace occam {
 
 template <typename T>
@@ -20,7 +18,7 @@ const ParamTable& OrthographicCamera<T>::parameters() {
 
 template <typename T>
 OrthographicCamera<T>::OrthographicCamera(const ResolvedParams& p)
-    : FrameCamera<T>(p),
+    : TextCamera<T, device_math::OrthographicMath>(p),
       pixels_per_unit_(T(double(p.get_int("height")) / p.get_float("view_height"))) {
   using vec4 = glm::vec<4, T>;
   this->write_frame_members(math_.cam);
@@ -28,24 +26,9 @@ OrthographicCamera<T>::OrthographicCamera(const ResolvedParams& p)
 }
 
 template <typename T>
-std::optional<ImagePoint<T>> OrthographicCamera<T>::project(const Vec3<T>& world) const {
-  ImagePoint<T> ip;
-  if (!math_.cam_project(world, ip.pixel, ip.depth)) return std::nullopt;
-  return ip;
-}
-
-template <typename T>
 Vec3<T> OrthographicCamera<T>::plane_point(const Vec2<T>& pixel) const {
   const Vec2<T> xy = (pixel - Vec2<T>(T(0.5) * width_, T(0.5) * height_)) / pixels_per_unit_;
   return frame_.eye + xy.x * frame_.right + xy.y * frame_.down;
-}
-
-template <typename T>
-std::optional<Vec3<T>> OrthographicCamera<T>::unproject(const Vec2<T>& pixel, T depth) const {
-  if (!is_finite(pixel)) return std::nullopt;
-  Vec3<T> p;
-  if (!math_.cam_unproject(pixel, depth, p) || !is_finite(p)) return std::nullopt;
-  return p;
 }
 
 template <typename T>
@@ -60,20 +43,6 @@ PixelRay<T> OrthographicCamera<T>::ray(const Vec2<T>& pixel) const {
 }
 
 template <typename T>
-std::optional<T> OrthographicCamera<T>::ray_speed(const Vec3<T>& world,
-                                                  const Vec3<T>& direction) const {
-  T speed = 0;
-  if (!math_.cam_ray_speed(world, direction, speed)) return std::nullopt;
-  return speed;
-}
-
-template <typename T>
-std::optional<ProjectivePoint<T>> OrthographicCamera<T>::project_in_piece(const Vec3<T>& world,
-                                                                          int piece) const {
-  return this->project_in_piece_by(math_, world, piece);
-}
-
-template <typename T>
 std::optional<glm::dmat4> OrthographicCamera<T>::world_to_ndc() const {
   const double w = width_, h = height_, n = near_, f = far_, k = pixels_per_unit_;
   // View space to NDC: project()'s pixel over the image size, w 1, z 0 at near and 1 at far.
@@ -81,18 +50,6 @@ std::optional<glm::dmat4> OrthographicCamera<T>::world_to_ndc() const {
       this->from_rows(glm::dvec4(k / w, 0, 0, 0.5), glm::dvec4(0, k / h, 0, 0.5),
                       glm::dvec4(0, 0, 1 / (f - n), -n / (f - n)), glm::dvec4(0, 0, 0, 1));
   return to_ndc * this->world_to_view();
-}
-
-template <typename T>
-std::vector<std::byte> OrthographicCamera<T>::pack_std140() const {
-  const auto& cam = math_.cam;
-  device::OrthographicBlock block{};
-  block.eye_near = glm::vec4(cam.eye_near);
-  block.right_far = glm::vec4(cam.right_far);
-  block.down = glm::vec4(cam.down);
-  block.forward = glm::vec4(cam.forward);
-  block.scale = glm::vec4(cam.scale);
-  return block_bytes(block);
 }
 
 template class OrthographicCamera<float>;

@@ -38,7 +38,8 @@ void PinholeCamera<T>::fit_to_object(const ObjectView& view, ParamSet& params) {
 }
 
 template <typename T>
-PinholeCamera<T>::PinholeCamera(const ResolvedParams& p, double focal_scale) : FrameCamera<T>(p) {
+PinholeCamera<T>::PinholeCamera(const ResolvedParams& p, double focal_scale)
+    : TextCamera<T, device_math::PinholeCameraMath>(p) {
   double fy = p.get_float("fy"), fx = p.get_float("fx");
   if (fx == 0.0) {
     fy = 0.5 * height_ / std::tan(0.5 * p.get_float("fov_y_deg") * std::numbers::pi / 180.0);
@@ -60,21 +61,6 @@ PinholeCamera<T>::PinholeCamera(const ResolvedParams& p, double focal_scale) : F
 }
 
 template <typename T>
-std::optional<ImagePoint<T>> PinholeCamera<T>::project(const Vec3<T>& world) const {
-  ImagePoint<T> ip;
-  if (!math_.ppc_project(world, ip.pixel, ip.depth)) return std::nullopt;
-  return ip;
-}
-
-template <typename T>
-std::optional<Vec3<T>> PinholeCamera<T>::unproject(const Vec2<T>& pixel, T depth) const {
-  if (!in_depth_range(depth) || !is_finite(pixel)) return std::nullopt;
-  const Vec3<T> p = math_.ppc_unproject(pixel, depth);
-  if (!is_finite(p)) return std::nullopt;
-  return p;
-}
-
-template <typename T>
 PixelRay<T> PinholeCamera<T>::ray(const Vec2<T>& pixel) const {
   PixelRay<T> r;
   r.depth_begin = near_;
@@ -88,13 +74,6 @@ PixelRay<T> PinholeCamera<T>::ray(const Vec2<T>& pixel) const {
 }
 
 template <typename T>
-std::optional<T> PinholeCamera<T>::ray_speed(const Vec3<T>& world, const Vec3<T>& direction) const {
-  T speed = 0;
-  if (!math_.ppc_ray_speed(world, direction, speed)) return std::nullopt;
-  return speed;
-}
-
-template <typename T>
 std::optional<glm::dmat4> PinholeCamera<T>::world_to_ndc() const {
   const double w = width_, h = height_, n = near_, f = far_;
   // View space to NDC: project()'s pixel over the image size, w the depth, z 0 at near, 1 at far.
@@ -103,13 +82,6 @@ std::optional<glm::dmat4> PinholeCamera<T>::world_to_ndc() const {
                       glm::dvec4(0, double(fy_) / h, double(cy_) / h, 0),
                       glm::dvec4(0, 0, f / (f - n), -f * n / (f - n)), glm::dvec4(0, 0, 1, 0));
   return to_ndc * this->world_to_view();
-}
-
-template <typename T>
-std::vector<std::byte> PinholeCamera<T>::pack_std140() const {
-  device::PinholeBlock block{};
-  write_pinhole_members(block);
-  return block_bytes(block);
 }
 
 template class PinholeCamera<float>;

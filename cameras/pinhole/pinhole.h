@@ -15,15 +15,14 @@
 #include <string_view>
 
 #include "cameras/camera_hooks.h"
-#include "cameras/frame_camera.h"
 #include "cameras/pinhole/pinhole_math.h"
-#include "cameras/std140.h"
+#include "cameras/text_camera.h"
 #include "params/param.h"
 
 namespace occam {
 
 template <typename T>
-class PinholeCamera final : public FrameCamera<T> {
+class PinholeCamera final : public TextCamera<T, device_math::PinholeCameraMath> {
  public:
   static constexpr std::string_view kName = "pinhole";
   static constexpr std::string_view kSummary =
@@ -49,11 +48,7 @@ class PinholeCamera final : public FrameCamera<T> {
             .lines_image_to_lines = true};
   }
 
-  std::optional<ImagePoint<T>> project(const Vec3<T>& world) const override;
-  std::optional<Vec3<T>> unproject(const Vec2<T>& pixel, T depth) const override;
   PixelRay<T> ray(const Vec2<T>& pixel) const override;
-  std::optional<T> ray_speed(const Vec3<T>& world, const Vec3<T>& direction) const override;
-  std::vector<std::byte> pack_std140() const override;
   std::optional<glm::dmat4> world_to_ndc() const override;
 
   T fx() const { return fx_; }
@@ -74,21 +69,16 @@ class PinholeCamera final : public FrameCamera<T> {
     block.intrinsics = Vec4(cam.intrinsics);
     block.image = Vec4(cam.image);
   }
-  // The math the kernels run, over this camera's members in T.
-  const device_math::PinholeCameraMath<T>& math() const { return math_; }
 
  private:
+  using TextCamera<T, device_math::PinholeCameraMath>::math_;
   using FrameCamera<T>::frame_;
   using FrameCamera<T>::width_;
   using FrameCamera<T>::height_;
   using FrameCamera<T>::near_;
   using FrameCamera<T>::far_;
-  using FrameCamera<T>::in_depth_range;
 
   T fx_, fy_, cx_, cy_;
-  // Mutable since the included text's functions, written in GLSL, cannot be const-qualified;
-  // they only read the block.
-  mutable device_math::PinholeCameraMath<T> math_;
 };
 
 extern template class PinholeCamera<float>;

@@ -13,11 +13,9 @@ template <typename T>
 struct PinholeMath {
   OCCAM_DIALECT_TYPES(T)
 
-  // device::PinholeBlock's members, in T.
-  struct Block {
-    OCCAM_PINHOLE_MEMBERS
-  };
-  Block cam{};
+  // device::PinholeBlock, in T.
+  OCCAM_BLOCK(PinholeBlock, OCCAM_PINHOLE_MEMBERS);
+  PinholeBlock cam{};
 
 #include "shaders/common/pinhole_math.glsl"
 #include "shaders/common/view_frame.glsl"
@@ -33,10 +31,8 @@ template <typename T>
 struct PinholeCameraMath {
   OCCAM_DIALECT_TYPES(T)
 
-  struct Block {
-    OCCAM_PINHOLE_MEMBERS
-  };
-  Block cam{};
+  OCCAM_BLOCK(PinholeBlock, OCCAM_PINHOLE_MEMBERS);
+  PinholeBlock cam{};
 
 #undef OCCAM_CAMERA_GLSL  // the text's kernel guard: each camera's math includes its own text
 #include "shaders/cameras/pinhole.glsl"

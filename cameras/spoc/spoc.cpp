@@ -71,7 +71,9 @@ double fov_widening(const ResolvedParams& p) {
 
 template <typename T>
 SpocCamera<T>::SpocCamera(const ResolvedParams& p)
-    : FrameCamera<T>(p), reference_(p, 1.0 / fov_widening(p)), fov_scale_(T(fov_widening(p))) {
+    : TextCamera<T, device_math::SpocMath>(p),
+      reference_(p, 1.0 / fov_widening(p)),
+      fov_scale_(T(fov_widening(p))) {
   const glm::dvec3 pole = p.get_vec3("pole");
   const PinholeCamera<double> ref_d(p, 1.0 / fov_widening(p));
   const auto pole_image = ref_d.project(pole);
@@ -122,21 +124,6 @@ std::optional<T> SpocCamera<T>::undistort(T rp, T z) const {
   T r = 0;
   if (!math_.spoc_undistort(rp, z, r)) return std::nullopt;
   return r;
-}
-
-template <typename T>
-std::optional<ImagePoint<T>> SpocCamera<T>::project(const Vec3<T>& world) const {
-  ImagePoint<T> ip;
-  if (!math_.cam_project(world, ip.pixel, ip.depth)) return std::nullopt;
-  return ip;
-}
-
-template <typename T>
-std::optional<Vec3<T>> SpocCamera<T>::unproject(const Vec2<T>& pixel, T depth) const {
-  if (!is_finite(pixel)) return std::nullopt;
-  Vec3<T> p;
-  if (!math_.cam_unproject(pixel, depth, p) || !is_finite(p)) return std::nullopt;
-  return p;
 }
 
 template <typename T>
@@ -197,32 +184,6 @@ std::optional<CurveBound<T>> SpocCamera<T>::curve_bound(const Vec2<T>& pixel, T 
   if (!is_finite(bound.lo) || !is_finite(bound.hi) || !std::isfinite(bound.deviation))
     return std::nullopt;
   return bound;
-}
-
-template <typename T>
-std::optional<T> SpocCamera<T>::ray_speed(const Vec3<T>& world, const Vec3<T>& direction) const {
-  T speed = 0;
-  if (!math_.cam_ray_speed(world, direction, speed)) return std::nullopt;
-  return speed;
-}
-
-template <typename T>
-std::optional<StretchBound<T>> SpocCamera<T>::stretch_bound(const Vec3<T>& origin,
-                                                            const Vec3<T>& dir, T t0, T t1) const {
-  glm::vec<4, T> box;
-  Vec2<T> depth;
-  if (!math_.cam_stretch_bound(origin, dir, t0, t1, box, depth)) return std::nullopt;
-  return StretchBound<T>{{box.x, box.y}, {box.z, box.w}, depth.x, depth.y};
-}
-
-template <typename T>
-std::vector<std::byte> SpocCamera<T>::pack_std140() const {
-  const auto& cam = math_.cam;
-  device::SpocBlock block{};
-  reference_.write_pinhole_members(block);
-  block.pole = glm::vec4(cam.pole);
-  block.ramp = glm::vec4(cam.ramp);
-  return block_bytes(block);
 }
 
 template class SpocCamera<float>;

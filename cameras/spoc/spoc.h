@@ -31,9 +31,9 @@
 // are rejected at construction.
 #include <string_view>
 
-#include "cameras/frame_camera.h"
 #include "cameras/image_pole.h"
 #include "cameras/pinhole/pinhole.h"
+#include "cameras/text_camera.h"
 #include "shaders/device_dialect.h"
 #include "shaders/device_interface.h"
 
@@ -44,10 +44,8 @@ namespace device_math {
 template <typename T>
 struct SpocMath {
   OCCAM_DIALECT_TYPES(T)
-  struct Block {
-    OCCAM_SPOC_MEMBERS
-  };
-  Block cam{};
+  OCCAM_BLOCK(SpocBlock, OCCAM_SPOC_MEMBERS);
+  SpocBlock cam{};
 #undef OCCAM_CAMERA_GLSL  // the text's kernel guard: each camera's math includes its own text
 #include "shaders/cameras/spoc.glsl"
 };
@@ -55,7 +53,7 @@ struct SpocMath {
 }  // namespace device_math
 
 template <typename T>
-class SpocCamera final : public FrameCamera<T>, public HasImagePole<T> {
+class SpocCamera final : public TextCamera<T, device_math::SpocMath>, public HasImagePole<T> {
  public:
   static constexpr std::string_view kName = "spoc";
   static constexpr std::string_view kSummary =
@@ -84,16 +82,8 @@ class SpocCamera final : public FrameCamera<T>, public HasImagePole<T> {
             .stretch_bound = true};
   }
 
-  std::optional<ImagePoint<T>> project(const Vec3<T>& world) const override;
-  std::optional<Vec3<T>> unproject(const Vec2<T>& pixel, T depth) const override;
   PixelRay<T> ray(const Vec2<T>& pixel) const override;
   std::optional<CurveBound<T>> curve_bound(const Vec2<T>& pixel, T d0, T d1) const override;
-  std::optional<T> ray_speed(const Vec3<T>& world, const Vec3<T>& direction) const override;
-  // From the reference pinhole and the radial map's range over the stretch (cam_stretch_bound in
-  // shaders/cameras/spoc.glsl says how).
-  std::optional<StretchBound<T>> stretch_bound(const Vec3<T>& origin, const Vec3<T>& dir, T t0,
-                                               T t1) const override;
-  std::vector<std::byte> pack_std140() const override;
 
   const PinholeCamera<T>& reference() const override { return reference_; }
   Vec2<T> pole_pixel() const override { return pole_; }
@@ -106,12 +96,9 @@ class SpocCamera final : public FrameCamera<T>, public HasImagePole<T> {
   T distort(T r, T z) const;
   std::optional<T> undistort(T r_prime, T z) const override;
 
-  // The text its kernels run, over this camera's block in T (the CPU search calls it as
-  // they do: intersect/kernel_search.h).
-  const device_math::SpocMath<T>& math() const { return math_; }
-
  private:
   using FrameCamera<T>::in_depth_range;
+  using TextCamera<T, device_math::SpocMath>::math_;
 
   PinholeCamera<T> reference_;
   T fov_scale_;
@@ -124,9 +111,6 @@ class SpocCamera final : public FrameCamera<T>, public HasImagePole<T> {
   // The reference ray through the pole advances by pole_per_depth_ per unit of depth, and by the
   // others more per pixel along x and y of its pixel (ppc_per_depth is affine): curve_bound's a, b.
   Vec3<T> pole_per_depth_, per_pixel_x_, per_pixel_y_;
-  // Mutable since the included text's functions, written in GLSL, cannot be const-qualified;
-  // they only read the block.
-  mutable device_math::SpocMath<T> math_;
 };
 
 extern template class SpocCamera<float>;

@@ -93,7 +93,7 @@ class ImpostorSearch {
 
   // SearchBlock (device_interface.h), in T.
   struct Knobs {
-    OCCAM_SEARCH_MEMBERS
+    OCCAM_DECLARE_MEMBERS(OCCAM_SEARCH_MEMBERS)
   };
 
   // The camera, as the kernels' cam_* functions.

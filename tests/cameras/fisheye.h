@@ -7,8 +7,8 @@
 // suites run it through tests/support/test_cameras.h.
 //
 // It is also the smallest whole camera: this header (parameters, placement, capabilities, the
-// pixel ray) and its math and block, written once in tests/shaders/cameras/fisheye.glsl
-// (docs/adding-a-camera.md).
+// pixel ray) and its math and block, written once in tests/shaders/cameras/fisheye.glsl; its
+// base, TextCamera, answers the contract from that text (docs/adding-a-camera.md).
 //
 // Stored depth: distance from the eye, monotone along every ray.
 //
@@ -20,8 +20,7 @@
 #include <string_view>
 
 #include "cameras/camera_hooks.h"
-#include "cameras/frame_camera.h"
-#include "cameras/std140.h"
+#include "cameras/text_camera.h"
 #include "shaders/device_dialect.h"
 
 namespace occam {
@@ -37,7 +36,7 @@ struct FisheyeMath {
 }  // namespace device_math
 
 template <typename T>
-class FisheyeCamera final : public FrameCamera<T> {
+class FisheyeCamera final : public TextCamera<T, device_math::FisheyeMath> {
  public:
   static constexpr std::string_view kName = "fisheye";
   static constexpr std::string_view kSummary =
@@ -64,7 +63,7 @@ class FisheyeCamera final : public FrameCamera<T> {
     params.set("fov_deg", 2.0 * view.half_angle() * 180.0 / std::numbers::pi);
   }
 
-  explicit FisheyeCamera(const ResolvedParams& p) : FrameCamera<T>(p) {
+  explicit FisheyeCamera(const ResolvedParams& p) : TextCamera<T, device_math::FisheyeMath>(p) {
     const double half = 0.5 * p.get_float("fov_deg") * std::numbers::pi / 180.0;
     using vec4 = glm::vec<4, T>;
     this->write_frame_members(math_.cam);
@@ -82,16 +81,6 @@ class FisheyeCamera final : public FrameCamera<T> {
             .lines_image_to_lines = false};
   }
 
-  std::optional<ImagePoint<T>> project(const Vec3<T>& world) const override {
-    ImagePoint<T> ip;
-    if (!math_.cam_project(world, ip.pixel, ip.depth)) return std::nullopt;
-    return ip;
-  }
-  std::optional<Vec3<T>> unproject(const Vec2<T>& pixel, T depth) const override {
-    Vec3<T> p;
-    if (!is_finite(pixel) || !math_.cam_unproject(pixel, depth, p)) return std::nullopt;
-    return p;
-  }
   PixelRay<T> ray(const Vec2<T>& pixel) const override {
     Vec3<T> d;
     if (!is_finite(pixel) || !math_.fisheye_direction(pixel, d))
@@ -103,30 +92,14 @@ class FisheyeCamera final : public FrameCamera<T> {
     r.segment_count = 1;
     return r;
   }
-  std::optional<T> ray_speed(const Vec3<T>& world, const Vec3<T>& direction) const override {
-    T speed = 0;
-    if (!math_.cam_ray_speed(world, direction, speed)) return std::nullopt;
-    return speed;
-  }
-  std::vector<std::byte> pack_std140() const override {
-    return block_bytes(
-        cast_block<typename device_math::FisheyeMath<float>::FisheyeBlock>(math_.cam));
-  }
-
-  // The text its kernels run, over this camera's block in T (the CPU search calls it as
-  // they do: intersect/kernel_search.h).
-  const device_math::FisheyeMath<T>& math() const { return math_; }
 
  private:
+  using TextCamera<T, device_math::FisheyeMath>::math_;
   using FrameCamera<T>::frame_;
   using FrameCamera<T>::width_;
   using FrameCamera<T>::height_;
   using FrameCamera<T>::near_;
   using FrameCamera<T>::far_;
-
-  // Mutable since the included text's functions, written in GLSL, cannot be const-qualified;
-  // they only read the block.
-  mutable device_math::FisheyeMath<T> math_;
 };
 
 }  // namespace occam

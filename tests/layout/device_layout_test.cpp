@@ -1,8 +1,8 @@
-// Holds the C++ side of every block in shaders/device_interface.h (and the test fisheye's, which
-// its shader text declares: tests/shaders/cameras/fisheye.glsl) to the layout glslang gave it: each
-// compiled kernel's reflection (spirv-cross --reflect) against offsetof and sizeof. A member
-// reordered, added, removed or retyped on one side, or a block declared outside the shared header,
-// fails here.
+// Holds the C++ side of every block the kernels read to the layout glslang gave it: each compiled
+// kernel's reflection (spirv-cross --reflect) against offsetof and sizeof, as OCCAM_BLOCK records
+// them from each block's one member list (shaders/device_interface.h; a camera's own block, in its
+// shader text or there, through its registry entry). A member reordered, added, removed or
+// retyped on one side, or a block declared without OCCAM_BLOCK, fails here.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,7 +14,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cameras/fisheye.h"
 #include "impostor/placement.h"
 #include "shaders/camera_case.h"
 #include "shaders/device_interface.h"
@@ -25,81 +24,21 @@ namespace occam::device {
 namespace {
 
 using nlohmann::json;
-using FisheyeBlock = device_math::FisheyeMath<float>::FisheyeBlock;
 
-struct MemberLayout {
-  std::string name;
-  size_t offset, size;
-};
-struct StructLayout {
-  size_t size;
-  std::vector<MemberLayout> members;
-};
-
-#define MEMBER(S, m)                 \
-  MemberLayout {                     \
-#m, offsetof(S, m), sizeof(S::m) \
-  }
-#define PINHOLE(S)                                                                \
-  MEMBER(S, eye_near), MEMBER(S, right_far), MEMBER(S, down), MEMBER(S, forward), \
-      MEMBER(S, intrinsics), MEMBER(S, image)
-
-// The C++ side, by GLSL struct name.
-const std::map<std::string, StructLayout>& cpp_layouts() {
-  static const std::map<std::string, StructLayout> table = {
-      {"DeviceRay", {sizeof(DeviceRay), {MEMBER(DeviceRay, origin), MEMBER(DeviceRay, direction)}}},
-      {"PackedOutcome",
-       {sizeof(PackedOutcome),
-        {MEMBER(PackedOutcome, t_position), MEMBER(PackedOutcome, texel_reason_steps)}}},
-      {"SearchBlock",
-       {sizeof(SearchBlock),
-        {MEMBER(SearchBlock, ray_count), MEMBER(SearchBlock, width), MEMBER(SearchBlock, height),
-         MEMBER(SearchBlock, levels), MEMBER(SearchBlock, max_steps),
-         MEMBER(SearchBlock, refine_steps), MEMBER(SearchBlock, stride_px),
-         MEMBER(SearchBlock, thickness), MEMBER(SearchBlock, bounds),
-         MEMBER(SearchBlock, billboard), MEMBER(SearchBlock, pyramid_offsets)}}},
-      {"CapturePush",
-       {sizeof(CapturePush),
-        {MEMBER(CapturePush, first_triangle), MEMBER(CapturePush, peel_width)}}},
-      {"CubeBlock",
-       {sizeof(CubeBlock),
-        {MEMBER(CubeBlock, centre_resolution), MEMBER(CubeBlock, right), MEMBER(CubeBlock, down),
-         MEMBER(CubeBlock, forward), MEMBER(CubeBlock, ray_count)}}},
-      {"PinholeBlock", {sizeof(PinholeBlock), {PINHOLE(PinholeBlock)}}},
-      {"SpocBlock",
-       {sizeof(SpocBlock), {PINHOLE(SpocBlock), MEMBER(SpocBlock, pole), MEMBER(SpocBlock, ramp)}}},
-      {"OrthographicBlock",
-       {sizeof(OrthographicBlock),
-        {MEMBER(OrthographicBlock, eye_near), MEMBER(OrthographicBlock, right_far),
-         MEMBER(OrthographicBlock, down), MEMBER(OrthographicBlock, forward),
-         MEMBER(OrthographicBlock, scale)}}},
-      {"GraphNodeBlock",
-       {sizeof(GraphNodeBlock),
-        {MEMBER(GraphNodeBlock, eye_exit), MEMBER(GraphNodeBlock, entry),
-         MEMBER(GraphNodeBlock, exit_plane), MEMBER(GraphNodeBlock, links),
-         MEMBER(GraphNodeBlock, seam)}}},
-      {"GraphPieceBlock",
-       {sizeof(GraphPieceBlock),
-        {MEMBER(GraphPieceBlock, rows), MEMBER(GraphPieceBlock, counts),
-         MEMBER(GraphPieceBlock, clips), MEMBER(GraphPieceBlock, chain)}}},
-      {"GraphBlock",
-       {sizeof(GraphBlock),
-        {PINHOLE(GraphBlock), MEMBER(GraphBlock, counts), MEMBER(GraphBlock, nodes),
-         MEMBER(GraphBlock, pieces)}}},
-      {"CameraCase",
-       {sizeof(CameraCase),
-        {MEMBER(CameraCase, world), MEMBER(CameraCase, pixel_depth),
-         MEMBER(CameraCase, direction)}}},
-      {"CameraAnswer",
-       {sizeof(CameraAnswer),
-        {MEMBER(CameraAnswer, projected), MEMBER(CameraAnswer, unprojected),
-         MEMBER(CameraAnswer, speed)}}},
-      {"FisheyeBlock",
-       {sizeof(FisheyeBlock),
-        {MEMBER(FisheyeBlock, eye_near), MEMBER(FisheyeBlock, right_far),
-         MEMBER(FisheyeBlock, down), MEMBER(FisheyeBlock, forward), MEMBER(FisheyeBlock, lens),
-         MEMBER(FisheyeBlock, image)}}},
-  };
+// The C++ side, by GLSL struct name: the shared blocks as device_interface.h and camera_case.h
+// list them, and every suite camera's own as its registry entry gives them, so a new camera's
+// block is compared with no edit here.
+const std::map<std::string, BlockLayout>& cpp_layouts() {
+  static const std::map<std::string, BlockLayout> table = [] {
+    std::vector<BlockLayout> all = shared_block_layouts();
+    for (BlockLayout& b : contract_block_layouts()) all.push_back(std::move(b));
+    for (const CameraEntry& e : testing::suite_cameras())
+      if (e.block_layouts)
+        for (BlockLayout& b : e.block_layouts()) all.push_back(std::move(b));
+    std::map<std::string, BlockLayout> by_name;
+    for (BlockLayout& b : all) by_name.emplace(b.name, std::move(b));
+    return by_name;
+  }();
   return table;
 }
 
@@ -171,7 +110,7 @@ class Reflection {
 
 // Every difference between the GLSL struct `id` and the C++ struct of the same name.
 std::vector<std::string> compare(const Reflection& r, const std::string& id,
-                                 const StructLayout& cpp) {
+                                 const BlockLayout& cpp) {
   std::vector<std::string> diffs;
   const std::string name = r.name(id);
   const json& members = r.type(id).at("members");
@@ -223,8 +162,8 @@ TEST(DeviceLayout, EveryKernelBlockMatchesItsCppStruct) {
 }
 
 TEST(DeviceLayout, EveryBlockComesFromTheSharedHeader) {
-  // A uniform block is one member of a shared struct; a storage buffer of structs holds shared
-  // structs; so no kernel declares a layout the C++ side does not see.
+  // A uniform block is one member of an OCCAM_BLOCK struct; a storage buffer of structs holds
+  // such structs; so no kernel declares a layout the C++ side does not see.
   for (const auto& spv : spirv_files()) {
     SCOPED_TRACE(spv.filename().string());
     const json j = reflect(spv);
@@ -239,10 +178,11 @@ TEST(DeviceLayout, EveryBlockComesFromTheSharedHeader) {
           if (std::string(kind) == "ubos") {
             EXPECT_TRUE(members.size() == 1 && shared)
                 << "uniform block " << block.at("name")
-                << " is not one struct of shaders/device_interface.h";
+                << " is not one block of OCCAM_BLOCK (shared, or its camera's through the "
+                   "registry)";
           } else if (r.is_struct(type)) {
             EXPECT_TRUE(shared) << "storage buffer " << block.at("name") << " holds struct "
-                                << r.name(type) << ", not one of shaders/device_interface.h";
+                                << r.name(type) << ", not one of OCCAM_BLOCK";
           }
         }
       }
@@ -261,6 +201,25 @@ TEST(DeviceLayout, EveryCppStructIsUsedBySomeKernel) {
   }
   for (const auto& [name, layout] : cpp_layouts())
     EXPECT_TRUE(seen.contains(name)) << name << " is laid out by no kernel in " << OCCAM_SPIRV_DIR;
+}
+
+TEST(DeviceLayout, EveryCameraDeclaresItsBlockLayout) {
+  // A camera entry without layouts would leave its block to the kernels alone; two blocks of one
+  // name (a camera reusing another's struct name for other members) would compare only one.
+  std::map<std::string, BlockLayout> seen;
+  for (const CameraEntry& e : testing::suite_cameras()) {
+    ASSERT_TRUE(e.block_layouts) << e.name << " declares no block layout (TextCamera)";
+    for (const BlockLayout& b : e.block_layouts()) {
+      const auto [it, added] = seen.emplace(b.name, b);
+      if (added) continue;
+      EXPECT_EQ(it->second.size, b.size) << e.name << ": " << b.name << " has two layouts";
+      ASSERT_EQ(it->second.members.size(), b.members.size()) << e.name << ": " << b.name;
+      for (size_t i = 0; i < b.members.size(); ++i)
+        EXPECT_TRUE(it->second.members[i].name == b.members[i].name &&
+                    it->second.members[i].offset == b.members[i].offset)
+            << e.name << ": " << b.name << " has two layouts";
+    }
+  }
 }
 
 TEST(DeviceLayout, EveryCameraWritesTheBlockItsKernelsRead) {

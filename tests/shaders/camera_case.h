@@ -15,21 +15,25 @@ namespace occam::device {
 // camera_contract.comp's bindings, after the camera's block at kCameraBinding.
 OCCAM_CONST int kContractCases = 1, kContractAnswers = 2, kContractBindings = 3;
 
-struct CameraCase {
-  vec4 world;        // xyz: point to project and to measure ray speed at
-  vec4 pixel_depth;  // xy pixel, z depth: input of unproject
-  vec4 direction;    // xyz: world direction for ray speed
-};
+#define OCCAM_CAMERA_CASE_MEMBERS(M, A)                                        \
+  M(vec4, world)       /* xyz: point to project and to measure ray speed at */ \
+  M(vec4, pixel_depth) /* xy pixel, z depth: input of unproject */             \
+  M(vec4, direction)   /* xyz: world direction for ray speed */
+OCCAM_BLOCK(CameraCase, OCCAM_CAMERA_CASE_MEMBERS);
 
-struct CameraAnswer {
-  vec4 projected;    // xy pixel, z depth, w 1 if in the domain
-  vec4 unprojected;  // xyz point, w 1 if in the domain
-  vec4 speed;        // x pixels per unit length, w 1 if in the domain
-};
+#define OCCAM_CAMERA_ANSWER_MEMBERS(M, A)                            \
+  M(vec4, projected)   /* xy pixel, z depth, w 1 if in the domain */ \
+  M(vec4, unprojected) /* xyz point, w 1 if in the domain */         \
+  M(vec4, speed)       /* x pixels per unit length, w 1 if in the domain */
+OCCAM_BLOCK(CameraAnswer, OCCAM_CAMERA_ANSWER_MEMBERS);
 
 #ifdef __cplusplus
 static_assert(sizeof(CameraCase) == 48 && offsetof(CameraCase, direction) == 32);
 static_assert(sizeof(CameraAnswer) == 48 && offsetof(CameraAnswer, speed) == 32);
+// camera_contract.comp's storage blocks, for the layout test.
+inline std::vector<BlockLayout> contract_block_layouts() {
+  return {CameraCase::block_layout(), CameraAnswer::block_layout()};
+}
 }  // namespace occam::device
 #endif
 

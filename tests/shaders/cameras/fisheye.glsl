@@ -11,14 +11,16 @@
 #include "device_dialect.h"
 #endif
 
-struct FisheyeBlock {
-  vec4 eye_near;   // xyz eye, w near
-  vec4 right_far;  // xyz right axis, w far
-  vec4 down;       // xyz image-down axis
-  vec4 forward;    // xyz optical axis
-  vec4 lens;       // pixels per radian, largest angle off the axis, image centre
-  vec4 image;      // width, height
-};
+// The block's one member list (OCCAM_BLOCK, device_interface.h): the struct on both sides, and
+// its layout for tests/layout.
+#define FISHEYE_MEMBERS(M, A)                                                  \
+  M(vec4, eye_near)  /* xyz eye, w near */                                     \
+  M(vec4, right_far) /* xyz right axis, w far */                               \
+  M(vec4, down)      /* xyz image-down axis */                                 \
+  M(vec4, forward)   /* xyz optical axis */                                    \
+  M(vec4, lens)      /* pixels per radian, largest angle off the axis, centre */ \
+  M(vec4, image)     /* width, height */
+OCCAM_BLOCK(FisheyeBlock, FISHEYE_MEMBERS);
 
 #ifdef __cplusplus
 FisheyeBlock cam;
