@@ -126,6 +126,7 @@ bool cam_ray_speed(vec3 p, vec3 dir, OUT(real) speed) {
 
 // hierarchical walks this camera's rays stretch by stretch (common/stretch_walk.glsl).
 #define CAM_STRETCH_BOUND 1
+#include "common/stretch_margin.glsl"
 
 // The displaced radius r' = r + D g f(r) over pinhole radii [r_lo, r_hi] and ramp values
 // [g_lo, g_hi], clamped at 0 (below it nothing projects): r' increases with r at every g in
@@ -177,7 +178,8 @@ vec2 spoc_reference_pixel(vec3 v) {
 // stretch to the segment [a, b]; the radial map keeps each point's direction from the pole and
 // moves its radius r, within [distance from the pole to [a, b], the farther end's], to r' within
 // spoc_radius_range at the ramp values of the depth interval (g is monotone in z). The image so
-// lies in the sector spoc_sector_box bounds, which the margins widen past float rounding.
+// lies in the sector spoc_sector_box bounds, which the shared margins widen past float rounding
+// (common/stretch_margin.glsl).
 bool cam_stretch_bound(vec3 origin, vec3 dir, real t0, real t1, OUT(vec4) box, OUT(vec2) depth) {
   box = vec4(real(0));
   depth = vec2(real(0));
@@ -193,10 +195,8 @@ bool cam_stretch_bound(vec3 origin, vec3 dir, real t0, real t1, OUT(vec4) box, O
   if (!(t1 >= t0)) return false;
   vec3 va = cam_to_view(origin + t0 * dir), vb = cam_to_view(origin + t1 * dir);
   real z_lo = max(near, min(va.z, vb.z)), z_hi = min(far, max(va.z, vb.z));
-  real z_margin = kStretchMarginRelative * z_hi;
-  depth = vec2(z_lo - z_margin, z_hi + z_margin);
-  real unbounded = real(3.0e38);
-  box = vec4(-unbounded, -unbounded, unbounded, unbounded);  // if rounding leaves no finite box
+  depth = stretch_depth_with_margin(z_lo, z_hi);
+  box = stretch_unbounded_box();
   if (!(min(va.z, vb.z) > real(0))) return true;
   vec2 a = spoc_reference_pixel(va), b = spoc_reference_pixel(vb);
   vec2 pole = vec2(cam.pole), ab = b - a;
@@ -204,11 +204,7 @@ bool cam_stretch_bound(vec3 origin, vec3 dir, real t0, real t1, OUT(vec4) box, O
   real s = len2 > real(0) ? clamp(dot(pole - a, ab) / len2, real(0), real(1)) : real(0);
   real r_lo = length(a + s * ab - pole), r_hi = max(length(a - pole), length(b - pole));
   vec2 rho = spoc_radius_range(r_lo, r_hi, spoc_ramp(depth.x), spoc_ramp(depth.y));
-  vec4 sector = spoc_sector_box(a, b, rho);
-  real scale = max(max(abs(sector.x), abs(sector.y)), max(abs(sector.z), abs(sector.w)));
-  real margin = kStretchMarginPx + kStretchMarginRelative * scale;
-  vec4 padded = sector + vec4(-margin, -margin, margin, margin);
-  if (!any(isinf(padded)) && !any(isnan(padded))) box = padded;
+  box = stretch_box_with_margin(spoc_sector_box(a, b, rho));
   return true;
 }
 
