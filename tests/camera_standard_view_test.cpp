@@ -51,13 +51,19 @@ void expect_ndc_is_projection(const Camera<double>& camera, const glm::dmat4& to
   EXPECT_NEAR(divided(to_ndc, *cam->unproject(centre, cam->far_depth())).z, 1.0, 1e-9);
 }
 
-// Where the projection is one matrix (the pinhole's and the orthographic's at least), it is
-// the camera's.
+// A camera of straight rays that is one projective piece (world lines image to lines, along
+// which 1/w is affine, in one capture pass) is one projective map: the pinhole, the orthographic
+// camera. It must give that matrix; any camera that gives one is held to it.
+bool is_one_projective_map(const Camera<double>& camera) {
+  const CameraCaps caps = camera.caps();
+  return caps.linear_rays && caps.perspective_dda && camera.capture_passes() == 1;
+}
+
 TEST_P(StandardView, WorldToNdcIsTheProjection) {
   const std::string name(GetParam().entry.name);
   const std::optional<glm::dmat4> to_ndc = cam->world_to_ndc();
-  if (name == "pinhole" || name == "orthographic") {
-    ASSERT_TRUE(to_ndc) << name;
+  if (is_one_projective_map(*cam)) {
+    ASSERT_TRUE(to_ndc) << name << " is one projective map, yet gives no world_to_ndc";
   }
   if (!to_ndc) GTEST_SKIP() << name << " has no linear projection";
   expect_ndc_is_projection(*cam, *to_ndc);

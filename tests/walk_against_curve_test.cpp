@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "cameras/registry.h"
+#include "impostor/placement.h"
 #include "intersect/cpu_intersect.h"
 #include "jobs/compare_job.h"
 #include "support/impostor_fixture.h"
@@ -37,21 +38,23 @@ void PrintTo(const WalkCase& c, std::ostream* os) {
   *os << c.name;
 }
 
-// The SPOC's bump profile with its ramp across the object, and its linear profile whose hole
-// covers the pixels around the pole at every depth (the camera's own contract set): a stretch
-// that jumps the hole has a box that cannot shrink.
+// Every suite camera at its defaults, so a new camera is walked with no edit here; and the SPOC's
+// bump profile with its ramp across the object, and its linear profile whose hole covers the
+// pixels around the pole at every depth (the camera's own contract set): a stretch that jumps the
+// hole has a box that cannot shrink.
 std::vector<WalkCase> walk_cases() {
+  std::vector<WalkCase> cases;
+  for (const CameraEntry& e : testing::suite_cameras())
+    cases.push_back({std::string(e.name), std::string(e.name), {}});
   ParamSet bump(SourceLocation{"test"});
   bump.set("profile", std::string("bump"));
   bump.set("displacement", 0.5);
   bump.set("ramp_start", -0.3);
   bump.set("ramp_end", 0.3);
-  ParamSet hole;
+  cases.push_back({"spoc_bump", "spoc", bump});
   for (NamedParams& s : find_camera("spoc").contract_parameter_sets())
-    if (s.name == "linear_hole") hole = std::move(s.params);
-  return {{"pinhole", "pinhole", {}},           {"spoc_bump", "spoc", bump},
-          {"spoc_linear_hole", "spoc", hole},   {"graph", "graph", {}},
-          {"orthographic", "orthographic", {}}, {"fisheye", "fisheye", {}}};
+    if (s.name == "linear_hole") cases.push_back({"spoc_linear_hole", "spoc", std::move(s.params)});
+  return cases;
 }
 
 // The fisheye (a test camera: straight rays with curved images, neither projective pieces nor a
@@ -78,7 +81,6 @@ TEST_P(HierarchicalAgainstCurve, FindsEveryHitCurveFinds) {
   CompareJob job;
   const Scene scene = compare_scene(job);
   const WalkCase& c = GetParam();
-  ASSERT_TRUE(c.camera != "spoc" || !c.params.values().empty()) << "a SPOC set is gone";
   Fixture f(scene.objects[0].mesh, job.reflector.center, 256, c.camera, c.params);
   const SecondaryRays rays =
       make_secondary_rays(job.reflector, scene.eye, 96, SecondaryKind::kReflect);
@@ -194,7 +196,7 @@ TEST_P(DdaAgainstCurve, AnswersWhatCurveAnswers) {
   // The methods part at silhouettes, where one steps into a texel the other bisects past: 96.9%
   // agree on the pinhole and 97.1% on the graph camera.
   EXPECT_GT(double(both) / double(either), 0.96);
-  if (GetParam() == "graph") {
+  if (f.impostor.camera_f().capture_passes() > 1) {
     EXPECT_GT(multi_span, 20u) << "rays should cross from frustum to frustum";
   }
   RecordProperty("only_dda", std::to_string(only_dda));
@@ -205,8 +207,18 @@ TEST_P(DdaAgainstCurve, AnswersWhatCurveAnswers) {
   RecordProperty("median_position_diff", testing::sci(diffs[diffs.size() / 2]));
 }
 
-INSTANTIATE_TEST_SUITE_P(Cameras, DdaAgainstCurve,
-                         ::testing::Values("pinhole", "orthographic", "graph"));
+// Every suite camera dda runs on (perspective_dda): the pinhole, the orthographic and the graph
+// camera, and a new one with no edit here.
+std::vector<std::string> dda_cameras() {
+  std::vector<std::string> names;
+  const BoundingSphere unit{{0, 0, 0}, 1.0};
+  for (const CameraEntry& e : testing::suite_cameras())
+    if (make_camera<float>(e, place_camera(e, unit, {0.3, 0.35, 1.0}, 64))->caps().perspective_dda)
+      names.emplace_back(e.name);
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Cameras, DdaAgainstCurve, ::testing::ValuesIn(dda_cameras()));
 
 // Rays that cross the linear SPOC's hole (the line from its centre of projection through the
 // pole, where no pixel has a preimage): a stretch across it has an image box that cannot shrink,
@@ -216,9 +228,10 @@ TEST(HierarchicalAcrossTheHole, FindsEveryHitCurveFinds) {
   CompareJob job;
   const Scene scene = compare_scene(job);
   const std::vector<WalkCase> cases = walk_cases();
-  const WalkCase& c = *std::find_if(cases.begin(), cases.end(),
-                                    [](const auto& w) { return w.name == "spoc_linear_hole"; });
-  ASSERT_FALSE(c.params.values().empty()) << "the SPOC's linear_hole set is gone";
+  const auto found = std::find_if(cases.begin(), cases.end(),
+                                  [](const auto& w) { return w.name == "spoc_linear_hole"; });
+  ASSERT_NE(found, cases.end()) << "the SPOC's linear_hole set is gone";
+  const WalkCase& c = *found;
   Fixture f(scene.objects[0].mesh, job.reflector.center, 256, c.camera, c.params);
   const BoundingSphere bounds = scene.bounding_sphere();
   const glm::dvec3 to_eye = glm::normalize(job.reflector.center - bounds.center);
