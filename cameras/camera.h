@@ -37,9 +37,10 @@ struct CameraCaps {
   // stretch_bound bounds every stretch of a world ray conservatively (the SPOC), so hierarchical
   // walks curved rays stretch by stretch; without it they get the grouped march.
   bool stretch_bound = false;
-  // Every pixel's ray has one direction, an orthographic axis: depth is measured from an image
-  // plane, not from an eye, so a far plane far out costs float depth resolution everywhere.
-  bool parallel_rays = false;
+  // An image axis is orthographic: along it a pixel moves with the world point's position, not
+  // with its angle from an eye (the orthographic camera's both axes, a push-broom's one), so a
+  // far plane far out costs float pixel resolution everywhere.
+  bool orthographic_axis = false;
 };
 
 template <typename T>

@@ -46,13 +46,13 @@ bool known_failure(const PrecisionRow& r) {
 
 // The regime occam's own runs are in: objects rebased to the origin, near at 1e-3 bounding radii
 // or more. Outside it are the known failures, objects left off the origin, a far plane 1e6 out
-// under an orthographic axis (CameraCaps::parallel_rays), speed jumps at a graph's planes and its
-// split seam.
+// under an orthographic axis (CameraCaps::orthographic_axis), speed jumps at a graph's planes and
+// its split seam.
 bool in_occams_regime(const PrecisionRow& r) {
   if (known_failure(r) || r.axis == "offset, not rebased" || finding_axis(r) == "seam" ||
       finding_axis(r) == "pole")
     return false;
-  if (r.axis == "depth range" && r.parallel_rays) return false;
+  if (r.axis == "depth range" && r.orthographic_axis) return false;
   return !(r.axis == "beside a plane (depth)" && over_budget(r.result, r.width) == "speed");
 }
 

@@ -50,7 +50,7 @@ class OrthographicCamera final : public TextCamera<T, device_math::OrthographicM
             .perspective_dda = true,
             .raster_capture = true,
             .lines_image_to_lines = true,
-            .parallel_rays = true};
+            .orthographic_axis = true};
   }
 
   PixelRay<T> ray(const Vec2<T>& pixel) const override;

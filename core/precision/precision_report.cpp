@@ -38,7 +38,7 @@ std::vector<PrecisionRow> measure_precision_table(size_t samples, uint64_t seed)
           row.result = measure_float_precision(*cam_d, *cam_f, c.samples, c.camera_position);
           row.width = cam_d->width();
           row.pieces = cam_d->capture_passes();
-          row.parallel_rays = cam_d->caps().parallel_rays;
+          row.orthographic_axis = cam_d->caps().orthographic_axis;
           // Where the worst point lay before its displacement: its reference pinhole's radius.
           if (const auto* with_pole = dynamic_cast<const HasImagePole<double>*>(cam_d.get()))
             row.worst_pixel_from_pole =

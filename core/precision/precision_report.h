@@ -15,10 +15,10 @@ struct PrecisionRow {
   std::string axis;
   std::string value;
   FloatPrecision result;
-  std::string refused;         // the camera's error when it cannot be built for this case
-  int width = 0;               // the camera's image width
-  int pieces = 1;              // the camera's projective pieces (Camera::capture_passes)
-  bool parallel_rays = false;  // CameraCaps::parallel_rays: an orthographic axis
+  std::string refused;             // the camera's error when it cannot be built for this case
+  int width = 0;                   // the camera's image width
+  int pieces = 1;                  // the camera's projective pieces (Camera::capture_passes)
+  bool orthographic_axis = false;  // CameraCaps::orthographic_axis
   // The worst pixel's point's distance from the pole in its reference pinhole (px), where the
   // camera has a pole.
   double worst_pixel_from_pole = -1;
