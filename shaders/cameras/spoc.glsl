@@ -126,6 +126,7 @@ bool cam_ray_speed(vec3 p, vec3 dir, OUT(real) speed) {
 
 // hierarchical walks this camera's rays stretch by stretch (common/stretch_walk.glsl).
 #define CAM_STRETCH_BOUND 1
+#include "common/stretch_depth_clip.glsl"
 #include "common/stretch_margin.glsl"
 
 // The displaced radius r' = r + D g f(r) over pinhole radii [r_lo, r_hi] and ramp values
@@ -174,7 +175,7 @@ vec2 spoc_reference_pixel(vec3 v) {
 // A conservative bound over the stretch t in [t0, t1] of origin + t dir: every point of it that
 // projects has its pixel in box (xy least, zw greatest) and its depth in depth; false when none
 // projects. The depth, the reference pinhole's z, is affine in t, so the stretch is clipped to
-// [near, far] exactly and the depths span its ends'. The reference pinhole images the clipped
+// [near, far] exactly (common/stretch_depth_clip.glsl) and the depths span its ends'. The reference pinhole images the clipped
 // stretch to the segment [a, b]; the radial map keeps each point's direction from the pole and
 // moves its radius r, within [distance from the pole to [a, b], the farther end's], to r' within
 // spoc_radius_range at the ramp values of the depth interval (g is monotone in z). The image so
@@ -183,18 +184,9 @@ vec2 spoc_reference_pixel(vec3 v) {
 bool cam_stretch_bound(vec3 origin, vec3 dir, real t0, real t1, OUT(vec4) box, OUT(vec2) depth) {
   box = vec4(real(0));
   depth = vec2(real(0));
-  real z_origin = cam_to_view(origin).z, z_rate = dot(dir, vec3(cam.forward));
-  real near = cam.eye_near.w, far = cam.right_far.w;
-  if (z_rate != real(0)) {
-    real ta = (near - z_origin) / z_rate, tb = (far - z_origin) / z_rate;
-    t0 = max(t0, min(ta, tb));
-    t1 = min(t1, max(ta, tb));
-  } else if (!cam_in_depth_range(z_origin)) {
-    return false;
-  }
-  if (!(t1 >= t0)) return false;
-  vec3 va = cam_to_view(origin + t0 * dir), vb = cam_to_view(origin + t1 * dir);
-  real z_lo = max(near, min(va.z, vb.z)), z_hi = min(far, max(va.z, vb.z));
+  vec3 va, vb;
+  if (!stretch_clip_to_depth_range(origin, dir, t0, t1, va, vb)) return false;
+  real z_lo = max(cam.eye_near.w, min(va.z, vb.z)), z_hi = min(cam.right_far.w, max(va.z, vb.z));
   depth = stretch_depth_with_margin(z_lo, z_hi);
   box = stretch_unbounded_box();
   if (!(min(va.z, vb.z) > real(0))) return true;
