@@ -1,5 +1,6 @@
 #include "python_answers.h"
 
+#include <fmt/format.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
@@ -90,6 +91,14 @@ void bind_answers(py::module_& m) {
       "A search method's answers to rays, one per ray; the arrays are read-only views of the "
       "library's (t and position 0 where hit is False).")
       .def("__len__", [](const PythonAnswers& a) { return a.run.outcomes.size(); })
+      .def("__repr__",
+           [](const PythonAnswers& a) {
+             size_t hits = 0;
+             for (const RayOutcome& o : a.run.outcomes) hits += o.hit();
+             return fmt::format("occam.Answers(method='{}', device='{}', {} of {} rays hit)",
+                                method_name(a.point.settings.intersect.method),
+                                a.point.text("intersect.device"), hits, a.run.outcomes.size());
+           })
       .def_property_readonly("method",
                              [](const PythonAnswers& a) {
                                return std::string(method_name(a.point.settings.intersect.method));

@@ -186,6 +186,13 @@ void bind_impostor(py::module_& m) {
       .def_property_readonly(
           "camera", [](const PythonImpostor& i) { return i.point.settings.impostor.camera; })
       .def_property_readonly("keys", [](const PythonImpostor& i) { return keys_dict(i.keys); })
+      .def("__repr__",
+           [](const PythonImpostor& i) {
+             const ImpostorImage& image = i.capture->impostor.image();
+             return fmt::format("occam.Impostor(camera='{}', {}x{}, {} texels covered)",
+                                i.point.settings.impostor.camera, image.width, image.height,
+                                image.covered_count());
+           })
       .def_property_readonly("width", [](py::object self) { return image_of(self).width; })
       .def_property_readonly("height", [](py::object self) { return image_of(self).height; })
       .def_property_readonly(

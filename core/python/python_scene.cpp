@@ -152,6 +152,13 @@ void bind_scene(py::module_& m) {
       .def_property_readonly(
           "keys", [](const PythonScene& s) { return keys_dict(s.keys); },
           "The keys given, checked and coerced.")
+      .def("__repr__",
+           [](const PythonScene& s) {
+             return fmt::format("occam.Scene(object={}, rays={}, eye_resolution={})",
+                                to_string(s.point.at("scene.object")),
+                                to_string(s.point.at("scene.rays")),
+                                s.point.settings.scene.eye_resolution);
+           })
       .def_property_readonly(
           "warnings", [](const PythonScene& s) { return s.point.warnings; },
           "What planning warned of (an eye that sees nothing of the object, a mesh rounded).")
@@ -174,6 +181,12 @@ void bind_scene(py::module_& m) {
   py::class_<PythonRays, std::shared_ptr<PythonRays>>(
       m, "Rays", "The secondary rays of a scene's eye, one per eye pixel that sees the reflector.")
       .def("__len__", [](const PythonRays& r) { return r.truth->rays.rays.size(); })
+      .def("__repr__",
+           [](const PythonRays& r) {
+             return fmt::format("occam.Rays({} {}ed rays of a {}x{} eye)",
+                                r.truth->rays.rays.size(), r.point.text("scene.rays"),
+                                r.truth->rays.width, r.truth->rays.height);
+           })
       .def_property_readonly("kind", [](const PythonRays& r) { return r.point.text("scene.rays"); })
       .def_property_readonly("keys", [](const PythonRays& r) { return keys_dict(r.keys); })
       .def_property_readonly("width", [](const PythonRays& r) { return r.truth->rays.width; })

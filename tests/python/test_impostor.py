@@ -104,3 +104,13 @@ def test_a_capture_that_covers_nothing_warns(two_spheres):
         empty = occam.capture(two_spheres, camera="pinhole", resolution=32, fx=1e-6)
     assert empty.covered_texels == 0
     assert occam.capture(two_spheres, camera="pinhole", resolution=32).covered_texels > 0
+
+
+def test_the_objects_say_what_they_are(two_spheres):
+    impostor = occam.capture(two_spheres, camera="pinhole", resolution=32)
+    rays = two_spheres.rays()
+    answers = impostor.intersect(rays, method="curve", device="cpu")
+    assert "two_spheres" in repr(two_spheres) and "reflect" in repr(two_spheres)
+    assert f"{len(rays)} reflected rays" in repr(rays)
+    assert f"32x32, {impostor.covered_texels} texels covered" in repr(impostor)
+    assert f"{answers.hit.sum()} of {len(rays)} rays hit" in repr(answers)
