@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "cameras/registry.h"
+#include "experiment/plan/canonical.h"
 #include "experiment/plan/capture_estimate.h"
 #include "experiment/plan/motion.h"
 #include "experiment/plan/plan_checks.h"
@@ -32,23 +33,6 @@ namespace {
 // neither its id nor its scene's depends on them (as experiment.name, which is in neither).
 constexpr const char* kImportMemoryKey = "scene.import_memory";
 const std::vector<std::string> kKeysOutsideTheId = {kImportMemoryKey};
-
-// `params` as canonical JSON, only the keys starting with `prefix` and none with an `except`.
-std::string canonical_of(const std::map<std::string, ParamValue>& params,
-                         const std::string& prefix = "",
-                         const std::vector<std::string>& except = {}) {
-  std::string s = "{";
-  for (const auto& [key, v] : params) {
-    const std::string& k = key;  // clang 15 cannot capture a structured binding (P1091)
-    if (!prefix.empty() && k.rfind(prefix, 0) != 0) continue;
-    if (std::any_of(except.begin(), except.end(),
-                    [&](const std::string& e) { return k.rfind(e, 0) == 0; }))
-      continue;
-    if (s.size() > 1) s += ",";
-    s += "\"" + k + "\":" + value_json(v);
-  }
-  return s + "}";
-}
 
 std::map<std::string, ParamValue> values_of(const std::map<std::string, LocatedValue>& located) {
   std::map<std::string, ParamValue> values;
@@ -94,51 +78,13 @@ std::unique_ptr<Camera<double>> placed_camera(const std::map<std::string, Locate
   return make_camera<double>(camera, params, located.at("impostor.camera").where);
 }
 
-std::string pose_json(const glm::dmat4& m) {
-  std::string s = "[";
-  for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 4; ++r) s += fmt::format("{}{:.17g}", c + r ? "," : "", m[c][r]);
-  return s + "]";
-}
-
-// Each frame's stage keys: the object at its pose, the rays and truth of its eye there, its
-// reference, and the capture (or cube map) of its capture frame's pose. Frames, and points, that
-// share a key share the stage; without an eye path or motion the keys are the scene's.
-void key_frames(Point& p, std::vector<Frame> frames, const std::string& camera, bool envmap) {
-  const bool truth = p.settings.metrics.ground_truth;
-  const bool analytic = p.settings.metrics.truth == Truth::kAnalytic;
-  const std::string res = std::to_string(p.settings.impostor.resolution);
-  const std::string reference_res = std::to_string(p.settings.metrics.reference_resolution);
-  const std::string band_res =
-      p.settings.metrics.band_unit == LengthUnit::kTexels ? "/band_texels_of/" + res : "";
-  std::map<std::string, ParamValue> capture;  // what a capture depends on besides the scene
-  for (const auto& [k, v] : p.params)
-    if ((k.rfind("impostor.", 0) == 0 && k.rfind("impostor.capture_", 0) != 0) ||
-        k.rfind(camera + ".", 0) == 0 || k == "metrics.capture_error")
-      capture[k] = v;
-  for (Frame& f : frames) {
-    const std::string wobble =
-        f.wobble_frame == 0 ? ""
-                            : fmt::format("/wobble/{:.17g},{:.17g},{:.17g}/{}", f.wobble.amplitude,
-                                          f.wobble.wavenumber, f.wobble.rate, f.wobble_frame);
-    f.scene_key = f.pose == glm::dmat4(1.0) && wobble.empty()
-                      ? p.scene_key
-                      : hash_hex(p.scene_key + "/pose/" + pose_json(f.pose) + wobble);
-    const std::string eye = p.has_eye_path() ? "/eye/" + value_json(f.eye) : "";
-    const std::string truth_base = analytic ? hash_hex(f.scene_key + "/analytic") : f.scene_key;
-    f.truth_key = !truth ? "" : eye.empty() ? truth_base : hash_hex(truth_base + eye);
-    // The reference has its own resolution: the impostor's matters only to a band in its texels.
-    if (truth)
-      f.reference_key = hash_hex(f.truth_key + "/reference/" + reference_res + band_res + "/" +
-                                 canonical_of(p.params, "metrics.band"));
-  }
-  for (Frame& f : frames) {
-    const std::string& scene = frames[f.capture_frame].scene_key;
-    if (envmap)
-      f.envmap_key = hash_hex(scene + "/envmap/" + res);
-    else
-      f.capture_key = hash_hex(scene + canonical_of(capture));
-  }
+// Each frame's stage keys, stage by stage in the table's order (a key may read its upstream
+// stages' keys of any frame): frames, and points, that share a key share the stage.
+void key_frames(Point& p, std::vector<Frame> frames) {
+  for (const StageDef& stage : stage_table())
+    if (stage.make_key)
+      for (size_t f = 0; f < frames.size(); ++f)
+        frames[f].*stage.key = stage.make_key(p, frames, f);
   p.capture_key = frames[0].capture_key;
   p.envmap_key = frames[0].envmap_key;
   p.frames = std::move(frames);
@@ -349,7 +295,7 @@ void plan_point(std::map<std::string, LocatedValue>& located, PlanState& state) 
                canonical_of(p.params, "shape.") +
                (face_camera.empty() ? "" : canonical_of(p.params, face_camera + ".")));
   check_truth(located, settings, shape);
-  key_frames(p, std::move(frames), camera, settings.intersect.method == Method::kEnvmap);
+  key_frames(p, std::move(frames));
   add_warnings(p, planned, located, state);
   state.plan.points.push_back(std::move(p));
 }

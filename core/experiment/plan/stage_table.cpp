@@ -1,5 +1,7 @@
 #include "experiment/plan/stage_table.h"
 
+#include "experiment/plan/stage_keys.h"
+
 namespace occam {
 
 namespace {
@@ -13,7 +15,7 @@ bool refracts(const PointSettings& s) {
 const std::array<StageDef, kStageCount>& stage_table() {
   using enum StageId;
   static const std::array<StageDef, kStageCount> table = {{
-      {kScene, "scene load", "scene", {}, &Frame::scene_key, "scene_key"},
+      {kScene, "scene load", "scene", {}, &Frame::scene_key, "scene_key", &scene_key_of},
       // Refracted rays are traced through the glass with the truth, under its key.
       {kRefraction,
        "refraction",
@@ -21,6 +23,7 @@ const std::array<StageDef, kStageCount>& stage_table() {
        {kScene},
        &Frame::truth_key,
        "truth_key",
+       nullptr,
        &refracts,
        "refraction",
        {"exact_ms", "exit_method_ms", "exit_capture_ms"}},
@@ -30,19 +33,22 @@ const std::array<StageDef, kStageCount>& stage_table() {
        "ground_truth",
        {kScene, kRefraction},
        &Frame::truth_key,
-       "truth_key"},
+       "truth_key",
+       &truth_key_of},
       {kReference,
        "reference",
        "reference",
        {kScene, kGroundTruth},
        &Frame::reference_key,
-       "reference_key"},
+       "reference_key",
+       &reference_key_of},
       {kCapture,
        "capture",
        "capture",
        {kScene},
        &Frame::capture_key,
        "capture_key",
+       &capture_key_of,
        nullptr,
        "capture",
        {"capture_wall_ms", "exact_ms"}},
@@ -51,13 +57,15 @@ const std::array<StageDef, kStageCount>& stage_table() {
        "envmap_capture",
        {kScene},
        &Frame::envmap_key,
-       "envmap_key"},
+       "envmap_key",
+       &envmap_key_of},
       {kIntersection,
        "intersection",
        "intersection",
        {kGroundTruth, kCapture, kEnvmapCapture},
        nullptr,
        "",
+       nullptr,
        nullptr,
        "metrics",
        {"intersection_wall_ms"}},

@@ -1,9 +1,10 @@
 #pragma once
 // The stages of an experiment point, declared once: each with its names, the stages whose outputs
-// it reads, the frame key by which frames and points share one run of it, and the times a
-// finished point records of it. Counting a plan's runs, the dry run's description and estimates,
-// the manifest's record of the runs and the shards' description loop over this table, so a new
-// stage is a row here and the builder that runs it (docs/adding-a-stage.md).
+// it reads, the frame key by which frames and points share one run of it and the function that
+// makes that key, and the times a finished point records of it. Keying a plan's frames, counting
+// its runs, the dry run's description and estimates, plan.json's keys, the manifest's record of
+// the runs and the shards' description loop over this table, so a new stage is a row here, its
+// key, and the builder that runs it with its cache (docs/adding-a-stage.md).
 #include <array>
 #include <cstddef>
 #include <string>
@@ -14,6 +15,8 @@
 #include "experiment/spec/point_settings.h"
 
 namespace occam {
+
+struct Point;
 
 enum class StageId {
   kScene,
@@ -36,6 +39,9 @@ struct StageDef {
   std::string Frame::*key = nullptr;
   // The key's name in plan.json's frames ("truth_key"); stages sharing a key share its name.
   std::string_view key_name;
+  // Its key for frame f of a point (experiment/plan/stage_keys.h), set by the plan in the
+  // table's order; null: the key is another stage's (refraction runs under the truth's).
+  std::string (*make_key)(const Point&, const std::vector<Frame>&, size_t f) = nullptr;
   // Whether a point with these settings runs it at all (null: wherever its frame has the key).
   bool (*runs_for)(const PointSettings&) = nullptr;
   // Where a finished point's metrics.json records the time of its first frame's run: the object
