@@ -1,5 +1,7 @@
 // The stage table (experiment/plan/stage_table.h): declared once, read by every loop over the
 // stages, each stage after the stages it reads.
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "experiment/plan/plan.h"
@@ -15,6 +17,21 @@ TEST(StageTable, EachStageIsAtItsIdAfterTheStagesItReads) {
     EXPECT_EQ(size_t(table[i].id), i) << table[i].name;
     for (StageId up : table[i].upstream)
       EXPECT_LT(size_t(up), i) << table[i].name << " reads a stage listed after it";
+  }
+}
+
+TEST(StageTable, EveryKeyIsMadeByARowThatReadsNoLaterKey) {
+  for (const StageDef& stage : stage_table()) {
+    if (!stage.key) continue;
+    const auto maker = std::find_if(stage_table().begin(), stage_table().end(), [&](const auto& s) {
+      return s.key == stage.key && s.make_key;
+    });
+    ASSERT_NE(maker, stage_table().end()) << stage.name << ": no row makes its key";
+    EXPECT_EQ(std::count_if(stage_table().begin(), stage_table().end(),
+                            [&](const auto& s) { return s.key == stage.key && s.make_key; }),
+              1)
+        << stage.name << ": its key is made twice";
+    for (StageId up : maker->upstream) EXPECT_LT(size_t(up), size_t(maker->id)) << maker->name;
   }
 }
 
