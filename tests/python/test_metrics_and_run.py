@@ -119,3 +119,9 @@ def test_a_results_folder_without_its_schema_or_rows_is_an_occam_error(tmp_path)
 def test_run_reports_progress_only_through_python(tmp_path, capfd):
     occam.run(_descriptor(tmp_path), results=tmp_path / "results", progress=lambda *_: None)
     assert "[1/3]" not in capfd.readouterr().out
+
+
+def test_a_set_key_that_is_not_a_string_is_an_occam_error(tmp_path):
+    with pytest.raises(occam.Error) as e:
+        occam.run(_descriptor(tmp_path), results=tmp_path / "results", set={1: 2})
+    assert e.value.expected == "a string"
