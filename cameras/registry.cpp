@@ -86,12 +86,16 @@ void unregister_camera(std::string_view name) {
       fmt::format("unregister_camera: no camera named '{}' was added by register_camera", name));
 }
 
-const CameraEntry& find_camera(std::string_view name, const SourceLocation& where) {
+std::vector<std::string> camera_names() {
   std::vector<std::string> names;
-  for (const CameraEntry& e : camera_registry()) {
+  for (const CameraEntry& e : camera_registry()) names.emplace_back(e.name);
+  return names;
+}
+
+const CameraEntry& find_camera(std::string_view name, const SourceLocation& where) {
+  for (const CameraEntry& e : camera_registry())
     if (e.name == name) return e;
-    names.emplace_back(e.name);
-  }
+  const std::vector<std::string> names = camera_names();
   throw Error(where, fmt::format("unknown camera '{}'{}; expected one of: {}", name,
                                  did_you_mean(std::string(name), names), join(names, ", ")));
 }

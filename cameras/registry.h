@@ -57,6 +57,8 @@ CameraEntry camera_entry() {
 }
 
 const std::vector<CameraEntry>& camera_registry();
+// The registered cameras' names, in the registry's order.
+std::vector<std::string> camera_names();
 
 // Adds a camera built outside the list in registry.cpp (a test's deliberately poor camera, a
 // plugin under trial), so every command that takes a camera by name reaches it. Its kernels are

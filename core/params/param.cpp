@@ -114,6 +114,12 @@ std::string ParamSpec::expected() const {
   return "?";
 }
 
+std::vector<std::string> ParamTable::names() const {
+  std::vector<std::string> names;
+  for (const ParamSpec& s : specs_) names.push_back(s.name);
+  return names;
+}
+
 const ParamSpec* ParamTable::find(const std::string& name) const {
   for (const ParamSpec& s : specs_)
     if (s.name == name) return &s;
@@ -172,8 +178,7 @@ bool in_range(const ParamSpec& s, double x) {
 ResolvedParams resolve(const ParamTable& table, const ParamSet& given, const std::string& context) {
   ResolvedParams out;
   out.context_ = context;
-  std::vector<std::string> known;
-  for (const ParamSpec& s : table.specs()) known.push_back(s.name);
+  const std::vector<std::string> known = table.names();
 
   for (const auto& [key, located] : given.values()) {
     const ParamSpec* spec = table.find(key);

@@ -45,6 +45,7 @@ class ParamTable {
   explicit ParamTable(std::vector<ParamSpec> specs) : specs_(std::move(specs)) {}
   const std::vector<ParamSpec>& specs() const { return specs_; }
   const ParamSpec* find(const std::string& name) const;
+  std::vector<std::string> names() const;  // the specs' names, in order
 
  private:
   std::vector<ParamSpec> specs_;

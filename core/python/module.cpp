@@ -35,7 +35,7 @@ py::list parameter_rows(const std::vector<ParamSpec>& specs) {
 
 py::list cameras() {
   py::list names;
-  for (const CameraEntry& e : camera_registry()) names.append(std::string(e.name));
+  for (const std::string& name : camera_names()) names.append(name);
   return names;
 }
 

@@ -20,16 +20,15 @@ namespace py = pybind11;
 
 namespace {
 
-// An Error naming the registered cameras unless `camera` is one of them.
+// find_camera's Error, as a KeyProblem naming the registered cameras, unless `camera` is one.
 void check_camera_name(const std::string& camera) {
-  std::vector<std::string> names;
-  for (const CameraEntry& e : camera_registry()) names.emplace_back(e.name);
-  if (std::find(names.begin(), names.end(), camera) != names.end()) return;
-  const std::string expected = "one of " + join(names, ", ");
-  throw KeyProblem(fmt::format("{}: unknown camera '{}'{}; expected {}",
-                               keyword_location("impostor.camera").str(), camera,
-                               did_you_mean(camera, names), expected),
-                   "impostor.camera", expected, suggested_name(did_you_mean(camera, names)));
+  try {
+    find_camera(camera, keyword_location("impostor.camera"));
+  } catch (const Error& e) {
+    const std::vector<std::string> names = camera_names();
+    throw KeyProblem(e.what(), "impostor.camera", "one of " + join(names, ", "),
+                     closest_name(camera, names));
+  }
 }
 
 // A plain keyword of capture(): the camera's parameter where its table has one, an [impostor]
@@ -40,15 +39,14 @@ auto capture_place(const std::string& camera) {
     if (own.find(name)) return camera + "." + name;
     const SchemaSection& impostor = *find_section("impostor");
     if (impostor.table.find(name)) return "impostor." + name;
-    std::vector<std::string> names;
-    for (const ParamTable* t : {&own, &impostor.table})
-      for (const ParamSpec& spec : t->specs()) names.push_back(spec.name);
+    std::vector<std::string> names = own.names();
+    for (const std::string& key : impostor.table.names()) names.push_back(key);
     const std::string expected = fmt::format(
         "a parameter of camera '{}' or a key of [impostor]: {}", camera, join(names, ", "));
     throw KeyProblem(
         fmt::format("{}: unknown key '{}'{}; expected {}", keyword_location(name).str(), name,
                     did_you_mean(name, names), expected),
-        name, expected, suggested_name(did_you_mean(name, names)));
+        name, expected, closest_name(name, names));
   };
 }
 

@@ -17,12 +17,6 @@ namespace py = pybind11;
 
 namespace {
 
-std::vector<std::string> names_of(const ParamTable& table) {
-  std::vector<std::string> names;
-  for (const ParamSpec& s : table.specs()) names.push_back(s.name);
-  return names;
-}
-
 // What `key` expects, and the closest valid name to what was given.
 struct Expectation {
   std::string expected, suggestion;
@@ -31,12 +25,14 @@ struct Expectation {
 Expectation expectation_in(const ParamTable& table, const std::string& section,
                            const std::string& name, const ParamValue& value) {
   const ParamSpec* spec = table.find(name);
-  if (!spec)
-    return {fmt::format("a key of [{}]: {}", section, join(names_of(table), ", ")),
-            suggested_name(did_you_mean(name, names_of(table)))};
+  if (!spec) {
+    const std::vector<std::string> names = table.names();
+    return {fmt::format("a key of [{}]: {}", section, join(names, ", ")),
+            closest_name(name, names)};
+  }
   const auto* text = std::get_if<std::string>(&value);
   return {spec->expected(),
-          text && !spec->choices.empty() ? suggested_name(did_you_mean(*text, spec->choices)) : ""};
+          text && !spec->choices.empty() ? closest_name(*text, spec->choices) : ""};
 }
 
 Expectation expectation_of(const std::string& key, const ParamValue& value) {
@@ -44,15 +40,13 @@ Expectation expectation_of(const std::string& key, const ParamValue& value) {
     return expectation_in(s->table, s->name, key.substr(s->name.size() + 1), value);
   const size_t dot = key.find('.');
   const std::string section = key.substr(0, dot);
-  std::vector<std::string> sections;
-  for (const SchemaSection& s : experiment_schema()) sections.push_back(s.name);
-  for (const CameraEntry& e : camera_registry()) {
+  for (const CameraEntry& e : camera_registry())
     if (e.name == section && dot != std::string::npos)
       return expectation_in(e.parameters(), section, key.substr(dot + 1), value);
-    sections.emplace_back(e.name);
-  }
+  std::vector<std::string> sections = schema_section_names();
+  for (const std::string& camera : camera_names()) sections.push_back(camera);
   return {"section.key, the section one of: " + join(sections, ", "),
-          suggested_name(did_you_mean(section, sections))};
+          closest_name(section, sections)};
 }
 
 bool is_numpy_bool(py::handle value) {

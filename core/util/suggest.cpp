@@ -65,7 +65,7 @@ size_t edit_distance(const std::string& a, const std::string& b) {
 
 }  // namespace
 
-std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates) {
+std::string closest_name(const std::string& word, const std::vector<std::string>& candidates) {
   const std::string* best = nullptr;
   size_t best_distance = std::max<size_t>(2, word.size() / 3) + 1;
   for (const std::string& c : candidates) {
@@ -81,7 +81,12 @@ std::string did_you_mean(const std::string& word, const std::vector<std::string>
       best = &c;
     }
   }
-  return best ? " (did you mean '" + *best + "'?)" : "";
+  return best ? *best : "";
+}
+
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates) {
+  const std::string best = closest_name(word, candidates);
+  return best.empty() ? "" : " (did you mean '" + best + "'?)";
 }
 
 }  // namespace occam

@@ -22,11 +22,9 @@ SourceLocation key_location(const toml::key& key, const std::string& file) {
   return {file, int(r.begin.line), int(r.begin.column)};
 }
 
+// The tables a descriptor may hold.
 std::vector<std::string> section_names() {
-  std::vector<std::string> names;
-  for (const SchemaSection& s : experiment_schema())
-    if (s.name.find('.') == std::string::npos)
-      names.push_back(s.name);  // [scene.eye_path]: in [scene]
+  std::vector<std::string> names = schema_section_names();
   names.push_back("camera");
   names.push_back("sweep");
   return names;
@@ -136,14 +134,11 @@ ParamValue check_key(const std::string& key, const ParamValue& value, const Sour
   const std::string section = key.substr(0, dot), name = key.substr(dot + 1);
   ParamSet one(where);
   one.set(name, value, where);
-  std::vector<std::string> cameras;
-  for (const CameraEntry& e : camera_registry()) cameras.emplace_back(e.name);
+  const std::vector<std::string> cameras = camera_names();
   if (std::find(cameras.begin(), cameras.end(), section) == cameras.end()) {
     // The sections a key can name: [sweep] holds axes, not keys, and a camera's table is
     // spelled "<camera>.<key>".
-    std::vector<std::string> sections;
-    for (const std::string& s : section_names())
-      if (s != "sweep" && s != "camera") sections.push_back(s);
+    std::vector<std::string> sections = schema_section_names();
     sections.insert(sections.end(), cameras.begin(), cameras.end());
     const std::string hint = section == "sweep" || section == "camera"
                                  ? fmt::format(" ([{}] holds no keys of its own here)", section)

@@ -40,6 +40,13 @@ const SchemaSection* section_of_key(const std::string& key) {
   return best;
 }
 
+std::vector<std::string> schema_section_names() {
+  std::vector<std::string> names;
+  for (const SchemaSection& s : experiment_schema())
+    if (s.name.find('.') == std::string::npos) names.push_back(s.name);
+  return names;
+}
+
 const SchemaSection* find_section(const std::string& name) {
   for (const SchemaSection& s : experiment_schema())
     if (s.name == name) return &s;

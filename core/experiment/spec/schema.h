@@ -16,6 +16,9 @@ struct SchemaSection {
 
 const std::vector<SchemaSection>& experiment_schema();
 const SchemaSection* find_section(const std::string& name);
+// The top-level sections ([scene.eye_path] is in [scene]): with the cameras' names, the sections
+// a "section.key" can name.
+std::vector<std::string> schema_section_names();
 // The section a "section.key" belongs to, the longest that prefixes it ("scene.eye_path.frames"
 // is in [scene.eye_path], "scene.eye" in [scene]); null for camera keys.
 const SchemaSection* section_of_key(const std::string& key);
