@@ -50,6 +50,9 @@ std::string reference_key_of(const Point& p, const std::vector<Frame>& frames, s
 
 std::string capture_key_of(const Point& p, const std::vector<Frame>& frames, size_t f) {
   if (answered_by_envmap(p)) return "";
+  // Frames of one capture share its key: the parameters are the point's, filtered once.
+  if (f > 0 && frames[f].capture_frame == frames[f - 1].capture_frame)
+    return frames[f - 1].capture_key;
   const std::string& camera = p.settings.impostor.camera;
   std::map<std::string, ParamValue> capture;  // what a capture depends on besides the scene
   for (const auto& [k, v] : p.params)

@@ -225,11 +225,6 @@ KeptCapture kept_capture(const vk::Context& ctx, const Point& p, const Frame& fr
   return kept;
 }
 
-// The frame's rays scored against its truth and reference (a frame with metrics only).
-ReferenceView reference_view(const Point& p, const SceneStage& scene, const FrameResult& r) {
-  return view_of(p, scene, *r.truth, *r.reference);
-}
-
 // Frame `f` of a point with several: its entry of "frames" and, with images, its reflection.
 nlohmann::json frame_record(const Point& p, const Frame& frame, size_t f,
                             const nlohmann::json& metrics, double capture_ms,
@@ -240,7 +235,8 @@ nlohmann::json frame_record(const Point& p, const Frame& frame, size_t f,
   if (r.metrics && p.settings.outputs.images)  // the sequence experiments/plot_results.py animates
     write_reflection_pngs(dir / "frames" / fmt::format("{:03d}", f), r.truth->rays.width,
                           r.truth->rays.height, r.metrics->image,
-                          truth_image(reference_view(p, scene, r)), r.metrics->position_error);
+                          truth_image(view_of(p, scene, *r.truth, *r.reference)),
+                          r.metrics->position_error);
   if (p.settings.impostor.capture_policy == CapturePolicy::kOnError)
     record["capture_motion_texels"] =
         frame.capture_motion_texels ? nlohmann::json(*frame.capture_motion_texels) : nullptr;
@@ -267,7 +263,7 @@ void record_first_frame(const vk::Context& ctx, const Point& p, const SceneStage
   meta["occam.point_id"] = p.id;
   meta["occam.params"] = p.canonical;
   meta["occam.vulkan_device"] = ctx.device_name();
-  write_images(dir, r.truth->rays, *r.metrics, reference_view(p, scene, r), meta);
+  write_images(dir, r.truth->rays, *r.metrics, view_of(p, scene, *r.truth, *r.reference), meta);
   write_ray_records(dir, r.truth->rays, r.truth->truth, outcomes, r.metrics->hit_object,
                     *r.reference, r.metrics->hidden_credit);
 }
