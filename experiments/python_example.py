@@ -23,12 +23,14 @@ COLOURS = np.array([[1, 1, 1], [0.85, 0.85, 0.85], [0.2, 0.6, 0.3], [0.9, 0.6, 0
                     [0.8, 0.2, 0.2]])
 
 
-def coverage_image(rays, truth, answers, tolerance):
-    """Each eye pixel's class (LABELS), from the exact hits and the answers."""
+def coverage_image(rays, truth, impostor, answers, tolerance):
+    """Each eye pixel's class (LABELS), from the exact hits and the answers: covered as the
+    metrics count it, within the hit tolerance and on the truth's own object."""
     image = np.zeros(rays.width * rays.height, dtype=int)
     near = np.linalg.norm(answers.position - truth["position"], axis=1) <= tolerance
+    same_object = impostor.object.ravel()[answers.texel] == truth["object"] + 1
     classes = np.where(~truth["hit"], 1,
-                       np.where(~answers.hit, 4, np.where(near, 2, 3)))
+                       np.where(~answers.hit, 4, np.where(near & same_object, 2, 3)))
     image[rays.pixels] = classes
     return image.reshape(rays.height, rays.width)
 
@@ -53,9 +55,10 @@ def main():
     for ax, (name, impostor) in zip(axes, impostors.items()):
         answers = impostor.intersect(rays, method="hierarchical")
         m = occam.metrics(scene, rays, answers)
-        tolerance = m["hit_tolerance_world"]
-        ax.imshow(COLOURS[coverage_image(rays, truth, answers, tolerance)],
-                  interpolation="nearest")
+        classes = coverage_image(rays, truth, impostor, answers, m["hit_tolerance_world"])
+        # The figure shows what the metrics count.
+        assert (classes == 2).sum() == m["covered"], (name, (classes == 2).sum(), m["covered"])
+        ax.imshow(COLOURS[classes], interpolation="nearest")
         ax.set_title(f"{name}: coverage {m['coverage']:.3f}, "
                      f"hidden {m['hidden_covered']}/{m['hidden_truth_hits']}")
         ax.set_axis_off()
