@@ -73,7 +73,7 @@ FIGURES = None  # the folder's Figures, written to its plots.json by main
 def is_scene_key(column):
     """Whether a parameter column is of the scene a point answers: scene.* and shape.* keys, less
     those that choose how glass is answered (columns.json's not_scene_keys,
-    core/experiment/spec/scene_identity.h), so that points differing only in them share a front."""
+    core/experiment/plan/key_rules.h), so that points differing only in them share a front."""
     key = column[len(S.parameter_prefix):]
     return key.split(".")[0] in ("scene", "shape") and key not in S.not_scene_keys
 

@@ -37,7 +37,7 @@ bool has(const std::string& text, const std::string& part) {
 }
 
 TEST(CameraVerdict, HowGlassIsAnsweredIsNoPartOfTheScene) {
-  // Two exit methods through one glass (experiment/spec/scene_identity.h): one scene, one sentence;
+  // Two exit methods through one glass (experiment/plan/key_rules.h): one scene, one sentence;
   // another glass index is another scene.
   std::vector<nlohmann::json> rows = {row("procedural:sphere", "pinhole", "curve", "p1", 160, 6),
                                       row("procedural:sphere", "spoc", "curve", "s1", 190, 30),

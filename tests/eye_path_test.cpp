@@ -46,11 +46,13 @@ TEST(EyePath, AnOrbitOfFourFramesCapturesOncePerCamera) {
       // About an axis through the reflector centre perpendicular to the eye's offset: the
       // distance kept, the rotation angle the eye angle.
       EXPECT_NEAR(glm::distance(p.frames[f].eye, centre), glm::distance(placed, centre), 1e-12);
-      EXPECT_EQ(p.frames[f].truth_key, plan.points[0].frames[f].truth_key);
+      EXPECT_EQ(p.frames[f].key(StageId::kGroundTruth),
+                plan.points[0].frames[f].key(StageId::kGroundTruth));
     }
     EXPECT_NEAR(glm::distance(p.frames[0].eye, placed), 0.0, 1e-12);
   }
-  EXPECT_NE(plan.points[0].frames[0].truth_key, plan.points[0].frames[1].truth_key);
+  EXPECT_NE(plan.points[0].frames[0].key(StageId::kGroundTruth),
+            plan.points[0].frames[1].key(StageId::kGroundTruth));
   // A given axis turns the eye about itself: about world up, the height stays and the eye angle
   // is below the rotation's where the offset leans on the axis.
   Descriptor d = read_descriptor(kOrbit);

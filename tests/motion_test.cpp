@@ -85,7 +85,7 @@ TEST(Motion, EachPolicyCapturesAtItsFramesAndPoliciesShareCaptures) {
   for (const Point& p : plan.points) {
     ASSERT_EQ(p.frames.size(), 6u);
     std::set<std::string> captures;
-    for (const Frame& f : p.frames) captures.insert(f.capture_key);
+    for (const Frame& f : p.frames) captures.insert(f.key(StageId::kCapture));
     if (policy_of(p) == "on_error") {
       // It captures where its estimate passed 8 texels, and only there.
       size_t recaptures = 0;
@@ -103,8 +103,8 @@ TEST(Motion, EachPolicyCapturesAtItsFramesAndPoliciesShareCaptures) {
     }
     EXPECT_EQ(captures.size(), expected.at(policy_of(p))) << policy_of(p);
     // The first frame's pose is the object as loaded: its capture is the scene's.
-    EXPECT_EQ(p.frames[0].scene_key, p.scene_key);
-    EXPECT_NE(p.frames[5].scene_key, p.scene_key);
+    EXPECT_EQ(p.frames[0].key(StageId::kScene), p.scene_key);
+    EXPECT_NE(p.frames[5].key(StageId::kScene), p.scene_key);
   }
   const std::string plan_text = describe(plan, read_descriptor(kMoving));
   EXPECT_NE(plan_text.find("(6 frames, 3 captures)"), std::string::npos) << plan_text;

@@ -22,8 +22,8 @@ Point planned(const std::string& id, const std::string& capture, size_t frames) 
   p.capture_key = capture;
   p.frames.resize(frames);
   for (Frame& f : p.frames) {
-    f.scene_key = "scene";
-    f.capture_key = capture;
+    f.key(StageId::kScene) = "scene";
+    f.key(StageId::kCapture) = capture;
   }
   return p;
 }

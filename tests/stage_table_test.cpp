@@ -1,6 +1,7 @@
 // The stage table (experiment/plan/stage_table.h): declared once, read by every loop over the
 // stages, each stage after the stages it reads.
 #include <algorithm>
+#include <set>
 
 #include <gtest/gtest.h>
 
@@ -20,33 +21,28 @@ TEST(StageTable, EachStageIsAtItsIdAfterTheStagesItReads) {
   }
 }
 
-TEST(StageTable, EveryKeyIsMadeByARowThatReadsNoLaterKey) {
+TEST(StageTable, EveryKeyedStageHasANameOfItsOwnInThePlanFile) {
+  std::set<std::string_view> names;
   for (const StageDef& stage : stage_table()) {
-    if (!stage.key) continue;
-    const auto maker = std::find_if(stage_table().begin(), stage_table().end(), [&](const auto& s) {
-      return s.key == stage.key && s.make_key;
-    });
-    ASSERT_NE(maker, stage_table().end()) << stage.name << ": no row makes its key";
-    EXPECT_EQ(std::count_if(stage_table().begin(), stage_table().end(),
-                            [&](const auto& s) { return s.key == stage.key && s.make_key; }),
-              1)
-        << stage.name << ": its key is made twice";
-    for (StageId up : maker->upstream) EXPECT_LT(size_t(up), size_t(maker->id)) << maker->name;
+    if (!stage.make_key) continue;
+    EXPECT_FALSE(stage.key_name.empty()) << stage.name;
+    EXPECT_TRUE(names.insert(stage.key_name).second) << stage.name << ": its key's name is taken";
   }
 }
 
 TEST(StageTable, CountsTheDistinctKeysOfTheFramesThatRunEachStage) {
   Point a, b;
-  a.settings.scene.rays = SecondaryKind::kRefract;  // runs the refraction under its truth key
+  a.settings.scene.rays = SecondaryKind::kRefract;  // runs the refraction under its rays' key
   a.frames.resize(2);
-  a.frames[0].scene_key = a.frames[1].scene_key = "scene";
-  a.frames[0].truth_key = "eye 0";
-  a.frames[1].truth_key = "eye 1";
-  a.frames[0].capture_key = a.frames[1].capture_key = "capture";
+  a.frames[0].key(StageId::kScene) = a.frames[1].key(StageId::kScene) = "scene";
+  a.frames[0].key(StageId::kGroundTruth) = a.frames[0].key(StageId::kRefraction) = "eye 0";
+  a.frames[1].key(StageId::kGroundTruth) = a.frames[1].key(StageId::kRefraction) = "eye 1";
+  a.frames[0].key(StageId::kCapture) = a.frames[1].key(StageId::kCapture) = "capture";
   b.frames.resize(1);
-  b.frames[0].scene_key = "scene";
-  b.frames[0].truth_key = "eye 0";  // shared with a's first frame
-  b.frames[0].envmap_key = "cube";
+  b.frames[0].key(StageId::kScene) = "scene";
+  b.frames[0].key(StageId::kGroundTruth) = b.frames[0].key(StageId::kRefraction) =
+      "eye 0";  // shared with a's first frame
+  b.frames[0].key(StageId::kEnvmapCapture) = "cube";
   const StageCounts c = count_stages({a, b});
   EXPECT_EQ(c[StageId::kScene], 1u);
   EXPECT_EQ(c[StageId::kGroundTruth], 2u);
@@ -61,7 +57,7 @@ TEST(StageTable, TheDryRunDescribesAndEstimatesEveryStageInTheTablesOrder) {
   Plan plan;
   plan.points.resize(1);
   plan.points[0].frames.resize(1);
-  plan.points[0].frames[0].scene_key = "scene";
+  plan.points[0].frames[0].key(StageId::kScene) = "scene";
   plan.stages = count_stages(plan.points);
   const std::string text = describe(plan, Descriptor{});
   size_t at = 0;

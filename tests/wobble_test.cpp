@@ -75,9 +75,9 @@ TEST(MotionWobble, EachFrameIsItsOwnSceneAndCapturesFollowThePolicy) {
   ASSERT_EQ(plan.points.size(), 2u);
   for (const Point& p : plan.points) {
     ASSERT_EQ(p.frames.size(), 4u);
-    EXPECT_EQ(p.frames[0].scene_key, p.scene_key);  // frame 0: the mesh as loaded
+    EXPECT_EQ(p.frames[0].key(StageId::kScene), p.scene_key);  // frame 0: the mesh as loaded
     std::set<std::string> scenes;
-    for (const Frame& f : p.frames) scenes.insert(f.scene_key);
+    for (const Frame& f : p.frames) scenes.insert(f.key(StageId::kScene));
     EXPECT_EQ(scenes.size(), 4u);
     EXPECT_EQ(p.params.count("scene.motion.translate"), 0u);  // a rigid key: not this kind's
     EXPECT_EQ(p.params.count("scene.motion.amplitude"), 1u);

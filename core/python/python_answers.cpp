@@ -49,7 +49,7 @@ py::dict metrics(const std::shared_ptr<PythonScene>& scene, const std::shared_pt
   nlohmann::json record;
   {
     const py::gil_scoped_release unlocked;
-    auto& reference = rays->references[p.frames[0].reference_key];
+    auto& reference = rays->references[p.frames[0].key(StageId::kReference)];
     if (!reference) reference = build_reference_stage(*scene->stage, *rays->truth, p);
     const CaptureStage* capture = answers->envmap ? nullptr : answers->impostor->capture.get();
     record = to_json(score_run(p, *scene->stage, *rays->truth, *reference, answers->run, capture,

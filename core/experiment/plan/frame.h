@@ -2,6 +2,7 @@
 // One frame of an experiment point: where the eye is and where the object is (a frame index is
 // time), with the keys of the stages that frame needs. A point without an eye path or motion has
 // one frame; with them, its frames share whatever their keys share (experiment/plan/plan.h).
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -11,6 +12,19 @@
 #include "scene/wobble.h"
 
 namespace occam {
+
+// The stages of an experiment point (experiment/plan/stage_table.h has their rows), each after the
+// stages it reads.
+enum class StageId {
+  kScene,
+  kRefraction,
+  kGroundTruth,
+  kReference,
+  kCapture,
+  kEnvmapCapture,
+  kIntersection,
+};
+inline constexpr size_t kStageCount = 7;
 
 struct Frame {
   glm::dvec3 eye{0.0};
@@ -27,9 +41,12 @@ struct Frame {
   // capture_policy = "on_error": the object's motion in the impostor of the last capture before
   // this frame, texels (experiment/plan/capture_estimate.h); empty where it could not be estimated.
   std::optional<double> capture_motion_texels;
-  // Stage keys (set by the plan): the object at this pose, its rays and truth, its reference, and
-  // the capture (or cube map) of capture_frame's pose.
-  std::string scene_key, truth_key, reference_key, capture_key, envmap_key;
+  // Its key of each stage (set by the plan, experiment/plan/stage_keys.h): the object at this
+  // pose, its rays (with their truth where it is traced), their truth, its reference, and the
+  // capture (or cube map) of capture_frame's pose. Empty: the frame does not run the stage.
+  std::array<std::string, kStageCount> keys;
+  const std::string& key(StageId stage) const { return keys[size_t(stage)]; }
+  std::string& key(StageId stage) { return keys[size_t(stage)]; }
 };
 
 }  // namespace occam

@@ -12,6 +12,7 @@
 #include "cameras/registry.h"
 #include "experiment/plan/canonical.h"
 #include "experiment/plan/capture_estimate.h"
+#include "experiment/plan/key_rules.h"
 #include "experiment/plan/motion.h"
 #include "experiment/plan/plan_checks.h"
 #include "experiment/plan/point_rays.h"
@@ -28,11 +29,6 @@
 
 namespace occam {
 namespace {
-
-// Keys that change no number: in a point's settings, but not in its canonical parameters, so
-// neither its id nor its scene's depends on them (as experiment.name, which is in neither).
-constexpr const char* kImportMemoryKey = "scene.import_memory";
-const std::vector<std::string> kKeysOutsideTheId = {kImportMemoryKey};
 
 std::map<std::string, ParamValue> values_of(const std::map<std::string, LocatedValue>& located) {
   std::map<std::string, ParamValue> values;
@@ -84,9 +80,9 @@ void key_frames(Point& p, std::vector<Frame> frames) {
   for (const StageDef& stage : stage_table())
     if (stage.make_key)
       for (size_t f = 0; f < frames.size(); ++f)
-        frames[f].*stage.key = stage.make_key(p, frames, f);
-  p.capture_key = frames[0].capture_key;
-  p.envmap_key = frames[0].envmap_key;
+        frames[f].key(stage.id) = stage.make_key(p, frames, f);
+  p.capture_key = frames[0].key(StageId::kCapture);
+  p.envmap_key = frames[0].key(StageId::kEnvmapCapture);
   p.frames = std::move(frames);
 }
 
@@ -206,42 +202,13 @@ void check_camera_and_plan_captures(const std::map<std::string, LocatedValue>& l
                   });
 }
 
-// Which keys are the point's parameters, and so in its id. Camera keys apply only to points of
-// that camera (or whose face maps it captures): a pinhole point is not multiplied by SPOC axes.
-struct PointKeys {
-  const PointSettings& settings;
-  size_t frames;
-  std::string face_camera;
-  std::string path_kind{eye_path_kind_name(settings.eye_path.kind)};
-  std::string motion_kind{motion_kind_name(settings.motion.kind)};
-
-  bool applies(const std::string& k) const {
-    const CapturePolicy policy = settings.impostor.capture_policy;
-    const std::string section = k.substr(0, k.find('.'));
-    const bool camera_key = !find_section(section);
-    if (camera_key && section != settings.impostor.camera && section != face_camera) return false;
-    if (section == "shape" && !reads_shape_key(settings.scene.object, k)) return false;
-    if (k == "experiment.name" || k == "experiment.description") return false;
-    if (k.rfind(kEyePathPrefix, 0) == 0 && !eye_path_key_applies(k, path_kind)) return false;
-    if (k.rfind(kMotionPrefix, 0) == 0 && !motion_key_applies(k, motion_kind)) return false;
-    // A capture policy means something only over several frames, k only for every_k, the
-    // threshold only for on_error.
-    if ((k == "impostor.capture_policy" && frames == 1) ||
-        (k == "impostor.capture_every_k" && (frames == 1 || policy != CapturePolicy::kEveryK)) ||
-        (k == "impostor.capture_on_error_texels" &&
-         (frames == 1 || policy != CapturePolicy::kOnError)))
-      return false;
-    if (!refraction_key_applies(k, settings.scene)) return false;
-    const bool envmap = settings.intersect.method == Method::kEnvmap;
-    return !(envmap && (k == "impostor.capture" || camera_key));  // envmap captures its own cube
-  }
-};
-
+// The keys some stage of the point reads (experiment/plan/key_rules.h): its parameters, and so
+// its id. A pinhole point is not multiplied by SPOC axes.
 std::map<std::string, ParamValue> point_params(const std::map<std::string, LocatedValue>& located,
-                                               const PointKeys& keys) {
+                                               const KeyContext& keys) {
   std::map<std::string, ParamValue> params;
   for (const auto& [k, v] : located)
-    if (keys.applies(k)) params[k] = v.value;
+    if (key_applies(k, keys)) params[k] = v.value;
   // The label of its camera: envmap's own six faces.
   if (keys.settings.intersect.method == Method::kEnvmap)
     params["impostor.camera"] = std::string("cube");
@@ -278,22 +245,16 @@ void plan_point(std::map<std::string, LocatedValue>& located, PlanState& state) 
       planned_object(state.objects, object + shape_canonical(shape), located, settings, shape);
   check_camera_and_plan_captures(located, settings, planned, frames);
   check_refraction_keys(located, settings.scene);
-  const std::string face_camera =
-      settings.scene.reads_face_maps() ? settings.scene.face_map_camera : "";
   Point p;
-  p.params = point_params(located, PointKeys{settings, frames.size(), face_camera});
+  p.params = point_params(located, KeyContext{settings, frames.size()});
   p.settings = read_point_settings(p.params);
   check_image_memory(located, p.settings.impostor.resolution);
-  p.canonical = canonical_of(p.params, "", kKeysOutsideTheId);
+  p.canonical = id_parameters(p);
   p.id = hash_hex(p.canonical);
   if (!state.seen.insert(p.id).second)
     return;  // the same point reached through an axis that does not apply
-  // The scene without its eye path and motion (their points share the scene's first capture),
-  // with the sizes its object reads.
-  p.scene_key =
-      hash_hex(canonical_of(p.params, "scene.", {kEyePathPrefix, kMotionPrefix, kImportMemoryKey}) +
-               canonical_of(p.params, "shape.") +
-               (face_camera.empty() ? "" : canonical_of(p.params, face_camera + ".")));
+  // The scene without its eye path and motion (their points share the scene's first capture).
+  p.scene_key = hash_hex(stage_parameters(p, StageId::kScene, frames.size()));
   check_truth(located, settings, shape);
   key_frames(p, std::move(frames));
   add_warnings(p, planned, located, state);
@@ -331,7 +292,7 @@ StageCounts count_stages(const std::vector<Point>& points) {
   for (const Point& p : points)
     for (const Frame& f : p.frames)
       for (const StageDef& stage : stage_table()) {
-        if (!stage.key) {
+        if (!stage.make_key) {
           ++c[stage.id];  // once a frame, on the capture its policy keeps
           continue;
         }
@@ -369,7 +330,8 @@ std::string describe(const Plan& plan, const Descriptor& d) {
       for (const std::string& k : a.keys)
         if (p.params.count(k)) varying += fmt::format(" {}={}", k, value_json(p.params.at(k)));
     std::set<std::string> captures;
-    for (const Frame& f : p.frames) captures.insert(f.capture_key + f.envmap_key);
+    for (const Frame& f : p.frames)
+      captures.insert(f.key(StageId::kCapture) + f.key(StageId::kEnvmapCapture));
     const std::string frames =
         p.frames.size() < 2 ? ""
         : captures.size() == 1

@@ -20,7 +20,7 @@ void write_plan_file(const std::filesystem::path& dir, const Plan& plan) {
                               {"angle_deg", f.angle_deg},
                               {"capture_frame", f.capture_frame}};
       for (const StageDef& stage : stage_table())
-        if (stage.key) frame[stage.key_name] = f.*stage.key;  // a shared key: the same value
+        if (stage.make_key) frame[stage.key_name] = f.key(stage.id);
       frames.push_back(std::move(frame));
     }
     points.push_back({{"id", p.id},
@@ -54,8 +54,16 @@ Plan read_plan_file(const std::filesystem::path& dir) {
           for (int k = 0; k < 3; ++k) frame.eye[k] = f.at("eye").at(k).get<double>();
           frame.angle_deg = f.at("angle_deg").get<double>();
           frame.capture_frame = f.at("capture_frame").get<size_t>();
-          for (const StageDef& stage : stage_table())
-            if (stage.key) frame.*stage.key = f.at(stage.key_name).get<std::string>();
+          for (const StageDef& stage : stage_table()) {
+            // Plans written before the rays had a key of their own: the truth's, or the eye's.
+            if (stage.id == StageId::kRefraction && !f.contains(stage.key_name)) continue;
+            if (stage.make_key) frame.key(stage.id) = f.at(stage.key_name).get<std::string>();
+          }
+          std::string& rays = frame.key(StageId::kRefraction);
+          if (rays.empty()) {
+            const std::string& truth = frame.key(StageId::kGroundTruth);
+            rays = truth.empty() ? p.scene_key + "/rays/" + f.at("eye").dump() : truth;
+          }
           p.frames.push_back(std::move(frame));
         }
       }
@@ -63,11 +71,14 @@ Plan read_plan_file(const std::filesystem::path& dir) {
       p.envmap_key = j.at("envmap_key").get<std::string>();
       if (!j.contains("frames")) {  // plans written before eye paths: one frame, the scene's
         Frame frame;
-        frame.scene_key = p.scene_key;
-        frame.truth_key = j.at("truth_key").get<std::string>();
-        frame.reference_key = j.value("reference_key", "");  // and before the reference stage
-        frame.capture_key = p.capture_key;
-        frame.envmap_key = p.envmap_key;
+        using enum StageId;
+        frame.key(kScene) = p.scene_key;
+        frame.key(kGroundTruth) = j.at("truth_key").get<std::string>();
+        frame.key(kRefraction) =
+            frame.key(kGroundTruth).empty() ? p.scene_key + "/rays" : frame.key(kGroundTruth);
+        frame.key(kReference) = j.value("reference_key", "");  // and before the reference stage
+        frame.key(kCapture) = p.capture_key;
+        frame.key(kEnvmapCapture) = p.envmap_key;
         p.frames.push_back(std::move(frame));
       }
       plan.points.push_back(std::move(p));

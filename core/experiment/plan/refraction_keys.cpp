@@ -21,15 +21,6 @@ void check_face_map_camera(const std::string& camera, CapturePath capture,
                                    camera));
 }
 
-bool refraction_key_applies(const std::string& key, const SceneSettings& scene) {
-  if (key == "scene.exit" || key == "scene.max_bounces") return scene.refracts();
-  if (key == "scene.back_face_resolution" || key == "scene.face_map_camera" ||
-      key == "scene.face_map_capture")
-    return scene.reads_face_maps();
-  if (key == "scene.face_layer_pairs") return scene.refracts() && scene.exit == ExitMethod::kTirK;
-  return true;
-}
-
 void check_refraction_keys(const std::map<std::string, LocatedValue>& located,
                            const SceneSettings& scene) {
   if (scene.refracts() && scene.exit != ExitMethod::kSingle && scene.reflector == "plane")

@@ -1,6 +1,6 @@
 #pragma once
-// Planning's checks of the keys of a point whose rays refract into solid glass: which of them the
-// point reads, and what would fail only at its refraction stage
+// Planning's checks of the keys of a point whose rays refract into solid glass: what would fail
+// only at its refraction stage
 // (experiment/run/refraction_stage.h).
 #include <map>
 #include <string>
@@ -19,9 +19,5 @@ void check_face_map_camera(const std::string& camera, CapturePath capture,
 // through a plane, the face-map camera.
 void check_refraction_keys(const std::map<std::string, LocatedValue>& located,
                            const SceneSettings& scene);
-// Whether the point reads scene key `key` of the refraction stage: the exit keys only for
-// refracted rays, the face-map keys only for exits that read face maps (whose camera's keys then
-// stay with the point and belong to its scene), the span count only for tir_k. Other keys apply.
-bool refraction_key_applies(const std::string& key, const SceneSettings& scene);
 
 }  // namespace occam

@@ -112,7 +112,7 @@ std::string describe_shards(const Plan& plan, size_t count) {
   // The stages a division can repeat: those whose runs points share by key.
   std::string added;
   for (const StageDef& stage : stage_table())
-    if (stage.key)
+    if (stage.make_key)
       added += fmt::format("{}{} {}", added.empty() ? "" : ", ", stage.name,
                            sum[stage.id] - plan.stages[stage.id]);
   return fmt::format("{} shard(s) of {} to {} point(s); stage runs added by the division: {}\n",

@@ -40,7 +40,7 @@ PointTimes point_times(const nlohmann::json& point) {
     std::vector<double>& ms = t[size_t(stage.id)];
     const auto section = point.find(stage.timed_in);
     const auto frames = point.find("frames");
-    if (!stage.key && frames != point.end() && frames->is_array()) {
+    if (!stage.make_key && frames != point.end() && frames->is_array()) {
       for (const nlohmann::json& f : *frames)
         if (const auto v = sum_of(f, stage.timed_by)) ms.push_back(*v);
     } else if (section != point.end()) {
@@ -115,15 +115,15 @@ std::vector<StageEstimate> estimate_stages(const Plan& plan, const std::filesyst
       const auto recorded = points.find(p.id);
       if (recorded == points.end() || recorded->second[s].empty()) continue;
       const std::vector<double>& ms = recorded->second[s];
-      if (!stage.key) {  // each frame's run
+      if (!stage.make_key) {  // each frame's run
         const size_t frames = std::min(ms.size(), p.frames.size());
         per_frame_measured.insert(per_frame_measured.end(), ms.begin(), ms.begin() + frames);
       } else if (const std::string& key = stage_key(stage, p.settings, p.frames[0]); !key.empty()) {
         keyed.by_key[key] = ms.front();  // a point records its first frame's run
       }
     }
-    out.push_back(stage.key ? keyed_estimate(name, runs, keyed)
-                            : estimate(name, runs, per_frame_measured, keyed.recorded));
+    out.push_back(stage.make_key ? keyed_estimate(name, runs, keyed)
+                                 : estimate(name, runs, per_frame_measured, keyed.recorded));
   }
   out.push_back({"metrics", plan.points.size(), false, 0, 0, std::nullopt});
   out.push_back({"outputs", plan.points.size(), false, 0, 0, std::nullopt});

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "experiment/plan/canonical.h"
+#include "experiment/plan/key_rules.h"
 #include "experiment/plan/plan.h"
 
 namespace occam {
@@ -14,6 +15,22 @@ bool answered_by_envmap(const Point& p) {
 }
 
 }  // namespace
+
+std::string key_from_upstream(StageId stage, const Point& p, const std::vector<Frame>& frames,
+                              size_t f) {
+  const StageDef& def = stage_def(stage);
+  if (def.runs_for && !def.runs_for(p.settings)) return "";
+  std::string inputs;
+  for (StageId up : def.upstream) {
+    const StageDef& input = stage_def(up);
+    if (!input.make_key) continue;
+    const std::string& key = stage_key(input, p.settings, frames[f]);
+    if (key.empty() && !(input.runs_for && !input.runs_for(p.settings))) return "";
+    inputs += key + "/";
+  }
+  return hash_hex(inputs + std::string(def.record_name) + "/" +
+                  stage_parameters(p, stage, frames.size()));
+}
 
 std::string scene_key_of(const Point& p, const std::vector<Frame>& frames, size_t f) {
   const Frame& frame = frames[f];
@@ -27,45 +44,34 @@ std::string scene_key_of(const Point& p, const std::vector<Frame>& frames, size_
              : hash_hex(p.scene_key + "/pose/" + pose_json(frame.pose) + wobble);
 }
 
-std::string truth_key_of(const Point& p, const std::vector<Frame>& frames, size_t f) {
-  if (!p.settings.metrics.ground_truth) return "";
+std::string rays_key_of(const Point& p, const std::vector<Frame>& frames, size_t f) {
   const Frame& frame = frames[f];
-  const std::string base = p.settings.metrics.truth == Truth::kAnalytic
-                               ? hash_hex(frame.scene_key + "/analytic")
-                               : frame.scene_key;
-  return p.has_eye_path() ? hash_hex(base + "/eye/" + value_json(frame.eye)) : base;
+  const std::string truth =
+      p.settings.metrics.ground_truth
+          ? "/truth/" + stage_parameters(p, StageId::kGroundTruth, frames.size())
+          : "";
+  return hash_hex(frame.key(StageId::kScene) + "/rays/" +
+                  stage_parameters(p, StageId::kRefraction, frames.size()) + "/eye/" +
+                  value_json(frame.eye) + truth);
 }
 
-std::string reference_key_of(const Point& p, const std::vector<Frame>& frames, size_t f) {
-  if (!p.settings.metrics.ground_truth) return "";
-  // The reference has its own resolution: the impostor's matters only to a band in its texels.
-  const MetricsSettings& m = p.settings.metrics;
-  const std::string band_res =
-      m.band_unit == LengthUnit::kTexels
-          ? "/band_texels_of/" + std::to_string(p.settings.impostor.resolution)
-          : "";
-  return hash_hex(frames[f].truth_key + "/reference/" + std::to_string(m.reference_resolution) +
-                  band_res + "/" + canonical_of(p.params, "metrics.band"));
+std::string truth_key_of(const Point& p, const std::vector<Frame>& frames, size_t f) {
+  return p.settings.metrics.ground_truth ? frames[f].key(StageId::kRefraction) : "";
 }
 
 std::string capture_key_of(const Point& p, const std::vector<Frame>& frames, size_t f) {
   if (answered_by_envmap(p)) return "";
   // Frames of one capture share its key: the parameters are the point's, filtered once.
   if (f > 0 && frames[f].capture_frame == frames[f - 1].capture_frame)
-    return frames[f - 1].capture_key;
-  const std::string& camera = p.settings.impostor.camera;
-  std::map<std::string, ParamValue> capture;  // what a capture depends on besides the scene
-  for (const auto& [k, v] : p.params)
-    if ((k.rfind("impostor.", 0) == 0 && k.rfind("impostor.capture_", 0) != 0) ||
-        k.rfind(camera + ".", 0) == 0 || k == "metrics.capture_error")
-      capture[k] = v;
-  return hash_hex(frames[frames[f].capture_frame].scene_key + canonical_of(capture));
+    return frames[f - 1].key(StageId::kCapture);
+  return hash_hex(frames[frames[f].capture_frame].key(StageId::kScene) +
+                  stage_parameters(p, StageId::kCapture, frames.size()));
 }
 
 std::string envmap_key_of(const Point& p, const std::vector<Frame>& frames, size_t f) {
   if (!answered_by_envmap(p)) return "";
-  return hash_hex(frames[frames[f].capture_frame].scene_key + "/envmap/" +
-                  std::to_string(p.settings.impostor.resolution));
+  return hash_hex(frames[frames[f].capture_frame].key(StageId::kScene) + "/envmap/" +
+                  stage_parameters(p, StageId::kEnvmapCapture, frames.size()));
 }
 
 }  // namespace occam

@@ -6,17 +6,30 @@
 #include <string>
 #include <vector>
 
+#include "experiment/plan/stage_table.h"
+
 namespace occam {
 
 struct Point;
-struct Frame;
+
+// The key of a stage that reads its upstream stages' outputs of the frame and its own parameters
+// (experiment/plan/key_rules.h): the hash of those keys and parameters, empty where an upstream
+// key is (the frame runs no such input) or the point's settings do not run the stage. A new
+// stage's row names `&key_from_upstream<StageId::k...>` unless its key needs more.
+std::string key_from_upstream(StageId stage, const Point& p, const std::vector<Frame>& frames,
+                              size_t f);
+template <StageId S>
+std::string key_from_upstream(const Point& p, const std::vector<Frame>& frames, size_t f) {
+  return key_from_upstream(S, p, frames, f);
+}
 
 // The object at the frame's pose and wobble (the point's scene where it has neither).
 std::string scene_key_of(const Point& p, const std::vector<Frame>& frames, size_t f);
-// The frame's rays and their exact hits (analytic or Embree), at its eye; none without truth.
+// The frame's rays at its eye (refracted: through the glass as its keys say) and, where the point
+// traces its truth, their exact hits too: one run holds both.
+std::string rays_key_of(const Point& p, const std::vector<Frame>& frames, size_t f);
+// The rays' exact hits (analytic or Embree): the rays' key; none without truth.
 std::string truth_key_of(const Point& p, const std::vector<Frame>& frames, size_t f);
-// The scene's reference at its own resolution (and band keys).
-std::string reference_key_of(const Point& p, const std::vector<Frame>& frames, size_t f);
 // The impostor of the scene at the frame's capture frame: the [impostor] and camera keys.
 std::string capture_key_of(const Point& p, const std::vector<Frame>& frames, size_t f);
 // envmap's cube map of that scene at the impostor resolution.

@@ -15,15 +15,15 @@ bool refracts(const PointSettings& s) {
 const std::array<StageDef, kStageCount>& stage_table() {
   using enum StageId;
   static const std::array<StageDef, kStageCount> table = {{
-      {kScene, "scene load", "scene", {}, &Frame::scene_key, "scene_key", &scene_key_of},
-      // Refracted rays are traced through the glass with the truth, under its key.
+      {kScene, "scene load", "scene", {}, &scene_key_of, "scene_key"},
+      // Refracted rays are traced through the glass, in one run with their truth where it is
+      // traced.
       {kRefraction,
        "refraction",
        "refraction",
        {kScene},
-       &Frame::truth_key,
-       "truth_key",
-       nullptr,
+       &rays_key_of,
+       "rays_key",
        &refracts,
        "refraction",
        {"exact_ms", "exit_method_ms", "exit_capture_ms"}},
@@ -32,40 +32,30 @@ const std::array<StageDef, kStageCount>& stage_table() {
        "ground truth",
        "ground_truth",
        {kScene, kRefraction},
-       &Frame::truth_key,
-       "truth_key",
-       &truth_key_of},
+       &truth_key_of,
+       "truth_key"},
       {kReference,
        "reference",
        "reference",
        {kScene, kGroundTruth},
-       &Frame::reference_key,
-       "reference_key",
-       &reference_key_of},
+       &key_from_upstream<kReference>,
+       "reference_key"},
       {kCapture,
        "capture",
        "capture",
        {kScene},
-       &Frame::capture_key,
-       "capture_key",
        &capture_key_of,
+       "capture_key",
        nullptr,
        "capture",
        {"capture_wall_ms", "exact_ms"}},
-      {kEnvmapCapture,
-       "envmap capture",
-       "envmap_capture",
-       {kScene},
-       &Frame::envmap_key,
-       "envmap_key",
-       &envmap_key_of},
+      {kEnvmapCapture, "envmap capture", "envmap_capture", {kScene}, &envmap_key_of, "envmap_key"},
       {kIntersection,
        "intersection",
        "intersection",
        {kGroundTruth, kCapture, kEnvmapCapture},
        nullptr,
        "",
-       nullptr,
        nullptr,
        "metrics",
        {"intersection_wall_ms"}},
@@ -79,8 +69,8 @@ const StageDef& stage_def(StageId id) {
 
 const std::string& stage_key(const StageDef& stage, const PointSettings& s, const Frame& f) {
   static const std::string none;
-  if (!stage.key || (stage.runs_for && !stage.runs_for(s))) return none;
-  return f.*stage.key;
+  if (!stage.make_key || (stage.runs_for && !stage.runs_for(s))) return none;
+  return f.key(stage.id);
 }
 
 }  // namespace occam

@@ -18,30 +18,17 @@ namespace occam {
 
 struct Point;
 
-enum class StageId {
-  kScene,
-  kRefraction,
-  kGroundTruth,
-  kReference,
-  kCapture,
-  kEnvmapCapture,
-  kIntersection,
-};
-inline constexpr size_t kStageCount = 7;
-
 struct StageDef {
   StageId id;
   std::string_view name;          // as --dry-run prints it: "scene load"
   std::string_view record_name;   // as the manifest's stage_runs records it: "scene"
   std::vector<StageId> upstream;  // the stages whose outputs it reads
-  // The frame's key of its run: frames and points with one key share the run, and a frame whose
-  // key is empty does not run it. Null: it runs once per frame (the intersection).
-  std::string Frame::*key = nullptr;
-  // The key's name in plan.json's frames ("truth_key"); stages sharing a key share its name.
-  std::string_view key_name;
-  // Its key for frame f of a point (experiment/plan/stage_keys.h), set by the plan in the
-  // table's order; null: the key is another stage's (refraction runs under the truth's).
+  // Its key for frame f of a point (experiment/plan/stage_keys.h), set by the plan in the table's
+  // order into the frame's keys: frames and points with one key share the run, and a frame whose
+  // key is empty does not run it. Null: it runs once per frame, keyed by none (the intersection).
   std::string (*make_key)(const Point&, const std::vector<Frame>&, size_t f) = nullptr;
+  // The key's name in plan.json's frames ("truth_key").
+  std::string_view key_name;
   // Whether a point with these settings runs it at all (null: wherever its frame has the key).
   bool (*runs_for)(const PointSettings&) = nullptr;
   // Where a finished point's metrics.json records the time of its first frame's run: the object

@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "cameras/registry.h"
-#include "experiment/spec/scene_identity.h"
+#include "experiment/plan/key_rules.h"
 #include "metrics/reference_set.h"
 #include "store/columns.h"
 #include "store/store_layout.h"
@@ -43,7 +43,7 @@ bool is_impostor_camera(const std::string& name) {
   return false;
 }
 
-// The scene a point answers (experiment/spec/scene_identity.h), as the plots' fronts take it.
+// The scene a point answers (experiment/plan/key_rules.h), as the plots' fronts take it.
 std::string scene_of(const nlohmann::json& row) {
   nlohmann::json key = nlohmann::json::object();
   for (auto it = row.begin(); it != row.end(); ++it) {

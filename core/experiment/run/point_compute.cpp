@@ -132,52 +132,36 @@ FrameResult compute_frame(const vk::Context& ctx, const Point& p, const Frame& f
                           const FrameCosts* first) {
   FrameResult result;
   // Without ground truth the rays are still the frame's own, shared by the scene's points.
-  auto& truth =
-      caches.truths[!frame.truth_key.empty() ? frame.truth_key
-                                             : p.scene_key + "/rays/" + value_json(frame.eye)];
-  if (!truth) {
-    truth = build_truth_stage(scene, p, frame.eye, &ctx);
-    ran[StageId::kGroundTruth] += !frame.truth_key.empty();
-    ran[StageId::kRefraction] += p.settings.scene.refracts();
-  }
-  result.truth = truth.get();
+  TruthStage& truth = caches.get<TruthStage>(StageId::kRefraction, p, frame, ran, [&] {
+    return build_truth_stage(scene, p, frame.eye, &ctx);
+  });
+  result.truth = &truth;
   const auto start = Clock::now();
-  result.run = run_method(p, *truth, capture, envmap, first ? nullptr : timing);
-  if (!first && timing && !truth->exact_cost && scene.tracer)
-    truth->exact_cost = exact_trace_cost(scene, *truth, *timing);
+  result.run = run_method(p, truth, capture, envmap, first ? nullptr : timing);
+  if (!first && timing && !truth.exact_cost && scene.tracer)
+    truth.exact_cost = exact_trace_cost(scene, truth, *timing);
   result.intersection_wall_ms =
       std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   if (first)
     result.costs = *first;
   else if (timing)
-    result.costs = {result.run.cost, truth->exact_cost};
+    result.costs = {result.run.cost, truth.exact_cost};
   ++ran[StageId::kIntersection];
   if (!p.settings.metrics.ground_truth) return result;
-  auto& reference = caches.references[frame.reference_key];
-  if (!reference) {
-    reference = build_reference_stage(scene, *truth, p);
-    ++ran[StageId::kReference];
-  }
-  result.reference = reference.get();
+  result.reference = &caches.get<ReferenceSet>(
+      StageId::kReference, p, frame, ran, [&] { return build_reference_stage(scene, truth, p); });
   result.metrics =
-      score_run(p, scene, *truth, *reference, result.run, capture, envmap, result.costs);
+      score_run(p, scene, truth, *result.reference, result.run, capture, envmap, result.costs);
   return result;
 }
 
 // The object where frame `frame` has it: the scene stage, or the scene moved by the frame's pose.
 SceneStage& scene_of(const Point& p, const Frame& frame, StageCaches& caches, StageCounts& ran) {
-  auto& base = caches.scenes[p.scene_key];
-  if (!base) {
-    base = build_scene_stage(p);
-    ++ran[StageId::kScene];
-  }
-  if (frame.scene_key.empty() || frame.scene_key == p.scene_key) return *base;
-  auto& moved = caches.scenes[frame.scene_key];
-  if (!moved) {
-    moved = moved_scene_stage(*base, frame);
-    ++ran[StageId::kScene];
-  }
-  return *moved;
+  // The scene as loaded is the first frame's (motion and wobble start from it).
+  SceneStage& base = caches.get<SceneStage>(StageId::kScene, p.scene_key, p, p.frames[0], ran,
+                                            [&] { return build_scene_stage(p); });
+  return caches.get<SceneStage>(StageId::kScene, p, frame, ran,
+                                [&] { return moved_scene_stage(base, frame); });
 }
 
 // The point's record before its frames: its id, the code and device that computed it, and how
@@ -205,21 +189,15 @@ KeptCapture kept_capture(const vk::Context& ctx, const Point& p, const Frame& fr
                          StageCaches& caches, StageCounts& ran) {
   SceneStage& captured_scene = scene_of(p, p.frames[frame.capture_frame], caches, ran);
   KeptCapture kept;
-  if (!frame.capture_key.empty()) {
-    auto& c = caches.captures[frame.capture_key];
-    if (!c) {
-      c = build_capture_stage(ctx, captured_scene, p);
-      ++ran[StageId::kCapture];
-    }
-    kept.capture = c.get();
+  if (!frame.key(StageId::kCapture).empty()) {
+    kept.capture = &caches.get<CaptureStage>(StageId::kCapture, p, frame, ran, [&] {
+      return build_capture_stage(ctx, captured_scene, p);
+    });
     kept.capture_ms = kept.capture->timing.wall_ms;
   } else {
-    auto& e = caches.envmaps[frame.envmap_key];
-    if (!e) {
-      e = build_envmap_stage(ctx, captured_scene, p);
-      ++ran[StageId::kEnvmapCapture];
-    }
-    kept.envmap = e.get();
+    kept.envmap = &caches.get<EnvmapStage>(StageId::kEnvmapCapture, p, frame, ran, [&] {
+      return build_envmap_stage(ctx, captured_scene, p);
+    });
     kept.capture_ms = kept.envmap->map->capture_ms();
   }
   return kept;

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "experiment/plan/plan.h"
+#include "experiment/run/stage_caches.h"
 #include "experiment/run/stages.h"
 #include "intersect/marginal_cost.h"
 
@@ -19,15 +20,6 @@ namespace occam {
 namespace vk {
 class Context;
 }
-
-// One run's stage caches, keyed as in the plan.
-struct StageCaches {
-  std::map<std::string, std::unique_ptr<SceneStage>> scenes;
-  std::map<std::string, std::unique_ptr<TruthStage>> truths;
-  std::map<std::string, std::unique_ptr<ReferenceSet>> references;
-  std::map<std::string, std::unique_ptr<CaptureStage>> captures;
-  std::map<std::string, std::unique_ptr<EnvmapStage>> envmaps;
-};
 
 // A frame's costs per ray: its method's and the exact trace's on its rays.
 struct FrameCosts {

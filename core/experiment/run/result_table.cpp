@@ -10,7 +10,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "experiment/spec/scene_identity.h"
+#include "experiment/plan/key_rules.h"
 #include "io/atomic_file.h"
 #include "store/columns.h"
 #include "store/store_layout.h"
@@ -132,8 +132,7 @@ nlohmann::json schema_json() {
     if (c.count) named[c.name]["count"] = true;
   }
   for (const ColumnFamily& f : kColumnFamilies) families[f.prefix] = described(f.unit, f.kind);
-  nlohmann::json not_scene = nlohmann::json::array();
-  for (std::string_view key : kNotSceneKeys) not_scene.push_back(key);
+  nlohmann::json not_scene = not_scene_keys();
   return {{store::kSchemaVersionKey, store::kSchemaVersion},
           {"columns", std::move(named)},
           {"families", std::move(families)},
