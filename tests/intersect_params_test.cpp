@@ -135,12 +135,13 @@ TEST(IntersectKnobs, OnlyTheSearchesReadThem) {
     const testing::Fixture f(scene.objects[0].mesh, job.reflector.center, 96,
                              std::string(camera.name));
     for (Method m : kAllMethods) {
-      // envmap's lookup takes no IntersectParams (it answers from its own cube of faces).
+      // envmap's lookup takes no IntersectParams (it answers from its own cube of faces); ssr's
+      // search is hierarchical's, on whatever depth it is given.
       if (m == Method::kEnvmap || !method_supports(m, f.impostor.camera_f().caps())) continue;
       std::vector<RayOutcome> base(rays.rays.size()), other(rays.rays.size());
-      intersect_cpu(m, f.impostor.target(), {}, rays.rays, base);
+      intersect_cpu(searched_as(m), f.impostor.target(), {}, rays.rays, base);
       for (const IntersectKnob& knob : kIntersectKnobs) {
-        intersect_cpu(m, f.impostor.target(), changed(knob), rays.rays, other);
+        intersect_cpu(searched_as(m), f.impostor.target(), changed(knob), rays.rays, other);
         if (other != base) observed[m].insert(knob.name);
       }
     }

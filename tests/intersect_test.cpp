@@ -371,7 +371,7 @@ TEST_F(IntersectGpu, CpuAndVulkanTwinsAgree) {
   CompareJob job;
   job.eye_resolution = 128;
   const CompareResult r = compare_twins(context(), job, "pinhole");
-  ASSERT_EQ(r.twins.size(), kAllMethods.size());
+  ASSERT_EQ(r.twins.size(), compare_methods().size());
   expect_twins_agree(r);
   // The pinhole impostor misses part of what the reflector sees around the silhouette.
   for (const MethodMetrics& m : r.gpu)

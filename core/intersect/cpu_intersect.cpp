@@ -14,7 +14,7 @@ template <typename T>
 BasicRayOutcome<T> intersect_cpu_in(Method method, const ImpostorTarget& target,
                                     const Camera<T>& camera, const IntersectParams& params,
                                     const Ray& ray) {
-  if (method == Method::kEnvmap)
+  if (!answers_from_impostor(method))
     throw Error(std::string("intersect_cpu cannot answer method ") +
                 std::string(method_name(method)));
   using Text = device_math::ContractCameraText<T>;
@@ -43,10 +43,12 @@ void intersect_cpu_through_contract(Method method, const ImpostorTarget& target,
 double intersect_cpu(Method method, const ImpostorTarget& target, const IntersectParams& params,
                      std::span<const Ray> rays, std::span<RayOutcome> out) {
   std::string why;
-  if (method == Method::kEnvmap || !method_supports(method, target.camera.caps(), &why))
-    throw Error(
-        std::string(method_name(method)) + " on camera '" + std::string(target.camera.name()) +
-        "': " + (why.empty() ? "answered by EnvironmentMap, not by a depth impostor" : why));
+  if (!answers_from_impostor(method) || !method_supports(method, target.camera.caps(), &why))
+    throw Error(std::string(method_name(method)) + " on camera '" +
+                std::string(target.camera.name()) + "': " +
+                (why.empty() ? "answered from its own cube map or the eye's buffer, not from a "
+                               "depth impostor (searched_as gives ssr's search)"
+                             : why));
   if (out.size() < rays.size()) throw Error("intersect_cpu: outcome span shorter than ray span");
   // The search compiled for the camera's class, where its entry has one.
   const auto search_rays = [&]() -> decltype(CameraEntry::search_rays) {

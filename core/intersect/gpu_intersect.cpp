@@ -153,8 +153,10 @@ GpuRunTiming GpuIntersector::run(Method method, const IntersectParams& params,
                                  std::span<const Ray> rays, std::span<RayOutcome> out) {
   Impl& s = *impl_;
   std::string why;
-  if (method == Method::kEnvmap)
-    throw Error("envmap runs on GpuEnvironmentMap, not on a depth impostor");
+  if (!answers_from_impostor(method))
+    throw Error(std::string(method_name(method)) +
+                " answers from its own cube map or the eye's buffer, not from a depth impostor "
+                "(searched_as gives ssr's search)");
   if (!method_supports(method, s.target.camera.caps(), &why))
     throw Error(std::string(method_name(method)) + ": " + why);
   SearchBlock block{};

@@ -42,7 +42,7 @@ std::vector<ParamSpec> intersect_knob_specs() {
 std::vector<IntersectKnob> knobs_read_by(Method m) {
   std::vector<IntersectKnob> knobs;
   for (const IntersectKnob& knob : kIntersectKnobs)
-    if (knob.read_by & method_bit(m)) knobs.push_back(knob);
+    if (knob.read_by & method_bit(searched_as(m))) knobs.push_back(knob);
   return knobs;
 }
 

@@ -8,12 +8,13 @@ namespace occam {
 
 namespace {
 
-constexpr NameTable<Method, 6> kMethodNames = {{{Method::kBillboard, "billboard"},
+constexpr NameTable<Method, 7> kMethodNames = {{{Method::kBillboard, "billboard"},
                                                 {Method::kEnvmap, "envmap"},
                                                 {Method::kLinearBinary, "linear_binary"},
                                                 {Method::kDda, "dda"},
                                                 {Method::kCurve, "curve"},
-                                                {Method::kHierarchical, "hierarchical"}}};
+                                                {Method::kHierarchical, "hierarchical"},
+                                                {Method::kSsr, "ssr"}}};
 static_assert(kMethodNames.size() == kAllMethods.size(), "a method without a name");
 
 constexpr NameTable<EndReason, 6> kEndReasonNames = {{{EndReason::kHit, "hit"},
@@ -37,6 +38,12 @@ std::string_view method_description(Method m) {
              "one texel read";
     case Method::kEnvmap:
       return "a cube map around the reflector's centre, looked up by direction (no parallax)";
+    case Method::kSsr:
+      return "screen-space reflections: hierarchical's walk of the min-max pyramid of the eye's "
+             "own depth buffer (a pinhole at the eye with its field of view and resolution, the "
+             "object and the reflector rasterized), as engines march it; a ray that leaves the "
+             "screen ends left_image, one that passes behind a front surface by more than "
+             "thickness ends rejected, and what the eye cannot see is never answered";
     case Method::kLinearBinary:
       return "fixed steps along the ray's bounded stretch, as many as its image's chord needs at "
              "stride_px, then bisection of the first crossing";
@@ -70,6 +77,7 @@ Method parse_method(std::string_view name, const SourceLocation& where) {
 }
 
 bool method_supports(Method m, const CameraCaps& caps, std::string* why) {
+  m = searched_as(m);
   if (m == Method::kDda && !caps.perspective_dda) {
     if (why)
       *why =

@@ -21,10 +21,23 @@ enum class Method : uint32_t {
   kDda = device::kDda,
   kCurve = device::kCurve,
   kHierarchical = device::kHierarchical,
+  // Screen-space reflections: hierarchical's search of the eye's own depth buffer, never of the
+  // point's impostor; no kernel reads the number (searched_as gives what the kernels run).
+  kSsr = device::kHierarchical + 1,
 };
-inline constexpr std::array kAllMethods = {Method::kBillboard,    Method::kEnvmap,
-                                           Method::kLinearBinary, Method::kDda,
-                                           Method::kCurve,        Method::kHierarchical};
+inline constexpr std::array kAllMethods = {
+    Method::kBillboard, Method::kEnvmap,       Method::kLinearBinary, Method::kDda,
+    Method::kCurve,     Method::kHierarchical, Method::kSsr};
+
+// The search the kernels run for `m`: ssr's is hierarchical's, on the eye's buffer.
+constexpr Method searched_as(Method m) {
+  return m == Method::kSsr ? Method::kHierarchical : m;
+}
+// Whether `m` answers from the point's impostor (envmap reads its own cube map, ssr the eye's
+// buffer).
+constexpr bool answers_from_impostor(Method m) {
+  return m != Method::kEnvmap && m != Method::kSsr;
+}
 
 std::string_view method_name(Method m);
 // What the method does, and on which cameras it takes which path (`occam methods describe`).

@@ -24,6 +24,13 @@
 #include "vk/context.h"
 
 namespace occam {
+
+std::vector<Method> compare_methods() {
+  std::vector<Method> methods;
+  for (Method m : kAllMethods)
+    if (m != Method::kSsr) methods.push_back(m);
+  return methods;
+}
 namespace {
 
 TwinAgreement twin_agreement(Method m, std::span<const RayOutcome> gpu,
@@ -276,6 +283,11 @@ CompareResult run_compare_job(const vk::Context& context, const CompareJob& job)
   result.rays = rays.rays.size();
 
   CompareBench bench(context, job, scene, ref, impostor);
+  for (Method m : job.methods)
+    if (m == Method::kSsr)
+      throw Error(SourceLocation{"--methods"},
+                  "ssr searches the eye's own buffer, which occam compare does not capture; "
+                  "expected the other methods, or ssr in an experiment descriptor (occam run)");
   for (Method m : job.methods)
     if (method_supports(m, impostor.camera_f().caps()))  // the others: in the note of the table
       compare_method(m, bench, result);

@@ -18,6 +18,9 @@ namespace vk {
 class Context;
 }
 
+// Every method but ssr, whose eye buffer a comparison does not capture.
+std::vector<Method> compare_methods();
+
 struct CompareJob {
   std::string mesh = "assimp:PLY/Wuson.ply";  // scaled to bounding radius 1 at the origin
   Reflector reflector{ReflectorShape::kSphere, {2.2, 0.0, 0.0}, 0.8, {0, 1, 0}, {}};
@@ -30,7 +33,7 @@ struct CompareJob {
   int eye_resolution = 256;
   bool exact_impostor =
       false;  // answer from the Embree-captured impostor instead of the raster one
-  std::vector<Method> methods{kAllMethods.begin(), kAllMethods.end()};
+  std::vector<Method> methods = compare_methods();
   IntersectParams params;
   std::filesystem::path out_dir = "results/compare";
 };

@@ -76,6 +76,10 @@ std::shared_ptr<PythonAnswers> intersect(const std::shared_ptr<PythonImpostor>& 
   answers->point =
       plan_point(merged(merged(impostor->keys, rays->keys, "intersect"), own, "intersect"));
   const Point& p = answers->point;
+  if (p.settings.intersect.method == Method::kSsr)
+    throw Error(SourceLocation{"method"},
+                "ssr searches the eye's own buffer, not an impostor; expected another method, or "
+                "ssr through occam.run (a descriptor with intersect.method = \"ssr\")");
   const bool envmap = p.settings.intersect.method == Method::kEnvmap;
   if (!envmap)
     check_same_stage(p.capture_key, impostor->point.capture_key, "capture", "occam.capture", own);

@@ -92,6 +92,12 @@ def test_envmap_is_answered_from_the_impostors_scene(two_spheres):
     assert m["method"] == "envmap" and m["rays"] == len(rays) and m["coverage"] == 0
 
 
+def test_ssr_is_not_an_impostors_method(two_spheres):
+    impostor = occam.capture(two_spheres, camera="pinhole", resolution=32)
+    with pytest.raises(occam.Error, match="eye's own buffer"):
+        impostor.intersect(two_spheres.rays(), method="ssr")
+
+
 def test_unproject_checks_the_depths_shape(large_pinhole):
     with pytest.raises(occam.Error, match="depths"):
         large_pinhole.unproject(np.zeros((2, 2)), np.zeros((2, 1)))

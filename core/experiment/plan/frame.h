@@ -22,9 +22,10 @@ enum class StageId {
   kReference,
   kCapture,
   kEnvmapCapture,
+  kEyeBuffer,
   kIntersection,
 };
-inline constexpr size_t kStageCount = 7;
+inline constexpr size_t kStageCount = 8;
 
 struct Frame {
   glm::dvec3 eye{0.0};
@@ -42,8 +43,9 @@ struct Frame {
   // this frame, texels (experiment/plan/capture_estimate.h); empty where it could not be estimated.
   std::optional<double> capture_motion_texels;
   // Its key of each stage (set by the plan, experiment/plan/stage_keys.h): the object at this
-  // pose, its rays (with their truth where it is traced), their truth, its reference, and the
-  // capture (or cube map) of capture_frame's pose. Empty: the frame does not run the stage.
+  // pose, its rays (with their truth where it is traced), their truth, its reference, the
+  // capture (or cube map) of capture_frame's pose, and the eye's own buffer (ssr). Empty: the frame
+  // does not run the stage.
   std::array<std::string, kStageCount> keys;
   const std::string& key(StageId stage) const { return keys[size_t(stage)]; }
   std::string& key(StageId stage) { return keys[size_t(stage)]; }

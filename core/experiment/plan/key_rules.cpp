@@ -20,8 +20,16 @@ std::string section_name(const std::string& key) {
   return key.substr(0, key.find('.'));
 }
 
+// envmap captures its own cube, ssr reads the eye's buffer.
 bool answered_by_impostor(const KeyContext& c, const std::string&) {
-  return c.settings.intersect.method != Method::kEnvmap;  // envmap captures its own cube
+  return answers_from_impostor(c.settings.intersect.method);
+}
+bool answered_by_envmap(const KeyContext& c, const std::string&) {
+  return c.settings.intersect.method == Method::kEnvmap;
+}
+// ssr's buffer is rendered at every frame, whatever the capture policy.
+bool captured_by_policy(const KeyContext& c) {
+  return c.frames > 1 && c.settings.intersect.method != Method::kSsr;
 }
 bool of_impostor_camera(const KeyContext& c, const std::string& key) {
   return answered_by_impostor(c, key) && section_name(key) == c.settings.impostor.camera;
@@ -43,13 +51,13 @@ bool of_motion_kind(const KeyContext& c, const std::string& key) {
 // A capture policy means something only over several frames, k only for every_k, the threshold
 // only for on_error.
 bool several_frames(const KeyContext& c, const std::string&) {
-  return c.frames > 1;
+  return captured_by_policy(c);
 }
 bool every_k_policy(const KeyContext& c, const std::string&) {
-  return c.frames > 1 && c.settings.impostor.capture_policy == CapturePolicy::kEveryK;
+  return captured_by_policy(c) && c.settings.impostor.capture_policy == CapturePolicy::kEveryK;
 }
 bool on_error_policy(const KeyContext& c, const std::string&) {
-  return c.frames > 1 && c.settings.impostor.capture_policy == CapturePolicy::kOnError;
+  return captured_by_policy(c) && c.settings.impostor.capture_policy == CapturePolicy::kOnError;
 }
 bool refracts(const KeyContext& c, const std::string&) {
   return c.settings.scene.refracts();
@@ -85,7 +93,10 @@ const std::vector<KeyRule>& key_rules() {
       {"scene.motion", {{kScene, of_motion_kind, true}}},
       {"shape", {{kScene, read_by_object}}},
       {"impostor", {{kCapture}}},
-      {"impostor.resolution", {{kCapture}, {kEnvmapCapture}, {kReference, band_in_texels}}},
+      {"impostor.resolution",
+       {{kCapture, answered_by_impostor},
+        {kEnvmapCapture, answered_by_envmap},
+        {kReference, band_in_texels}}},
       {"impostor.capture", {{kCapture, answered_by_impostor}}},
       {"impostor.capture_policy", {{kCapture, several_frames, true}}},
       {"impostor.capture_every_k", {{kCapture, every_k_policy, true}}},

@@ -209,9 +209,11 @@ std::map<std::string, ParamValue> point_params(const std::map<std::string, Locat
   std::map<std::string, ParamValue> params;
   for (const auto& [k, v] : located)
     if (key_applies(k, keys)) params[k] = v.value;
-  // The label of its camera: envmap's own six faces.
+  // The label of its camera: envmap's own six faces, ssr's eye.
   if (keys.settings.intersect.method == Method::kEnvmap)
     params["impostor.camera"] = std::string("cube");
+  if (keys.settings.intersect.method == Method::kSsr)
+    params["impostor.camera"] = std::string("eye");
   return params;
 }
 

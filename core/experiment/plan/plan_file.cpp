@@ -55,8 +55,11 @@ Plan read_plan_file(const std::filesystem::path& dir) {
           frame.angle_deg = f.at("angle_deg").get<double>();
           frame.capture_frame = f.at("capture_frame").get<size_t>();
           for (const StageDef& stage : stage_table()) {
-            // Plans written before the rays had a key of their own: the truth's, or the eye's.
-            if (stage.id == StageId::kRefraction && !f.contains(stage.key_name)) continue;
+            // Plans written before the rays and the eye buffer had keys of their own: the rays'
+            // is the truth's, or the eye's; no point of theirs read an eye buffer.
+            const bool added_since =
+                stage.id == StageId::kRefraction || stage.id == StageId::kEyeBuffer;
+            if (added_since && !f.contains(stage.key_name)) continue;
             if (stage.make_key) frame.key(stage.id) = f.at(stage.key_name).get<std::string>();
           }
           std::string& rays = frame.key(StageId::kRefraction);

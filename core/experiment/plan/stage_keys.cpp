@@ -14,6 +14,10 @@ bool answered_by_envmap(const Point& p) {
   return p.settings.intersect.method == Method::kEnvmap;
 }
 
+bool answered_by_impostor(const Point& p) {
+  return answers_from_impostor(p.settings.intersect.method);
+}
+
 }  // namespace
 
 std::string key_from_upstream(StageId stage, const Point& p, const std::vector<Frame>& frames,
@@ -60,12 +64,18 @@ std::string truth_key_of(const Point& p, const std::vector<Frame>& frames, size_
 }
 
 std::string capture_key_of(const Point& p, const std::vector<Frame>& frames, size_t f) {
-  if (answered_by_envmap(p)) return "";
+  if (!answered_by_impostor(p)) return "";
   // Frames of one capture share its key: the parameters are the point's, filtered once.
   if (f > 0 && frames[f].capture_frame == frames[f - 1].capture_frame)
     return frames[f - 1].key(StageId::kCapture);
   return hash_hex(frames[frames[f].capture_frame].key(StageId::kScene) +
                   stage_parameters(p, StageId::kCapture, frames.size()));
+}
+
+std::string eye_buffer_key_of(const Point& p, const std::vector<Frame>& frames, size_t f) {
+  if (p.settings.intersect.method != Method::kSsr) return "";
+  return hash_hex(frames[f].key(StageId::kScene) + "/eye_buffer/" + value_json(frames[f].eye) +
+                  stage_parameters(p, StageId::kEyeBuffer, frames.size()));
 }
 
 std::string envmap_key_of(const Point& p, const std::vector<Frame>& frames, size_t f) {

@@ -32,6 +32,8 @@ std::string rays_key_of(const Point& p, const std::vector<Frame>& frames, size_t
 std::string truth_key_of(const Point& p, const std::vector<Frame>& frames, size_t f);
 // The impostor of the scene at the frame's capture frame: the [impostor] and camera keys.
 std::string capture_key_of(const Point& p, const std::vector<Frame>& frames, size_t f);
+// ssr's buffer: the eye's own view of the frame's scene from the frame's eye.
+std::string eye_buffer_key_of(const Point& p, const std::vector<Frame>& frames, size_t f);
 // envmap's cube map of that scene at the impostor resolution.
 std::string envmap_key_of(const Point& p, const std::vector<Frame>& frames, size_t f);
 

@@ -10,6 +10,10 @@ bool refracts(const PointSettings& s) {
   return s.scene.refracts();
 }
 
+bool searches_eye_buffer(const PointSettings& s) {
+  return s.intersect.method == Method::kSsr;
+}
+
 }  // namespace
 
 const std::array<StageDef, kStageCount>& stage_table() {
@@ -50,10 +54,20 @@ const std::array<StageDef, kStageCount>& stage_table() {
        "capture",
        {"capture_wall_ms", "exact_ms"}},
       {kEnvmapCapture, "envmap capture", "envmap_capture", {kScene}, &envmap_key_of, "envmap_key"},
+      // What the eye itself sees, rasterized at each frame's eye: ssr searches it.
+      {kEyeBuffer,
+       "eye buffer",
+       "eye_buffer",
+       {kScene},
+       &eye_buffer_key_of,
+       "eye_buffer_key",
+       &searches_eye_buffer,
+       "capture",
+       {"capture_wall_ms"}},
       {kIntersection,
        "intersection",
        "intersection",
-       {kGroundTruth, kCapture, kEnvmapCapture},
+       {kGroundTruth, kCapture, kEnvmapCapture, kEyeBuffer},
        nullptr,
        "",
        nullptr,

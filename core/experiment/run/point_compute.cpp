@@ -176,8 +176,8 @@ nlohmann::json point_record_head(const vk::Context& ctx, const Point& p,
   return out;
 }
 
-// The impostor a frame's capture policy keeps (a capture or a cube map), and what capturing it
-// cost.
+// The impostor a frame's capture policy keeps (a capture or a cube map), or ssr's buffer of the
+// frame's own eye, and what capturing it cost.
 struct KeptCapture {
   CaptureStage* capture = nullptr;
   EnvmapStage* envmap = nullptr;
@@ -187,8 +187,16 @@ struct KeptCapture {
 // Captured at the frame's capture_frame, of the object there.
 KeptCapture kept_capture(const vk::Context& ctx, const Point& p, const Frame& frame,
                          StageCaches& caches, StageCounts& ran) {
-  SceneStage& captured_scene = scene_of(p, p.frames[frame.capture_frame], caches, ran);
   KeptCapture kept;
+  if (!frame.key(StageId::kEyeBuffer).empty()) {
+    const SceneStage& seen = scene_of(p, frame, caches, ran);
+    kept.capture = &caches.get<CaptureStage>(StageId::kEyeBuffer, p, frame, ran, [&] {
+      return build_eye_buffer_stage(ctx, seen, p, frame.eye);
+    });
+    kept.capture_ms = kept.capture->timing.wall_ms;
+    return kept;
+  }
+  SceneStage& captured_scene = scene_of(p, p.frames[frame.capture_frame], caches, ran);
   if (!frame.key(StageId::kCapture).empty()) {
     kept.capture = &caches.get<CaptureStage>(StageId::kCapture, p, frame, ran, [&] {
       return build_capture_stage(ctx, captured_scene, p);

@@ -12,6 +12,7 @@
 #include "experiment/run/refraction_stage.h"
 #include "experiment/spec/metric_lengths.h"
 #include "groundtruth/analytic_tracer.h"
+#include "impostor/eye_buffer.h"
 #include "intersect/cpu_intersect.h"
 #include "intersect/intersect_params.h"
 #include "metrics/visibility.h"
@@ -182,6 +183,18 @@ std::unique_ptr<CaptureStage> build_capture_stage(const vk::Context& context, co
   return c;
 }
 
+std::unique_ptr<CaptureStage> build_eye_buffer_stage(const vk::Context& context,
+                                                     const SceneStage& s, const Point& p,
+                                                     const glm::dvec3& eye) {
+  const Eye framed = aimed_eye(p, s.scene.reflectors[0], eye);
+  CaptureTiming timing;
+  Impostor buffer = capture_eye_buffer(s.scene, framed, int(p.settings.scene.eye_resolution),
+                                       s.bounds, {&context, s.tracer.get()}, &timing);
+  auto c = std::make_unique<CaptureStage>(CaptureStage{std::move(buffer), timing});
+  c->gpu = std::make_unique<GpuIntersector>(context, c->impostor.target());
+  return c;
+}
+
 std::unique_ptr<EnvmapStage> build_envmap_stage(const vk::Context& context, const SceneStage& s,
                                                 const Point& p) {
   auto e = std::make_unique<EnvmapStage>();
@@ -198,7 +211,7 @@ MethodRun run_method(const Point& p, const TruthStage& t, CaptureStage* capture,
   const Method method = p.settings.intersect.method;
   const bool gpu = p.settings.intersect.device == Device::kVulkan;
   const IntersectParams& params = p.settings.intersect.knobs;
-  if (method != Method::kEnvmap) {
+  if (method != Method::kEnvmap) {  // ssr's buffer is a pinhole, which runs its search
     std::string why;
     if (!method_supports(method, capture->impostor.camera_f().caps(), &why))
       throw Error(SourceLocation{"intersect.method"}, why);
@@ -207,8 +220,9 @@ MethodRun run_method(const Point& p, const TruthStage& t, CaptureStage* capture,
   const auto answer = [&](std::span<const Ray> batch, std::span<RayOutcome> out) -> double {
     if (method == Method::kEnvmap)
       return gpu ? envmap->gpu->run(batch, out).submit_ms : envmap->map->lookup(batch, out);
-    return gpu ? capture->gpu->run(method, params, batch, out).submit_ms
-               : intersect_cpu(method, capture->impostor.target(), params, batch, out);
+    const Method search = searched_as(method);
+    return gpu ? capture->gpu->run(search, params, batch, out).submit_ms
+               : intersect_cpu(search, capture->impostor.target(), params, batch, out);
   };
   answer(rays, run.outcomes);  // the kernel's JIT, the first touch of the impostor
   run.timer = gpu ? "vulkan submit-to-fence" : "cpu steady clock";

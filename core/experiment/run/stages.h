@@ -87,6 +87,11 @@ std::unique_ptr<ReferenceSet> build_reference_stage(const SceneStage& s, const T
 double hit_tolerance_world(const Point& p, const ReferenceSet& reference);
 std::unique_ptr<CaptureStage> build_capture_stage(const vk::Context& context, const SceneStage& s,
                                                   const Point& p);
+// ssr's buffer: the eye's own depth and colour at `eye` (impostor/eye_buffer.h), searched by
+// hierarchical as a capture is.
+std::unique_ptr<CaptureStage> build_eye_buffer_stage(const vk::Context& context,
+                                                     const SceneStage& s, const Point& p,
+                                                     const glm::dvec3& eye);
 std::unique_ptr<EnvmapStage> build_envmap_stage(const vk::Context& context, const SceneStage& s,
                                                 const Point& p);
 
