@@ -33,7 +33,12 @@ using uvec4 = glm::uvec4;
 
 // Search methods (occam::Method); intersect.comp's kSearchMethodConstant holds one.
 OCCAM_CONST uint kBillboard = 0u, kEnvmap = 1u, kLinearBinary = 2u, kDda = 3u, kCurve = 4u,
-                 kHierarchical = 5u;
+                 kHierarchical = 5u, kParallaxCube = 6u, kDistanceImpostor = 7u;
+// parallax_cube's proxy shapes (CubeBlock::lookup.y).
+OCCAM_CONST uint kProxySphere = 0u, kProxyBox = 1u;
+// distance_impostor's march to a bracket before its secant steps: this many equal steps from the
+// ray's origin to where it leaves the sphere of the farthest stored distance.
+OCCAM_CONST uint kDistanceMarchSteps = 16u;
 // Why a ray's search stopped (occam::EndReason); PackedOutcome::texel_reason_steps.y holds one.
 OCCAM_CONST uint kHit = 0u, kLeftImage = 1u, kOutOfSteps = 2u, kOutsideDomain = 3u, kRejected = 4u,
                  kMissedBounds = 5u;
@@ -171,13 +176,17 @@ OCCAM_BLOCK(PackedOutcome, OCCAM_PACKED_OUTCOME_MEMBERS);
   A(uvec4, pyramid_offsets, kPyramidMaxLevels / 4)
 OCCAM_BLOCK(SearchBlock, OCCAM_SEARCH_MEMBERS);
 
-// envmap.comp's cube: six 90-degree pinhole faces around one centre.
-#define OCCAM_CUBE_MEMBERS(M, A)                                 \
-  M(vec4, centre_resolution) /* xyz centre, w face resolution */ \
-  A(vec4, right, 6)                                              \
-  A(vec4, down, 6)                                               \
-  A(vec4, forward, 6)                                            \
-  M(uvec4, ray_count)
+// envmap.comp's cube: six 90-degree pinhole faces around one centre, and how it is looked up.
+#define OCCAM_CUBE_MEMBERS(M, A)                                                \
+  M(vec4, centre_resolution) /* xyz centre, w face resolution */                \
+  A(vec4, right, 6)                                                             \
+  A(vec4, down, 6)                                                              \
+  A(vec4, forward, 6)                                                           \
+  M(uvec4, ray_count)                                                           \
+  M(uvec4, lookup)           /* x method, y proxy shape, z secant iterations */ \
+  M(vec4, proxy_centre_size) /* parallax_cube: centre, sphere radius */         \
+  M(vec4, proxy_half_extent) /* parallax_cube: box half extents */              \
+  M(vec4, reach)             /* x the farthest stored distance from the centre */
 OCCAM_BLOCK(CubeBlock, OCCAM_CUBE_MEMBERS);
 
 // capture.frag's push constants: the first triangle of the draw (gl_PrimitiveID restarts at
@@ -251,7 +260,8 @@ static_assert(sizeof(SearchBlock) == 64 + 4 * kPyramidMaxLevels);
 static_assert(kGraphConstantCount <= kSearchMethodConstant);
 static_assert(offsetof(CubeBlock, right) == 16 && offsetof(CubeBlock, down) == 112);
 static_assert(offsetof(CubeBlock, forward) == 208 && offsetof(CubeBlock, ray_count) == 304);
-static_assert(sizeof(CubeBlock) == 320);
+static_assert(offsetof(CubeBlock, lookup) == 320 && offsetof(CubeBlock, reach) == 368);
+static_assert(sizeof(CubeBlock) == 384);
 static_assert(sizeof(CapturePush) == 8 && offsetof(CapturePush, peel_width) == 4);
 static_assert(offsetof(PinholeBlock, intrinsics) == 64 && sizeof(PinholeBlock) == 96);
 static_assert(offsetof(SpocBlock, pole) == 96 && offsetof(SpocBlock, ramp) == 112);

@@ -1,6 +1,6 @@
 #version 450
-// The environment-map baseline (core/intersect/environment_map.h): one thread per ray, the
-// lookup of common/cube_lookup.glsl.
+// The cube-map methods (core/intersect/environment_map.h): one thread per ray, the lookup of
+// common/cube_probes.glsl that cube.lookup names.
 #extension GL_GOOGLE_include_directive : require
 #include "device_interface.h"
 #include "device_dialect.h"
@@ -15,11 +15,12 @@ layout(std140, set = 0, binding = kEnvmapCube) uniform CubeUniform { CubeBlock c
 float face_depth(uint texel) { return face_depths[texel]; }
 
 #include "common/cube_lookup.glsl"
+#include "common/cube_probes.glsl"
 
 void main() {
   uint i = gl_GlobalInvocationID.x;
   if (i >= cube.ray_count.x) return;
-  CubeAnswer a = cube_lookup(rays[i].origin.xyz, normalize(rays[i].direction.xyz));
+  CubeAnswer a = cube_answer(rays[i].origin.xyz, normalize(rays[i].direction.xyz));
   outcomes[i].t_position = vec4(a.t, a.position);
-  outcomes[i].texel_reason_steps = uvec4(a.texel, a.reason, 1u, 0u);
+  outcomes[i].texel_reason_steps = uvec4(a.texel, a.reason, a.steps, 0u);
 }

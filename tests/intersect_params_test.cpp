@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "cameras/registry.h"
+#include "experiment/spec/point_settings.h"
 #include "experiment/spec/schema.h"
 #include "intersect/cpu_intersect.h"
 #include "intersect/intersect_params.h"
@@ -37,7 +38,10 @@ TEST(IntersectKnobs, SchemaKeysAreTheTable) {
   ASSERT_NE(section, nullptr);
   std::vector<std::string> schema_knobs, table_knobs;
   for (const ParamSpec& s : section->table.specs())
-    if (s.name != "method" && s.name != "device") schema_knobs.push_back(s.name);
+    // Besides the method, the device and the cube-map methods' keys (which no search reads).
+    if (s.name != "method" && s.name != "device" &&
+        cube_probe_key_applies("intersect." + s.name, Method::kCurve))
+      schema_knobs.push_back(s.name);
   for (const IntersectKnob& knob : kIntersectKnobs) table_knobs.push_back(knob.name);
   EXPECT_EQ(schema_knobs, table_knobs);
 
@@ -135,8 +139,8 @@ TEST(IntersectKnobs, OnlyTheSearchesReadThem) {
     const testing::Fixture f(scene.objects[0].mesh, job.reflector.center, 96,
                              std::string(camera.name));
     for (Method m : kAllMethods) {
-      // envmap's lookup takes no IntersectParams (it answers from its own cube of faces).
-      if (m == Method::kEnvmap || !method_supports(m, f.impostor.camera_f().caps())) continue;
+      // The cube-map methods take no IntersectParams (they answer from their own cube of faces).
+      if (answers_from_cube(m) || !method_supports(m, f.impostor.camera_f().caps())) continue;
       std::vector<RayOutcome> base(rays.rays.size()), other(rays.rays.size());
       intersect_cpu(m, f.impostor.target(), {}, rays.rays, base);
       for (const IntersectKnob& knob : kIntersectKnobs) {

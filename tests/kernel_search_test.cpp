@@ -50,7 +50,7 @@ TEST(KernelSearch, AnswersAsTheContractDoes) {
       Fixture f(scene.objects[0].mesh, job.reflector.center, 128, std::string(e.name), set.params);
       const ImpostorTarget target = f.impostor.target();
       for (Method m : kAllMethods) {
-        if (m == Method::kEnvmap || !method_supports(m, target.camera.caps())) continue;
+        if (answers_from_cube(m) || !method_supports(m, target.camera.caps())) continue;
         std::vector<RayOutcome> kernel(rays.rays.size()), contract(rays.rays.size());
         ASSERT_TRUE(e.search_rays(m, target, {}, rays.rays, kernel)) << e.name;
         intersect_cpu_through_contract(m, target, {}, rays.rays, contract);

@@ -104,7 +104,7 @@ TEST(RefractionRays, IndexOneExitRaysAreAnsweredAsTheStraightRays) {
       scene, {.tracer = &tracer});
   size_t methods = 0;
   for (Method m : kAllMethods) {
-    if (m == Method::kEnvmap || !method_supports(m, impostor.camera_f().caps())) continue;
+    if (answers_from_cube(m) || !method_supports(m, impostor.camera_f().caps())) continue;
     ++methods;
     std::vector<RayOutcome> a(exit.rays.size()), b(straight.size());
     intersect_cpu(m, impostor.target(), {}, exit.rays, a);

@@ -3,13 +3,14 @@
 
 #include "cameras/registry.h"
 #include "cli/commands.h"
+#include "experiment/spec/point_settings.h"
 #include "intersect/intersect_params.h"
 #include "intersect/method.h"
 
 namespace occam::cli {
 namespace {
 
-// The method's description, then the [intersect] knobs it reads with their defaults and ranges.
+// The method's description, then the [intersect] keys it reads with their defaults and ranges.
 void print_method(Method m) {
   fmt::print("{}: {}\n", method_name(m), method_description(m));
   if (m == Method::kHierarchical) {
@@ -20,6 +21,7 @@ void print_method(Method m) {
   }
   std::vector<ParamSpec> knobs;
   for (const IntersectKnob& knob : knobs_read_by(m)) knobs.push_back(knob_spec(knob));
+  for (ParamSpec& key : cube_probe_specs_read_by(m)) knobs.push_back(std::move(key));
   if (knobs.empty()) {
     fmt::print("  reads no [intersect] knobs\n");
     return;

@@ -5,6 +5,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include "cameras/registry.h"
@@ -14,16 +16,40 @@
 namespace occam {
 namespace device_math {
 
-// The kernel's lookup (shaders/common/cube_lookup.glsl) over the map's block and depths.
+// The kernel's lookups (shaders/common/cube_lookup.glsl, cube_probes.glsl) over the map's block
+// and depths.
 struct CubeLookup {
   OCCAM_DIALECT_TYPES(float)
   const device::CubeBlock& cube;
   const std::vector<float>& depths;
   real face_depth(uint texel) const { return depths[texel]; }
 #include "shaders/common/cube_lookup.glsl"
+#include "shaders/common/cube_probes.glsl"
 };
 
 }  // namespace device_math
+
+namespace {
+
+// The farthest distance from the centre a face's texel stores: its depth over the smallest z
+// of a unit direction in the texel, at the texel's corner farthest from the face's axis.
+float farthest_stored_distance(const std::vector<float>& depths, int resolution) {
+  float reach = 0;
+  const size_t face_texels = size_t(resolution) * size_t(resolution);
+  for (size_t i = 0; i < depths.size(); ++i) {
+    if (depths[i] < 0) continue;
+    const size_t texel = i % face_texels;
+    const auto corner = [&](size_t p) {
+      const double lo = 2.0 * double(p) / resolution - 1.0, hi = lo + 2.0 / resolution;
+      return std::max(std::abs(lo), std::abs(hi));
+    };
+    const double x = corner(texel % size_t(resolution)), y = corner(texel / size_t(resolution));
+    reach = std::max(reach, float(depths[i] * std::sqrt(1.0 + x * x + y * y)));
+  }
+  return reach;
+}
+
+}  // namespace
 
 glm::dvec3 cube_face_axis(int face) {
   static const glm::dvec3 axes[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
@@ -66,28 +92,49 @@ EnvironmentMap::EnvironmentMap(const vk::Context& context, const Scene& scene,
   }
   cube_.centre_resolution = glm::vec4(centre_, float(resolution_));
   for (int f = 0; f < 6; ++f) cube_.right[f].w = cube_.down[f].w = cube_.forward[f].w = 0;
+  // A little past the farthest stored distance, so that distance_impostor's march ends behind
+  // every stored surface despite float rounding.
+  cube_.reach = glm::vec4(1.001f * farthest_stored_distance(face_depths_, resolution_), 0, 0, 0);
+}
+
+device::CubeBlock EnvironmentMap::cube_block(const CubeQuery& query) const {
+  device::CubeBlock block = cube_;
+  fill_cube_query(query, block);
+  return block;
 }
 
 std::unique_ptr<EnvironmentMap> reflector_environment_map(const vk::Context& context,
                                                           const Scene& scene,
-                                                          int impostor_resolution) {
-  const glm::dvec3 centre = scene.reflectors.at(0).center;
+                                                          int impostor_resolution,
+                                                          const glm::dvec3& probe_offset) {
+  const glm::dvec3 centre = scene.reflectors.at(0).center + probe_offset;
   return std::make_unique<EnvironmentMap>(context, scene, centre, impostor_resolution / 2,
                                           10.0 * (glm::length(centre) + 2.0));
 }
 
-RayOutcome EnvironmentMap::lookup(const Ray& ray) const {
-  device_math::CubeLookup cube{cube_, face_depths_};
+namespace {
+
+RayOutcome answer(device_math::CubeLookup cube, const Ray& ray) {
   const device_math::CubeLookup::CubeAnswer a =
-      cube.cube_lookup(glm::vec3(ray.origin), glm::normalize(glm::vec3(ray.direction)));
-  return {a.t, a.position, a.texel, EndReason(a.reason), 1};
+      cube.cube_answer(glm::vec3(ray.origin), glm::normalize(glm::vec3(ray.direction)));
+  return {a.t, a.position, a.texel, EndReason(a.reason), a.steps};
 }
 
-double EnvironmentMap::lookup(std::span<const Ray> rays, std::span<RayOutcome> out) const {
+}  // namespace
+
+RayOutcome EnvironmentMap::lookup(const Ray& ray, const CubeQuery& query) const {
+  const device::CubeBlock block = cube_block(query);
+  return answer({block, face_depths_}, ray);
+}
+
+double EnvironmentMap::lookup(std::span<const Ray> rays, std::span<RayOutcome> out,
+                              const CubeQuery& query) const {
   const auto start = std::chrono::steady_clock::now();
+  const device::CubeBlock block = cube_block(query);
+  const device_math::CubeLookup cube{block, face_depths_};
   tbb::parallel_for(tbb::blocked_range<size_t>(0, rays.size(), 1024),
                     [&](const tbb::blocked_range<size_t>& r) {
-                      for (size_t i = r.begin(); i != r.end(); ++i) out[i] = lookup(rays[i]);
+                      for (size_t i = r.begin(); i != r.end(); ++i) out[i] = answer(cube, rays[i]);
                     });
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
       .count();

@@ -153,8 +153,9 @@ GpuRunTiming GpuIntersector::run(Method method, const IntersectParams& params,
                                  std::span<const Ray> rays, std::span<RayOutcome> out) {
   Impl& s = *impl_;
   std::string why;
-  if (method == Method::kEnvmap)
-    throw Error("envmap runs on GpuEnvironmentMap, not on a depth impostor");
+  if (answers_from_cube(method))
+    throw Error(std::string(method_name(method)) +
+                " runs on GpuEnvironmentMap, not on a depth impostor");
   if (!method_supports(method, s.target.camera.caps(), &why))
     throw Error(std::string(method_name(method)) + ": " + why);
   SearchBlock block{};
@@ -186,6 +187,7 @@ size_t GpuIntersector::batch_capacity() const {
 
 struct GpuEnvironmentMap::Impl {
   const vk::Context& context;
+  CubeBlock block{};  // the map's, with the query of the last run
   vk::Buffer depth, cube;
   BatchBuffers batch;
   vk::ComputeKernel kernel;
@@ -199,15 +201,17 @@ GpuEnvironmentMap::GpuEnvironmentMap(const vk::Context& context, const Environme
     : impl_(std::make_unique<Impl>(context)) {
   impl_->depth = vk::Buffer::storage_from(context, std::span<const float>(map.face_depths()));
   impl_->cube = vk::Buffer::uniform(context, sizeof(CubeBlock));
-  impl_->cube.write(&map.cube_block(), sizeof(CubeBlock));
+  impl_->block = map.cube_block();
 }
 
 GpuEnvironmentMap::~GpuEnvironmentMap() = default;
 
-GpuRunTiming GpuEnvironmentMap::run(std::span<const Ray> rays, std::span<RayOutcome> out) {
+GpuRunTiming GpuEnvironmentMap::run(std::span<const Ray> rays, std::span<RayOutcome> out,
+                                    const CubeQuery& query) {
   Impl& s = *impl_;
-  const glm::uvec4 count(uint32_t(rays.size()), 0, 0, 0);
-  s.cube.write(&count, sizeof count, offsetof(CubeBlock, ray_count));
+  s.block.ray_count = glm::uvec4(uint32_t(rays.size()), 0, 0, 0);
+  fill_cube_query(query, s.block);
+  s.cube.write(&s.block, sizeof s.block);
   return dispatch(
       s.context, s.kernel, s.batch,
       [&](const vk::Buffer& in, const vk::Buffer& outcomes) {

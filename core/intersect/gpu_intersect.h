@@ -1,10 +1,11 @@
 #pragma once
-// The Vulkan twins of the search methods (intersect.comp.<camera>) and of the environment map
+// The Vulkan twins of the search methods (intersect.comp.<camera>) and of the cube-map methods
 // (envmap.comp). The impostor is uploaded once; each run uploads rays and reads outcomes back.
 #include <cstddef>
 #include <memory>
 #include <span>
 
+#include "intersect/cube_probe.h"
 #include "intersect/impostor_target.h"
 #include "intersect/intersect_params.h"
 #include "intersect/method.h"
@@ -48,7 +49,9 @@ class GpuEnvironmentMap {
   GpuEnvironmentMap(const GpuEnvironmentMap&) = delete;
   GpuEnvironmentMap& operator=(const GpuEnvironmentMap&) = delete;
 
-  GpuRunTiming run(std::span<const Ray> rays, std::span<RayOutcome> out);
+  // The answers of query.method (envmap by default), as EnvironmentMap::lookup gives them.
+  GpuRunTiming run(std::span<const Ray> rays, std::span<RayOutcome> out,
+                   const CubeQuery& query = {});
   void shrink_batch_buffers(size_t rays);  // as GpuIntersector's
   size_t batch_capacity() const;
 

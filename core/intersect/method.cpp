@@ -8,13 +8,16 @@ namespace occam {
 
 namespace {
 
-constexpr NameTable<Method, 6> kMethodNames = {{{Method::kBillboard, "billboard"},
+constexpr NameTable<Method, 8> kMethodNames = {{{Method::kBillboard, "billboard"},
                                                 {Method::kEnvmap, "envmap"},
                                                 {Method::kLinearBinary, "linear_binary"},
                                                 {Method::kDda, "dda"},
                                                 {Method::kCurve, "curve"},
-                                                {Method::kHierarchical, "hierarchical"}}};
+                                                {Method::kHierarchical, "hierarchical"},
+                                                {Method::kParallaxCube, "parallax_cube"},
+                                                {Method::kDistanceImpostor, "distance_impostor"}}};
 static_assert(kMethodNames.size() == kAllMethods.size(), "a method without a name");
+static_assert(device::kDistanceMarchSteps == 16, "distance_impostor's description counts them");
 
 constexpr NameTable<EndReason, 6> kEndReasonNames = {{{EndReason::kHit, "hit"},
                                                       {EndReason::kLeftImage, "left_image"},
@@ -61,6 +64,19 @@ std::string_view method_description(Method m) {
              "Cameras with neither (a curved-ray plugin without the hook, such as a fisheye) fall "
              "back to curve's own samples tested in groups against the pyramid's min: the hits and"
              " t of curve, without O(log N) work";
+    case Method::kParallaxCube:
+      return "envmap's cube map, captured at the probe (the reflector's centre plus "
+             "intersect.probe_offset), looked up in the direction from the probe to where the ray "
+             "meets a proxy of the object (intersect.proxy: its bounding sphere or box, scaled by "
+             "intersect.proxy_scale), as engines correct local reflection probes (Lagarde & "
+             "Zanuttini 2012); exact where the object is the proxy and the probe sees the point; "
+             "a ray that misses the proxy misses";
+    case Method::kDistanceImpostor:
+      return "envmap's cube map read as distances from its centre (Szirmay-Kalos et al. 2005): "
+             "16 equal steps along the ray, out to the sphere of the farthest stored distance, "
+             "find the first pair of points where the ratio of the point's distance to the stored "
+             "one crosses 1, then intersect.iterations secant steps inside that pair; answers the "
+             "ray point found and the texel it looks up";
   }
   return "?";
 }

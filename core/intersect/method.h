@@ -21,10 +21,18 @@ enum class Method : uint32_t {
   kDda = device::kDda,
   kCurve = device::kCurve,
   kHierarchical = device::kHierarchical,
+  kParallaxCube = device::kParallaxCube,
+  kDistanceImpostor = device::kDistanceImpostor,
 };
-inline constexpr std::array kAllMethods = {Method::kBillboard,    Method::kEnvmap,
-                                           Method::kLinearBinary, Method::kDda,
-                                           Method::kCurve,        Method::kHierarchical};
+inline constexpr std::array kAllMethods = {
+    Method::kBillboard, Method::kEnvmap,       Method::kLinearBinary, Method::kDda,
+    Method::kCurve,     Method::kHierarchical, Method::kParallaxCube, Method::kDistanceImpostor};
+
+// Whether `m` answers from a cube map around the reflector (EnvironmentMap, envmap.comp) rather
+// than from the point's depth impostor.
+constexpr bool answers_from_cube(Method m) {
+  return m == Method::kEnvmap || m == Method::kParallaxCube || m == Method::kDistanceImpostor;
+}
 
 std::string_view method_name(Method m);
 // What the method does, and on which cameras it takes which path (`occam methods describe`).
@@ -58,9 +66,10 @@ std::string_view end_reason_name(EndReason r);
 // GPU are float; the double twin measures their rounding, docs/precision.md).
 template <typename T>
 struct BasicRayOutcome {
-  T t = 0;              // hit distance along the unit ray direction
-  Vec3<T> position{0};  // the answer's world point (on the ray, except for envmap)
-  uint32_t texel = 0;   // impostor texel of the hit (envmap: face * size^2 + texel)
+  T t = 0;  // hit distance along the unit ray direction
+  // The answer's world point (on the ray, except for envmap and parallax_cube).
+  Vec3<T> position{0};
+  uint32_t texel = 0;  // impostor texel of the hit (the cube maps': face * size^2 + texel)
   EndReason reason = EndReason::kLeftImage;
   uint32_t steps = 0;
   // Texels and pyramid cells read: one per step, plus the cells hierarchical's walk tested.

@@ -165,7 +165,7 @@ void write_compare_outputs(const vk::Context& context, const CompareJob& job,
 }
 
 // What every method of a comparison runs on: the rays and their reference, the impostor and its
-// GPU intersector, and the cube map that envmap captures on first use.
+// GPU intersector, and the cube map that the cube-map methods capture on first use.
 struct CompareBench {
   CompareBench(const vk::Context& c, const CompareJob& j, const Scene& s, const ReferenceView& r,
                const Impostor& i)
@@ -192,11 +192,11 @@ struct CompareBench {
 };
 
 // Method `m` on the GPU and on the CPU, into the bench's outcomes, each run once first (JIT).
-// The texels the answers read: the impostor's, or envmap's own cube map.
+// The texels the answers read: the impostor's, or the cube-map methods' own cube map.
 TexelSource answer_twins(Method m, CompareBench& b, GpuRunTiming& gpu_timing, double& cpu_ms,
                          CompareResult& result) {
   const std::vector<Ray>& rays = b.ref.rays.rays;
-  if (m != Method::kEnvmap) {
+  if (!answers_from_cube(m)) {
     b.gpu.run(m, b.job.params, rays, b.gpu_out);  // JIT
     gpu_timing = b.gpu.run(m, b.job.params, rays, b.gpu_out);
     cpu_ms = intersect_cpu(m, b.impostor.target(), b.job.params, rays, b.cpu_out);
@@ -208,8 +208,10 @@ TexelSource answer_twins(Method m, CompareBench& b, GpuRunTiming& gpu_timing, do
     b.gpu_envmap->run(rays, b.gpu_out);  // JIT
     result.envmap_capture_ms = b.envmap->capture_ms();
   }
-  gpu_timing = b.gpu_envmap->run(rays, b.gpu_out);
-  cpu_ms = b.envmap->lookup(rays, b.cpu_out);
+  // The cube-map methods at their defaults: the probe at the reflector's centre.
+  const CubeQuery query = cube_query(m, {}, b.scene.bounding_sphere(), b.scene.bounds());
+  gpu_timing = b.gpu_envmap->run(rays, b.gpu_out, query);
+  cpu_ms = b.envmap->lookup(rays, b.cpu_out, query);
   return texel_source(*b.envmap);
 }
 

@@ -110,7 +110,7 @@ std::vector<MethodPrecisionRow> measure_method_precision_table(const MethodTable
         // The impostor's pixel at the object's centre, in world units.
         const double texel = 2.0 * ObjectView::kMargin * bounds.radius / c.resolution;
         for (Method m : kAllMethods) {
-          if (m == Method::kEnvmap || !method_supports(m, impostor.camera_f().caps())) continue;
+          if (answers_from_cube(m) || !method_supports(m, impostor.camera_f().caps())) continue;
           rows.push_back({std::string(entry.name), set.name, std::string(method_name(m)), c.axis,
                           c.value,
                           compare(m, impostor.target(), impostor.camera_d(), c.rays, texel)});

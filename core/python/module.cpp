@@ -4,6 +4,7 @@
 #include <pybind11/stl.h>
 
 #include "cameras/registry.h"
+#include "experiment/spec/point_settings.h"
 #include "intersect/intersect_params.h"
 #include "intersect/method.h"
 #include "python_answers.h"
@@ -56,6 +57,7 @@ py::list methods() {
     row["description"] = std::string(method_description(m));
     std::vector<ParamSpec> knobs;
     for (const IntersectKnob& k : knobs_read_by(m)) knobs.push_back(knob_spec(k));
+    for (ParamSpec& key : cube_probe_specs_read_by(m)) knobs.push_back(std::move(key));
     row["knobs"] = parameter_rows(knobs);
     out.append(row);
   }

@@ -76,7 +76,7 @@ std::shared_ptr<PythonAnswers> intersect(const std::shared_ptr<PythonImpostor>& 
   answers->point =
       plan_point(merged(merged(impostor->keys, rays->keys, "intersect"), own, "intersect"));
   const Point& p = answers->point;
-  const bool envmap = p.settings.intersect.method == Method::kEnvmap;
+  const bool envmap = answers_from_cube(p.settings.intersect.method);
   if (!envmap)
     check_same_stage(p.capture_key, impostor->point.capture_key, "capture", "occam.capture", own);
   const py::gil_scoped_release unlocked;

@@ -50,6 +50,11 @@ occam_cli_test(methods_describe OFF "orthographic: the pyramid along image lines
 occam_cli_test(methods_describe_knobs OFF "curve: .*reads \\[intersect\\]:.*stride_px +float +default 1 +image-space step, pixels \\(a number in \\[0\\.05, 64\\]\\).*thickness +float +default 0\\.05 .*\\(a number in \\[0, 10\\]\\).*max_steps +int +default 1024 .*\\(an integer in \\[1, 1048576\\]\\).*refine_steps +int +default 8 .*\\(an integer in \\[0, 64\\]\\)"
                methods describe curve)
 occam_cli_test(methods_describe_no_knobs OFF "billboard: .*reads no \\[intersect\\] knobs" methods describe billboard)
+# The cube-map methods list the [intersect] keys they read, and only those.
+occam_cli_test(methods_describe_cube_keys OFF "distance_impostor: .*reads \\[intersect\\]:.*probe_offset +vec3 +default \\[0,0,0\\].*iterations +int +default 8 .*\\(an integer in \\[1, 64\\]\\)"
+               methods describe distance_impostor)
+occam_cli_test(methods_describe_parallax_keys OFF "parallax_cube: .*reads \\[intersect\\]:.*proxy +string +default \"sphere\".*proxy_scale +float +default 1 "
+               methods describe parallax_cube)
 occam_cli_test(methods_describe_unknown ON "unknown intersection method 'curv'" methods describe curv)
 occam_cli_test(render_wuson OFF "coverage agreement 99\\.[0-9]+%" render --out ${scratch}/render_wuson/out)
 

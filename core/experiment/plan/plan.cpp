@@ -232,8 +232,9 @@ struct PointKeys {
          (frames == 1 || policy != CapturePolicy::kOnError)))
       return false;
     if (!refraction_key_applies(k, settings.scene)) return false;
-    const bool envmap = settings.intersect.method == Method::kEnvmap;
-    return !(envmap && (k == "impostor.capture" || camera_key));  // envmap captures its own cube
+    if (!cube_probe_key_applies(k, settings.intersect.method)) return false;
+    const bool cube = answers_from_cube(settings.intersect.method);
+    return !(cube && (k == "impostor.capture" || camera_key));  // it captures its own cube map
   }
 };
 
@@ -242,8 +243,8 @@ std::map<std::string, ParamValue> point_params(const std::map<std::string, Locat
   std::map<std::string, ParamValue> params;
   for (const auto& [k, v] : located)
     if (keys.applies(k)) params[k] = v.value;
-  // The label of its camera: envmap's own six faces.
-  if (keys.settings.intersect.method == Method::kEnvmap)
+  // The label of its camera: the cube map's own six faces.
+  if (answers_from_cube(keys.settings.intersect.method))
     params["impostor.camera"] = std::string("cube");
   return params;
 }

@@ -25,7 +25,7 @@ void check_method_and_view(const std::map<std::string, LocatedValue>& located,
                            const PointSettings& settings, const Camera<double>& camera,
                            const std::vector<glm::dvec3>& vertices) {
   const Method method = settings.intersect.method;
-  if (method == Method::kEnvmap) return;  // its own cube map, not this camera
+  if (answers_from_cube(method)) return;  // its own cube map, not this camera
   std::string why;
   if (!method_supports(method, camera.caps(), &why))
     throw Error(located.at("intersect.method").where,

@@ -10,7 +10,7 @@ namespace occam {
 namespace {
 
 bool answered_by_envmap(const Point& p) {
-  return p.settings.intersect.method == Method::kEnvmap;
+  return answers_from_cube(p.settings.intersect.method);
 }
 
 }  // namespace
@@ -64,8 +64,14 @@ std::string capture_key_of(const Point& p, const std::vector<Frame>& frames, siz
 
 std::string envmap_key_of(const Point& p, const std::vector<Frame>& frames, size_t f) {
   if (!answered_by_envmap(p)) return "";
+  // A probe off the reflector's centre is another cube map; at the centre, envmap's.
+  const glm::dvec3& offset = p.settings.intersect.probe.probe_offset;
+  const std::string probe =
+      offset == glm::dvec3(0.0)
+          ? ""
+          : fmt::format("/probe/{:.17g},{:.17g},{:.17g}", offset.x, offset.y, offset.z);
   return hash_hex(frames[frames[f].capture_frame].scene_key + "/envmap/" +
-                  std::to_string(p.settings.impostor.resolution));
+                  std::to_string(p.settings.impostor.resolution) + probe);
 }
 
 }  // namespace occam

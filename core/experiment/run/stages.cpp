@@ -185,8 +185,11 @@ std::unique_ptr<CaptureStage> build_capture_stage(const vk::Context& context, co
 std::unique_ptr<EnvmapStage> build_envmap_stage(const vk::Context& context, const SceneStage& s,
                                                 const Point& p) {
   auto e = std::make_unique<EnvmapStage>();
-  e->map = reflector_environment_map(context, s.scene, p.settings.impostor.resolution);
+  e->map = reflector_environment_map(context, s.scene, p.settings.impostor.resolution,
+                                     p.settings.intersect.probe.probe_offset);
   e->gpu = std::make_unique<GpuEnvironmentMap>(context, *e->map);
+  e->object_sphere = s.scene.bounding_sphere();
+  e->object_box = s.scene.bounds();
   return e;
 }
 
@@ -198,15 +201,20 @@ MethodRun run_method(const Point& p, const TruthStage& t, CaptureStage* capture,
   const Method method = p.settings.intersect.method;
   const bool gpu = p.settings.intersect.device == Device::kVulkan;
   const IntersectParams& params = p.settings.intersect.knobs;
-  if (method != Method::kEnvmap) {
+  const bool cube = answers_from_cube(method);
+  if (!cube) {
     std::string why;
     if (!method_supports(method, capture->impostor.camera_f().caps(), &why))
       throw Error(SourceLocation{"intersect.method"}, why);
   }
+  const CubeQuery query = cube ? cube_query(method, p.settings.intersect.probe,
+                                            envmap->object_sphere, envmap->object_box)
+                               : CubeQuery{};
   // One call of the method on `batch`, timed by its own timer (milliseconds).
   const auto answer = [&](std::span<const Ray> batch, std::span<RayOutcome> out) -> double {
-    if (method == Method::kEnvmap)
-      return gpu ? envmap->gpu->run(batch, out).submit_ms : envmap->map->lookup(batch, out);
+    if (cube)
+      return gpu ? envmap->gpu->run(batch, out, query).submit_ms
+                 : envmap->map->lookup(batch, out, query);
     return gpu ? capture->gpu->run(method, params, batch, out).submit_ms
                : intersect_cpu(method, capture->impostor.target(), params, batch, out);
   };
@@ -223,8 +231,8 @@ MethodRun run_method(const Point& p, const TruthStage& t, CaptureStage* capture,
         *timing);
     // The timed batches grew the device's buffers past the point's rays; the cached stage
     // keeps only what its frames need.
-    if (gpu && method == Method::kEnvmap) envmap->gpu->shrink_batch_buffers(rays.size());
-    if (gpu && method != Method::kEnvmap) capture->gpu->shrink_batch_buffers(rays.size());
+    if (gpu && cube) envmap->gpu->shrink_batch_buffers(rays.size());
+    if (gpu && !cube) capture->gpu->shrink_batch_buffers(rays.size());
   }
   // One call on the point's rays: the marginal cost's first where it answered them whole.
   run.time_ms =

@@ -66,6 +66,9 @@ struct CaptureStage {
 struct EnvmapStage {
   std::unique_ptr<EnvironmentMap> map;
   std::unique_ptr<GpuEnvironmentMap> gpu;
+  // The captured object's bounds, which parallax_cube's proxy is made from.
+  BoundingSphere object_sphere;
+  Bounds3 object_box;
 };
 
 // The point's [shape] keys (those its object reads; planning dropped the rest).

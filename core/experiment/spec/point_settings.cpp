@@ -220,11 +220,51 @@ const FieldTable<IntersectSettings>& intersect_selection_fields() {
   return fields;
 }
 
+constexpr NameTable<ProbeProxy, 2> kProbeProxies = {
+    {{ProbeProxy::kSphere, "sphere"}, {ProbeProxy::kBox, "box"}}};
+
+// [intersect]'s keys of the cube-map methods besides envmap, each read by the methods named in
+// its doc (cube_probe_key_applies).
+const FieldTable<CubeProbeSettings>& cube_probe_fields() {
+  using S = CubeProbeSettings;
+  static const FieldTable<S> fields = {
+      field("probe_offset", &S::probe_offset,
+            "parallax_cube and distance_impostor: the cube map's centre from the reflector's "
+            "centre, bounding radii ([0, 0, 0]: the reflector's centre, envmap's cube map)"),
+      choice("proxy", &S::proxy, kProbeProxies,
+             "parallax_cube: the proxy the lookup direction is corrected through, the object's "
+             "bounding sphere or axis-aligned bounding box"),
+      field("proxy_scale", &S::proxy_scale,
+            "parallax_cube: the proxy's size over the object's bounds, about their centre",
+            above(0.0, 1e3)),
+      field("iterations", &S::iterations,
+            "distance_impostor: secant steps after the march finds a crossing", between(1, 64)),
+  };
+  return fields;
+}
+
 }  // namespace
 
 std::vector<ParamSpec> intersect_specs() {
   std::vector<ParamSpec> specs = specs_of(intersect_selection_fields());
   for (ParamSpec& knob : intersect_knob_specs()) specs.push_back(std::move(knob));
+  for (ParamSpec& key : specs_of(cube_probe_fields())) specs.push_back(std::move(key));
+  return specs;
+}
+
+bool cube_probe_key_applies(const std::string& key, Method method) {
+  const bool parallax = method == Method::kParallaxCube;
+  const bool distance = method == Method::kDistanceImpostor;
+  if (key == "intersect.probe_offset") return parallax || distance;
+  if (key == "intersect.proxy" || key == "intersect.proxy_scale") return parallax;
+  if (key == "intersect.iterations") return distance;
+  return true;
+}
+
+std::vector<ParamSpec> cube_probe_specs_read_by(Method method) {
+  std::vector<ParamSpec> specs;
+  for (const ParamSpec& spec : specs_of(cube_probe_fields()))
+    if (cube_probe_key_applies("intersect." + spec.name, method)) specs.push_back(spec);
   return specs;
 }
 
@@ -281,6 +321,7 @@ PointSettings read_point_settings(const std::map<std::string, ParamValue>& param
   s.metrics = read_section(metrics_fields(), params, "metrics.");
   s.outputs = read_section(output_fields(), params, "outputs.");
   s.intersect = read_section(intersect_selection_fields(), params, "intersect.");
+  s.intersect.probe = read_section(cube_probe_fields(), params, "intersect.");
   s.intersect.knobs = intersect_params_from([&](const std::string& name) -> const ParamValue& {
     const auto it = params.find("intersect." + name);
     return it != params.end() ? it->second : knob_default(name);

@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 
 #include "impostor/impostor.h"
+#include "intersect/cube_probe.h"
 #include "intersect/intersect_params.h"
 #include "intersect/method.h"
 #include "params/field_table.h"
@@ -97,7 +98,8 @@ enum class Device { kVulkan, kCpu };
 struct IntersectSettings {
   Method method = Method::kCurve;
   Device device = Device::kVulkan;
-  IntersectParams knobs;  // every key of kIntersectKnobs
+  IntersectParams knobs;    // every key of kIntersectKnobs
+  CubeProbeSettings probe;  // the keys parallax_cube and distance_impostor read
 };
 
 enum class Truth { kEmbree, kAnalytic };
@@ -141,8 +143,14 @@ const FieldTable<MotionSettings>& motion_fields();
 const FieldTable<ImpostorSettings>& impostor_fields();
 const FieldTable<MetricsSettings>& metrics_fields();
 const FieldTable<OutputSettings>& output_fields();
-// [intersect]: the method, the device, then every knob of intersect/intersect_params.h.
+// [intersect]: the method, the device, every knob of intersect/intersect_params.h, then the
+// cube-map methods' keys (intersect/cube_probe.h).
 std::vector<ParamSpec> intersect_specs();
+// Whether `key` is a cube-map method's key that `method` reads (false for one it does not, true
+// for every other key): planning leaves the others out of a point, so that they are not in its id.
+bool cube_probe_key_applies(const std::string& key, Method method);
+// The cube-map methods' [intersect] keys `method` reads (bare names), in the schema's order.
+std::vector<ParamSpec> cube_probe_specs_read_by(Method method);
 
 // The settings of a point's checked values ("<section>.<key>"); a key planning left out of the
 // point, because it does not apply there, keeps its default.
