@@ -21,22 +21,30 @@ enum class Method : uint32_t {
   kDda = device::kDda,
   kCurve = device::kCurve,
   kHierarchical = device::kHierarchical,
+  kParallaxCube = device::kParallaxCube,
+  kDistanceImpostor = device::kDistanceImpostor,
   // Screen-space reflections: hierarchical's search of the eye's own depth buffer, never of the
   // point's impostor; no kernel reads the number (searched_as gives what the kernels run).
-  kSsr = device::kHierarchical + 1,
+  kSsr = device::kDistanceImpostor + 1,
 };
 inline constexpr std::array kAllMethods = {
     Method::kBillboard, Method::kEnvmap,       Method::kLinearBinary, Method::kDda,
-    Method::kCurve,     Method::kHierarchical, Method::kSsr};
+    Method::kCurve,     Method::kHierarchical, Method::kParallaxCube, Method::kDistanceImpostor,
+    Method::kSsr};
 
+// Whether `m` answers from a cube map around the reflector (EnvironmentMap, envmap.comp) rather
+// than from the point's depth impostor.
+constexpr bool answers_from_cube(Method m) {
+  return m == Method::kEnvmap || m == Method::kParallaxCube || m == Method::kDistanceImpostor;
+}
 // The search the kernels run for `m`: ssr's is hierarchical's, on the eye's buffer.
 constexpr Method searched_as(Method m) {
   return m == Method::kSsr ? Method::kHierarchical : m;
 }
-// Whether `m` answers from the point's impostor (envmap reads its own cube map, ssr the eye's
-// buffer).
+// Whether `m` answers from the point's impostor (the cube-map methods read their cube map, ssr
+// the eye's buffer).
 constexpr bool answers_from_impostor(Method m) {
-  return m != Method::kEnvmap && m != Method::kSsr;
+  return !answers_from_cube(m) && m != Method::kSsr;
 }
 
 std::string_view method_name(Method m);
@@ -71,9 +79,10 @@ std::string_view end_reason_name(EndReason r);
 // GPU are float; the double twin measures their rounding, docs/precision.md).
 template <typename T>
 struct BasicRayOutcome {
-  T t = 0;              // hit distance along the unit ray direction
-  Vec3<T> position{0};  // the answer's world point (on the ray, except for envmap)
-  uint32_t texel = 0;   // impostor texel of the hit (envmap: face * size^2 + texel)
+  T t = 0;  // hit distance along the unit ray direction
+  // The answer's world point (on the ray, except for envmap and parallax_cube).
+  Vec3<T> position{0};
+  uint32_t texel = 0;  // impostor texel of the hit (the cube maps': face * size^2 + texel)
   EndReason reason = EndReason::kLeftImage;
   uint32_t steps = 0;
   // Texels and pyramid cells read: one per step, plus the cells hierarchical's walk tested.

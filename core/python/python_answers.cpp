@@ -80,7 +80,7 @@ std::shared_ptr<PythonAnswers> intersect(const std::shared_ptr<PythonImpostor>& 
     throw Error(SourceLocation{"method"},
                 "ssr searches the eye's own buffer, not an impostor; expected another method, or "
                 "ssr through occam.run (a descriptor with intersect.method = \"ssr\")");
-  const bool envmap = p.settings.intersect.method == Method::kEnvmap;
+  const bool envmap = answers_from_cube(p.settings.intersect.method);
   if (!envmap)
     check_same_stage(p.capture_key, impostor->point.capture_key, "capture", "occam.capture", own);
   const py::gil_scoped_release unlocked;

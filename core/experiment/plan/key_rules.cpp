@@ -24,8 +24,15 @@ std::string section_name(const std::string& key) {
 bool answered_by_impostor(const KeyContext& c, const std::string&) {
   return answers_from_impostor(c.settings.intersect.method);
 }
-bool answered_by_envmap(const KeyContext& c, const std::string&) {
-  return c.settings.intersect.method == Method::kEnvmap;
+bool answered_by_cube(const KeyContext& c, const std::string&) {
+  return answers_from_cube(c.settings.intersect.method);
+}
+bool read_by_cube_method(const KeyContext& c, const std::string& key) {
+  return cube_probe_key_applies(key, c.settings.intersect.method);
+}
+// A probe off the reflector's centre is another cube map; at the centre, envmap's.
+bool probe_off_centre(const KeyContext& c, const std::string& key) {
+  return read_by_cube_method(c, key) && c.settings.intersect.probe.probe_offset != glm::dvec3(0.0);
 }
 // ssr's buffer is rendered at every frame, whatever the capture policy.
 bool captured_by_policy(const KeyContext& c) {
@@ -95,13 +102,18 @@ const std::vector<KeyRule>& key_rules() {
       {"impostor", {{kCapture}}},
       {"impostor.resolution",
        {{kCapture, answered_by_impostor},
-        {kEnvmapCapture, answered_by_envmap},
+        {kEnvmapCapture, answered_by_cube},
         {kReference, band_in_texels}}},
       {"impostor.capture", {{kCapture, answered_by_impostor}}},
       {"impostor.capture_policy", {{kCapture, several_frames, true}}},
       {"impostor.capture_every_k", {{kCapture, every_k_policy, true}}},
       {"impostor.capture_on_error_texels", {{kCapture, on_error_policy, true}}},
       {"intersect", {{kIntersection}}},
+      {"intersect.probe_offset",
+       {{kEnvmapCapture, probe_off_centre}, {kIntersection, read_by_cube_method}}},
+      {"intersect.proxy", {{kIntersection, read_by_cube_method}}},
+      {"intersect.proxy_scale", {{kIntersection, read_by_cube_method}}},
+      {"intersect.iterations", {{kIntersection, read_by_cube_method}}},
       {"metrics", {{kIntersection}}},
       {"metrics.ground_truth", {{kGroundTruth}}},
       {"metrics.truth", {{kGroundTruth}}},

@@ -10,8 +10,8 @@ namespace occam {
 
 namespace {
 
-bool answered_by_envmap(const Point& p) {
-  return p.settings.intersect.method == Method::kEnvmap;
+bool answered_by_cube(const Point& p) {
+  return answers_from_cube(p.settings.intersect.method);
 }
 
 bool answered_by_impostor(const Point& p) {
@@ -79,7 +79,7 @@ std::string eye_buffer_key_of(const Point& p, const std::vector<Frame>& frames, 
 }
 
 std::string envmap_key_of(const Point& p, const std::vector<Frame>& frames, size_t f) {
-  if (!answered_by_envmap(p)) return "";
+  if (!answered_by_cube(p)) return "";
   return hash_hex(frames[frames[f].capture_frame].key(StageId::kScene) + "/envmap/" +
                   stage_parameters(p, StageId::kEnvmapCapture, frames.size()));
 }
