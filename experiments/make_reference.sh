@@ -13,7 +13,7 @@ cmake --build --preset ci
 out=results/reference
 mkdir -p "$out"
 names=(quickstart methods resolution spoc_occluder spoc_torus spoc_geometry spoc_params
-  graph_occluder graph_torus graph_room tuned view_independence dynamic refraction
+  graph_occluder graph_torus graph_room tuned engine_baselines view_independence dynamic refraction
   refraction_bounces refraction_face_maps score bench python_example)
 [ $# -gt 0 ] && names=("$@")
 # The benchmarks' JSON, the tessellation error and the precision tables.
@@ -66,6 +66,8 @@ for name in "${names[@]}"; do
     quickstart) python3 tests/cli/report_in_browser.py results/quickstart \
       --screenshot "$out/quickstart/report.png" ;;
     tuned) python3 experiments/best_setting.py results/tuned >"$out/tuned/best.md" ;;
+    engine_baselines) python3 experiments/engine_table.py results/engine_baselines \
+      >"$out/engine_baselines/table.md" ;;
     refraction*) python3 experiments/refraction_table.py "results/$name" >"$out/$name/table.md" ;;
   esac
 done

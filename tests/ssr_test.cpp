@@ -81,6 +81,10 @@ class Ssr : public testing::GpuTest {
       const nlohmann::json m = nlohmann::json::parse(in)["metrics"];
       EXPECT_GT(m["truth_hits"].get<double>(), 100) << p.text("intersect.method");
       coverage[p.text("intersect.method")] = m["coverage"].get<double>();
+      // Every method's time includes what it captured: the impostor, the cube map or the buffer.
+      std::ifstream again(store::point_dir(run.dir, p.id) / store::kMetricsFile);
+      EXPECT_GT(nlohmann::json::parse(again)["capture"]["capture_ns_per_ray"].get<double>(), 0.0)
+          << p.text("intersect.method");
     }
     std::filesystem::remove_all(options.results_root);
     return coverage;
@@ -90,7 +94,7 @@ class Ssr : public testing::GpuTest {
 TEST_F(Ssr, AnswersNothingTheEyeCannotSeeWhereTheImpostorAnswersIt) {
   const std::map<std::string, double> c = coverage_by_method(descriptor(R"(
 [sweep]
-"intersect.method" = ["ssr", "hierarchical"]
+"intersect.method" = ["ssr", "hierarchical", "envmap"]
 )"));
   EXPECT_LT(c.at("ssr"), 0.1);
   EXPECT_GT(c.at("hierarchical"), 0.9);

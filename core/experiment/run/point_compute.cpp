@@ -290,6 +290,13 @@ nlohmann::json capture_json(const CaptureStage& capture, const std::vector<RayOu
   return c;
 }
 
+// A cube map's capture columns: its six faces' time, and spread over the rays of one frame.
+nlohmann::json cube_capture_json(const EnvironmentMap& cube, size_t rays) {
+  return {{"capture_ms", cube.capture_ms()},
+          {"capture_wall_ms", cube.capture_ms()},
+          {"capture_ns_per_ray", rays == 0 ? 0.0 : 1e6 * cube.capture_ms() / double(rays)}};
+}
+
 }  // namespace
 
 MethodMetrics score_run(const Point& p, const SceneStage& scene, const TruthStage& truth,
@@ -310,9 +317,10 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, StageCaches
                              const MarginalCostOptions* timing) {
   nlohmann::json out = point_record_head(ctx, p, timing);
   nlohmann::json frames = nlohmann::json::array();
-  std::vector<RayOutcome> first_outcomes;  // the first frame's: silhouette samples used
-  CaptureStage* first_capture = nullptr;   // the point's capture columns are the first capture's
-  FrameCosts first_costs;                  // the first frame's, which later frames carry
+  std::vector<RayOutcome> first_outcomes;   // the first frame's: silhouette samples used
+  CaptureStage* first_capture = nullptr;    // the point's capture columns are the first capture's
+  const EnvmapStage* first_cube = nullptr;  // or its cube map's
+  FrameCosts first_costs;                   // the first frame's, which later frames carry
   const bool several = p.has_eye_path() || p.has_motion();
   for (size_t f = 0; f < p.frames.size(); ++f) {
     const Frame& frame = p.frames[f];
@@ -328,6 +336,7 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, StageCaches
     if (f != 0) continue;
     // The point's own metrics, images and ray records are its first frame's.
     first_capture = kept.capture;
+    first_cube = kept.envmap;
     out["metrics"] = std::move(metrics);
     first_outcomes = std::move(r.run.outcomes);
     record_first_frame(ctx, p, scene, r, first_outcomes, dir, out);
@@ -340,6 +349,7 @@ nlohmann::json compute_point(const vk::Context& ctx, const Point& p, StageCaches
   if (p.has_motion()) out["budget"] = budget_summary(p, frames);
   if (several) out["frames"] = std::move(frames);
   if (first_capture) out["capture"] = capture_json(*first_capture, first_outcomes);
+  if (first_cube) out["capture"] = cube_capture_json(*first_cube->map, first_outcomes.size());
   return out;
 }
 
