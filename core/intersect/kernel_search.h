@@ -77,15 +77,27 @@ class KernelCameraText {
 
 }  // namespace device_math
 
+// Where GCC targets x86-64, the search is compiled twice, for the generic x86-64 and for AVX2
+// (with SSE4.1's one-instruction floor, which the walk's cell lookup and every probe take), and
+// the loader picks the copy the machine runs. The answers are the same: AVX2 without FMA leaves
+// the compiler no multiply-add to contract, and the rest is IEEE either way. Clang multiversions
+// no templates.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define OCCAM_SEARCH_CLONES gnu::target_clones("avx2", "default"),
+#else
+#define OCCAM_SEARCH_CLONES
+#endif
+
 // Answers rays[i] into out[i] with the search compiled for the camera class `Model`; false, and
 // nothing answered, when the target's camera is not a Model<float>.
 // Flattened: every function of the search text and the camera's text is inlined into the loop,
 // so a probe's projection is not a call.
 template <typename Model>
-[[gnu::flatten]] bool search_with_kernel_text(Method method, const ImpostorTarget& target,
-                                              const IntersectParams& params,
-                                              std::span<const Ray> rays,
-                                              std::span<RayOutcome> out) {
+[[OCCAM_SEARCH_CLONES gnu::flatten]] bool search_with_kernel_text(Method method,
+                                                                  const ImpostorTarget& target,
+                                                                  const IntersectParams& params,
+                                                                  std::span<const Ray> rays,
+                                                                  std::span<RayOutcome> out) {
   const auto* camera = dynamic_cast<const Model*>(&target.camera);
   if (!camera) return false;
   using Math = std::remove_cvref_t<decltype(camera->math())>;
