@@ -79,8 +79,9 @@ TEST(FaceMapCamera, AnUnknownCameraIsAnErrorAtTheKey) {
   EXPECT_NO_THROW(check_face_map_camera("graph", CapturePath::kRaster, {"glass.toml", 9}));
 }
 
-// A pinhole point whose face maps go through a SPOC keeps the SPOC's keys, and they are part of
-// its scene: two SPOC settings are two ground truths, not one shared.
+// A pinhole point whose face maps go through a SPOC keeps the SPOC's keys, and they are the
+// refraction's: two SPOC settings are two refractions and ground truths, not one shared, of one
+// scene (the object loaded once).
 TEST(FaceMapCamera, ItsKeysStayWithThePointAndItsScene) {
   Descriptor d = read_descriptor(std::string(OCCAM_TEST_DATA) + "/sweep_stride.toml");
   d.axes.clear();
@@ -98,7 +99,11 @@ TEST(FaceMapCamera, ItsKeysStayWithThePointAndItsScene) {
   d.axes.push_back(displacement);
   const Plan plan = make_plan(d);
   ASSERT_EQ(plan.points.size(), 2u);
-  EXPECT_NE(plan.points[0].scene_key, plan.points[1].scene_key);
+  EXPECT_EQ(plan.points[0].scene_key, plan.points[1].scene_key);
+  EXPECT_NE(plan.points[0].frames[0].key(StageId::kRefraction),
+            plan.points[1].frames[0].key(StageId::kRefraction));
+  EXPECT_NE(plan.points[0].frames[0].key(StageId::kGroundTruth),
+            plan.points[1].frames[0].key(StageId::kGroundTruth));
   for (const Point& p : plan.points) EXPECT_EQ(p.params.count("spoc.displacement"), 1u);
   set("scene.exit", std::string("exact"));  // no face maps: the SPOC axis does nothing
   EXPECT_THROW(make_plan(d), Error);

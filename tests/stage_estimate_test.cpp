@@ -56,7 +56,7 @@ TEST_F(StageEstimateTest, MeasuredWhereRecordedElseAtTheMedian) {
   std::ofstream(root_ / "c" / store::kErrorFile) << "{}";
 
   const std::vector<StageEstimate> all = estimate_stages(plan, root_);
-  ASSERT_EQ(all.size(), 9u);
+  ASSERT_EQ(all.size(), kStageCount + 2);  // every stage, then metrics and outputs
   const StageEstimate& capture = stage(all, "capture");
   EXPECT_EQ(capture.runs, 3u);
   EXPECT_EQ(capture.measured, 1u);

@@ -138,9 +138,7 @@ py::dict trace(const std::shared_ptr<PythonScene>& self, const PythonRays& rays)
   return out;
 }
 
-}  // namespace
-
-void bind_scene(py::module_& m) {
+void bind_scene_class(py::module_& m) {
   py::class_<PythonScene, std::shared_ptr<PythonScene>>(
       m, "Scene",
       "A scene as an experiment descriptor gives it: the object, the reflector and the eye, with "
@@ -177,7 +175,9 @@ void bind_scene(py::module_& m) {
            "The exact hits of `rays` on the object, traced by Embree: a dict of arrays hit, t, "
            "position, normal, object and triangle (t, position and normal 0, object and "
            "triangle -1 where hit is False).");
+}
 
+void bind_rays(py::module_& m) {
   py::class_<PythonRays, std::shared_ptr<PythonRays>>(
       m, "Rays", "The secondary rays of a scene's eye, one per eye pixel that sees the reflector.")
       .def("__len__", [](const PythonRays& r) { return r.truth->rays.rays.size(); })
@@ -230,6 +230,13 @@ void bind_scene(py::module_& m) {
                                {3});
           },
           "(n, 3) float32: the reflector's normal there.");
+}
+
+}  // namespace
+
+void bind_scene(py::module_& m) {
+  bind_scene_class(m);
+  bind_rays(m);
 }
 
 }  // namespace occam::python
