@@ -7,6 +7,7 @@
 
 #include "capture/adaptive_subdivision.h"
 #include "shaders/device_interface.h"
+#include "util/stopwatch.h"
 #include "vk/buffer.h"
 #include "vk/check.h"
 #include "vk/compute_kernel.h"
@@ -257,8 +258,7 @@ DrawList draw_list(const Scene& scene, const Camera<float>& camera, PieceDraws p
     options.max_error_px = max_error_px;
     options.min_edge = float(scene.bounding_sphere().radius / resolution);
     list.subdivided = subdivide_for_camera(list.mesh, camera, options);
-    list.subdivide_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    list.subdivide_ms = milliseconds_since(t0);
     list.mesh = std::move(list.subdivided.mesh);
     std::vector<uint32_t> parents = std::move(list.subdivided.parent), objects(parents.size());
     for (size_t t = 0; t < parents.size(); ++t) {
@@ -391,8 +391,7 @@ ImpostorImage RasterCapture::draw(const Scene& scene, const Camera<float>& camer
     timing->triangles_drawn = list.mesh.triangles.size();
     timing->triangles_dropped = list.subdivided.dropped;
     timing->max_edge_error_px = list.subdivided.max_error_px;
-    timing->wall_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    timing->wall_ms = milliseconds_since(start);
   };
   if (list.mesh.triangles.empty()) {
     // Nothing left in the camera's domain (a triangle in a linear SPOC's hole): an empty
@@ -425,8 +424,7 @@ ImpostorImage RasterCapture::draw(const Scene& scene, const Camera<float>& camer
     }
     s.end_rendering(cmd, readback);
   });
-  const double submit_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - submit).count();
+  const double submit_ms = milliseconds_since(submit);
   ImpostorImage out = image_from(int(s.width), int(s.height), readback);
   report(submit_ms);
   return out;

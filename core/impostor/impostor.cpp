@@ -8,6 +8,7 @@
 #include "capture/exact_capture.h"
 #include "impostor/placement.h"
 #include "util/error.h"
+#include "util/stopwatch.h"
 
 namespace occam {
 
@@ -91,9 +92,7 @@ Impostor capture_impostor(const ImpostorDescription& d, const Scene& scene,
     image = exact_capture(scene, *tools.tracer, *cameras.d);
     if (timing) {
       *timing = {};
-      timing->wall_ms =
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-              .count();
+      timing->wall_ms = milliseconds_since(start);
       timing->submit_ms = timing->wall_ms;  // no GPU: the trace is the capture
     }
   } else {

@@ -7,6 +7,7 @@
 
 #include "cameras/registry.h"
 #include "intersect/search.h"
+#include "util/stopwatch.h"
 
 namespace occam {
 
@@ -65,8 +66,7 @@ double intersect_cpu(Method method, const ImpostorTarget& target, const Intersec
                       if (!search_rays || !search_rays(method, target, params, in, answers))
                         intersect_cpu_through_contract(method, target, params, in, answers);
                     });
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
+  return milliseconds_since(start);
 }
 
 void set_billboard_plane(ImpostorTarget& target) {

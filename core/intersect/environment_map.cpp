@@ -12,6 +12,7 @@
 #include "cameras/registry.h"
 #include "capture/raster_capture.h"
 #include "shaders/device_dialect.h"
+#include "util/stopwatch.h"
 
 namespace occam {
 namespace device_math {
@@ -136,8 +137,7 @@ double EnvironmentMap::lookup(std::span<const Ray> rays, std::span<RayOutcome> o
                     [&](const tbb::blocked_range<size_t>& r) {
                       for (size_t i = r.begin(); i != r.end(); ++i) out[i] = answer(cube, rays[i]);
                     });
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
+  return milliseconds_since(start);
 }
 
 const glm::vec4& EnvironmentMap::colour(uint32_t id) const {

@@ -10,6 +10,7 @@
 #include "intersect/environment_map.h"
 #include "intersect/search_block.h"
 #include "shaders/device_interface.h"
+#include "util/stopwatch.h"
 #include "vk/buffer.h"
 #include "vk/compute_kernel.h"
 #include "vk/context.h"
@@ -78,13 +79,11 @@ GpuRunTiming dispatch(
   const uint32_t groups = uint32_t((rays.size() + group - 1) / group);
   const auto submit = std::chrono::steady_clock::now();
   ctx.submit_and_wait([&](VkCommandBuffer cmd) { kernel.record(cmd, bound, groups); });
-  const double submit_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - submit).count();
+  const double submit_ms = milliseconds_since(submit);
   unpack_outcomes(batch.outcomes, out.first(rays.size()));
   GpuRunTiming timing;
   timing.submit_ms = submit_ms;
-  timing.wall_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  timing.wall_ms = milliseconds_since(start);
   return timing;
 }
 

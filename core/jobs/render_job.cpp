@@ -15,14 +15,11 @@
 #include "io/png.h"
 #include "scene/mesh_import.h"
 #include "util/build_info.h"
+#include "util/stopwatch.h"
 #include "vk/context.h"
 
 namespace occam {
 namespace {
-
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
 
 // The two captures as EXR and PNG previews, and their relative depth error as a PNG.
 void write_render_images(const vk::Context& context, const RenderJob& job, const Impostor& impostor,
@@ -110,10 +107,10 @@ RenderResult run_render_job(const vk::Context& context, const RenderJob& job) {
 
   auto t0 = std::chrono::steady_clock::now();
   const EmbreeTracer tracer(scene);
-  result.embree_build_ms = ms_since(t0);
+  result.embree_build_ms = milliseconds_since(t0);
   t0 = std::chrono::steady_clock::now();
   const ImpostorImage exact = exact_capture(scene, tracer, impostor.camera_d());
-  result.exact_ms = ms_since(t0);
+  result.exact_ms = milliseconds_since(t0);
   result.agreement = compare(rastered, exact);
 
   write_render_images(context, job, impostor, exact, result);

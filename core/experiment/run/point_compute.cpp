@@ -17,6 +17,7 @@
 #include "metrics/reflection_images.h"
 #include "metrics/visibility.h"
 #include "util/build_info.h"
+#include "util/stopwatch.h"
 #include "vk/context.h"
 
 namespace occam {
@@ -140,8 +141,7 @@ FrameResult compute_frame(const vk::Context& ctx, const Point& p, const Frame& f
   result.run = run_method(p, truth, capture, envmap, first ? nullptr : timing);
   if (!first && timing && !truth.exact_cost && scene.tracer)
     truth.exact_cost = exact_trace_cost(scene, truth, *timing);
-  result.intersection_wall_ms =
-      std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  result.intersection_wall_ms = milliseconds_since(start);
   if (first)
     result.costs = *first;
   else if (timing)

@@ -13,17 +13,9 @@
 #include "refract/glass_face_raster.h"
 #include "refract/tir_k_exit.h"
 #include "refract/wyman05_exit.h"
+#include "util/stopwatch.h"
 
 namespace occam {
-namespace {
-
-double ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
-}
-
-}  // namespace
-
 std::vector<std::unique_ptr<GlassFaceMap>> capture_face_maps(const Point& p, ExitMethod method,
                                                              const Reflector& glass,
                                                              const GlassSurface& surface,
@@ -64,7 +56,7 @@ RefractionStage build_refraction_stage(const Point& p, const Reflector& glass, c
     s.exit.rays =
         make_secondary_rays(glass, eye, resolution, SecondaryKind::kRefract, p.settings.scene.eta);
     s.exit.bounces.assign(s.exit.rays.rays.size(), 0);  // bent once, reflected never
-    s.method_ms = ms_since(start);
+    s.method_ms = milliseconds_since(start);
   }
   if (glass.shape == ReflectorShape::kPlane) return s;  // planning refuses an exact plane
   const SolidRefractionParams params = solid_refraction_params(p);
@@ -72,17 +64,17 @@ RefractionStage build_refraction_stage(const Point& p, const Reflector& glass, c
   start = std::chrono::steady_clock::now();
   s.exact = trace_refraction_paths(*surface, glass_bounds(glass), eye, resolution, params,
                                    [&](const Ray& r) { return object.trace(r); });
-  s.exact_ms = ms_since(start);
+  s.exact_ms = milliseconds_since(start);
   if (method == ExitMethod::kExact) {
     start = std::chrono::steady_clock::now();
     s.exit = exact_exit_rays(*s.exact);
-    s.method_ms = s.exact_ms + ms_since(start);
+    s.method_ms = s.exact_ms + milliseconds_since(start);
   }
   if (method == ExitMethod::kBackSearch || method == ExitMethod::kWyman05 ||
       method == ExitMethod::kTirK) {
     start = std::chrono::steady_clock::now();
     const auto maps = capture_face_maps(p, method, glass, *surface, eye, context);
-    s.method_capture_ms = ms_since(start);
+    s.method_capture_ms = milliseconds_since(start);
     start = std::chrono::steady_clock::now();
     if (method == ExitMethod::kBackSearch) {
       s.exit = back_search_exit_rays(*surface, *maps[0], eye, resolution, params.index);
@@ -93,7 +85,7 @@ RefractionStage build_refraction_stage(const Point& p, const Reflector& glass, c
       for (const auto& m : maps) layers.push_back(m.get());
       s.exit = tir_k_exit_rays(*surface, layers, eye, resolution, params.index, params.max_bounces);
     }
-    s.method_ms = ms_since(start);
+    s.method_ms = milliseconds_since(start);
   }
   return s;
 }

@@ -19,17 +19,9 @@
 #include "reflect/reflector_setup.h"
 #include "scene/object_source.h"
 #include "scene/wobble.h"
+#include "util/stopwatch.h"
 
 namespace occam {
-
-namespace {
-
-double milliseconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
-}
-
-}  // namespace
 
 ShapeParams point_shape(const Point& p) {
   std::map<std::string, LocatedValue> values;
