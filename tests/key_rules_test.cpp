@@ -2,6 +2,7 @@
 // a stage's key changes with the keys it reads and with no other.
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -91,6 +92,29 @@ TEST(KeyRules, ABandInTexelsReadsTheImpostorResolution) {
   const Plan plan = make_plan(d);
   EXPECT_NE(point_with(plan, "single", 32).frames[0].key(StageId::kReference),
             point_with(plan, "single", 64).frames[0].key(StageId::kReference));
+}
+
+// Keys a stage reads besides its obvious ones: ssr has no impostor, but a hit tolerance in its
+// texels reads the resolution; an untraced refraction through a closed-form glass reads
+// metrics.truth.
+TEST(KeyRules, KeysReadThroughAnotherSettingStayWithTheStageThatReadsThem) {
+  Descriptor ssr = parse_descriptor(kGlass, "key_rules.toml");
+  ssr.base["intersect.method"] = {std::string("ssr"), {"key_rules.toml"}};
+  ssr.base["scene.rays"] = {std::string("reflect"), {"key_rules.toml"}};
+  EXPECT_EQ(make_plan(ssr).points.size(), 1u);  // neither the exit nor the resolution applies
+  ssr.base["metrics.hit_tolerance_unit"] = {std::string("texels"), {"key_rules.toml"}};
+  EXPECT_EQ(make_plan(ssr).points.size(), 2u);
+  Descriptor untraced = parse_descriptor(kGlass, "key_rules.toml");
+  untraced.base["metrics.ground_truth"] = {false, {"key_rules.toml"}};
+  untraced.axes.push_back({{"metrics.truth"},
+                           {{{std::string("embree"), {"key_rules.toml"}}},
+                            {{std::string("analytic"), {"key_rules.toml"}}}},
+                           {"key_rules.toml"}});
+  std::set<std::string> rays;
+  for (const Point& p : make_plan(untraced).points)
+    if (p.text("scene.exit") == "exact" && p.integer("impostor.resolution") == 32)
+      rays.insert(p.frames[0].key(StageId::kRefraction));
+  EXPECT_EQ(rays.size(), 2u);  // one refraction through the mesh, one through the sphere
 }
 
 // Without ground truth a moving object's frames still refract their own rays (the exact exit is

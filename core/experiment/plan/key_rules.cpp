@@ -79,6 +79,10 @@ bool marches_layers(const KeyContext& c, const std::string&) {
 bool band_in_texels(const KeyContext& c, const std::string&) {
   return c.settings.metrics.band_unit == LengthUnit::kTexels;
 }
+// And the hit tolerance given in its texels.
+bool tolerance_in_texels(const KeyContext& c, const std::string&) {
+  return c.settings.metrics.hit_tolerance_unit == LengthUnit::kTexels;
+}
 
 }  // namespace
 
@@ -103,7 +107,8 @@ const std::vector<KeyRule>& key_rules() {
       {"impostor.resolution",
        {{kCapture, answered_by_impostor},
         {kEnvmapCapture, answered_by_cube},
-        {kReference, band_in_texels}}},
+        {kReference, band_in_texels},
+        {kIntersection, tolerance_in_texels}}},
       {"impostor.capture", {{kCapture, answered_by_impostor}}},
       {"impostor.capture_policy", {{kCapture, several_frames, true}}},
       {"impostor.capture_every_k", {{kCapture, every_k_policy, true}}},
@@ -116,7 +121,8 @@ const std::vector<KeyRule>& key_rules() {
       {"intersect.iterations", {{kIntersection, read_by_cube_method}}},
       {"metrics", {{kIntersection}}},
       {"metrics.ground_truth", {{kGroundTruth}}},
-      {"metrics.truth", {{kGroundTruth}}},
+      // A closed-form glass (truth = "analytic") is the refraction's too, traced or not.
+      {"metrics.truth", {{kGroundTruth}, {kRefraction, refracts}}},
       {"metrics.reference_resolution", {{kReference}}},
       {"metrics.band_width", {{kReference}}},
       {"metrics.band_unit", {{kReference}}},
