@@ -256,7 +256,9 @@ void plan_point(std::map<std::string, LocatedValue>& located, PlanState& state) 
   if (!state.seen.insert(p.id).second)
     return;  // the same point reached through an axis that does not apply
   // The scene without its eye path and motion (their points share the scene's first capture).
-  p.scene_key = hash_hex(stage_parameters(p, StageId::kScene, frames.size()));
+  for (const StageDef& stage : stage_table())
+    p.stage_parameters[size_t(stage.id)] = stage_parameters(p, stage.id, frames.size());
+  p.scene_key = hash_hex(p.parameters_of(StageId::kScene));
   check_truth(located, settings, shape);
   key_frames(p, std::move(frames));
   add_warnings(p, planned, located, state);

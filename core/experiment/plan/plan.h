@@ -1,6 +1,7 @@
 #pragma once
 // The plan: the sweep expanded into points, each with only the stages its outputs need. Points
 // are named by a hash of their canonical parameters, never by position, so nothing is renumbered.
+#include <array>
 #include <map>
 #include <memory>
 #include <string>
@@ -24,6 +25,11 @@ struct Point {
   // Stage keys: points that share a key share that stage's output. The capture and cube map
   // keys are the first frame's.
   std::string scene_key, capture_key, envmap_key;
+  // The parameters each stage reads (experiment/plan/key_rules.h), as canonical JSON: what its
+  // key hashes besides its inputs' keys, the same for every frame (set by the plan before the
+  // keys).
+  std::array<std::string, kStageCount> stage_parameters;
+  const std::string& parameters_of(StageId stage) const { return stage_parameters[size_t(stage)]; }
   // Its frames, each with its stage keys: one frame at scene.eye, or the frames of
   // [scene.eye_path] and [scene.motion].
   std::vector<Frame> frames;

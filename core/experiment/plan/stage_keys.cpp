@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include "experiment/plan/canonical.h"
-#include "experiment/plan/key_rules.h"
 #include "experiment/plan/plan.h"
 
 namespace occam {
@@ -32,8 +31,7 @@ std::string key_from_upstream(StageId stage, const Point& p, const std::vector<F
     if (key.empty() && !(input.runs_for && !input.runs_for(p.settings))) return "";
     inputs += key + "/";
   }
-  return hash_hex(inputs + std::string(def.record_name) + "/" +
-                  stage_parameters(p, stage, frames.size()));
+  return hash_hex(inputs + std::string(def.record_name) + "/" + p.parameters_of(stage));
 }
 
 std::string scene_key_of(const Point& p, const std::vector<Frame>& frames, size_t f) {
@@ -51,12 +49,9 @@ std::string scene_key_of(const Point& p, const std::vector<Frame>& frames, size_
 std::string rays_key_of(const Point& p, const std::vector<Frame>& frames, size_t f) {
   const Frame& frame = frames[f];
   const std::string truth =
-      p.settings.metrics.ground_truth
-          ? "/truth/" + stage_parameters(p, StageId::kGroundTruth, frames.size())
-          : "";
-  return hash_hex(frame.key(StageId::kScene) + "/rays/" +
-                  stage_parameters(p, StageId::kRefraction, frames.size()) + "/eye/" +
-                  value_json(frame.eye) + truth);
+      p.settings.metrics.ground_truth ? "/truth/" + p.parameters_of(StageId::kGroundTruth) : "";
+  return hash_hex(frame.key(StageId::kScene) + "/rays/" + p.parameters_of(StageId::kRefraction) +
+                  "/eye/" + value_json(frame.eye) + truth);
 }
 
 std::string truth_key_of(const Point& p, const std::vector<Frame>& frames, size_t f) {
@@ -69,19 +64,19 @@ std::string capture_key_of(const Point& p, const std::vector<Frame>& frames, siz
   if (f > 0 && frames[f].capture_frame == frames[f - 1].capture_frame)
     return frames[f - 1].key(StageId::kCapture);
   return hash_hex(frames[frames[f].capture_frame].key(StageId::kScene) +
-                  stage_parameters(p, StageId::kCapture, frames.size()));
+                  p.parameters_of(StageId::kCapture));
 }
 
 std::string eye_buffer_key_of(const Point& p, const std::vector<Frame>& frames, size_t f) {
   if (p.settings.intersect.method != Method::kSsr) return "";
   return hash_hex(frames[f].key(StageId::kScene) + "/eye_buffer/" + value_json(frames[f].eye) +
-                  stage_parameters(p, StageId::kEyeBuffer, frames.size()));
+                  p.parameters_of(StageId::kEyeBuffer));
 }
 
 std::string envmap_key_of(const Point& p, const std::vector<Frame>& frames, size_t f) {
   if (!answered_by_cube(p)) return "";
   return hash_hex(frames[frames[f].capture_frame].key(StageId::kScene) + "/envmap/" +
-                  stage_parameters(p, StageId::kEnvmapCapture, frames.size()));
+                  p.parameters_of(StageId::kEnvmapCapture));
 }
 
 }  // namespace occam
